@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.25)
+project(pcphong VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(PCPHONG_TESTS "Build the tests" ON)
+option(PCPHONG_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+
+# Every dependency comes from a Debian package (see ./run). Nothing is downloaded.
+find_package(glm CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not ship (MESA.md):
+# pkg-config describes the same library without that directory.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Floating-point rules are part of the conformance contract with llvmpipe: no contraction of
+# a*b+c into an FMA unless the code asks for std::fma explicitly.
+set(PCPHONG_FP_FLAGS -ffp-contract=off -fno-fast-math)
+
+# The GLSL shaders are embedded in the binary; editing them re-runs this step.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag PHONG_FRAG)
+configure_file(reference/shader_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag)
+
+add_library(pcphong_core STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  src/core/image.cpp
+  src/core/lighting.cpp
+  src/core/view.cpp
+  src/core/renderer_registry.cpp
+  src/scene/gltf_io.cpp
+  src/scene/gltf_export.cpp
+  src/scene/builtin_scenes.cpp
+  src/scene/scene_stats.cpp
+  src/cpu/transform.cpp
+  src/cpu/clip.cpp
+  src/cpu/setup.cpp
+  src/cpu/raster.cpp
+  src/cpu/models/tw_model.cpp
+  src/cpu/models/exact.cpp
+  src/cpu/models/affine.cpp
+  src/cpu/shade.cpp
+  src/cpu/cpu_renderer.cpp
+  src/compare/compare.cpp
+  src/compare/report.cpp
+  src/io/image_io.cpp
+  reference/gl_renderer.cpp
+  reference/gl_functions.cpp
+  reference/egl_context.cpp
+  reference/osmesa_context.cpp
+)
+target_compile_features(pcphong_core PUBLIC cxx_std_20)
+target_compile_options(pcphong_core PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
+target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pcphong_core PUBLIC
+  PCPHONG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pcphong_core
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL)
+
+add_executable(pcphong
+  src/cli/main.cpp
+  src/cli/cmd_scenes.cpp
+  src/cli/cmd_render.cpp
+  src/cli/cmd_compare.cpp
+  src/cli/common.cpp
+)
+target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
+
+if(PCPHONG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PCPHONG_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

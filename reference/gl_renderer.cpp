@@ -1,0 +1,261 @@
+// The Mesa reference renderer: the same Scene drawn by OpenGL 3.3 core on llvmpipe or softpipe,
+// offscreen through EGL surfaceless or OSMesa, into an RGBA32F + DEPTH_COMPONENT32F FBO.
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/lighting.h"
+#include "core/renderer.h"
+#include "reference/gl_context.h"
+#include "reference/gl_functions.h"
+#include "reference/shader_sources.h"
+
+namespace pcphong {
+namespace {
+
+// Mesa reads these when a context is created: the driver must be chosen first, and the shader
+// cache must not be written to ~/.cache by surprise (MESA.md). A user who wants the cache sets
+// MESA_SHADER_CACHE_DIR and it is used.
+void prepare_mesa_environment(const std::string& driver) {
+  setenv("GALLIUM_DRIVER", driver.c_str(), 1);
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);  // on a GPU machine, stay on the software reference
+  if (!std::getenv("MESA_SHADER_CACHE_DIR")) setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+}
+
+std::string mesa_version(const std::string& gl_version) {
+  const auto at = gl_version.find("Mesa ");
+  return at == std::string::npos ? "unknown" : gl_version.substr(at + 5);
+}
+
+struct Program {
+  GLuint id = 0;
+};
+
+class MesaRenderer final : public Renderer {
+ public:
+  std::string name() const override { return "mesa"; }
+
+  Image render(const Scene& scene, const View& view, const RenderOptions& options) override {
+    if (options.driver != "llvmpipe" && options.driver != "softpipe")
+      throw RenderError("unknown driver '" + options.driver + "' (llvmpipe or softpipe)");
+    if (options.backend != "egl" && options.backend != "osmesa")
+      throw RenderError("unknown backend '" + options.backend + "' (egl or osmesa)");
+    ensure_context(options);
+    const GLuint program = program_for(options.interp);
+    return draw(scene, view, options, program);
+  }
+
+  ~MesaRenderer() override { release(); }
+
+ private:
+  void release() {
+    if (context_) {
+      for (GLuint p : programs_) if (p) gl_.DeleteProgram(p);
+    }
+    programs_[0] = programs_[1] = 0;
+    context_.reset();
+  }
+
+  void ensure_context(const RenderOptions& o) {
+    if (context_ && backend_ == o.backend && driver_ == o.driver) return;
+    release();
+    prepare_mesa_environment(o.driver);
+    context_ = o.backend == "egl" ? make_egl_context() : make_osmesa_context();
+    gl_ = load_gl_functions(*context_);
+    backend_ = o.backend;
+    driver_ = o.driver;
+    renderer_string_ = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+    version_string_ = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
+    if (renderer_string_.find(o.driver) == std::string::npos)
+      throw RenderError("asked for " + o.driver + " but Mesa gave '" + renderer_string_ + "'");
+  }
+
+  GLuint compile(GLenum type, const std::string& source) {
+    const GLuint s = gl_.CreateShader(type);
+    const char* text = source.c_str();
+    gl_.ShaderSource(s, 1, &text, nullptr);
+    gl_.CompileShader(s);
+    GLint ok = 0;
+    gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl_.GetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw RenderError(std::string("shader compilation failed: ") + log);
+    }
+    return s;
+  }
+
+  // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp).
+  GLuint program_for(Interp interp) {
+    GLuint& p = programs_[interp == Interp::Smooth ? 0 : 1];
+    if (p) return p;
+    const std::string qualifier = interp == Interp::Smooth ? "smooth" : "noperspective";
+    auto substitute = [&](std::string s) {
+      for (auto at = s.find("INTERP"); at != std::string::npos; at = s.find("INTERP", at)) s.replace(at, 6, qualifier);
+      return s;
+    };
+    const GLuint vs = compile(GL_VERTEX_SHADER, substitute(kPhongVertexShader));
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, substitute(kPhongFragmentShader));
+    p = gl_.CreateProgram();
+    gl_.AttachShader(p, vs);
+    gl_.AttachShader(p, fs);
+    gl_.LinkProgram(p);
+    gl_.DeleteShader(vs);
+    gl_.DeleteShader(fs);
+    GLint ok = 0;
+    gl_.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) throw RenderError("shader program failed to link");
+    return p;
+  }
+
+  GLint loc(GLuint program, const std::string& name) { return gl_.GetUniformLocation(program, name.c_str()); }
+
+  void set_lights(GLuint program, const std::vector<EyeLight>& lights) {
+    gl_.Uniform1i(loc(program, "u_light_count"), int(lights.size()));
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const EyeLight& l = lights[i];
+      auto at = [&](const char* n) { return loc(program, std::string(n) + "[" + std::to_string(i) + "]"); };
+      gl_.Uniform1i(at("u_light_type"), l.type);
+      gl_.Uniform3fv(at("u_light_position"), 1, glm::value_ptr(l.position));
+      gl_.Uniform3fv(at("u_light_to_light"), 1, glm::value_ptr(l.to_light));
+      gl_.Uniform3fv(at("u_light_spot_dir"), 1, glm::value_ptr(l.spot_direction));
+      gl_.Uniform3fv(at("u_light_color"), 1, glm::value_ptr(l.color));
+      gl_.Uniform1f(at("u_light_range"), l.range);
+      gl_.Uniform1f(at("u_light_cos_outer"), l.cos_outer);
+      gl_.Uniform1f(at("u_light_cos_inner"), l.cos_inner);
+    }
+  }
+
+  struct MeshBuffers {
+    GLuint vao = 0, vbo[3] = {0, 0, 0};
+    GLsizei count = 0;
+  };
+
+  std::vector<MeshBuffers> upload(const Scene& scene) {
+    std::vector<MeshBuffers> out(scene.meshes.size());
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+      const Mesh& m = scene.meshes[i];
+      MeshBuffers& b = out[i];
+      gl_.GenVertexArrays(1, &b.vao);
+      gl_.BindVertexArray(b.vao);
+      gl_.GenBuffers(3, b.vbo);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[0]);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.positions.size() * 12), m.positions.data(), GL_STATIC_DRAW);
+      gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_.EnableVertexAttribArray(0);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[1]);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.normals.size() * 12), m.normals.data(), GL_STATIC_DRAW);
+      gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_.EnableVertexAttribArray(1);
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.vbo[2]);
+      gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
+      b.count = GLsizei(m.indices.size());
+    }
+    gl_.BindVertexArray(0);
+    return out;
+  }
+
+  struct Target {
+    GLuint fbo = 0, color = 0, depth = 0;
+  };
+
+  Target make_target(int w, int h) {
+    Target t;
+    gl_.GenTextures(1, &t.color);
+    gl_.BindTexture(GL_TEXTURE_2D, t.color);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl_.GenRenderbuffers(1, &t.depth);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    gl_.GenFramebuffers(1, &t.fbo);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color, 0);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
+    gl_.DrawBuffers(1, buffers);
+    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("the RGBA32F + DEPTH_COMPONENT32F framebuffer is incomplete");
+    return t;
+  }
+
+  void draw_instances(const Scene& scene, const View& view, GLuint program, const std::vector<MeshBuffers>& buffers) {
+    const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
+    gl_.Uniform1i(loc(program, "u_orthographic"), ortho ? 1 : 0);
+    set_lights(program, eye_lights(scene, view.view));
+    for (const Instance& inst : scene.instances) {
+      const DrawMatrices d = draw_matrices(view, inst);
+      const PhongMaterial m = phong_material(scene, scene.meshes[inst.mesh].material);
+      gl_.UniformMatrix4fv(loc(program, "u_model_view"), 1, GL_FALSE, glm::value_ptr(d.model_view));
+      gl_.UniformMatrix4fv(loc(program, "u_mvp"), 1, GL_FALSE, glm::value_ptr(d.mvp));
+      gl_.UniformMatrix3fv(loc(program, "u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(d.normal_matrix));
+      gl_.Uniform3fv(loc(program, "u_ambient"), 1, glm::value_ptr(m.ambient));
+      gl_.Uniform3fv(loc(program, "u_diffuse"), 1, glm::value_ptr(m.diffuse));
+      gl_.Uniform3fv(loc(program, "u_specular"), 1, glm::value_ptr(m.specular));
+      gl_.Uniform1f(loc(program, "u_shininess"), m.shininess);
+      gl_.Uniform1i(loc(program, "u_double_sided"), m.double_sided ? 1 : 0);
+      if (m.double_sided) gl_.Disable(GL_CULL_FACE);
+      else gl_.Enable(GL_CULL_FACE);
+      gl_.FrontFace(d.mirrored ? GL_CW : GL_CCW);
+      gl_.BindVertexArray(buffers[inst.mesh].vao);
+      gl_.DrawElements(GL_TRIANGLES, buffers[inst.mesh].count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  Image draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program) {
+    const int w = view.size.width, h = view.size.height;
+    const Target target = make_target(w, h);
+    const std::vector<MeshBuffers> buffers = upload(scene);
+    gl_.Viewport(0, 0, w, h);
+    gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
+    gl_.ClearDepth(1.0);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.CullFace(GL_BACK);
+    gl_.UseProgram(program);
+
+    const auto start = std::chrono::steady_clock::now();
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_instances(scene, view, program, buffers);
+    gl_.Finish();
+    const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    Image image(w, h);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
+    gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.depth.data());
+    for (std::size_t i = 0; i < image.pixel_count(); ++i) image.covered[i] = image.rgba[i].a > 0.0f;
+    const GLenum error = gl_.GetError();
+
+    for (const MeshBuffers& b : buffers) {
+      gl_.DeleteBuffers(3, b.vbo);
+      gl_.DeleteVertexArrays(1, &b.vao);
+    }
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.DeleteFramebuffers(1, &target.fbo);
+    gl_.DeleteTextures(1, &target.color);
+    gl_.DeleteRenderbuffers(1, &target.depth);
+    if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
+
+    image.metadata = {{"renderer", "mesa"}, {"backend", options.backend}, {"driver", options.driver},
+                      {"interp", options.interp == Interp::Smooth ? "smooth" : "noperspective"},
+                      {"gl_renderer", renderer_string_}, {"gl_version", version_string_},
+                      {"mesa_version", mesa_version(version_string_)}, {"frame_ms", std::to_string(frame_ms)}};
+    return image;
+  }
+
+  std::unique_ptr<GlContext> context_;
+  GlFunctions gl_;
+  std::string backend_, driver_, renderer_string_, version_string_;
+  GLuint programs_[2] = {0, 0};
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> make_mesa_renderer() { return std::make_unique<MesaRenderer>(); }
+
+}  // namespace pcphong

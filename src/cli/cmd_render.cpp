@@ -1,0 +1,62 @@
+// pcphong render SCENE -o FILE (the CPU rasterizer) and pcphong reference SCENE -o FILE (Mesa).
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "io/image_io.h"
+
+namespace pcphong::cli {
+
+namespace {
+
+struct RenderArgs {
+  std::string scene, output;
+  CommonOptions o;
+};
+
+Interp parse_interp(const std::string& s) { return s == "noperspective" ? Interp::NoPerspective : Interp::Smooth; }
+
+int render_one(const RenderArgs& a, const std::string& renderer) {
+  if (renderer == "cpu") check_model(a.o.render.model);
+  const std::vector<SceneSource> sources = resolve_scenes({a.scene});
+  if (sources.size() != 1) throw UsageError("SCENE: render takes one scene, '" + a.scene + "' names " + std::to_string(sources.size()));
+  const Scene scene = load_scene(sources[0]);
+  print_warnings(scene);
+  const View view = make_view(scene, parse_camera(a.o.camera, scene), parse_size(a.o.size));
+  RenderOptions options = a.o.render;
+  options.interp = parse_interp(a.o.interp);
+  Image image = make_renderer(renderer)->render(scene, view, options);
+  image.metadata["scene"] = sources[0].name;
+  write_image(a.output, image);
+  std::printf("%s: %s %s in %s ms -> %s\n", sources[0].name.c_str(), renderer.c_str(),
+              renderer == "cpu" ? image.metadata["model"].c_str() : image.metadata["gl_renderer"].c_str(),
+              image.metadata["frame_ms"].c_str(), a.output.c_str());
+  return kExitPass;
+}
+
+CLI::App* add_render_command(CLI::App& app, const char* name, const char* help, std::shared_ptr<RenderArgs> a) {
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->add_option("SCENE", a->scene, "Built-in name or .gltf/.glb file")->required();
+  cmd->add_option("-o,--output", a->output, "Output image: .png (8-bit, as GL converts) or .exr (float)")->required();
+  add_view_options(*cmd, a->o);
+  return cmd;
+}
+
+}  // namespace
+
+void register_render(CLI::App& app, Action& run) {
+  auto cpu = std::make_shared<RenderArgs>();
+  CLI::App* render = add_render_command(app, "render", "Render a scene with the CPU rasterizer", cpu);
+  add_cpu_options(*render, cpu->o);
+  render->callback([&run, cpu] { run = [cpu] { return render_one(*cpu, "cpu"); }; });
+
+  auto mesa = std::make_shared<RenderArgs>();
+  CLI::App* reference = add_render_command(app, "reference", "Render a scene with Mesa OpenGL (the reference)", mesa);
+  add_mesa_options(*reference, mesa->o);
+  reference->add_option("--interp", mesa->o.interp, "GLSL interpolation of normal and position: smooth | noperspective")
+      ->capture_default_str()->check(CLI::IsMember({"smooth", "noperspective"}))->group("Mesa reference");
+  reference->callback([&run, mesa] { run = [mesa] { return render_one(*mesa, "mesa"); }; });
+}
+
+}  // namespace pcphong::cli

@@ -1,0 +1,16 @@
+// Each subcommand registers itself on the app and sets `run` when it is chosen; main() calls it
+// and maps exceptions to exit codes.
+#pragma once
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace pcphong::cli {
+
+using Action = std::function<int()>;
+
+void register_scenes(CLI::App& app, Action& run);   // scenes list | scenes export, info
+void register_render(CLI::App& app, Action& run);   // render, reference
+void register_compare(CLI::App& app, Action& run);  // compare
+
+}  // namespace pcphong::cli

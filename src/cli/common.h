@@ -1,0 +1,62 @@
+// What the subcommands share: exit codes, scene arguments, and the options every render takes.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/renderer.h"
+#include "core/scene.h"
+#include "core/view.h"
+
+namespace pcphong::cli {
+
+// The documented exit codes (README, "Exit codes"; `pcphong --help`).
+enum ExitCode : int {
+  kExitPass = 0,
+  kExitWarning = 1,
+  kExitFailure = 2,
+  kExitSizeMismatch = 3,
+  kExitFileError = 4,   // unreadable or malformed scene, unwritable output, no GL context
+  kExitUsage = 5,       // unknown flag, bad value
+};
+
+// A bad command line; what() names the flag. Exit code 5.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A scene argument: a built-in name, "builtin" (all of them), a .gltf/.glb file, or a directory
+// searched recursively for .gltf/.glb files. Throws UsageError for a name that is none of these.
+struct SceneSource {
+  std::string name;  // for reports and folder names
+  std::string path;  // empty for a built-in scene
+};
+std::vector<SceneSource> resolve_scenes(const std::vector<std::string>& args);
+// Throws SceneError (exit 4).
+Scene load_scene(const SceneSource& source);
+
+ViewportSize parse_size(const std::string& text);  // "WxH"; throws UsageError naming --size
+
+// --camera: "scene" (the scene's first camera, or the default one if it has none), "default"
+// (frame the bounding box), or an index.
+int parse_camera(const std::string& text, const Scene& scene);
+
+// Options shared by render, reference, compare and trade.
+struct CommonOptions {
+  std::string size = "640x480";
+  std::string camera = "scene";
+  RenderOptions render;
+  std::string interp = "smooth";
+};
+void add_cpu_options(CLI::App& cmd, CommonOptions& o);
+void add_mesa_options(CLI::App& cmd, CommonOptions& o);
+void add_view_options(CLI::App& cmd, CommonOptions& o);
+// Checks the model name early (exit 5, naming --model).
+void check_model(const std::string& name);
+
+// Prints each scene warning once, prefixed "pcphong: warning: ".
+void print_warnings(const Scene& scene);
+
+}  // namespace pcphong::cli

@@ -1,0 +1,71 @@
+// The comparison of two renders, as a library: a results struct, a verdict, and the images that
+// explain it. The CLI only prints and maps the verdict to an exit code (idiff's split).
+//
+// The rule, on 8-bit values converted as GL does (core/image.h), with "covered" the pixels either
+// image drew and err(p) the largest channel difference of a pixel both drew, in LSB:
+//   FAILURE  if coverage_mismatches > coverpercent % of covered
+//            or #{p : err(p) > fail} > failpercent % of covered
+//            or #{p : err(p) > hardfail} > 0
+//   WARNING  else if #{p : err(p) > warn} > warnpercent % of covered
+//   PASS     otherwise.
+// The defaults are the project's conformance bar: at most 0.01 % coverage mismatches, at most
+// 0.01 % of pixels more than 1 LSB off, at least 99.9 % identical.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+
+namespace pcphong {
+
+struct CompareThresholds {
+  double fail = 1.0;           // LSB; a pixel fails above this
+  double failpercent = 0.01;   // % of covered pixels allowed to fail
+  double hardfail = std::numeric_limits<double>::infinity();  // LSB; any pixel above fails the image
+  double warn = 0.0;           // LSB; a pixel warns above this
+  double warnpercent = 0.1;    // % of covered pixels allowed to warn
+  double coverpercent = 0.01;  // % of covered pixels allowed to be drawn by one side only
+};
+
+enum class Verdict { Pass, Warning, Failure };
+const char* verdict_name(Verdict v);
+
+struct CompareResult {
+  int width = 0, height = 0;
+  std::size_t covered = 0;           // drawn by either side
+  std::size_t covered_both = 0;
+  std::size_t reference_only = 0, candidate_only = 0;
+  std::size_t coverage_mismatches = 0;  // reference_only + candidate_only
+  std::size_t depth_ties = 0;        // mismatches where the drawn side's depth equals the clear value within 1 ulp
+  std::size_t identical = 0;         // covered_both with all channels equal
+  std::size_t over_warn = 0, over_fail = 0, over_hardfail = 0;
+  double max_error = 0, mean_error = 0, rms_error = 0, psnr = 0;  // LSB over covered_both channels; PSNR in dB
+  int worst_x = -1, worst_y = -1, worst_channel = -1;  // y in image (top-down) rows
+  std::uint8_t worst_reference[4] = {0, 0, 0, 0}, worst_candidate[4] = {0, 0, 0, 0};
+  Verdict verdict = Verdict::Pass;
+  double percent(std::size_t n) const { return covered ? 100.0 * double(n) / double(covered) : 0.0; }
+};
+
+struct SizeMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Compares candidate against reference. Throws SizeMismatch when the sizes differ.
+CompareResult compare_images(const Image& reference, const Image& candidate, const CompareThresholds& thresholds);
+
+// Explanatory images, 8-bit RGBA top-down, same size as the inputs.
+struct DiffImages {
+  std::vector<std::uint8_t> difference;  // |reference - candidate| per channel, times `scale`
+  int scale = 1;
+  std::vector<std::uint8_t> heat;        // per-pixel error class, see heat_color()
+  std::vector<std::uint8_t> coverage;    // grey both, red reference only, green candidate only
+};
+DiffImages diff_images(const Image& reference, const Image& candidate, const CompareResult& result);
+
+// The heat map's colour for an error of `lsb` (README, "Reading the images").
+void heat_color(int lsb, std::uint8_t out[3]);
+
+}  // namespace pcphong

@@ -1,0 +1,95 @@
+#include "compare/report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace pcphong {
+namespace {
+
+double finite_or(double v, double alt) { return std::isfinite(v) ? v : alt; }
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  return buf;
+}
+
+}  // namespace
+
+nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
+  const CompareResult& r = c.result;
+  return {
+      {"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
+      {"backend", c.backend}, {"driver", c.driver}, {"gl_renderer", c.gl_renderer}, {"mesa_version", c.mesa_version},
+      {"width", r.width}, {"height", r.height}, {"covered_pixels", r.covered}, {"covered_both", r.covered_both},
+      {"coverage_mismatches", r.coverage_mismatches}, {"mesa_only", r.reference_only}, {"cpu_only", r.candidate_only},
+      {"coverage_mismatches_at_far_plane", r.depth_ties},
+      {"identical_pixels", r.identical}, {"identical_percent", r.percent(r.identical)},
+      {"max_error_lsb", r.max_error}, {"mean_error_lsb", r.mean_error}, {"rms_error_lsb", r.rms_error},
+      {"psnr_db", finite_or(r.psnr, 999.0)},
+      {"pixels_over_fail", r.over_fail}, {"percent_over_fail", r.percent(r.over_fail)},
+      {"pixels_over_warn", r.over_warn}, {"percent_over_warn", r.percent(r.over_warn)},
+      {"worst_pixel", {{"x", r.worst_x}, {"y", r.worst_y}, {"channel", r.worst_channel},
+                       {"mesa", {r.worst_reference[0], r.worst_reference[1], r.worst_reference[2], r.worst_reference[3]}},
+                       {"cpu", {r.worst_candidate[0], r.worst_candidate[1], r.worst_candidate[2], r.worst_candidate[3]}}}},
+      {"thresholds", {{"fail", t.fail}, {"failpercent", t.failpercent}, {"hardfail", finite_or(t.hardfail, -1)},
+                      {"warn", t.warn}, {"warnpercent", t.warnpercent}, {"coverpercent", t.coverpercent}}},
+      {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}};
+}
+
+nlohmann::json summary_json(const std::vector<CaseReport>& cases, const CompareThresholds& t) {
+  nlohmann::json all = nlohmann::json::array();
+  int pass = 0, warn = 0, fail = 0;
+  for (const CaseReport& c : cases) {
+    all.push_back(case_json(c, t));
+    (c.result.verdict == Verdict::Pass ? pass : c.result.verdict == Verdict::Warning ? warn : fail)++;
+  }
+  return {{"cases", all}, {"passed", pass}, {"warnings", warn}, {"failures", fail}};
+}
+
+std::string case_line(const CaseReport& c, const CompareThresholds& t) {
+  const CompareResult& r = c.result;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s: %s vs %s: %zu px, %.4f%% coverage mismatch, %.3f%% identical, %.4f%% > %g LSB, max %.0f LSB at "
+                "(%d, %d), PSNR %s -> %s",
+                c.name.c_str(), c.model.c_str(), c.against.c_str(), r.covered, r.percent(r.coverage_mismatches),
+                r.percent(r.identical), r.percent(r.over_fail), t.fail, r.max_error, r.worst_x, r.worst_y,
+                std::isfinite(r.psnr) ? format("%.1f dB", r.psnr).c_str() : "inf",
+                r.verdict == Verdict::Pass ? "PASS" : r.verdict == Verdict::Warning ? "WARNING" : "FAILURE");
+  return buf;
+}
+
+std::string junit_xml(const std::vector<CaseReport>& cases, const CompareThresholds& t) {
+  int failures = 0;
+  for (const CaseReport& c : cases) failures += c.result.verdict != Verdict::Pass;
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<testsuite name=\"pcphong compare\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+       std::to_string(failures) + "\">\n";
+  for (const CaseReport& c : cases) {
+    x += "  <testcase classname=\"pcphong." + xml_escape(c.model + "_vs_" + c.against) + "\" name=\"" + xml_escape(c.name) +
+         "\" time=\"" + format("%.3f", (c.cpu_ms + c.mesa_ms) / 1000.0) + "\">\n";
+    if (c.result.verdict != Verdict::Pass)
+      x += "    <failure message=\"" + xml_escape(verdict_name(c.result.verdict)) + "\">" + xml_escape(case_line(c, t)) +
+           "\n" + xml_escape(case_json(c, t).dump(1)) + "</failure>\n";
+    x += "  </testcase>\n";
+  }
+  x += "</testsuite>\n";
+  return x;
+}
+
+}  // namespace pcphong

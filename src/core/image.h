@@ -1,0 +1,34 @@
+// A rendered frame as both renderers return it: float RGBA, window depth and a coverage bit per
+// pixel. Rows follow GL window coordinates: row 0 is the bottom row (glReadPixels order).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace pcphong {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec4> rgba;          // unclamped, as glReadPixels(GL_FLOAT) returns it
+  std::vector<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
+  std::vector<std::uint8_t> covered;    // 1 where a fragment was written
+  std::map<std::string, std::string> metadata;  // renderer, GL strings, model, timings
+
+  Image() = default;
+  Image(int w, int h);
+  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
+  std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
+};
+
+// Float to UNORM8 as GL converts colour for an 8-bit target (GL 4.6 core spec. 2.3.5.2): clamp to
+// [0, 1], multiply by 255, round to nearest with ties to even (llvmpipe: rint, MESA.md).
+std::uint8_t to_unorm8(float v);
+
+// The 8-bit RGBA bytes of an image, rows top to bottom (file order), alpha 0 where uncovered.
+std::vector<std::uint8_t> to_rgba8_top_down(const Image& image);
+
+}  // namespace pcphong

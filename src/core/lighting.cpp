@@ -1,0 +1,94 @@
+// Twin of shaders/phong.frag: change one, change the other (tests/test_lighting.cpp checks both).
+#include "core/lighting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcphong {
+
+PhongMaterial phong_material(const Material& m) {
+  PhongMaterial p;
+  const glm::vec3 base = glm::clamp(m.base_color, 0.0f, 1.0f);
+  const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+  const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+  p.diffuse = base * (1.0f - metallic);
+  p.specular = glm::mix(glm::vec3(0.04f), base, metallic);
+  p.ambient = 0.05f * base;
+  const double alpha = double(roughness) * roughness;
+  const double s = alpha > 0.0 ? 2.0 / (alpha * alpha) - 2.0 : 128.0;
+  p.shininess = float(std::clamp(s, 1.0, 128.0));
+  p.double_sided = m.double_sided;
+  return p;
+}
+
+PhongMaterial phong_material(const Scene& scene, int material_index) {
+  if (material_index < 0 || material_index >= int(scene.materials.size())) return phong_material(Material{});
+  return phong_material(scene.materials[material_index]);
+}
+
+EyeLight default_light() {
+  EyeLight l;
+  l.type = 0;
+  l.to_light = glm::normalize(glm::vec3(-0.4f, 0.6f, 0.7f));
+  l.color = glm::vec3(1.0f);
+  return l;
+}
+
+std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view) {
+  std::vector<EyeLight> out;
+  if (scene.lights.empty()) {
+    out.push_back(default_light());
+    return out;
+  }
+  for (const Light& light : scene.lights) {
+    if (out.size() == std::size_t(kMaxLights)) break;
+    EyeLight e;
+    e.type = light.type == Light::Type::Directional ? 0 : light.type == Light::Type::Point ? 1 : 2;
+    e.position = glm::vec3(view * glm::dvec4(light.position, 1.0));
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(view * glm::dvec4(light.direction, 0.0)));
+    e.to_light = glm::vec3(-dir);
+    e.spot_direction = glm::vec3(dir);
+    e.color = light.color * light.intensity;
+    e.range = light.range;
+    e.cos_outer = float(std::cos(double(light.outer_cone)));
+    e.cos_inner = float(std::cos(double(light.inner_cone)));
+    out.push_back(e);
+  }
+  return out;
+}
+
+glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 n,
+                glm::vec3 p, bool orthographic) {
+  const glm::vec3 v = orthographic ? glm::vec3(0, 0, 1) : glm::normalize(-p);
+  glm::vec3 c = m.ambient;
+  for (const EyeLight& light : lights) {
+    glm::vec3 l = light.to_light;
+    float att = 1.0f;
+    if (light.type != 0) {
+      const glm::vec3 d = light.position - p;
+      const float dist2 = glm::dot(d, d);
+      l = d * (1.0f / std::sqrt(dist2));
+      att = 1.0f / std::max(dist2, 1e-8f);
+      if (light.range > 0.0f) {
+        const float r = dist2 / (light.range * light.range);  // (d / range)^2
+        const float window = std::clamp(1.0f - r * r, 0.0f, 1.0f);
+        att *= window * window;
+      }
+      if (light.type == 2) {
+        const float cd = glm::dot(light.spot_direction, -l);
+        const float f = std::clamp((cd - light.cos_outer) / std::max(light.cos_inner - light.cos_outer, 1e-4f),
+                                   0.0f, 1.0f);
+        att *= f * f;
+      }
+    }
+    const float ndl = glm::dot(n, l);
+    if (ndl > 0.0f) {
+      const glm::vec3 r = 2.0f * ndl * n - l;  // reflect(-l, n)
+      const float rdv = std::max(glm::dot(r, v), 0.0f);
+      c += (att * light.color) * (m.diffuse * ndl + m.specular * std::pow(rdv, m.shininess));
+    }
+  }
+  return c;
+}
+
+}  // namespace pcphong

@@ -1,0 +1,62 @@
+// The lighting formula of pcphong, once in C++. Its twin in GLSL is shaders/phong.frag; the two
+// are kept equal operation by operation, and tests/test_lighting.cpp pins them together.
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.h"
+
+namespace pcphong {
+
+// Phong coefficients derived from glTF metallic-roughness factors by one documented mapping:
+//   diffuse  k_d = base * (1 - metallic)
+//   specular k_s = mix(0.04, base, metallic)          (glTF's dielectric F0 of 0.04)
+//   ambient  k_a = 0.05 * base
+//   exponent s   = clamp(2 / alpha^2 - 2, 1, 128), alpha = roughness^2
+// The exponent is the Blinn-Phong equivalent of a Beckmann lobe of width alpha (Walter et al.
+// 2007, eq. 30). It is capped at 128: llvmpipe's pow is exp2(y*log2(x)) with about 1.2e-5
+// relative error at y = 128 (MESA.md), i.e. under 0.004 LSB of an 8-bit channel, and its input
+// error is amplified s times, so higher exponents start to cost conformance, not realism.
+struct PhongMaterial {
+  glm::vec3 ambient{0.0f};
+  glm::vec3 diffuse{0.0f};
+  glm::vec3 specular{0.0f};
+  float shininess = 1.0f;
+  bool double_sided = false;
+};
+
+PhongMaterial phong_material(const Material& m);
+PhongMaterial phong_material(const Scene& scene, int material_index);
+
+constexpr int kMaxLights = 8;
+
+// A light in eye space, with its intensity folded into its colour, exactly as the shader's
+// uniforms receive it.
+struct EyeLight {
+  int type = 0;                  // 0 directional, 1 point, 2 spot (shader: u_light_type)
+  glm::vec3 position{0.0f};      // eye space (point, spot)
+  glm::vec3 to_light{0, 0, 1};   // eye space, unit, towards the light (directional)
+  glm::vec3 spot_direction{0, 0, -1};  // eye space, unit, direction the spot shines
+  glm::vec3 color{1.0f};         // colour * intensity
+  float range = 0.0f;            // 0 = infinite
+  float cos_outer = 0.0f, cos_inner = 1.0f;
+};
+
+// The scene's lights (or the default light when it has none) in eye space for this view matrix.
+// At most kMaxLights are used; the CLI warns about the rest.
+std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view);
+
+// The default light: a white directional light from above-left behind the viewer, fixed in eye
+// space so that every default view is lit the same way.
+EyeLight default_light();
+
+// Phong reflection (Phong 1975) summed over the lights:
+//   c = k_a + sum_i att_i * c_i * (k_d * max(N.L_i, 0) + [N.L_i > 0] k_s * max(R_i.V, 0)^s)
+// with R_i = reflect(-L_i, N), V = normalize(-P) (or +Z for orthographic), N unit length.
+// att_i: 1/d^2 with the KHR_lights_punctual range window for point and spot lights, times the
+// spot cone falloff; 1 for directional lights.
+glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
+                glm::vec3 position_eye, bool orthographic);
+
+}  // namespace pcphong

@@ -1,0 +1,59 @@
+// The renderer plug-in interface. The CPU rasterizer (src/cpu/cpu_renderer.cpp) and the Mesa
+// reference (reference/gl_renderer.cpp) implement it over the same Scene and View; a third
+// renderer is one file and one line in src/core/renderer_registry.cpp.
+#pragma once
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "core/scene.h"
+#include "core/view.h"
+
+namespace pcphong {
+
+// How the Mesa side interpolates the normal and the eye position (GLSL 3.30 spec. 4.3.9).
+enum class Interp { Smooth, NoPerspective };
+enum class Precision { Float, Double };
+
+struct RenderOptions {
+  std::string model = "exact";      // CPU: the t_w model (src/cpu/models/tw_model.h)
+  bool exact_edges = true;          // CPU: span ends from the exact formula
+  Precision precision = Precision::Float;  // CPU: float32 like Mesa, or the double reference
+  int threads = 0;                  // CPU: horizontal bands rendered in parallel; 0 = one per core
+  Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
+  std::string backend = "egl";      // Mesa: egl | osmesa
+  std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe
+};
+
+// Thrown for a request a renderer cannot honour (unknown driver, no context). The CLI maps it to
+// exit code 4.
+struct RenderError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  virtual std::string name() const = 0;
+  // Draws the scene from the view. The image's metadata names the renderer and its settings.
+  virtual Image render(const Scene& scene, const View& view, const RenderOptions& options) = 0;
+};
+
+struct RendererEntry {
+  std::string name;
+  std::string description;
+  std::function<std::unique_ptr<Renderer>()> make;
+};
+
+const std::vector<RendererEntry>& renderer_registry();
+// Throws RenderError for an unknown name.
+std::unique_ptr<Renderer> make_renderer(const std::string& name);
+
+// One factory per renderer file, listed once in the registry.
+std::unique_ptr<Renderer> make_cpu_renderer();
+std::unique_ptr<Renderer> make_mesa_renderer();
+
+}  // namespace pcphong

@@ -1,0 +1,55 @@
+// What one render looks at: a camera resolved to matrices, and the viewport.
+#pragma once
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.h"
+
+namespace pcphong {
+
+struct ViewportSize {
+  int width = 640;
+  int height = 480;
+};
+
+// Camera choice: -1 = the default camera that frames the scene's bounding box, else an index
+// into Scene::cameras.
+constexpr int kDefaultCamera = -1;
+
+struct View {
+  int camera = kDefaultCamera;
+  ViewportSize size;
+  glm::dmat4 view{1.0};        // world to eye
+  glm::dmat4 projection{1.0};  // eye to clip (OpenGL conventions, depth range [-1, 1])
+  Camera resolved;             // the camera actually used
+};
+
+// Builds the View for a scene, camera and viewport. Throws std::runtime_error for a camera index
+// out of range.
+View make_view(const Scene& scene, int camera, ViewportSize size);
+
+// The perspective projection of glTF 2.0 (spec. 3.10.3): finite, or infinite when zfar == 0.
+glm::dmat4 projection_matrix(const Camera& camera, double viewport_aspect);
+
+// A camera that frames the scene's bounding sphere from above and in front, 45° vertical FOV.
+Camera default_camera(const Scene& scene);
+
+Bounds world_bounds(const Scene& scene);
+
+}  // namespace pcphong
+
+namespace pcphong {
+
+// The per-draw matrices both renderers use, computed once in double and rounded to float, so the
+// CPU transform and the vertex shader start from the same bits.
+struct DrawMatrices {
+  glm::mat4 model_view;
+  glm::mat4 mvp;
+  glm::mat3 normal_matrix;  // inverse transpose of the model-view's upper 3x3
+  bool mirrored = false;    // negative determinant: the winding flips (glTF 2.0 spec. 3.5.3)
+};
+
+DrawMatrices draw_matrices(const View& view, const Instance& instance);
+
+}  // namespace pcphong

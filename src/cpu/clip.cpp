@@ -1,0 +1,113 @@
+#include "cpu/clip.h"
+
+#include <cmath>
+#include <limits>
+
+namespace pcphong {
+namespace {
+
+float clip_distance(const glm::vec4& p, int plane) {
+  switch (plane) {
+    case 0: return p.w - p.x;
+    case 1: return p.x + p.w;
+    case 2: return p.w - p.y;
+    case 3: return p.y + p.w;
+    case 4: return p.z + p.w;
+    default: return p.w - p.z;
+  }
+}
+
+// a + t (b - a) per component, every step rounded to float (no FMA): the clipper's arithmetic.
+template <class V>
+V lerp(const V& a, const V& b, float t) {
+  return a + t * (b - a);
+}
+
+// llvmpipe's screen-space re-derivation for noperspective attributes (MESA.md): on the first
+// axis k whose clip-space values differ, t = (m_k/m_w - a_k/a_w) / (b_k/b_w - a_k/a_w).
+float screen_t(const ClipVertex& made, const ClipVertex& from, const ClipVertex& to, float clip_t, bool& undefined) {
+  undefined = false;
+  int k = -1;
+  if (from.clip.x != to.clip.x) k = 0;
+  else if (from.clip.y != to.clip.y) k = 1;
+  if (k < 0) return clip_t;
+  const float a = from.clip[k] / from.clip.w, b = to.clip[k] / to.clip.w, m = made.clip[k] / made.clip.w;
+  const float t = (m - a) / (b - a);
+  if (!std::isfinite(t)) undefined = true;
+
+  return t;
+}
+
+ClipVertex intersect(const ClipVertex& from, const ClipVertex& to, float t, ClipAttributes mode) {
+  ClipVertex v;
+  v.made_by_clipper = true;
+  v.clip = lerp(from.clip, to.clip, t);
+  float ta = t;
+  bool undefined = false;
+  if (mode == ClipAttributes::NoPerspective) ta = screen_t(v, from, to, t, undefined);
+  if (undefined) {
+    // An edge along an earlier clip plane has one screen position on axis k at both ends, so t is
+    // 0/0 or x/0. llvmpipe carries the resulting NaN into the attribute, and on into every vertex
+    // later planes make from this one; the shader then sees a NaN normal, N.L > 0 fails for every
+    // light, and the pixel is ambient only. Measured on the horizon and corridor scenes: with 0
+    // instead of NaN, 14-90 % of their pixels differed from llvmpipe; with NaN, none by > 1 LSB.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    v.normal = glm::vec3(nan);
+    v.position = glm::vec3(nan);
+  } else {
+    v.normal = lerp(from.normal, to.normal, ta);
+    v.position = lerp(from.position, to.position, ta);
+  }
+  return v;
+}
+
+// One Sutherland-Hodgman pass, always interpolating from the endpoint closer to the plane:
+// interpolating from the far one loses whole pixel columns on long slivers (MESA.md).
+int clip_against(const ClipVertex* in, int n, int plane, ClipAttributes mode, ClipVertex* out) {
+  int m = 0;
+  for (int i = 0; i < n && m + 2 <= ClipPolygon::kCapacity; ++i) {
+    const ClipVertex& prev = in[i];
+    const ClipVertex& cur = in[(i + 1) % n];
+    const float dp = clip_distance(prev.clip, plane), dc = clip_distance(cur.clip, plane);
+    if (dp >= 0.0f) out[m++] = prev;
+    if ((dp < 0.0f) == (dc < 0.0f)) continue;
+    const float denom = dc - dp;
+    if (dc < 0.0f) {  // going out
+      out[m++] = -dc < dp ? intersect(cur, prev, dc / denom, mode) : intersect(prev, cur, -dp / denom, mode);
+    } else {          // coming in
+      out[m++] = -dp < dc ? intersect(prev, cur, -dp / denom, mode) : intersect(cur, prev, dc / denom, mode);
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+unsigned outcode(const glm::vec4& clip) {
+  unsigned code = 0;
+  for (int k = 0; k < 6; ++k)
+    if (clip_distance(clip, k) < 0.0f) code |= 1u << k;
+  return code;
+}
+
+bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClipAttributes mode, ClipPolygon& out) {
+  for (const ClipVertex* v : {&a, &b, &c})
+    for (int k = 0; k < 6; ++k)
+      if (!std::isfinite(clip_distance(v->clip, k))) return false;
+  const unsigned ca = outcode(a.clip), cb = outcode(b.clip), cc = outcode(c.clip);
+  if (ca & cb & cc) return false;
+  out.v[0] = a;
+  out.v[1] = b;
+  out.v[2] = c;
+  out.count = 3;
+  const unsigned planes = ca | cb | cc;
+  ClipPolygon scratch;
+  for (int k = 0; k < 6 && out.count >= 3; ++k) {
+    if (!(planes & (1u << k))) continue;
+    scratch.count = clip_against(out.v.data(), out.count, k, mode, scratch.v.data());
+    out = scratch;
+  }
+  return out.count >= 3;
+}
+
+}  // namespace pcphong

@@ -1,0 +1,32 @@
+// Stage 2, clip: homogeneous Sutherland-Hodgman against the six planes of the view volume
+// (GL 4.6 core spec. 13.7), with llvmpipe's arithmetic (MESA.md, "Clipping").
+#pragma once
+#include <array>
+
+#include "cpu/transform.h"
+
+namespace pcphong {
+
+// A convex polygon after clipping. A triangle gains at most one vertex per plane (nine in all);
+// the spare room keeps a float-degenerate polygon, whose signs may alternate, in bounds.
+struct ClipPolygon {
+  static constexpr int kCapacity = 16;
+  std::array<ClipVertex, kCapacity> v;
+  int count = 0;
+};
+
+// How attributes of the vertices the clipper makes are computed:
+//  Smooth: linear in clip space, t from the clip distances (perspective-correct by construction).
+//  NoPerspective: llvmpipe re-derives t in screen space on the first axis whose clip-space values
+//  differ, and writes 0 where that t is undefined (MESA.md; measured on 50,000 triangles).
+enum class ClipAttributes { Smooth, NoPerspective };
+
+// Outcode bit k is set when clip distance k is negative: w-x, x+w, w-y, y+w, z+w, w-z.
+unsigned outcode(const glm::vec4& clip);
+
+// Clips triangle (a, b, c). Returns false when nothing is left (all vertices outside one plane,
+// fewer than three vertices, or a NaN/Inf clip distance, which discards the triangle).
+bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClipAttributes mode,
+                   ClipPolygon& out);
+
+}  // namespace pcphong

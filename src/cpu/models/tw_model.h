@@ -1,0 +1,48 @@
+// Stage 5, interpolate: the t_w models. A model turns the screen parameter t_v of each pixel of a
+// span into the surface parameter t_w (METHOD.md). Each model is one small file in this folder with
+// its formula and the paper's equation number above it; the registry in tw_model.cpp names them.
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pcphong {
+
+// One span, as a model sees it. Pixel i (0 <= i < count) has t_v = (offset0 + i) * inv_length.
+// Z_A = 1 / oow_a and Z_B = 1 / oow_b are the eye depths at the span's ends (w_clip), so the
+// paper's ratio is h = Z_B / Z_A = oow_a / oow_b.
+struct SpanParams {
+  float offset0 = 0.0f;     // pixels from end A to the first pixel centre
+  float inv_length = 0.0f;  // 1 / (x_B - x_A); 0 for a span of no length
+  int count = 0;
+  float oow_a = 1.0f, oow_b = 1.0f;
+};
+
+class TwModel {
+ public:
+  virtual ~TwModel() = default;
+  virtual std::string name() const = 0;
+  // True for the classic screen-space model: edges and clipping are then screen-linear too, as
+  // GLSL noperspective is.
+  virtual bool screen_linear() const { return false; }
+  // Writes t_w for the span's count pixels.
+  virtual void fill(const SpanParams& span, float* tw) const = 0;
+};
+
+struct UnknownModel : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Parses a model name ("exact", "affine", ...). Throws UnknownModel.
+std::unique_ptr<TwModel> make_model(const std::string& name);
+std::vector<std::string> model_names();
+
+// The pixel's screen parameter, shared by every model.
+inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
+
+// One factory per model file.
+std::unique_ptr<TwModel> make_exact_model();
+std::unique_ptr<TwModel> make_affine_model();
+
+}  // namespace pcphong

@@ -1,0 +1,58 @@
+// Stage 3, setup: perspective divide and viewport (GL 4.6 core spec. 13.8.1), snapping to the
+// 1/256-pixel grid, integer edge functions with llvmpipe's tie rule, zero-area and face culling.
+#pragma once
+#include <cstdint>
+
+#include "cpu/transform.h"
+
+namespace pcphong {
+
+// A vertex in window coordinates (GL: origin bottom left, pixel centres at +0.5), unsnapped.
+struct WindowVertex {
+  float x = 0, y = 0;  // window position: attributes and depth use these, as llvmpipe does
+  float z = 0;         // window depth, depth range [0, 1]
+  float oow = 1;       // 1 / w_clip; w_clip is the eye depth Z of METHOD.md for a GL projection
+  glm::vec3 normal{0.0f}, position{0.0f};  // eye-space varyings
+};
+
+// The viewport transform, with llvmpipe's rounding (MESA.md): an original vertex uses
+// fmaf(x * oow, 0.5 * width, x0 + 0.5 * width); a clipper-made one ((x * oow) * sx) + tx with every
+// step rounded. oow is a real division, 1.0f / w.
+WindowVertex to_window(const ClipVertex& v, int width, int height);
+
+// Fixed-point position: window position minus the half-pixel offset, times 256, rounded half to
+// even. Pixel (px, py) has its centre at (256 px, 256 py) in these units.
+struct FixedPoint {
+  std::int64_t x = 0, y = 0;
+};
+FixedPoint snap(float x, float y);
+
+// An edge function E(X, Y) = a X + b Y + c over fixed-point positions, positive inside a
+// counter-clockwise triangle. `bias` is 0 when a centre exactly on the edge is covered, -1
+// otherwise, so that coverage is E + bias >= 0.
+struct Edge {
+  std::int64_t a = 0, b = 0, c = 0, bias = 0;
+};
+
+// Top-left's GL twin in llvmpipe (MESA.md): a centre on an edge is covered when the edge's inward
+// normal n has n.x > 0, or n.x == 0 and n.y > 0 (left and bottom edges in, right and top out).
+Edge make_edge(FixedPoint from, FixedPoint to);
+
+// A triangle ready for rasterization: counter-clockwise in window space (vertices reordered if
+// needed), with its edges and facing.
+struct SetupTriangle {
+  WindowVertex v[3];
+  FixedPoint p[3];
+  Edge e[3];
+  bool front_facing = true;
+  int instance = 0;  // which draw it came from (material and lights)
+};
+
+enum class CullMode { Back, None };
+
+// Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
+// `mirrored` flips which winding is front (an instance with a negative determinant).
+bool setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, bool mirrored, CullMode cull,
+                    SetupTriangle& out);
+
+}  // namespace pcphong

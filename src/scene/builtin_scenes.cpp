@@ -1,0 +1,216 @@
+#include "scene/builtin_scenes.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace pcphong {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+using NormalFn = std::function<glm::dvec3(const glm::dvec3& position)>;
+
+// A grid of nu x nv quads spanning origin + [0,1]u + [0,1]v, normals from `normal`, wound so that
+// the face normal is cross(u, v).
+void add_grid(Mesh& m, glm::dvec3 origin, glm::dvec3 u, glm::dvec3 v, int nu, int nv, const NormalFn& normal) {
+  const std::uint32_t base = std::uint32_t(m.positions.size());
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i) {
+      const glm::dvec3 p = origin + u * (double(i) / nu) + v * (double(j) / nv);
+      m.positions.push_back(glm::vec3(p));
+      m.normals.push_back(glm::vec3(glm::normalize(normal(p))));
+    }
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const std::uint32_t a = base + std::uint32_t(j * (nu + 1) + i), b = a + 1, c = a + std::uint32_t(nu + 1), d = c + 1;
+      m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+    }
+}
+
+Mesh uv_sphere(int slices, int stacks, int material) {
+  Mesh m;
+  m.name = "sphere";
+  m.material = material;
+  for (int j = 0; j <= stacks; ++j)
+    for (int i = 0; i <= slices; ++i) {
+      const double th = kPi * j / stacks, ph = 2.0 * kPi * i / slices;
+      const glm::dvec3 n(std::sin(th) * std::cos(ph), std::cos(th), -std::sin(th) * std::sin(ph));
+      m.positions.push_back(glm::vec3(n));
+      m.normals.push_back(glm::vec3(n));
+    }
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = std::uint32_t(j * (slices + 1) + i), b = a + 1, c = a + std::uint32_t(slices + 1), d = c + 1;
+      if (j != 0) m.indices.insert(m.indices.end(), {a, c, b});
+      if (j != stacks - 1) m.indices.insert(m.indices.end(), {b, c, d});
+    }
+  return m;
+}
+
+Camera look_camera(glm::dvec3 eye, glm::dvec3 target, double yfov_deg, double znear, double zfar) {
+  Camera c;
+  c.name = "main";
+  c.yfov = yfov_deg * kPi / 180.0;
+  c.znear = znear;
+  c.zfar = zfar;
+  c.world = glm::inverse(glm::lookAt(eye, target, glm::dvec3(0, 1, 0)));
+  return c;
+}
+
+Light point_light(glm::dvec3 p, glm::vec3 color, float intensity) {
+  Light l;
+  l.type = Light::Type::Point;
+  l.position = p;
+  l.color = color;
+  l.intensity = intensity;
+  return l;
+}
+
+Light sun(glm::dvec3 direction, float intensity) {
+  Light l;
+  l.type = Light::Type::Directional;
+  l.direction = glm::normalize(direction);
+  l.intensity = intensity;
+  return l;
+}
+
+Material material(const std::string& name, glm::vec3 base, float metallic, float roughness, bool two_sided = false) {
+  return Material{name, base, metallic, roughness, two_sided};
+}
+
+// Walls of large panels down a 120-unit tunnel: spans with far ends 30x deeper than near ones.
+Scene corridor() {
+  Scene s;
+  s.name = "corridor";
+  s.materials = {material("wall", {0.75f, 0.7f, 0.6f}, 0.0f, 0.45f), material("floor", {0.4f, 0.45f, 0.6f}, 0.3f, 0.35f)};
+  const double w = 2.0, h = 3.0, len = 120.0;
+  auto wavy = [](glm::dvec3 inward, glm::dvec3 across) {
+    return [=](const glm::dvec3& p) { return inward + 0.45 * std::sin(0.9 * p.z) * across; };
+  };
+  Mesh walls{"walls", {}, {}, {}, 0}, floor{"floor", {}, {}, {}, 1};
+  add_grid(walls, {-w, 0, 0}, {0, 0, -len}, {0, h, 0}, 12, 1, wavy({1, 0, 0}, {0, 1, 0}));
+  add_grid(walls, {w, 0, -len}, {0, 0, len}, {0, h, 0}, 12, 1, wavy({-1, 0, 0}, {0, 1, 0}));
+  add_grid(walls, {-w, h, 0}, {0, 0, -len}, {2 * w, 0, 0}, 12, 1, wavy({0, -1, 0}, {1, 0, 0}));
+  add_grid(floor, {-w, 0, -len}, {0, 0, len}, {2 * w, 0, 0}, 12, 1, wavy({0, 1, 0}, {1, 0, 0}));
+  s.meshes = {walls, floor};
+  s.instances = {{0, glm::dmat4(1.0)}, {1, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.3, 1.4, -0.5}, {0.0, 1.3, -60.0}, 60.0, 0.1, 200.0)};
+  s.lights = {point_light({0, 2.6, -6}, {1.0f, 0.9f, 0.8f}, 8.0f), point_light({0, 2.6, -25}, {0.8f, 0.9f, 1.0f}, 30.0f),
+              sun({0.2, -0.3, -1.0}, 0.25f)};
+  return s;
+}
+
+// A ground plane running to the horizon under an infinite far plane, with a low sun ahead.
+Scene horizon() {
+  Scene s;
+  s.name = "horizon";
+  s.materials = {material("ground", {0.35f, 0.55f, 0.3f}, 0.1f, 0.3f)};
+  Mesh ground{"ground", {}, {}, {}, 0};
+  add_grid(ground, {-400, 0, 10}, {800, 0, 0}, {0, 0, -2010}, 8, 40,
+           [](const glm::dvec3& p) { return glm::dvec3(0.4 * std::sin(0.07 * p.x + 0.013 * p.z), 1.0, 0.4 * std::cos(0.031 * p.z)); });
+  s.meshes = {ground};
+  s.instances = {{0, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0, 1.8, 0}, {0, 0.9, -40}, 50.0, 0.1, 0.0)};
+  s.lights = {sun({0.1, -0.25, 1.0}, 1.0f)};
+  return s;
+}
+
+// A field of smooth spheres, metals and dielectrics of varying roughness, lit by two points.
+Scene spheres() {
+  Scene s;
+  s.name = "spheres";
+  for (int k = 0; k < 4; ++k) {
+    s.materials.push_back(material("metal" + std::to_string(k), {0.9f, 0.7f - 0.1f * k, 0.3f + 0.15f * k}, 1.0f, 0.25f + 0.15f * k));
+    s.materials.push_back(material("plastic" + std::to_string(k), {0.2f + 0.2f * k, 0.3f, 0.8f - 0.15f * k}, 0.0f, 0.3f + 0.15f * k));
+  }
+  for (int m = 0; m < 8; ++m) s.meshes.push_back(uv_sphere(32, 16, m));
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 5; ++col) {
+      const glm::dmat4 world = glm::translate(glm::dmat4(1.0), glm::dvec3(2.6 * (col - 2), 0.0, -3.0 * row));
+      s.instances.push_back({(row * 5 + col) % 8, world});
+    }
+  s.cameras = {look_camera({0, 3.5, 6.5}, {0, -0.5, -4.5}, 55.0, 0.5, 60.0)};
+  s.lights = {point_light({-4, 6, 4}, {1, 1, 1}, 60.0f), point_light({6, 3, -6}, {1.0f, 0.8f, 0.6f}, 40.0f)};
+  return s;
+}
+
+// One quad, two triangles, seen at a grazing angle: the largest h per span from the fewest
+// vertices, with corner normals 80 degrees apart so the interpolation error shows.
+Scene grazing() {
+  Scene s;
+  s.name = "grazing";
+  s.materials = {material("plate", {0.8f, 0.8f, 0.85f}, 0.5f, 0.3f)};
+  Mesh quad{"plate", {}, {}, {}, 0};
+  quad.positions = {{-6, 0, 2}, {6, 0, 2}, {6, 0, -200}, {-6, 0, -200}};
+  quad.normals = {glm::normalize(glm::vec3(-0.8f, 1, 0.5f)), glm::normalize(glm::vec3(0.8f, 1, 0.5f)),
+                  glm::normalize(glm::vec3(0.6f, 1, -0.6f)), glm::normalize(glm::vec3(-0.6f, 1, -0.6f))};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  s.meshes = {quad};
+  s.instances = {{0, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.5, 0.6, 3}, {0, 0.2, -30}, 50.0, 0.05, 400.0)};
+  s.lights = {point_light({0, 3, -4}, {1, 1, 1}, 12.0f), sun({-0.3, -0.2, 1.0}, 0.6f)};
+  return s;
+}
+
+// Smooth-normal boxes that pass beside and behind the eye: triangles cut by the near plane and
+// by the side planes, with vertices behind the camera.
+Scene nearplane() {
+  Scene s;
+  s.name = "nearplane";
+  s.materials = {material("box", {0.85f, 0.45f, 0.3f}, 0.0f, 0.35f, true), material("floor", {0.5f, 0.5f, 0.55f}, 0.2f, 0.4f)};
+  Mesh box{"box", {}, {}, {}, 0};
+  const glm::dvec3 c[8] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  for (const glm::dvec3& p : c) {
+    box.positions.push_back(glm::vec3(p));
+    box.normals.push_back(glm::vec3(glm::normalize(p)));
+  }
+  box.indices = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
+  Mesh floor{"floor", {}, {}, {}, 1};
+  add_grid(floor, {-20, 0, 20}, {40, 0, 0}, {0, 0, -40}, 2, 2,
+           [](const glm::dvec3& p) { return glm::dvec3(0.3 * std::sin(0.3 * p.x), 1.0, 0.3 * std::sin(0.25 * p.z)); });
+  s.meshes = {box, floor};
+  auto place = [](glm::dvec3 t, glm::dvec3 scale) { return glm::scale(glm::translate(glm::dmat4(1.0), t), scale); };
+  s.instances = {{0, place({1.2, 1.0, 0.0}, {0.8, 1.0, 4.0})}, {0, place({-1.6, 1.5, -2.0}, {0.7, 1.5, 3.5})},
+                 {0, place({0.0, 0.4, -6.0}, {1.5, 0.4, 1.5})}, {0, place({0.2, 2.6, 0.5}, {3.0, 0.1, 3.0})},
+                 {1, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0, 1.2, 1.5}, {0.1, 1.0, -5}, 70.0, 0.3, 100.0)};
+  s.lights = {point_light({0, 2.2, -1}, {1, 1, 1}, 6.0f), sun({0.3, -1.0, -0.4}, 0.4f)};
+  return s;
+}
+
+// A finely tessellated sphere: most triangles cover a pixel or less.
+Scene tiny() {
+  Scene s;
+  s.name = "tiny";
+  s.materials = {material("fine", {0.7f, 0.75f, 0.9f}, 0.2f, 0.35f)};
+  s.meshes = {uv_sphere(320, 160, 0)};
+  s.instances = {{0, glm::dmat4(1.0)},
+                 {0, glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(2.2, -0.6, -3.0)), glm::dvec3(0.4))},
+                 {0, glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-2.0, 0.8, -6.0)), glm::dvec3(0.25))}};
+  s.cameras = {look_camera({0, 0, 4.5}, {0, 0, 0}, 40.0, 0.5, 30.0)};
+  s.lights = {point_light({3, 4, 5}, {1, 1, 1}, 50.0f)};
+  return s;
+}
+
+}  // namespace
+
+const std::vector<BuiltinScene>& builtin_scenes() {
+  static const std::vector<BuiltinScene> all = {
+      {"corridor", "a 120-unit tunnel of large wall panels, point lights along it", corridor},
+      {"horizon", "a ground plane to the horizon, infinite far plane, low sun", horizon},
+      {"spheres", "20 smooth spheres, metals and plastics, specular highlights", spheres},
+      {"grazing", "one quad at a grazing angle, corner normals 80 degrees apart", grazing},
+      {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
+      {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
+  };
+  return all;
+}
+
+const BuiltinScene* find_builtin_scene(const std::string& name) {
+  for (const BuiltinScene& b : builtin_scenes())
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+}  // namespace pcphong

@@ -1,0 +1,22 @@
+// The scenes pcphong ships: generated here, so the repository holds no third-party data. Each
+// stresses perspective in its own way (README, "Built-in scenes").
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+
+namespace pcphong {
+
+struct BuiltinScene {
+  std::string name;
+  std::string description;
+  std::function<Scene()> make;
+};
+
+const std::vector<BuiltinScene>& builtin_scenes();
+// nullptr when no built-in scene has that name.
+const BuiltinScene* find_builtin_scene(const std::string& name);
+
+}  // namespace pcphong

@@ -1,0 +1,131 @@
+// Writes a Scene as glTF 2.0 (JSON + one .bin) with nlohmann-json, so that tinygltf stays in one
+// file (gltf_io.cpp). Every value is written so that load_gltf reads the same Scene back:
+// matrices as node matrices, lights on nodes whose -Z column is exactly the light's direction.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/gltf_io.h"
+
+namespace pcphong {
+namespace {
+
+using nlohmann::json;
+
+struct BinWriter {
+  std::vector<unsigned char> bytes;
+  json views = json::array();
+  json accessors = json::array();
+
+  int add(const void* data, std::size_t size, int target) {
+    while (bytes.size() % 4) bytes.push_back(0);
+    const std::size_t offset = bytes.size();
+    bytes.resize(offset + size);
+    if (size) std::memcpy(bytes.data() + offset, data, size);
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}, {"target", target}});
+    return int(views.size()) - 1;
+  }
+  int vec3(const std::vector<glm::vec3>& v, bool with_bounds) {
+    json a = {{"bufferView", add(v.data(), v.size() * 12, 34962)}, {"componentType", 5126},
+              {"count", v.size()}, {"type", "VEC3"}};
+    if (with_bounds && !v.empty()) {
+      glm::vec3 lo = v[0], hi = v[0];
+      for (const glm::vec3& p : v) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+      a["min"] = {lo.x, lo.y, lo.z};
+      a["max"] = {hi.x, hi.y, hi.z};
+    }
+    accessors.push_back(a);
+    return int(accessors.size()) - 1;
+  }
+  int indices(const std::vector<std::uint32_t>& v) {
+    accessors.push_back({{"bufferView", add(v.data(), v.size() * 4, 34963)}, {"componentType", 5125},
+                         {"count", v.size()}, {"type", "SCALAR"}});
+    return int(accessors.size()) - 1;
+  }
+};
+
+json matrix(const glm::dmat4& m) {
+  json a = json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
+  return a;
+}
+
+// A rigid frame whose third column is -direction and whose origin is position.
+glm::dmat4 light_frame(const Light& l) {
+  const glm::dvec3 z = -glm::normalize(l.direction);
+  const glm::dvec3 helper = std::abs(z.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 x = glm::normalize(glm::cross(helper, z));
+  const glm::dvec3 y = glm::cross(z, x);
+  glm::dmat4 m(1.0);
+  m[0] = glm::dvec4(x, 0); m[1] = glm::dvec4(y, 0); m[2] = glm::dvec4(-l.direction, 0); m[3] = glm::dvec4(l.position, 1);
+  return m;
+}
+
+json light_json(const Light& l) {
+  const char* type = l.type == Light::Type::Point ? "point" : l.type == Light::Type::Spot ? "spot" : "directional";
+  json j = {{"type", type}, {"color", {l.color.r, l.color.g, l.color.b}}, {"intensity", l.intensity}};
+  if (l.range > 0.0f) j["range"] = l.range;
+  if (l.type == Light::Type::Spot) j["spot"] = {{"innerConeAngle", l.inner_cone}, {"outerConeAngle", l.outer_cone}};
+  return j;
+}
+
+json camera_json(const Camera& c) {
+  if (c.projection == Camera::Projection::Orthographic)
+    return {{"type", "orthographic"}, {"orthographic", {{"xmag", c.xmag}, {"ymag", c.ymag}, {"znear", c.znear}, {"zfar", c.zfar}}}};
+  json p = {{"yfov", c.yfov}, {"znear", c.znear}};
+  if (c.zfar > 0.0) p["zfar"] = c.zfar;
+  if (c.aspect > 0.0) p["aspectRatio"] = c.aspect;
+  return {{"type", "perspective"}, {"perspective", p}, {"name", c.name}};
+}
+
+}  // namespace
+
+void save_gltf(const Scene& scene, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path gltf_path(path);
+  const std::string bin_name = gltf_path.stem().string() + ".bin";
+  BinWriter bin;
+  json meshes = json::array(), materials = json::array(), nodes = json::array(), roots = json::array();
+  for (const Material& m : scene.materials)
+    materials.push_back({{"name", m.name}, {"doubleSided", m.double_sided},
+                         {"pbrMetallicRoughness", {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, 1.0}},
+                                                   {"metallicFactor", m.metallic}, {"roughnessFactor", m.roughness}}}});
+  for (const Mesh& m : scene.meshes) {
+    json prim = {{"attributes", {{"POSITION", bin.vec3(m.positions, true)}, {"NORMAL", bin.vec3(m.normals, false)}}},
+                 {"indices", bin.indices(m.indices)}, {"mode", 4}};
+    if (m.material >= 0) prim["material"] = m.material;
+    meshes.push_back({{"name", m.name}, {"primitives", {prim}}});
+  }
+  auto add_node = [&](json node) { roots.push_back(nodes.size()); nodes.push_back(std::move(node)); };
+  for (const Instance& inst : scene.instances) add_node({{"mesh", inst.mesh}, {"matrix", matrix(inst.world)}});
+  json cameras = json::array(), lights = json::array();
+  for (const Camera& c : scene.cameras) {
+    add_node({{"camera", cameras.size()}, {"matrix", matrix(c.world)}});
+    cameras.push_back(camera_json(c));
+  }
+  for (const Light& l : scene.lights) {
+    add_node({{"matrix", matrix(light_frame(l))}, {"extensions", {{"KHR_lights_punctual", {{"light", lights.size()}}}}}});
+    lights.push_back(light_json(l));
+  }
+  json doc = {{"asset", {{"version", "2.0"}, {"generator", "pcphong " PCPHONG_VERSION}}},
+              {"scene", 0}, {"scenes", {{{"name", scene.name}, {"nodes", roots}}}}, {"nodes", nodes},
+              {"meshes", meshes}, {"accessors", bin.accessors}, {"bufferViews", bin.views},
+              {"buffers", {{{"uri", bin_name}, {"byteLength", bin.bytes.size()}}}}};
+  if (!materials.empty()) doc["materials"] = materials;
+  if (!cameras.empty()) doc["cameras"] = cameras;
+  if (!lights.empty()) {
+    doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
+  }
+  const fs::path bin_path = gltf_path.parent_path() / bin_name;
+  std::ofstream b(bin_path, std::ios::binary);
+  b.write(reinterpret_cast<const char*>(bin.bytes.data()), std::streamsize(bin.bytes.size()));
+  std::ofstream j(gltf_path);
+  j << doc.dump(1) << "\n";
+  if (!b || !j) throw SceneError(path + ": cannot write the file");
+}
+
+}  // namespace pcphong

@@ -1,0 +1,379 @@
+// glTF 2.0 loading and saving with tinygltf 2.7 (the only file that includes it).
+// tinygltf parses; this file validates every offset and count before reading a byte, because
+// tinygltf does not (ANCHORS.md: its fixed bugs include out-of-bounds reads).
+#include "scene/gltf_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+namespace pcphong {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Loader {
+  std::string path;
+  const tinygltf::Model& model;
+  Scene& scene;
+  std::set<std::string> warned;
+  std::vector<std::vector<int>> meshes_of_gltf_mesh;  // glTF mesh -> Scene::meshes indices
+
+  [[noreturn]] void fail(const std::string& cause) const { throw SceneError(path + ": " + cause); }
+  void warn(const std::string& w) {
+    if (warned.insert(w).second) scene.warnings.push_back(path + ": " + w);
+  }
+
+  // The bytes of one accessor element i, after checking the whole accessor fits its buffer view.
+  struct View {
+    const unsigned char* base = nullptr;
+    std::size_t stride = 0;
+  };
+  View accessor_view(const tinygltf::Accessor& a, std::size_t element_size, const std::string& what) const {
+    if (a.count < 0) fail(what + ": negative accessor count");
+    if (a.bufferView < 0) return {};  // all zeros (glTF 2.0 spec. 3.6.2.3), maybe sparse
+    if (a.bufferView >= int(model.bufferViews.size())) fail(what + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
+    const tinygltf::BufferView& bv = model.bufferViews[a.bufferView];
+    if (bv.buffer < 0 || bv.buffer >= int(model.buffers.size())) fail(what + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+    const std::size_t buffer_size = model.buffers[bv.buffer].data.size();
+    if (bv.byteOffset > buffer_size || bv.byteLength > buffer_size - bv.byteOffset)
+      fail(what + ": bufferView " + std::to_string(a.bufferView) + " runs past the end of buffer " +
+           std::to_string(bv.buffer) + " (" + std::to_string(buffer_size) + " bytes)");
+    const std::size_t stride = bv.byteStride ? bv.byteStride : element_size;
+    if (stride < element_size) fail(what + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+    const std::size_t offset = a.byteOffset;
+    if (a.count > 0) {
+      const std::size_t n = std::size_t(a.count);
+      if (offset > bv.byteLength || (n - 1) > (bv.byteLength - offset) / stride ||
+          (n - 1) * stride + element_size > bv.byteLength - offset)
+        fail(what + ": accessor of " + std::to_string(a.count) + " elements runs past its bufferView (" +
+             std::to_string(bv.byteLength) + " bytes)");
+    }
+    return {model.buffers[bv.buffer].data.data() + bv.byteOffset + offset, stride};
+  }
+
+  static std::size_t component_size(int type) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_BYTE: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+      case TINYGLTF_COMPONENT_TYPE_SHORT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+      case TINYGLTF_COMPONENT_TYPE_INT: case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+      default: return 0;
+    }
+  }
+
+  static std::uint32_t read_index(const unsigned char* p, int type) {
+    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) return *p;
+    if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+    std::uint32_t v; std::memcpy(&v, p, 4); return v;
+  }
+
+  const tinygltf::Accessor& accessor(int index, const std::string& what) const {
+    if (index < 0 || index >= int(model.accessors.size())) fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    return model.accessors[index];
+  }
+
+  // A VEC3 float accessor, with its sparse substitution applied (tinygltf parses but does not apply it).
+  std::vector<glm::vec3> read_vec3(int index, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(what + ": accessor " + std::to_string(index) + " is not a float VEC3");
+    const View v = accessor_view(a, 12, what);
+    std::vector<glm::vec3> out(std::size_t(a.count), glm::vec3(0.0f));
+    if (v.base)
+      for (std::size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], v.base + i * v.stride, 12);
+    if (a.sparse.isSparse) apply_sparse(a, out, what);
+    return out;
+  }
+
+  void apply_sparse(const tinygltf::Accessor& a, std::vector<glm::vec3>& out, const std::string& what) const {
+    const int type = a.sparse.indices.componentType;
+    const std::size_t isize = component_size(type);
+    if (isize == 0 || type == TINYGLTF_COMPONENT_TYPE_FLOAT || type == TINYGLTF_COMPONENT_TYPE_BYTE ||
+        type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_INT)
+      fail(what + ": sparse indices have an invalid component type");
+    tinygltf::Accessor ia;  // the sparse index and value arrays, checked like accessors
+    ia.count = a.sparse.count;
+    ia.bufferView = a.sparse.indices.bufferView;
+    ia.byteOffset = std::size_t(std::max(0, a.sparse.indices.byteOffset));
+    const View iv = accessor_view(ia, isize, what + " (sparse indices)");
+    tinygltf::Accessor va = ia;
+    va.bufferView = a.sparse.values.bufferView;
+    va.byteOffset = std::size_t(std::max(0, a.sparse.values.byteOffset));
+    const View vv = accessor_view(va, 12, what + " (sparse values)");
+    if (a.sparse.count > 0 && (!iv.base || !vv.base)) fail(what + ": sparse accessor without buffer views");
+    for (int i = 0; i < a.sparse.count; ++i) {
+      const std::uint32_t target = read_index(iv.base + std::size_t(i) * isize, type);
+      if (target >= out.size()) fail(what + ": sparse index " + std::to_string(target) + " is out of range");
+      std::memcpy(&out[target], vv.base + std::size_t(i) * 12, 12);
+    }
+  }
+
+  std::vector<std::uint32_t> read_indices(int index, std::size_t vertex_count, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    const int type = a.componentType;
+    if (a.type != TINYGLTF_TYPE_SCALAR ||
+        (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+         type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+      fail(what + ": index accessor " + std::to_string(index) + " is not an unsigned integer SCALAR");
+    if (a.sparse.isSparse) fail(what + ": sparse index accessors are not supported");
+    const View v = accessor_view(a, component_size(type), what);
+    std::vector<std::uint32_t> out(std::size_t(a.count), 0u);
+    for (std::size_t i = 0; i < out.size() && v.base; ++i) {
+      out[i] = read_index(v.base + i * v.stride, type);
+      if (out[i] >= vertex_count)
+        fail(what + ": index " + std::to_string(out[i]) + " is out of range (" + std::to_string(vertex_count) + " vertices)");
+    }
+    return out;
+  }
+
+  // Strips and fans become lists (glTF 2.0 spec. 3.7.2.1), keeping the winding of the first triangle.
+  static std::vector<std::uint32_t> to_triangle_list(const std::vector<std::uint32_t>& idx, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) return std::vector<std::uint32_t>(idx.begin(), idx.begin() + idx.size() / 3 * 3);
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 2; i < idx.size(); ++i) {
+      if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+        else out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+      } else {
+        out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
+      }
+    }
+    return out;
+  }
+
+  // Without NORMAL, glTF asks for flat normals: every triangle gets its own three vertices.
+  static void make_flat_normals(Mesh& m) {
+    std::vector<glm::vec3> pos;
+    pos.reserve(m.indices.size());
+    m.normals.clear();
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      glm::vec3 n = glm::cross(b - a, c - a);
+      const float len = glm::length(n);
+      n = len > 0.0f ? n / len : glm::vec3(0, 0, 1);
+      pos.insert(pos.end(), {a, b, c});
+      m.normals.insert(m.normals.end(), {n, n, n});
+    }
+    m.positions = std::move(pos);
+    m.indices.resize(m.positions.size());
+    for (std::size_t i = 0; i < m.indices.size(); ++i) m.indices[i] = std::uint32_t(i);
+  }
+
+  Mesh load_primitive(const tinygltf::Primitive& p, const std::string& what) const {
+    Mesh m;
+    auto pos = p.attributes.find("POSITION");
+    if (pos == p.attributes.end()) fail(what + ": primitive has no POSITION");
+    m.positions = read_vec3(pos->second, what + " POSITION");
+    for (const glm::vec3& v : m.positions)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) fail(what + ": POSITION holds NaN or Inf");
+    std::vector<std::uint32_t> idx;
+    if (p.indices >= 0) {
+      idx = read_indices(p.indices, m.positions.size(), what + " indices");
+    } else {
+      idx.resize(m.positions.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = std::uint32_t(i);
+    }
+    m.indices = to_triangle_list(idx, p.mode);
+    m.material = p.material;
+    if (p.material >= int(model.materials.size())) fail(what + ": material " + std::to_string(p.material) + " does not exist");
+    auto nrm = p.attributes.find("NORMAL");
+    if (nrm != p.attributes.end()) {
+      m.normals = read_vec3(nrm->second, what + " NORMAL");
+      if (m.normals.size() != m.positions.size()) fail(what + ": NORMAL and POSITION counts differ");
+    } else {
+      make_flat_normals(m);
+    }
+    return m;
+  }
+
+  void load_meshes() {
+    for (std::size_t mi = 0; mi < model.meshes.size(); ++mi) {
+      const tinygltf::Mesh& gm = model.meshes[mi];
+      meshes_of_gltf_mesh.emplace_back();
+      for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+        const tinygltf::Primitive& p = gm.primitives[pi];
+        const std::string what = "mesh " + std::to_string(mi) + " primitive " + std::to_string(pi);
+        if (p.mode < TINYGLTF_MODE_TRIANGLES || p.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+          warn("points and lines are not drawn (primitive mode " + std::to_string(p.mode) + " skipped)");
+          continue;
+        }
+        Mesh m = load_primitive(p, what);
+        m.name = gm.name.empty() ? "mesh" + std::to_string(mi) : gm.name;
+        if (gm.primitives.size() > 1) m.name += "/" + std::to_string(pi);
+        meshes_of_gltf_mesh.back().push_back(int(scene.meshes.size()));
+        scene.meshes.push_back(std::move(m));
+      }
+    }
+  }
+
+  void load_materials() {
+    for (const tinygltf::Material& gm : model.materials) {
+      Material m;
+      m.name = gm.name;
+      const auto& pbr = gm.pbrMetallicRoughness;
+      if (pbr.baseColorFactor.size() >= 3) m.base_color = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+      m.metallic = float(pbr.metallicFactor);
+      m.roughness = float(pbr.roughnessFactor);
+      m.double_sided = gm.doubleSided;
+      if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0)
+        warn("textures are ignored (Phong shading uses the material factors only)");
+      scene.materials.push_back(m);
+    }
+  }
+
+  glm::dmat4 local_matrix(const tinygltf::Node& n, int index) const {
+    if (n.matrix.size() == 16) {
+      glm::dmat4 m;
+      for (int i = 0; i < 16; ++i) {
+        if (!std::isfinite(n.matrix[i])) fail("node " + std::to_string(index) + ": matrix holds NaN or Inf");
+        glm::value_ptr(m)[i] = n.matrix[i];
+      }
+      return m;
+    }
+    glm::dmat4 m(1.0);
+    auto finite = [&](const std::vector<double>& v) {
+      for (double d : v) if (!std::isfinite(d)) fail("node " + std::to_string(index) + ": transform holds NaN or Inf");
+    };
+    finite(n.translation); finite(n.rotation); finite(n.scale);
+    if (n.translation.size() == 3) m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+    if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
+    return m;
+  }
+
+  void add_camera(const tinygltf::Camera& gc, const glm::dmat4& world) {
+    Camera c;
+    c.name = gc.name;
+    c.world = world;
+    if (gc.type == "orthographic") {
+      c.projection = Camera::Projection::Orthographic;
+      c.xmag = gc.orthographic.xmag; c.ymag = gc.orthographic.ymag;
+      c.znear = gc.orthographic.znear; c.zfar = gc.orthographic.zfar;
+      if (!(c.zfar > c.znear) || c.xmag == 0.0 || c.ymag == 0.0) fail("orthographic camera '" + gc.name + "' has invalid extents");
+    } else {
+      c.yfov = gc.perspective.yfov; c.aspect = gc.perspective.aspectRatio;
+      c.znear = gc.perspective.znear; c.zfar = gc.perspective.zfar;
+      if (!(c.znear > 0.0) || !(c.yfov > 0.0 && c.yfov < M_PI) || (c.zfar != 0.0 && !(c.zfar > c.znear)))
+        fail("perspective camera '" + gc.name + "' has invalid znear, zfar or yfov");
+    }
+    scene.cameras.push_back(c);
+  }
+
+  void add_light(const tinygltf::Node& n, const glm::dmat4& world) {
+    auto ext = n.extensions.find("KHR_lights_punctual");
+    if (ext == n.extensions.end() || !ext->second.Has("light")) return;
+    const int li = ext->second.Get("light").GetNumberAsInt();
+    if (li < 0 || li >= int(model.lights.size())) fail("node '" + n.name + "': light " + std::to_string(li) + " does not exist");
+    const tinygltf::Light& gl = model.lights[li];
+    Light l;
+    l.type = gl.type == "point" ? Light::Type::Point : gl.type == "spot" ? Light::Type::Spot : Light::Type::Directional;
+    if (gl.color.size() == 3) l.color = glm::vec3(gl.color[0], gl.color[1], gl.color[2]);
+    l.intensity = float(gl.intensity);
+    l.range = float(gl.range);
+    l.inner_cone = float(gl.spot.innerConeAngle);
+    l.outer_cone = float(gl.spot.outerConeAngle);
+    l.position = glm::dvec3(world[3]);
+    l.direction = -glm::dvec3(world[2]);  // lights shine down their local -Z
+    scene.lights.push_back(l);
+  }
+
+  void visit(int index, const glm::dmat4& parent, std::vector<char>& on_path) {
+    if (index < 0 || index >= int(model.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
+    if (on_path[index]) fail("the node graph has a cycle through node " + std::to_string(index));
+    on_path[index] = 1;
+    const tinygltf::Node& n = model.nodes[index];
+    const glm::dmat4 world = parent * local_matrix(n, index);
+    if (n.mesh >= 0) {
+      if (n.mesh >= int(model.meshes.size())) fail("node " + std::to_string(index) + ": mesh " + std::to_string(n.mesh) + " does not exist");
+      for (int m : meshes_of_gltf_mesh[n.mesh]) scene.instances.push_back({m, world});
+    }
+    if (n.camera >= 0) {
+      if (n.camera >= int(model.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(n.camera) + " does not exist");
+      add_camera(model.cameras[n.camera], world);
+    }
+    add_light(n, world);
+    for (int child : n.children) visit(child, world, on_path);
+    on_path[index] = 0;
+  }
+
+  void load() {
+    static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_emissive_strength",
+                                                    "KHR_texture_transform"};
+    for (const std::string& e : model.extensionsRequired)
+      if (!supported.count(e)) fail("required extension " + e + " is not supported");
+    load_materials();
+    load_meshes();
+    std::vector<char> on_path(model.nodes.size(), 0);
+    if (model.scenes.empty()) {
+      warn("the file has no scene; nothing is drawn");
+      return;
+    }
+    const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (s >= int(model.scenes.size())) fail("default scene " + std::to_string(s) + " does not exist");
+    for (int root : model.scenes[s].nodes) visit(root, glm::dmat4(1.0), on_path);
+  }
+};
+
+// Textures are ignored, so images are neither decoded nor required to decode.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+// GLB header checks that tinygltf 2.7 makes too late or not at all (chunk length overflow).
+void check_glb(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char h[20] = {};
+  f.read(reinterpret_cast<char*>(h), 20);
+  const std::size_t size = fs::file_size(path);
+  auto u32 = [&](int o) { std::uint32_t v; std::memcpy(&v, h + o, 4); return v; };
+  if (f.gcount() < 20) throw SceneError(path + ": truncated GLB header (" + std::to_string(size) + " bytes)");
+  if (std::memcmp(h, "glTF", 4) != 0) throw SceneError(path + ": not a GLB file (wrong magic)");
+  if (u32(4) != 2) throw SceneError(path + ": GLB version " + std::to_string(u32(4)) + " is not 2");
+  if (u32(8) != size) throw SceneError(path + ": GLB length field " + std::to_string(u32(8)) + " does not match the file size " + std::to_string(size));
+  if (std::uint64_t(u32(12)) + 20 > size) throw SceneError(path + ": GLB JSON chunk length " + std::to_string(u32(12)) + " runs past the end of the file");
+  if (u32(16) != 0x4E4F534Au) throw SceneError(path + ": the first GLB chunk is not JSON");
+}
+
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+}  // namespace
+
+Scene load_gltf(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw SceneError(path + ": no such file");
+  const std::string ext = fs::path(path).extension().string();
+  const bool binary = ext == ".glb" || ext == ".GLB";
+  if (binary) check_glb(path);
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok = false;
+  try {
+    ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {
+    throw SceneError(path + ": " + one_line(e.what()));
+  }
+  if (!ok) throw SceneError(path + ": " + one_line(err.empty() ? "tinygltf could not parse the file" : err));
+  Scene scene;
+  scene.name = fs::path(path).stem().string();
+  Loader loader{path, model, scene, {}, {}};
+  loader.load();
+  return scene;
+}
+
+}  // namespace pcphong
