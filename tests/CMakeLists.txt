@@ -1,1 +1,54 @@
+find_package(GTest CONFIG REQUIRED)
 
+add_executable(pcphong_tests
+  test_raster.cpp
+  test_clip.cpp
+  test_interpolate.cpp
+  test_lighting.cpp
+  test_gltf.cpp
+  test_builtin.cpp
+  test_compare.cpp
+  test_mesa.cpp
+)
+target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
+# Tests and benchmarks read third-party scenes from ../shared/scenes; they skip, saying so,
+# when it is absent.
+get_filename_component(PCPHONG_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" ABSOLUTE)
+target_compile_definitions(pcphong_tests PRIVATE PCPHONG_SHARED_SCENES="${PCPHONG_SHARED_SCENES}")
+include(GoogleTest)
+gtest_discover_tests(pcphong_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Conformance against live Mesa (issue: the CPU rasterizer): every verdict must be PASS.
+foreach(model exact affine)
+  add_test(NAME conformance.builtin.${model}
+           COMMAND pcphong compare builtin --model ${model} --out ${CMAKE_BINARY_DIR}/conformance/builtin-${model})
+  set_tests_properties(conformance.builtin.${model} PROPERTIES LABELS conformance)
+endforeach()
+
+set(KHRONOS "${PCPHONG_SHARED_SCENES}/khronos")
+if(EXISTS "${KHRONOS}")
+  file(GLOB khronos_dirs LIST_DIRECTORIES true "${KHRONOS}/*")
+  foreach(dir ${khronos_dirs})
+    file(GLOB scene_files "${dir}/*.gltf" "${dir}/*.glb")
+    foreach(f ${scene_files})
+      get_filename_component(name ${f} NAME_WE)
+      foreach(model exact affine)
+        add_test(NAME conformance.khronos.${model}.${name}
+                 COMMAND pcphong compare ${f} --model ${model} --out ${CMAKE_BINARY_DIR}/conformance/khronos-${model})
+        set_tests_properties(conformance.khronos.${model}.${name} PROPERTIES LABELS conformance)
+      endforeach()
+    endforeach()
+  endforeach()
+else()
+  add_test(NAME conformance.khronos
+           COMMAND sh -c "echo 'SKIPPED: ${KHRONOS} is absent, the Khronos conformance runs were not made'; exit 77")
+  set_tests_properties(conformance.khronos PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# The harness must discriminate: affine against smooth fails (exit code 2, not a crash or an
+# error) on the perspective scenes.
+foreach(scene grazing corridor horizon)
+  add_test(NAME discrimination.affine_vs_smooth.${scene}
+           COMMAND sh -c "$<TARGET_FILE:pcphong> compare ${scene} --model affine --against smooth --cameras scene; test $? -eq 2")
+  set_tests_properties(discrimination.affine_vs_smooth.${scene} PROPERTIES LABELS conformance)
+endforeach()

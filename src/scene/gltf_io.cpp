@@ -28,6 +28,7 @@ struct Loader {
   Scene& scene;
   std::set<std::string> warned;
   std::vector<std::vector<int>> meshes_of_gltf_mesh;  // glTF mesh -> Scene::meshes indices
+  int skipped_points_and_lines = 0;
 
   [[noreturn]] void fail(const std::string& cause) const { throw SceneError(path + ": " + cause); }
   void warn(const std::string& w) {
@@ -204,7 +205,7 @@ struct Loader {
         const tinygltf::Primitive& p = gm.primitives[pi];
         const std::string what = "mesh " + std::to_string(mi) + " primitive " + std::to_string(pi);
         if (p.mode < TINYGLTF_MODE_TRIANGLES || p.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
-          warn("points and lines are not drawn (primitive mode " + std::to_string(p.mode) + " skipped)");
+          ++skipped_points_and_lines;
           continue;
         }
         Mesh m = load_primitive(p, what);
@@ -214,6 +215,8 @@ struct Loader {
         scene.meshes.push_back(std::move(m));
       }
     }
+    if (skipped_points_and_lines > 0)
+      warn("points and lines are not drawn (" + std::to_string(skipped_points_and_lines) + " primitives skipped)");
   }
 
   void load_materials() {
@@ -371,7 +374,7 @@ Scene load_gltf(const std::string& path) {
   if (!ok) throw SceneError(path + ": " + one_line(err.empty() ? "tinygltf could not parse the file" : err));
   Scene scene;
   scene.name = fs::path(path).stem().string();
-  Loader loader{path, model, scene, {}, {}};
+  Loader loader{path, model, scene, {}, {}, 0};
   loader.load();
   return scene;
 }

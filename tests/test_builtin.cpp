@@ -1,0 +1,66 @@
+// Built-in scenes: each exports as glTF that the loader reads back identically.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_io.h"
+
+namespace pcphong {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Builtin, AtLeastTheSixPerspectiveScenes) {
+  for (const char* name : {"corridor", "horizon", "spheres", "grazing", "nearplane", "tiny"})
+    EXPECT_NE(find_builtin_scene(name), nullptr) << name;
+}
+
+TEST(Builtin, ExportReadsBackIdentically) {
+  const fs::path dir = fs::temp_directory_path() / "pcphong_builtin_export";
+  fs::create_directories(dir);
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene a = b.make();
+    const std::string path = (dir / (b.name + ".gltf")).string();
+    save_gltf(a, path);
+    const Scene r = load_gltf(path);
+    ASSERT_EQ(a.meshes.size(), r.meshes.size()) << b.name;
+    for (std::size_t i = 0; i < a.meshes.size(); ++i) {
+      EXPECT_EQ(a.meshes[i].positions, r.meshes[i].positions) << b.name;
+      EXPECT_EQ(a.meshes[i].normals, r.meshes[i].normals) << b.name;
+      EXPECT_EQ(a.meshes[i].indices, r.meshes[i].indices) << b.name;
+      EXPECT_EQ(a.meshes[i].material, r.meshes[i].material) << b.name;
+    }
+    ASSERT_EQ(a.instances.size(), r.instances.size());
+    for (std::size_t i = 0; i < a.instances.size(); ++i) {
+      EXPECT_EQ(a.instances[i].mesh, r.instances[i].mesh);
+      EXPECT_EQ(a.instances[i].world, r.instances[i].world);
+    }
+    ASSERT_EQ(a.materials.size(), r.materials.size());
+    for (std::size_t i = 0; i < a.materials.size(); ++i) {
+      EXPECT_EQ(a.materials[i].base_color, r.materials[i].base_color);
+      EXPECT_EQ(a.materials[i].metallic, r.materials[i].metallic);
+      EXPECT_EQ(a.materials[i].roughness, r.materials[i].roughness);
+      EXPECT_EQ(a.materials[i].double_sided, r.materials[i].double_sided);
+    }
+    ASSERT_EQ(a.cameras.size(), r.cameras.size());
+    for (std::size_t i = 0; i < a.cameras.size(); ++i) {
+      EXPECT_EQ(a.cameras[i].world, r.cameras[i].world);
+      EXPECT_EQ(a.cameras[i].yfov, r.cameras[i].yfov);
+      EXPECT_EQ(a.cameras[i].znear, r.cameras[i].znear);
+      EXPECT_EQ(a.cameras[i].zfar, r.cameras[i].zfar);
+    }
+    ASSERT_EQ(a.lights.size(), r.lights.size());
+    for (std::size_t i = 0; i < a.lights.size(); ++i) {
+      EXPECT_EQ(a.lights[i].type, r.lights[i].type);
+      EXPECT_EQ(a.lights[i].position, r.lights[i].position);
+      EXPECT_EQ(a.lights[i].direction, r.lights[i].direction);
+      EXPECT_EQ(a.lights[i].intensity, r.lights[i].intensity);
+      EXPECT_EQ(a.lights[i].color, r.lights[i].color);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pcphong

@@ -1,0 +1,96 @@
+// Perspective-correct values at the span ends and across spans, against the formula in double.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cpu/models/tw_model.h"
+#include "cpu/raster.h"
+
+namespace pcphong {
+namespace {
+
+// Paper eq. 4 in double.
+double tw_exact(double tv, double za, double zb) { return za * tv / (zb - tv * (zb - za)); }
+
+TEST(Exact, MatchesPaperEquation4) {
+  const auto model = make_model("exact");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> z(0.1, 1000.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const double za = z(rng), zb = z(rng);
+    SpanParams s{0.5f, 1.0f / 64.0f, 64, float(1.0 / za), float(1.0 / zb)};
+    float tw[64];
+    model->fill(s, tw);
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(tw[i], tw_exact((0.5 + i) / 64.0, za, zb), 2e-6) << za << " " << zb;
+  }
+}
+
+TEST(Exact, EndsAreExactAndEqualDepthsAreLinear) {
+  const auto model = make_model("exact");
+  float tw[3];
+  model->fill(SpanParams{0.0f, 0.5f, 3, 0.25f, 0.0625f}, tw);
+  EXPECT_EQ(tw[0], 0.0f);
+  EXPECT_FLOAT_EQ(tw[2], 1.0f);
+  model->fill(SpanParams{0.0f, 0.5f, 3, 0.5f, 0.5f}, tw);
+  EXPECT_FLOAT_EQ(tw[1], 0.5f);
+}
+
+TEST(Affine, IsTheScreenParameter) {
+  const auto model = make_model("affine");
+  EXPECT_TRUE(model->screen_linear());
+  float tw[4];
+  model->fill(SpanParams{0.5f, 0.25f, 4, 1.0f, 0.01f}, tw);
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(tw[i], (0.5f + i) * 0.25f);
+}
+
+TEST(Models, UnknownNameIsRejected) { EXPECT_THROW(make_model("cubicle"), UnknownModel); }
+
+// The span ends on the edges: the value at the point where the row meets an edge equals the
+// perspective-correct value along that edge, (1-s) a_p/w_p + s a_q/w_q over (1-s)/w_p + s/w_q,
+// computed in double.
+TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> pos(0.0f, 200.0f), w(0.2f, 20.0f), attr(-1.0f, 1.0f);
+  const auto model = make_model("exact");
+  int checked = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    SetupTriangle t;
+    for (WindowVertex& v : t.v) {
+      v.x = pos(rng);
+      v.y = pos(rng);
+      v.oow = 1.0f / w(rng);
+      v.normal = glm::vec3(attr(rng), attr(rng), attr(rng));
+    }
+    const EdgeWalk walk = make_edge_walk(t);
+    if (walk.degenerate) continue;
+    const float yc = std::floor(0.5f * (walk.bottom.y + walk.top.y)) + 0.5f;
+    SpanEnd a, b;
+    span_ends(walk, yc, EdgeMode::Exact, *model, a, b);
+    for (const SpanEnd* e : {&a, &b}) {
+      // The edge this end lies on: the one whose line meets the row nearest to e->x.
+      double best = 1e30, ref_n = 0, ref_oow = 0, scale = 0;
+      for (int k = 0; k < 3; ++k) {
+        const WindowVertex &p = t.v[k], &q = t.v[(k + 1) % 3];
+        if (p.y == q.y) continue;
+        const double s = (double(yc) - p.y) / (double(q.y) - p.y);
+        if (s < 0 || s > 1) continue;
+        const double x = p.x + s * (double(q.x) - p.x);
+        if (std::abs(x - e->x) < best) {
+          best = std::abs(x - e->x);
+          ref_oow = (1 - s) * p.oow + s * q.oow;
+          ref_n = ((1 - s) * p.oow * p.normal.x + s * q.oow * q.normal.x) / ref_oow;
+          scale = double(p.oow) + q.oow;
+        }
+      }
+      ASSERT_LT(best, 1e-3) << trial;
+      // Float error of a few operations on values of magnitude 1 (normal) and `scale` (1/w).
+      EXPECT_NEAR(e->normal.x, ref_n, 1e-5) << trial;
+      EXPECT_NEAR(e->oow, ref_oow, 1e-6 * scale) << trial;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 900);
+}
+
+}  // namespace
+}  // namespace pcphong

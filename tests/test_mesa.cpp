@@ -1,0 +1,79 @@
+// The Mesa reference itself: backends agree bit for bit, drivers within their measured
+// difference, and bad requests fail before a context is made.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "compare/compare.h"
+#include "core/renderer.h"
+#include "scene/builtin_scenes.h"
+
+namespace pcphong {
+namespace {
+
+Image mesa(const Scene& scene, const std::string& backend, const std::string& driver, Interp interp = Interp::Smooth) {
+  RenderOptions o;
+  o.backend = backend;
+  o.driver = driver;
+  o.interp = interp;
+  const View view = make_view(scene, scene.cameras.empty() ? kDefaultCamera : 0, {320, 240});
+  return make_renderer("mesa")->render(scene, view, o);
+}
+
+bool bit_identical(const Image& a, const Image& b) {
+  if (a.pixel_count() != b.pixel_count()) return false;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i)
+    if (a.rgba[i] != b.rgba[i] || a.covered[i] != b.covered[i]) return false;
+  return true;
+}
+
+TEST(Mesa, EglAndOsmesaRendersAreIdentical) {
+  for (const char* name : {"spheres", "nearplane", "horizon"}) {
+    const Scene s = find_builtin_scene(name)->make();
+    const Image egl = mesa(s, "egl", "llvmpipe"), osmesa = mesa(s, "osmesa", "llvmpipe");
+    EXPECT_TRUE(bit_identical(egl, osmesa)) << name;
+    EXPECT_NE(egl.metadata.at("gl_renderer").find("llvmpipe"), std::string::npos);
+  }
+}
+
+TEST(Mesa, EveryOutputNamesTheRendererAndMesaVersion) {
+  const Image im = mesa(find_builtin_scene("grazing")->make(), "egl", "llvmpipe");
+  EXPECT_FALSE(im.metadata.at("gl_version").empty());
+  EXPECT_NE(im.metadata.at("mesa_version"), "unknown");
+}
+
+// softpipe and llvmpipe are two implementations of the same GL: they differ where their
+// rasterization rules differ (softpipe's tie rule, MESA.md) and in float rounding. Measured on
+// these three scenes at 320x240 (2026-12-13, Mesa 22.3.6): at most 0.0081 % of covered pixels
+// drawn by one side only (spheres), no pixel more than 1 LSB apart, at least 99.968 % identical.
+// The bound is that measurement with room for the host's instruction set (MESA.md: AVX2 vs
+// SSE4.1 moved 16 sphere pixels by 1 LSB): 0.05 % coverage, 0.01 % over 1 LSB, 99.9 % identical.
+TEST(Mesa, SoftpipeAndLlvmpipeAgreeWithinTheirMeasuredDifference) {
+  for (const char* name : {"spheres", "corridor", "grazing"}) {
+    const Scene s = find_builtin_scene(name)->make();
+    const Image lp = mesa(s, "egl", "llvmpipe"), sp = mesa(s, "egl", "softpipe");
+    EXPECT_NE(sp.metadata.at("gl_renderer").find("softpipe"), std::string::npos);
+    const CompareResult r = compare_images(lp, sp, {});
+    std::printf("softpipe vs llvmpipe, %s: %zu covered, %.4f %% coverage mismatch, %.4f %% > 1 LSB, max %.0f LSB, "
+                "%.3f %% identical\n", name, r.covered, r.percent(r.coverage_mismatches), r.percent(r.over_fail),
+                r.max_error, r.percent(r.identical));
+    EXPECT_LE(r.percent(r.coverage_mismatches), 0.05) << name;
+    EXPECT_LE(r.percent(r.over_fail), 0.01) << name;
+    EXPECT_GE(r.percent(r.identical), 99.9) << name;
+    EXPECT_GT(r.covered, 1000u);
+  }
+}
+
+TEST(Mesa, UnknownDriverOrBackendIsAClearError) {
+  const Scene s = find_builtin_scene("grazing")->make();
+  try {
+    mesa(s, "egl", "swrast");
+    FAIL();
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("swrast"), std::string::npos);
+  }
+  EXPECT_THROW(mesa(s, "glx", "llvmpipe"), RenderError);
+}
+
+}  // namespace
+}  // namespace pcphong

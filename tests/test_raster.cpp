@@ -1,0 +1,135 @@
+// Coverage: snapping, edge functions, the tie rule, and the span finder against brute force.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cpu/raster.h"
+#include "cpu/setup.h"
+
+namespace pcphong {
+namespace {
+
+WindowVertex at(float x, float y) {
+  WindowVertex v;
+  v.x = x;
+  v.y = y;
+  return v;
+}
+
+// Brute-force half-space coverage of one pixel centre.
+bool covers(const SetupTriangle& t, int px, int py) {
+  for (const Edge& e : t.e)
+    if (e.a * (256 * std::int64_t(px)) + e.b * (256 * std::int64_t(py)) + e.c + e.bias < 0) return false;
+  return true;
+}
+
+std::vector<int> coverage_counts(const std::vector<SetupTriangle>& tris, int w, int h) {
+  std::vector<int> count(std::size_t(w * h), 0);
+  for (const SetupTriangle& t : tris)
+    for (int y = 0; y < h; ++y) {
+      const PixelRange r = covered_range(t, y, w);
+      for (int x = r.x0; x < r.x1; ++x) ++count[std::size_t(y * w + x)];
+    }
+  return count;
+}
+
+TEST(Snap, RoundsHalfToEvenOnTheSubpixelGrid) {
+  // (x - 0.5) * 256: 0.5 + 0.5/256 -> 0.5 units, rounds to 0 (even); 1.5/256 -> 2.
+  EXPECT_EQ(snap(0.5f + 0.5f / 256.0f, 0.5f).x, 0);
+  EXPECT_EQ(snap(0.5f + 1.5f / 256.0f, 0.5f).x, 2);
+  EXPECT_EQ(snap(0.5f + 2.5f / 256.0f, 0.5f).x, 2);
+  EXPECT_EQ(snap(10.5f, 3.5f).x, 2560);
+  EXPECT_EQ(snap(10.5f, 3.5f).y, 768);
+}
+
+TEST(TieRule, LeftAndBottomEdgesInRightAndTopOut) {
+  // A square of two triangles whose edges pass exactly through pixel centres (x + 0.5, y + 0.5).
+  SetupTriangle t;
+  ASSERT_TRUE(setup_triangle(at(2.5f, 2.5f), at(6.5f, 2.5f), at(2.5f, 6.5f), false, CullMode::Back, t));
+  EXPECT_TRUE(covers(t, 2, 2));   // bottom-left corner: on the bottom and left edges
+  EXPECT_TRUE(covers(t, 4, 2));   // on the bottom edge
+  EXPECT_TRUE(covers(t, 2, 4));   // on the left edge
+  EXPECT_FALSE(covers(t, 6, 2));  // bottom-right corner: on the right (hypotenuse) edge
+  EXPECT_FALSE(covers(t, 4, 4));  // on the hypotenuse, which faces up and right: out
+  EXPECT_FALSE(covers(t, 2, 6));  // top corner
+}
+
+TEST(TieRule, SharedEdgeCoversEachPixelOnce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 32.0f);
+  for (int trial = 0; trial < 200; ++trial) {
+    // Two triangles on either side of a shared edge pq, with vertices on pixel centres half the
+    // time to force ties. s is mirrored through the edge's midpoint when it falls on r's side.
+    WindowVertex p = at(u(rng), u(rng)), q = at(u(rng), u(rng)), r = at(u(rng), u(rng)), s = at(u(rng), u(rng));
+    for (WindowVertex* v : {&p, &q, &r, &s})
+      if (trial % 2) { v->x = std::floor(v->x) + 0.5f; v->y = std::floor(v->y) + 0.5f; }
+    auto side = [&](const WindowVertex& v) { return (q.x - p.x) * (v.y - p.y) - (q.y - p.y) * (v.x - p.x); };
+    if (side(r) * side(s) > 0) s = at(p.x + q.x - s.x, p.y + q.y - s.y);
+    SetupTriangle a, b;
+    const bool ha = setup_triangle(p, q, r, false, CullMode::None, a);
+    const bool hb = setup_triangle(q, p, s, false, CullMode::None, b);
+    std::vector<SetupTriangle> tris;
+    if (ha) tris.push_back(a);
+    if (hb) tris.push_back(b);
+    for (int c : coverage_counts(tris, 32, 32)) ASSERT_LE(c, 1) << "trial " << trial;
+  }
+}
+
+TEST(TieRule, FanAroundAVertexOnAPixelCentreCoversItOnce) {
+  // Eight triangles around the centre of pixel (8, 8): exactly one of them covers it.
+  const WindowVertex c = at(8.5f, 8.5f);
+  std::vector<SetupTriangle> tris;
+  for (int k = 0; k < 8; ++k) {
+    const double a0 = k * 0.785398, a1 = (k + 1) * 0.785398;
+    SetupTriangle t;
+    if (setup_triangle(c, at(8.5f + 5 * float(std::cos(a0)), 8.5f + 5 * float(std::sin(a0))),
+                       at(8.5f + 5 * float(std::cos(a1)), 8.5f + 5 * float(std::sin(a1))), false, CullMode::Back, t))
+      tris.push_back(t);
+  }
+  ASSERT_EQ(tris.size(), 8u);
+  EXPECT_EQ(coverage_counts(tris, 16, 16)[8 * 16 + 8], 1);
+}
+
+TEST(Raster, CoveredRangeEqualsBruteForceHalfSpaceTest) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-8.0f, 72.0f);
+  for (int trial = 0; trial < 300; ++trial) {
+    SetupTriangle t;
+    if (!setup_triangle(at(u(rng), u(rng)), at(u(rng), u(rng)), at(u(rng), u(rng)), false, CullMode::None, t)) continue;
+    for (int y = 0; y < 64; ++y) {
+      const PixelRange r = covered_range(t, y, 64);
+      for (int x = 0; x < 64; ++x) ASSERT_EQ(x >= r.x0 && x < r.x1, covers(t, x, y)) << trial << " " << x << "," << y;
+    }
+  }
+}
+
+TEST(Setup, ZeroSnappedAreaIsDropped) {
+  SetupTriangle t;
+  // Collinear after snapping: the third vertex is 1/1024 px off the line.
+  EXPECT_FALSE(setup_triangle(at(1.0f, 1.0f), at(9.0f, 1.0f), at(5.0f, 1.0f + 1.0f / 1024.0f), false, CullMode::None, t));
+}
+
+TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {
+  SetupTriangle t;
+  const WindowVertex a = at(1, 1), b = at(9, 1), c = at(1, 9);
+  EXPECT_TRUE(setup_triangle(a, b, c, false, CullMode::Back, t));  // counter-clockwise: front
+  EXPECT_FALSE(setup_triangle(a, c, b, false, CullMode::Back, t)); // clockwise: back
+  EXPECT_TRUE(setup_triangle(a, c, b, true, CullMode::Back, t));   // mirrored: clockwise is front
+  ASSERT_TRUE(setup_triangle(a, c, b, false, CullMode::None, t));
+  EXPECT_FALSE(t.front_facing);
+}
+
+TEST(Setup, ViewportTransformOfOriginalAndClipperVertices) {
+  ClipVertex v;
+  v.clip = glm::vec4(0.25f, -0.5f, 0.0f, 1.0f);
+  WindowVertex w = to_window(v, 640, 480);
+  EXPECT_FLOAT_EQ(w.x, 400.0f);
+  EXPECT_FLOAT_EQ(w.y, 120.0f);
+  EXPECT_FLOAT_EQ(w.z, 0.5f);
+  v.made_by_clipper = true;
+  w = to_window(v, 640, 480);
+  EXPECT_FLOAT_EQ(w.x, 400.0f);
+}
+
+}  // namespace
+}  // namespace pcphong
