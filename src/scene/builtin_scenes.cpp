@@ -101,7 +101,7 @@ Scene corridor() {
   return s;
 }
 
-// A ground plane running to the horizon under an infinite far plane, with a low sun ahead.
+// A ground plane running to the horizon under an infinite far plane, with the sun ahead.
 Scene horizon() {
   Scene s;
   s.name = "horizon";
@@ -112,7 +112,8 @@ Scene horizon() {
   s.meshes = {ground};
   s.instances = {{0, glm::dmat4(1.0)}};
   s.cameras = {look_camera({0, 1.8, 0}, {0, 0.9, -40}, 50.0, 0.1, 0.0)};
-  s.lights = {sun({0.1, -0.25, 1.0}, 1.0f)};
+  // High sun ahead: its mirror direction points back at the camera, so the far ground glints.
+  s.lights = {sun({0.2, -0.6, 0.8}, 1.0f)};
   return s;
 }
 
@@ -149,7 +150,7 @@ Scene grazing() {
   s.meshes = {quad};
   s.instances = {{0, glm::dmat4(1.0)}};
   s.cameras = {look_camera({0.5, 0.6, 3}, {0, 0.2, -30}, 50.0, 0.05, 400.0)};
-  s.lights = {point_light({0, 3, -4}, {1, 1, 1}, 12.0f), sun({-0.3, -0.2, 1.0}, 0.6f)};
+  s.lights = {point_light({0, 2, -6}, {1, 1, 1}, 40.0f), sun({-0.3, -0.8, 0.6}, 0.8f)};
   return s;
 }
 
@@ -198,7 +199,7 @@ Scene tiny() {
 const std::vector<BuiltinScene>& builtin_scenes() {
   static const std::vector<BuiltinScene> all = {
       {"corridor", "a 120-unit tunnel of large wall panels, point lights along it", corridor},
-      {"horizon", "a ground plane to the horizon, infinite far plane, low sun", horizon},
+      {"horizon", "a ground plane to the horizon, infinite far plane, sun ahead", horizon},
       {"spheres", "20 smooth spheres, metals and plastics, specular highlights", spheres},
       {"grazing", "one quad at a grazing angle, corner normals 80 degrees apart", grazing},
       {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
