@@ -47,8 +47,22 @@ add_library(pcphong_core STATIC
   src/cpu/models/tw_model.cpp
   src/cpu/models/exact.cpp
   src/cpu/models/affine.cpp
+  src/cpu/models/polynomial.cpp
+  src/cpu/models/paper_polynomials.cpp
+  src/cpu/models/error_bounds.cpp
+  src/cpu/models/polynomial_model.cpp
+  src/cpu/models/quadratic.cpp
+  src/cpu/models/piecewise.cpp
+  src/cpu/models/cubic.cpp
+  src/cpu/models/minimax.cpp
+  src/cpu/models/subdiv.cpp
+  src/cpu/models/newton.cpp
+  src/cpu/models/adaptive.cpp
+  src/cpu/sensitivity.cpp
+  src/cpu/span_stats.cpp
   src/cpu/shade.cpp
   src/cpu/cpu_renderer.cpp
+  src/analysis/error_table.cpp
   src/compare/compare.cpp
   src/compare/report.cpp
   src/io/image_io.cpp
@@ -72,6 +86,7 @@ add_executable(pcphong
   src/cli/cmd_render.cpp
   src/cli/cmd_compare.cpp
   src/cli/common.cpp
+  src/cli/cmd_models.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
 

@@ -18,7 +18,7 @@ TEST(Exact, MatchesPaperEquation4) {
   std::uniform_real_distribution<double> z(0.1, 1000.0);
   for (int trial = 0; trial < 1000; ++trial) {
     const double za = z(rng), zb = z(rng);
-    SpanParams s{0.5f, 1.0f / 64.0f, 64, float(1.0 / za), float(1.0 / zb)};
+    SpanParams s{0.5f, 1.0f / 64.0f, 64, float(1.0 / za), float(1.0 / zb), 0.0f};
     float tw[64];
     model->fill(s, tw);
     for (int i = 0; i < 64; ++i) ASSERT_NEAR(tw[i], tw_exact((0.5 + i) / 64.0, za, zb), 2e-6) << za << " " << zb;
@@ -28,10 +28,10 @@ TEST(Exact, MatchesPaperEquation4) {
 TEST(Exact, EndsAreExactAndEqualDepthsAreLinear) {
   const auto model = make_model("exact");
   float tw[3];
-  model->fill(SpanParams{0.0f, 0.5f, 3, 0.25f, 0.0625f}, tw);
+  model->fill(SpanParams{0.0f, 0.5f, 3, 0.25f, 0.0625f, 0.0f}, tw);
   EXPECT_EQ(tw[0], 0.0f);
   EXPECT_FLOAT_EQ(tw[2], 1.0f);
-  model->fill(SpanParams{0.0f, 0.5f, 3, 0.5f, 0.5f}, tw);
+  model->fill(SpanParams{0.0f, 0.5f, 3, 0.5f, 0.5f, 0.0f}, tw);
   EXPECT_FLOAT_EQ(tw[1], 0.5f);
 }
 
@@ -39,7 +39,7 @@ TEST(Affine, IsTheScreenParameter) {
   const auto model = make_model("affine");
   EXPECT_TRUE(model->screen_linear());
   float tw[4];
-  model->fill(SpanParams{0.5f, 0.25f, 4, 1.0f, 0.01f}, tw);
+  model->fill(SpanParams{0.5f, 0.25f, 4, 1.0f, 0.01f, 0.0f}, tw);
   for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(tw[i], (0.5f + i) * 0.25f);
 }
 

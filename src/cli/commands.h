@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 void register_scenes(CLI::App& app, Action& run);   // scenes list | scenes export, info
 void register_render(CLI::App& app, Action& run);   // render, reference
 void register_compare(CLI::App& app, Action& run);  // compare
+void register_models(CLI::App& app, Action& run);   // error-table
 
 }  // namespace pcphong::cli

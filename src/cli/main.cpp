@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   register_scenes(app, run);
   register_render(app, run);
   register_compare(app, run);
+  register_models(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

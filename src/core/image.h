@@ -17,6 +17,9 @@ struct Image {
   std::vector<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
   std::vector<std::uint8_t> covered;    // 1 where a fragment was written
   std::map<std::string, std::string> metadata;  // renderer, GL strings, model, timings
+  // CPU renderer with RenderOptions::record_bounds: per pixel, the analytic bound (LSB) of its
+  // colour error against the exact model, from the span that wrote it. Empty otherwise.
+  std::vector<float> error_bound_lsb;
 
   Image() = default;
   Image(int w, int h);

@@ -18,11 +18,15 @@ namespace pcphong {
 enum class Interp { Smooth, NoPerspective };
 enum class Precision { Float, Double };
 
+struct SpanStats;  // cpu/span_stats.h
+
 struct RenderOptions {
   std::string model = "exact";      // CPU: the t_w model (src/cpu/models/tw_model.h)
   bool exact_edges = true;          // CPU: span ends from the exact formula
   Precision precision = Precision::Float;  // CPU: float32 like Mesa, or the double reference
   int threads = 0;                  // CPU: horizontal bands rendered in parallel; 0 = one per core
+  bool record_bounds = false;       // CPU: fill Image::error_bound_lsb
+  SpanStats* span_stats = nullptr;  // CPU: if set, receives the span ratios and the kernels used
   Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe

@@ -13,7 +13,9 @@
 #include "cpu/models/tw_model.h"
 #include "cpu/raster.h"
 #include "cpu/setup.h"
+#include "cpu/sensitivity.h"
 #include "cpu/shade.h"
+#include "cpu/span_stats.h"
 #include "cpu/transform.h"
 
 namespace pcphong {
@@ -63,9 +65,20 @@ struct RowOwner {
   bool owns(int y) const { return (y / kBandRows) % workers == worker; }
 };
 
-void raster_rows(const std::vector<SetupTriangle>& tris, const std::vector<PhongMaterial>& materials,
-                 const std::vector<EyeLight>& lights, bool ortho, const TwModel& model, EdgeMode edges, RowOwner owner,
-                 Image& frame) {
+struct RasterJob {
+  const std::vector<SetupTriangle>& tris;
+  const std::vector<PhongMaterial>& materials;
+  const std::vector<EyeLight>& lights;
+  bool ortho;
+  const TwModel& model;
+  EdgeMode edges;
+  bool sensitivity;  // computed per span for the model or for the bounds
+  SpanStats* stats;  // per thread, may be null
+};
+
+void raster_rows(const RasterJob& job, RowOwner owner, Image& frame) {
+  const auto& [tris, materials, lights, ortho, model, edges, sensitivity, stats] = job;
+  const bool bounds = !frame.error_bound_lsb.empty();
   std::vector<float> tw(std::size_t(frame.width) + 1);
   for (const SetupTriangle& t : tris) {
     const RowRange rows = covered_rows(t, frame.height);
@@ -80,9 +93,18 @@ void raster_rows(const std::vector<SetupTriangle>& tris, const std::vector<Phong
       if (px.x0 >= px.x1) continue;
       SpanEnd a, b;
       span_ends(walk, float(y) + 0.5f, edges, model, a, b);
-      const SpanParams span = span_params(a, b, px.x0, px.x1);
-      model.fill(span, tw.data());
-      shade_span(ctx, a, b, span, tw.data(), px.x0, y, frame);
+      SpanParams span = span_params(a, b, px.x0, px.x1);
+      if (sensitivity) span.sensitivity = colour_sensitivity(a, b, *ctx.material, lights, ortho);
+      const FillResult used = model.fill(span, tw.data());
+      const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
+      shade_span(ctx, a, b, span, tw.data(), px.x0, y, bound, frame);
+      if (stats) {
+        const double h = span_h(span);
+        stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
+        stats->pixels.push_back(span.count);
+        ++stats->kernel_spans[std::size_t(used.kernel)];
+        stats->kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
+      }
     }
   }
 }
@@ -107,12 +129,19 @@ class CpuRenderer final : public Renderer {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
 
     Image frame(view.size.width, view.size.height);
+    if (options.record_bounds) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
-    auto work = [&](int worker) { raster_rows(tris, materials, lights, ortho, *model, edges, {worker, threads}, frame); };
+    std::vector<SpanStats> stats(options.span_stats ? std::size_t(threads) : 0);
+    auto work = [&](int worker) {
+      const RasterJob job{tris, materials, lights, ortho, *model, edges, model->needs_sensitivity() || options.record_bounds,
+                          stats.empty() ? nullptr : &stats[std::size_t(worker)]};
+      raster_rows(job, {worker, threads}, frame);
+    };
     std::vector<std::thread> pool;
     for (int i = 1; i < threads; ++i) pool.emplace_back(work, i);
     work(0);
     for (std::thread& th : pool) th.join();
+    for (const SpanStats& s : stats) options.span_stats->merge(s);
 
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     frame.metadata = {{"renderer", "cpu"}, {"model", model->name()},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace pcphong {
@@ -27,7 +28,9 @@ SpanEnd on_edge(const WindowVertex& p, const WindowVertex& q, float yc, EdgeMode
     const float b = s * q.oow;
     sw = b / ((1.0f - s) * p.oow + b);  // paper eq. 4 along the edge
   } else if (mode == EdgeMode::Model) {
-    SpanParams sp{s, 1.0f, 1, p.oow, q.oow};
+    // Along the edge the model sees a span from p (t_v = 0) to q (t_v = 1). Its colour
+    // sensitivity is unknown here, so an adaptive model takes the exact step on edges.
+    SpanParams sp{s, 1.0f, 1, p.oow, q.oow, std::numeric_limits<float>::infinity()};
     model.fill(sp, &sw);
   }
   e.normal = p.normal + sw * (q.normal - p.normal);

@@ -6,7 +6,8 @@
 namespace pcphong {
 
 void shade_span(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const SpanParams& span, const float* tw,
-                int x0, int y, Image& frame) {
+                int x0, int y, float bound_lsb, Image& frame) {
+  const bool bounds = !frame.error_bound_lsb.empty();
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const float dz = b.z - a.z;
   const std::size_t row = frame.index(0, y);
@@ -22,6 +23,7 @@ void shade_span(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, con
     frame.rgba[at] = glm::vec4(c, 1.0f);
     frame.depth[at] = z;
     frame.covered[at] = 1;
+    if (bounds) frame.error_bound_lsb[at] = bound_lsb;
   }
 }
 

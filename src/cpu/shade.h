@@ -17,8 +17,9 @@ struct ShadeContext {
 };
 
 // Shades pixels [x0, x0 + span.count) of row y. Depth is screen-linear in t_v (GL 4.6 core
-// spec. 14.6.1, eq. 14.9), clamped to the depth range [0, 1] as llvmpipe does.
+// spec. 14.6.1, eq. 14.9), clamped to the depth range [0, 1] as llvmpipe does. Where the frame
+// records bounds, each written pixel gets `bound_lsb`.
 void shade_span(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const SpanParams& span, const float* tw,
-                int x0, int y, Image& frame);
+                int x0, int y, float bound_lsb, Image& frame);
 
 }  // namespace pcphong

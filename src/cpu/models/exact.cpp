@@ -1,22 +1,29 @@
+#include "cpu/models/error_bounds.h"
 #include "cpu/models/tw_model.h"
 
 namespace pcphong {
-namespace {
 
 // Perspective-correct t_w, paper eq. 4:
 //   t_w = Z_A t_v / (Z_B - t_v (Z_B - Z_A))
 // multiplied through by 1/(Z_A Z_B) so that it needs the screen-linear 1/Z only:
 //   t_w = t_v / Z_B / ((1 - t_v) / Z_A + t_v / Z_B)
 // One division per pixel: what llvmpipe does (ANCHORS.md) and what GLSL smooth specifies.
+void fill_exact(const SpanParams& s, float* tw, int begin, int end) {
+  for (int i = begin; i < end; ++i) {
+    const float t = span_tv(s, i);
+    const float b = t * s.oow_b;
+    tw[i] = b / ((1.0f - t) * s.oow_a + b);
+  }
+}
+
+namespace {
+
 class Exact final : public TwModel {
  public:
   std::string name() const override { return "exact"; }
-  void fill(const SpanParams& s, float* tw) const override {
-    for (int i = 0; i < s.count; ++i) {
-      const float t = span_tv(s, i);
-      const float b = t * s.oow_b;
-      tw[i] = b / ((1.0f - t) * s.oow_a + b);
-    }
+  FillResult fill(const SpanParams& s, float* tw) const override {
+    fill_exact(s, tw, 0, s.count);
+    return {Kernel::Exact, kFloatRounding};
   }
 };
 

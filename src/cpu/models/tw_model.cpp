@@ -1,38 +1,66 @@
+// The model registry: names on the command line to model objects.
 #include "cpu/models/tw_model.h"
 
-#include <functional>
-#include <utility>
+#include <cstdlib>
 
 namespace pcphong {
+
+const char* kernel_name(Kernel k) {
+  static const char* names[kKernelCount] = {"exact",  "affine", "linear",    "quadratic", "piecewise", "cubic",
+                                            "subdiv", "newton", "minimax:2", "minimax:3", "minimax:4"};
+  return names[int(k)];
+}
+
 namespace {
 
-struct Entry {
-  const char* name;
-  std::function<std::unique_ptr<TwModel>()> make;
-};
-
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries = {
-      {"exact", make_exact_model},
-      {"affine", make_affine_model},
-  };
-  return entries;
+// "name:PARAM" -> PARAM, or `fallback` when there is no colon. Throws on a malformed number.
+double parameter(const std::string& spec, double fallback) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) return fallback;
+  const std::string text = spec.substr(colon + 1);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') throw UnknownModel("model '" + spec + "': '" + text + "' is not a number");
+  return v;
 }
 
 }  // namespace
 
-std::unique_ptr<TwModel> make_model(const std::string& name) {
-  for (const Entry& e : registry())
-    if (name == e.name) return e.make();
-  std::string known;
-  for (const Entry& e : registry()) known += (known.empty() ? "" : ", ") + std::string(e.name);
-  throw UnknownModel("unknown model '" + name + "' (known: " + known + ")");
+std::unique_ptr<TwModel> make_model(const std::string& spec) {
+  const std::string base = spec.substr(0, spec.find(':'));
+  const bool has_param = spec.find(':') != std::string::npos;
+  auto plain = [&](auto make) {
+    if (has_param) throw UnknownModel("model '" + base + "' takes no parameter");
+    return make();
+  };
+  if (base == "exact") return plain(make_exact_model);
+  if (base == "affine") return plain(make_affine_model);
+  if (base == "quadratic") return plain(make_quadratic_model);
+  if (base == "piecewise") return plain(make_piecewise_model);
+  if (base == "cubic") return plain(make_cubic_model);
+  if (base == "newton") return plain(make_newton_model);
+  if (base == "subdiv") {
+    const double n = parameter(spec, 8);
+    if (n < 2 || n > 256 || n != int(n)) throw UnknownModel("model '" + spec + "': N must be a whole number from 2 to 256");
+    return make_subdiv_model(int(n));
+  }
+  if (base == "minimax") {
+    const double d = parameter(spec, 3);
+    if (d != 2 && d != 3 && d != 4) throw UnknownModel("model '" + spec + "': D must be 2, 3 or 4");
+    return make_minimax_model(int(d));
+  }
+  if (base == "adaptive") {
+    const double tol = parameter(spec, 0.5);
+    if (!(tol > 0 && tol <= 255)) throw UnknownModel("model '" + spec + "': TOL must be in (0, 255] LSB");
+    return make_adaptive_model(tol);
+  }
+  throw UnknownModel("unknown model '" + spec +
+                     "' (known: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D, adaptive[:TOL])");
 }
 
 std::vector<std::string> model_names() {
-  std::vector<std::string> out;
-  for (const Entry& e : registry()) out.push_back(e.name);
-  return out;
+  return {"exact",  "affine",    "quadratic", "piecewise", "cubic",     "subdiv:8",
+          "subdiv:16", "newton", "minimax:2", "minimax:3", "adaptive:0.5"};
 }
 
 }  // namespace pcphong

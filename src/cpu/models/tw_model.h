@@ -17,6 +17,23 @@ struct SpanParams {
   float inv_length = 0.0f;  // 1 / (x_B - x_A); 0 for a span of no length
   int count = 0;
   float oow_a = 1.0f, oow_b = 1.0f;
+  // Colour error in 8-bit LSB per unit of t_w error on this span (cpu/sensitivity.h); only
+  // computed for models that ask for it (adaptive).
+  float sensitivity = 0.0f;
+};
+
+inline double span_h(const SpanParams& s) { return double(s.oow_a) / double(s.oow_b); }
+
+// The computation a span was actually given, for statistics and error bounds.
+enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4 };
+constexpr int kKernelCount = 11;
+const char* kernel_name(Kernel k);
+
+struct FillResult {
+  Kernel kernel = Kernel::Exact;
+  // Upper bound of |t_w(model) - t_w(exact)| over the span's pixels with t_v in [0, 1], float
+  // rounding included (error_bounds.h).
+  double tw_error_bound = 0.0;
 };
 
 class TwModel {
@@ -26,23 +43,37 @@ class TwModel {
   // True for the classic screen-space model: edges and clipping are then screen-linear too, as
   // GLSL noperspective is.
   virtual bool screen_linear() const { return false; }
-  // Writes t_w for the span's count pixels.
-  virtual void fill(const SpanParams& span, float* tw) const = 0;
+  // True when fill() reads SpanParams::sensitivity.
+  virtual bool needs_sensitivity() const { return false; }
+  // Writes t_w for the span's count pixels, always within [0, 1].
+  virtual FillResult fill(const SpanParams& span, float* tw) const = 0;
 };
 
 struct UnknownModel : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-// Parses a model name ("exact", "affine", ...). Throws UnknownModel.
+// Parses a model name: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D,
+// adaptive[:TOL]. Throws UnknownModel.
 std::unique_ptr<TwModel> make_model(const std::string& name);
+// The names `--models all` stands for.
 std::vector<std::string> model_names();
 
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
 
+// Exact t_w for pixels [begin, end) of the span (paper eq. 4), the fallback of every other model.
+void fill_exact(const SpanParams& s, float* tw, int begin, int end);
+
 // One factory per model file.
 std::unique_ptr<TwModel> make_exact_model();
 std::unique_ptr<TwModel> make_affine_model();
+std::unique_ptr<TwModel> make_quadratic_model();
+std::unique_ptr<TwModel> make_piecewise_model();
+std::unique_ptr<TwModel> make_cubic_model();
+std::unique_ptr<TwModel> make_subdiv_model(int n);
+std::unique_ptr<TwModel> make_newton_model();
+std::unique_ptr<TwModel> make_minimax_model(int degree);
+std::unique_ptr<TwModel> make_adaptive_model(double tolerance_lsb);
 
 }  // namespace pcphong

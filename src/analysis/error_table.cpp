@@ -1,0 +1,74 @@
+#include "analysis/error_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "cpu/models/minimax.h"
+#include "cpu/models/paper_polynomials.h"
+#include "cpu/models/polynomial.h"
+#include "cpu/models/polynomial_model.h"
+#include "cpu/models/tw_model.h"
+
+namespace pcphong {
+
+namespace {
+
+// The raw polynomial family behind a model name, or nullptr.
+const PolynomialFamily* family_of(const std::string& name) {
+  static const PolynomialFamily quadratic{Kernel::Quadratic, paper_quadratic, {}};
+  static const PolynomialFamily piecewise{Kernel::Piecewise, paper_piecewise_first, paper_piecewise_second};
+  static const PolynomialFamily cubic{Kernel::Cubic, paper_cubic, {}};
+  if (name == "quadratic") return &quadratic;
+  if (name == "piecewise") return &piecewise;
+  if (name == "cubic") return &cubic;
+  if (name == "minimax:2" || name == "minimax:3" || name == "minimax:4") return &minimax_family(name.back() - '0');
+  return nullptr;
+}
+
+// p_h(t) for any h > 0: the family for max(h, 1/h), reflected when h < 1.
+double raw(const PolynomialFamily& f, double t, double h) {
+  return h >= 1.0 ? evaluate(f, t, h) : 1.0 - evaluate(f, 1.0 - t, 1.0 / h);
+}
+
+}  // namespace
+
+ErrorRow measure_model(const std::string& name, double h, int pixels) {
+  const auto model = make_model(name);
+  SpanParams s;
+  s.count = pixels;
+  s.offset0 = 0.0f;
+  s.inv_length = 1.0f / float(pixels - 1);
+  s.oow_a = 1.0f;
+  s.oow_b = float(1.0 / h);
+  s.sensitivity = 1e30f;  // adaptive: as sensitive as can be, so it shows its most accurate choice
+  std::vector<float> tw(static_cast<std::size_t>(pixels));
+  const FillResult used = model->fill(s, tw.data());
+  const double hh = double(s.oow_a) / double(s.oow_b);  // h as the float span sees it
+  ErrorRow r;
+  r.model = name;
+  r.h = h;
+  r.used = kernel_name(used.kernel);
+  const PolynomialFamily* family = family_of(name);
+  for (int i = 0; i < pixels; ++i) {
+    const double t = double(i) / (pixels - 1), exact = exact_tw(t, hh);
+    r.rendered_abs = std::max(r.rendered_abs, std::abs(double(tw[std::size_t(i)]) - exact));
+    const double p = family ? raw(*family, t, hh) : double(tw[std::size_t(i)]);
+    const double e = std::abs(p - exact);
+    r.max_abs = std::max(r.max_abs, e);
+    if (t > 0) r.max_rel = std::max(r.max_rel, e / exact);
+    const double angle = std::abs(std::atan2(p, 1 - p) - std::atan2(exact, 1 - exact)) * 180.0 / M_PI;
+    r.max_angle_deg = std::max(r.max_angle_deg, angle);
+    // N.L with L = N_l: cos of the normal's angle from (1, 0, 0).
+    const double cp = (1 - p) / std::hypot(p, 1 - p), ce = (1 - exact) / std::hypot(exact, 1 - exact);
+    r.max_diffuse_lsb = std::max(r.max_diffuse_lsb, 255.0 * std::abs(cp - ce));
+  }
+  return r;
+}
+
+std::vector<PaperClaim> paper_claims() {
+  return {{"piecewise", 2, 0.01},   {"piecewise", 3, 0.04}, {"piecewise", 4, 0.08}, {"piecewise", 5, 0.13},
+          {"cubic", 2, 0.0064},     {"cubic", 3, 0.029},    {"cubic", 4, 0.063},    {"cubic", 5, 0.106}};
+}
+
+}  // namespace pcphong

@@ -1,0 +1,57 @@
+#include "cpu/models/error_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cpu/models/polynomial.h"
+
+namespace pcphong {
+
+double linear_error_bound(double h) {
+  const double r = std::sqrt(std::max(h, 1.0 / h));
+  return (r - 1.0) / (r + 1.0) + kFloatRounding;
+}
+
+int bound_interval(double h) {
+  const double g = std::max(h, 1.0 / h);
+  if (!(g <= BoundTable::kMaxH)) return -1;
+  const int k = int(std::floor(std::log10(g) * BoundTable::kPerDecade));
+  const int last = int(std::log10(BoundTable::kMaxH) * BoundTable::kPerDecade) - 1;
+  return std::clamp(k, 0, last);
+}
+
+double interval_start(int k) { return std::pow(10.0, double(k) / BoundTable::kPerDecade); }
+
+BoundTable::BoundTable(const Approximation& f) {
+  const int intervals = int(std::log10(kMaxH) * kPerDecade);
+  constexpr int kT = 2049, kH = 4;
+  bound_.assign(std::size_t(intervals), std::numeric_limits<double>::infinity());
+  for (int k = 0; k < intervals; ++k) {
+    const double h0 = interval_start(k), h1 = interval_start(k + 1);
+    double worst = 0;
+    bool usable = true;
+    for (int j = 0; j < kH && usable; ++j) {
+      const double h = h0 * std::pow(h1 / h0, double(j) / (kH - 1));
+      double previous = -1e-12;
+      for (int i = 0; i < kT; ++i) {
+        const double t = double(i) / (kT - 1);
+        const double v = f(t, h);
+        if (!(v >= previous - 1e-12) || v < -1e-9 || v > 1 + 1e-9) {
+          usable = false;
+          break;
+        }
+        previous = v;
+        worst = std::max(worst, std::abs(v - exact_tw(t, h)));
+      }
+    }
+    if (usable) bound_[std::size_t(k)] = worst * 1.02 + kFloatRounding;
+  }
+}
+
+double BoundTable::bound(double h) const {
+  const int k = bound_interval(h);
+  return k < 0 ? std::numeric_limits<double>::infinity() : bound_[std::size_t(k)];
+}
+
+}  // namespace pcphong
