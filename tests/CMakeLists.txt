@@ -4,6 +4,8 @@ add_executable(pcphong_tests
   test_raster.cpp
   test_clip.cpp
   test_interpolate.cpp
+  test_models.cpp
+  test_bounds.cpp
   test_lighting.cpp
   test_gltf.cpp
   test_builtin.cpp

@@ -24,6 +24,7 @@ struct CompareArgs {
   std::string against;  // empty: noperspective for screen-linear models, smooth otherwise
   std::string cameras = "all";
   std::string out, json, junit;
+  bool bounds = false;
   CompareThresholds t;
 };
 
@@ -54,6 +55,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   const View view = make_view(scene, camera, parse_size(a.o.size));
   RenderOptions options = a.o.render;
   options.interp = against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
+  options.record_bounds = a.bounds;
   const Image reference = mesa.render(scene, view, options);
   const Image candidate = cpu.render(scene, view, options);
   CaseReport c;
@@ -66,7 +68,8 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   c.driver = options.driver;
   c.gl_renderer = reference.metadata.at("gl_renderer");
   c.mesa_version = reference.metadata.at("mesa_version");
-  c.result = compare_images(reference, candidate, a.t);
+  c.bounds = a.bounds;
+  c.result = compare_images(reference, candidate, a.t, a.bounds ? &candidate.error_bound_lsb : nullptr);
   c.cpu_ms = std::stod(candidate.metadata.at("frame_ms"));
   c.mesa_ms = std::stod(reference.metadata.at("frame_ms"));
   if (!a.out.empty()) write_case_images((fs::path(a.out) / c.name).string(), candidate, reference, c, a.t);
@@ -133,6 +136,9 @@ void register_compare(CLI::App& app, Action& run) {
   cmd->add_option("--warnpercent", a->t.warnpercent, "% of covered pixels allowed to warn")->capture_default_str()->group("Thresholds");
   cmd->add_option("--coverpercent", a->t.coverpercent, "% of covered pixels allowed to differ in coverage")
       ->capture_default_str()->group("Thresholds");
+  cmd->add_flag("--bounds", a->bounds,
+                "Judge each pixel against the model's analytic error bound: thresholds become fail + floor(bound)")
+      ->group("Thresholds");
   cmd->add_option("--out", a->out, "Write DIR/<case>/{cpu,mesa,diff_xN,heat,coverage}.png, result.json and DIR/results.json")
       ->group("Output");
   cmd->add_option("--json", a->json, "Write the summary JSON here")->group("Output");

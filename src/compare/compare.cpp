@@ -35,7 +35,8 @@ Verdict decide(const CompareResult& r, const CompareThresholds& t) {
 
 }  // namespace
 
-CompareResult compare_images(const Image& ref, const Image& cand, const CompareThresholds& t) {
+CompareResult compare_images(const Image& ref, const Image& cand, const CompareThresholds& t,
+                             const std::vector<float>* allowance) {
   if (ref.width != cand.width || ref.height != cand.height)
     throw SizeMismatch("image sizes differ: " + std::to_string(ref.width) + "x" + std::to_string(ref.height) + " and " +
                        std::to_string(cand.width) + "x" + std::to_string(cand.height));
@@ -65,9 +66,13 @@ CompareResult compare_images(const Image& ref, const Image& cand, const CompareT
         sum += d;
         sum2 += d * d;
       }
+      // A float bound b allows ceil(b) after 8-bit rounding; the fail threshold already carries one
+      // LSB of rounding allowance, so it takes floor(b).
+      const double bound = allowance ? double((*allowance)[gl]) : 0.0;
+      r.max_allowance = std::max(r.max_allowance, bound);
       if (e == 0) ++r.identical;
-      if (e > t.warn) ++r.over_warn;
-      if (e > t.fail) ++r.over_fail;
+      if (e > t.warn + std::ceil(bound)) ++r.over_warn;
+      if (e > t.fail + std::floor(bound)) ++r.over_fail;
       if (e > t.hardfail) ++r.over_hardfail;
       if (e > r.max_error) {
         r.max_error = e;

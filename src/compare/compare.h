@@ -42,6 +42,7 @@ struct CompareResult {
   std::size_t depth_ties = 0;        // mismatches where the drawn side's depth equals the clear value within 1 ulp
   std::size_t identical = 0;         // covered_both with all channels equal
   std::size_t over_warn = 0, over_fail = 0, over_hardfail = 0;
+  double max_allowance = 0;          // largest per-pixel bound used (LSB), 0 without one
   double max_error = 0, mean_error = 0, rms_error = 0, psnr = 0;  // LSB over covered_both channels; PSNR in dB
   int worst_x = -1, worst_y = -1, worst_channel = -1;  // y in image (top-down) rows
   std::uint8_t worst_reference[4] = {0, 0, 0, 0}, worst_candidate[4] = {0, 0, 0, 0};
@@ -54,7 +55,11 @@ struct SizeMismatch : std::runtime_error {
 };
 
 // Compares candidate against reference. Throws SizeMismatch when the sizes differ.
-CompareResult compare_images(const Image& reference, const Image& candidate, const CompareThresholds& thresholds);
+// With `allowance_lsb` (one value per pixel, GL row order, as Image::error_bound_lsb), a pixel
+// with bound b fails above fail + floor(b) and warns above warn + ceil(b): a model is then judged
+// against its own analytic error bound instead of against identity.
+CompareResult compare_images(const Image& reference, const Image& candidate, const CompareThresholds& thresholds,
+                             const std::vector<float>* allowance_lsb = nullptr);
 
 // Explanatory images, 8-bit RGBA top-down, same size as the inputs.
 struct DiffImages {

@@ -48,6 +48,7 @@ nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
                        {"cpu", {r.worst_candidate[0], r.worst_candidate[1], r.worst_candidate[2], r.worst_candidate[3]}}}},
       {"thresholds", {{"fail", t.fail}, {"failpercent", t.failpercent}, {"hardfail", finite_or(t.hardfail, -1)},
                       {"warn", t.warn}, {"warnpercent", t.warnpercent}, {"coverpercent", t.coverpercent}}},
+      {"judged_against_bounds", c.bounds}, {"max_bound_allowance_lsb", r.max_allowance},
       {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}};
 }
 
@@ -65,10 +66,11 @@ std::string case_line(const CaseReport& c, const CompareThresholds& t) {
   const CompareResult& r = c.result;
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%s: %s vs %s: %zu px, %.4f%% coverage mismatch, %.3f%% identical, %.4f%% > %g LSB, max %.0f LSB at "
+                "%s: %s vs %s: %zu px, %.4f%% coverage mismatch, %.3f%% identical, %.4f%% > %g LSB%s, max %.0f LSB at "
                 "(%d, %d), PSNR %s -> %s",
                 c.name.c_str(), c.model.c_str(), c.against.c_str(), r.covered, r.percent(r.coverage_mismatches),
-                r.percent(r.identical), r.percent(r.over_fail), t.fail, r.max_error, r.worst_x, r.worst_y,
+                r.percent(r.identical), r.percent(r.over_fail), t.fail, c.bounds ? (" + bound (max " + format("%.3g", r.max_allowance) + ")").c_str() : "", r.max_error, r.worst_x,
+                r.worst_y,
                 std::isfinite(r.psnr) ? format("%.1f dB", r.psnr).c_str() : "inf",
                 r.verdict == Verdict::Pass ? "PASS" : r.verdict == Verdict::Warning ? "WARNING" : "FAILURE");
   return buf;

@@ -15,6 +15,7 @@ struct CaseReport {
   std::string scene, camera, model, against, backend, driver, gl_renderer, mesa_version;
   CompareResult result;
   double cpu_ms = 0, mesa_ms = 0;
+  bool bounds = false;  // judged against the model's per-pixel analytic bound
 };
 
 nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t);

@@ -24,17 +24,17 @@ class Adaptive final : public TwModel {
   bool needs_sensitivity() const override { return true; }
   FillResult fill(const SpanParams& s, float* tw) const override {
     const double h = span_h(s), sens = s.sensitivity;
-    const double linear = linear_error_bound(h);
+    const double overshoot = overshoot_bound(s);
+    const double linear = linear_error_bound(h) + overshoot;
     if (linear * sens <= tolerance_) {
       for (int i = 0; i < s.count; ++i) tw[i] = std::fmin(std::fmax(span_tv(s, i), 0.0f), 1.0f);
       return {Kernel::Linear, linear};
     }
     for (int degree : {2, 3}) {
       const BoundTable& table = minimax_bounds(degree);
-      if (table.bound(h) * sens <= tolerance_) return fill_polynomial(minimax_family(degree), table, s, tw);
+      if ((table.bound(h) + overshoot) * sens <= tolerance_) return fill_polynomial(minimax_family(degree), table, s, tw);
     }
-    fill_exact(s, tw, 0, s.count);
-    return {Kernel::Exact, kFloatRounding};
+    return fill_exact_fallback(s, tw);
   }
 
  private:

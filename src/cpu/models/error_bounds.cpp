@@ -5,12 +5,23 @@
 #include <limits>
 
 #include "cpu/models/polynomial.h"
+#include "cpu/models/tw_model.h"
 
 namespace pcphong {
 
+double float_rounding(double h) { return 2.4e-7 * (std::max(h, 1.0 / h) + 2.0); }
+
+double overshoot_bound(const SpanParams& s) {
+  if (s.count == 0) return 0.0;
+  const double first = span_tv(s, 0), last = span_tv(s, s.count - 1);
+  const double over = std::max({0.0, -first, last - 1.0});
+  const double h = span_h(s);
+  return over > 0.0 ? 1.01 * std::max(h, 1.0 / h) * over : 0.0;
+}
+
 double linear_error_bound(double h) {
   const double r = std::sqrt(std::max(h, 1.0 / h));
-  return (r - 1.0) / (r + 1.0) + kFloatRounding;
+  return (r - 1.0) / (r + 1.0) + float_rounding(h);
 }
 
 int bound_interval(double h) {
@@ -25,7 +36,7 @@ double interval_start(int k) { return std::pow(10.0, double(k) / BoundTable::kPe
 
 BoundTable::BoundTable(const Approximation& f) {
   const int intervals = int(std::log10(kMaxH) * kPerDecade);
-  constexpr int kT = 2049, kH = 4;
+  constexpr int kT = 2049, kH = 7;
   bound_.assign(std::size_t(intervals), std::numeric_limits<double>::infinity());
   for (int k = 0; k < intervals; ++k) {
     const double h0 = interval_start(k), h1 = interval_start(k + 1);
@@ -45,13 +56,13 @@ BoundTable::BoundTable(const Approximation& f) {
         worst = std::max(worst, std::abs(v - exact_tw(t, h)));
       }
     }
-    if (usable) bound_[std::size_t(k)] = worst * 1.02 + kFloatRounding;
+    if (usable) bound_[std::size_t(k)] = worst * 1.05;
   }
 }
 
 double BoundTable::bound(double h) const {
   const int k = bound_interval(h);
-  return k < 0 ? std::numeric_limits<double>::infinity() : bound_[std::size_t(k)];
+  return k < 0 ? std::numeric_limits<double>::infinity() : bound_[std::size_t(k)] + float_rounding(h);
 }
 
 }  // namespace pcphong

@@ -7,9 +7,18 @@
 
 namespace pcphong {
 
-// Float rounding of the per-pixel evaluation: the exact model's measured error against eq. 4 in
-// double stays below 2e-6 (tests/test_interpolate.cpp), and every bound includes it.
-constexpr double kFloatRounding = 2e-6;
+// Float rounding of the per-pixel evaluation, included in every bound. t_v = (offset + i) / length
+// is rounded to within 2 ulp (1.2e-7 for t_v <= 1), and dt_w/dt_v <= g = max(h, 1/h) carries that
+// into t_w; the few roundings of the formula itself add about 2.4e-7. Doubled for margin:
+// 2.4e-7 (g + 2). tests/test_models.cpp checks it on random spans.
+double float_rounding(double h);
+
+struct SpanParams;
+
+// Pixel centres may lie a little beyond the span's ends (coverage uses snapped vertices, the ends
+// unsnapped ones). There the exact t_w extrapolates, as GL's plane equations do, while every
+// approximation clamps to [0, 1]; the two then differ by at most g times the overshoot in t_v.
+double overshoot_bound(const SpanParams& s);
 
 // Linear interpolation of t_w between exact span ends: max_t |t_v - t_w| = (sqrt(h)-1)/(sqrt(h)+1),
 // at t_v = sqrt(h)/(sqrt(h)+1) (from d/dt (t - t_w) = 0), the same for h and 1/h.
@@ -19,16 +28,18 @@ double linear_error_bound(double h);
 using Approximation = std::function<double(double tv, double h)>;
 
 // Bounds on h in [1, kMaxH], kPerDecade intervals per decade. Each interval's entry is the
-// largest error over 4 values of h in it and 2049 values of t_v in [0, 1], plus 2 % and the float
-// rounding; the error is smooth in both, and the 2 % covers what the samples miss (checked against
-// a 16x denser sampling in tests/test_models.cpp). An interval where the approximation is not
+// largest error over 7 values of h in it (ends and midpoint included) and 2049 values of t_v in
+// [0, 1], plus 5 % and the float rounding; the error is smooth in both, and the 5 % covers what
+// the samples miss (checked against 16x denser sampling in t and random h in
+// tests/test_models.cpp; with 4 values of h and 2 % it did not hold for minimax:4, whose
+// coefficients are interpolated between table nodes). An interval where the approximation is not
 // monotone in t_v, or leaves [0, 1], is marked unusable: there the model falls back to exact.
 class BoundTable {
  public:
   static constexpr double kMaxH = 1e6;
   static constexpr int kPerDecade = 32;
   explicit BoundTable(const Approximation& f);
-  // +infinity where unusable or beyond kMaxH; h and 1/h share a bound.
+  // +infinity where unusable or beyond kMaxH; h and 1/h share a bound. Includes float_rounding(h).
   double bound(double h) const;
   bool usable(double h) const { return bound(h) < 1e30; }
 

@@ -1,6 +1,8 @@
 #include "cpu/models/error_bounds.h"
 #include "cpu/models/tw_model.h"
 
+#include <cmath>
+
 namespace pcphong {
 
 // Perspective-correct t_w, paper eq. 4:
@@ -16,6 +18,12 @@ void fill_exact(const SpanParams& s, float* tw, int begin, int end) {
   }
 }
 
+FillResult fill_exact_fallback(const SpanParams& s, float* tw) {
+  fill_exact(s, tw, 0, s.count);
+  for (int i = 0; i < s.count; ++i) tw[i] = std::fmin(std::fmax(tw[i], 0.0f), 1.0f);
+  return {Kernel::Exact, float_rounding(span_h(s)) + overshoot_bound(s)};
+}
+
 namespace {
 
 class Exact final : public TwModel {
@@ -23,7 +31,7 @@ class Exact final : public TwModel {
   std::string name() const override { return "exact"; }
   FillResult fill(const SpanParams& s, float* tw) const override {
     fill_exact(s, tw, 0, s.count);
-    return {Kernel::Exact, kFloatRounding};
+    return {Kernel::Exact, float_rounding(span_h(s))};
   }
 };
 

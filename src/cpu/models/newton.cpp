@@ -21,10 +21,7 @@ class Newton final : public TwModel {
   FillResult fill(const SpanParams& s, float* tw) const override {
     const double h = span_h(s);
     const double r_max = (std::max(h, 1.0 / h) - 1.0) * s.inv_length;
-    if (!(r_max <= 0.1) || s.count == 0) {
-      fill_exact(s, tw, 0, s.count);
-      return {Kernel::Exact, kFloatRounding};
-    }
+    if (!(r_max <= 0.1) || s.count == 0) return fill_exact_fallback(s, tw);
     float t = span_tv(s, 0);
     float r = 1.0f / ((1.0f - t) * s.oow_a + t * s.oow_b);
     tw[0] = std::clamp(t * s.oow_b * r, 0.0f, 1.0f);
@@ -34,7 +31,7 @@ class Newton final : public TwModel {
       r = r * (2.0f - d * r);
       tw[i] = std::clamp(t * s.oow_b * r, 0.0f, 1.0f);
     }
-    return {Kernel::Newton, 2.0 * r_max * r_max + kFloatRounding};
+    return {Kernel::Newton, 2.0 * r_max * r_max + float_rounding(h) + overshoot_bound(s)};
   }
 };
 

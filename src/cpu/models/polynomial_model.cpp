@@ -17,10 +17,7 @@ BoundTable make_bound_table(const PolynomialFamily& f) {
 FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, float* tw) {
   const double h = span_h(s);
   const double bound = table.bound(h);
-  if (!(bound < 1e30) || s.inv_length == 0.0f) {
-    fill_exact(s, tw, 0, s.count);
-    return {Kernel::Exact, kFloatRounding};
-  }
+  if (!(bound < 1e30) || s.inv_length == 0.0f) return fill_exact_fallback(s, tw);
   const bool reflect = h < 1.0;
   const double g = reflect ? 1.0 / h : h;
   const double t0 = double(s.offset0) * s.inv_length, dt = s.inv_length;
@@ -33,7 +30,7 @@ FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, c
     step_polynomial(reflect ? upper : lower, t0, dt, 0, split, reflect, tw);
     step_polynomial(reflect ? lower : upper, t0, dt, split, s.count, reflect, tw);
   }
-  return {f.kernel, bound};
+  return {f.kernel, bound + overshoot_bound(s)};
 }
 
 }  // namespace pcphong

@@ -18,7 +18,7 @@ class Subdiv final : public TwModel {
   explicit Subdiv(int n) : n_(n) {}
   std::string name() const override { return "subdiv:" + std::to_string(n_); }
   FillResult fill(const SpanParams& s, float* tw) const override {
-    if (s.count == 0) return {Kernel::Subdiv, kFloatRounding};
+    if (s.count == 0) return {Kernel::Subdiv, float_rounding(span_h(s))};
     for (int i = 0; i < s.count; i += n_) fill_exact(s, tw, i, i + 1);
     const int last = s.count - 1;
     fill_exact(s, tw, last, last + 1);
@@ -34,7 +34,7 @@ class Subdiv final : public TwModel {
  private:
   double bound(const SpanParams& s) const {
     const double h = span_h(s), g = std::max(h, 1.0 / h), w = n_ * double(s.inv_length);
-    return std::min(w * w * g * (g - 1.0) / 4.0 + kFloatRounding, linear_error_bound(h));
+    return std::min(w * w * g * (g - 1.0) / 4.0 + float_rounding(h), linear_error_bound(h)) + overshoot_bound(s);
   }
   int n_;
 };

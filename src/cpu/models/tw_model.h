@@ -45,7 +45,9 @@ class TwModel {
   virtual bool screen_linear() const { return false; }
   // True when fill() reads SpanParams::sensitivity.
   virtual bool needs_sensitivity() const { return false; }
-  // Writes t_w for the span's count pixels, always within [0, 1].
+  // Writes t_w for the span's count pixels. Approximations keep it within [0, 1]; exact and
+  // affine extrapolate, as GL's plane equations do, for pixel centres a snapping step beyond the
+  // span's ends.
   virtual FillResult fill(const SpanParams& span, float* tw) const = 0;
 };
 
@@ -62,8 +64,10 @@ std::vector<std::string> model_names();
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
 
-// Exact t_w for pixels [begin, end) of the span (paper eq. 4), the fallback of every other model.
+// Exact t_w for pixels [begin, end) of the span (paper eq. 4).
 void fill_exact(const SpanParams& s, float* tw, int begin, int end);
+// The approximations' fallback: exact, clamped to [0, 1], with its bound (overshoot included).
+FillResult fill_exact_fallback(const SpanParams& s, float* tw);
 
 // One factory per model file.
 std::unique_ptr<TwModel> make_exact_model();

@@ -1,0 +1,56 @@
+// The colour bounds hold: on every built-in scene, each model's float colour differs from the
+// exact model's by no more than the analytic bound the renderer recorded for that pixel
+// (cpu/sensitivity.h times the model's t_w bound). For adaptive that bound is TOL, except where
+// it took the exact division.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/renderer.h"
+#include "cpu/models/tw_model.h"
+#include "scene/builtin_scenes.h"
+
+namespace pcphong {
+namespace {
+
+TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
+  auto cpu = make_renderer("cpu");
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene scene = b.make();
+    const View view = make_view(scene, 0, {320, 240});
+    RenderOptions exact_options;
+    const Image exact = cpu->render(scene, view, exact_options);
+    for (const std::string& model : model_names()) {
+      if (model == "affine" || model == "exact") continue;  // affine's edges differ; exact is the reference
+      RenderOptions o;
+      o.model = model;
+      o.record_bounds = true;
+      const Image im = cpu->render(scene, view, o);
+      std::size_t violations = 0, covered = 0;
+      double worst_excess = 0;
+      for (std::size_t i = 0; i < im.pixel_count(); ++i) {
+        if (!im.covered[i] || !exact.covered[i] || im.depth[i] != exact.depth[i]) continue;
+        ++covered;
+        for (int c = 0; c < 3; ++c) {
+          const double a = std::clamp(im.rgba[i][c], 0.0f, 1.0f), e = std::clamp(exact.rgba[i][c], 0.0f, 1.0f);
+          const double diff = 255.0 * std::abs(a - e);
+          if (diff > im.error_bound_lsb[i] + 1e-3) {
+            ++violations;
+            worst_excess = std::max(worst_excess, diff - im.error_bound_lsb[i]);
+          }
+        }
+      }
+      EXPECT_EQ(violations, 0u) << b.name << " " << model << ": worst excess " << worst_excess << " LSB over "
+                                << covered << " pixels";
+      if (model.rfind("adaptive", 0) == 0) {
+        std::size_t over_tol = 0;
+        for (std::size_t i = 0; i < im.pixel_count(); ++i) over_tol += im.covered[i] && im.error_bound_lsb[i] > 0.5f;
+        // Where even the exact division's float bound exceeds TOL the span took exact; report how often.
+        std::printf("%s adaptive: %zu of %zu pixels with a bound above TOL (exact spans)\n", b.name.c_str(), over_tol, covered);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pcphong
