@@ -47,6 +47,19 @@ else()
   set_tests_properties(conformance.khronos PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# Every approximation against Mesa smooth stays within its own analytic bound (per pixel:
+# fail + floor(bound), cpu/sensitivity.h); adaptive's bound is its TOL wherever it did not divide.
+set(PCPHONG_APPROXIMATIONS quadratic piecewise cubic subdiv:8 subdiv:16 newton minimax:2 minimax:3 minimax:4 adaptive:0.5)
+foreach(model ${PCPHONG_APPROXIMATIONS})
+  string(REPLACE ":" "_" tag ${model})
+  add_test(NAME bounds.builtin.${tag} COMMAND pcphong compare builtin --model ${model} --bounds)
+  set_tests_properties(bounds.builtin.${tag} PROPERTIES LABELS conformance)
+  if(EXISTS "${KHRONOS}")
+    add_test(NAME bounds.khronos.${tag} COMMAND pcphong compare ${KHRONOS} --model ${model} --bounds)
+    set_tests_properties(bounds.khronos.${tag} PROPERTIES LABELS conformance)
+  endif()
+endforeach()
+
 # The harness must discriminate: affine against smooth fails (exit code 2, not a crash or an
 # error) on the perspective scenes.
 foreach(scene grazing corridor horizon)

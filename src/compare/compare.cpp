@@ -30,6 +30,7 @@ Verdict decide(const CompareResult& r, const CompareThresholds& t) {
   if (over(r.coverage_mismatches, t.coverpercent) || over(r.over_fail, t.failpercent) || r.over_hardfail > 0)
     return Verdict::Failure;
   if (over(r.over_warn, t.warnpercent)) return Verdict::Warning;
+  if (r.covered == 0) return Verdict::Warning;  // nothing was drawn, so nothing was compared
   return Verdict::Pass;
 }
 

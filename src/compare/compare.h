@@ -6,7 +6,7 @@
 //   FAILURE  if coverage_mismatches > coverpercent % of covered
 //            or #{p : err(p) > fail} > failpercent % of covered
 //            or #{p : err(p) > hardfail} > 0
-//   WARNING  else if #{p : err(p) > warn} > warnpercent % of covered
+//   WARNING  else if #{p : err(p) > warn} > warnpercent % of covered, or nothing is covered
 //   PASS     otherwise.
 // The defaults are the project's conformance bar: at most 0.01 % coverage mismatches, at most
 // 0.01 % of pixels more than 1 LSB off, at least 99.9 % identical.

@@ -136,21 +136,22 @@ Scene spheres() {
   return s;
 }
 
-// One quad, two triangles, seen at a grazing angle: the largest h per span from the fewest
-// vertices, with corner normals 80 degrees apart so the interpolation error shows.
+// One quad, two triangles: a wall seen at a grazing angle, so that every scanline crosses it from
+// the far end (left, near the vanishing point) to the near end (right) -- the largest h per span
+// from the fewest vertices -- with corner normals 80 degrees apart so the interpolation error shows.
 Scene grazing() {
   Scene s;
   s.name = "grazing";
-  s.materials = {material("plate", {0.8f, 0.8f, 0.85f}, 0.5f, 0.3f)};
-  Mesh quad{"plate", {}, {}, {}, 0};
-  quad.positions = {{-6, 0, 2}, {6, 0, 2}, {6, 0, -200}, {-6, 0, -200}};
-  quad.normals = {glm::normalize(glm::vec3(-0.8f, 1, 0.5f)), glm::normalize(glm::vec3(0.8f, 1, 0.5f)),
-                  glm::normalize(glm::vec3(0.6f, 1, -0.6f)), glm::normalize(glm::vec3(-0.6f, 1, -0.6f))};
-  quad.indices = {0, 1, 2, 0, 2, 3};
+  s.materials = {material("plate", {0.8f, 0.8f, 0.85f}, 0.5f, 0.3f, true)};
+  Mesh quad{"wall", {}, {}, {}, 0};
+  quad.positions = {{1.5f, -1, 2}, {1.5f, -1, -200}, {1.5f, 4, -200}, {1.5f, 4, 2}};
+  quad.normals = {glm::normalize(glm::vec3(-1, -0.8f, 0.5f)), glm::normalize(glm::vec3(-1, -0.6f, -0.6f)),
+                  glm::normalize(glm::vec3(-1, 0.6f, -0.6f)), glm::normalize(glm::vec3(-1, 0.8f, 0.5f))};
+  quad.indices = {0, 2, 1, 0, 3, 2};  // facing -x, towards the camera
   s.meshes = {quad};
   s.instances = {{0, glm::dmat4(1.0)}};
-  s.cameras = {look_camera({0.5, 0.6, 3}, {0, 0.2, -30}, 50.0, 0.05, 400.0)};
-  s.lights = {point_light({0, 2, -6}, {1, 1, 1}, 40.0f), sun({-0.3, -0.8, 0.6}, 0.8f)};
+  s.cameras = {look_camera({0.2, 1.4, 3}, {1.0, 1.3, -30}, 55.0, 0.05, 400.0)};
+  s.lights = {point_light({0.5, 2.5, -3}, {1, 1, 1}, 12.0f), sun({0.6, -0.5, -0.6}, 0.6f)};
   return s;
 }
 
@@ -201,7 +202,7 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"corridor", "a 120-unit tunnel of large wall panels, point lights along it", corridor},
       {"horizon", "a ground plane to the horizon, infinite far plane, sun ahead", horizon},
       {"spheres", "20 smooth spheres, metals and plastics, specular highlights", spheres},
-      {"grazing", "one quad at a grazing angle, corner normals 80 degrees apart", grazing},
+      {"grazing", "one wall quad at a grazing angle: spans with h in the hundreds", grazing},
       {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
       {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
   };
