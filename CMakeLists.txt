@@ -63,6 +63,8 @@ add_library(pcphong_core STATIC
   src/cpu/shade.cpp
   src/cpu/cpu_renderer.cpp
   src/analysis/error_table.cpp
+  src/analysis/trade.cpp
+  src/report/trade_report.cpp
   src/compare/compare.cpp
   src/compare/report.cpp
   src/io/image_io.cpp
@@ -87,6 +89,7 @@ add_executable(pcphong
   src/cli/cmd_compare.cpp
   src/cli/common.cpp
   src/cli/cmd_models.cpp
+  src/cli/cmd_trade.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
 

@@ -6,6 +6,8 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "core/renderer.h"
+#include "cpu/span_stats.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 #include "scene/scene_stats.h"
@@ -51,6 +53,16 @@ int print_info(const std::string& arg, const CommonOptions& o) {
                 c.zfar > 0 ? std::to_string(c.zfar).c_str() : "infinite");
     std::printf("eye depth    %g to %g (far/near %g), %zu vertices nearer than znear\n", s.eye_depth_min, s.eye_depth_max,
                 s.eye_depth_min > 0 ? s.eye_depth_max / s.eye_depth_min : 0.0, s.vertices_behind_near);
+    // The span ratio h = max(Z_B/Z_A, Z_A/Z_B) of every span the CPU renderer draws at this size.
+    SpanStats stats;
+    RenderOptions options;
+    options.span_stats = &stats;
+    make_renderer("cpu")->render(scene, view, options);
+    const HDistribution d = h_distribution(stats);
+    std::printf("span h       %zu spans, %zu pixels: median %.4g, p90 %.4g, p99 %.4g, max %.4g\n", d.spans, d.pixels,
+                d.median, d.p90, d.p99, d.max);
+    std::printf("h > 3        %.3f %% of spans, %.3f %% of span pixels (the paper: h rarely exceeds 3)\n",
+                100 * d.spans_over_3, 100 * d.pixels_over_3);
   }
   return kExitPass;
 }

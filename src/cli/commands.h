@@ -13,5 +13,6 @@ void register_scenes(CLI::App& app, Action& run);   // scenes list | scenes expo
 void register_render(CLI::App& app, Action& run);   // render, reference
 void register_compare(CLI::App& app, Action& run);  // compare
 void register_models(CLI::App& app, Action& run);   // error-table
+void register_trade(CLI::App& app, Action& run);    // trade
 
 }  // namespace pcphong::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   register_render(app, run);
   register_compare(app, run);
   register_models(app, run);
+  register_trade(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

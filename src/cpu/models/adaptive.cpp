@@ -27,7 +27,7 @@ class Adaptive final : public TwModel {
     const double overshoot = overshoot_bound(s);
     const double linear = linear_error_bound(h) + overshoot;
     if (linear * sens <= tolerance_) {
-      for (int i = 0; i < s.count; ++i) tw[i] = std::fmin(std::fmax(span_tv(s, i), 0.0f), 1.0f);
+      for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
       return {Kernel::Linear, linear};
     }
     for (int degree : {2, 3}) {

@@ -61,6 +61,9 @@ std::unique_ptr<TwModel> make_model(const std::string& name);
 // The names `--models all` stands for.
 std::vector<std::string> model_names();
 
+// Clamp to [0, 1] with comparisons (std::fmin/fmax keep NaN rules that stop vectorization).
+inline float clamp01(float v) { return v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v; }
+
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
 

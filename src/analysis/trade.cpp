@@ -1,0 +1,134 @@
+#include "analysis/trade.h"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <thread>
+
+#include "compare/compare.h"
+#include "cpu/models/tw_model.h"
+
+namespace pcphong {
+namespace {
+
+struct Timing {
+  double median = 0, min = 0, max = 0;
+};
+
+Timing time_renders(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat, Image& last) {
+  last = r.render(scene, view, o);  // warm-up: LLVM compilation, caches, the model's tables
+  std::vector<double> ms;
+  for (int i = 0; i < repeat; ++i) {
+    last = r.render(scene, view, o);
+    ms.push_back(std::stod(last.metadata.at("frame_ms")));
+  }
+  std::sort(ms.begin(), ms.end());
+  return {ms[ms.size() / 2], ms.front(), ms.back()};
+}
+
+std::size_t drawn(const Image& im) {
+  std::size_t n = 0;
+  for (std::uint8_t c : im.covered) n += c;
+  return n;
+}
+
+}  // namespace
+
+std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene_name, const View& view,
+                                    const TradeOptions& opt, Renderer& cpu, Renderer& mesa) {
+  std::vector<TradeRow> rows;
+  RenderOptions base;
+  base.threads = opt.threads;
+  Image smooth;
+  {
+    TradeRow r;
+    r.scene = scene_name;
+    r.model = "mesa";
+    r.edges = "-";
+    const Timing t = time_renders(mesa, scene, view, base, opt.repeat, smooth);
+    r.median_ms = t.median;
+    r.min_ms = t.min;
+    r.max_ms = t.max;
+    r.shaded_pixels = drawn(smooth);
+    rows.push_back(r);
+  }
+  SpanStats h_stats;
+  {
+    RenderOptions o = base;
+    o.span_stats = &h_stats;
+    cpu.render(scene, view, o);
+  }
+  const HDistribution h = h_distribution(h_stats);
+  rows.front().h = h;
+  double exact_ms = 0;
+  for (const std::string& model : opt.models) {
+    const bool linear = make_model(model)->screen_linear();
+    const bool approximate = model != "exact" && !linear;
+    for (int pass = 0; pass < (approximate && opt.both_edge_modes ? 2 : 1); ++pass) {
+      RenderOptions o = base;
+      o.model = model;
+      o.exact_edges = pass == 0;
+      TradeRow r;
+      r.scene = scene_name;
+      r.model = model;
+      r.edges = linear ? "-" : pass == 0 ? "exact" : "model";
+      Image im;
+      const Timing t = time_renders(cpu, scene, view, o, opt.repeat, im);
+      r.median_ms = t.median;
+      r.min_ms = t.min;
+      r.max_ms = t.max;
+      // One more, untimed render for the statistics and the per-pixel bounds.
+      SpanStats stats;
+      o.span_stats = &stats;
+      o.record_bounds = true;
+      const Image counted = cpu.render(scene, view, o);
+      r.shaded_pixels = drawn(counted);
+      std::vector<float> bounds;
+      for (std::size_t p = 0; p < counted.pixel_count(); ++p)
+        if (counted.covered[p]) bounds.push_back(counted.error_bound_lsb[p]);
+      if (!bounds.empty()) {
+        std::sort(bounds.begin(), bounds.end());
+        r.median_bound_lsb = bounds[bounds.size() / 2];
+        r.max_bound_lsb = bounds.back();
+      }
+      std::size_t spans = 0;
+      for (std::size_t k : stats.kernel_spans) spans += k;
+      for (int k = 0; k < kKernelCount; ++k)
+        r.kernel_share[std::size_t(k)] = spans ? double(stats.kernel_spans[std::size_t(k)]) / double(spans) : 0.0;
+      // Every model is judged against the correct image, Mesa smooth: for affine that is the price
+      // of ignoring perspective (against noperspective it matches, see compare).
+      const CompareResult c = compare_images(smooth, im, {});
+      r.max_lsb = c.max_error;
+      r.percent_over_1 = c.percent(c.over_fail);
+      r.psnr = c.psnr;
+      r.h = h;
+      if (model == "exact") exact_ms = r.median_ms;
+      rows.push_back(r);
+    }
+  }
+  for (TradeRow& r : rows) {
+    if (r.shaded_pixels && r.median_ms > 0) {
+      r.mpixels_per_s = double(r.shaded_pixels) / (r.median_ms * 1e3);
+      r.ns_per_pixel = r.median_ms * 1e6 / double(r.shaded_pixels);
+    }
+    r.speed_vs_exact = exact_ms > 0 && r.median_ms > 0 ? exact_ms / r.median_ms : 0.0;
+  }
+  return rows;
+}
+
+std::string machine_description() {
+  std::string cpu = "unknown CPU";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " + date;
+}
+
+}  // namespace pcphong

@@ -1,0 +1,40 @@
+// The speed-accuracy trade, measured: every model (and Mesa) on the same scene, size and view in
+// one run, timed over repeats, with its error against Mesa smooth.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/renderer.h"
+#include "cpu/span_stats.h"
+
+namespace pcphong {
+
+struct TradeRow {
+  std::string scene, model;   // model "mesa" for the reference row
+  std::string edges;          // "exact" or "model" (span ends from the model too); "-" for Mesa and affine
+  double median_ms = 0, min_ms = 0, max_ms = 0;
+  std::size_t shaded_pixels = 0;  // pixels drawn in the final image (both renderers)
+  double mpixels_per_s = 0, ns_per_pixel = 0, speed_vs_exact = 0;
+  double max_lsb = 0, percent_over_1 = 0, psnr = 0;  // against Mesa smooth, for every model
+  double median_bound_lsb = 0, max_bound_lsb = 0;   // per-pixel analytic bounds the model recorded
+  HDistribution h;            // span ratios of this scene and view (same for every model)
+  std::array<double, kKernelCount> kernel_share{};  // share of spans per computation actually used
+};
+
+struct TradeOptions {
+  std::vector<std::string> models;
+  bool both_edge_modes = true;  // also time every approximation with approximate edges
+  ViewportSize size{640, 480};
+  int repeat = 5;
+  int threads = 1;  // CPU renderer threads, and LP_NUM_THREADS for llvmpipe
+};
+
+// Rows for one scene: Mesa first, then each model. `mesa` keeps its context across calls.
+std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene_name, const View& view,
+                                    const TradeOptions& options, Renderer& cpu, Renderer& mesa);
+
+// A line about the machine, for every report: CPU model, cores, date.
+std::string machine_description();
+
+}  // namespace pcphong
