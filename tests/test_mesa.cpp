@@ -43,13 +43,22 @@ TEST(Mesa, EveryOutputNamesTheRendererAndMesaVersion) {
 }
 
 // softpipe and llvmpipe are two implementations of the same GL: they differ where their
-// rasterization rules differ (softpipe's tie rule, MESA.md) and in float rounding. Measured on
-// these three scenes at 320x240 (2026-12-13, Mesa 22.3.6): at most 0.0081 % of covered pixels
-// drawn by one side only (spheres), no pixel more than 1 LSB apart, at least 99.968 % identical.
-// The bound is that measurement with room for the host's instruction set (MESA.md: AVX2 vs
-// SSE4.1 moved 16 sphere pixels by 1 LSB): 0.05 % coverage, 0.01 % over 1 LSB, 99.9 % identical.
+// rasterization rules differ (softpipe's tie rule, MESA.md) and in float rounding. Measured on the
+// four single-sided built-in scenes at 320x240 (2026-12-13, Mesa 22.3.6, this machine):
+//   spheres   0.0081 % coverage mismatch, 0 % > 1 LSB,      max 1 LSB, 99.968 % identical
+//   corridor  0 %,                        0 % > 1 LSB,      max 1 LSB, 99.997 % identical
+//   horizon   0 %,                        0.0922 % > 1 LSB, max 2 LSB, 99.688 % identical
+//   tiny      0 %,                        0 % > 1 LSB,      max 1 LSB, 99.995 % identical
+// The bound is the worst of these with a factor of about 2 for the host's instruction set
+// (MESA.md: AVX2 vs SSE4.1 moved 16 sphere pixels by 1 LSB): 0.02 % coverage, 0.2 % over
+// 1 LSB, no pixel over 2 LSB, 99.4 % identical.
+//
+// Single-sided scenes only: with a double-sided material softpipe's gl_FrontFacing is inverted
+// relative to its own culling in these FBO renders (grazing, nearplane: 89-99 % of pixels lit
+// from the wrong side; the same scene made single-sided draws identically to llvmpipe), so
+// double-sided lighting is checked against llvmpipe alone. README, "Findings".
 TEST(Mesa, SoftpipeAndLlvmpipeAgreeWithinTheirMeasuredDifference) {
-  for (const char* name : {"spheres", "corridor", "grazing"}) {
+  for (const char* name : {"spheres", "corridor", "horizon", "tiny"}) {
     const Scene s = find_builtin_scene(name)->make();
     const Image lp = mesa(s, "egl", "llvmpipe"), sp = mesa(s, "egl", "softpipe");
     EXPECT_NE(sp.metadata.at("gl_renderer").find("softpipe"), std::string::npos);
@@ -57,9 +66,10 @@ TEST(Mesa, SoftpipeAndLlvmpipeAgreeWithinTheirMeasuredDifference) {
     std::printf("softpipe vs llvmpipe, %s: %zu covered, %.4f %% coverage mismatch, %.4f %% > 1 LSB, max %.0f LSB, "
                 "%.3f %% identical\n", name, r.covered, r.percent(r.coverage_mismatches), r.percent(r.over_fail),
                 r.max_error, r.percent(r.identical));
-    EXPECT_LE(r.percent(r.coverage_mismatches), 0.05) << name;
-    EXPECT_LE(r.percent(r.over_fail), 0.01) << name;
-    EXPECT_GE(r.percent(r.identical), 99.9) << name;
+    EXPECT_LE(r.percent(r.coverage_mismatches), 0.02) << name;
+    EXPECT_LE(r.percent(r.over_fail), 0.2) << name;
+    EXPECT_LE(r.max_error, 2.0) << name;
+    EXPECT_GE(r.percent(r.identical), 99.4) << name;
     EXPECT_GT(r.covered, 1000u);
   }
 }
