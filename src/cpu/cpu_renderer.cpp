@@ -119,7 +119,13 @@ class CpuRenderer final : public Renderer {
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
     const auto start = std::chrono::steady_clock::now();
 
-    std::vector<SetupTriangle> tris;
+    // The triangle buffer is kept across renders: re-allocating tens of megabytes per frame cost
+    // more in page faults than the rasterization of a scene of small triangles (perf, 'tiny').
+    std::vector<SetupTriangle>& tris = triangles_;
+    tris.clear();
+    std::size_t upper = 0;  // triangles before culling; clipping rarely adds more
+    for (const Instance& inst : scene.instances) upper += scene.meshes[inst.mesh].indices.size() / 3;
+    tris.reserve(upper);
     std::vector<PhongMaterial> materials;
     for (int i = 0; i < int(scene.instances.size()); ++i) {
       materials.push_back(phong_material(scene, scene.meshes[scene.instances[i].mesh].material));
@@ -150,6 +156,9 @@ class CpuRenderer final : public Renderer {
                       {"triangles_rasterized", std::to_string(tris.size())}, {"frame_ms", std::to_string(ms)}};
     return frame;
   }
+
+ private:
+  std::vector<SetupTriangle> triangles_;
 };
 
 }  // namespace
