@@ -13,12 +13,12 @@ constexpr int kLanes = 4;
 // table is one chain of dependent additions (4 cycles of latency per pixel); four interleaved
 // tables, lane j stepping pixels j, j+4, ... by 4 du, run four chains side by side. D is a
 // template parameter so that the updates unroll.
-template <int D>
+template <int D, int Lanes>
 void run(double (*d)[5], int begin, int end, bool reflect, float* out) {
   const double sign = reflect ? -1.0 : 1.0, offset = reflect ? 1.0 : 0.0;
   int i = begin;
-  for (; i + kLanes <= end; i += kLanes)
-    for (int j = 0; j < kLanes; ++j) {
+  for (; i + Lanes <= end; i += Lanes)
+    for (int j = 0; j < Lanes; ++j) {
       const double v = offset + sign * d[j][0];
       out[i + j] = float(v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v);
       for (int k = 0; k < D; ++k) d[j][k] += d[j][k + 1];
@@ -57,13 +57,21 @@ void step_polynomial(const Poly& p, double t0, double dt, int begin, int end, bo
   // 4096 pixels. First q(i) = p(u0 + i du) = sum_k q_k i^k with
   // q_k = sum_j c_j C(j, k) u0^(j-k) du^k, then Delta^k q(0) = sum_m q_m k! S(m, k), S the
   // Stirling numbers of the second kind.
+  // Short spans (most spans of small triangles) take one chain: four tables cost more to set up
+  // than they save.
   double d[kLanes][5];
-  for (int j = 0; j < kLanes; ++j) difference_table(p, u0 + j * du, kLanes * du, d[j]);
-  switch (p.degree) {
-    case 1: run<1>(d, begin, end, reflect, out); break;
-    case 2: run<2>(d, begin, end, reflect, out); break;
-    case 3: run<3>(d, begin, end, reflect, out); break;
-    default: run<4>(d, begin, end, reflect, out); break;
+  const bool wide = end - begin >= 4 * kLanes;
+  const int lanes = wide ? kLanes : 1;
+  for (int j = 0; j < lanes; ++j) difference_table(p, u0 + j * du, lanes * du, d[j]);
+  switch (p.degree * 2 + (wide ? 1 : 0)) {
+    case 2: run<1, 1>(d, begin, end, reflect, out); break;
+    case 3: run<1, kLanes>(d, begin, end, reflect, out); break;
+    case 4: run<2, 1>(d, begin, end, reflect, out); break;
+    case 5: run<2, kLanes>(d, begin, end, reflect, out); break;
+    case 6: run<3, 1>(d, begin, end, reflect, out); break;
+    case 7: run<3, kLanes>(d, begin, end, reflect, out); break;
+    case 8: run<4, 1>(d, begin, end, reflect, out); break;
+    default: run<4, kLanes>(d, begin, end, reflect, out); break;
   }
 }
 
