@@ -87,6 +87,10 @@ void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
   std::string names;
   for (const std::string& n : model_names()) names += (names.empty() ? "" : " | ") + n;
   cmd.add_option("--model", o.render.model, "t_w model: " + names)->capture_default_str()->group("CPU renderer");
+  cmd.add_flag("--approximate-edges", o.approximate_edges,
+               "Span ends on the edges from the model too (default: the exact formula)")
+      ->group("CPU renderer")
+      ->each([&o](const std::string&) { o.render.exact_edges = false; });
   cmd.add_option("--threads", o.render.threads, "Render threads, 0 = one per core")
       ->capture_default_str()->check(CLI::Range(0, 256))->group("CPU renderer");
 }

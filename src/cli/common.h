@@ -49,6 +49,7 @@ struct CommonOptions {
   std::string camera = "scene";
   RenderOptions render;
   std::string interp = "smooth";
+  bool approximate_edges = false;
 };
 void add_cpu_options(CLI::App& cmd, CommonOptions& o);
 void add_mesa_options(CLI::App& cmd, CommonOptions& o);
