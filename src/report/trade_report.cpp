@@ -131,7 +131,7 @@ std::string trade_svg(const std::vector<TradeRow>& rows) {
            std::to_string(b - t) + "\" fill=\"none\" stroke=\"#888\"/>\n";
     for (double pct : {0.001, 0.01, 0.1, 1.0, 10.0, 100.0})
       svg += "<text x=\"" + std::to_string(l - 5) + "\" y=\"" + fmt("%.1f", Y(pct) + 3) + "\" text-anchor=\"end\">" +
-             fmt(pct < 0.01 ? "%.3f" : pct < 1 ? "%.2g" : "%.0f", pct) + "%</text>\n";
+             (pct < 0.01 ? std::string("0-0.001") : fmt(pct < 1 ? "%.2g" : "%.0f", pct)) + "%</text>\n";
     svg += "<text x=\"" + std::to_string((l + r) / 2) + "\" y=\"" + std::to_string(b + 28) +
            "\" text-anchor=\"middle\">median ms per frame (log); y: pixels more than 1 LSB from Mesa smooth</text>\n";
     svg += "<text x=\"" + std::to_string(l) + "\" y=\"" + std::to_string(b + 14) + "\">" + fmt("%.3g", tmin) + "</text>\n";
@@ -150,8 +150,10 @@ std::string trade_svg(const std::vector<TradeRow>& rows) {
       const double y = Y(row.percent_over_1);
       if (front[i]) pareto.push_back({x, y});
       svg += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"3.5\" fill=\"" +
-             std::string(front[i] ? "#c22" : "#68a") + "\"/>\n<text x=\"" + fmt("%.1f", x + 5) + "\" y=\"" + fmt("%.1f", y - 4) +
-             "\" font-size=\"8\">" + label(row) + "</text>\n";
+             std::string(front[i] ? "#c22" : "#68a") + "\"><title>" + label(row) + "</title></circle>\n";
+      // Labels only where they can be read: the front, and points above the floor of the scale.
+      if (front[i] || row.percent_over_1 > 0.001)
+        svg += "<text x=\"" + fmt("%.1f", x + 5) + "\" y=\"" + fmt("%.1f", y - 4) + "\" font-size=\"8\">" + label(row) + "</text>\n";
     }
     std::sort(pareto.begin(), pareto.end());
     if (pareto.size() > 1) {
