@@ -11,12 +11,15 @@ add_executable(pcphong_tests
   test_builtin.cpp
   test_compare.cpp
   test_mesa.cpp
+  test_cli.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
 # Tests and benchmarks read third-party scenes from ../shared/scenes; they skip, saying so,
 # when it is absent.
 get_filename_component(PCPHONG_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" ABSOLUTE)
-target_compile_definitions(pcphong_tests PRIVATE PCPHONG_SHARED_SCENES="${PCPHONG_SHARED_SCENES}")
+target_compile_definitions(pcphong_tests PRIVATE PCPHONG_SHARED_SCENES="${PCPHONG_SHARED_SCENES}"
+                                                PCPHONG_BINARY="$<TARGET_FILE:pcphong>")
+add_dependencies(pcphong_tests pcphong)
 include(GoogleTest)
 gtest_discover_tests(pcphong_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/renderer.h"
 #include "cpu/models/tw_model.h"
@@ -47,6 +48,36 @@ TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
         for (std::size_t i = 0; i < im.pixel_count(); ++i) over_tol += im.covered[i] && im.error_bound_lsb[i] > 0.5f;
         // Where even the exact division's float bound exceeds TOL the span took exact; report how often.
         std::printf("%s adaptive: %zu of %zu pixels with a bound above TOL (exact spans)\n", b.name.c_str(), over_tol, covered);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pcphong
+
+namespace pcphong {
+namespace {
+
+// Rendering is deterministic: the same scene gives bit-identical images across runs and thread
+// counts (rows are dealt to threads, each pixel sees the triangles in scene order).
+TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
+  auto cpu = make_renderer("cpu");
+  for (const char* name : {"nearplane", "tiny", "corridor"}) {
+    const Scene scene = find_builtin_scene(name)->make();
+    const View view = make_view(scene, 0, {320, 240});
+    for (const char* model : {"exact", "adaptive", "cubic"}) {
+      RenderOptions o;
+      o.model = model;
+      o.threads = 1;
+      const Image first = cpu->render(scene, view, o);
+      for (int threads : {1, 2, 3, 7}) {
+        o.threads = threads;
+        const Image again = cpu->render(scene, view, o);
+        ASSERT_EQ(std::memcmp(first.rgba.data(), again.rgba.data(), first.rgba.size() * sizeof(glm::vec4)), 0)
+            << name << " " << model << " threads " << threads;
+        ASSERT_EQ(first.depth, again.depth) << name << " " << model << " threads " << threads;
+        ASSERT_EQ(first.covered, again.covered);
       }
     }
   }
