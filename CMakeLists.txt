@@ -61,6 +61,7 @@ add_library(pcphong_core STATIC
   src/cpu/sensitivity.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
+  src/cpu/draw.cpp
   src/cpu/cpu_renderer.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp

@@ -210,7 +210,7 @@ class MesaRenderer final : public Renderer {
     const int w = view.size.width, h = view.size.height;
     const Target target = make_target(w, h);
     const std::vector<MeshBuffers> buffers = upload(scene);
-    gl_.Viewport(0, 0, w, h);
+    gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
     gl_.ClearDepth(1.0);
     gl_.Enable(GL_DEPTH_TEST);

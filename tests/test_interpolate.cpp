@@ -61,7 +61,7 @@ TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
       v.oow = 1.0f / w(rng);
       v.normal = glm::vec3(attr(rng), attr(rng), attr(rng));
     }
-    const EdgeWalk walk = make_edge_walk(t);
+    const EdgeWalkT<float> walk = make_edge_walk(t);
     if (walk.degenerate) continue;
     const float yc = std::floor(0.5f * (walk.bottom.y + walk.top.y)) + 0.5f;
     SpanEnd a, b;

@@ -27,7 +27,7 @@ std::vector<int> coverage_counts(const std::vector<SetupTriangle>& tris, int w, 
   std::vector<int> count(std::size_t(w * h), 0);
   for (const SetupTriangle& t : tris)
     for (int y = 0; y < h; ++y) {
-      const PixelRange r = covered_range(t, y, w);
+      const PixelRange r = covered_range(t, y, 0, w);
       for (int x = r.x0; x < r.x1; ++x) ++count[std::size_t(y * w + x)];
     }
   return count;
@@ -97,7 +97,7 @@ TEST(Raster, CoveredRangeEqualsBruteForceHalfSpaceTest) {
     SetupTriangle t;
     if (!setup_triangle(at(u(rng), u(rng)), at(u(rng), u(rng)), at(u(rng), u(rng)), false, CullMode::None, t)) continue;
     for (int y = 0; y < 64; ++y) {
-      const PixelRange r = covered_range(t, y, 64);
+      const PixelRange r = covered_range(t, y, 0, 64);
       for (int x = 0; x < 64; ++x) ASSERT_EQ(x >= r.x0 && x < r.x1, covers(t, x, y)) << trial << " " << x << "," << y;
     }
   }
@@ -122,12 +122,12 @@ TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {
 TEST(Setup, ViewportTransformOfOriginalAndClipperVertices) {
   ClipVertex v;
   v.clip = glm::vec4(0.25f, -0.5f, 0.0f, 1.0f);
-  WindowVertex w = to_window(v, 640, 480);
+  WindowVertex w = to_window(v, ViewportRect{0, 0, 640, 480});
   EXPECT_FLOAT_EQ(w.x, 400.0f);
   EXPECT_FLOAT_EQ(w.y, 120.0f);
   EXPECT_FLOAT_EQ(w.z, 0.5f);
   v.made_by_clipper = true;
-  w = to_window(v, 640, 480);
+  w = to_window(v, ViewportRect{0, 0, 640, 480});
   EXPECT_FLOAT_EQ(w.x, 400.0f);
 }
 

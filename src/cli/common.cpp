@@ -91,6 +91,9 @@ void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
                "Span ends on the edges from the model too (default: the exact formula)")
       ->group("CPU renderer")
       ->each([&o](const std::string&) { o.render.exact_edges = false; });
+  cmd.add_option("--precision", o.precision, "float (as Mesa) | double (the exact model's reference path)")
+      ->capture_default_str()->check(CLI::IsMember({"float", "double"}))->group("CPU renderer")
+      ->each([&o](const std::string& v) { o.render.precision = v == "double" ? Precision::Double : Precision::Float; });
   cmd.add_option("--threads", o.render.threads, "Render threads, 0 = one per core")
       ->capture_default_str()->check(CLI::Range(0, 256))->group("CPU renderer");
 }

@@ -50,6 +50,7 @@ struct CommonOptions {
   RenderOptions render;
   std::string interp = "smooth";
   bool approximate_edges = false;
+  std::string precision = "float";
 };
 void add_cpu_options(CLI::App& cmd, CommonOptions& o);
 void add_mesa_options(CLI::App& cmd, CommonOptions& o);

@@ -57,38 +57,45 @@ std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view) {
   return out;
 }
 
-glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 n,
-                glm::vec3 p, bool orthographic) {
-  const glm::vec3 v = orthographic ? glm::vec3(0, 0, 1) : glm::normalize(-p);
-  glm::vec3 c = m.ambient;
+template <class T>
+glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> n,
+                        glm::vec<3, T> p, bool orthographic) {
+  using V = glm::vec<3, T>;
+  const V v = orthographic ? V(0, 0, 1) : glm::normalize(-p);
+  V c = V(m.ambient);
   for (const EyeLight& light : lights) {
-    glm::vec3 l = light.to_light;
-    float att = 1.0f;
+    V l = V(light.to_light);
+    T att = T(1);
     if (light.type != 0) {
-      const glm::vec3 d = light.position - p;
-      const float dist2 = glm::dot(d, d);
-      l = d * (1.0f / std::sqrt(dist2));
-      att = 1.0f / std::max(dist2, 1e-8f);
+      const V d = V(light.position) - p;
+      const T dist2 = glm::dot(d, d);
+      l = d * (T(1) / std::sqrt(dist2));
+      att = T(1) / std::max(dist2, T(1e-8f));
       if (light.range > 0.0f) {
-        const float r = dist2 / (light.range * light.range);  // (d / range)^2
-        const float window = std::clamp(1.0f - r * r, 0.0f, 1.0f);
+        const T r = dist2 / (T(light.range) * T(light.range));  // (d / range)^2
+        const T window = std::clamp(T(1) - r * r, T(0), T(1));
         att *= window * window;
       }
       if (light.type == 2) {
-        const float cd = glm::dot(light.spot_direction, -l);
-        const float f = std::clamp((cd - light.cos_outer) / std::max(light.cos_inner - light.cos_outer, 1e-4f),
-                                   0.0f, 1.0f);
+        const T cd = glm::dot(V(light.spot_direction), -l);
+        const T f = std::clamp((cd - T(light.cos_outer)) / std::max(T(light.cos_inner) - T(light.cos_outer), T(1e-4f)),
+                               T(0), T(1));
         att *= f * f;
       }
     }
-    const float ndl = glm::dot(n, l);
-    if (ndl > 0.0f) {
-      const glm::vec3 r = 2.0f * ndl * n - l;  // reflect(-l, n)
-      const float rdv = std::max(glm::dot(r, v), 0.0f);
-      c += (att * light.color) * (m.diffuse * ndl + m.specular * std::pow(rdv, m.shininess));
+    const T ndl = glm::dot(n, l);
+    if (ndl > T(0)) {
+      const V r = T(2) * ndl * n - l;  // reflect(-l, n)
+      const T rdv = std::max(glm::dot(r, v), T(0));
+      c += (att * V(light.color)) * (V(m.diffuse) * ndl + V(m.specular) * T(std::pow(rdv, T(m.shininess))));
     }
   }
   return c;
 }
+
+template glm::vec<3, float> phong_as(const PhongMaterial&, const std::vector<EyeLight>&, glm::vec<3, float>,
+                                     glm::vec<3, float>, bool);
+template glm::vec<3, double> phong_as(const PhongMaterial&, const std::vector<EyeLight>&, glm::vec<3, double>,
+                                      glm::vec<3, double>, bool);
 
 }  // namespace pcphong

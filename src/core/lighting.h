@@ -56,7 +56,14 @@ EyeLight default_light();
 // with R_i = reflect(-L_i, N), V = normalize(-P) (or +Z for orthographic), N unit length.
 // att_i: 1/d^2 with the KHR_lights_punctual range window for point and spot lights, times the
 // spot cone falloff; 1 for directional lights.
-glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
-                glm::vec3 position_eye, bool orthographic);
+// Evaluated in T: float as the shader does, double for the CPU's reference path (material and
+// lights stay the float values the shader receives).
+template <class T>
+glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit,
+                        glm::vec<3, T> position_eye, bool orthographic);
+inline glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
+                       glm::vec3 position_eye, bool orthographic) {
+  return phong_as<float>(m, lights, normal_unit, position_eye, orthographic);
+}
 
 }  // namespace pcphong

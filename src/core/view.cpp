@@ -69,10 +69,11 @@ Camera default_camera(const Scene& scene) {
   return c;
 }
 
-View make_view(const Scene& scene, int camera, ViewportSize size) {
+View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect viewport) {
   View v;
   v.camera = camera;
   v.size = size;
+  v.viewport = viewport.width > 0 && viewport.height > 0 ? viewport : ViewportRect{0, 0, size.width, size.height};
   if (camera == kDefaultCamera) {
     v.resolved = default_camera(scene);
   } else if (camera >= 0 && camera < static_cast<int>(scene.cameras.size())) {
@@ -88,7 +89,7 @@ View make_view(const Scene& scene, int camera, ViewportSize size) {
     if (len > 0.0) w[i] /= len;
   }
   v.view = glm::inverse(w);
-  v.projection = projection_matrix(v.resolved, double(size.width) / double(size.height));
+  v.projection = projection_matrix(v.resolved, double(v.viewport.width) / double(v.viewport.height));
   return v;
 }
 
@@ -96,14 +97,18 @@ View make_view(const Scene& scene, int camera, ViewportSize size) {
 
 namespace pcphong {
 
-DrawMatrices draw_matrices(const View& view, const Instance& instance) {
+template <class T>
+DrawMatricesT<T> draw_matrices_as(const View& view, const Instance& instance) {
   const glm::dmat4 mv = view.view * instance.world;
-  DrawMatrices d;
-  d.model_view = glm::mat4(mv);
-  d.mvp = glm::mat4(view.projection * mv);
-  d.normal_matrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(mv))));
+  DrawMatricesT<T> d;
+  d.model_view = glm::mat<4, 4, T>(mv);
+  d.mvp = glm::mat<4, 4, T>(view.projection * mv);
+  d.normal_matrix = glm::mat<3, 3, T>(glm::transpose(glm::inverse(glm::dmat3(mv))));
   d.mirrored = glm::determinant(glm::dmat3(instance.world)) < 0.0;
   return d;
 }
+
+template DrawMatricesT<float> draw_matrices_as<float>(const View&, const Instance&);
+template DrawMatricesT<double> draw_matrices_as<double>(const View&, const Instance&);
 
 }  // namespace pcphong

@@ -6,7 +6,8 @@
 namespace pcphong {
 namespace {
 
-float clip_distance(const glm::vec4& p, int plane) {
+template <class T>
+T clip_distance(const Vec4<T>& p, int plane) {
   switch (plane) {
     case 0: return p.w - p.x;
     case 1: return p.x + p.w;
@@ -17,32 +18,34 @@ float clip_distance(const glm::vec4& p, int plane) {
   }
 }
 
-// a + t (b - a) per component, every step rounded to float (no FMA): the clipper's arithmetic.
-template <class V>
-V lerp(const V& a, const V& b, float t) {
+// a + t (b - a) per component, every step rounded (no FMA): the clipper's arithmetic.
+template <class V, class T>
+V lerp(const V& a, const V& b, T t) {
   return a + t * (b - a);
 }
 
 // llvmpipe's screen-space re-derivation for noperspective attributes (MESA.md): on the first
 // axis k whose clip-space values differ, t = (m_k/m_w - a_k/a_w) / (b_k/b_w - a_k/a_w).
-float screen_t(const ClipVertex& made, const ClipVertex& from, const ClipVertex& to, float clip_t, bool& undefined) {
+template <class T>
+T screen_t(const ClipVertexT<T>& made, const ClipVertexT<T>& from, const ClipVertexT<T>& to, T clip_t, bool& undefined) {
   undefined = false;
   int k = -1;
   if (from.clip.x != to.clip.x) k = 0;
   else if (from.clip.y != to.clip.y) k = 1;
   if (k < 0) return clip_t;
-  const float a = from.clip[k] / from.clip.w, b = to.clip[k] / to.clip.w, m = made.clip[k] / made.clip.w;
-  const float t = (m - a) / (b - a);
+  const T a = from.clip[k] / from.clip.w, b = to.clip[k] / to.clip.w, m = made.clip[k] / made.clip.w;
+  const T t = (m - a) / (b - a);
   if (!std::isfinite(t)) undefined = true;
 
   return t;
 }
 
-ClipVertex intersect(const ClipVertex& from, const ClipVertex& to, float t, ClipAttributes mode) {
-  ClipVertex v;
+template <class T>
+ClipVertexT<T> intersect(const ClipVertexT<T>& from, const ClipVertexT<T>& to, T t, ClipAttributes mode) {
+  ClipVertexT<T> v;
   v.made_by_clipper = true;
   v.clip = lerp(from.clip, to.clip, t);
-  float ta = t;
+  T ta = t;
   bool undefined = false;
   if (mode == ClipAttributes::NoPerspective) ta = screen_t(v, from, to, t, undefined);
   if (undefined) {
@@ -51,9 +54,9 @@ ClipVertex intersect(const ClipVertex& from, const ClipVertex& to, float t, Clip
     // later planes make from this one; the shader then sees a NaN normal, N.L > 0 fails for every
     // light, and the pixel is ambient only. Measured on the horizon and corridor scenes: with 0
     // instead of NaN, 14-90 % of their pixels differed from llvmpipe; with NaN, none by > 1 LSB.
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    v.normal = glm::vec3(nan);
-    v.position = glm::vec3(nan);
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    v.normal = Vec3<T>(nan);
+    v.position = Vec3<T>(nan);
   } else {
     v.normal = lerp(from.normal, to.normal, ta);
     v.position = lerp(from.position, to.position, ta);
@@ -63,16 +66,17 @@ ClipVertex intersect(const ClipVertex& from, const ClipVertex& to, float t, Clip
 
 // One Sutherland-Hodgman pass, always interpolating from the endpoint closer to the plane:
 // interpolating from the far one loses whole pixel columns on long slivers (MESA.md).
-int clip_against(const ClipVertex* in, int n, int plane, ClipAttributes mode, ClipVertex* out) {
+template <class T>
+int clip_against(const ClipVertexT<T>* in, int n, int plane, ClipAttributes mode, ClipVertexT<T>* out) {
   int m = 0;
-  for (int i = 0; i < n && m + 2 <= ClipPolygon::kCapacity; ++i) {
-    const ClipVertex& prev = in[i];
-    const ClipVertex& cur = in[(i + 1) % n];
-    const float dp = clip_distance(prev.clip, plane), dc = clip_distance(cur.clip, plane);
-    if (dp >= 0.0f) out[m++] = prev;
-    if ((dp < 0.0f) == (dc < 0.0f)) continue;
-    const float denom = dc - dp;
-    if (dc < 0.0f) {  // going out
+  for (int i = 0; i < n && m + 2 <= ClipPolygonT<T>::kCapacity; ++i) {
+    const ClipVertexT<T>& prev = in[i];
+    const ClipVertexT<T>& cur = in[(i + 1) % n];
+    const T dp = clip_distance(prev.clip, plane), dc = clip_distance(cur.clip, plane);
+    if (dp >= T(0)) out[m++] = prev;
+    if ((dp < T(0)) == (dc < T(0))) continue;
+    const T denom = dc - dp;
+    if (dc < T(0)) {  // going out
       out[m++] = -dc < dp ? intersect(cur, prev, dc / denom, mode) : intersect(prev, cur, -dp / denom, mode);
     } else {          // coming in
       out[m++] = -dp < dc ? intersect(prev, cur, -dp / denom, mode) : intersect(cur, prev, dc / denom, mode);
@@ -83,15 +87,18 @@ int clip_against(const ClipVertex* in, int n, int plane, ClipAttributes mode, Cl
 
 }  // namespace
 
-unsigned outcode(const glm::vec4& clip) {
+template <class T>
+unsigned outcode(const Vec4<T>& clip) {
   unsigned code = 0;
   for (int k = 0; k < 6; ++k)
-    if (clip_distance(clip, k) < 0.0f) code |= 1u << k;
+    if (clip_distance(clip, k) < T(0)) code |= 1u << k;
   return code;
 }
 
-bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClipAttributes mode, ClipPolygon& out) {
-  for (const ClipVertex* v : {&a, &b, &c})
+template <class T>
+bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipVertexT<T>& c, ClipAttributes mode,
+                   ClipPolygonT<T>& out) {
+  for (const ClipVertexT<T>* v : {&a, &b, &c})
     for (int k = 0; k < 6; ++k)
       if (!std::isfinite(clip_distance(v->clip, k))) return false;
   const unsigned ca = outcode(a.clip), cb = outcode(b.clip), cc = outcode(c.clip);
@@ -101,7 +108,7 @@ bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
   out.v[2] = c;
   out.count = 3;
   const unsigned planes = ca | cb | cc;
-  ClipPolygon scratch;
+  ClipPolygonT<T> scratch;
   for (int k = 0; k < 6 && out.count >= 3; ++k) {
     if (!(planes & (1u << k))) continue;
     scratch.count = clip_against(out.v.data(), out.count, k, mode, scratch.v.data());
@@ -109,5 +116,12 @@ bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
   }
   return out.count >= 3;
 }
+
+template unsigned outcode(const Vec4<float>&);
+template unsigned outcode(const Vec4<double>&);
+template bool clip_triangle(const ClipVertexT<float>&, const ClipVertexT<float>&, const ClipVertexT<float>&,
+                            ClipAttributes, ClipPolygonT<float>&);
+template bool clip_triangle(const ClipVertexT<double>&, const ClipVertexT<double>&, const ClipVertexT<double>&,
+                            ClipAttributes, ClipPolygonT<double>&);
 
 }  // namespace pcphong

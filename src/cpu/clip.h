@@ -9,11 +9,13 @@ namespace pcphong {
 
 // A convex polygon after clipping. A triangle gains at most one vertex per plane (nine in all);
 // the spare room keeps a float-degenerate polygon, whose signs may alternate, in bounds.
-struct ClipPolygon {
+template <class T>
+struct ClipPolygonT {
   static constexpr int kCapacity = 16;
-  std::array<ClipVertex, kCapacity> v;
+  std::array<ClipVertexT<T>, kCapacity> v;
   int count = 0;
 };
+using ClipPolygon = ClipPolygonT<float>;
 
 // How attributes of the vertices the clipper makes are computed:
 //  Smooth: linear in clip space, t from the clip distances (perspective-correct by construction).
@@ -22,11 +24,13 @@ struct ClipPolygon {
 enum class ClipAttributes { Smooth, NoPerspective };
 
 // Outcode bit k is set when clip distance k is negative: w-x, x+w, w-y, y+w, z+w, w-z.
-unsigned outcode(const glm::vec4& clip);
+template <class T>
+unsigned outcode(const Vec4<T>& clip);
 
 // Clips triangle (a, b, c). Returns false when nothing is left (all vertices outside one plane,
 // fewer than three vertices, or a NaN/Inf clip distance, which discards the triangle).
-bool clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, ClipAttributes mode,
-                   ClipPolygon& out);
+template <class T>
+bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipVertexT<T>& c, ClipAttributes mode,
+                   ClipPolygonT<T>& out);
 
 }  // namespace pcphong

@@ -16,23 +16,34 @@ std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
 
 std::int64_t ceil_div(std::int64_t n, std::int64_t d) { return -floor_div(-n, d); }  // d > 0
 
+// The edge parameter s_w that is perspective-correct for screen parameter s (paper eq. 4 along
+// the edge), or what the model makes of it.
+template <class T>
+T edge_tw(T s, T oow_p, T oow_q, EdgeMode mode, const TwModel& model) {
+  if (mode == EdgeMode::ScreenLinear) return s;
+  if (mode == EdgeMode::Model) {
+    if constexpr (std::is_same_v<T, float>) {
+      // Along the edge the model sees a span from p (t_v = 0) to q (t_v = 1). Its colour
+      // sensitivity is unknown here, so an adaptive model takes the exact step on edges.
+      SpanParams sp{s, 1.0f, 1, oow_p, oow_q, std::numeric_limits<float>::infinity()};
+      float sw = s;
+      model.fill(sp, &sw);
+      return sw;
+    }
+  }
+  const T b = s * oow_q;
+  return b / ((T(1) - s) * oow_p + b);
+}
+
 // The point where row yc meets the edge line p -> q, with its attributes.
-SpanEnd on_edge(const WindowVertex& p, const WindowVertex& q, float yc, EdgeMode mode, const TwModel& model) {
-  const float s = (yc - p.y) / (q.y - p.y);
-  SpanEnd e;
+template <class T>
+SpanEndT<T> on_edge(const WindowVertexT<T>& p, const WindowVertexT<T>& q, T yc, EdgeMode mode, const TwModel& model) {
+  const T s = (yc - p.y) / (q.y - p.y);
+  SpanEndT<T> e;
   e.x = p.x + s * (q.x - p.x);
   e.z = p.z + s * (q.z - p.z);
   e.oow = p.oow + s * (q.oow - p.oow);
-  float sw = s;
-  if (mode == EdgeMode::Exact) {
-    const float b = s * q.oow;
-    sw = b / ((1.0f - s) * p.oow + b);  // paper eq. 4 along the edge
-  } else if (mode == EdgeMode::Model) {
-    // Along the edge the model sees a span from p (t_v = 0) to q (t_v = 1). Its colour
-    // sensitivity is unknown here, so an adaptive model takes the exact step on edges.
-    SpanParams sp{s, 1.0f, 1, p.oow, q.oow, std::numeric_limits<float>::infinity()};
-    model.fill(sp, &sw);
-  }
+  const T sw = edge_tw(s, p.oow, q.oow, mode, model);
   e.normal = p.normal + sw * (q.normal - p.normal);
   e.position = p.position + sw * (q.position - p.position);
   return e;
@@ -40,17 +51,19 @@ SpanEnd on_edge(const WindowVertex& p, const WindowVertex& q, float yc, EdgeMode
 
 }  // namespace
 
-RowRange covered_rows(const SetupTriangle& t, int height) {
-  const std::int64_t lo = std::min({t.p[0].y, t.p[1].y, t.p[2].y});
-  const std::int64_t hi = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
+template <class T>
+RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi) {
+  const std::int64_t a = std::min({t.p[0].y, t.p[1].y, t.p[2].y});
+  const std::int64_t b = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
   RowRange r;
-  r.y0 = int(std::clamp<std::int64_t>(ceil_div(lo, 256), 0, height));
-  r.y1 = int(std::clamp<std::int64_t>(floor_div(hi, 256) + 1, 0, height));
+  r.y0 = int(std::clamp<std::int64_t>(ceil_div(a, 256), lo, hi));
+  r.y1 = int(std::clamp<std::int64_t>(floor_div(b, 256) + 1, lo, hi));
   return r;
 }
 
-PixelRange covered_range(const SetupTriangle& t, int y, int width) {
-  std::int64_t lo = 0, hi = width - 1;  // inclusive pixel bounds
+template <class T>
+PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) {
+  std::int64_t lo = lo_x, hi = hi_x - 1;  // inclusive pixel bounds
   const std::int64_t Y = std::int64_t(y) * 256;
   for (const Edge& e : t.e) {
     // Covered when a*256*px + k >= 0.
@@ -63,10 +76,11 @@ PixelRange covered_range(const SetupTriangle& t, int y, int width) {
   return {int(lo), int(hi + 1)};
 }
 
-EdgeWalk make_edge_walk(const SetupTriangle& t) {
-  WindowVertex v[3] = {t.v[0], t.v[1], t.v[2]};
-  std::sort(v, v + 3, [](const WindowVertex& a, const WindowVertex& b) { return a.y < b.y; });
-  EdgeWalk w;
+template <class T>
+EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t) {
+  WindowVertexT<T> v[3] = {t.v[0], t.v[1], t.v[2]};
+  std::sort(v, v + 3, [](const WindowVertexT<T>& a, const WindowVertexT<T>& b) { return a.y < b.y; });
+  EdgeWalkT<T> w;
   w.bottom = v[0];
   w.middle = v[1];
   w.top = v[2];
@@ -74,7 +88,8 @@ EdgeWalk make_edge_walk(const SetupTriangle& t) {
   return w;
 }
 
-void span_ends(const EdgeWalk& w, float yc, EdgeMode mode, const TwModel& model, SpanEnd& a, SpanEnd& b) {
+template <class T>
+void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
   // The long edge spans every row; the short one is bottom->middle below the middle vertex,
   // middle->top above it (or whichever of the two is not horizontal).
   a = on_edge(w.bottom, w.top, yc, mode, model);
@@ -93,5 +108,14 @@ SpanParams span_params(const SpanEnd& a, const SpanEnd& b, int x0, int x1) {
   s.oow_b = b.oow;
   return s;
 }
+
+#define PCPHONG_RASTER(T)                                                                                   \
+  template RowRange covered_rows(const SetupTriangleT<T>&, int, int);                                      \
+  template PixelRange covered_range(const SetupTriangleT<T>&, int, int, int);                              \
+  template EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>&);                                          \
+  template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&);
+PCPHONG_RASTER(float)
+PCPHONG_RASTER(double)
+#undef PCPHONG_RASTER
 
 }  // namespace pcphong

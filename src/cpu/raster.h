@@ -7,25 +7,29 @@
 namespace pcphong {
 
 // Pixels [x0, x1) of row y whose centres pass all three edge tests (the same set a half-space
-// test over the bounding box gives), limited to [0, width). Empty when x0 >= x1.
+// test over the bounding box gives), limited to [lo, hi). Empty when x0 >= x1.
 struct PixelRange {
   int x0 = 0, x1 = 0;
 };
-PixelRange covered_range(const SetupTriangle& t, int y, int width);
+template <class T>
+PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo, int hi);
 
-// Rows [y0, y1) the triangle's snapped bounding box touches, limited to [0, height).
+// Rows [y0, y1) the triangle's snapped bounding box touches, limited to [lo, hi).
 struct RowRange {
   int y0 = 0, y1 = 0;
 };
-RowRange covered_rows(const SetupTriangle& t, int height);
+template <class T>
+RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi);
 
 // One end of a span: where the scanline meets an edge, with the attributes there.
-struct SpanEnd {
-  float x = 0;      // window x
-  float z = 0;      // window depth (screen-linear)
-  float oow = 1;    // 1 / Z, screen-linear
-  glm::vec3 normal{0.0f}, position{0.0f};
+template <class T>
+struct SpanEndT {
+  T x = 0;    // window x
+  T z = 0;    // window depth (screen-linear)
+  T oow = 1;  // 1 / Z, screen-linear
+  Vec3<T> normal{T(0)}, position{T(0)};
 };
+using SpanEnd = SpanEndT<float>;
 
 // How attribute values along an edge are found: perspective-correct by the exact formula (the
 // default), by the span model itself (--approximate-edges), or screen-linear (affine).
@@ -34,14 +38,19 @@ enum class EdgeMode { Exact, Model, ScreenLinear };
 // The two edges a scanline crosses, chosen once per triangle from the unsnapped vertices sorted
 // by y. Rows beyond the float triangle (possible after snapping) extrapolate along the same edge
 // lines, which keeps every attribute on the triangle's plane.
-struct EdgeWalk {
-  WindowVertex bottom, middle, top;  // sorted by window y
+template <class T>
+struct EdgeWalkT {
+  WindowVertexT<T> bottom, middle, top;  // sorted by window y
   bool degenerate = false;
 };
-EdgeWalk make_edge_walk(const SetupTriangle& t);
+template <class T>
+EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t);
+using EdgeWalk = EdgeWalkT<float>;
 
-// Span ends A (left) and B (right) at window y = row + 0.5.
-void span_ends(const EdgeWalk& walk, float yc, EdgeMode mode, const TwModel& model, SpanEnd& a, SpanEnd& b);
+// Span ends A (left) and B (right) at window y = row + 0.5. `model` is used with EdgeMode::Model
+// only (float).
+template <class T>
+void span_ends(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b);
 
 // The model's view of the pixels [x0, x1) of a span between a and b.
 SpanParams span_params(const SpanEnd& a, const SpanEnd& b, int x0, int x1);

@@ -5,29 +5,31 @@
 
 namespace pcphong {
 
-WindowVertex to_window(const ClipVertex& v, int width, int height) {
-  WindowVertex w;
-  w.oow = 1.0f / v.clip.w;
-  const float sx = 0.5f * float(width), sy = 0.5f * float(height), sz = 0.5f;
-  const float tx = 0.0f + sx, ty = 0.0f + sy, tz = 0.5f;
-  const float nx = v.clip.x * w.oow, ny = v.clip.y * w.oow, nz = v.clip.z * w.oow;
+template <class T>
+WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& vp) {
+  WindowVertexT<T> w;
+  w.oow = T(1) / v.clip.w;
+  const T sx = T(0.5) * T(vp.width), sy = T(0.5) * T(vp.height), sz = T(0.5);
+  const T tx = T(vp.x) + sx, ty = T(vp.y) + sy, tz = T(0.5);
+  const T nx = v.clip.x * w.oow, ny = v.clip.y * w.oow, nz = v.clip.z * w.oow;
   if (v.made_by_clipper) {
     w.x = nx * sx + tx;
     w.y = ny * sy + ty;
     w.z = nz * sz + tz;
   } else {
-    w.x = std::fmaf(nx, sx, tx);
-    w.y = std::fmaf(ny, sy, ty);
-    w.z = std::fmaf(nz, sz, tz);
+    w.x = std::fma(nx, sx, tx);
+    w.y = std::fma(ny, sy, ty);
+    w.z = std::fma(nz, sz, tz);
   }
   w.normal = v.normal;
   w.position = v.position;
   return w;
 }
 
-FixedPoint snap(float x, float y) {
-  // lrintf rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
-  return {std::lrintf((x - 0.5f) * 256.0f), std::lrintf((y - 0.5f) * 256.0f)};
+template <class T>
+FixedPoint snap(T x, T y) {
+  // llrint rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
+  return {std::llrint((x - T(0.5)) * T(256)), std::llrint((y - T(0.5)) * T(256))};
 }
 
 Edge make_edge(FixedPoint from, FixedPoint to) {
@@ -43,8 +45,9 @@ Edge make_edge(FixedPoint from, FixedPoint to) {
   return e;
 }
 
-bool setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, bool mirrored, CullMode cull,
-                    SetupTriangle& out) {
+template <class T>
+bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                    CullMode cull, SetupTriangleT<T>& out) {
   out.v[0] = a;
   out.v[1] = b;
   out.v[2] = c;
@@ -62,5 +65,14 @@ bool setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVe
   for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
   return true;
 }
+
+template WindowVertexT<float> to_window(const ClipVertexT<float>&, const ViewportRect&);
+template WindowVertexT<double> to_window(const ClipVertexT<double>&, const ViewportRect&);
+template FixedPoint snap(float, float);
+template FixedPoint snap(double, double);
+template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
+                             CullMode, SetupTriangleT<float>&);
+template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
+                             bool, CullMode, SetupTriangleT<double>&);
 
 }  // namespace pcphong

@@ -8,24 +8,28 @@
 namespace pcphong {
 
 // A vertex in window coordinates (GL: origin bottom left, pixel centres at +0.5), unsnapped.
-struct WindowVertex {
-  float x = 0, y = 0;  // window position: attributes and depth use these, as llvmpipe does
-  float z = 0;         // window depth, depth range [0, 1]
-  float oow = 1;       // 1 / w_clip; w_clip is the eye depth Z of METHOD.md for a GL projection
-  glm::vec3 normal{0.0f}, position{0.0f};  // eye-space varyings
+template <class T>
+struct WindowVertexT {
+  T x = 0, y = 0;  // window position: attributes and depth use these, as llvmpipe does
+  T z = 0;         // window depth, depth range [0, 1]
+  T oow = 1;       // 1 / w_clip; w_clip is the eye depth Z of METHOD.md for a GL projection
+  Vec3<T> normal{T(0)}, position{T(0)};  // eye-space varyings
 };
+using WindowVertex = WindowVertexT<float>;
 
 // The viewport transform, with llvmpipe's rounding (MESA.md): an original vertex uses
-// fmaf(x * oow, 0.5 * width, x0 + 0.5 * width); a clipper-made one ((x * oow) * sx) + tx with every
-// step rounded. oow is a real division, 1.0f / w.
-WindowVertex to_window(const ClipVertex& v, int width, int height);
+// fma(x * oow, 0.5 * width, x0 + 0.5 * width); a clipper-made one ((x * oow) * sx) + tx with every
+// step rounded. oow is a real division, 1 / w.
+template <class T>
+WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& viewport);
 
 // Fixed-point position: window position minus the half-pixel offset, times 256, rounded half to
 // even. Pixel (px, py) has its centre at (256 px, 256 py) in these units.
 struct FixedPoint {
   std::int64_t x = 0, y = 0;
 };
-FixedPoint snap(float x, float y);
+template <class T>
+FixedPoint snap(T x, T y);
 
 // An edge function E(X, Y) = a X + b Y + c over fixed-point positions, positive inside a
 // counter-clockwise triangle. `bias` is 0 when a centre exactly on the edge is covered, -1
@@ -40,19 +44,22 @@ Edge make_edge(FixedPoint from, FixedPoint to);
 
 // A triangle ready for rasterization: counter-clockwise in window space (vertices reordered if
 // needed), with its edges and facing.
-struct SetupTriangle {
-  WindowVertex v[3];
+template <class T>
+struct SetupTriangleT {
+  WindowVertexT<T> v[3];
   FixedPoint p[3];
   Edge e[3];
   bool front_facing = true;
   int instance = 0;  // which draw it came from (material and lights)
 };
+using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
 
 // Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
 // `mirrored` flips which winding is front (an instance with a negative determinant).
-bool setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, bool mirrored, CullMode cull,
-                    SetupTriangle& out);
+template <class T>
+bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                    CullMode cull, SetupTriangleT<T>& out);
 
 }  // namespace pcphong

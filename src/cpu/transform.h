@@ -1,4 +1,6 @@
-// Stage 1, transform: model space to clip space in float, as shaders/phong.vert does.
+// Stage 1, transform: model space to clip space, as shaders/phong.vert does. The stages of the CPU
+// pipeline are templates on the scalar type: float is the renderer, double its reference path
+// (--precision double), one implementation for both.
 #pragma once
 #include <glm/glm.hpp>
 
@@ -6,19 +8,29 @@
 
 namespace pcphong {
 
+template <class T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <class T>
+using Vec4 = glm::vec<4, T, glm::defaultp>;
+
 // A vertex after the vertex shader: clip position plus the two varyings of phong.vert.
-struct ClipVertex {
-  glm::vec4 clip{0.0f};
-  glm::vec3 normal{0.0f};    // eye space, not normalized (v_normal)
-  glm::vec3 position{0.0f};  // eye space (v_position)
+template <class T>
+struct ClipVertexT {
+  Vec4<T> clip{T(0)};
+  Vec3<T> normal{T(0)};    // eye space, not normalized (v_normal)
+  Vec3<T> position{T(0)};  // eye space (v_position)
   bool made_by_clipper = false;  // the viewport transform differs for these (setup.cpp)
 };
+using ClipVertex = ClipVertexT<float>;
 
-// Matrix times vector in float, columns accumulated left to right: (((c0 x + c1 y) + c2 z) + c3 w).
-glm::vec4 multiply(const glm::mat4& m, const glm::vec4& v);
-glm::vec3 multiply(const glm::mat3& m, const glm::vec3& v);
+// Matrix times vector, columns accumulated left to right: (((c0 x + c1 y) + c2 z) + c3 w).
+template <class T>
+Vec4<T> multiply(const glm::mat<4, 4, T>& m, const Vec4<T>& v);
+template <class T>
+Vec3<T> multiply(const glm::mat<3, 3, T>& m, const Vec3<T>& v);
 
-// Runs the vertex shader on one vertex.
-ClipVertex transform_vertex(const DrawMatrices& d, const glm::vec3& position, const glm::vec3& normal);
+// Runs the vertex shader on one vertex (mesh data is float; the arithmetic is T).
+template <class T>
+ClipVertexT<T> transform_vertex(const DrawMatricesT<T>& d, const glm::vec3& position, const glm::vec3& normal);
 
 }  // namespace pcphong

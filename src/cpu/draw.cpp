@@ -1,0 +1,105 @@
+#include "cpu/draw.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cpu/sensitivity.h"
+#include "cpu/shade.h"
+#include "cpu/transform.h"
+
+namespace pcphong {
+
+template <class T>
+void setup_instance(const Scene& scene, const View& view, int instance_index, ClipAttributes clip_mode,
+                    std::vector<SetupTriangleT<T>>& out) {
+  const Instance& inst = scene.instances[instance_index];
+  const Mesh& mesh = scene.meshes[inst.mesh];
+  const DrawMatricesT<T> d = draw_matrices_as<T>(view, inst);
+  const PhongMaterial m = phong_material(scene, mesh.material);
+  const CullMode cull = m.double_sided ? CullMode::None : CullMode::Back;
+  std::vector<ClipVertexT<T>> clip(mesh.positions.size());
+  std::vector<WindowVertexT<T>> window(mesh.positions.size());
+  for (std::size_t i = 0; i < clip.size(); ++i) {
+    clip[i] = transform_vertex(d, mesh.positions[i], mesh.normals[i]);
+    window[i] = to_window(clip[i], view.viewport);
+  }
+  auto finite = [](const Vec4<T>& c) { return std::isfinite(c.x + c.y + c.z + c.w); };
+  SetupTriangleT<T> t;
+  t.instance = instance_index;
+  ClipPolygonT<T> poly;
+  for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+    const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
+    const unsigned codes = outcode(clip[i0].clip) | outcode(clip[i1].clip) | outcode(clip[i2].clip);
+    if (codes == 0 && finite(clip[i0].clip) && finite(clip[i1].clip) && finite(clip[i2].clip)) {
+      if (setup_triangle(window[i0], window[i1], window[i2], d.mirrored, cull, t)) out.push_back(t);
+      continue;
+    }
+    if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
+    WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
+    for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], view.viewport);
+    for (int j = 2; j < poly.count; ++j)
+      if (setup_triangle(fan[0], fan[j - 1], fan[j], d.mirrored, cull, t)) out.push_back(t);
+  }
+}
+
+namespace {
+
+// The double path's t_w: paper eq. 4, as the exact model computes it, in double.
+void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const SpanPixels<double>& s, double* tw) {
+  for (int i = 0; i < s.count; ++i) {
+    const double t = s.tv(i), q = t * b.oow;
+    tw[i] = q / ((1.0 - t) * a.oow + q);
+  }
+}
+
+}  // namespace
+
+template <class T>
+void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
+  const bool bounds = !frame.error_bound_lsb.empty();
+  const ViewportRect& vp = job.viewport;
+  const int x_lo = std::max(0, vp.x), x_hi = std::min(frame.width, vp.x + vp.width);
+  const int y_lo = std::max(0, vp.y), y_hi = std::min(frame.height, vp.y + vp.height);
+  std::vector<T> tw(static_cast<std::size_t>(frame.width) + 1);
+  for (const SetupTriangleT<T>& t : job.tris) {
+    const RowRange rows = covered_rows(t, y_lo, y_hi);
+    if (rows.y0 >= rows.y1) continue;
+    const EdgeWalkT<T> walk = make_edge_walk(t);
+    if (walk.degenerate) continue;
+    const PhongMaterial& material = job.materials[std::size_t(t.instance)];
+    const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing};
+    for (int y = rows.y0; y < rows.y1; ++y) {
+      if (!owner.owns(y)) continue;
+      const PixelRange px = covered_range(t, y, x_lo, x_hi);
+      if (px.x0 >= px.x1) continue;
+      SpanEndT<T> a, b;
+      span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
+      if constexpr (std::is_same_v<T, float>) {
+        SpanParams span = span_params(a, b, px.x0, px.x1);
+        if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
+        const FillResult used = job.model.fill(span, tw.data());
+        const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
+        shade_span(ctx, a, b, span, tw.data(), px.x0, y, bound, frame);
+        if (job.stats) {
+          const double h = span_h(span);
+          job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
+          job.stats->pixels.push_back(span.count);
+          ++job.stats->kernel_spans[std::size_t(used.kernel)];
+          job.stats->kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
+        }
+      } else {
+        const double length = b.x - a.x;
+        const SpanPixels<double> span{(px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, px.x1 - px.x0};
+        exact_tw_double(a, b, span, tw.data());
+        shade_span<double>(ctx, a, b, span, tw.data(), px.x0, y, 0.0f, frame);
+      }
+    }
+  }
+}
+
+template void setup_instance(const Scene&, const View&, int, ClipAttributes, std::vector<SetupTriangleT<float>>&);
+template void setup_instance(const Scene&, const View&, int, ClipAttributes, std::vector<SetupTriangleT<double>>&);
+template void raster_rows(const RasterJob<float>&, RowOwner, Image&);
+template void raster_rows(const RasterJob<double>&, RowOwner, Image&);
+
+}  // namespace pcphong
