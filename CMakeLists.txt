@@ -65,6 +65,8 @@ add_library(pcphong_core STATIC
   src/cpu/cpu_renderer.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
+  src/analysis/stability.cpp
+  src/analysis/stability_cases.cpp
   src/report/trade_report.cpp
   src/compare/compare.cpp
   src/compare/report.cpp
@@ -91,6 +93,7 @@ add_executable(pcphong
   src/cli/common.cpp
   src/cli/cmd_models.cpp
   src/cli/cmd_trade.cpp
+  src/cli/cmd_stability.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
 

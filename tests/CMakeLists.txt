@@ -63,6 +63,16 @@ foreach(model ${PCPHONG_APPROXIMATIONS})
   endif()
 endforeach()
 
+# Numerical extremes (issue: stability): every case of `pcphong stability`, one test each.
+foreach(case near-1e-6 far-near-1e9 infinite-far h-1e6 corridor-horizon clip-3e4w clip-edges-0.01 eye-plane
+             viewport-offcentre viewport-small slivers subpixel huge-triangles scale-1e-4 scale-1e6 bad-normals
+             nan-positions)
+  add_test(NAME stability.${case} COMMAND pcphong stability --case ${case})
+  set_tests_properties(stability.${case} PROPERTIES LABELS stability)
+endforeach()
+add_test(NAME stability.every_case_is_listed
+         COMMAND sh -c "test $($<TARGET_FILE:pcphong> stability --list | wc -l) -eq 17")
+
 # The harness must discriminate: affine against smooth fails (exit code 2, not a crash or an
 # error) on the perspective scenes.
 foreach(scene grazing corridor horizon)

@@ -14,5 +14,6 @@ void register_render(CLI::App& app, Action& run);   // render, reference
 void register_compare(CLI::App& app, Action& run);  // compare
 void register_models(CLI::App& app, Action& run);   // error-table
 void register_trade(CLI::App& app, Action& run);    // trade
+void register_stability(CLI::App& app, Action& run);  // stability
 
 }  // namespace pcphong::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   register_compare(app, run);
   register_models(app, run);
   register_trade(app, run);
+  register_stability(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

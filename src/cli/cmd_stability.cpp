@@ -1,0 +1,91 @@
+// pcphong stability: the numerical-extremes sweep in one table.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/stability.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "io/image_io.h"
+
+namespace pcphong::cli {
+
+namespace {
+
+struct StabilityArgs {
+  std::string out;
+  std::vector<std::string> cases;
+};
+
+int run_stability(const StabilityArgs& a) {
+  std::vector<const StabilityCase*> chosen;
+  for (const StabilityCase& c : stability_cases())
+    if (a.cases.empty() || std::find(a.cases.begin(), a.cases.end(), c.name) != a.cases.end()) chosen.push_back(&c);
+  for (const std::string& n : a.cases) {
+    bool known = false;
+    for (const StabilityCase& c : stability_cases()) known = known || c.name == n;
+    if (!known) throw UsageError("--case: unknown case '" + n + "' (pcphong stability --list)");
+  }
+  const auto cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
+  std::string md = "| case | h median / max | covered | coverage mismatch | float drift (LSB) |";
+  for (const std::string& m : stability_models()) md += " " + m + " vs double / Mesa |";
+  md += " result |\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < stability_models().size(); ++i) md += "---|";
+  md += "---|\n";
+  nlohmann::json all = nlohmann::json::array();
+  bool pass = true;
+  for (const StabilityCase* c : chosen) {
+    const StabilityResult r = run_stability_case(*c, *cpu, *mesa);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %s | %.3g / %.3g | %zu | %.4f %% | %.0f |", r.name.c_str(), r.h_median, r.h_max, r.covered,
+                  r.coverage_mismatch_percent, r.float_drift_lsb);
+    md += buf;
+    nlohmann::json models = nlohmann::json::array();
+    for (const ModelOutcome& m : r.models) {
+      std::snprintf(buf, sizeof buf, " %.0f / %.0f%s |", m.max_vs_double, m.max_vs_mesa, m.finite ? "" : " NaN");
+      md += buf;
+      models.push_back({{"model", m.model}, {"max_vs_double_lsb", m.max_vs_double}, {"max_vs_mesa_lsb", m.max_vs_mesa},
+                        {"percent_over_bound", m.over_bound_percent}, {"finite", m.finite}});
+    }
+    md += std::string(" ") + (r.pass ? "pass" : "FAIL: " + r.why) + " |\n";
+    all.push_back({{"case", r.name}, {"description", c->description}, {"h_median", r.h_median}, {"h_max", r.h_max},
+                   {"covered", r.covered}, {"coverage_mismatch_percent", r.coverage_mismatch_percent},
+                   {"float_drift_lsb", r.float_drift_lsb}, {"mesa_finite", r.mesa_finite}, {"models", models},
+                   {"pass", r.pass}, {"why", r.why}});
+    pass = pass && r.pass;
+    std::fprintf(stderr, "stability: %s %s\n", r.name.c_str(), r.pass ? "pass" : ("FAIL: " + r.why).c_str());
+  }
+  std::printf("%s", md.c_str());
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    write_text_file((std::filesystem::path(a.out) / "stability.md").string(), md);
+    write_text_file((std::filesystem::path(a.out) / "stability.json").string(), all.dump(1) + "\n");
+  }
+  std::printf("%s\n", pass ? "PASS" : "FAILURE");
+  return pass ? kExitPass : kExitFailure;
+}
+
+}  // namespace
+
+void register_stability(CLI::App& app, Action& run) {
+  auto a = std::make_shared<StabilityArgs>();
+  CLI::App* cmd = app.add_subcommand("stability", "Draw the numerical-extremes sweep with every model, the double path and Mesa");
+  cmd->add_option("--out", a->out, "Write stability.md and stability.json here");
+  cmd->add_option("--case", a->cases, "Run only these cases (repeatable)");
+  auto list = std::make_shared<bool>(false);
+  cmd->add_flag("--list", *list, "List the cases and exit");
+  cmd->callback([&run, a, list] {
+    if (*list) {
+      run = [] {
+        for (const StabilityCase& c : stability_cases()) std::printf("%-20s %s\n", c.name.c_str(), c.description.c_str());
+        return kExitPass;
+      };
+    } else {
+      run = [a] { return run_stability(*a); };
+    }
+  });
+}
+
+}  // namespace pcphong::cli
