@@ -7,35 +7,28 @@ endif()
 
 option(PCPHONG_TESTS "Build the tests" ON)
 option(PCPHONG_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
-
-# Every dependency comes from a Debian package (see ./run). Nothing is downloaded.
-find_package(glm CONFIG REQUIRED)
-find_package(TinyGLTF CONFIG REQUIRED)
-find_package(nlohmann_json CONFIG REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not ship (MESA.md):
-# pkg-config describes the same library without that directory.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+option(PCPHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PCPHONG_FUZZ_ONLY "Build only the libFuzzer target (clang), from the sources that need no GL or image library" OFF)
 
 # Floating-point rules are part of the conformance contract with llvmpipe: no contraction of
 # a*b+c into an FMA unless the code asks for std::fma explicitly.
 set(PCPHONG_FP_FLAGS -ffp-contract=off -fno-fast-math)
 
-# The GLSL shaders are embedded in the binary; editing them re-runs this step.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag PHONG_FRAG)
-configure_file(reference/shader_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag)
+if(PCPHONG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
-add_library(pcphong_core STATIC
-  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+# Every dependency comes from a Debian package (scripts/bootstrap.sh). Nothing is downloaded.
+find_package(glm CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+# The scene, the CPU pipeline and the models: no GL, no image files.
+set(PCPHONG_PURE_SOURCES
   src/core/image.cpp
   src/core/lighting.cpp
   src/core/view.cpp
-  src/core/renderer_registry.cpp
   src/scene/gltf_io.cpp
   src/scene/gltf_export.cpp
   src/scene/builtin_scenes.cpp
@@ -63,6 +56,38 @@ add_library(pcphong_core STATIC
   src/cpu/shade.cpp
   src/cpu/draw.cpp
   src/cpu/cpu_renderer.cpp
+)
+
+if(PCPHONG_FUZZ_ONLY)
+  # libFuzzer target for the loader and scene building (README, "Fuzzing").
+  add_executable(pcphong_fuzz_loader fuzz/fuzz_loader.cpp ${PCPHONG_PURE_SOURCES})
+  target_compile_features(pcphong_fuzz_loader PRIVATE cxx_std_20)
+  target_include_directories(pcphong_fuzz_loader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(pcphong_fuzz_loader PRIVATE PCPHONG_VERSION="${PROJECT_VERSION}")
+  target_compile_options(pcphong_fuzz_loader PRIVATE ${PCPHONG_FP_FLAGS} -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(pcphong_fuzz_loader PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  return()
+endif()
+
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not ship (MESA.md):
+# pkg-config describes the same library without that directory.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# The GLSL shaders are embedded in the binary; editing them re-runs this step.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag PHONG_FRAG)
+configure_file(reference/shader_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag)
+
+add_library(pcphong_core STATIC
+  ${PCPHONG_PURE_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  src/core/renderer_registry.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
   src/analysis/stability.cpp
@@ -79,8 +104,7 @@ add_library(pcphong_core STATIC
 target_compile_features(pcphong_core PUBLIC cxx_std_20)
 target_compile_options(pcphong_core PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
 target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(pcphong_core PUBLIC
-  PCPHONG_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(pcphong_core PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pcphong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
   PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL)

@@ -8,6 +8,7 @@ PACKAGES=(
   libglm-dev libtinygltf-dev libopenimageio-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   googletest libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -16,6 +16,21 @@ TEST(Builtin, AtLeastTheSixPerspectiveScenes) {
     EXPECT_NE(find_builtin_scene(name), nullptr) << name;
 }
 
+TEST(Builtin, GlbExportReadsBackIdentically) {
+  const fs::path dir = fs::temp_directory_path() / "pcphong_builtin_glb";
+  fs::create_directories(dir);
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene a = b.make();
+    const std::string path = (dir / (b.name + ".glb")).string();
+    save_glb(a, path);
+    const Scene r = load_gltf(path);
+    ASSERT_EQ(a.meshes.size(), r.meshes.size()) << b.name;
+    for (std::size_t i = 0; i < a.meshes.size(); ++i) EXPECT_EQ(a.meshes[i].positions, r.meshes[i].positions) << b.name;
+    EXPECT_EQ(a.lights.size(), r.lights.size());
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Builtin, ExportReadsBackIdentically) {
   const fs::path dir = fs::temp_directory_path() / "pcphong_builtin_export";
   fs::create_directories(dir);

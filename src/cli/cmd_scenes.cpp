@@ -21,13 +21,14 @@ int list_scenes() {
   return kExitPass;
 }
 
-int export_scenes(const std::string& dir) {
+int export_scenes(const std::string& dir, const std::string& format) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw SceneError(dir + ": cannot create the directory (" + ec.message() + ")");
   for (const BuiltinScene& b : builtin_scenes()) {
-    const std::string path = (std::filesystem::path(dir) / (b.name + ".gltf")).string();
-    save_gltf(b.make(), path);
+    const std::string path = (std::filesystem::path(dir) / (b.name + "." + format)).string();
+    if (format == "glb") save_glb(b.make(), path);
+    else save_gltf(b.make(), path);
     std::printf("%s\n", path.c_str());
   }
   return kExitPass;
@@ -75,8 +76,10 @@ void register_scenes(CLI::App& app, Action& run) {
   scenes->add_subcommand("list", "List the built-in scenes")->callback([&run] { run = list_scenes; });
   CLI::App* ex = scenes->add_subcommand("export", "Write every built-in scene as glTF 2.0 into DIR");
   auto dir = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>("gltf");
   ex->add_option("DIR", *dir, "Output directory")->required();
-  ex->callback([&run, dir] { run = [dir] { return export_scenes(*dir); }; });
+  ex->add_option("--format", *format, "gltf (+ .bin) | glb")->capture_default_str()->check(CLI::IsMember({"gltf", "glb"}));
+  ex->callback([&run, dir, format] { run = [dir, format] { return export_scenes(*dir, *format); }; });
 
   CLI::App* info = app.add_subcommand("info", "Print what a scene holds and its depth range from a camera");
   auto scene = std::make_shared<std::string>();

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -83,10 +84,10 @@ json camera_json(const Camera& c) {
 
 }  // namespace
 
-void save_gltf(const Scene& scene, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path gltf_path(path);
-  const std::string bin_name = gltf_path.stem().string() + ".bin";
+namespace {
+
+// The glTF document and its binary buffer; `bin_uri` empty for a GLB's embedded buffer.
+std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, const std::string& bin_uri) {
   BinWriter bin;
   json meshes = json::array(), materials = json::array(), nodes = json::array(), roots = json::array();
   for (const Material& m : scene.materials)
@@ -113,19 +114,50 @@ void save_gltf(const Scene& scene, const std::string& path) {
   json doc = {{"asset", {{"version", "2.0"}, {"generator", "pcphong " PCPHONG_VERSION}}},
               {"scene", 0}, {"scenes", {{{"name", scene.name}, {"nodes", roots}}}}, {"nodes", nodes},
               {"meshes", meshes}, {"accessors", bin.accessors}, {"bufferViews", bin.views},
-              {"buffers", {{{"uri", bin_name}, {"byteLength", bin.bytes.size()}}}}};
+              {"buffers", {{{"byteLength", bin.bytes.size()}}}}};
+  if (!bin_uri.empty()) doc["buffers"][0]["uri"] = bin_uri;
   if (!materials.empty()) doc["materials"] = materials;
   if (!cameras.empty()) doc["cameras"] = cameras;
   if (!lights.empty()) {
     doc["extensionsUsed"] = {"KHR_lights_punctual"};
     doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
   }
-  const fs::path bin_path = gltf_path.parent_path() / bin_name;
-  std::ofstream b(bin_path, std::ios::binary);
-  b.write(reinterpret_cast<const char*>(bin.bytes.data()), std::streamsize(bin.bytes.size()));
+  return {doc, bin.bytes};
+}
+
+void put_u32(std::string& out, std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+
+}  // namespace
+
+void save_gltf(const Scene& scene, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path gltf_path(path);
+  const std::string bin_name = gltf_path.stem().string() + ".bin";
+  const auto [doc, bytes] = build_document(scene, bin_name);
+  std::ofstream b(gltf_path.parent_path() / bin_name, std::ios::binary);
+  b.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   std::ofstream j(gltf_path);
   j << doc.dump(1) << "\n";
   if (!b || !j) throw SceneError(path + ": cannot write the file");
+}
+
+void save_glb(const Scene& scene, const std::string& path) {
+  auto [doc, bytes] = build_document(scene, "");
+  std::string js = doc.dump();
+  while (js.size() % 4) js += ' ';
+  while (bytes.size() % 4) bytes.push_back(0);
+  std::string out = "glTF";
+  put_u32(out, 2);
+  put_u32(out, std::uint32_t(12 + 8 + js.size() + 8 + bytes.size()));
+  put_u32(out, std::uint32_t(js.size()));
+  put_u32(out, 0x4E4F534Au);  // JSON
+  out += js;
+  put_u32(out, std::uint32_t(bytes.size()));
+  put_u32(out, 0x004E4942u);  // BIN
+  out.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::ofstream f(path, std::ios::binary);
+  f << out;
+  if (!f) throw SceneError(path + ": cannot write the file");
 }
 
 }  // namespace pcphong

@@ -21,5 +21,7 @@ Scene load_gltf(const std::string& path);
 // Writes the scene as FILE.gltf plus FILE.bin beside it; load_gltf reads it back identically.
 // Throws SceneError when a file cannot be written.
 void save_gltf(const Scene& scene, const std::string& path);
+// The same as one self-contained .glb (JSON chunk, then the BIN chunk).
+void save_glb(const Scene& scene, const std::string& path);
 
 }  // namespace pcphong
