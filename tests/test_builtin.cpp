@@ -1,5 +1,6 @@
 // Built-in scenes: each exports as glTF that the loader reads back identically.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -17,7 +18,7 @@ TEST(Builtin, AtLeastTheSixPerspectiveScenes) {
 }
 
 TEST(Builtin, GlbExportReadsBackIdentically) {
-  const fs::path dir = fs::temp_directory_path() / "pcphong_builtin_glb";
+  const fs::path dir = fs::temp_directory_path() / ("pcphong_builtin_glb_" + std::to_string(getpid()));
   fs::create_directories(dir);
   for (const BuiltinScene& b : builtin_scenes()) {
     const Scene a = b.make();
@@ -32,7 +33,7 @@ TEST(Builtin, GlbExportReadsBackIdentically) {
 }
 
 TEST(Builtin, ExportReadsBackIdentically) {
-  const fs::path dir = fs::temp_directory_path() / "pcphong_builtin_export";
+  const fs::path dir = fs::temp_directory_path() / ("pcphong_builtin_export_" + std::to_string(getpid()));
   fs::create_directories(dir);
   for (const BuiltinScene& b : builtin_scenes()) {
     const Scene a = b.make();

@@ -2,6 +2,7 @@
 // stderr naming the file and the cause, exit code 4, and no output file; bad command lines give
 // exit code 5 and one line naming the flag.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <sys/wait.h>
 
@@ -54,7 +55,7 @@ int lines(const std::string& s) {
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pcphong_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() / ("pcphong_cli_" + std::to_string(getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // A valid one-triangle file to corrupt: positions, normals, u16 indices in one .bin.
@@ -266,7 +267,8 @@ class BadCommandLine : public ::testing::Test {
     EXPECT_NE(r.err.find(flag), std::string::npos) << "expected '" << flag << "' in: " << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "x.png"));
   }
-  fs::path dir_ = fs::temp_directory_path() / "pcphong_cli_usage";
+  fs::path dir_ = fs::temp_directory_path() /
+                 ("pcphong_cli_usage_" + std::to_string(getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 };
 
 TEST_F(BadCommandLine, UnknownFlag) { expect_usage_error("render spheres -o " + (dir_ / "x.png").string() + " --frobnicate", "--frobnicate"); }
@@ -281,7 +283,7 @@ TEST_F(BadCommandLine, CameraOutOfRange) { expect_usage_error("render spheres -o
 TEST_F(BadCommandLine, NoSubcommand) { expect_usage_error("", "subcommand"); }
 
 TEST(Cli, HelpListsTheExitCodes) {
-  const fs::path dir = fs::temp_directory_path() / "pcphong_cli_help";
+  const fs::path dir = fs::temp_directory_path() / ("pcphong_cli_help_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const CliRun r = pcphong("--help", dir);
   EXPECT_EQ(r.code, 0);

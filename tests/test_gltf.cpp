@@ -1,6 +1,7 @@
 // glTF loading: every Khronos scene, the hard cases checked against values worked out by hand
 // or read from the file, and malformed files that must give one-line errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -109,7 +110,7 @@ TEST(Khronos, CamerasAndPunctualLights) {
 struct TempDir {
   fs::path path;
   TempDir() {
-    path = fs::temp_directory_path() / ("pcphong_gltf_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+    path = fs::temp_directory_path() / ("pcphong_gltf_" + std::to_string(getpid()) +
                                         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(path);
   }
