@@ -115,9 +115,9 @@ std::vector<StabilityCase> make_cases() {
                  add_quad(s, {-1e6, -1, 1}, {1e6, -1, 1}, {1e6, -1, -1e7}, {-1e6, -1, -1e7}, {0, 1, 0});
                  return s;
                }});
-  c.push_back({"h-1e6", "a wall from 1e-4 to 100 units beside the eye: spans with h near 1e6", [] {
-                 Scene s = base("h-1e6", eye_camera(5e-5, 200.0));
-                 add_quad(s, {2e-4, -1, -1e-4}, {2e-4, -1, -100}, {2e-4, 1, -100}, {2e-4, 1, -1e-4}, {-1, 0, 0});
+  c.push_back({"h-1e6", "a wall from 1e-5 to 1e3 units beside the eye: spans with h beyond 1e6", [] {
+                 Scene s = base("h-1e6", eye_camera(5e-6, 2e3));
+                 add_quad(s, {1e-5, -100, -1e-5}, {1e-5, -100, -1e3}, {1e-5, 100, -1e3}, {1e-5, 100, -1e-5}, {-1, 0, 0});
                  return s;
                }});
   c.push_back({"corridor-horizon", "a 2-unit corridor 1e5 units long, infinite far plane", [] {
