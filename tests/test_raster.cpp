@@ -1,6 +1,8 @@
 // Coverage: snapping, edge functions, the tie rule, and the span finder against brute force.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "cpu/raster.h"
@@ -107,6 +109,16 @@ TEST(Setup, ZeroSnappedAreaIsDropped) {
   SetupTriangle t;
   // Collinear after snapping: the third vertex is 1/1024 px off the line.
   EXPECT_FALSE(setup_triangle(at(1.0f, 1.0f), at(9.0f, 1.0f), at(5.0f, 1.0f + 1.0f / 1024.0f), false, CullMode::None, t));
+}
+
+TEST(Setup, NonFiniteOrOverflowingWindowPositionsDiscardTheTriangle) {
+  // Found by the fuzzer: clip arithmetic on extreme inputs can yield such vertices, and their
+  // fixed-point products overflowed 64 bits.
+  SetupTriangle t;
+  EXPECT_FALSE(setup_triangle(at(1, 1), at(std::nanf(""), 1), at(1, 9), false, CullMode::None, t));
+  EXPECT_FALSE(setup_triangle(at(1, 1), at(9, 1), at(1, std::numeric_limits<float>::infinity()), false, CullMode::None, t));
+  EXPECT_FALSE(setup_triangle(at(1, 1), at(3e9f, 1), at(1, 9), false, CullMode::None, t));
+  EXPECT_TRUE(setup_triangle(at(1, 1), at(4e6f, 1), at(1, 9), false, CullMode::None, t));
 }
 
 TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {

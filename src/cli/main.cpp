@@ -7,8 +7,6 @@
 #include "cli/common.h"
 #include "compare/compare.h"
 #include "core/renderer.h"
-#include "io/image_io.h"
-#include "scene/gltf_io.h"
 
 namespace {
 
@@ -43,28 +41,21 @@ int main(int argc, char** argv) {
     std::cerr << "pcphong: " << e.what() << " (see pcphong --help)\n";
     return kExitUsage;
   }
+  // SceneError, ImageFileError and RenderError (file, scene or GL) are all exit code 4, as is
+  // anything unexpected: the message is one line either way.
+  auto fail = [](const std::string& message, int code) {
+    std::cerr << "pcphong: " << message << "\n";
+    return code;
+  };
   try {
     return run();
   } catch (const UsageError& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitUsage;
+    return fail(e.what(), kExitUsage);
   } catch (const pcphong::SizeMismatch& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitSizeMismatch;
-  } catch (const pcphong::SceneError& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitFileError;
-  } catch (const pcphong::ImageFileError& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitFileError;
-  } catch (const pcphong::RenderError& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitFileError;
+    return fail(e.what(), kExitSizeMismatch);
   } catch (const std::bad_alloc&) {
-    std::cerr << "pcphong: out of memory\n";
-    return kExitFileError;
+    return fail("out of memory", kExitFileError);
   } catch (const std::exception& e) {
-    std::cerr << "pcphong: " << e.what() << "\n";
-    return kExitFileError;
+    return fail(e.what(), kExitFileError);
   }
 }

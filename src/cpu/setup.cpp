@@ -51,6 +51,13 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   out.v[0] = a;
   out.v[1] = b;
   out.v[2] = c;
+  // After clipping every window position lies within the viewport (at most 16384 px) up to
+  // rounding; one that is not finite or beyond 2^22 px can only come from clip arithmetic that
+  // overflowed, and it would overflow the 64-bit edge functions below (found by the fuzzer).
+  // Such a triangle is discarded, as llvmpipe discards one with a NaN or Inf clip distance.
+  constexpr T kLimit = T(1 << 22);
+  for (const WindowVertexT<T>* v : {&a, &b, &c})
+    if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
   for (int i = 0; i < 3; ++i) out.p[i] = snap(out.v[i].x, out.v[i].y);
   const std::int64_t area = (out.p[1].x - out.p[0].x) * (out.p[2].y - out.p[0].y) -
                             (out.p[2].x - out.p[0].x) * (out.p[1].y - out.p[0].y);
