@@ -112,8 +112,8 @@ DiffImages diff_images(const Image& ref, const Image& cand, const CompareResult&
   d.coverage.assign(n * 4, 0);
   for (std::size_t p = 0; p < n; ++p) {
     const std::size_t i = p * 4;
-    const bool ca = a[i + 3] > 0 || ref.covered[ref.index(int(p % r.width), r.height - 1 - int(p / r.width))];
-    const bool cb = b[i + 3] > 0 || cand.covered[cand.index(int(p % r.width), r.height - 1 - int(p / r.width))];
+    const std::size_t gl = ref.index(int(p % std::size_t(r.width)), r.height - 1 - int(p / std::size_t(r.width)));
+    const bool ca = ref.covered[gl], cb = cand.covered[gl];
     d.difference[i + 3] = d.heat[i + 3] = d.coverage[i + 3] = 255;
     if (ca && cb) {
       int channel = 0;
