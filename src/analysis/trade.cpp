@@ -51,6 +51,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
     r.min_ms = t.min;
     r.max_ms = t.max;
     r.shaded_pixels = drawn(smooth);
+    r.renderer = smooth.metadata.at("gl_renderer") + ", Mesa " + smooth.metadata.at("mesa_version");
     rows.push_back(r);
   }
   SpanStats h_stats;

@@ -13,6 +13,7 @@ namespace pcphong {
 struct TradeRow {
   std::string scene, model;   // model "mesa" for the reference row
   std::string edges;          // "exact" or "model" (span ends from the model too); "-" for Mesa and affine
+  std::string renderer;       // GL_RENDERER and Mesa version on the Mesa row; empty otherwise
   double median_ms = 0, min_ms = 0, max_ms = 0;
   std::size_t shaded_pixels = 0;  // pixels drawn in the final image (both renderers)
   double mpixels_per_s = 0, ns_per_pixel = 0, speed_vs_exact = 0;

@@ -62,8 +62,8 @@ int run_trade(const TradeArgs& a) {
     const std::vector<TradeRow> r = measure_trade(scene, src.name, view, opt, *cpu, *mesa);
     rows.insert(rows.end(), r.begin(), r.end());
   }
-  std::string gl;
-  const std::string header = "Measured on " + machine_description() + "; " + std::to_string(opt.size.width) + "x" +
+  const std::string mesa_name = rows.empty() ? "" : rows.front().renderer + "; ";
+  const std::string header = "Measured on " + machine_description() + "; " + mesa_name + std::to_string(opt.size.width) + "x" +
                              std::to_string(opt.size.height) + ", " + std::to_string(opt.repeat) + " timed repeats after one warm-up, " +
                              std::to_string(opt.threads) + " thread(s) for the CPU renderer and for llvmpipe (LP_NUM_THREADS). " +
                              "Times are frame times (Mesa: draw + glFinish; CPU: transform to framebuffer), comparable within this run only.";
