@@ -280,7 +280,19 @@ TEST_F(BadCommandLine, UnknownBackend) { expect_usage_error("reference spheres -
 TEST_F(BadCommandLine, UnknownDriver) { expect_usage_error("reference spheres -o " + (dir_ / "x.png").string() + " --driver swrast", "--driver"); }
 TEST_F(BadCommandLine, UnknownScene) { expect_usage_error("render nosuchscene -o " + (dir_ / "x.png").string(), "nosuchscene"); }
 TEST_F(BadCommandLine, CameraOutOfRange) { expect_usage_error("render spheres -o " + (dir_ / "x.png").string() + " --camera 9", "--camera"); }
+TEST_F(BadCommandLine, ViewportOutsideTheFramebuffer) {
+  expect_usage_error("render spheres -o " + (dir_ / "x.png").string() + " --size 64x48 --viewport 10,10,60,20", "--viewport");
+}
 TEST_F(BadCommandLine, NoSubcommand) { expect_usage_error("", "subcommand"); }
+
+TEST(Cli, OffCentreViewportComparesWithMesa) {
+  const fs::path dir = fs::temp_directory_path() / ("pcphong_cli_viewport_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const CliRun r = pcphong("compare nearplane --cameras scene --size 160x120 --viewport 20,10,100,80", dir);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos);
+  fs::remove_all(dir);
+}
 
 TEST(Cli, HelpListsTheExitCodes) {
   const fs::path dir = fs::temp_directory_path() / ("pcphong_cli_help_" + std::to_string(getpid()));

@@ -52,7 +52,8 @@ void write_case_images(const std::string& dir, const Image& cpu, const Image& me
 
 CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
                         const CompareArgs& a, Renderer& cpu, Renderer& mesa, const std::string& against) {
-  const View view = make_view(scene, camera, parse_size(a.o.size));
+  const ViewportSize size = parse_size(a.o.size);
+  const View view = make_view(scene, camera, size, parse_viewport(a.o.viewport, size));
   RenderOptions options = a.o.render;
   options.interp = against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
   options.record_bounds = a.bounds;
@@ -78,7 +79,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
 
 int run_compare(const CompareArgs& a) {
   check_model(a.o.render.model);
-  parse_size(a.o.size);
+  parse_viewport(a.o.viewport, parse_size(a.o.size));
   const std::string against =
       !a.against.empty() ? a.against : make_model(a.o.render.model)->screen_linear() ? "noperspective" : "smooth";
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);

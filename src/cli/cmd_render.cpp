@@ -25,7 +25,8 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   if (sources.size() != 1) throw UsageError("SCENE: render takes one scene, '" + a.scene + "' names " + std::to_string(sources.size()));
   const Scene scene = load_scene(sources[0]);
   print_warnings(scene);
-  const View view = make_view(scene, parse_camera(a.o.camera, scene), parse_size(a.o.size));
+  const ViewportSize size = parse_size(a.o.size);
+  const View view = make_view(scene, parse_camera(a.o.camera, scene), size, parse_viewport(a.o.viewport, size));
   RenderOptions options = a.o.render;
   options.interp = parse_interp(a.o.interp);
   Image image = make_renderer(renderer)->render(scene, view, options);

@@ -38,7 +38,8 @@ int print_info(const std::string& arg, const CommonOptions& o) {
   for (const SceneSource& src : resolve_scenes({arg})) {
     const Scene scene = load_scene(src);
     print_warnings(scene);
-    const View view = make_view(scene, parse_camera(o.camera, scene), parse_size(o.size));
+    const ViewportSize size = parse_size(o.size);
+    const View view = make_view(scene, parse_camera(o.camera, scene), size, parse_viewport(o.viewport, size));
     const SceneInfo s = scene_info(scene, view);
     std::printf("scene        %s%s%s\n", src.name.c_str(), src.path.empty() ? " (built-in)" : "  ", src.path.c_str());
     std::printf("triangles    %zu drawn (%zu vertices)\n", s.triangles_drawn, s.vertices);

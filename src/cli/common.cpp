@@ -1,6 +1,7 @@
 #include "cli/common.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -64,6 +65,17 @@ ViewportSize parse_size(const std::string& text) {
   }
 }
 
+ViewportRect parse_viewport(const std::string& text, ViewportSize fb) {
+  if (text.empty()) return {};
+  int v[4];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4 || v[2] < 1 || v[3] < 1 ||
+      v[0] < 0 || v[1] < 0 || v[0] + v[2] > fb.width || v[1] + v[3] > fb.height)
+    throw UsageError("--viewport: '" + text + "' is not X,Y,W,H inside the " + std::to_string(fb.width) + "x" +
+                     std::to_string(fb.height) + " framebuffer");
+  return {v[0], v[1], v[2], v[3]};
+}
+
 int parse_camera(const std::string& text, const Scene& scene) {
   if (text == "scene") return scene.cameras.empty() ? kDefaultCamera : 0;
   if (text == "default") return kDefaultCamera;
@@ -79,6 +91,7 @@ int parse_camera(const std::string& text, const Scene& scene) {
 
 void add_view_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--size", o.size, "Viewport WIDTHxHEIGHT, each 1..16384")->capture_default_str()->group("View");
+  cmd.add_option("--viewport", o.viewport, "glViewport X,Y,W,H inside the framebuffer (default: all of it)")->group("View");
   cmd.add_option("--camera", o.camera, "scene (its first camera, else default) | default (frame the bounds) | N")
       ->capture_default_str()->group("View");
 }

@@ -38,6 +38,8 @@ std::vector<SceneSource> resolve_scenes(const std::vector<std::string>& args);
 Scene load_scene(const SceneSource& source);
 
 ViewportSize parse_size(const std::string& text);  // "WxH"; throws UsageError naming --size
+// "X,Y,W,H" inside the framebuffer, or empty for the whole of it; throws UsageError naming --viewport.
+ViewportRect parse_viewport(const std::string& text, ViewportSize framebuffer);
 
 // --camera: "scene" (the scene's first camera, or the default one if it has none), "default"
 // (frame the bounding box), or an index.
@@ -46,6 +48,7 @@ int parse_camera(const std::string& text, const Scene& scene);
 // Options shared by render, reference, compare and trade.
 struct CommonOptions {
   std::string size = "640x480";
+  std::string viewport;  // empty: the whole framebuffer
   std::string camera = "scene";
   RenderOptions render;
   std::string interp = "smooth";
