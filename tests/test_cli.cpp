@@ -285,7 +285,9 @@ TEST_F(BadCommandLine, ViewportOutsideTheFramebuffer) {
 }
 TEST_F(BadCommandLine, NoSubcommand) { expect_usage_error("", "subcommand"); }
 
-TEST(Cli, OffCentreViewportComparesWithMesa) {
+// In the Mesa suite: it creates a GL context (in the child), so the sanitizer run checks it without
+// leak detection, as the other Mesa tests (./test).
+TEST(Mesa, CompareWithAnOffCentreViewportPasses) {
   const fs::path dir = fs::temp_directory_path() / ("pcphong_cli_viewport_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const CliRun r = pcphong("compare nearplane --cameras scene --size 160x120 --viewport 20,10,100,80", dir);
