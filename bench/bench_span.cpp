@@ -12,9 +12,9 @@
 namespace pcphong {
 namespace {
 
+// Every model `--models all` names.
 const std::vector<std::string>& bench_models() {
-  static const std::vector<std::string> m = {"exact", "affine", "quadratic", "piecewise", "cubic", "subdiv:8",
-                                             "subdiv:16", "newton", "minimax:2", "minimax:3", "adaptive:0.5"};
+  static const std::vector<std::string> m = model_names();
   return m;
 }
 

@@ -5,7 +5,6 @@
 #include <set>
 
 #include "cpu/models/minimax.h"
-#include "cpu/models/paper_polynomials.h"
 #include "cpu/models/polynomial.h"
 #include "cpu/models/polynomial_model.h"
 #include "cpu/models/tw_model.h"
@@ -16,12 +15,9 @@ namespace {
 
 // The raw polynomial family behind a model name, or nullptr.
 const PolynomialFamily* family_of(const std::string& name) {
-  static const PolynomialFamily quadratic{Kernel::Quadratic, paper_quadratic, {}};
-  static const PolynomialFamily piecewise{Kernel::Piecewise, paper_piecewise_first, paper_piecewise_second};
-  static const PolynomialFamily cubic{Kernel::Cubic, paper_cubic, {}};
-  if (name == "quadratic") return &quadratic;
-  if (name == "piecewise") return &piecewise;
-  if (name == "cubic") return &cubic;
+  if (name == "quadratic") return &quadratic_family();
+  if (name == "piecewise") return &piecewise_family();
+  if (name == "cubic") return &cubic_family();
   if (name == "minimax:2" || name == "minimax:3" || name == "minimax:4") return &minimax_family(name.back() - '0');
   return nullptr;
 }

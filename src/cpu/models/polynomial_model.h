@@ -18,6 +18,11 @@ struct PolynomialFamily {
 // p_h(t) for h >= 1.
 double evaluate(const PolynomialFamily& f, double tv, double h);
 
+// The paper's three families (quadratic.cpp, piecewise.cpp, cubic.cpp); minimax.h has the others.
+const PolynomialFamily& quadratic_family();
+const PolynomialFamily& piecewise_family();
+const PolynomialFamily& cubic_family();
+
 // The family's bound table (built on first use by the caller and kept).
 BoundTable make_bound_table(const PolynomialFamily& f);
 
