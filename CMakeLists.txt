@@ -28,6 +28,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 set(PCPHONG_PURE_SOURCES
   src/core/image.cpp
   src/core/lighting.cpp
+  src/core/shader_math.cpp
   src/core/view.cpp
   src/scene/gltf_io.cpp
   src/scene/gltf_export.cpp
@@ -51,6 +52,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/models/subdiv.cpp
   src/cpu/models/newton.cpp
   src/cpu/models/adaptive.cpp
+  src/cpu/models/plane.cpp
   src/cpu/sensitivity.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp

@@ -72,12 +72,14 @@ void BM_Span(benchmark::State& state) {
   b.normal = glm::normalize(glm::vec3(0.6f, 0.5f, 0.6f));
   a.position = glm::vec3(-1, 0, -2);
   b.position = glm::vec3(1, 0, -2.0f * float(h));
+  SetupTriangle tri;  // its depth plane: 0.2 at the left end, 0.9 at the right, as a and b
+  tri.z = {0.2f, 0.7f / float(length), 0.0f};
   Image frame(length, 1);
   std::vector<float> tw(static_cast<std::size_t>(length));
   for (auto _ : state) {
     std::fill(frame.depth.begin(), frame.depth.end(), 1.0f);
     model->fill(s, tw.data());
-    shade_span(ctx, a, b, s, tw.data(), 0, 0, 0.0f, frame);
+    shade_span(ctx, tri, a, b, s, tw.data(), 0, 0, 0.0f, frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }
   state.SetItemsProcessed(state.iterations() * length);

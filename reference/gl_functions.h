@@ -35,7 +35,8 @@ namespace pcphong {
   X(PFNGLCLEARPROC, Clear) X(PFNGLENABLEPROC, Enable) X(PFNGLDISABLEPROC, Disable)                  \
   X(PFNGLDEPTHFUNCPROC, DepthFunc) X(PFNGLCULLFACEPROC, CullFace) X(PFNGLFRONTFACEPROC, FrontFace)  \
   X(PFNGLREADPIXELSPROC, ReadPixels) X(PFNGLFINISHPROC, Finish) X(PFNGLPIXELSTOREIPROC, PixelStorei) \
-  X(PFNGLDRAWBUFFERSPROC, DrawBuffers) X(PFNGLREADBUFFERPROC, ReadBuffer)
+  X(PFNGLDRAWBUFFERSPROC, DrawBuffers) X(PFNGLREADBUFFERPROC, ReadBuffer)                          \
+  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv) X(PFNGLUNIFORM1UIPROC, Uniform1ui)
 
 struct GlFunctions {
 #define PCPHONG_GL_MEMBER(type, name) type name = nullptr;

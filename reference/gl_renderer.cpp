@@ -159,24 +159,34 @@ class MesaRenderer final : public Renderer {
   }
 
   struct Target {
-    GLuint fbo = 0, color = 0, depth = 0;
+    GLuint fbo = 0, color = 0, depth = 0, primitive = 0;
   };
 
-  Target make_target(int w, int h) {
-    Target t;
-    gl_.GenTextures(1, &t.color);
-    gl_.BindTexture(GL_TEXTURE_2D, t.color);
+  GLuint make_texture(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
+    GLuint t = 0;
+    gl_.GenTextures(1, &t);
+    gl_.BindTexture(GL_TEXTURE_2D, t);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), w, h, 0, format, type, nullptr);
+    return t;
+  }
+
+  // RGBA32F colour and DEPTH_COMPONENT32F depth; with `primitives`, an RG32UI second target for
+  // (gl_PrimitiveID, instance).
+  Target make_target(int w, int h, bool primitives) {
+    Target t;
+    t.color = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, h);
+    if (primitives) t.primitive = make_texture(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, w, h);
     gl_.GenRenderbuffers(1, &t.depth);
     gl_.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
     gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
     gl_.GenFramebuffers(1, &t.fbo);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color, 0);
+    if (primitives) gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.primitive, 0);
     gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
-    gl_.DrawBuffers(1, buffers);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    gl_.DrawBuffers(primitives ? 2 : 1, buffers);
     gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError("the RGBA32F + DEPTH_COMPONENT32F framebuffer is incomplete");
@@ -187,8 +197,10 @@ class MesaRenderer final : public Renderer {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
     gl_.Uniform1i(loc(program, "u_orthographic"), ortho ? 1 : 0);
     set_lights(program, eye_lights(scene, view.view));
-    for (const Instance& inst : scene.instances) {
+    for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+      const Instance& inst = scene.instances[i];
       const DrawMatrices d = draw_matrices(view, inst);
+      gl_.Uniform1ui(loc(program, "u_instance"), GLuint(i));
       const PhongMaterial m = phong_material(scene, scene.meshes[inst.mesh].material);
       gl_.UniformMatrix4fv(loc(program, "u_model_view"), 1, GL_FALSE, glm::value_ptr(d.model_view));
       gl_.UniformMatrix4fv(loc(program, "u_mvp"), 1, GL_FALSE, glm::value_ptr(d.mvp));
@@ -208,7 +220,7 @@ class MesaRenderer final : public Renderer {
 
   Image draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program) {
     const int w = view.size.width, h = view.size.height;
-    const Target target = make_target(w, h);
+    const Target target = make_target(w, h, options.record_primitives);
     const std::vector<MeshBuffers> buffers = upload(scene);
     gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
@@ -220,6 +232,8 @@ class MesaRenderer final : public Renderer {
 
     const auto start = std::chrono::steady_clock::now();
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const GLuint no_primitive[4] = {PrimitiveId::kNone, PrimitiveId::kNone, 0, 0};
+    if (options.record_primitives) gl_.ClearBufferuiv(GL_COLOR, 1, no_primitive);
     draw_instances(scene, view, program, buffers);
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -229,6 +243,13 @@ class MesaRenderer final : public Renderer {
     gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
     gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.depth.data());
     for (std::size_t i = 0; i < image.pixel_count(); ++i) image.covered[i] = image.rgba[i].a > 0.0f;
+    if (options.record_primitives) {
+      image.primitive.resize(image.pixel_count());
+      static_assert(sizeof(PrimitiveId) == 8);
+      gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
+      gl_.ReadPixels(0, 0, w, h, GL_RG_INTEGER, GL_UNSIGNED_INT, image.primitive.data());
+      gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    }
     const GLenum error = gl_.GetError();
 
     for (const MeshBuffers& b : buffers) {
@@ -238,6 +259,7 @@ class MesaRenderer final : public Renderer {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.DeleteFramebuffers(1, &target.fbo);
     gl_.DeleteTextures(1, &target.color);
+    if (target.primitive) gl_.DeleteTextures(1, &target.primitive);
     gl_.DeleteRenderbuffers(1, &target.depth);
     if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
 

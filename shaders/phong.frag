@@ -21,8 +21,12 @@ uniform vec3 u_light_color[MAX_LIGHTS];      // colour * intensity
 uniform float u_light_range[MAX_LIGHTS];     // 0 = infinite
 uniform float u_light_cos_outer[MAX_LIGHTS];
 uniform float u_light_cos_inner[MAX_LIGHTS];
+uniform uint u_instance;
 
 layout(location = 0) out vec4 o_color;
+// Which triangle won the pixel, for the harness's classification of differences; written to a
+// second (integer) target only when one is attached. No part of the colour depends on it.
+layout(location = 1) out uvec2 o_primitive;
 
 void main() {
   vec3 n = normalize(v_normal);
@@ -59,4 +63,5 @@ void main() {
     }
   }
   o_color = vec4(c, 1.0);
+  o_primitive = uvec2(uint(gl_PrimitiveID), u_instance);
 }

@@ -10,6 +10,14 @@
 
 namespace pcphong {
 
+// Which triangle wrote a pixel: its index in the mesh (GLSL gl_PrimitiveID of that draw) and the
+// scene instance it belongs to. PrimitiveId::kNone where nothing was drawn.
+struct PrimitiveId {
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::uint32_t primitive = kNone, instance = kNone;
+  bool operator==(const PrimitiveId&) const = default;
+};
+
 struct Image {
   int width = 0;
   int height = 0;
@@ -20,6 +28,8 @@ struct Image {
   // CPU renderer with RenderOptions::record_bounds: per pixel, the analytic bound (LSB) of its
   // colour error against the exact model, from the span that wrote it. Empty otherwise.
   std::vector<float> error_bound_lsb;
+  // With RenderOptions::record_primitives: per pixel, the triangle that wrote it. Empty otherwise.
+  std::vector<PrimitiveId> primitive;
 
   Image() = default;
   Image(int w, int h);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/shader_math.h"
+
 namespace pcphong {
 
 PhongMaterial phong_material(const Material& m) {
@@ -57,18 +59,20 @@ std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view) {
   return out;
 }
 
+// Each line is one GLSL statement of phong.frag, in the shader's order of operations as llvmpipe
+// executes it (core/shader_math.h): no fused multiply-adds, dot() from the last component.
 template <class T>
 glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> n,
                         glm::vec<3, T> p, bool orthographic) {
   using V = glm::vec<3, T>;
-  const V v = orthographic ? V(0, 0, 1) : glm::normalize(-p);
+  const V v = orthographic ? V(0, 0, 1) : shader_normalize(-p);
   V c = V(m.ambient);
   for (const EyeLight& light : lights) {
     V l = V(light.to_light);
     T att = T(1);
     if (light.type != 0) {
       const V d = V(light.position) - p;
-      const T dist2 = glm::dot(d, d);
+      const T dist2 = shader_dot(d, d);
       l = d * (T(1) / std::sqrt(dist2));
       att = T(1) / std::max(dist2, T(1e-8f));
       if (light.range > 0.0f) {
@@ -77,17 +81,17 @@ glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lig
         att *= window * window;
       }
       if (light.type == 2) {
-        const T cd = glm::dot(V(light.spot_direction), -l);
+        const T cd = shader_dot(V(light.spot_direction), -l);
         const T f = std::clamp((cd - T(light.cos_outer)) / std::max(T(light.cos_inner) - T(light.cos_outer), T(1e-4f)),
                                T(0), T(1));
         att *= f * f;
       }
     }
-    const T ndl = glm::dot(n, l);
+    const T ndl = shader_dot(n, l);
     if (ndl > T(0)) {
-      const V r = T(2) * ndl * n - l;  // reflect(-l, n)
-      const T rdv = std::max(glm::dot(r, v), T(0));
-      c += (att * V(light.color)) * (V(m.diffuse) * ndl + V(m.specular) * T(std::pow(rdv, T(m.shininess))));
+      const V r = (T(2) * ndl) * n - l;  // reflect(-l, n)
+      const T rdv = std::max(shader_dot(r, v), T(0));
+      c += (att * V(light.color)) * (V(m.diffuse) * ndl + V(m.specular) * shader_pow(rdv, T(m.shininess)));
     }
   }
   return c;

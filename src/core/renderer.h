@@ -27,6 +27,7 @@ struct RenderOptions {
   int threads = 0;                  // CPU: horizontal bands rendered in parallel; 0 = one per core
   bool record_bounds = false;       // CPU: fill Image::error_bound_lsb
   SpanStats* span_stats = nullptr;  // CPU: if set, receives the span ratios and the kernels used
+  bool record_primitives = false;   // both: fill Image::primitive (Mesa: gl_PrimitiveID, a second target)
   Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe

@@ -19,8 +19,8 @@ class CpuRenderer final : public Renderer {
 
   Image render(const Scene& scene, const View& view, const RenderOptions& options) override {
     if (options.precision == Precision::Double) {
-      if (options.model != "exact")
-        throw RenderError("--precision double is the exact reference path; it takes --model exact only");
+      if (options.model != "exact" && options.model != "plane")
+        throw RenderError("--precision double is the exact reference path; it takes --model exact or plane only");
       return render_as<double>(scene, view, options, triangles_double_);
     }
     return render_as<float>(scene, view, options, triangles_);
@@ -32,6 +32,9 @@ class CpuRenderer final : public Renderer {
     const std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear();
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
+    const VaryingPlanes varyings = !model->uses_planes() ? VaryingPlanes::None
+                                   : linear              ? VaryingPlanes::Linear
+                                                         : VaryingPlanes::Perspective;
     const auto start = std::chrono::steady_clock::now();
 
     // The triangle buffer is kept across renders: re-allocating tens of megabytes per frame cost
@@ -43,7 +46,7 @@ class CpuRenderer final : public Renderer {
     std::vector<PhongMaterial> materials;
     for (int i = 0; i < int(scene.instances.size()); ++i) {
       materials.push_back(phong_material(scene, scene.meshes[scene.instances[i].mesh].material));
-      setup_instance<T>(scene, view, i, linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, tris);
+      setup_instance<T>(scene, view, i, linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, varyings, tris);
     }
     const std::vector<EyeLight> lights = eye_lights(scene, view.view);
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
@@ -51,10 +54,11 @@ class CpuRenderer final : public Renderer {
 
     Image frame(view.size.width, view.size.height);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
+    if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
     std::vector<SpanStats> stats(options.span_stats && is_float ? std::size_t(threads) : 0);
     auto work = [&](int worker) {
-      const RasterJob<T> job{tris, materials, lights, ortho, *model, edges,
+      const RasterJob<T> job{tris, materials, lights, ortho, *model, edges, varyings,
                              is_float && (model->needs_sensitivity() || options.record_bounds),
                              stats.empty() ? nullptr : &stats[std::size_t(worker)], view.viewport};
       raster_rows(job, {worker, threads}, frame);

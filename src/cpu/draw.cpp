@@ -11,7 +11,7 @@ namespace pcphong {
 
 template <class T>
 void setup_instance(const Scene& scene, const View& view, int instance_index, ClipAttributes clip_mode,
-                    std::vector<SetupTriangleT<T>>& out) {
+                    VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
   const Instance& inst = scene.instances[instance_index];
   const Mesh& mesh = scene.meshes[inst.mesh];
   const DrawMatricesT<T> d = draw_matrices_as<T>(view, inst);
@@ -29,16 +29,18 @@ void setup_instance(const Scene& scene, const View& view, int instance_index, Cl
   ClipPolygonT<T> poly;
   for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
+    t.primitive = std::uint32_t(k / 3);
     const unsigned codes = outcode(clip[i0].clip) | outcode(clip[i1].clip) | outcode(clip[i2].clip);
     if (codes == 0 && finite(clip[i0].clip) && finite(clip[i1].clip) && finite(clip[i2].clip)) {
-      if (setup_triangle(window[i0], window[i1], window[i2], d.mirrored, cull, t)) out.push_back(t);
+      if (setup_triangle(window[i0], window[i1], window[i2], d.mirrored, cull, t, varyings)) out.push_back(t);
       continue;
     }
     if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], view.viewport);
+    // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
     for (int j = 2; j < poly.count; ++j)
-      if (setup_triangle(fan[0], fan[j - 1], fan[j], d.mirrored, cull, t)) out.push_back(t);
+      if (setup_triangle(fan[j - 1], fan[j], fan[0], d.mirrored, cull, t, varyings)) out.push_back(t);
   }
 }
 
@@ -67,7 +69,7 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
     const EdgeWalkT<T> walk = make_edge_walk(t);
     if (walk.degenerate) continue;
     const PhongMaterial& material = job.materials[std::size_t(t.instance)];
-    const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing};
+    const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
     for (int y = rows.y0; y < rows.y1; ++y) {
       if (!owner.owns(y)) continue;
       const PixelRange px = covered_range(t, y, x_lo, x_hi);
@@ -79,7 +81,7 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
         if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
         const FillResult used = job.model.fill(span, tw.data());
         const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-        shade_span(ctx, a, b, span, tw.data(), px.x0, y, bound, frame);
+        shade_span(ctx, t, a, b, span, tw.data(), px.x0, y, bound, frame);
         if (job.stats) {
           const double h = span_h(span);
           job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
@@ -91,14 +93,16 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
         const double length = b.x - a.x;
         const SpanPixels<double> span{(px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, px.x1 - px.x0};
         exact_tw_double(a, b, span, tw.data());
-        shade_span<double>(ctx, a, b, span, tw.data(), px.x0, y, 0.0f, frame);
+        shade_span<double>(ctx, t, a, b, span, tw.data(), px.x0, y, 0.0f, frame);
       }
     }
   }
 }
 
-template void setup_instance(const Scene&, const View&, int, ClipAttributes, std::vector<SetupTriangleT<float>>&);
-template void setup_instance(const Scene&, const View&, int, ClipAttributes, std::vector<SetupTriangleT<double>>&);
+template void setup_instance(const Scene&, const View&, int, ClipAttributes, VaryingPlanes,
+                             std::vector<SetupTriangleT<float>>&);
+template void setup_instance(const Scene&, const View&, int, ClipAttributes, VaryingPlanes,
+                             std::vector<SetupTriangleT<double>>&);
 template void raster_rows(const RasterJob<float>&, RowOwner, Image&);
 template void raster_rows(const RasterJob<double>&, RowOwner, Image&);
 

@@ -16,10 +16,11 @@
 
 namespace pcphong {
 
-// Transforms, clips and sets up every triangle of one instance, appending the survivors.
+// Transforms, clips and sets up every triangle of one instance, appending the survivors in the
+// order llvmpipe draws them, each with the plane equations `varyings` asks for.
 template <class T>
 void setup_instance(const Scene& scene, const View& view, int instance_index, ClipAttributes clip_mode,
-                    std::vector<SetupTriangleT<T>>& out);
+                    VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
 
 // Rows are dealt to threads in interleaved bands of kBandRows; a thread draws only its own rows,
 // and every thread walks the triangles in scene order, so each pixel sees the same sequence
@@ -38,6 +39,7 @@ struct RasterJob {
   bool ortho;
   const TwModel& model;  // float only; the double path is the exact formula
   EdgeMode edges;
+  VaryingPlanes varyings;  // None: varyings from t_w along the span; else from the triangle's planes
   bool sensitivity;  // computed per span for the model or for the bounds (float only)
   SpanStats* stats;  // per thread, may be null
   ViewportRect viewport;

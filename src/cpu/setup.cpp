@@ -45,9 +45,58 @@ Edge make_edge(FixedPoint from, FixedPoint to) {
   return e;
 }
 
+namespace {
+
+// The terms llvmpipe's setup shares between all planes of a triangle (lp_state_setup.c,
+// init_args): v0's position relative to the pixel centre and the edge deltas over the area.
+// Every step is a separate rounded multiply or subtract, as the setup code is written.
+template <class T>
+struct PlaneBasis {
+  T x0_center, y0_center, dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa;
+};
+
+template <class T>
+PlaneBasis<T> plane_basis(const WindowVertexT<T>& v0, const WindowVertexT<T>& v1, const WindowVertexT<T>& v2) {
+  const T dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
+  const T dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
+  const T e = dx01 * dy20, f = dy01 * dx20;
+  const T ooa = T(1) / (e - f);
+  return {v0.x - T(0.5), v0.y - T(0.5), dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa};
+}
+
+// calc_coef4: the plane through (v0, a0), (v1, a1), (v2, a2).
+template <class T>
+PlaneT<T> plane(const PlaneBasis<T>& b, T a0, T a1, T a2) {
+  const T da01 = a0 - a1, da20 = a2 - a0;
+  PlaneT<T> p;
+  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
+  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
+  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
+  return p;
+}
+
+template <class T>
+void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTriangleT<T>& out) {
+  const PlaneBasis<T> basis = plane_basis(*v[0], *v[1], *v[2]);
+  out.z = plane(basis, v[0]->z, v[1]->z, v[2]->z);
+  out.oow = plane(basis, v[0]->oow, v[1]->oow, v[2]->oow);
+  if (varyings == VaryingPlanes::None) return;
+  const bool perspective = varyings == VaryingPlanes::Perspective;
+  for (int k = 0; k < 6; ++k) {
+    T a[3];
+    for (int i = 0; i < 3; ++i) {
+      a[i] = k < 3 ? v[i]->normal[k] : v[i]->position[k - 3];
+      if (perspective) a[i] = a[i] * v[i]->oow;  // apply_perspective_corr: premultiplied by 1/w
+    }
+    out.varying[k] = plane(basis, a[0], a[1], a[2]);
+  }
+}
+
+}  // namespace
+
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                    CullMode cull, SetupTriangleT<T>& out) {
+                    CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   out.v[0] = a;
   out.v[1] = b;
   out.v[2] = c;
@@ -65,6 +114,12 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   const bool ccw = area > 0;
   out.front_facing = ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
   if (cull == CullMode::Back && !out.front_facing) return false;
+  // llvmpipe sets its planes up from (v0, v1, v2) when its fixed-point area, the negative of
+  // ours, is positive, and from (v1, v0, v2) otherwise (lp_setup_tri.c, triangle_both and
+  // triangle_cw with the last vertex provoking); the order changes the planes' rounding.
+  const WindowVertexT<T>* plane_order[3] = {&a, &b, &c};
+  if (ccw) std::swap(plane_order[0], plane_order[1]);
+  setup_planes(plane_order, varyings, out);
   if (!ccw) {
     std::swap(out.v[1], out.v[2]);
     std::swap(out.p[1], out.p[2]);
@@ -78,8 +133,8 @@ template WindowVertexT<double> to_window(const ClipVertexT<double>&, const Viewp
 template FixedPoint snap(float, float);
 template FixedPoint snap(double, double);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
-                             CullMode, SetupTriangleT<float>&);
+                             CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
-                             bool, CullMode, SetupTriangleT<double>&);
+                             bool, CullMode, SetupTriangleT<double>&, VaryingPlanes);
 
 }  // namespace pcphong

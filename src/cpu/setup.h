@@ -1,6 +1,7 @@
 // Stage 3, setup: perspective divide and viewport (GL 4.6 core spec. 13.8.1), snapping to the
 // 1/256-pixel grid, integer edge functions with llvmpipe's tie rule, zero-area and face culling.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 #include "cpu/transform.h"
@@ -42,24 +43,44 @@ struct Edge {
 // normal n has n.x > 0, or n.x == 0 and n.y > 0 (left and bottom edges in, right and top out).
 Edge make_edge(FixedPoint from, FixedPoint to);
 
+// A plane equation over integer pixel coordinates, set up as llvmpipe's triangle setup does
+// (lp_state_setup.c, calc_coef4) and evaluated as its fragment shader does (lp_bld_interp.c,
+// attribs_update_simple): a(x, y) = fma(dady, y, fma(dadx, x, a0)), with the half-pixel offset
+// of the pixel centre folded into a0 (MESA.md, "Interpolation").
+template <class T>
+struct PlaneT {
+  T a0 = 0, dadx = 0, dady = 0;
+  T at(int x, int y) const { return std::fma(dady, T(y), std::fma(dadx, T(x), a0)); }
+};
+
+// Which plane equations a triangle carries beside depth and 1/w (PlaneT): none, those of the
+// varyings over w (GLSL smooth: a/w, divided per pixel by the 1/w plane), or of the varyings
+// themselves (noperspective).
+enum class VaryingPlanes { None, Perspective, Linear };
+
 // A triangle ready for rasterization: counter-clockwise in window space (vertices reordered if
-// needed), with its edges and facing.
+// needed), with its edges and facing, and the plane equations llvmpipe would give it.
 template <class T>
 struct SetupTriangleT {
   WindowVertexT<T> v[3];
   FixedPoint p[3];
   Edge e[3];
+  PlaneT<T> z, oow;        // window depth and 1/w_clip, both screen-linear
+  PlaneT<T> varying[6];    // normal xyz, position xyz (VaryingPlanes)
   bool front_facing = true;
-  int instance = 0;  // which draw it came from (material and lights)
+  int instance = 0;            // which draw it came from (material and lights)
+  std::uint32_t primitive = 0; // its triangle in the mesh: GLSL gl_PrimitiveID of that draw
 };
 using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
 
 // Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
-// `mirrored` flips which winding is front (an instance with a negative determinant).
+// `mirrored` flips which winding is front (an instance with a negative determinant). (a, b, c) is
+// the order in which llvmpipe receives the triangle: index order, or for a triangle the clipper
+// made, (p[i-1], p[i], p[0]) of its polygon (draw_pipe_clip.c, emit_poly).
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                    CullMode cull, SetupTriangleT<T>& out);
+                    CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings = VaryingPlanes::None);
 
 }  // namespace pcphong

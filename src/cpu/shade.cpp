@@ -3,34 +3,73 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pcphong {
+#include "core/shader_math.h"
 
-template <class T>
-void shade_span(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, const SpanPixels<T>& span,
-                const T* tw, int x0, int y, float bound_lsb, Image& frame) {
-  const bool bounds = !frame.error_bound_lsb.empty();
-  const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
-  const T dz = b.z - a.z;
+namespace pcphong {
+namespace {
+
+// The per-pixel loop, with the varyings' source chosen once per span (`varyings(i, x, n, p)`).
+template <class T, class Varyings>
+void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb,
+                  Image& frame, Varyings varyings) {
+  const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
-  for (int i = 0; i < span.count; ++i) {
-    const std::size_t at = row + std::size_t(x0 + i);
-    const float z = float(std::clamp(a.z + span.tv(i) * dz, T(0), T(1)));
+  for (int i = 0; i < count; ++i) {
+    const int x = x0 + i;
+    const std::size_t at = row + std::size_t(x);
+    const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
     if (!(z < frame.depth[at])) continue;
-    Vec3<T> n = a.normal + tw[i] * dn;
-    n = n * (T(1) / std::sqrt(glm::dot(n, n)));  // GLSL normalize
+    Vec3<T> n, p;
+    varyings(i, x, n, p);
+    n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;
-    const Vec3<T> p = a.position + tw[i] * dp;
     const Vec3<T> c = phong_as<T>(*ctx.material, *ctx.lights, n, p, ctx.orthographic);
     frame.rgba[at] = glm::vec4(glm::vec3(c), 1.0f);
     frame.depth[at] = z;
     frame.covered[at] = 1;
     if (bounds) frame.error_bound_lsb[at] = bound_lsb;
+    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }
 }
 
-template void shade_span(const ShadeContext&, const SpanEndT<float>&, const SpanEndT<float>&, const SpanPixels<float>&,
-                         const float*, int, int, float, Image&);
-template void shade_span(const ShadeContext&, const SpanEndT<double>&, const SpanEndT<double>&,
-                         const SpanPixels<double>&, const double*, int, int, float, Image&);
+}  // namespace
+
+template <class T>
+void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
+                const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame) {
+  const PlaneT<T>* planes = t.varying;
+  switch (ctx.varyings) {
+    case VaryingPlanes::None: {
+      const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
+      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int i, int, Vec3<T>& n, Vec3<T>& p) {
+        n = a.normal + tw[i] * dn;
+        p = a.position + tw[i] * dp;
+      });
+      break;
+    }
+    case VaryingPlanes::Perspective:  // a = plane_{a/w} * (1 / plane_{1/w}), lp_bld_interp.c
+      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int, int x, Vec3<T>& n, Vec3<T>& p) {
+        const T w = T(1) / t.oow.at(x, y);
+        for (int k = 0; k < 3; ++k) {
+          n[k] = planes[k].at(x, y) * w;
+          p[k] = planes[k + 3].at(x, y) * w;
+        }
+      });
+      break;
+    case VaryingPlanes::Linear:
+      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int, int x, Vec3<T>& n, Vec3<T>& p) {
+        for (int k = 0; k < 3; ++k) {
+          n[k] = planes[k].at(x, y);
+          p[k] = planes[k + 3].at(x, y);
+        }
+      });
+      break;
+  }
+}
+
+template void shade_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,
+                         const SpanEndT<float>&, const SpanPixels<float>&, const float*, int, int, float, Image&);
+template void shade_span(const ShadeContext&, const SetupTriangleT<double>&, const SpanEndT<double>&,
+                         const SpanEndT<double>&, const SpanPixels<double>&, const double*, int, int, float, Image&);
 
 }  // namespace pcphong

@@ -1,5 +1,6 @@
 // Stage 6, shade: one span's pixels, given its ends and the t_w the model chose. It knows nothing
-// of models: attributes from t_w, normalize, Phong (core/lighting.h), depth test LESS, write.
+// of models: varyings from t_w (or from the triangle's planes), normalize, Phong
+// (core/lighting.h), depth test LESS, write.
 #pragma once
 #include <vector>
 
@@ -14,6 +15,7 @@ struct ShadeContext {
   const std::vector<EyeLight>* lights = nullptr;
   bool orthographic = false;
   bool flip_normal = false;  // back face of a double-sided material (glTF 2.0 spec. 3.9.2)
+  VaryingPlanes varyings = VaryingPlanes::None;  // None: from t_w along the span
 };
 
 // Pixel i of a span has t_v = (offset0 + i) * inv_length (tw_model.h).
@@ -24,17 +26,20 @@ struct SpanPixels {
   T tv(int i) const { return (offset0 + T(i)) * inv_length; }
 };
 
-// Shades pixels [x0, x0 + count) of row y. Depth is screen-linear in t_v (GL 4.6 core spec.
-// 14.6.1, eq. 14.9), clamped to the depth range [0, 1] as llvmpipe does. Where the frame records
-// bounds, each written pixel gets `bound_lsb`. The frame stores float whatever T is.
+// Shades pixels [x0, x0 + count) of row y of triangle t. Depth is the triangle's depth plane
+// evaluated per pixel as llvmpipe evaluates it (setup.h, PlaneT; GL 4.6 core spec. 14.6.1,
+// eq. 14.9 is screen-linear depth), clamped to the depth range [0, 1]; so every model draws the
+// same depth and wins the same depth ties as Mesa. Where the frame records bounds, each written
+// pixel gets `bound_lsb`; where it records primitives, the triangle's id. The frame stores float
+// whatever T is.
 template <class T>
-void shade_span(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, const SpanPixels<T>& span,
-                const T* tw, int x0, int y, float bound_lsb, Image& frame);
+void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
+                const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame);
 
 // The float renderer's call: the span as the model saw it.
-inline void shade_span(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const SpanParams& s, const float* tw,
-                       int x0, int y, float bound_lsb, Image& frame) {
-  shade_span<float>(ctx, a, b, SpanPixels<float>{s.offset0, s.inv_length, s.count}, tw, x0, y, bound_lsb, frame);
+inline void shade_span(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                       const SpanParams& s, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  shade_span<float>(ctx, t, a, b, SpanPixels<float>{s.offset0, s.inv_length, s.count}, tw, x0, y, bound_lsb, frame);
 }
 
 }  // namespace pcphong

@@ -7,7 +7,7 @@ namespace pcphong {
 
 const char* kernel_name(Kernel k) {
   static const char* names[kKernelCount] = {"exact",  "affine", "linear",    "quadratic", "piecewise", "cubic",
-                                            "subdiv", "newton", "minimax:2", "minimax:3", "minimax:4"};
+                                            "subdiv", "newton", "minimax:2", "minimax:3", "minimax:4", "plane"};
   return names[int(k)];
 }
 
@@ -39,6 +39,8 @@ std::unique_ptr<TwModel> make_model(const std::string& spec) {
   if (base == "piecewise") return plain(make_piecewise_model);
   if (base == "cubic") return plain(make_cubic_model);
   if (base == "newton") return plain(make_newton_model);
+  if (base == "plane") return plain([] { return make_plane_model(true); });
+  if (base == "plane-noperspective") return plain([] { return make_plane_model(false); });
   if (base == "subdiv") {
     const double n = parameter(spec, 8);
     if (n < 2 || n > 256 || n != int(n)) throw UnknownModel("model '" + spec + "': N must be a whole number from 2 to 256");
@@ -55,11 +57,11 @@ std::unique_ptr<TwModel> make_model(const std::string& spec) {
     return make_adaptive_model(tol);
   }
   throw UnknownModel("unknown model '" + spec +
-                     "' (known: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D, adaptive[:TOL])");
+                     "' (known: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D, adaptive[:TOL], plane, plane-noperspective)");
 }
 
 std::vector<std::string> model_names() {
-  return {"exact",  "affine",    "quadratic", "piecewise", "cubic",     "subdiv:8",
+  return {"exact",  "plane", "affine",    "quadratic", "piecewise", "cubic",     "subdiv:8",
           "subdiv:16", "newton", "minimax:2", "minimax:3", "adaptive:0.5"};
 }
 

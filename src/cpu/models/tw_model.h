@@ -25,8 +25,8 @@ struct SpanParams {
 inline double span_h(const SpanParams& s) { return double(s.oow_a) / double(s.oow_b); }
 
 // The computation a span was actually given, for statistics and error bounds.
-enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4 };
-constexpr int kKernelCount = 11;
+enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4, Plane };
+constexpr int kKernelCount = 12;
 const char* kernel_name(Kernel k);
 
 struct FillResult {
@@ -45,6 +45,10 @@ class TwModel {
   virtual bool screen_linear() const { return false; }
   // True when fill() reads SpanParams::sensitivity.
   virtual bool needs_sensitivity() const { return false; }
+  // True for the plane models: the shade stage takes the varyings from the triangle's plane
+  // equations (setup.h, PlaneT) as llvmpipe does, not from t_w along the span. Their fill() still
+  // writes the t_w they are equivalent to, for statistics and bounds.
+  virtual bool uses_planes() const { return false; }
   // Writes t_w for the span's count pixels. Approximations keep it within [0, 1]; exact and
   // affine extrapolate, as GL's plane equations do, for pixel centres a snapping step beyond the
   // span's ends.
@@ -56,7 +60,7 @@ struct UnknownModel : std::invalid_argument {
 };
 
 // Parses a model name: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D,
-// adaptive[:TOL]. Throws UnknownModel.
+// adaptive[:TOL], plane, plane-noperspective. Throws UnknownModel.
 std::unique_ptr<TwModel> make_model(const std::string& name);
 // The names `--models all` stands for.
 std::vector<std::string> model_names();
@@ -82,5 +86,6 @@ std::unique_ptr<TwModel> make_subdiv_model(int n);
 std::unique_ptr<TwModel> make_newton_model();
 std::unique_ptr<TwModel> make_minimax_model(int degree);
 std::unique_ptr<TwModel> make_adaptive_model(double tolerance_lsb);
+std::unique_ptr<TwModel> make_plane_model(bool perspective);
 
 }  // namespace pcphong
