@@ -44,7 +44,7 @@ class MesaRenderer final : public Renderer {
     if (options.backend != "egl" && options.backend != "osmesa")
       throw RenderError("unknown backend '" + options.backend + "' (egl or osmesa)");
     ensure_context(options);
-    const GLuint program = program_for(options.interp);
+    const GLuint program = program_for(options.interp, options.record_primitives && options.driver == "llvmpipe");
     return draw(scene, view, options, program);
   }
 
@@ -55,7 +55,7 @@ class MesaRenderer final : public Renderer {
     if (context_) {
       for (GLuint p : programs_) if (p) gl_.DeleteProgram(p);
     }
-    programs_[0] = programs_[1] = 0;
+    for (GLuint& p : programs_) p = 0;
     context_.reset();
   }
 
@@ -88,13 +88,15 @@ class MesaRenderer final : public Renderer {
     return s;
   }
 
-  // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp).
-  GLuint program_for(Interp interp) {
-    GLuint& p = programs_[interp == Interp::Smooth ? 0 : 1];
+  // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp); `primitives`
+  // defines PRIMITIVE_ID, the fragment shader's second output.
+  GLuint program_for(Interp interp, bool primitives) {
+    GLuint& p = programs_[(interp == Interp::Smooth ? 0 : 1) + (primitives ? 2 : 0)];
     if (p) return p;
     const std::string qualifier = interp == Interp::Smooth ? "smooth" : "noperspective";
     auto substitute = [&](std::string s) {
       for (auto at = s.find("INTERP"); at != std::string::npos; at = s.find("INTERP", at)) s.replace(at, 6, qualifier);
+      if (primitives) s.insert(s.find('\n', s.find("#version")) + 1, "#define PRIMITIVE_ID\n");
       return s;
     };
     const GLuint vs = compile(GL_VERTEX_SHADER, substitute(kPhongVertexShader));
@@ -220,7 +222,10 @@ class MesaRenderer final : public Renderer {
 
   Image draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program) {
     const int w = view.size.width, h = view.size.height;
-    const Target target = make_target(w, h, options.record_primitives);
+    // softpipe draws nothing from a shader that reads gl_PrimitiveID (seen with Mesa 22.3.6): its
+    // pixels carry no triangle ids.
+    const bool primitives = options.record_primitives && options.driver == "llvmpipe";
+    const Target target = make_target(w, h, primitives);
     const std::vector<MeshBuffers> buffers = upload(scene);
     gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
@@ -233,7 +238,7 @@ class MesaRenderer final : public Renderer {
     const auto start = std::chrono::steady_clock::now();
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const GLuint no_primitive[4] = {PrimitiveId::kNone, PrimitiveId::kNone, 0, 0};
-    if (options.record_primitives) gl_.ClearBufferuiv(GL_COLOR, 1, no_primitive);
+    if (primitives) gl_.ClearBufferuiv(GL_COLOR, 1, no_primitive);
     draw_instances(scene, view, program, buffers);
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -243,7 +248,7 @@ class MesaRenderer final : public Renderer {
     gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
     gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.depth.data());
     for (std::size_t i = 0; i < image.pixel_count(); ++i) image.covered[i] = image.rgba[i].a > 0.0f;
-    if (options.record_primitives) {
+    if (primitives) {
       image.primitive.resize(image.pixel_count());
       static_assert(sizeof(PrimitiveId) == 8);
       gl_.ReadBuffer(GL_COLOR_ATTACHMENT1);
@@ -273,7 +278,7 @@ class MesaRenderer final : public Renderer {
   std::unique_ptr<GlContext> context_;
   GlFunctions gl_;
   std::string backend_, driver_, renderer_string_, version_string_;
-  GLuint programs_[2] = {0, 0};
+  GLuint programs_[4] = {0, 0, 0, 0};  // smooth, noperspective; then the same with PRIMITIVE_ID
 };
 
 }  // namespace

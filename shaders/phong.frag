@@ -24,9 +24,12 @@ uniform float u_light_cos_inner[MAX_LIGHTS];
 uniform uint u_instance;
 
 layout(location = 0) out vec4 o_color;
-// Which triangle won the pixel, for the harness's classification of differences; written to a
-// second (integer) target only when one is attached. No part of the colour depends on it.
+#ifdef PRIMITIVE_ID
+// Which triangle won the pixel, for the harness's classification of differences, into a second
+// (integer) target. No part of the colour depends on it. Defined only when the harness asks:
+// softpipe draws nothing at all from a shader that reads gl_PrimitiveID (Mesa 22.3.6).
 layout(location = 1) out uvec2 o_primitive;
+#endif
 
 void main() {
   vec3 n = normalize(v_normal);
@@ -63,5 +66,7 @@ void main() {
     }
   }
   o_color = vec4(c, 1.0);
+#ifdef PRIMITIVE_ID
   o_primitive = uvec2(uint(gl_PrimitiveID), u_instance);
+#endif
 }

@@ -55,6 +55,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   const ViewportSize size = parse_size(a.o.size);
   const View view = make_view(scene, camera, size, parse_viewport(a.o.viewport, size));
   RenderOptions options = a.o.render;
+  options.record_primitives = true;  // both sides say which triangle won each pixel
   options.interp = against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
   options.record_bounds = a.bounds;
   const Image reference = mesa.render(scene, view, options);

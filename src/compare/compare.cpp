@@ -16,6 +16,11 @@ const char* verdict_name(Verdict v) {
 
 namespace {
 
+// Whether a pixel both drew was won by different triangles; false without triangle ids.
+bool depth_tie(const Image& ref, const Image& cand, std::size_t gl) {
+  return !ref.primitive.empty() && !cand.primitive.empty() && !(ref.primitive[gl] == cand.primitive[gl]);
+}
+
 int pixel_error(const std::uint8_t* a, const std::uint8_t* b, int& channel) {
   int worst = -1;
   for (int c = 0; c < 3; ++c) {
@@ -72,6 +77,8 @@ CompareResult compare_images(const Image& ref, const Image& cand, const CompareT
       const double bound = allowance ? double((*allowance)[gl]) : 0.0;
       r.max_allowance = std::max(r.max_allowance, bound);
       if (e == 0) ++r.identical;
+      else if (ref.primitive.empty() || cand.primitive.empty()) ++r.differ_unclassified;
+      else ++(depth_tie(ref, cand, gl) ? r.differ_depth_tie : r.differ_shading);
       if (e > t.warn + std::ceil(bound)) ++r.over_warn;
       if (e > t.fail + std::floor(bound)) ++r.over_fail;
       if (e > t.hardfail) ++r.over_hardfail;
@@ -86,6 +93,7 @@ CompareResult compare_images(const Image& ref, const Image& cand, const CompareT
     }
   }
   r.coverage_mismatches = r.reference_only + r.candidate_only;
+  r.differ_coverage = r.coverage_mismatches;
   const double n = 3.0 * double(r.covered_both);
   r.mean_error = n > 0 ? sum / n : 0.0;
   r.rms_error = n > 0 ? std::sqrt(sum2 / n) : 0.0;
@@ -117,7 +125,9 @@ DiffImages diff_images(const Image& ref, const Image& cand, const CompareResult&
     d.difference[i + 3] = d.heat[i + 3] = d.coverage[i + 3] = 255;
     if (ca && cb) {
       int channel = 0;
-      heat_color(pixel_error(&a[i], &b[i], channel), &d.heat[i]);
+      const int e = pixel_error(&a[i], &b[i], channel);
+      if (e > 0 && depth_tie(ref, cand, gl)) std::fill(&d.heat[i], &d.heat[i] + 3, std::uint8_t(255));
+      else heat_color(e, &d.heat[i]);
       for (int c = 0; c < 3; ++c) d.difference[i + c] = std::uint8_t(std::min(255, std::abs(int(a[i + c]) - int(b[i + c])) * d.scale));
       d.coverage[i] = d.coverage[i + 1] = d.coverage[i + 2] = 90;
     } else if (ca) {

@@ -41,6 +41,11 @@ struct CompareResult {
   std::size_t coverage_mismatches = 0;  // reference_only + candidate_only
   std::size_t depth_ties = 0;        // mismatches where the drawn side's depth equals the clear value within 1 ulp
   std::size_t identical = 0;         // covered_both with all channels equal
+  // Why the differing pixels differ, where both images say which triangle drew each pixel
+  // (Image::primitive): every pixel drawn by one side only is a coverage difference; a pixel both
+  // drew with colours that differ is a depth tie when a different triangle won it, shading when
+  // the same triangle gave a different colour, and unclassified without triangle ids.
+  std::size_t differ_coverage = 0, differ_depth_tie = 0, differ_shading = 0, differ_unclassified = 0;
   std::size_t over_warn = 0, over_fail = 0, over_hardfail = 0;
   double max_allowance = 0;          // largest per-pixel bound used (LSB), 0 without one
   double max_error = 0, mean_error = 0, rms_error = 0, psnr = 0;  // LSB over covered_both channels; PSNR in dB
@@ -70,7 +75,8 @@ struct DiffImages {
 };
 DiffImages diff_images(const Image& reference, const Image& candidate, const CompareResult& result);
 
-// The heat map's colour for an error of `lsb` (README, "Reading the images").
+// The heat map's colour for an error of `lsb` (README, "Reading the images"). A pixel one side
+// only drew is magenta; a depth tie (a different triangle won) is white, whatever its error.
 void heat_color(int lsb, std::uint8_t out[3]);
 
 }  // namespace pcphong

@@ -28,6 +28,15 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
   return buf;
 }
 
+// ", differing: 3 shading, 1 depth tie, 0 coverage" where any pixel differs.
+std::string differing(const CompareResult& r) {
+  if (r.covered == r.identical) return "";
+  std::string s = ", differing: " + std::to_string(r.differ_shading) + " shading, " + std::to_string(r.differ_depth_tie) +
+                  " depth tie, " + std::to_string(r.differ_coverage) + " coverage";
+  if (r.differ_unclassified) s += ", " + std::to_string(r.differ_unclassified) + " unclassified";
+  return s;
+}
+
 }  // namespace
 
 nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
@@ -39,6 +48,8 @@ nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
       {"coverage_mismatches", r.coverage_mismatches}, {"mesa_only", r.reference_only}, {"cpu_only", r.candidate_only},
       {"coverage_mismatches_at_far_plane", r.depth_ties},
       {"identical_pixels", r.identical}, {"identical_percent", r.percent(r.identical)},
+      {"differing_pixels", {{"coverage", r.differ_coverage}, {"depth_tie", r.differ_depth_tie},
+                            {"shading", r.differ_shading}, {"unclassified", r.differ_unclassified}}},
       {"max_error_lsb", r.max_error}, {"mean_error_lsb", r.mean_error}, {"rms_error_lsb", r.rms_error},
       {"psnr_db", finite_or(r.psnr, 999.0)},
       {"pixels_over_fail", r.over_fail}, {"percent_over_fail", r.percent(r.over_fail)},
@@ -67,11 +78,11 @@ std::string case_line(const CaseReport& c, const CompareThresholds& t) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s: %s vs %s: %zu px, %.4f%% coverage mismatch, %.3f%% identical, %.4f%% > %g LSB%s, max %.0f LSB at "
-                "(%d, %d), PSNR %s -> %s",
+                "(%d, %d), PSNR %s%s -> %s",
                 c.name.c_str(), c.model.c_str(), c.against.c_str(), r.covered, r.percent(r.coverage_mismatches),
                 r.percent(r.identical), r.percent(r.over_fail), t.fail, c.bounds ? (" + bound (max " + format("%.3g", r.max_allowance) + ")").c_str() : "", r.max_error, r.worst_x,
                 r.worst_y,
-                std::isfinite(r.psnr) ? format("%.1f dB", r.psnr).c_str() : "inf",
+                std::isfinite(r.psnr) ? format("%.1f dB", r.psnr).c_str() : "inf", differing(r).c_str(),
                 r.verdict == Verdict::Pass ? "PASS" : r.verdict == Verdict::Warning ? "WARNING" : "FAILURE");
   return buf;
 }
