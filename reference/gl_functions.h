@@ -36,7 +36,7 @@ namespace pcphong {
   X(PFNGLDEPTHFUNCPROC, DepthFunc) X(PFNGLCULLFACEPROC, CullFace) X(PFNGLFRONTFACEPROC, FrontFace)  \
   X(PFNGLREADPIXELSPROC, ReadPixels) X(PFNGLFINISHPROC, Finish) X(PFNGLPIXELSTOREIPROC, PixelStorei) \
   X(PFNGLDRAWBUFFERSPROC, DrawBuffers) X(PFNGLREADBUFFERPROC, ReadBuffer)                          \
-  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv) X(PFNGLUNIFORM1UIPROC, Uniform1ui)
+  X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv) X(PFNGLUNIFORM1UIPROC, Uniform1ui) X(PFNGLDRAWARRAYSPROC, DrawArrays)
 
 struct GlFunctions {
 #define PCPHONG_GL_MEMBER(type, name) type name = nullptr;

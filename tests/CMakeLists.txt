@@ -11,6 +11,7 @@ add_executable(pcphong_tests
   test_builtin.cpp
   test_compare.cpp
   test_mesa.cpp
+  test_shader_math.cpp
   test_cli.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
@@ -30,6 +31,29 @@ foreach(model exact affine)
   set_tests_properties(conformance.builtin.${model} PROPERTIES LABELS conformance)
 endforeach()
 
+# The zero-noise baseline (issue: agree with llvmpipe to the bit): llvmpipe's own formulation of
+# interpolation, with its shader arithmetic and depth planes, must equal Mesa on every pixel, at
+# both sizes. --hardfail 0 and --coverpercent 0 make any differing pixel a failure.
+set(PCPHONG_IDENTICAL --fail 0 --warn 0 --hardfail 0 --coverpercent 0)
+foreach(size 640x480 1920x1080)
+  add_test(NAME identical.builtin.plane.${size}
+           COMMAND pcphong compare builtin --model plane --size ${size} ${PCPHONG_IDENTICAL}
+                   --out ${CMAKE_BINARY_DIR}/conformance/builtin-plane-${size})
+  add_test(NAME identical.builtin.plane-noperspective.${size}
+           COMMAND pcphong compare builtin --model plane-noperspective --against noperspective --size ${size}
+                   ${PCPHONG_IDENTICAL})
+  # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
+  add_test(NAME conformance.builtin.exact.hardfail1.${size}
+           COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)
+  set_tests_properties(identical.builtin.plane.${size} identical.builtin.plane-noperspective.${size}
+                       conformance.builtin.exact.hardfail1.${size} PROPERTIES LABELS conformance)
+endforeach()
+# The identity gate bites: exact, 1 LSB off on a few pixels of spheres, fails it (exit code 2).
+string(REPLACE ";" " " identical_flags "${PCPHONG_IDENTICAL}")
+add_test(NAME discrimination.identity_gate.exact.spheres
+         COMMAND sh -c "$<TARGET_FILE:pcphong> compare spheres --model exact ${identical_flags}; test $? -eq 2")
+set_tests_properties(discrimination.identity_gate.exact.spheres PROPERTIES LABELS conformance)
+
 set(KHRONOS "${PCPHONG_SHARED_SCENES}/khronos")
 if(EXISTS "${KHRONOS}")
   file(GLOB khronos_dirs LIST_DIRECTORIES true "${KHRONOS}/*")
@@ -39,9 +63,12 @@ if(EXISTS "${KHRONOS}")
       get_filename_component(name ${f} NAME_WE)
       foreach(model exact affine)
         add_test(NAME conformance.khronos.${model}.${name}
-                 COMMAND pcphong compare ${f} --model ${model} --out ${CMAKE_BINARY_DIR}/conformance/khronos-${model})
+                 COMMAND pcphong compare ${f} --model ${model} --hardfail 1
+                         --out ${CMAKE_BINARY_DIR}/conformance/khronos-${model})
         set_tests_properties(conformance.khronos.${model}.${name} PROPERTIES LABELS conformance)
       endforeach()
+      add_test(NAME identical.khronos.plane.${name} COMMAND pcphong compare ${f} --model plane ${PCPHONG_IDENTICAL})
+      set_tests_properties(identical.khronos.plane.${name} PROPERTIES LABELS conformance)
     endforeach()
   endforeach()
 else()

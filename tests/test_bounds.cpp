@@ -22,7 +22,9 @@ TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
     RenderOptions exact_options;
     const Image exact = cpu->render(scene, view, exact_options);
     for (const std::string& model : model_names()) {
-      if (model == "affine" || model == "exact") continue;  // affine's edges differ; exact is the reference
+      // affine's edges differ; exact is the reference; plane is the other exact formulation
+      // (llvmpipe's), which differs from exact by float rounding only and equals Mesa (test_mesa.cpp).
+      if (model == "affine" || model == "exact" || model == "plane") continue;
       RenderOptions o;
       o.model = model;
       o.record_bounds = true;

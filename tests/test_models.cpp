@@ -102,7 +102,7 @@ TEST(Models, EveryModelStaysInRangeAndWithinItsBound) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> lg(-6.0, 6.0), len(0.0, 3.6), off(-0.004, 0.5);
   for (const std::string& name : model_names()) {
-    if (name == "affine" || name == "exact") continue;  // they extrapolate like GL's plane equations
+    if (name == "affine" || name == "exact" || name == "plane") continue;  // they extrapolate like GL's planes
     const auto model = make_model(name);
     for (int trial = 0; trial < 3000; ++trial) {
       const double h = std::pow(10.0, lg(rng)), length = std::pow(10.0, len(rng));
