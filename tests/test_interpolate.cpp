@@ -94,3 +94,45 @@ TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
 
 }  // namespace
 }  // namespace pcphong
+
+namespace pcphong {
+namespace {
+
+WindowVertex window_vertex(float x, float y, float z, float w, glm::vec3 normal) {
+  WindowVertex v;
+  v.x = x;
+  v.y = y;
+  v.z = z;
+  v.oow = 1.0f / w;
+  v.normal = normal;
+  v.position = normal * 2.0f;
+  return v;
+}
+
+// llvmpipe's plane equations (setup.h, PlaneT) are planes through the vertices: evaluated at a
+// vertex that sits on a pixel centre they give its depth, 1/w, and, divided by 1/w there, its
+// varyings; in between, a/w over 1/w is perspective-correct (GL 4.6 core spec. eq. 14.9).
+TEST(Planes, PassThroughTheVerticesAndArePerspectiveCorrect) {
+  for (bool counter_clockwise : {true, false}) {
+    const WindowVertex a = window_vertex(10.5f, 10.5f, 0.25f, 2.0f, {1, 0, 0});
+    const WindowVertex b = window_vertex(50.5f, 12.5f, 0.5f, 8.0f, {0, 1, 0});
+    const WindowVertex c = window_vertex(20.5f, 40.5f, 0.75f, 4.0f, {0, 0, 1});
+    SetupTriangle t;
+    ASSERT_TRUE(counter_clockwise ? setup_triangle(a, b, c, false, CullMode::None, t, VaryingPlanes::Perspective)
+                                  : setup_triangle(a, c, b, false, CullMode::None, t, VaryingPlanes::Perspective));
+    for (const WindowVertex* v : {&a, &b, &c}) {
+      const int x = int(v->x), y = int(v->y);
+      EXPECT_NEAR(t.z.at(x, y), v->z, 1e-6);
+      EXPECT_NEAR(t.oow.at(x, y), v->oow, 1e-6);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(t.varying[k].at(x, y) / t.oow.at(x, y), v->normal[k], 1e-5);
+    }
+    // The midpoint of a -> b on screen is at t_w = oow_b / (oow_a + oow_b) = 0.2 of the way.
+    const double s = 0.125 / (0.5 + 0.125);
+    const int mx = 30, my = 11;  // (30.5, 11.5): halfway from a to b
+    EXPECT_NEAR(t.varying[1].at(mx, my) / t.oow.at(mx, my), s, 1e-5);
+    EXPECT_NEAR(t.z.at(mx, my), 0.375, 1e-6);  // depth is screen-linear
+  }
+}
+
+}  // namespace
+}  // namespace pcphong

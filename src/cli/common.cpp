@@ -99,12 +99,13 @@ void add_view_options(CLI::App& cmd, CommonOptions& o) {
 void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
   std::string names;
   for (const std::string& n : model_names()) names += (names.empty() ? "" : " | ") + n;
+  names += " | plane-noperspective";
   cmd.add_option("--model", o.render.model, "t_w model: " + names)->capture_default_str()->group("CPU renderer");
   cmd.add_flag("--approximate-edges", o.approximate_edges,
                "Span ends on the edges from the model too (default: the exact formula)")
       ->group("CPU renderer")
       ->each([&o](const std::string&) { o.render.exact_edges = false; });
-  cmd.add_option("--precision", o.precision, "float (as Mesa) | double (the exact model's reference path)")
+  cmd.add_option("--precision", o.precision, "float (as Mesa) | double (the reference path of exact or plane)")
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}))->group("CPU renderer")
       ->each([&o](const std::string& v) { o.render.precision = v == "double" ? Precision::Double : Precision::Float; });
   cmd.add_option("--threads", o.render.threads, "Render threads, 0 = one per core")

@@ -61,7 +61,9 @@ float llvmpipe_exp2(float x) {
   return scale * polynomial(fraction, kExp2Poly);
 }
 
-float llvmpipe_pow(float x, float y) {
+// Compiled twice, with and without FMA instructions, chosen when the program starts: std::fma is
+// exact either way, but a libm call per step costs more than the rest of a pixel.
+__attribute__((target_clones("fma", "default"), flatten)) float llvmpipe_pow(float x, float y) {
   const bool zero = std::fabs(x) < FLT_MIN;  // == 0 under denormals-are-zero
   if (zero) return 0.0f;
   return llvmpipe_exp2(llvmpipe_log2(x) * y);
