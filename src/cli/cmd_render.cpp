@@ -19,8 +19,8 @@ Interp parse_interp(const std::string& s) { return s == "noperspective" ? Interp
 
 int render_one(const RenderArgs& a, const std::string& renderer) {
   if (renderer == "cpu") check_model(a.o.render.model);
-  if (a.o.render.precision == Precision::Double && a.o.render.model != "exact")
-    throw UsageError("--precision: double is the exact model's reference path; use it with --model exact");
+  if (a.o.render.precision == Precision::Double && a.o.render.model != "exact" && a.o.render.model != "plane")
+    throw UsageError("--precision: double is the reference path of exact and plane; use it with one of them");
   const std::vector<SceneSource> sources = resolve_scenes({a.scene});
   if (sources.size() != 1) throw UsageError("SCENE: render takes one scene, '" + a.scene + "' names " + std::to_string(sources.size()));
   const Scene scene = load_scene(sources[0]);
