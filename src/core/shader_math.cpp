@@ -23,7 +23,7 @@ constexpr float kExp2Poly[] = {1.0f, float(0.693153073200168932794), float(0.240
 // lp_build_polynomial: even and odd coefficients evaluated separately in x^2, each step
 // fma(x2, acc, c_i), joined as fma(odd, x, even).
 template <int N>
-float polynomial(float x, const float (&c)[N]) {
+inline float polynomial(float x, const float (&c)[N]) {
   const float x2 = x * x;
   float even = 0.0f, odd = 0.0f;
   bool has_even = false, has_odd = false;
@@ -36,9 +36,8 @@ float polynomial(float x, const float (&c)[N]) {
   return has_odd ? std::fma(odd, x, even) : even;
 }
 
-}  // namespace
-
-float llvmpipe_log2(float x) {
+// The bodies, inline so that each clone of llvmpipe_pow compiles them with its own instructions.
+inline float log2_safe(float x) {
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
   const float exponent = float(int((bits & 0x7f800000u) >> 23) - 127);
   const float mantissa = std::bit_cast<float>((bits & 0x007fffffu) | std::bit_cast<std::uint32_t>(1.0f));
@@ -51,7 +50,7 @@ float llvmpipe_log2(float x) {
   return result;
 }
 
-float llvmpipe_exp2(float x) {
+inline float exp2_approx(float x) {
   if (x != x) return x;  // NaN stays NaN
   x = std::fmax(std::fmin(x, 128.0f), -126.99999f);
   const float floor_x = std::floor(x);
@@ -61,12 +60,17 @@ float llvmpipe_exp2(float x) {
   return scale * polynomial(fraction, kExp2Poly);
 }
 
+}  // namespace
+
+float llvmpipe_log2(float x) { return log2_safe(x); }
+float llvmpipe_exp2(float x) { return exp2_approx(x); }
+
 // Compiled twice, with and without FMA instructions, chosen when the program starts: std::fma is
 // exact either way, but a libm call per step costs more than the rest of a pixel.
-__attribute__((target_clones("fma", "default"), flatten)) float llvmpipe_pow(float x, float y) {
+__attribute__((target_clones("fma", "default"))) float llvmpipe_pow(float x, float y) {
   const bool zero = std::fabs(x) < FLT_MIN;  // == 0 under denormals-are-zero
   if (zero) return 0.0f;
-  return llvmpipe_exp2(llvmpipe_log2(x) * y);
+  return exp2_approx(log2_safe(x) * y);
 }
 
 }  // namespace pcphong
