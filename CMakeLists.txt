@@ -80,6 +80,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not ship (MESA.md):
 # pkg-config describes the same library without that directory.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(ZLIB REQUIRED)  # the report's inspector data (src/report/inspector_data.cpp)
 
 # The GLSL shaders are embedded in the binary; editing them re-runs this step.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
@@ -96,6 +97,8 @@ add_library(pcphong_core STATIC
   src/analysis/stability.cpp
   src/analysis/stability_cases.cpp
   src/report/trade_report.cpp
+  src/report/inspector_data.cpp
+  src/report/stability_report.cpp
   src/compare/compare.cpp
   src/compare/report.cpp
   src/io/image_io.cpp
@@ -110,13 +113,14 @@ target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src $
 target_compile_definitions(pcphong_core PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pcphong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL)
+  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL ZLIB::ZLIB)
 
 add_executable(pcphong
   src/cli/main.cpp
   src/cli/cmd_scenes.cpp
   src/cli/cmd_render.cpp
   src/cli/cmd_compare.cpp
+  src/cli/compare_cases.cpp
   src/cli/common.cpp
   src/cli/cmd_models.cpp
   src/cli/cmd_trade.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "cpu/models/minimax.h"
@@ -65,6 +66,46 @@ ErrorRow measure_model(const std::string& name, double h, int pixels) {
 std::vector<PaperClaim> paper_claims() {
   return {{"piecewise", 2, 0.01},   {"piecewise", 3, 0.04}, {"piecewise", 4, 0.08}, {"piecewise", 5, 0.13},
           {"cubic", 2, 0.0064},     {"cubic", 3, 0.029},    {"cubic", 4, 0.063},    {"cubic", 5, 0.106}};
+}
+
+
+namespace {
+
+// printf into a std::string.
+template <class... Args>
+std::string format(const char* fmt, Args... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
+
+}  // namespace
+
+std::string error_table_markdown(const std::vector<double>& hs, const std::vector<std::string>& models, int pixels) {
+  std::string out;
+  const int pixel_count = pixels;
+  out += format("Maximal error of each model's t_w against eq. 5 over one span of %d pixels, Z_A = 1, Z_B = h.\n", pixel_count);
+  out += format("abs = max|p - t_w|; rel = max|p - t_w|/t_w (t_v > 0); angle = normal swinging 90 degrees;\n");
+  out += format("diffuse = 8-bit change of N.L for that normal lit along N_l. For the polynomial models these\n");
+  out += format("measure the polynomial itself; 'rendered' is the renderer's abs error and 'used' what it ran at\n");
+  out += format("that h (exact where the polynomial cannot follow h, see the README).\n\n");
+  out += format("| model | h | abs | rel | angle (deg) | diffuse (LSB) | rendered | used |\n|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& m : models)
+    for (double h : hs) {
+      const ErrorRow r = measure_model(m, h, pixel_count);
+      out += format("| %s | %g | %.3g | %.3g | %.3g | %.3g | %.3g | %s |\n", m.c_str(), h, r.max_abs, r.max_rel,
+                  r.max_angle_deg, r.max_diffuse_lsb, r.rendered_abs, r.used.c_str());
+    }
+  out += format("\nThe paper's claims (\"maximal relative error\", measure unstated), checked under each measure:\n\n");
+  out += format("| model | h | claimed | abs | holds | rel | holds | angle / 90 deg | holds |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (const PaperClaim& c : paper_claims()) {
+    const ErrorRow r = measure_model(c.model, c.h, pixel_count);
+    const double angle_share = r.max_angle_deg / 90.0;
+    auto yes = [&](double v) { return v <= c.claimed ? "yes" : "NO"; };
+    out += format("| %s | %g | %.2f %% | %.2f %% | %s | %.2f %% | %s | %.2f %% | %s |\n", c.model.c_str(), c.h, 100 * c.claimed,
+                100 * r.max_abs, yes(r.max_abs), 100 * r.max_rel, yes(r.max_rel), 100 * angle_share, yes(angle_share));
+  }
+  return out;
 }
 
 }  // namespace pcphong

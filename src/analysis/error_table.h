@@ -33,4 +33,7 @@ struct PaperClaim {
 // at h = 2, 3, 4, 5 ("maximal relative error", measure unstated).
 std::vector<PaperClaim> paper_claims();
 
+// The whole table and the claims checked, as Markdown (what `pcphong error-table` prints).
+std::string error_table_markdown(const std::vector<double>& hs, const std::vector<std::string>& models, int pixels);
+
 }  // namespace pcphong

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/compare_cases.h"
 #include "compare/compare.h"
 #include "compare/report.h"
 #include "cpu/models/tw_model.h"
@@ -28,61 +29,11 @@ struct CompareArgs {
   CompareThresholds t;
 };
 
-// The cameras a case list covers: "all" = the default framing camera plus every scene camera.
-std::vector<int> cameras_to_compare(const std::string& spec, const Scene& scene) {
-  if (spec != "all") return {parse_camera(spec, scene)};
-  std::vector<int> cams = {kDefaultCamera};
-  for (int i = 0; i < int(scene.cameras.size()); ++i) cams.push_back(i);
-  return cams;
-}
-
-void write_case_images(const std::string& dir, const Image& cpu, const Image& mesa, const CaseReport& c,
-                       const CompareThresholds& t) {
-  fs::create_directories(dir);
-  write_image((fs::path(dir) / "cpu.png").string(), cpu);
-  write_image((fs::path(dir) / "mesa.png").string(), mesa);
-  const DiffImages d = diff_images(mesa, cpu, c.result);
-  const std::map<std::string, std::string> meta = {{"scale", std::to_string(d.scale)}};
-  write_rgba8((fs::path(dir) / ("diff_x" + std::to_string(d.scale) + ".png")).string(), c.result.width, c.result.height,
-              d.difference, meta);
-  write_rgba8((fs::path(dir) / "heat.png").string(), c.result.width, c.result.height, d.heat);
-  write_rgba8((fs::path(dir) / "coverage.png").string(), c.result.width, c.result.height, d.coverage);
-  write_text_file((fs::path(dir) / "result.json").string(), case_json(c, t).dump(1) + "\n");
-}
-
-CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
-                        const CompareArgs& a, Renderer& cpu, Renderer& mesa, const std::string& against) {
-  const ViewportSize size = parse_size(a.o.size);
-  const View view = make_view(scene, camera, size, parse_viewport(a.o.viewport, size));
-  RenderOptions options = a.o.render;
-  options.record_primitives = true;  // both sides say which triangle won each pixel
-  options.interp = against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
-  options.record_bounds = a.bounds;
-  const Image reference = mesa.render(scene, view, options);
-  const Image candidate = cpu.render(scene, view, options);
-  CaseReport c;
-  c.scene = scene_name;
-  c.camera = camera == kDefaultCamera ? "default" : "cam" + std::to_string(camera);
-  c.name = several ? scene_name + "@" + c.camera : scene_name;
-  c.model = a.o.render.model;
-  c.against = against;
-  c.backend = options.backend;
-  c.driver = options.driver;
-  c.gl_renderer = reference.metadata.at("gl_renderer");
-  c.mesa_version = reference.metadata.at("mesa_version");
-  c.bounds = a.bounds;
-  c.result = compare_images(reference, candidate, a.t, a.bounds ? &candidate.error_bound_lsb : nullptr);
-  c.cpu_ms = std::stod(candidate.metadata.at("frame_ms"));
-  c.mesa_ms = std::stod(reference.metadata.at("frame_ms"));
-  if (!a.out.empty()) write_case_images((fs::path(a.out) / c.name).string(), candidate, reference, c, a.t);
-  return c;
-}
-
 int run_compare(const CompareArgs& a) {
   check_model(a.o.render.model);
   parse_viewport(a.o.viewport, parse_size(a.o.size));
-  const std::string against =
-      !a.against.empty() ? a.against : make_model(a.o.render.model)->screen_linear() ? "noperspective" : "smooth";
+  const CaseSettings settings{a.o, !a.against.empty() ? a.against : default_against(a.o.render.model), a.t, a.bounds,
+                              a.out};
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
   const std::unique_ptr<Renderer> cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
   std::vector<CaseReport> cases;
@@ -99,16 +50,16 @@ int run_compare(const CompareArgs& a) {
     print_warnings(scene);
     const std::vector<int> cams = cameras_to_compare(a.cameras, scene);
     for (int cam : cams) {
-      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, a, *cpu, *mesa, against));
-      std::printf("%s\n", case_line(cases.back(), a.t).c_str());
+      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings, *cpu, *mesa));
+      std::printf("%s\n", case_line(cases.back()).c_str());
       std::fflush(stdout);
     }
   }
   Verdict worst = Verdict::Pass;
   for (const CaseReport& c : cases) worst = std::max(worst, c.result.verdict);
-  if (!a.out.empty()) write_text_file((fs::path(a.out) / "results.json").string(), summary_json(cases, a.t).dump(1) + "\n");
-  if (!a.json.empty()) write_text_file(a.json, summary_json(cases, a.t).dump(1) + "\n");
-  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(cases, a.t));
+  if (!a.out.empty()) write_text_file((fs::path(a.out) / "results.json").string(), summary_json(cases).dump(1) + "\n");
+  if (!a.json.empty()) write_text_file(a.json, summary_json(cases).dump(1) + "\n");
+  if (!a.junit.empty()) write_text_file(a.junit, junit_xml(cases));
   std::printf("%s\n", worst == Verdict::Pass ? "PASS" : worst == Verdict::Warning ? "WARNING" : "FAILURE");
   if (exit_code != kExitPass) return exit_code;
   return worst == Verdict::Pass ? kExitPass : worst == Verdict::Warning ? kExitWarning : kExitFailure;

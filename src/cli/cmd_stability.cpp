@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/image_io.h"
+#include "report/stability_report.h"
 
 namespace pcphong::cli {
 
@@ -29,31 +30,13 @@ int run_stability(const StabilityArgs& a) {
     if (!known) throw UsageError("--case: unknown case '" + n + "' (pcphong stability --list)");
   }
   const auto cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
-  std::string md = "| case | h median / max | covered | coverage mismatch | float drift (LSB) |";
-  for (const std::string& m : stability_models()) md += " " + m + " vs double / Mesa |";
-  md += " result |\n|---|---|---|---|---|";
-  for (std::size_t i = 0; i < stability_models().size(); ++i) md += "---|";
-  md += "---|\n";
+  std::string md = stability_markdown_header();
   nlohmann::json all = nlohmann::json::array();
   bool pass = true;
   for (const StabilityCase* c : chosen) {
     const StabilityResult r = run_stability_case(*c, *cpu, *mesa);
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %.3g / %.3g | %zu | %.4f %% | %.0f |", r.name.c_str(), r.h_median, r.h_max, r.covered,
-                  r.coverage_mismatch_percent, r.float_drift_lsb);
-    md += buf;
-    nlohmann::json models = nlohmann::json::array();
-    for (const ModelOutcome& m : r.models) {
-      std::snprintf(buf, sizeof buf, " %.0f / %.0f%s |", m.max_vs_double, m.max_vs_mesa, m.finite ? "" : " NaN");
-      md += buf;
-      models.push_back({{"model", m.model}, {"max_vs_double_lsb", m.max_vs_double}, {"max_vs_mesa_lsb", m.max_vs_mesa},
-                        {"percent_over_bound", m.over_bound_percent}, {"finite", m.finite}});
-    }
-    md += std::string(" ") + (r.pass ? "pass" : "FAIL: " + r.why) + " |\n";
-    all.push_back({{"case", r.name}, {"description", c->description}, {"h_median", r.h_median}, {"h_max", r.h_max},
-                   {"covered", r.covered}, {"coverage_mismatch_percent", r.coverage_mismatch_percent},
-                   {"float_drift_lsb", r.float_drift_lsb}, {"mesa_finite", r.mesa_finite}, {"models", models},
-                   {"pass", r.pass}, {"why", r.why}});
+    md += stability_markdown_row(r);
+    all.push_back(stability_json(*c, r));
     pass = pass && r.pass;
     std::fprintf(stderr, "stability: %s %s\n", r.name.c_str(), r.pass ? "pass" : ("FAIL: " + r.why).c_str());
   }

@@ -16,11 +16,6 @@ const char* verdict_name(Verdict v) {
 
 namespace {
 
-// Whether a pixel both drew was won by different triangles; false without triangle ids.
-bool depth_tie(const Image& ref, const Image& cand, std::size_t gl) {
-  return !ref.primitive.empty() && !cand.primitive.empty() && !(ref.primitive[gl] == cand.primitive[gl]);
-}
-
 int pixel_error(const std::uint8_t* a, const std::uint8_t* b, int& channel) {
   int worst = -1;
   for (int c = 0; c < 3; ++c) {
@@ -40,6 +35,21 @@ Verdict decide(const CompareResult& r, const CompareThresholds& t) {
 }
 
 }  // namespace
+
+PixelClass classify_pixel(const Image& ref, const Image& cand, std::size_t gl, bool differs) {
+  const bool ca = ref.covered[gl], cb = cand.covered[gl];
+  if (!ca && !cb) return PixelClass::Empty;
+  if (ca != cb) return ca ? PixelClass::ReferenceOnly : PixelClass::CandidateOnly;
+  if (!differs) return PixelClass::Same;
+  if (ref.primitive.empty() || cand.primitive.empty()) return PixelClass::Unclassified;
+  return ref.primitive[gl] == cand.primitive[gl] ? PixelClass::Shading : PixelClass::DepthTie;
+}
+
+const char* pixel_class_name(PixelClass c) {
+  static const char* names[] = {"same", "shading", "depth tie", "drawn by Mesa only", "drawn by the CPU only",
+                                "unclassified", "empty"};
+  return names[int(c)];
+}
 
 CompareResult compare_images(const Image& ref, const Image& cand, const CompareThresholds& t,
                              const std::vector<float>* allowance) {
@@ -76,9 +86,12 @@ CompareResult compare_images(const Image& ref, const Image& cand, const CompareT
       // LSB of rounding allowance, so it takes floor(b).
       const double bound = allowance ? double((*allowance)[gl]) : 0.0;
       r.max_allowance = std::max(r.max_allowance, bound);
-      if (e == 0) ++r.identical;
-      else if (ref.primitive.empty() || cand.primitive.empty()) ++r.differ_unclassified;
-      else ++(depth_tie(ref, cand, gl) ? r.differ_depth_tie : r.differ_shading);
+      switch (classify_pixel(ref, cand, gl, e > 0)) {
+        case PixelClass::Same: ++r.identical; break;
+        case PixelClass::Shading: ++r.differ_shading; break;
+        case PixelClass::DepthTie: ++r.differ_depth_tie; break;
+        default: ++r.differ_unclassified; break;
+      }
       if (e > t.warn + std::ceil(bound)) ++r.over_warn;
       if (e > t.fail + std::floor(bound)) ++r.over_fail;
       if (e > t.hardfail) ++r.over_hardfail;
@@ -126,7 +139,7 @@ DiffImages diff_images(const Image& ref, const Image& cand, const CompareResult&
     if (ca && cb) {
       int channel = 0;
       const int e = pixel_error(&a[i], &b[i], channel);
-      if (e > 0 && depth_tie(ref, cand, gl)) std::fill(&d.heat[i], &d.heat[i] + 3, std::uint8_t(255));
+      if (classify_pixel(ref, cand, gl, e > 0) == PixelClass::DepthTie) std::fill(&d.heat[i], &d.heat[i] + 3, std::uint8_t(255));
       else heat_color(e, &d.heat[i]);
       for (int c = 0; c < 3; ++c) d.difference[i + c] = std::uint8_t(std::min(255, std::abs(int(a[i + c]) - int(b[i + c])) * d.scale));
       d.coverage[i] = d.coverage[i + 1] = d.coverage[i + 2] = 90;

@@ -66,6 +66,12 @@ struct SizeMismatch : std::runtime_error {
 CompareResult compare_images(const Image& reference, const Image& candidate, const CompareThresholds& thresholds,
                              const std::vector<float>* allowance_lsb = nullptr);
 
+// Why a pixel differs (CompareResult::differ_*), for the pixel at GL index `gl` whose 8-bit colours
+// differ (`differs`) or not: the classification compare_images counts and the report shows.
+enum class PixelClass : std::uint8_t { Same, Shading, DepthTie, ReferenceOnly, CandidateOnly, Unclassified, Empty };
+PixelClass classify_pixel(const Image& reference, const Image& candidate, std::size_t gl, bool differs);
+const char* pixel_class_name(PixelClass c);
+
 // Explanatory images, 8-bit RGBA top-down, same size as the inputs.
 struct DiffImages {
   std::vector<std::uint8_t> difference;  // |reference - candidate| per channel, times `scale`

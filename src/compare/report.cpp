@@ -39,9 +39,15 @@ std::string differing(const CompareResult& r) {
 
 }  // namespace
 
-nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
+std::string case_status(const CaseReport& c) { return c.error.empty() ? verdict_name(c.result.verdict) : "error"; }
+
+nlohmann::json case_json(const CaseReport& c) {
   const CompareResult& r = c.result;
-  return {
+  const CompareThresholds& t = c.thresholds;
+  if (!c.error.empty())
+    return {{"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
+            {"index", c.index}, {"verdict", "error"}, {"error", c.error}};
+  return {{"index", c.index},
       {"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
       {"backend", c.backend}, {"driver", c.driver}, {"gl_renderer", c.gl_renderer}, {"mesa_version", c.mesa_version},
       {"width", r.width}, {"height", r.height}, {"covered_pixels", r.covered}, {"covered_both", r.covered_both},
@@ -63,18 +69,21 @@ nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t) {
       {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}};
 }
 
-nlohmann::json summary_json(const std::vector<CaseReport>& cases, const CompareThresholds& t) {
+nlohmann::json summary_json(const std::vector<CaseReport>& cases) {
   nlohmann::json all = nlohmann::json::array();
-  int pass = 0, warn = 0, fail = 0;
+  int pass = 0, warn = 0, fail = 0, errors = 0;
   for (const CaseReport& c : cases) {
-    all.push_back(case_json(c, t));
-    (c.result.verdict == Verdict::Pass ? pass : c.result.verdict == Verdict::Warning ? warn : fail)++;
+    all.push_back(case_json(c));
+    if (!c.error.empty()) ++errors;
+    else (c.result.verdict == Verdict::Pass ? pass : c.result.verdict == Verdict::Warning ? warn : fail)++;
   }
-  return {{"cases", all}, {"passed", pass}, {"warnings", warn}, {"failures", fail}};
+  return {{"cases", all}, {"passed", pass}, {"warnings", warn}, {"failures", fail}, {"errors", errors}};
 }
 
-std::string case_line(const CaseReport& c, const CompareThresholds& t) {
+std::string case_line(const CaseReport& c) {
+  if (!c.error.empty()) return c.name + ": " + c.model + " vs " + c.against + ": ERROR: " + c.error;
   const CompareResult& r = c.result;
+  const CompareThresholds& t = c.thresholds;
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s: %s vs %s: %zu px, %.4f%% coverage mismatch, %.3f%% identical, %.4f%% > %g LSB%s, max %.0f LSB at "
@@ -87,18 +96,23 @@ std::string case_line(const CaseReport& c, const CompareThresholds& t) {
   return buf;
 }
 
-std::string junit_xml(const std::vector<CaseReport>& cases, const CompareThresholds& t) {
-  int failures = 0;
-  for (const CaseReport& c : cases) failures += c.result.verdict != Verdict::Pass;
+std::string junit_xml(const std::vector<CaseReport>& cases) {
+  int failures = 0, errors = 0;
+  for (const CaseReport& c : cases) {
+    if (!c.error.empty()) ++errors;
+    else failures += c.result.verdict != Verdict::Pass;
+  }
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += "<testsuite name=\"pcphong compare\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
-       std::to_string(failures) + "\">\n";
+       std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\">\n";
   for (const CaseReport& c : cases) {
     x += "  <testcase classname=\"pcphong." + xml_escape(c.model + "_vs_" + c.against) + "\" name=\"" + xml_escape(c.name) +
          "\" time=\"" + format("%.3f", (c.cpu_ms + c.mesa_ms) / 1000.0) + "\">\n";
-    if (c.result.verdict != Verdict::Pass)
-      x += "    <failure message=\"" + xml_escape(verdict_name(c.result.verdict)) + "\">" + xml_escape(case_line(c, t)) +
-           "\n" + xml_escape(case_json(c, t).dump(1)) + "</failure>\n";
+    if (!c.error.empty())
+      x += "    <error message=\"" + xml_escape(c.error) + "\"/>\n";
+    else if (c.result.verdict != Verdict::Pass)
+      x += "    <failure message=\"" + xml_escape(verdict_name(c.result.verdict)) + "\">" + xml_escape(case_line(c)) +
+           "\n" + xml_escape(case_json(c).dump(1)) + "</failure>\n";
     x += "  </testcase>\n";
   }
   x += "</testsuite>\n";

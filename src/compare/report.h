@@ -14,15 +14,21 @@ struct CaseReport {
   std::string name;  // scene, or scene@camera when several cameras are compared
   std::string scene, camera, model, against, backend, driver, gl_renderer, mesa_version;
   CompareResult result;
+  CompareThresholds thresholds;  // what the verdict was judged against
   double cpu_ms = 0, mesa_ms = 0;
   bool bounds = false;  // judged against the model's per-pixel analytic bound
+  std::string error;    // not empty: the case could not run (unreadable scene, GL error); no verdict
+  int index = 0;        // its place in the full case list (conform, shards and merge)
 };
 
-nlohmann::json case_json(const CaseReport& c, const CompareThresholds& t);
-nlohmann::json summary_json(const std::vector<CaseReport>& cases, const CompareThresholds& t);
-// One <testcase> per case; a warning or failure is a <failure> with the figures that caused it.
-std::string junit_xml(const std::vector<CaseReport>& cases, const CompareThresholds& t);
+// "pass", "warning", "failure", or "error" for a case that could not run.
+std::string case_status(const CaseReport& c);
+nlohmann::json case_json(const CaseReport& c);
+nlohmann::json summary_json(const std::vector<CaseReport>& cases);
+// One <testcase> per case; a warning or failure is a <failure> with the figures that caused it, an
+// error an <error>.
+std::string junit_xml(const std::vector<CaseReport>& cases);
 // The one line printed per case, idiff style.
-std::string case_line(const CaseReport& c, const CompareThresholds& t);
+std::string case_line(const CaseReport& c);
 
 }  // namespace pcphong

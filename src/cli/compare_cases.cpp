@@ -1,0 +1,72 @@
+#include "cli/compare_cases.h"
+
+#include <filesystem>
+#include <map>
+
+#include "cpu/models/tw_model.h"
+#include "io/image_io.h"
+#include "report/inspector_data.h"
+
+namespace pcphong::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<int> cameras_to_compare(const std::string& spec, const Scene& scene) {
+  if (spec != "all") return {parse_camera(spec, scene)};
+  std::vector<int> cams = {kDefaultCamera};
+  for (int i = 0; i < int(scene.cameras.size()); ++i) cams.push_back(i);
+  return cams;
+}
+
+std::string default_against(const std::string& model) {
+  return make_model(model)->screen_linear() ? "noperspective" : "smooth";
+}
+
+void write_case_images(const std::string& dir, const Image& cpu, const Image& mesa, const CaseReport& c) {
+  fs::create_directories(dir);
+  write_image((fs::path(dir) / "cpu.png").string(), cpu);
+  write_image((fs::path(dir) / "mesa.png").string(), mesa);
+  const DiffImages d = diff_images(mesa, cpu, c.result);
+  const std::map<std::string, std::string> meta = {{"scale", std::to_string(d.scale)}};
+  write_rgba8((fs::path(dir) / ("diff_x" + std::to_string(d.scale) + ".png")).string(), c.result.width, c.result.height,
+              d.difference, meta);
+  write_rgba8((fs::path(dir) / "heat.png").string(), c.result.width, c.result.height, d.heat);
+  write_rgba8((fs::path(dir) / "coverage.png").string(), c.result.width, c.result.height, d.coverage);
+  write_text_file((fs::path(dir) / "result.json").string(), case_json(c).dump(1) + "\n");
+}
+
+CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
+                        const CaseSettings& s, Renderer& cpu, Renderer& mesa) {
+  const ViewportSize size = parse_size(s.o.size);
+  const View view = make_view(scene, camera, size, parse_viewport(s.o.viewport, size));
+  RenderOptions options = s.o.render;
+  options.record_primitives = true;  // both sides say which triangle won each pixel
+  options.interp = s.against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
+  // The inspector shows every pixel's bound, so it is recorded whenever there is an inspector.
+  options.record_bounds = s.bounds || s.inspector;
+  const Image reference = mesa.render(scene, view, options);
+  const Image candidate = cpu.render(scene, view, options);
+  CaseReport c;
+  c.scene = scene_name;
+  c.camera = camera == kDefaultCamera ? "default" : "cam" + std::to_string(camera);
+  c.name = several ? scene_name + "@" + c.camera : scene_name;
+  c.model = s.o.render.model;
+  c.against = s.against;
+  c.backend = options.backend;
+  c.driver = options.driver;
+  c.gl_renderer = reference.metadata.at("gl_renderer");
+  c.mesa_version = reference.metadata.at("mesa_version");
+  c.bounds = s.bounds;
+  c.thresholds = s.t;
+  c.result = compare_images(reference, candidate, s.t, s.bounds ? &candidate.error_bound_lsb : nullptr);
+  c.cpu_ms = std::stod(candidate.metadata.at("frame_ms"));
+  c.mesa_ms = std::stod(reference.metadata.at("frame_ms"));
+  if (!s.out.empty()) {
+    const std::string dir = (fs::path(s.out) / c.name).string();
+    write_case_images(dir, candidate, reference, c);
+    if (s.inspector) write_inspector_data((fs::path(dir) / "pixels.js").string(), c.name, reference, candidate);
+  }
+  return c;
+}
+
+}  // namespace pcphong::cli

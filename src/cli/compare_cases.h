@@ -1,0 +1,35 @@
+// One compared case, as `compare` and `conform` run it: render the scene from one camera with the
+// CPU and with Mesa, compare, and write the case's images and result.json.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cli/common.h"
+#include "compare/report.h"
+
+namespace pcphong::cli {
+
+// How a case is run and judged.
+struct CaseSettings {
+  CommonOptions o;         // size, viewport, render options (the model among them)
+  std::string against;     // smooth | noperspective
+  CompareThresholds t;
+  bool bounds = false;     // judge each pixel against the model's analytic bound
+  std::string out;         // not empty: write <out>/<case name>/...
+  bool inspector = false;  // also <out>/<case name>/pixels.js, the report's pixel inspector data
+};
+
+// The cameras a case list covers: "all" = the default framing camera plus every scene camera.
+std::vector<int> cameras_to_compare(const std::string& spec, const Scene& scene);
+
+// Mesa `noperspective` for screen-linear models, `smooth` for the others.
+std::string default_against(const std::string& model);
+
+// `several`: the case name carries the camera (scene@camN).
+CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
+                        const CaseSettings& s, Renderer& cpu, Renderer& mesa);
+
+// cpu.png, mesa.png, diff_xN.png, heat.png, coverage.png and result.json in `dir`.
+void write_case_images(const std::string& dir, const Image& cpu, const Image& mesa, const CaseReport& c);
+
+}  // namespace pcphong::cli
