@@ -87,10 +87,19 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag PHONG_FRAG)
 configure_file(reference/shader_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag)
+# The report's page, script and style sheet, likewise embedded.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/index.html REPORT_INDEX_HTML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/report.js REPORT_JS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/report.css REPORT_CSS)
+configure_file(src/report/html_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             src/report/html/index.html src/report/html/report.js src/report/html/report.css)
 
 add_library(pcphong_core STATIC
   ${PCPHONG_PURE_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
+  src/report/html_report.cpp
   src/core/renderer_registry.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
@@ -125,8 +134,16 @@ add_executable(pcphong
   src/cli/cmd_models.cpp
   src/cli/cmd_trade.cpp
   src/cli/cmd_stability.cpp
+  src/cli/cmd_conform.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
+# The report's provenance names the revision the binary was configured from.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE PCPHONG_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PCPHONG_GIT_REVISION)
+  set(PCPHONG_GIT_REVISION unknown)
+endif()
+target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_REVISION}")
 
 if(PCPHONG_TESTS)
   enable_testing()

@@ -37,7 +37,7 @@ int run_compare(const CompareArgs& a) {
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
   const std::unique_ptr<Renderer> cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
   std::vector<CaseReport> cases;
-  int exit_code = kExitPass;
+  int exit_code = kExitPass, unreadable = 0;
   for (const SceneSource& src : sources) {
     Scene scene;
     try {
@@ -45,6 +45,7 @@ int run_compare(const CompareArgs& a) {
     } catch (const SceneError& e) {
       std::cerr << "pcphong: " << e.what() << "\n";
       exit_code = kExitFileError;
+      ++unreadable;
       continue;
     }
     print_warnings(scene);
@@ -60,8 +61,13 @@ int run_compare(const CompareArgs& a) {
   if (!a.out.empty()) write_text_file((fs::path(a.out) / "results.json").string(), summary_json(cases).dump(1) + "\n");
   if (!a.json.empty()) write_text_file(a.json, summary_json(cases).dump(1) + "\n");
   if (!a.junit.empty()) write_text_file(a.junit, junit_xml(cases));
+  // The last line says the worst that happened: a scene that could not be read is an ERROR, even
+  // when every case that ran passed.
+  if (exit_code != kExitPass) {
+    std::printf("ERROR: %d scene(s) could not be read\n", unreadable);
+    return exit_code;
+  }
   std::printf("%s\n", worst == Verdict::Pass ? "PASS" : worst == Verdict::Warning ? "WARNING" : "FAILURE");
-  if (exit_code != kExitPass) return exit_code;
   return worst == Verdict::Pass ? kExitPass : worst == Verdict::Warning ? kExitWarning : kExitFailure;
 }
 

@@ -15,5 +15,6 @@ void register_compare(CLI::App& app, Action& run);  // compare
 void register_models(CLI::App& app, Action& run);   // error-table
 void register_trade(CLI::App& app, Action& run);    // trade
 void register_stability(CLI::App& app, Action& run);  // stability
+void register_conform(CLI::App& app, Action& run);    // conform, merge
 
 }  // namespace pcphong::cli

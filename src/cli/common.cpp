@@ -131,4 +131,19 @@ void print_warnings(const Scene& scene) {
   for (const std::string& w : scene.warnings) std::cerr << "pcphong: warning: " << w << "\n";
 }
 
+namespace {
+std::string& stored_command_line() {
+  static std::string line;
+  return line;
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) {
+  std::string& line = stored_command_line();
+  line = "pcphong";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+}
+
+const std::string& command_line() { return stored_command_line(); }
+
 }  // namespace pcphong::cli

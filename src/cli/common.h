@@ -61,6 +61,10 @@ void add_view_options(CLI::App& cmd, CommonOptions& o);
 // Checks the model name early (exit 5, naming --model).
 void check_model(const std::string& name);
 
+// The command line this process was started with, for the reports' provenance.
+void set_command_line(int argc, char** argv);
+const std::string& command_line();
+
 // Prints each scene warning once, prefixed "pcphong: warning: ".
 void print_warnings(const Scene& scene);
 

@@ -64,7 +64,9 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   if (!s.out.empty()) {
     const std::string dir = (fs::path(s.out) / c.name).string();
     write_case_images(dir, candidate, reference, c);
-    if (s.inspector) write_inspector_data((fs::path(dir) / "pixels.js").string(), c.name, reference, candidate);
+    // Keyed by the case's folder below the cases root: <model>/<case name>, unique across models.
+    const std::string key = fs::path(s.out).filename().string() + "/" + c.name;
+    if (s.inspector) write_inspector_data((fs::path(dir) / "pixels.js").string(), key, reference, candidate);
   }
   return c;
 }

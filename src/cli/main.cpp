@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   register_models(app, run);
   register_trade(app, run);
   register_stability(app, run);
+  register_conform(app, run);
+  set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -46,7 +46,7 @@ nlohmann::json case_json(const CaseReport& c) {
   const CompareThresholds& t = c.thresholds;
   if (!c.error.empty())
     return {{"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
-            {"index", c.index}, {"verdict", "error"}, {"error", c.error}};
+            {"index", c.index}, {"verdict", "error"}, {"error", c.error}, {"line", case_line(c)}};
   return {{"index", c.index},
       {"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
       {"backend", c.backend}, {"driver", c.driver}, {"gl_renderer", c.gl_renderer}, {"mesa_version", c.mesa_version},
@@ -66,7 +66,7 @@ nlohmann::json case_json(const CaseReport& c) {
       {"thresholds", {{"fail", t.fail}, {"failpercent", t.failpercent}, {"hardfail", finite_or(t.hardfail, -1)},
                       {"warn", t.warn}, {"warnpercent", t.warnpercent}, {"coverpercent", t.coverpercent}}},
       {"judged_against_bounds", c.bounds}, {"max_bound_allowance_lsb", r.max_allowance},
-      {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}};
+      {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}, {"line", case_line(c)}};
 }
 
 nlohmann::json summary_json(const std::vector<CaseReport>& cases) {
@@ -96,23 +96,32 @@ std::string case_line(const CaseReport& c) {
   return buf;
 }
 
-std::string junit_xml(const std::vector<CaseReport>& cases) {
+std::string junit_xml(const std::vector<CaseReport>& cases) { return junit_xml(summary_json(cases)["cases"]); }
+
+std::string junit_xml(const nlohmann::json& cases) {
   int failures = 0, errors = 0;
-  for (const CaseReport& c : cases) {
-    if (!c.error.empty()) ++errors;
-    else failures += c.result.verdict != Verdict::Pass;
+  for (const nlohmann::json& c : cases) {
+    const std::string v = c.value("verdict", "error");
+    errors += v == "error";
+    failures += v == "warning" || v == "failure";
   }
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += "<testsuite name=\"pcphong compare\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
        std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\">\n";
-  for (const CaseReport& c : cases) {
-    x += "  <testcase classname=\"pcphong." + xml_escape(c.model + "_vs_" + c.against) + "\" name=\"" + xml_escape(c.name) +
-         "\" time=\"" + format("%.3f", (c.cpu_ms + c.mesa_ms) / 1000.0) + "\">\n";
-    if (!c.error.empty())
-      x += "    <error message=\"" + xml_escape(c.error) + "\"/>\n";
-    else if (c.result.verdict != Verdict::Pass)
-      x += "    <failure message=\"" + xml_escape(verdict_name(c.result.verdict)) + "\">" + xml_escape(case_line(c)) +
-           "\n" + xml_escape(case_json(c).dump(1)) + "</failure>\n";
+  for (const nlohmann::json& c : cases) {
+    const std::string v = c.value("verdict", "error");
+    const double seconds = (c.value("cpu_ms", 0.0) + c.value("mesa_ms", 0.0)) / 1000.0;
+    x += "  <testcase classname=\"pcphong." + xml_escape(c.value("model", "") + "_vs_" + c.value("against", "")) +
+         "\" name=\"" + xml_escape(c.value("case", "")) + "\" time=\"" + format("%.3f", seconds) + "\">\n";
+    if (v == "error")
+      x += "    <error message=\"" + xml_escape(c.value("error", "")) + "\"/>\n";
+    else if (v != "pass") {
+      nlohmann::json figures = c;  // the timings are the testcase's time attribute already
+      figures.erase("cpu_ms");
+      figures.erase("mesa_ms");
+      x += "    <failure message=\"" + xml_escape(v) + "\">" + xml_escape(c.value("line", "")) + "\n" +
+           xml_escape(figures.dump(1)) + "</failure>\n";
+    }
     x += "  </testcase>\n";
   }
   x += "</testsuite>\n";

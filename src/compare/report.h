@@ -28,6 +28,8 @@ nlohmann::json summary_json(const std::vector<CaseReport>& cases);
 // One <testcase> per case; a warning or failure is a <failure> with the figures that caused it, an
 // error an <error>.
 std::string junit_xml(const std::vector<CaseReport>& cases);
+// The same from the "cases" array of summary_json (conform's merge of shards).
+std::string junit_xml(const nlohmann::json& cases);
 // The one line printed per case, idiff style.
 std::string case_line(const CaseReport& c);
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
@@ -94,6 +95,14 @@ void write_text_file(const std::string& path, const std::string& text) {
     }
   }
   publish(tmp, path);
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ImageFileError(path + ": cannot read the file");
+  std::ostringstream text;
+  text << f.rdbuf();
+  return text.str();
 }
 
 }  // namespace pcphong

@@ -28,5 +28,7 @@ std::vector<std::uint8_t> read_rgba8(const std::string& path, int& width, int& h
 
 // Writes text atomically (temporary name, then rename). Throws ImageFileError.
 void write_text_file(const std::string& path, const std::string& text);
+// The whole file. Throws ImageFileError naming it when it cannot be read.
+std::string read_text_file(const std::string& path);
 
 }  // namespace pcphong

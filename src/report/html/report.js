@@ -1,0 +1,256 @@
+// The conformance report: an overview of every case, a page per case with the images, a flicker
+// and a swipe view and a pixel inspector, the trade, stability and error tables, and where the
+// numbers came from. Data: data.js (window.PCPHONG_DATA); per case, cases/<model>/<case>/pixels.js
+// (window.PCPHONG_PIXELS), loaded on demand. Runs from file:// with nothing fetched from elsewhere.
+"use strict";
+const D = window.PCPHONG_DATA;
+const $ = (id) => document.getElementById(id);
+const CLASSES = ["same", "shading", "depth tie", "drawn by Mesa only", "drawn by the CPU only", "unclassified", "empty"];
+const pct = (v, d) => (v === undefined ? "" : v.toFixed(d));
+
+function el(tag, attrs, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs || {})) {
+    if (k === "class") e.className = v; else if (k in e && k !== "loading") e[k] = v; else e.setAttribute(k, v);
+  }
+  for (const c of children) e.append(c);
+  return e;
+}
+
+// ---- overview
+const COLUMNS = [
+  ["#", (c) => c.index, false], ["scene", (c) => c.scene, true], ["camera", (c) => c.camera, true],
+  ["model", (c) => c.model, true], ["against", (c) => c.against, true], ["verdict", (c) => c.verdict, true],
+  ["identical %", (c) => c.identical_percent, false], ["max LSB", (c) => c.max_error_lsb, false],
+  ["% > fail", (c) => c.percent_over_fail, false], ["coverage", (c) => c.coverage_mismatches, false],
+  ["shading", (c) => c.differing_pixels && c.differing_pixels.shading, false],
+  ["depth tie", (c) => c.differing_pixels && c.differing_pixels.depth_tie, false],
+  ["CPU ms", (c) => c.cpu_ms, false], ["Mesa ms", (c) => c.mesa_ms, false], ["heat", null, true],
+];
+let sortColumn = 0, sortDown = false;
+
+function cell(c, [name, get]) {
+  if (name === "heat") {
+    return el("td", {class: "text"}, c.error ? "" : el("img", {class: "thumb", loading: "lazy", src: c.dir + "/heat.png", alt: "heat"}));
+  }
+  let v = get(c);
+  if (name === "verdict") return el("td", {class: "verdict " + v}, v);
+  if (typeof v === "number") v = name.includes("%") ? pct(v, 3) : name.includes("ms") ? pct(v, 1) : String(v);
+  const td = el("td", {class: typeof get(c) === "number" ? "" : "text"}, v === undefined ? "" : v);
+  if (name === "scene" && c.error) td.title = c.error;
+  return td;
+}
+
+function renderOverview() {
+  const head = $("overview").tHead, body = $("overview").tBodies[0];
+  head.replaceChildren(el("tr", {}, ...COLUMNS.map(([name], i) => {
+    const th = el("th", {class: COLUMNS[i][2] ? "text" : ""}, name + (i === sortColumn ? (sortDown ? " ▼" : " ▲") : ""));
+    th.onclick = () => { sortDown = sortColumn === i ? !sortDown : false; sortColumn = i; renderOverview(); };
+    return th;
+  })));
+  const words = $("filter").value.toLowerCase().split(/\s+/).filter(Boolean), verdict = $("verdict-filter").value;
+  const get = COLUMNS[sortColumn][1] || ((c) => c.index);
+  const rows = D.cases.filter((c) => (!verdict || c.verdict === verdict) &&
+      words.every((w) => [c.scene, c.camera, c.model, c.against, c.case].join(" ").toLowerCase().includes(w)))
+    .sort((a, b) => { const x = get(a), y = get(b); const o = x < y ? -1 : x > y ? 1 : 0; return sortDown ? -o : o; });
+  body.replaceChildren(...rows.map((c) => {
+    const tr = el("tr", {class: "case-row"}, ...COLUMNS.map((col) => cell(c, col)));
+    tr.onclick = () => { location.hash = "case=" + c.index; };
+    return tr;
+  }));
+  $("shown").textContent = rows.length + " of " + D.cases.length + " cases";
+}
+
+// ---- one case
+let current = null, pixels = null, zoom = 1, flickerTimer = null, showingMesa = false;
+
+function caseByIndex(i) { return D.cases.find((c) => c.index === i); }
+
+function loadPixels(c) {
+  const key = c.dir.replace(/^cases\//, "");
+  const ready = window.PCPHONG_PIXELS && window.PCPHONG_PIXELS[key];
+  const decode = async (entry) => {
+    const bin = Uint8Array.from(atob(entry.data), (ch) => ch.charCodeAt(0));
+    const stream = new Blob([bin]).stream().pipeThrough(new DecompressionStream("deflate"));
+    const planes = new Uint8Array(await new Response(stream).arrayBuffer());
+    return {width: entry.width, height: entry.height, planes};
+  };
+  if (ready) return decode(ready);
+  return new Promise((resolve, reject) => {
+    const s = el("script", {src: c.dir + "/pixels.js"});
+    s.onload = () => decode(window.PCPHONG_PIXELS[key]).then(resolve, reject);
+    s.onerror = () => reject(new Error("no inspector data for " + key));
+    document.head.append(s);
+  });
+}
+
+// What the inspector knows of pixel (x, y), rows top-down as in the images.
+function pixelInfo(x, y) {
+  const p = pixels, n = p.width * p.height, i = y * p.width + x;
+  const mesa = Array.from(p.planes.subarray(i * 4, i * 4 + 4)), cpu = Array.from(p.planes.subarray(n * 4 + i * 4, n * 4 + i * 4 + 4));
+  const bound = (p.planes[n * 8 + 2 * i] | (p.planes[n * 8 + 2 * i + 1] << 8)) / 100;
+  const why = CLASSES[p.planes[n * 10 + i]];
+  const err = Math.max(...[0, 1, 2].map((k) => Math.abs(mesa[k] - cpu[k])));
+  return {x, y, mesa, cpu, err, bound, why};
+}
+
+function showPixel(info) {
+  $("inspector").textContent = `(${info.x}, ${info.y})  CPU rgba(${info.cpu.join(", ")})  Mesa rgba(${info.mesa.join(", ")})  ` +
+    `error ${info.err} LSB  bound ${info.bound.toFixed(2)} LSB  ${info.why}`;
+  $("inspector").dataset.values = JSON.stringify(info);
+}
+
+function inspect(ev) {
+  if (!pixels) return;
+  const x = Math.floor(ev.offsetX / zoom), y = Math.floor(ev.offsetY / zoom);
+  if (x >= 0 && y >= 0 && x < pixels.width && y < pixels.height) showPixel(pixelInfo(x, y));
+}
+
+function setZoom(z) {
+  zoom = z;
+  if (!current) return;
+  for (const img of document.querySelectorAll("#case-view img.pixel")) img.style.width = current.width * zoom + "px";
+}
+
+function setFlicker(mesa) {
+  showingMesa = mesa;
+  $("img-flicker").src = current.dir + (mesa ? "/mesa.png" : "/cpu.png");
+  $("flicker-caption").textContent = "Flicker: " + (mesa ? "Mesa" : "CPU");
+  $("flicker-toggle").textContent = mesa ? "Show CPU" : "Show Mesa";
+}
+
+function setSwipe(v) { $("img-swipe-cpu").style.clipPath = `inset(0 ${100 - v}% 0 0)`; }
+
+async function openCase(i) {
+  const c = caseByIndex(i);
+  $("overview-view").hidden = true;
+  $("case-view").hidden = false;
+  current = c;
+  pixels = null;
+  $("case-title").textContent = `#${c.index} ${c.case} — ${c.model} against ${c.against}: ${c.verdict.toUpperCase()}`;
+  $("case-figures").textContent = c.line || c.error || "";
+  if (c.error) return;
+  current.width = c.width;
+  for (const [id, file] of [["img-cpu", "cpu"], ["img-mesa", "mesa"], ["img-heat", "heat"], ["img-coverage", "coverage"],
+                            ["img-swipe-mesa", "mesa"], ["img-swipe-cpu", "cpu"]]) $(id).src = c.dir + "/" + file + ".png";
+  setFlicker(false);
+  setZoom(Number($("zoom").value));
+  setSwipe(Number($("swipe").value));
+  $("inspector").textContent = "Loading the pixel data …";
+  try {
+    pixels = await loadPixels(c);
+    $("inspector").textContent = "Point at a pixel.";
+  } catch (e) {
+    $("inspector").textContent = String(e);
+  }
+}
+
+function route() {
+  const m = location.hash.match(/case=(\d+)/);
+  if (m) return openCase(Number(m[1]));
+  clearInterval(flickerTimer);
+  $("flicker-auto").checked = false;
+  $("case-view").hidden = true;
+  $("overview-view").hidden = false;
+  if (["#trade", "#stability", "#errors", "#provenance"].includes(location.hash)) $(location.hash.slice(1)).scrollIntoView();
+}
+
+// ---- tables from Markdown (the same files the CLI writes)
+function markdown(md) {
+  const out = el("div");
+  let table = null;
+  for (const line of (md || "").split("\n")) {
+    if (line.startsWith("|")) {
+      const cells = line.slice(1, line.endsWith("|") ? -1 : undefined).split("|").map((s) => s.trim());
+      if (cells.every((s) => /^-+$/.test(s))) continue;
+      if (!table) { table = el("table"); out.append(table); table.append(el("tr", {}, ...cells.map((s) => el("th", {class: "text"}, s)))); continue; }
+      table.append(el("tr", {}, ...cells.map((s) => el("td", {class: /^[-0-9.]/.test(s) ? "" : "text"}, s))));
+    } else {
+      table = null;
+      if (line.startsWith("### ")) out.append(el("h3", {}, line.slice(4)));
+      else if (line.trim()) out.append(el("p", {}, line));
+    }
+  }
+  return out;
+}
+
+function job(id, j, extra) {
+  const body = $(id);
+  if (!j) { body.append(el("p", {}, "Not run (skipped, or run by another shard).")); return; }
+  body.append(el("p", {class: j.status}, "Status: " + j.status));
+  if (extra) body.append(extra);
+  body.append(markdown(j.md));
+}
+
+function provenance() {
+  const dl = $("provenance-body");
+  for (const [k, v] of Object.entries(D.provenance)) dl.append(el("dt", {}, k), el("dd", {}, String(v)));
+}
+
+// ---- self-test (#selftest): what the browser test checks, written into #selftest-result
+function decoded(src) {
+  const img = new Image();
+  img.src = src;
+  return img.decode().then(() => { if (!img.naturalWidth) throw new Error("empty"); });
+}
+
+async function selftest() {
+  const problems = [];
+  const out = $("selftest-result");
+  const step = (what) => { out.hidden = false; out.textContent = "SELFTEST RUNNING " + what; };
+  step("thumbnails");
+  // Every image of the report decodes: each thumbnail's file is loaded afresh (the page's own
+  // thumbnails load lazily, as they scroll into view).
+  const thumbs = [...document.querySelectorAll("img.thumb")];
+  await Promise.all(thumbs.map((img) => decoded(img.src).catch(() => problems.push("image did not decode: " + img.src))));
+  const rows = document.querySelectorAll("#overview tbody tr.case-row").length;
+  if (rows !== D.cases.length) problems.push(`overview has ${rows} rows for ${D.cases.length} cases`);
+  const t = D.selftest;
+  if (t) {
+    step("open case");
+    await openCase(t.index);
+    step("flicker");
+    const before = $("img-flicker").src;
+    $("flicker-toggle").click();
+    if ($("img-flicker").src === before || !$("img-flicker").src.endsWith("/mesa.png")) problems.push("flicker did not swap the image");
+    for (const img of document.querySelectorAll("#case-view img.pixel"))
+      await decoded(img.src).catch(() => problems.push("image did not decode: " + img.src));
+    step("inspector");
+    if (!pixels) problems.push("no pixel data");
+    else {
+      showPixel(pixelInfo(t.x, t.y));
+      const got = JSON.parse($("inspector").dataset.values);
+      // The expected values come from the comparison's own record of its worst pixel.
+      for (const k of ["mesa", "cpu", "err"])
+        if (JSON.stringify(got[k]) !== JSON.stringify(t[k])) problems.push(`inspector ${k} at (${t.x}, ${t.y}): ${JSON.stringify(got[k])}, expected ${JSON.stringify(t[k])}`);
+      if (got.err > 0 && !["shading", "depth tie"].includes(got.why)) problems.push(`inspector says '${got.why}' of a differing pixel`);
+    }
+  }
+  out.hidden = false;
+  out.textContent = problems.length ? "SELFTEST FAIL\n" + problems.join("\n") : `SELFTEST PASS ${rows} rows, ${thumbs.length} images`;
+  return out.textContent;
+}
+
+function main() {
+  $("verdict").textContent = D.verdict_line;
+  $("verdict").className = D.verdict;
+  $("filter").oninput = renderOverview;
+  $("verdict-filter").onchange = renderOverview;
+  $("zoom").onchange = () => setZoom(Number($("zoom").value));
+  $("flicker-toggle").onclick = () => setFlicker(!showingMesa);
+  $("flicker-auto").onchange = (e) => {
+    clearInterval(flickerTimer);
+    if (e.target.checked) flickerTimer = setInterval(() => setFlicker(!showingMesa), 500);
+  };
+  $("swipe").oninput = (e) => setSwipe(Number(e.target.value));
+  for (const id of ["img-cpu", "img-mesa", "img-heat", "img-coverage", "img-flicker", "img-swipe-cpu"]) $(id).onmousemove = inspect;
+  renderOverview();
+  job("trade-body", D.jobs.trade, D.jobs.trade && D.jobs.trade.svg ? el("img", {src: D.jobs.trade.svg, alt: "trade plot"}) : null);
+  job("stability-body", D.jobs.stability);
+  job("errors-body", D.jobs.error_table);
+  provenance();
+  window.onhashchange = route;
+  // The browser test (tests/report_browser_test.py) awaits window.pcphongSelftest.
+  if (location.hash === "#selftest") window.pcphongSelftest = selftest(); else route();
+}
+main();
