@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Shared by ./run and ./test: install the Debian packages pcphong needs (only those missing),
-# then configure and build with CMake (Release, Ninja) into build/.
+# then configure and build with CMake (Release, Ninja) into build/. With --test, also what the
+# tests need beyond the build: Debian's chromium (the report's browser test) and python3 (its driver).
 set -euo pipefail
 
 PACKAGES=(
@@ -10,6 +11,9 @@ PACKAGES=(
   googletest libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
+if [ "${1:-}" = --test ]; then
+  PACKAGES+=(chromium python3)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

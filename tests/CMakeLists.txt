@@ -108,3 +108,19 @@ foreach(scene grazing corridor horizon)
            COMMAND sh -c "$<TARGET_FILE:pcphong> compare ${scene} --model affine --against smooth --cameras scene; test $? -eq 2")
   set_tests_properties(discrimination.affine_vs_smooth.${scene} PROPERTIES LABELS conformance)
 endforeach()
+
+# The report in a real browser (Debian's chromium, which ./test installs): conform writes a report
+# of three models on two scenes, the page checks itself (images decode, one row per case, flicker
+# swaps, the inspector shows the comparison's values at its worst pixel) and two screenshots are
+# saved beside this test's output: report-screenshot.png (a case) and report-screenshot-overview.png.
+find_package(Python3 COMPONENTS Interpreter)  # not REQUIRED: without it this one test fails, saying why
+if(NOT Python3_FOUND)
+  set(Python3_EXECUTABLE python3)
+endif()
+add_test(NAME report.browser
+         COMMAND sh -c "$<TARGET_FILE:pcphong> conform spheres corridor --models plane,exact,cubic --skip stability --repeat 1 \
+                        --out ${CMAKE_BINARY_DIR}/report-test > ${CMAKE_BINARY_DIR}/report-test.log 2>&1; \
+                        test $? -le 1 || { cat ${CMAKE_BINARY_DIR}/report-test.log; exit 1; }; \
+                        ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/report_browser_test.py \
+                        ${CMAKE_BINARY_DIR}/report-test/report ${CMAKE_BINARY_DIR}/report-screenshot.png")
+set_tests_properties(report.browser PROPERTIES LABELS report TIMEOUT 300)

@@ -124,6 +124,15 @@ TEST_F(MesaConform, AnUnreadableSceneIsAnErrorRowAndTheRestRuns) {
   EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
 }
 
+TEST_F(MesaConform, BadShardsAndPartsAreUsageErrors) {
+  EXPECT_EQ(run("conform spheres --shard 3/2 --out " + (dir_ / "o").string(), dir_ / "log"), 5);
+  EXPECT_NE(slurp(dir_ / "log").find("--shard"), std::string::npos);
+  EXPECT_EQ(run("conform spheres --skip nothing --out " + (dir_ / "o").string(), dir_ / "log"), 5);
+  EXPECT_NE(slurp(dir_ / "log").find("--skip"), std::string::npos);
+  EXPECT_EQ(run("merge " + (dir_ / "missing").string() + " --out " + (dir_ / "m").string(), dir_ / "log"), 4);
+  EXPECT_NE(slurp(dir_ / "log").find("results.json"), std::string::npos);
+}
+
 TEST_F(MesaConform, AReportIsPublishedWhole) {
   fs::create_directories(dir_ / "report");
   std::ofstream(dir_ / "report" / "old.txt") << "old";

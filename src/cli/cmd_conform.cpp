@@ -367,7 +367,8 @@ int run_conform(const ConformArgs& a) {
         write_text_file((dir / "trade.csv").string(), trade_csv(rows));
         write_text_file((dir / "trade.json").string(), trade_json(rows, header));
         write_text_file((dir / "trade.svg").string(), trade_svg(rows));
-        return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"}};
+        return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"},
+                    {"rows", json::parse(trade_json(rows, header))["rows"]}};
       });
     }
     progress.line(name + ": " + jobs.back()["status"].get<std::string>());

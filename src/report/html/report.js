@@ -182,6 +182,62 @@ function job(id, j, extra) {
   body.append(markdown(j.md));
 }
 
+// ---- the trade plot: per scene, frame time (log) against the share of pixels more than 1 LSB from
+// Mesa (log, with a floor); one colour per model, named in the legend and on hover (no labels
+// on the plot, so none can overlap); the Pareto front as a line; Mesa as a vertical line.
+const PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
+                 "#ff7f0e", "#393b79", "#637939", "#8c6d31", "#843c39"];
+const SVG = "http://www.w3.org/2000/svg";
+function svg(tag, attrs, ...children) {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+  for (const c of children) e.append(c);
+  return e;
+}
+
+function tradePlots(rows) {
+  const box = el("div", {class: "trade-plots"});
+  const models = [...new Set(rows.filter((r) => r.model !== "mesa").map((r) => r.model + (r.edges === "model" ? " (edges too)" : "")))];
+  const colour = (m) => PALETTE[models.indexOf(m) % PALETTE.length];
+  const legend = el("p", {class: "legend"});
+  for (const m of models) legend.append(el("span", {class: "key", style: `color: ${colour(m)}`}, "● "), m + "   ");
+  legend.append("┆ Mesa llvmpipe (dashed)   — Pareto front (ringed points)");
+  box.append(legend);
+  for (const scene of [...new Set(rows.map((r) => r.scene))]) {
+    const rs = rows.filter((r) => r.scene === scene);
+    const W = 420, H = 260, L = 56, R = 12, T = 22, B = 40, floor = 1e-3;
+    const xs = rs.map((r) => r.median_ms), lx0 = Math.log10(Math.min(...xs)) - 0.05, lx1 = Math.log10(Math.max(...xs)) + 0.05;
+    const X = (ms) => L + (Math.log10(ms) - lx0) / (lx1 - lx0 || 1) * (W - L - R);
+    const Y = (p) => T + (1 - (Math.log10(Math.max(p, floor)) - Math.log10(floor)) / (2 - Math.log10(floor))) * (H - T - B);
+    const plot = svg("svg", {width: W, height: H, class: "trade-plot"});
+    plot.append(svg("text", {x: L, y: 14, "font-weight": "bold"}, scene));
+    plot.append(svg("rect", {x: L, y: T, width: W - L - R, height: H - T - B, fill: "none", stroke: "#999"}));
+    for (const p of [floor, 0.01, 0.1, 1, 10, 100])
+      plot.append(svg("text", {x: L - 4, y: Y(p) + 4, "text-anchor": "end", "font-size": 10}, (p === floor ? "≤" : "") + p + "%"));
+    plot.append(svg("text", {x: (L + W - R) / 2, y: H - 6, "text-anchor": "middle", "font-size": 11},
+                    "median ms per frame (log); y: % of pixels > 1 LSB from Mesa"));
+    for (const ms of [Math.min(...xs), Math.max(...xs)])
+      plot.append(svg("text", {x: X(ms), y: H - B + 14, "text-anchor": "middle", "font-size": 10}, ms.toFixed(1)));
+    const mesa = rs.find((r) => r.model === "mesa");
+    if (mesa) plot.append(svg("line", {x1: X(mesa.median_ms), x2: X(mesa.median_ms), y1: T, y2: H - B, stroke: "#000",
+                                        "stroke-dasharray": "4 3", "stroke-width": 1.5},
+                              svg("title", {}, `Mesa llvmpipe: ${mesa.median_ms.toFixed(2)} ms`)));
+    const front = rs.filter((r) => r.pareto).sort((a, b) => a.median_ms - b.median_ms);
+    if (front.length > 1)
+      plot.append(svg("polyline", {points: front.map((r) => `${X(r.median_ms)},${Y(r.percent_over_1lsb)}`).join(" "),
+                                   fill: "none", stroke: "#444", "stroke-width": 1}));
+    for (const r of rs.filter((r) => r.model !== "mesa")) {
+      const m = r.model + (r.edges === "model" ? " (edges too)" : "");
+      plot.append(svg("circle", {cx: X(r.median_ms), cy: Y(r.percent_over_1lsb), r: r.pareto ? 5 : 4, fill: colour(m),
+                                 stroke: r.pareto ? "#000" : "none", class: "point"},
+                      svg("title", {}, `${m}: ${r.median_ms.toFixed(2)} ms, ${r.percent_over_1lsb.toFixed(3)} % > 1 LSB, ` +
+                                       `max ${r.max_lsb} LSB${r.pareto ? ", on the Pareto front" : ""}`)));
+    }
+    box.append(plot);
+  }
+  return box;
+}
+
 function provenance() {
   const dl = $("provenance-body");
   for (const [k, v] of Object.entries(D.provenance)) dl.append(el("dt", {}, k), el("dd", {}, String(v)));
@@ -245,7 +301,7 @@ function main() {
   $("swipe").oninput = (e) => setSwipe(Number(e.target.value));
   for (const id of ["img-cpu", "img-mesa", "img-heat", "img-coverage", "img-flicker", "img-swipe-cpu"]) $(id).onmousemove = inspect;
   renderOverview();
-  job("trade-body", D.jobs.trade, D.jobs.trade && D.jobs.trade.svg ? el("img", {src: D.jobs.trade.svg, alt: "trade plot"}) : null);
+  job("trade-body", D.jobs.trade, D.jobs.trade && D.jobs.trade.rows ? tradePlots(D.jobs.trade.rows) : null);
   job("stability-body", D.jobs.stability);
   job("errors-body", D.jobs.error_table);
   provenance();
