@@ -143,6 +143,9 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CUR
 if(NOT PCPHONG_GIT_REVISION)
   set(PCPHONG_GIT_REVISION unknown)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)  # a commit or checkout re-reads the revision
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)
+endif()
 target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_REVISION}")
 
 if(PCPHONG_TESTS)
