@@ -249,7 +249,8 @@ int finish(const fs::path& out, const fs::path& partial, json cases, const json&
   return o.exit_code;
 }
 
-json run_job(const std::string& name, const std::function<json()>& job) {
+// A job that throws is an error row of its own; the run goes on.
+json run_job(const std::function<json()>& job) {
   try {
     return job();
   } catch (const std::exception& e) {
@@ -321,14 +322,14 @@ int run_conform(const ConformArgs& a) {
   for (const std::string& name : jobs_here) {
     progress.begin(name);
     if (name == "error-table") {
-      jobs["error table"] = run_job(name, [&] {
+      jobs["error table"] = run_job([&] {
         const std::string md = error_table_markdown({0.5, 1.5, 2, 3, 4, 5, 10, 30, 100},
                                                     split("affine,quadratic,piecewise,cubic,minimax:2,minimax:3,minimax:4,subdiv:8,newton"), 257);
         write_text_file((partial / "error-table.md").string(), md);
         return json{{"status", "done"}, {"md", md}};
       });
     } else if (name == "stability") {
-      jobs["stability"] = run_job(name, [&] {
+      jobs["stability"] = run_job([&] {
         std::string md = stability_markdown_header();
         json all = json::array();
         bool pass = true;
@@ -344,7 +345,7 @@ int run_conform(const ConformArgs& a) {
         return json{{"status", pass ? "pass" : "failure"}, {"md", md}};
       });
     } else {
-      jobs["trade"] = run_job(name, [&] {
+      jobs["trade"] = run_job([&] {
         TradeOptions opt;
         opt.models = models;
         if (std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end()) opt.models.insert(opt.models.begin(), "exact");
