@@ -23,6 +23,7 @@ endif()
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(hwy CONFIG REQUIRED)  # Google Highway: the wide shade kernel (src/cpu/shade_wide.cpp)
 
 # The scene, the CPU pipeline and the models: no GL, no image files.
 set(PCPHONG_PURE_SOURCES
@@ -56,6 +57,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/sensitivity.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
+  src/cpu/shade_wide.cpp
   src/cpu/draw.cpp
   src/cpu/cpu_renderer.cpp
 )
@@ -69,7 +71,7 @@ if(PCPHONG_FUZZ_ONLY)
   target_compile_options(pcphong_fuzz_loader PRIVATE ${PCPHONG_FP_FLAGS} -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=undefined -g)
   target_link_options(pcphong_fuzz_loader PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF hwy::hwy)
   return()
 endif()
 
@@ -122,7 +124,7 @@ target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src $
 target_compile_definitions(pcphong_core PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pcphong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL ZLIB::ZLIB)
+  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL ZLIB::ZLIB hwy::hwy)
 
 add_executable(pcphong
   src/cli/main.cpp

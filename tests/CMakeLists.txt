@@ -13,6 +13,7 @@ add_executable(pcphong_tests
   test_mesa.cpp
   test_shader_math.cpp
   test_conform.cpp
+  test_wide.cpp
   test_cli.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/shader_math.h"
+#include "cpu/shade_wide.h"
 
 namespace pcphong {
 namespace {
@@ -37,6 +38,8 @@ void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
 template <class T>
 void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                 const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame) {
+  if constexpr (std::is_same_v<T, float>)  // the same computation, a vector of pixels at a time
+    if (shade_span_wide(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame)) return;
   const PlaneT<T>* planes = t.varying;
   switch (ctx.varyings) {
     case VaryingPlanes::None: {

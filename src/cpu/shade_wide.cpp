@@ -1,0 +1,301 @@
+// The wide shade kernel: shade.cpp and core/lighting.cpp, operation by operation, on vectors of
+// pixels. Every step is the scalar step: separate rounded multiplies and adds where the scalar
+// code has them, MulAdd (an FMA on AVX2 and AVX-512) exactly where it calls std::fma, std::max
+// and std::clamp written with their own comparisons (their NaN rules differ from max/min
+// instructions). Written once; compiled for each target by Highway's foreach_target.
+// Only the targets it dispatches to are compiled (and the baseline, which Highway always builds):
+// each costs a compilation of the whole kernel.
+#ifndef HWY_DISABLED_TARGETS
+#define HWY_DISABLED_TARGETS (HWY_SSSE3 | HWY_SSE4 | HWY_AVX3_DL)
+#endif
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "cpu/shade_wide.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+#include "core/lighting.h"
+#include "cpu/shade_wide.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace pcphong {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<D>;
+using V = hn::Vec<D>;
+using M = hn::Mask<D>;
+
+struct V3 {
+  V x, y, z;
+};
+
+// std::max(a, b) and std::clamp(v, lo, hi), with their comparisons.
+HWY_INLINE V StdMax(V a, V b) { return hn::IfThenElse(hn::Lt(a, b), b, a); }
+HWY_INLINE V StdClamp(V v, V lo, V hi) { return hn::IfThenElse(hn::Lt(v, lo), lo, hn::IfThenElse(hn::Lt(hi, v), hi, v)); }
+HWY_INLINE V Dot(const V3& a, const V3& b) {  // (z*z' + y*y') + x*x', shader_math.h
+  return hn::Add(hn::Add(hn::Mul(a.z, b.z), hn::Mul(a.y, b.y)), hn::Mul(a.x, b.x));
+}
+HWY_INLINE V3 Scale(const V3& a, V s) { return {hn::Mul(a.x, s), hn::Mul(a.y, s), hn::Mul(a.z, s)}; }
+HWY_INLINE V3 Normalize(const V3& v) {
+  const D d;
+  return Scale(v, hn::Div(hn::Set(d, 1.0f), hn::Sqrt(Dot(v, v))));
+}
+
+// lp_build_polynomial: fma(x2, acc, c_i) over even and odd coefficients, fma(odd, x, even).
+template <int N>
+HWY_INLINE V Polynomial(V x, const float (&c)[N]) {
+  const D d;
+  const V x2 = hn::Mul(x, x);
+  V even = hn::Set(d, c[(N - 1) % 2 == 0 ? N - 1 : N - 2]);
+  V odd = hn::Set(d, c[(N - 1) % 2 == 1 ? N - 1 : N - 2]);
+  for (int i = N - 3; i >= 0; --i) {
+    if (i % 2 == 0) even = hn::MulAdd(x2, even, hn::Set(d, c[i]));
+    else odd = hn::MulAdd(x2, odd, hn::Set(d, c[i]));
+  }
+  return hn::MulAdd(odd, x, even);
+}
+
+constexpr float kLog2Poly[] = {float(2.88539009343309178325), float(0.961791550404184197881),
+                               float(0.577440339438736392009), float(0.403343858251329912514),
+                               float(0.406718052498846252698)};
+constexpr float kExp2Poly[] = {1.0f, float(0.693153073200168932794), float(0.240153617044375388211),
+                               float(0.0558263180532956664775), float(0.00898934009049466391101),
+                               float(0.00187757667519147912699)};
+
+// llvmpipe_pow of shader_math.cpp.
+HWY_INLINE V Pow(V x, float y) {
+  const D d;
+  const DI di;
+  const auto bits = hn::BitCast(di, x);
+  const V exponent = hn::ConvertTo(d, hn::Sub(hn::ShiftRight<23>(hn::And(bits, hn::Set(di, 0x7f800000))), hn::Set(di, 127)));
+  const V mantissa = hn::BitCast(d, hn::Or(hn::And(bits, hn::Set(di, 0x007fffff)), hn::Set(di, 0x3f800000)));
+  const V one = hn::Set(d, 1.0f);
+  const V m = hn::Div(hn::Sub(mantissa, one), hn::Add(mantissa, one));
+  V log2 = hn::MulAdd(m, Polynomial(hn::Mul(m, m), kLog2Poly), exponent);
+  const V inf = hn::Set(d, std::numeric_limits<float>::infinity());
+  log2 = hn::IfThenElse(hn::Ge(x, inf), inf, log2);
+  log2 = hn::IfThenElse(hn::Eq(x, hn::Zero(d)), hn::Neg(inf), log2);
+  log2 = hn::IfThenElse(hn::Lt(x, hn::Zero(d)), hn::Set(d, std::numeric_limits<float>::quiet_NaN()), log2);
+  // exp2(log2 * y): NaN stays NaN; else clamped to [-126.99999, 128].
+  const V e = hn::Mul(log2, hn::Set(d, y));
+  const V clamped = hn::Max(hn::Min(e, hn::Set(d, 128.0f)), hn::Set(d, -126.99999f));
+  const V floor_e = hn::Floor(clamped);
+  const V fraction = hn::Sub(clamped, floor_e);
+  const auto ipart = hn::ConvertTo(di, floor_e);
+  const V scale = hn::BitCast(d, hn::ShiftLeft<23>(hn::Add(ipart, hn::Set(di, 127))));
+  const V exp2 = hn::IfThenElse(hn::IsNaN(e), e, hn::Mul(scale, Polynomial(fraction, kExp2Poly)));
+  return hn::IfThenZeroElse(hn::Lt(hn::Abs(x), hn::Set(d, FLT_MIN)), exp2);  // 0 where x == 0 (denormals too)
+}
+
+// phong_as<float> of core/lighting.cpp.
+HWY_INLINE V3 Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3& n, const V3& p, bool ortho) {
+  const D d;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  const V3 v = ortho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)});
+  V3 c{hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
+  for (const EyeLight& light : lights) {
+    V3 l{hn::Set(d, light.to_light.x), hn::Set(d, light.to_light.y), hn::Set(d, light.to_light.z)};
+    V att = one;
+    if (light.type != 0) {
+      const V3 dv{hn::Sub(hn::Set(d, light.position.x), p.x), hn::Sub(hn::Set(d, light.position.y), p.y),
+                  hn::Sub(hn::Set(d, light.position.z), p.z)};
+      const V dist2 = Dot(dv, dv);
+      l = Scale(dv, hn::Div(one, hn::Sqrt(dist2)));
+      att = hn::Div(one, StdMax(dist2, hn::Set(d, 1e-8f)));
+      if (light.range > 0.0f) {
+        const V r = hn::Div(dist2, hn::Set(d, light.range * light.range));
+        const V window = StdClamp(hn::Sub(one, hn::Mul(r, r)), zero, one);
+        att = hn::Mul(att, hn::Mul(window, window));
+      }
+      if (light.type == 2) {
+        const V3 sd{hn::Set(d, light.spot_direction.x), hn::Set(d, light.spot_direction.y), hn::Set(d, light.spot_direction.z)};
+        const V cd = Dot(sd, V3{hn::Neg(l.x), hn::Neg(l.y), hn::Neg(l.z)});
+        const float width = std::max(light.cos_inner - light.cos_outer, 1e-4f);
+        const V f = StdClamp(hn::Div(hn::Sub(cd, hn::Set(d, light.cos_outer)), hn::Set(d, width)), zero, one);
+        att = hn::Mul(att, hn::Mul(f, f));
+      }
+    }
+    const V ndl = Dot(n, l);
+    const M lit = hn::Gt(ndl, zero);
+    if (hn::AllFalse(d, lit)) continue;
+    const V two_ndl = hn::Mul(hn::Set(d, 2.0f), ndl);
+    const V3 r{hn::Sub(hn::Mul(two_ndl, n.x), l.x), hn::Sub(hn::Mul(two_ndl, n.y), l.y), hn::Sub(hn::Mul(two_ndl, n.z), l.z)};
+    const V pw = Pow(StdMax(Dot(r, v), zero), mat.shininess);
+    auto add = [&](V& ck, float colour, float diffuse, float specular) {
+      const V term = hn::Mul(hn::Mul(att, hn::Set(d, colour)),
+                             hn::Add(hn::Mul(hn::Set(d, diffuse), ndl), hn::Mul(hn::Set(d, specular), pw)));
+      ck = hn::IfThenElse(lit, hn::Add(ck, term), ck);
+    };
+    add(c.x, light.color.x, mat.diffuse.x, mat.specular.x);
+    add(c.y, light.color.y, mat.diffuse.y, mat.specular.y);
+    add(c.z, light.color.z, mat.diffuse.z, mat.specular.z);
+  }
+  return c;
+}
+
+HWY_INLINE V PlaneAt(const PlaneT<float>& pl, V x, V y) {
+  const D d;
+  return hn::MulAdd(hn::Set(d, pl.dady), y, hn::MulAdd(hn::Set(d, pl.dadx), x, hn::Set(d, pl.a0)));
+}
+
+void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                   const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  const D d;
+  const DI di;
+  constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+  const int lanes = int(hn::Lanes(d));
+  const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
+  const std::size_t row = frame.index(0, y);
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  HWY_ALIGN float tw_tail[kMaxLanes], depth_tail[kMaxLanes];
+  HWY_ALIGN float out_z[kMaxLanes], out_r[kMaxLanes], out_g[kMaxLanes], out_b[kMaxLanes];
+  for (int i = 0; i < span.count; i += lanes) {
+    const int n_here = std::min(lanes, span.count - i);
+    const M inside = hn::FirstN(d, std::size_t(n_here));
+    const std::size_t at = row + std::size_t(x0 + i);
+    const V xv = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i)));
+    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
+    for (int k = 0; k < lanes; ++k) depth_tail[k] = k < n_here ? frame.depth[at + std::size_t(k)] : 0.0f;
+    const M pass = hn::And(inside, hn::Lt(z, hn::Load(d, depth_tail)));
+    if (hn::AllFalse(d, pass)) continue;
+    V3 nrm{zero, zero, zero}, pos{zero, zero, zero};
+    switch (ctx.varyings) {
+      case VaryingPlanes::None: {
+        for (int k = 0; k < lanes; ++k) tw_tail[k] = k < n_here ? tw[i + k] : 0.0f;
+        const V w = hn::Load(d, tw_tail);
+        auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w, hn::Set(d, delta))); };
+        nrm = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
+        pos = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
+        break;
+      }
+      case VaryingPlanes::Perspective: {
+        const V w = hn::Div(one, PlaneAt(t.oow, xv, yv));
+        nrm = {hn::Mul(PlaneAt(t.varying[0], xv, yv), w), hn::Mul(PlaneAt(t.varying[1], xv, yv), w),
+               hn::Mul(PlaneAt(t.varying[2], xv, yv), w)};
+        pos = {hn::Mul(PlaneAt(t.varying[3], xv, yv), w), hn::Mul(PlaneAt(t.varying[4], xv, yv), w),
+               hn::Mul(PlaneAt(t.varying[5], xv, yv), w)};
+        break;
+      }
+      case VaryingPlanes::Linear:
+        nrm = {PlaneAt(t.varying[0], xv, yv), PlaneAt(t.varying[1], xv, yv), PlaneAt(t.varying[2], xv, yv)};
+        pos = {PlaneAt(t.varying[3], xv, yv), PlaneAt(t.varying[4], xv, yv), PlaneAt(t.varying[5], xv, yv)};
+        break;
+    }
+    nrm = Normalize(nrm);
+    if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
+    const V3 c = Phong(*ctx.material, *ctx.lights, nrm, pos, ctx.orthographic);
+    hn::Store(z, d, out_z);
+    hn::Store(c.x, d, out_r);
+    hn::Store(c.y, d, out_g);
+    hn::Store(c.z, d, out_b);
+    HWY_ALIGN std::uint8_t pass_bits[(kMaxLanes + 7) / 8] = {};
+    hn::StoreMaskBits(d, pass, pass_bits);
+    for (int k = 0; k < n_here; ++k) {
+      if (!((pass_bits[k / 8] >> (k % 8)) & 1)) continue;
+      const std::size_t p = at + std::size_t(k);
+      frame.rgba[p] = glm::vec4(out_r[k], out_g[k], out_b[k], 1.0f);
+      frame.depth[p] = out_z[k];
+      frame.covered[p] = 1;
+      if (bounds) frame.error_bound_lsb[p] = bound_lsb;
+      if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace pcphong
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace pcphong {
+namespace {
+
+using WideKernel = void (*)(const ShadeContext&, const SetupTriangle&, const SpanEnd&, const SpanEnd&,
+                        const SpanPixels<float>&, const float*, int, int, float, Image&);
+
+struct Target {
+  const char* name;
+  std::int64_t bit;
+  WideKernel kernel;
+};
+
+// Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
+const std::vector<Target>& compiled_targets() {
+  static const std::vector<Target> t = {
+#if HWY_TARGETS & HWY_AVX3
+      {"avx3", HWY_AVX3, &N_AVX3::ShadeSpanWide},
+#endif
+#if HWY_TARGETS & HWY_AVX2
+      {"avx2", HWY_AVX2, &N_AVX2::ShadeSpanWide},
+#endif
+  };
+  return t;
+}
+
+WideKernel& chosen() {
+  static WideKernel k = [] {
+    const char* env = std::getenv("PCPHONG_SIMD");
+    std::string name = env && *env ? env : "auto";
+    WideKernel best = nullptr;
+    for (const Target& t : compiled_targets())
+      if ((hwy::SupportedTargets() & t.bit) && (name == "auto" || name == t.name)) {
+        best = t.kernel;
+        break;
+      }
+    return best;
+  }();
+  return k;
+}
+
+}  // namespace
+
+std::vector<std::string> available_simd_targets() {
+  std::vector<std::string> out;
+  for (const Target& t : compiled_targets())
+    if (hwy::SupportedTargets() & t.bit) out.push_back(t.name);
+  return out;
+}
+
+void set_simd_target(const std::string& name) {
+  if (name == "scalar") {
+    chosen() = nullptr;
+    return;
+  }
+  for (const Target& t : compiled_targets())
+    if ((hwy::SupportedTargets() & t.bit) && (name == "auto" || name == t.name)) {
+      chosen() = t.kernel;
+      return;
+    }
+  if (name == "auto") {
+    chosen() = nullptr;
+    return;
+  }
+  throw std::invalid_argument("SIMD target '" + name + "' is not available here (scalar, auto" +
+                              [] { std::string s; for (const auto& n : available_simd_targets()) s += ", " + n; return s; }() + ")");
+}
+
+std::string simd_target() {
+  for (const Target& t : compiled_targets())
+    if (chosen() == t.kernel) return t.name;
+  return "scalar";
+}
+
+bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                     const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  const WideKernel k = chosen();
+  if (!k) return false;
+  k(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
+  return true;
+}
+
+}  // namespace pcphong
+#endif  // HWY_ONCE

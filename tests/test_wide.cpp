@@ -1,0 +1,62 @@
+// The wide shade kernel (cpu/shade_wide.h) equals the scalar code bit for bit: every built-in
+// scene, every model, every SIMD target this machine runs, colour, depth, coverage, bounds and
+// triangle ids alike.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/renderer.h"
+#include "cpu/models/tw_model.h"
+#include "cpu/shade_wide.h"
+#include "scene/builtin_scenes.h"
+
+namespace pcphong {
+namespace {
+
+Image render(const Scene& scene, const View& view, const std::string& model, const std::string& target) {
+  set_simd_target(target);
+  RenderOptions o;
+  o.model = model;
+  o.threads = 2;
+  o.record_bounds = true;
+  o.record_primitives = true;
+  return make_renderer("cpu")->render(scene, view, o);
+}
+
+TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  std::vector<std::string> models = model_names();
+  models.push_back("plane-noperspective");
+  std::size_t pixels = 0;
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene scene = b.make();
+    const View view = make_view(scene, 0, {320, 240});
+    for (const std::string& model : models) {
+      const Image scalar = render(scene, view, model, "scalar");
+      for (const std::string& target : targets) {
+        const Image wide = render(scene, view, model, target);
+        ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0)
+            << b.name << " " << model << " " << target;
+        ASSERT_EQ(std::memcmp(scalar.depth.data(), wide.depth.data(), scalar.depth.size() * sizeof(float)), 0)
+            << b.name << " " << model << " " << target;
+        ASSERT_EQ(scalar.covered, wide.covered) << b.name << " " << model << " " << target;
+        ASSERT_EQ(scalar.error_bound_lsb, wide.error_bound_lsb) << b.name << " " << model << " " << target;
+        ASSERT_TRUE(scalar.primitive == wide.primitive) << b.name << " " << model << " " << target;
+      }
+      for (std::uint8_t c : scalar.covered) pixels += c;
+    }
+  }
+  set_simd_target("auto");
+  std::printf("scalar and %zu wide target(s) agree on %zu shaded pixels\n", targets.size(), pixels);
+}
+
+TEST(Wide, UnknownTargetsAreRefused) {
+  EXPECT_THROW(set_simd_target("neon"), std::invalid_argument);
+  set_simd_target("scalar");
+  EXPECT_EQ(simd_target(), "scalar");
+  set_simd_target("auto");
+}
+
+}  // namespace
+}  // namespace pcphong
