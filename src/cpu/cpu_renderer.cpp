@@ -9,6 +9,7 @@
 #include "core/lighting.h"
 #include "core/renderer.h"
 #include "cpu/draw.h"
+#include "cpu/shade_wide.h"
 
 namespace pcphong {
 namespace {
@@ -27,27 +28,41 @@ class CpuRenderer final : public Renderer {
   }
 
  private:
+  // Work below this size runs on the calling thread: starting threads would cost more.
+  static constexpr std::size_t kParallelMinimum = 4096;
+  // Triangles are set up and drawn in batches of about this many, so that memory stays bounded
+  // whatever the scene's size (a set-up triangle is about 400 bytes).
+  static constexpr std::size_t kBatchTriangles = 1 << 16;
+
+  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel when n is
+  // large enough; returns after all have run.
+  template <class F>
+  static void parallel_chunks(int workers, std::size_t n, F f) {
+    if (workers == 1 || n < kParallelMinimum) {
+      f(0, std::size_t(0), n);
+      return;
+    }
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w)
+      pool.emplace_back(f, w, n * std::size_t(w) / std::size_t(workers), n * std::size_t(w + 1) / std::size_t(workers));
+    f(0, std::size_t(0), n / std::size_t(workers));
+    for (std::thread& th : pool) th.join();
+  }
+
   template <class T>
-  Image render_as(const Scene& scene, const View& view, const RenderOptions& options, std::vector<SetupTriangleT<T>>& tris) {
+  Image render_as(const Scene& scene, const View& view, const RenderOptions& options, std::vector<SetupTriangleT<T>>& batch) {
     const std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear();
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
     const VaryingPlanes varyings = !model->uses_planes() ? VaryingPlanes::None
                                    : linear              ? VaryingPlanes::Linear
                                                          : VaryingPlanes::Perspective;
+    const ClipAttributes clip_mode = linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth;
     const auto start = std::chrono::steady_clock::now();
+    const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
 
-    // The triangle buffer is kept across renders: re-allocating tens of megabytes per frame cost
-    // more in page faults than the rasterization of a scene of small triangles (perf, 'tiny').
-    tris.clear();
-    std::size_t upper = 0;  // triangles before culling; clipping rarely adds more
-    for (const Instance& inst : scene.instances) upper += scene.meshes[inst.mesh].indices.size() / 3;
-    tris.reserve(upper);
     std::vector<PhongMaterial> materials;
-    for (int i = 0; i < int(scene.instances.size()); ++i) {
-      materials.push_back(phong_material(scene, scene.meshes[scene.instances[i].mesh].material));
-      setup_instance<T>(scene, view, i, linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, varyings, tris);
-    }
+    for (const Instance& inst : scene.instances) materials.push_back(phong_material(scene, scene.meshes[inst.mesh].material));
     const std::vector<EyeLight> lights = eye_lights(scene, view.view);
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
     const bool is_float = std::is_same_v<T, float>;
@@ -55,25 +70,66 @@ class CpuRenderer final : public Renderer {
     Image frame(view.size.width, view.size.height);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
-    const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
     std::vector<SpanStats> stats(options.span_stats && is_float ? std::size_t(threads) : 0);
-    auto work = [&](int worker) {
-      const RasterJob<T> job{tris, materials, lights, ortho, *model, edges, varyings,
-                             is_float && (model->needs_sensitivity() || options.record_bounds),
-                             stats.empty() ? nullptr : &stats[std::size_t(worker)], view.viewport};
-      raster_rows(job, {worker, threads}, frame);
+    double setup_ms = 0, raster_ms = 0;
+    std::size_t rasterized = 0;
+    auto since = [](std::chrono::steady_clock::time_point t0) {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     };
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; ++i) pool.emplace_back(work, i);
-    work(0);
-    for (std::thread& th : pool) th.join();
+
+    // Rows are dealt to threads (draw.h); each draws the batch's triangles in order, batch after
+    // batch, so every pixel sees the scene's triangles in scene order whatever the thread count.
+    auto draw_batch = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto work = [&](int worker) {
+        const RasterJob<T> job{batch, materials, lights, ortho, *model, edges, varyings,
+                               is_float && (model->needs_sensitivity() || options.record_bounds),
+                               stats.empty() ? nullptr : &stats[std::size_t(worker)], view.viewport};
+        raster_rows(job, {worker, threads}, frame);
+      };
+      std::vector<std::thread> pool;
+      for (int i = 1; i < threads && !batch.empty(); ++i) pool.emplace_back(work, i);
+      work(0);
+      for (std::thread& th : pool) th.join();
+      rasterized += batch.size();
+      batch.clear();
+      raster_ms += since(t0);
+    };
+
+    InstanceVertices<T> vertices;
+    std::vector<std::vector<SetupTriangleT<T>>> chunks(static_cast<std::size_t>(threads));
+    batch.reserve(kBatchTriangles + kBatchTriangles / 4);
+    for (int i = 0; i < int(scene.instances.size()); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      prepare_instance<T>(scene, view, i, vertices);
+      parallel_chunks(threads, vertices.clip.size(),
+                      [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(scene, view, b, e, vertices); });
+      const std::size_t triangles = scene.meshes[scene.instances[std::size_t(i)].mesh].indices.size() / 3;
+      setup_ms += since(t0);
+      for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
+        const auto t1 = std::chrono::steady_clock::now();
+        const std::size_t count = std::min(kBatchTriangles, triangles - first);
+        // Each thread sets up a contiguous share of the range; the shares join in order.
+        parallel_chunks(threads, count, [&](int w, std::size_t b, std::size_t e) {
+          chunks[std::size_t(w)].clear();
+          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, chunks[std::size_t(w)]);
+        });
+        const int used = (threads == 1 || count < kParallelMinimum) ? 1 : threads;
+        for (int w = 0; w < used; ++w) batch.insert(batch.end(), chunks[std::size_t(w)].begin(), chunks[std::size_t(w)].end());
+        setup_ms += since(t1);
+        if (batch.size() >= kBatchTriangles) draw_batch();
+      }
+    }
+    draw_batch();
     for (const SpanStats& s : stats) options.span_stats->merge(s);
 
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = since(start);
     frame.metadata = {{"renderer", "cpu"}, {"model", model->name()},
                       {"edges", linear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
                       {"precision", is_float ? "float" : "double"}, {"threads", std::to_string(threads)},
-                      {"triangles_rasterized", std::to_string(tris.size())}, {"frame_ms", std::to_string(ms)}};
+                      {"simd", is_float ? simd_target() : "scalar"},
+                      {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms)},
+                      {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
     return frame;
   }
 

@@ -10,29 +10,43 @@
 namespace pcphong {
 
 template <class T>
-void setup_instance(const Scene& scene, const View& view, int instance_index, ClipAttributes clip_mode,
-                    VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
-  const Instance& inst = scene.instances[instance_index];
+void prepare_instance(const Scene& scene, const View& view, int instance_index, InstanceVertices<T>& out) {
+  const Instance& inst = scene.instances[std::size_t(instance_index)];
   const Mesh& mesh = scene.meshes[inst.mesh];
-  const DrawMatricesT<T> d = draw_matrices_as<T>(view, inst);
-  const PhongMaterial m = phong_material(scene, mesh.material);
-  const CullMode cull = m.double_sided ? CullMode::None : CullMode::Back;
-  std::vector<ClipVertexT<T>> clip(mesh.positions.size());
-  std::vector<WindowVertexT<T>> window(mesh.positions.size());
-  for (std::size_t i = 0; i < clip.size(); ++i) {
-    clip[i] = transform_vertex(d, mesh.positions[i], mesh.normals[i]);
-    window[i] = to_window(clip[i], view.viewport);
+  out.instance = instance_index;
+  out.matrices = draw_matrices_as<T>(view, inst);
+  out.cull = phong_material(scene, mesh.material).double_sided ? CullMode::None : CullMode::Back;
+  out.clip.resize(mesh.positions.size());
+  out.window.resize(mesh.positions.size());
+}
+
+template <class T>
+void transform_vertices(const Scene& scene, const View& view, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
+  const Mesh& mesh = scene.meshes[scene.instances[std::size_t(v.instance)].mesh];
+  for (std::size_t i = begin; i < end; ++i) {
+    v.clip[i] = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
+    v.window[i] = to_window(v.clip[i], view.viewport);
   }
+}
+
+template <class T>
+void setup_triangles(const Scene& scene, const View& view, const InstanceVertices<T>& v, std::size_t begin,
+                     std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
+  const Mesh& mesh = scene.meshes[scene.instances[std::size_t(v.instance)].mesh];
+  const std::vector<ClipVertexT<T>>& clip = v.clip;
+  const std::vector<WindowVertexT<T>>& window = v.window;
+  const bool mirrored = v.matrices.mirrored;
   auto finite = [](const Vec4<T>& c) { return std::isfinite(c.x + c.y + c.z + c.w); };
   SetupTriangleT<T> t;
-  t.instance = instance_index;
+  t.instance = v.instance;
   ClipPolygonT<T> poly;
-  for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+  for (std::size_t tri = begin; tri < end; ++tri) {
+    const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
-    t.primitive = std::uint32_t(k / 3);
+    t.primitive = std::uint32_t(tri);
     const unsigned codes = outcode(clip[i0].clip) | outcode(clip[i1].clip) | outcode(clip[i2].clip);
     if (codes == 0 && finite(clip[i0].clip) && finite(clip[i1].clip) && finite(clip[i2].clip)) {
-      if (setup_triangle(window[i0], window[i1], window[i2], d.mirrored, cull, t, varyings)) out.push_back(t);
+      if (setup_triangle(window[i0], window[i1], window[i2], mirrored, v.cull, t, varyings)) out.push_back(t);
       continue;
     }
     if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
@@ -40,7 +54,7 @@ void setup_instance(const Scene& scene, const View& view, int instance_index, Cl
     for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], view.viewport);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
     for (int j = 2; j < poly.count; ++j)
-      if (setup_triangle(fan[j - 1], fan[j], fan[0], d.mirrored, cull, t, varyings)) out.push_back(t);
+      if (setup_triangle(fan[j - 1], fan[j], fan[0], mirrored, v.cull, t, varyings)) out.push_back(t);
   }
 }
 
@@ -99,10 +113,14 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
   }
 }
 
-template void setup_instance(const Scene&, const View&, int, ClipAttributes, VaryingPlanes,
-                             std::vector<SetupTriangleT<float>>&);
-template void setup_instance(const Scene&, const View&, int, ClipAttributes, VaryingPlanes,
-                             std::vector<SetupTriangleT<double>>&);
+#define PCPHONG_DRAW(T)                                                                                       \
+  template void prepare_instance(const Scene&, const View&, int, InstanceVertices<T>&);                       \
+  template void transform_vertices(const Scene&, const View&, std::size_t, std::size_t, InstanceVertices<T>&); \
+  template void setup_triangles(const Scene&, const View&, const InstanceVertices<T>&, std::size_t, std::size_t, \
+                                ClipAttributes, VaryingPlanes, std::vector<SetupTriangleT<T>>&);
+PCPHONG_DRAW(float)
+PCPHONG_DRAW(double)
+#undef PCPHONG_DRAW
 template void raster_rows(const RasterJob<float>&, RowOwner, Image&);
 template void raster_rows(const RasterJob<double>&, RowOwner, Image&);
 

@@ -16,11 +16,29 @@
 
 namespace pcphong {
 
-// Transforms, clips and sets up every triangle of one instance, appending the survivors in the
-// order llvmpipe draws them, each with the plane equations `varyings` asks for.
+// One instance's vertices after the vertex shader and the viewport transform (stage 1), with what
+// set-up needs of its draw.
 template <class T>
-void setup_instance(const Scene& scene, const View& view, int instance_index, ClipAttributes clip_mode,
-                    VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
+struct InstanceVertices {
+  int instance = 0;
+  DrawMatricesT<T> matrices;
+  CullMode cull = CullMode::Back;
+  std::vector<ClipVertexT<T>> clip;
+  std::vector<WindowVertexT<T>> window;
+};
+
+// Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it,
+// so that threads can share the work.
+template <class T>
+void prepare_instance(const Scene& scene, const View& view, int instance_index, InstanceVertices<T>& out);
+template <class T>
+void transform_vertices(const Scene& scene, const View& view, std::size_t begin, std::size_t end, InstanceVertices<T>& v);
+
+// Clips and sets up the instance's triangles [begin, end) (stages 2 and 3), appending the
+// survivors in the order llvmpipe draws them, each with the plane equations `varyings` asks for.
+template <class T>
+void setup_triangles(const Scene& scene, const View& view, const InstanceVertices<T>& v, std::size_t begin,
+                     std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
 
 // Rows are dealt to threads in interleaved bands of kBandRows; a thread draws only its own rows,
 // and every thread walks the triangles in scene order, so each pixel sees the same sequence
