@@ -22,9 +22,9 @@ class CpuRenderer final : public Renderer {
     if (options.precision == Precision::Double) {
       if (options.model != "exact" && options.model != "plane")
         throw RenderError("--precision double is the exact reference path; it takes --model exact or plane only");
-      return render_as<double>(scene, view, options, triangles_double_);
+      return render_as<double>(scene, view, options, buffers_double_);
     }
-    return render_as<float>(scene, view, options, triangles_);
+    return render_as<float>(scene, view, options, buffers_);
   }
 
  private:
@@ -49,8 +49,18 @@ class CpuRenderer final : public Renderer {
     for (std::thread& th : pool) th.join();
   }
 
+  // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
+  // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   template <class T>
-  Image render_as(const Scene& scene, const View& view, const RenderOptions& options, std::vector<SetupTriangleT<T>>& batch) {
+  struct Buffers {
+    std::vector<SetupTriangleT<T>> batch;
+    std::vector<std::vector<SetupTriangleT<T>>> chunks;  // one per thread
+    InstanceVertices<T> vertices;
+  };
+
+  template <class T>
+  Image render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers) {
+    std::vector<SetupTriangleT<T>>& batch = buffers.batch;
     const std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear();
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
@@ -96,8 +106,9 @@ class CpuRenderer final : public Renderer {
       raster_ms += since(t0);
     };
 
-    InstanceVertices<T> vertices;
-    std::vector<std::vector<SetupTriangleT<T>>> chunks(static_cast<std::size_t>(threads));
+    InstanceVertices<T>& vertices = buffers.vertices;
+    std::vector<std::vector<SetupTriangleT<T>>>& chunks = buffers.chunks;
+    chunks.resize(std::size_t(threads));
     batch.reserve(kBatchTriangles + kBatchTriangles / 4);
     for (int i = 0; i < int(scene.instances.size()); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -109,13 +120,16 @@ class CpuRenderer final : public Renderer {
       for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
         const auto t1 = std::chrono::steady_clock::now();
         const std::size_t count = std::min(kBatchTriangles, triangles - first);
-        // Each thread sets up a contiguous share of the range; the shares join in order.
+        // Each thread sets up a contiguous share of the range; the shares join in order. One
+        // thread appends to the batch directly.
+        const bool single = threads == 1 || count < kParallelMinimum;
         parallel_chunks(threads, count, [&](int w, std::size_t b, std::size_t e) {
-          chunks[std::size_t(w)].clear();
-          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, chunks[std::size_t(w)]);
+          std::vector<SetupTriangleT<T>>& out = single ? batch : chunks[std::size_t(w)];
+          if (!single) out.clear();
+          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, out);
         });
-        const int used = (threads == 1 || count < kParallelMinimum) ? 1 : threads;
-        for (int w = 0; w < used; ++w) batch.insert(batch.end(), chunks[std::size_t(w)].begin(), chunks[std::size_t(w)].end());
+        for (int w = 0; !single && w < threads; ++w)
+          batch.insert(batch.end(), chunks[std::size_t(w)].begin(), chunks[std::size_t(w)].end());
         setup_ms += since(t1);
         if (batch.size() >= kBatchTriangles) draw_batch();
       }
@@ -133,8 +147,8 @@ class CpuRenderer final : public Renderer {
     return frame;
   }
 
-  std::vector<SetupTriangle> triangles_;
-  std::vector<SetupTriangleT<double>> triangles_double_;
+  Buffers<float> buffers_;
+  Buffers<double> buffers_double_;
 };
 
 }  // namespace
