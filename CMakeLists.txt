@@ -138,6 +138,7 @@ add_executable(pcphong
   src/cli/cmd_stability.cpp
   src/cli/cmd_conform.cpp
   src/cli/conform_results.cpp
+  src/cli/cmd_bench.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
 # The report's provenance names the revision the binary was configured from.

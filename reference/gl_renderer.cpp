@@ -173,11 +173,11 @@ class MesaRenderer final : public Renderer {
     return t;
   }
 
-  // RGBA32F colour and DEPTH_COMPONENT32F depth; with `primitives`, an RG32UI second target for
-  // (gl_PrimitiveID, instance).
-  Target make_target(int w, int h, bool primitives) {
+  // RGBA32F (or RGBA8) colour and DEPTH_COMPONENT32F depth; with `primitives`, an RG32UI second
+  // target for (gl_PrimitiveID, instance).
+  Target make_target(int w, int h, bool primitives, bool rgba8) {
     Target t;
-    t.color = make_texture(GL_RGBA32F, GL_RGBA, GL_FLOAT, w, h);
+    t.color = make_texture(rgba8 ? GL_RGBA8 : GL_RGBA32F, GL_RGBA, rgba8 ? GL_UNSIGNED_BYTE : GL_FLOAT, w, h);
     if (primitives) t.primitive = make_texture(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, w, h);
     gl_.GenRenderbuffers(1, &t.depth);
     gl_.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
@@ -225,7 +225,7 @@ class MesaRenderer final : public Renderer {
     // softpipe draws nothing from a shader that reads gl_PrimitiveID (seen with Mesa 22.3.6): its
     // pixels carry no triangle ids.
     const bool primitives = options.record_primitives && options.driver == "llvmpipe";
-    const Target target = make_target(w, h, primitives);
+    const Target target = make_target(w, h, primitives, options.mesa_rgba8);
     const std::vector<MeshBuffers> buffers = upload(scene);
     gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)

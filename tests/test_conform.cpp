@@ -133,6 +133,22 @@ TEST_F(MesaConform, BadShardsAndPartsAreUsageErrors) {
   EXPECT_NE(slurp(dir_ / "log").find("results.json"), std::string::npos);
 }
 
+TEST_F(MesaConform, BenchTimesBothSidesPerThreadCount) {
+  const fs::path out = dir_ / "bench.json";
+  ASSERT_EQ(run("bench spheres --size 96x64 --threads 1,2 --models exact,plane --repeat 1 --json " + out.string(),
+                dir_ / "log"), 0) << slurp(dir_ / "log");
+  const json b = json::parse(slurp(out));
+  ASSERT_EQ(b["rows"].size(), 4u);  // 2 thread counts x 2 models, spheres' one scene camera
+  for (const json& r : b["rows"]) {
+    EXPECT_GT(r["ratio"].get<double>(), 0.0);
+    EXPECT_NEAR(r["ratio"].get<double>(), r["median_ms"].get<double>() / r["mesa"]["median_ms"].get<double>(), 1e-9);
+    EXPECT_EQ(r["mesa"]["target"], "RGBA8");
+    EXPECT_GT(r["shaded_pixels"].get<int>(), 0);
+  }
+  EXPECT_EQ(b["rows"][0]["mesa"]["lp_num_threads"].get<int>() <= 1, true);  // one thread: the faster of 0 and 1
+  EXPECT_EQ(b["rows"][2]["mesa"]["lp_num_threads"], 2);
+}
+
 TEST_F(MesaConform, AReportIsPublishedWhole) {
   fs::create_directories(dir_ / "report");
   std::ofstream(dir_ / "report" / "old.txt") << "old";

@@ -16,5 +16,6 @@ void register_models(CLI::App& app, Action& run);   // error-table
 void register_trade(CLI::App& app, Action& run);    // trade
 void register_stability(CLI::App& app, Action& run);  // stability
 void register_conform(CLI::App& app, Action& run);    // conform, merge
+void register_bench(CLI::App& app, Action& run);      // bench
 
 }  // namespace pcphong::cli

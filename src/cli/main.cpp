@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   register_trade(app, run);
   register_stability(app, run);
   register_conform(app, run);
+  register_bench(app, run);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);

@@ -28,6 +28,7 @@ struct RenderOptions {
   bool record_bounds = false;       // CPU: fill Image::error_bound_lsb
   SpanStats* span_stats = nullptr;  // CPU: if set, receives the span ratios and the kernels used
   bool record_primitives = false;   // both: fill Image::primitive (Mesa: gl_PrimitiveID, a second target)
+  bool mesa_rgba8 = false;          // Mesa: an RGBA8 colour target, its fastest (bench); colours then 8-bit
   Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe

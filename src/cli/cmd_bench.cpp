@@ -1,0 +1,166 @@
+// pcphong bench: the CPU renderer (each model) and llvmpipe timed in one run, per scene, camera
+// and thread count, after a warm-up; context creation, shader compilation, uploads and scene
+// loading are outside the timed frames on both sides (their frame_ms, core/renderer.h).
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/trade.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "cli/compare_cases.h"
+#include "cpu/shade_wide.h"
+#include "io/image_io.h"
+
+namespace pcphong::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct BenchArgs {
+  std::vector<std::string> scenes;
+  std::string size = "1920x1080";
+  std::string threads = "1,2";
+  std::string models = "exact";
+  std::string cameras = "scene";
+  int repeat = 5;
+  std::string json, out;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Timing {
+  double median = 0, min = 0, max = 0;
+  Image last;
+};
+
+// One warm-up frame, then `repeat` timed ones: their frame_ms.
+Timing time_frames(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat) {
+  r.render(scene, view, o);
+  std::vector<double> ms;
+  Timing t;
+  for (int i = 0; i < repeat; ++i) {
+    t.last = r.render(scene, view, o);
+    ms.push_back(std::stod(t.last.metadata.at("frame_ms")));
+  }
+  std::sort(ms.begin(), ms.end());
+  t.median = ms[ms.size() / 2];
+  t.min = ms.front();
+  t.max = ms.back();
+  return t;
+}
+
+// llvmpipe in its fastest configuration for `threads`: an RGBA8 target, LP_NUM_THREADS = threads,
+// and for one thread the faster of 0 (rasterise in the calling thread) and 1 (one worker). The
+// variable is read when a context is made, so each setting gets a renderer of its own.
+std::pair<Timing, int> time_mesa(const Scene& scene, const View& view, int threads, int repeat) {
+  RenderOptions o;
+  o.mesa_rgba8 = true;
+  std::pair<Timing, int> best{{}, -1};
+  for (int lp : threads == 1 ? std::vector<int>{0, 1} : std::vector<int>{threads}) {
+    setenv("LP_NUM_THREADS", std::to_string(lp).c_str(), 1);
+    const auto mesa = make_renderer("mesa");
+    const Timing t = time_frames(*mesa, scene, view, o, repeat);
+    if (best.second < 0 || t.median < best.first.median) best = {t, lp};
+  }
+  return best;
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+int run_bench(const BenchArgs& a) {
+  const ViewportSize size = parse_size(a.size);
+  std::vector<int> thread_counts;
+  for (const std::string& t : split(a.threads)) {
+    const int n = std::atoi(t.c_str());
+    if (n < 1 || n > 64) throw UsageError("--threads: '" + t + "' is not a thread count from 1 to 64");
+    thread_counts.push_back(n);
+  }
+  const std::vector<std::string> models = split(a.models);
+  for (const std::string& m : models) check_model(m);
+  json rows = json::array();
+  std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | Mpx/s | set-up ms | raster+shade ms | "
+              "peak MB | SIMD | llvmpipe ms (LP_NUM_THREADS) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const SceneSource& src : resolve_scenes(a.scenes)) {
+    const Scene scene = load_scene(src);
+    print_warnings(scene);
+    std::vector<int> cams = cameras_to_compare(a.cameras == "scene" ? "all" : a.cameras, scene);
+    if (a.cameras == "scene" && cams.size() > 1) cams.erase(cams.begin());  // the scene's own cameras
+    for (int cam : cams) {
+      const View view = make_view(scene, cam, size);
+      const std::string camera = cam == kDefaultCamera ? "default" : "cam" + std::to_string(cam);
+      for (int threads : thread_counts) {
+        const auto [mesa, lp] = time_mesa(scene, view, threads, a.repeat);
+        const auto cpu = make_renderer("cpu");
+        for (const std::string& model : models) {
+          RenderOptions o;
+          o.model = model;
+          o.threads = threads;
+          const Timing t = time_frames(*cpu, scene, view, o, a.repeat);
+          std::size_t shaded = 0;
+          for (std::uint8_t c : t.last.covered) shaded += c;
+          const double setup = std::stod(t.last.metadata.at("setup_ms")), raster = std::stod(t.last.metadata.at("raster_ms"));
+          const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"model", model},
+                            {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", t.median / mesa.median},
+                            {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
+                            {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
+                            {"peak_rss_mb", peak_rss_mb()}, {"simd", t.last.metadata.at("simd")},
+                            {"mesa", {{"median_ms", mesa.median}, {"min_ms", mesa.min}, {"max_ms", mesa.max},
+                                      {"lp_num_threads", lp}, {"target", "RGBA8"},
+                                      {"gl_renderer", mesa.last.metadata.at("gl_renderer")}}}};
+          rows.push_back(row);
+          std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
+                      src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, t.median / mesa.median,
+                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), t.last.metadata.at("simd").c_str(),
+                      mesa.median, lp);
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  const json doc = {{"machine", machine_description()}, {"size", a.size}, {"repeat", a.repeat}, {"rows", rows},
+                    {"command line", command_line()}};
+  if (!a.json.empty()) write_text_file(a.json, doc.dump(1) + "\n");
+  if (!a.out.empty()) {
+    fs::create_directories(a.out);
+    write_text_file((fs::path(a.out) / "bench.json").string(), doc.dump(1) + "\n");
+  }
+  return kExitPass;
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app, Action& run) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time the CPU renderer (each model) against llvmpipe in its fastest configuration");
+  cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin', .gltf/.glb files or directories")->required();
+  cmd->add_option("--size", a->size, "Viewport WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Comma-separated thread counts (both sides)")->capture_default_str();
+  cmd->add_option("--models", a->models, "Comma-separated models")->capture_default_str();
+  cmd->add_option("--cameras", a->cameras, "scene (its cameras, else the default) | all | default | N")->capture_default_str();
+  cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--json", a->json, "Write the rows as JSON here");
+  cmd->add_option("--out", a->out, "Directory for bench.json");
+  cmd->callback([&run, a] { run = [a] { return run_bench(*a); }; });
+}
+
+}  // namespace pcphong::cli
