@@ -36,14 +36,6 @@ struct BenchArgs {
   std::string json, out;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 struct Timing {
   double median = 0, min = 0, max = 0;
   Image last;
@@ -90,12 +82,12 @@ double peak_rss_mb() {
 int run_bench(const BenchArgs& a) {
   const ViewportSize size = parse_size(a.size);
   std::vector<int> thread_counts;
-  for (const std::string& t : split(a.threads)) {
+  for (const std::string& t : split_list(a.threads)) {
     const int n = std::atoi(t.c_str());
     if (n < 1 || n > 64) throw UsageError("--threads: '" + t + "' is not a thread count from 1 to 64");
     thread_counts.push_back(n);
   }
-  const std::vector<std::string> models = split(a.models);
+  const std::vector<std::string> models = split_list(a.models);
   for (const std::string& m : models) check_model(m);
   json rows = json::array();
   std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | Mpx/s | set-up ms | raster+shade ms | "

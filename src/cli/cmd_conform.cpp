@@ -47,14 +47,6 @@ struct ConformArgs {
   int repeat = 3;
 };
 
-std::vector<std::string> split(const std::string& s, char sep = ',') {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, sep);)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 bool skipped(const ConformArgs& a, const std::string& what) {
   return std::find(a.skip.begin(), a.skip.end(), what) != a.skip.end();
 }
@@ -145,7 +137,7 @@ json run_job(const std::function<json()>& job) {
 
 int run_conform(const ConformArgs& a) {
   const Shard shard = parse_shard(a.shard);
-  const std::vector<std::string> models = split(a.models);
+  const std::vector<std::string> models = split_list(a.models);
   for (const std::string& m : models) check_model(m);
   parse_size(a.size);
   for (const std::string& s : a.skip)
@@ -209,7 +201,7 @@ int run_conform(const ConformArgs& a) {
     if (name == "error-table") {
       jobs["error table"] = run_job([&] {
         const std::string md = error_table_markdown({0.5, 1.5, 2, 3, 4, 5, 10, 30, 100},
-                                                    split("affine,quadratic,piecewise,cubic,minimax:2,minimax:3,minimax:4,subdiv:8,newton"), 257);
+                                                    split_list("affine,quadratic,piecewise,cubic,minimax:2,minimax:3,minimax:4,subdiv:8,newton"), 257);
         write_text_file((partial / "error-table.md").string(), md);
         return json{{"status", "done"}, {"md", md}};
       });

@@ -17,17 +17,9 @@ struct TableArgs {
   int pixels = 257;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::vector<double> parse_h_list(const std::string& s) {
   std::vector<double> out;
-  for (const std::string& item : split(s)) {
+  for (const std::string& item : split_list(s)) {
     char* end = nullptr;
     const double h = std::strtod(item.c_str(), &end);
     if (*end != '\0' || !(h > 0) || !(h <= 1e6)) throw UsageError("--h: '" + item + "' is not a ratio in (0, 1e6]");
@@ -38,7 +30,7 @@ std::vector<double> parse_h_list(const std::string& s) {
 
 int run_error_table(const TableArgs& a) {
   const std::vector<double> hs = parse_h_list(a.h);
-  const std::vector<std::string> models = split(a.models);
+  const std::vector<std::string> models = split_list(a.models);
   for (const std::string& m : models) check_model(m);
   std::printf("%s", error_table_markdown(hs, models, a.pixels).c_str());
   return kExitPass;

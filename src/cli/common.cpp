@@ -1,5 +1,7 @@
 #include "cli/common.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -145,5 +147,13 @@ void set_command_line(int argc, char** argv) {
 }
 
 const std::string& command_line() { return stored_command_line(); }
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
 
 }  // namespace pcphong::cli

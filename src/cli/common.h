@@ -61,6 +61,9 @@ void add_view_options(CLI::App& cmd, CommonOptions& o);
 // Checks the model name early (exit 5, naming --model).
 void check_model(const std::string& name);
 
+// "a,b,,c" -> {"a", "b", "c"}: the comma-separated lists of --models, --threads and the like.
+std::vector<std::string> split_list(const std::string& text);
+
 // The command line this process was started with, for the reports' provenance.
 void set_command_line(int argc, char** argv);
 const std::string& command_line();

@@ -11,14 +11,8 @@
 namespace pcphong {
 namespace {
 
-// LOG_POLY_DEGREE 4: minimax fit of log2((1 + sqrt(x)) / (1 - sqrt(x))) / sqrt(x) on [0, 1/9).
-constexpr float kLog2Poly[] = {float(2.88539009343309178325), float(0.961791550404184197881),
-                               float(0.577440339438736392009), float(0.403343858251329912514),
-                               float(0.406718052498846252698)};
-// EXP_POLY_DEGREE 5: minimax fit of 2^x on [0, 1), coefficient 0 set to 1.0 in the source.
-constexpr float kExp2Poly[] = {1.0f, float(0.693153073200168932794), float(0.240153617044375388211),
-                               float(0.0558263180532956664775), float(0.00898934009049466391101),
-                               float(0.00187757667519147912699)};
+constexpr const auto& kLog2Poly = kLlvmpipeLog2Poly;
+constexpr const auto& kExp2Poly = kLlvmpipeExp2Poly;
 
 // lp_build_polynomial: even and odd coefficients evaluated separately in x^2, each step
 // fma(x2, acc, c_i), joined as fma(odd, x, even).

@@ -25,6 +25,17 @@ glm::vec<3, T> shader_normalize(const glm::vec<3, T>& v) {
   return v * (T(1) / std::sqrt(shader_dot(v, v)));
 }
 
+// gallivm's polynomial coefficients (lp_bld_arit.c), rounded to float as lp_build_const_vec rounds
+// them. LOG_POLY_DEGREE 4: minimax fit of log2((1 + sqrt(x)) / (1 - sqrt(x))) / sqrt(x) on
+// [0, 1/9). EXP_POLY_DEGREE 5: minimax fit of 2^x on [0, 1), coefficient 0 set to 1.0 in the source.
+// The wide shade kernel (cpu/shade_wide.cpp) evaluates the same tables.
+inline constexpr float kLlvmpipeLog2Poly[5] = {float(2.88539009343309178325), float(0.961791550404184197881),
+                                               float(0.577440339438736392009), float(0.403343858251329912514),
+                                               float(0.406718052498846252698)};
+inline constexpr float kLlvmpipeExp2Poly[6] = {1.0f, float(0.693153073200168932794), float(0.240153617044375388211),
+                                               float(0.0558263180532956664775), float(0.00898934009049466391101),
+                                               float(0.00187757667519147912699)};
+
 // gallivm's lp_build_log2_safe: exponent from the bits, mantissa m in [1, 2),
 // y = (m - 1) / (m + 1), log2 = fma(y, P(y^2), exponent) with P of degree 4 (5 coefficients,
 // lp_build_log2_polynomial); x < 0 gives NaN, x == 0 -inf, x == inf inf.

@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "core/lighting.h"
+#include "core/shader_math.h"
 #include "cpu/shade_wide.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -63,12 +64,6 @@ HWY_INLINE V Polynomial(V x, const float (&c)[N]) {
   return hn::MulAdd(odd, x, even);
 }
 
-constexpr float kLog2Poly[] = {float(2.88539009343309178325), float(0.961791550404184197881),
-                               float(0.577440339438736392009), float(0.403343858251329912514),
-                               float(0.406718052498846252698)};
-constexpr float kExp2Poly[] = {1.0f, float(0.693153073200168932794), float(0.240153617044375388211),
-                               float(0.0558263180532956664775), float(0.00898934009049466391101),
-                               float(0.00187757667519147912699)};
 
 // llvmpipe_pow of shader_math.cpp.
 HWY_INLINE V Pow(V x, float y) {
@@ -79,7 +74,7 @@ HWY_INLINE V Pow(V x, float y) {
   const V mantissa = hn::BitCast(d, hn::Or(hn::And(bits, hn::Set(di, 0x007fffff)), hn::Set(di, 0x3f800000)));
   const V one = hn::Set(d, 1.0f);
   const V m = hn::Div(hn::Sub(mantissa, one), hn::Add(mantissa, one));
-  V log2 = hn::MulAdd(m, Polynomial(hn::Mul(m, m), kLog2Poly), exponent);
+  V log2 = hn::MulAdd(m, Polynomial(hn::Mul(m, m), kLlvmpipeLog2Poly), exponent);
   const V inf = hn::Set(d, std::numeric_limits<float>::infinity());
   log2 = hn::IfThenElse(hn::Ge(x, inf), inf, log2);
   log2 = hn::IfThenElse(hn::Eq(x, hn::Zero(d)), hn::Neg(inf), log2);
@@ -91,7 +86,7 @@ HWY_INLINE V Pow(V x, float y) {
   const V fraction = hn::Sub(clamped, floor_e);
   const auto ipart = hn::ConvertTo(di, floor_e);
   const V scale = hn::BitCast(d, hn::ShiftLeft<23>(hn::Add(ipart, hn::Set(di, 127))));
-  const V exp2 = hn::IfThenElse(hn::IsNaN(e), e, hn::Mul(scale, Polynomial(fraction, kExp2Poly)));
+  const V exp2 = hn::IfThenElse(hn::IsNaN(e), e, hn::Mul(scale, Polynomial(fraction, kLlvmpipeExp2Poly)));
   return hn::IfThenZeroElse(hn::Lt(hn::Abs(x), hn::Set(d, FLT_MIN)), exp2);  // 0 where x == 0 (denormals too)
 }
 
