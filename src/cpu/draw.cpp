@@ -79,7 +79,7 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
   std::vector<T> tw(static_cast<std::size_t>(frame.width) + 1);
   for (const SetupTriangleT<T>& t : job.tris) {
     const RowRange rows = covered_rows(t, y_lo, y_hi);
-    if (rows.y0 >= rows.y1) continue;
+    if (!owner.owns_any(rows.y0, rows.y1)) continue;
     const EdgeWalkT<T> walk = make_edge_walk(t);
     if (walk.degenerate) continue;
     const PhongMaterial& material = job.materials[std::size_t(t.instance)];

@@ -47,6 +47,14 @@ constexpr int kBandRows = 16;
 struct RowOwner {
   int worker = 0, workers = 1;
   bool owns(int y) const { return (y / kBandRows) % workers == worker; }
+  // Whether any row of [y0, y1) is this thread's: a triangle of none is skipped before its edge walk
+  // is set up, so that per-triangle work is shared out, not repeated by every thread.
+  bool owns_any(int y0, int y1) const {
+    if (workers == 1) return y0 < y1;
+    for (int band = y0 / kBandRows; band * kBandRows < y1; ++band)
+      if (band % workers == worker) return true;
+    return false;
+  }
 };
 
 template <class T>
