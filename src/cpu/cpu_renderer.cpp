@@ -34,11 +34,14 @@ class CpuRenderer final : public Renderer {
   // whatever the scene's size (a set-up triangle is about 400 bytes).
   static constexpr std::size_t kBatchTriangles = 1 << 16;
 
-  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel when n is
-  // large enough; returns after all have run.
+  // Whether parallel_chunks splits n items over the workers, or runs them on the calling thread.
+  static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }
+
+  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel when
+  // splits(workers, n), else as f(0, 0, n); returns after all have run.
   template <class F>
   static void parallel_chunks(int workers, std::size_t n, F f) {
-    if (workers == 1 || n < kParallelMinimum) {
+    if (!splits(workers, n)) {
       f(0, std::size_t(0), n);
       return;
     }
@@ -122,7 +125,7 @@ class CpuRenderer final : public Renderer {
         const std::size_t count = std::min(kBatchTriangles, triangles - first);
         // Each thread sets up a contiguous share of the range; the shares join in order. One
         // thread appends to the batch directly.
-        const bool single = threads == 1 || count < kParallelMinimum;
+        const bool single = !splits(threads, count);
         parallel_chunks(threads, count, [&](int w, std::size_t b, std::size_t e) {
           std::vector<SetupTriangleT<T>>& out = single ? batch : chunks[std::size_t(w)];
           if (!single) out.clear();
