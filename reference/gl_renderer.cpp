@@ -38,14 +38,14 @@ class MesaRenderer final : public Renderer {
  public:
   std::string name() const override { return "mesa"; }
 
-  Image render(const Scene& scene, const View& view, const RenderOptions& options) override {
+  void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override {
     if (options.driver != "llvmpipe" && options.driver != "softpipe")
       throw RenderError("unknown driver '" + options.driver + "' (llvmpipe or softpipe)");
     if (options.backend != "egl" && options.backend != "osmesa")
       throw RenderError("unknown backend '" + options.backend + "' (egl or osmesa)");
     ensure_context(options);
     const GLuint program = program_for(options.interp, options.record_primitives && options.driver == "llvmpipe");
-    return draw(scene, view, options, program);
+    draw(scene, view, options, program, frame);
   }
 
   ~MesaRenderer() override { release(); }
@@ -220,12 +220,12 @@ class MesaRenderer final : public Renderer {
     }
   }
 
-  Image draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program) {
+  void draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program, Image& image) {
     const int w = view.size.width, h = view.size.height;
     // softpipe draws nothing from a shader that reads gl_PrimitiveID (seen with Mesa 22.3.6): its
     // pixels carry no triangle ids.
     const bool primitives = options.record_primitives && options.driver == "llvmpipe";
-    const Target target = make_target(w, h, primitives, options.mesa_rgba8);
+    const Target target = make_target(w, h, primitives, options.colour8);
     const std::vector<MeshBuffers> buffers = upload(scene);
     gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
@@ -243,11 +243,14 @@ class MesaRenderer final : public Renderer {
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-    Image image(w, h);
+    image.reset(w, h, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
+    static_assert(sizeof(Rgba8) == 4);
+    if (options.colour8) gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba8.data());
+    else gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
     gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.depth.data());
-    for (std::size_t i = 0; i < image.pixel_count(); ++i) image.covered[i] = image.rgba[i].a > 0.0f;
+    for (std::size_t i = 0; i < image.pixel_count(); ++i)
+      image.covered[i] = options.colour8 ? image.rgba8[i].a > 0 : image.rgba[i].a > 0.0f;
     if (primitives) {
       image.primitive.resize(image.pixel_count());
       static_assert(sizeof(PrimitiveId) == 8);
@@ -272,7 +275,6 @@ class MesaRenderer final : public Renderer {
                       {"interp", options.interp == Interp::Smooth ? "smooth" : "noperspective"},
                       {"gl_renderer", renderer_string_}, {"gl_version", version_string_},
                       {"mesa_version", mesa_version(version_string_)}, {"frame_ms", std::to_string(frame_ms)}};
-    return image;
   }
 
   std::unique_ptr<GlContext> context_;

@@ -36,6 +36,24 @@ TEST(Mesa, EglAndOsmesaRendersAreIdentical) {
   }
 }
 
+// An RGBA8 target (bench's llvmpipe configuration, RenderOptions::colour8) holds what GL's float to
+// UNORM8 conversion (to_rgba8) makes of the RGBA32F render: the CPU's 8-bit path mirrors it.
+TEST(Mesa, Rgba8TargetHoldsTheConvertedFloatColours) {
+  for (const char* name : {"spheres", "grazing", "corridor"}) {
+    const Scene s = find_builtin_scene(name)->make();
+    const View view = make_view(s, kDefaultCamera, {320, 240});
+    RenderOptions o;
+    const Image f = make_renderer("mesa")->render(s, view, o);
+    o.colour8 = true;
+    const Image eight = make_renderer("mesa")->render(s, view, o);
+    ASSERT_EQ(eight.format, ColourFormat::Unorm8);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < f.pixel_count(); ++i) differ += !(to_rgba8(f.rgba[i]) == eight.rgba8[i]);
+    EXPECT_EQ(differ, 0u) << name;
+    EXPECT_EQ(f.covered, eight.covered) << name;
+  }
+}
+
 TEST(Mesa, EveryOutputNamesTheRendererAndMesaVersion) {
   const Image im = mesa(find_builtin_scene("grazing")->make(), "egl", "llvmpipe");
   EXPECT_FALSE(im.metadata.at("gl_version").empty());

@@ -1,6 +1,7 @@
 // The wide shade kernel (cpu/shade_wide.h) equals the scalar code bit for bit: every built-in
 // scene, every model, every SIMD target this machine runs, colour, depth, coverage, bounds and
-// triangle ids alike.
+// triangle ids alike; and the 8-bit colour path (Image::rgba8) holds to_rgba8 of the float colour
+// on every target.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -13,9 +14,11 @@
 namespace pcphong {
 namespace {
 
-Image render(const Scene& scene, const View& view, const std::string& model, const std::string& target) {
+Image render(const Scene& scene, const View& view, const std::string& model, const std::string& target,
+             bool colour8 = false) {
   set_simd_target(target);
   RenderOptions o;
+  o.colour8 = colour8;
   o.model = model;
   o.threads = 2;
   o.record_bounds = true;
@@ -43,6 +46,18 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
         ASSERT_EQ(scalar.covered, wide.covered) << b.name << " " << model << " " << target;
         ASSERT_EQ(scalar.error_bound_lsb, wide.error_bound_lsb) << b.name << " " << model << " " << target;
         ASSERT_TRUE(scalar.primitive == wide.primitive) << b.name << " " << model << " " << target;
+      }
+      std::vector<Rgba8> expected(scalar.pixel_count());
+      for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = to_rgba8(scalar.rgba[i]);
+      std::vector<std::string> every = {"scalar"};
+      every.insert(every.end(), targets.begin(), targets.end());
+      for (const std::string& target : every) {
+        const Image eight = render(scene, view, model, target, true);
+        ASSERT_EQ(eight.format, ColourFormat::Unorm8);
+        ASSERT_TRUE(eight.rgba.empty());
+        ASSERT_TRUE(eight.rgba8 == expected) << b.name << " " << model << " " << target << " (8-bit colour)";
+        ASSERT_EQ(std::memcmp(scalar.depth.data(), eight.depth.data(), scalar.depth.size() * sizeof(float)), 0);
+        ASSERT_EQ(scalar.covered, eight.covered);
       }
       for (std::uint8_t c : scalar.covered) pixels += c;
     }

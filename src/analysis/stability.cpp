@@ -10,7 +10,7 @@ namespace pcphong {
 namespace {
 
 bool all_finite(const Image& im) {
-  for (const glm::vec4& p : im.rgba)
+  for (const glm::vec4& p : im.rgba)  // empty for 8-bit colour, which is finite by construction
     if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b) || !std::isfinite(p.a)) return false;
   for (float d : im.depth)
     if (!std::isfinite(d)) return false;

@@ -16,11 +16,12 @@ struct Timing {
   double median = 0, min = 0, max = 0;
 };
 
+// Every frame into `last`, as a GL context draws into one framebuffer.
 Timing time_renders(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat, Image& last) {
-  last = r.render(scene, view, o);  // warm-up: LLVM compilation, caches, the model's tables
+  r.render_into(scene, view, o, last);  // warm-up: LLVM compilation, caches, the model's tables
   std::vector<double> ms;
   for (int i = 0; i < repeat; ++i) {
-    last = r.render(scene, view, o);
+    r.render_into(scene, view, o, last);
     ms.push_back(std::stod(last.metadata.at("frame_ms")));
   }
   std::sort(ms.begin(), ms.end());
@@ -40,6 +41,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
   std::vector<TradeRow> rows;
   RenderOptions base;
   base.threads = opt.threads;
+  base.colour8 = true;  // both sides' fast path (an RGBA8 target): the comparison reads 8-bit colour
   Image smooth;
   {
     TradeRow r;

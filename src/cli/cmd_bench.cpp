@@ -41,13 +41,14 @@ struct Timing {
   Image last;
 };
 
-// One warm-up frame, then `repeat` timed ones: their frame_ms.
+// One warm-up frame, then `repeat` timed ones: their frame_ms. Every frame goes into one image, as a
+// GL context draws into one framebuffer.
 Timing time_frames(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat) {
-  r.render(scene, view, o);
-  std::vector<double> ms;
   Timing t;
+  r.render_into(scene, view, o, t.last);
+  std::vector<double> ms;
   for (int i = 0; i < repeat; ++i) {
-    t.last = r.render(scene, view, o);
+    r.render_into(scene, view, o, t.last);
     ms.push_back(std::stod(t.last.metadata.at("frame_ms")));
   }
   std::sort(ms.begin(), ms.end());
@@ -62,7 +63,7 @@ Timing time_frames(Renderer& r, const Scene& scene, const View& view, const Rend
 // variable is read when a context is made, so each setting gets a renderer of its own.
 std::pair<Timing, int> time_mesa(const Scene& scene, const View& view, int threads, int repeat) {
   RenderOptions o;
-  o.mesa_rgba8 = true;
+  o.colour8 = true;
   std::pair<Timing, int> best{{}, -1};
   for (int lp : threads == 1 ? std::vector<int>{0, 1} : std::vector<int>{threads}) {
     setenv("LP_NUM_THREADS", std::to_string(lp).c_str(), 1);
@@ -107,6 +108,7 @@ int run_bench(const BenchArgs& a) {
           RenderOptions o;
           o.model = model;
           o.threads = threads;
+          o.colour8 = true;  // the same target as llvmpipe's
           const Timing t = time_frames(*cpu, scene, view, o, a.repeat);
           std::size_t shaded = 0;
           for (std::uint8_t c : t.last.covered) shaded += c;

@@ -45,6 +45,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   // The inspector shows every pixel's bound, so it is recorded whenever there is an inspector.
   options.record_bounds = s.bounds || s.inspector;
   const Image reference = mesa.render(scene, view, options);
+  options.colour8 = true;  // the comparison reads 8-bit colour; the CPU's fast path writes it
   const Image candidate = cpu.render(scene, view, options);
   CaseReport c;
   c.scene = scene_name;

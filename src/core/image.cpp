@@ -4,9 +4,34 @@
 
 namespace pcphong {
 
-Image::Image(int w, int h)
-    : width(w), height(h), rgba(pixel_count(), glm::vec4(0.0f)), depth(pixel_count(), 1.0f),
-      covered(pixel_count(), 0) {}
+Image::Image(int w, int h, ColourFormat f) { reset(w, h, f); }
+
+void Image::reset(int w, int h, ColourFormat f) {
+  width = w;
+  height = h;
+  format = f;
+  const std::size_t n = pixel_count();
+  if (f == ColourFormat::Float) {
+    rgba.assign(n, glm::vec4(0.0f));
+    std::vector<Rgba8>().swap(rgba8);
+  } else {
+    rgba8.assign(n, Rgba8{});
+    std::vector<glm::vec4>().swap(rgba);
+  }
+  depth.assign(n, 1.0f);
+  covered.assign(n, 0);
+  error_bound_lsb.clear();
+  primitive.clear();
+  metadata.clear();
+}
+
+glm::vec4 Image::colour(std::size_t i) const {
+  if (format == ColourFormat::Float) return rgba[i];
+  const Rgba8 c = rgba8[i];
+  return glm::vec4(c.r, c.g, c.b, c.a) / 255.0f;
+}
+
+Rgba8 to_rgba8(const glm::vec4& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)}; }
 
 std::uint8_t to_unorm8(float v) {
   if (!(v > 0.0f)) return 0;  // also maps NaN to 0
@@ -19,8 +44,12 @@ std::vector<std::uint8_t> to_rgba8_top_down(const Image& image) {
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const std::size_t src = image.index(x, y);
+      const Rgba8 c = image.format == ColourFormat::Unorm8 ? image.rgba8[src] : to_rgba8(image.rgba[src]);
       std::uint8_t* dst = &out[(std::size_t(image.height - 1 - y) * image.width + x) * 4];
-      for (int c = 0; c < 4; ++c) dst[c] = to_unorm8(image.rgba[src][c]);
+      dst[0] = c.r;
+      dst[1] = c.g;
+      dst[2] = c.b;
+      dst[3] = c.a;
     }
   }
   return out;

@@ -1,5 +1,6 @@
-// A rendered frame as both renderers return it: float RGBA, window depth and a coverage bit per
-// pixel. Rows follow GL window coordinates: row 0 is the bottom row (glReadPixels order).
+// A rendered frame as both renderers return it: RGBA colour (float, or 8-bit as an RGBA8 target
+// holds it), window depth and a coverage bit per pixel. Rows follow GL window coordinates: row 0 is
+// the bottom row (glReadPixels order).
 #pragma once
 #include <cstdint>
 #include <map>
@@ -18,10 +19,22 @@ struct PrimitiveId {
   bool operator==(const PrimitiveId&) const = default;
 };
 
+// One pixel of an RGBA8 target.
+struct Rgba8 {
+  std::uint8_t r = 0, g = 0, b = 0, a = 0;
+  bool operator==(const Rgba8&) const = default;
+};
+
+// Float: what comparisons of unrounded colour and EXR files need. Unorm8: what the comparison reads
+// (it compares 8-bit values), a quarter of the memory traffic; the renderers' fast path.
+enum class ColourFormat { Float, Unorm8 };
+
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<glm::vec4> rgba;          // unclamped, as glReadPixels(GL_FLOAT) returns it
+  ColourFormat format = ColourFormat::Float;
+  std::vector<glm::vec4> rgba;          // Float: unclamped, as glReadPixels(GL_FLOAT) returns it
+  std::vector<Rgba8> rgba8;             // Unorm8: as glReadPixels(GL_UNSIGNED_BYTE) returns it
   std::vector<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
   std::vector<std::uint8_t> covered;    // 1 where a fragment was written
   std::map<std::string, std::string> metadata;  // renderer, GL strings, model, timings
@@ -32,14 +45,23 @@ struct Image {
   std::vector<PrimitiveId> primitive;
 
   Image() = default;
-  Image(int w, int h);
+  Image(int w, int h, ColourFormat f = ColourFormat::Float);
+  // Makes this a cleared w x h frame (colour 0, depth 1, nothing covered, no bounds or primitive
+  // ids), as glClear does, reusing its storage when it already has that size: a renderer that
+  // draws frame after frame into one Image does not allocate (or fault in) its pages again.
+  void reset(int w, int h, ColourFormat f);
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
   std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
+  // Pixel i's colour in float whatever the format (8-bit values v as v / 255).
+  glm::vec4 colour(std::size_t i) const;
 };
 
 // Float to UNORM8 as GL converts colour for an 8-bit target (GL 4.6 core spec. 2.3.5.2): clamp to
 // [0, 1], multiply by 255, round to nearest with ties to even (llvmpipe: rint, MESA.md).
 std::uint8_t to_unorm8(float v);
+
+// to_unorm8 of each channel.
+Rgba8 to_rgba8(const glm::vec4& c);
 
 // The 8-bit RGBA bytes of an image, rows top to bottom (file order), alpha 0 where uncovered.
 std::vector<std::uint8_t> to_rgba8_top_down(const Image& image);

@@ -28,7 +28,7 @@ struct RenderOptions {
   bool record_bounds = false;       // CPU: fill Image::error_bound_lsb
   SpanStats* span_stats = nullptr;  // CPU: if set, receives the span ratios and the kernels used
   bool record_primitives = false;   // both: fill Image::primitive (Mesa: gl_PrimitiveID, a second target)
-  bool mesa_rgba8 = false;          // Mesa: an RGBA8 colour target, its fastest (bench); colours then 8-bit
+  bool colour8 = false;             // both: 8-bit colour (Image::rgba8), the fast path (Mesa: an RGBA8 target)
   Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe
@@ -44,8 +44,16 @@ class Renderer {
  public:
   virtual ~Renderer() = default;
   virtual std::string name() const = 0;
-  // Draws the scene from the view. The image's metadata names the renderer and its settings.
-  virtual Image render(const Scene& scene, const View& view, const RenderOptions& options) = 0;
+  // Draws the scene from the view into `frame` (Image::reset: its storage is reused when it already
+  // has the size, as a GL context keeps its framebuffer). The image's metadata names the renderer
+  // and its settings; frame_ms is the time of the clear and the draw.
+  virtual void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) = 0;
+  // The same into a new image.
+  Image render(const Scene& scene, const View& view, const RenderOptions& options) {
+    Image frame;
+    render_into(scene, view, options, frame);
+    return frame;
+  }
 };
 
 struct RendererEntry {

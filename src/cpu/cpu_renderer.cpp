@@ -18,13 +18,13 @@ class CpuRenderer final : public Renderer {
  public:
   std::string name() const override { return "cpu"; }
 
-  Image render(const Scene& scene, const View& view, const RenderOptions& options) override {
+  void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override {
     if (options.precision == Precision::Double) {
       if (options.model != "exact" && options.model != "plane")
         throw RenderError("--precision double is the exact reference path; it takes --model exact or plane only");
-      return render_as<double>(scene, view, options, buffers_double_);
+      return render_as<double>(scene, view, options, buffers_double_, frame);
     }
-    return render_as<float>(scene, view, options, buffers_);
+    render_as<float>(scene, view, options, buffers_, frame);
   }
 
  private:
@@ -62,7 +62,7 @@ class CpuRenderer final : public Renderer {
   };
 
   template <class T>
-  Image render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers) {
+  void render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     std::vector<SetupTriangleT<T>>& batch = buffers.batch;
     const std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear();
@@ -80,7 +80,7 @@ class CpuRenderer final : public Renderer {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
     const bool is_float = std::is_same_v<T, float>;
 
-    Image frame(view.size.width, view.size.height);
+    frame.reset(view.size.width, view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     std::vector<SpanStats> stats(options.span_stats && is_float ? std::size_t(threads) : 0);
@@ -143,11 +143,11 @@ class CpuRenderer final : public Renderer {
     const double ms = since(start);
     frame.metadata = {{"renderer", "cpu"}, {"model", model->name()},
                       {"edges", linear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
-                      {"precision", is_float ? "float" : "double"}, {"threads", std::to_string(threads)},
+                      {"precision", is_float ? "float" : "double"},
+                      {"colour", options.colour8 ? "rgba8" : "float"}, {"threads", std::to_string(threads)},
                       {"simd", is_float ? simd_target() : "scalar"},
                       {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms)},
                       {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
-    return frame;
   }
 
   Buffers<float> buffers_;

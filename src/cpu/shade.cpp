@@ -25,7 +25,9 @@ void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;
     const Vec3<T> c = phong_as<T>(*ctx.material, *ctx.lights, n, p, ctx.orthographic);
-    frame.rgba[at] = glm::vec4(glm::vec3(c), 1.0f);
+    const glm::vec4 colour(glm::vec3(c), 1.0f);
+    if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
+    else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
     frame.depth[at] = z;
     frame.covered[at] = 1;
     if (bounds) frame.error_bound_lsb[at] = bound_lsb;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -141,32 +142,45 @@ HWY_INLINE V PlaneAt(const PlaneT<float>& pl, V x, V y) {
   return hn::MulAdd(hn::Set(d, pl.dady), y, hn::MulAdd(hn::Set(d, pl.dadx), x, hn::Set(d, pl.a0)));
 }
 
+// to_unorm8 (core/image.cpp) of each lane: 0 unless v > 0 (NaN too), then rint(min(v, 1) * 255).
+HWY_INLINE hn::Vec<DI> Unorm8(V v) {
+  const D d;
+  const V clamped = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), hn::Min(v, hn::Set(d, 1.0f)));
+  return hn::ConvertTo(DI(), hn::Round(hn::Mul(clamped, hn::Set(d, 255.0f))));
+}
+
+// The RGBA8 pixels of colour c with alpha 1, as one little-endian 32-bit word each (Rgba8).
+HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
+  const DI di;
+  const auto rg = hn::Or(Unorm8(c.x), hn::ShiftLeft<8>(Unorm8(c.y)));
+  return hn::Or(hn::Or(rg, hn::ShiftLeft<16>(Unorm8(c.z))), hn::Set(di, int32_t(0xff000000u)));
+}
+
 void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                    const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
   const D d;
   const DI di;
   constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
   const int lanes = int(hn::Lanes(d));
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
+  const bool colour8 = frame.format == ColourFormat::Unorm8;
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  HWY_ALIGN float tw_tail[kMaxLanes], depth_tail[kMaxLanes];
-  HWY_ALIGN float out_z[kMaxLanes], out_r[kMaxLanes], out_g[kMaxLanes], out_b[kMaxLanes];
+  HWY_ALIGN float out_r[kMaxLanes], out_g[kMaxLanes], out_b[kMaxLanes];
   for (int i = 0; i < span.count; i += lanes) {
-    const int n_here = std::min(lanes, span.count - i);
-    const M inside = hn::FirstN(d, std::size_t(n_here));
+    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
     const V xv = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i)));
     const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
-    for (int k = 0; k < lanes; ++k) depth_tail[k] = k < n_here ? frame.depth[at + std::size_t(k)] : 0.0f;
-    const M pass = hn::And(inside, hn::Lt(z, hn::Load(d, depth_tail)));
+    // Masked loads and stores touch only the span's own pixels (no read or write past its end).
+    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
     if (hn::AllFalse(d, pass)) continue;
     V3 nrm{zero, zero, zero}, pos{zero, zero, zero};
     switch (ctx.varyings) {
       case VaryingPlanes::None: {
-        for (int k = 0; k < lanes; ++k) tw_tail[k] = k < n_here ? tw[i + k] : 0.0f;
-        const V w = hn::Load(d, tw_tail);
+        const V w = hn::MaskedLoad(inside, d, tw + i);
         auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w, hn::Set(d, delta))); };
         nrm = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
         pos = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
@@ -188,17 +202,21 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     nrm = Normalize(nrm);
     if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
     const V3 c = Phong(*ctx.material, *ctx.lights, nrm, pos, ctx.orthographic);
-    hn::Store(z, d, out_z);
-    hn::Store(c.x, d, out_r);
-    hn::Store(c.y, d, out_g);
-    hn::Store(c.z, d, out_b);
-    HWY_ALIGN std::uint8_t pass_bits[(kMaxLanes + 7) / 8] = {};
+    hn::BlendedStore(z, pass, d, &frame.depth[at]);
+    if (colour8) hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
+    else {
+      hn::Store(c.x, d, out_r);
+      hn::Store(c.y, d, out_g);
+      hn::Store(c.z, d, out_b);
+    }
+    HWY_ALIGN std::uint8_t pass_bits[8] = {};
     hn::StoreMaskBits(d, pass, pass_bits);
-    for (int k = 0; k < n_here; ++k) {
-      if (!((pass_bits[k / 8] >> (k % 8)) & 1)) continue;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, pass_bits, sizeof bits);
+    for (; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
+      const int k = __builtin_ctzll(bits);
       const std::size_t p = at + std::size_t(k);
-      frame.rgba[p] = glm::vec4(out_r[k], out_g[k], out_b[k], 1.0f);
-      frame.depth[p] = out_z[k];
+      if (!colour8) frame.rgba[p] = glm::vec4(out_r[k], out_g[k], out_b[k], 1.0f);
       frame.covered[p] = 1;
       if (bounds) frame.error_bound_lsb[p] = bound_lsb;
       if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};

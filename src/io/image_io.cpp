@@ -60,7 +60,7 @@ void write_image(const std::string& path, const Image& image) {
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x)
         for (int c = 0; c < 4; ++c)
-          top_down[(std::size_t(y) * image.width + x) * 4 + c] = image.rgba[image.index(x, image.height - 1 - y)][c];
+          top_down[(std::size_t(y) * image.width + x) * 4 + c] = image.colour(image.index(x, image.height - 1 - y))[c];
     OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
     add_metadata(spec, image.metadata);
     write_pixels(path, spec, top_down.data(), OIIO::TypeDesc::FLOAT);
