@@ -37,24 +37,27 @@ void setup_triangles(const Scene& scene, const View& view, const InstanceVertice
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
   auto finite = [](const Vec4<T>& c) { return std::isfinite(c.x + c.y + c.z + c.w); };
-  SetupTriangleT<T> t;
-  t.instance = v.instance;
+  // Each triangle is set up in place at the end of `out` and kept when it survives.
+  auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
+    SetupTriangleT<T>& t = out.emplace_back();
+    t.instance = v.instance;
+    t.primitive = tri;
+    if (!setup_triangle(a, b, c, mirrored, v.cull, t, varyings)) out.pop_back();
+  };
   ClipPolygonT<T> poly;
   for (std::size_t tri = begin; tri < end; ++tri) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
-    t.primitive = std::uint32_t(tri);
     const unsigned codes = outcode(clip[i0].clip) | outcode(clip[i1].clip) | outcode(clip[i2].clip);
     if (codes == 0 && finite(clip[i0].clip) && finite(clip[i1].clip) && finite(clip[i2].clip)) {
-      if (setup_triangle(window[i0], window[i1], window[i2], mirrored, v.cull, t, varyings)) out.push_back(t);
+      emit(window[i0], window[i1], window[i2], std::uint32_t(tri));
       continue;
     }
     if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], view.viewport);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
-    for (int j = 2; j < poly.count; ++j)
-      if (setup_triangle(fan[j - 1], fan[j], fan[0], mirrored, v.cull, t, varyings)) out.push_back(t);
+    for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
   }
 }
 

@@ -1,5 +1,6 @@
 #include "cpu/setup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -46,6 +47,19 @@ Edge make_edge(FixedPoint from, FixedPoint to) {
 }
 
 namespace {
+
+// Whether the snapped triangle's bounding box holds a pixel centre (a multiple of 256 in fixed
+// point, snap()): a triangle whose box holds none covers no pixel, and is dropped before its planes
+// and edges are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures at
+// 1080p). Conservative: a box with a centre may still cover none.
+bool box_holds_a_centre(const FixedPoint p[3]) {
+  const auto centre_between = [](std::int64_t lo, std::int64_t hi) {
+    // ceil(lo / 256) <= floor(hi / 256), by arithmetic shifts (floor division by 256).
+    return -((-lo) >> 8) <= (hi >> 8);
+  };
+  return centre_between(std::min({p[0].x, p[1].x, p[2].x}), std::max({p[0].x, p[1].x, p[2].x})) &&
+         centre_between(std::min({p[0].y, p[1].y, p[2].y}), std::max({p[0].y, p[1].y, p[2].y}));
+}
 
 // The terms llvmpipe's setup shares between all planes of a triangle (lp_state_setup.c,
 // init_args): v0's position relative to the pixel centre and the edge deltas over the area.
@@ -108,6 +122,7 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
   for (int i = 0; i < 3; ++i) out.p[i] = snap(out.v[i].x, out.v[i].y);
+  if (!box_holds_a_centre(out.p)) return false;
   const std::int64_t area = (out.p[1].x - out.p[0].x) * (out.p[2].y - out.p[0].y) -
                             (out.p[2].x - out.p[0].x) * (out.p[1].y - out.p[0].y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
