@@ -78,10 +78,11 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not ship (MESA.md):
-# pkg-config describes the same library without that directory.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# OSMesa's header only: the library is loaded when an OSMesa context is asked for
+# (reference/osmesa_context.cpp), since loading it costs 48 MB of resident memory (libLLVM).
+pkg_check_modules(OSMESA REQUIRED osmesa)
+find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # the report's inspector data (src/report/inspector_data.cpp)
 
 # The GLSL shaders are embedded in the binary; editing them re-runs this step.
@@ -113,6 +114,8 @@ add_library(pcphong_core STATIC
   src/compare/compare.cpp
   src/compare/report.cpp
   src/io/image_io.cpp
+  src/io/png_file.cpp
+  src/io/exr_file.cpp
   reference/gl_renderer.cpp
   reference/gl_functions.cpp
   reference/egl_context.cpp
@@ -124,7 +127,8 @@ target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src $
 target_compile_definitions(pcphong_core PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pcphong_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO PkgConfig::OSMESA OpenGL::EGL ZLIB::ZLIB hwy::hwy)
+  PRIVATE TinyGLTF::TinyGLTF PNG::PNG OpenEXR::OpenEXR OpenGL::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
+target_include_directories(pcphong_core PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 add_executable(pcphong
   src/cli/main.cpp

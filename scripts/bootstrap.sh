@@ -6,7 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libglm-dev libtinygltf-dev libopenimageio-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhwy-dev
+  libglm-dev libtinygltf-dev libpng-dev libopenexr-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhwy-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   googletest libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev

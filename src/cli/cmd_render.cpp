@@ -1,5 +1,6 @@
 // pcphong render SCENE -o FILE (the CPU rasterizer) and pcphong reference SCENE -o FILE (Mesa).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/commands.h"
@@ -29,6 +30,8 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   const View view = make_view(scene, parse_camera(a.o.camera, scene), size, parse_viewport(a.o.viewport, size));
   RenderOptions options = a.o.render;
   options.interp = parse_interp(a.o.interp);
+  // A PNG holds 8-bit colour: the renderers' 8-bit path writes exactly what it would be converted to.
+  options.colour8 = std::filesystem::path(a.output).extension() == ".png";
   Image image = make_renderer(renderer)->render(scene, view, options);
   image.metadata["scene"] = sources[0].name;
   write_image(a.output, image);

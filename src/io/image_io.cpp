@@ -5,14 +5,14 @@
 #include <sstream>
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
+#include "io/image_formats.h"
 
 namespace pcphong {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A temporary name beside the target that keeps its extension, so OpenImageIO picks the format.
+// A temporary name beside the target that keeps its extension.
 std::string temporary_name(const std::string& path) {
   const fs::path p(path);
   return (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(getpid()) + p.extension().string())).string();
@@ -27,30 +27,34 @@ void publish(const std::string& tmp, const std::string& path) {
   }
 }
 
-void write_pixels(const std::string& path, const OIIO::ImageSpec& spec, const void* data, OIIO::TypeDesc type) {
-  const std::string tmp = temporary_name(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw ImageFileError(path + ": unsupported image format (use .png or .exr)");
-  if (!out->open(tmp, spec) || !out->write_image(type, data) || !out->close()) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw ImageFileError(path + ": cannot write the file (" + out->geterror() + ")");
-  }
-  publish(tmp, path);
+// The metadata as both formats store it: Software, then pcphong:<key> for each entry.
+TextMetadata file_metadata(const std::map<std::string, std::string>& metadata) {
+  TextMetadata out{{"Software", "pcphong " PCPHONG_VERSION}};
+  for (const auto& [key, value] : metadata) out["pcphong:" + key] = value;
+  return out;
 }
 
-void add_metadata(OIIO::ImageSpec& spec, const std::map<std::string, std::string>& metadata) {
-  spec.attribute("Software", "pcphong " PCPHONG_VERSION);
-  for (const auto& [key, value] : metadata) spec.attribute("pcphong:" + key, value);
+// Writes through `write(temporary)` and renames the file into place; no file when it fails.
+template <class Write>
+void write_atomically(const std::string& path, Write write) {
+  const std::string tmp = temporary_name(path);
+  const std::string error = write(tmp);
+  if (!error.empty()) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw ImageFileError(path + ": cannot write the file (" + error + ")");
+  }
+  publish(tmp, path);
 }
 
 }  // namespace
 
 void write_rgba8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba,
                  const std::map<std::string, std::string>& metadata) {
-  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
-  add_metadata(spec, metadata);
-  write_pixels(path, spec, rgba.data(), OIIO::TypeDesc::UINT8);
+  if (fs::path(path).extension() != ".png") throw ImageFileError(path + ": unsupported image format (use .png)");
+  write_atomically(path, [&](const std::string& tmp) {
+    return write_png_file(tmp, width, height, rgba.data(), file_metadata(metadata));
+  });
 }
 
 void write_image(const std::string& path, const Image& image) {
@@ -61,9 +65,9 @@ void write_image(const std::string& path, const Image& image) {
       for (int x = 0; x < image.width; ++x)
         for (int c = 0; c < 4; ++c)
           top_down[(std::size_t(y) * image.width + x) * 4 + c] = image.colour(image.index(x, image.height - 1 - y))[c];
-    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
-    add_metadata(spec, image.metadata);
-    write_pixels(path, spec, top_down.data(), OIIO::TypeDesc::FLOAT);
+    write_atomically(path, [&](const std::string& tmp) {
+      return write_exr_file(tmp, image.width, image.height, top_down.data(), file_metadata(image.metadata));
+    });
     return;
   }
   if (ext != ".png") throw ImageFileError(path + ": unsupported image format (use .png or .exr)");
@@ -71,15 +75,9 @@ void write_image(const std::string& path, const Image& image) {
 }
 
 std::vector<std::uint8_t> read_rgba8(const std::string& path, int& width, int& height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageFileError(path + ": cannot read the image");
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
-  std::vector<std::uint8_t> rgba(std::size_t(width) * height * 4, 255);
-  const int channels = std::min(spec.nchannels, 4);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, rgba.data(), 4))
-    throw ImageFileError(path + ": cannot read the image (" + in->geterror() + ")");
+  std::vector<std::uint8_t> rgba;
+  const std::string error = read_png_file(path, width, height, rgba);
+  if (!error.empty()) throw ImageFileError(path + ": cannot read the image (" + error + ")");
   return rgba;
 }
 

@@ -1,4 +1,4 @@
-// Image files. The only file that includes OpenImageIO is image_io.cpp.
+// Image files: PNG (libpng) and OpenEXR, through image_formats.h.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -23,7 +23,7 @@ void write_image(const std::string& path, const Image& image);
 void write_rgba8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba,
                  const std::map<std::string, std::string>& metadata = {});
 
-// Reads any image OpenImageIO reads as 8-bit RGBA top-down; for tests and tools.
+// Reads a PNG as 8-bit RGBA top-down; for tests and tools.
 std::vector<std::uint8_t> read_rgba8(const std::string& path, int& width, int& height);
 
 // Writes text atomically (temporary name, then rename). Throws ImageFileError.
