@@ -106,6 +106,8 @@ add_library(pcphong_core STATIC
   src/core/renderer_registry.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
+  src/analysis/timing.cpp
+  src/analysis/scaling.cpp
   src/analysis/stability.cpp
   src/analysis/stability_cases.cpp
   src/report/trade_report.cpp
@@ -143,6 +145,7 @@ add_executable(pcphong
   src/cli/cmd_conform.cpp
   src/cli/conform_results.cpp
   src/cli/cmd_bench.cpp
+  src/cli/cmd_scaling.cpp
 )
 target_link_libraries(pcphong PRIVATE pcphong_core CLI11::CLI11)
 # The report's provenance names the revision the binary was configured from.

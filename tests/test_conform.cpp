@@ -149,6 +149,32 @@ TEST_F(MesaConform, BenchTimesBothSidesPerThreadCount) {
   EXPECT_EQ(b["rows"][2]["mesa"]["lp_num_threads"], 2);
 }
 
+TEST_F(MesaConform, ScalingSweepsPixelsAndTriangles) {
+  const fs::path out = dir_ / "scaling";
+  ASSERT_EQ(run("scaling --sizes 64,128 --scenes spheres --triangles 500,4000 --triangle-size 96x64 --repeat 1 --out " +
+                    out.string(), dir_ / "log"), 0) << slurp(dir_ / "log");
+  const json s = json::parse(slurp(out / "scaling.json"));
+  ASSERT_EQ(s["rows"].size(), 4u);
+  EXPECT_EQ(s["rows"][0]["sweep"], "pixels");
+  EXPECT_EQ(s["rows"][1]["width"], 128);
+  EXPECT_EQ(s["rows"][2]["sweep"], "triangles");
+  for (int i : {2, 3}) {  // the sphere has about the triangles asked for
+    const double want = i == 2 ? 500 : 4000, got = s["rows"][i]["triangles"].get<double>();
+    EXPECT_NEAR(got / want, 1.0, 0.05) << got;
+  }
+  for (const json& r : s["rows"]) {
+    EXPECT_GT(r["cpu_ms"].get<double>(), 0.0);
+    EXPECT_GT(r["llvmpipe_ms"].get<double>(), 0.0);
+    EXPECT_GT(r["shaded_pixels"].get<int>(), 0);
+  }
+  const std::string svg = slurp(out / "scaling.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("Time against triangle count"), std::string::npos);
+  EXPECT_NE(slurp(out / "scaling.md").find("| triangles | sphere-4000 |"), std::string::npos);
+  EXPECT_EQ(run("scaling --sizes 0 --out " + out.string(), dir_ / "log"), 5);
+  EXPECT_NE(slurp(dir_ / "log").find("--sizes"), std::string::npos);
+}
+
 TEST_F(MesaConform, AReportIsPublishedWhole) {
   fs::create_directories(dir_ / "report");
   std::ofstream(dir_ / "report" / "old.txt") << "old";

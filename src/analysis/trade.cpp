@@ -6,27 +6,12 @@
 #include <fstream>
 #include <thread>
 
+#include "analysis/timing.h"
 #include "compare/compare.h"
 #include "cpu/models/tw_model.h"
 
 namespace pcphong {
 namespace {
-
-struct Timing {
-  double median = 0, min = 0, max = 0;
-};
-
-// Every frame into `last`, as a GL context draws into one framebuffer.
-Timing time_renders(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat, Image& last) {
-  r.render_into(scene, view, o, last);  // warm-up: LLVM compilation, caches, the model's tables
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    r.render_into(scene, view, o, last);
-    ms.push_back(std::stod(last.metadata.at("frame_ms")));
-  }
-  std::sort(ms.begin(), ms.end());
-  return {ms[ms.size() / 2], ms.front(), ms.back()};
-}
 
 std::size_t drawn(const Image& im) {
   std::size_t n = 0;
@@ -48,7 +33,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
     r.scene = scene_name;
     r.model = "mesa";
     r.edges = "-";
-    const Timing t = time_renders(mesa, scene, view, base, opt.repeat, smooth);
+    const FrameTimes t = time_frames(mesa, scene, view, base, opt.repeat, smooth);
     r.median_ms = t.median;
     r.min_ms = t.min;
     r.max_ms = t.max;
@@ -77,7 +62,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
       r.model = model;
       r.edges = linear ? "-" : pass == 0 ? "exact" : "model";
       Image im;
-      const Timing t = time_renders(cpu, scene, view, o, opt.repeat, im);
+      const FrameTimes t = time_frames(cpu, scene, view, o, opt.repeat, im);
       r.median_ms = t.median;
       r.min_ms = t.min;
       r.max_ms = t.max;

@@ -1,8 +1,6 @@
 // pcphong bench: the CPU renderer (each model) and llvmpipe timed in one run, per scene, camera
 // and thread count, after a warm-up; context creation, shader compilation, uploads and scene
 // loading are outside the timed frames on both sides (their frame_ms, core/renderer.h).
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/timing.h"
 #include "analysis/trade.h"
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -36,50 +35,6 @@ struct BenchArgs {
   std::string json, out;
 };
 
-struct Timing {
-  double median = 0, min = 0, max = 0;
-  Image last;
-};
-
-// One warm-up frame, then `repeat` timed ones: their frame_ms. Every frame goes into one image, as a
-// GL context draws into one framebuffer.
-Timing time_frames(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat) {
-  Timing t;
-  r.render_into(scene, view, o, t.last);
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    r.render_into(scene, view, o, t.last);
-    ms.push_back(std::stod(t.last.metadata.at("frame_ms")));
-  }
-  std::sort(ms.begin(), ms.end());
-  t.median = ms[ms.size() / 2];
-  t.min = ms.front();
-  t.max = ms.back();
-  return t;
-}
-
-// llvmpipe in its fastest configuration for `threads`: an RGBA8 target, LP_NUM_THREADS = threads,
-// and for one thread the faster of 0 (rasterise in the calling thread) and 1 (one worker). The
-// variable is read when a context is made, so each setting gets a renderer of its own.
-std::pair<Timing, int> time_mesa(const Scene& scene, const View& view, int threads, int repeat) {
-  RenderOptions o;
-  o.colour8 = true;
-  std::pair<Timing, int> best{{}, -1};
-  for (int lp : threads == 1 ? std::vector<int>{0, 1} : std::vector<int>{threads}) {
-    setenv("LP_NUM_THREADS", std::to_string(lp).c_str(), 1);
-    const auto mesa = make_renderer("mesa");
-    const Timing t = time_frames(*mesa, scene, view, o, repeat);
-    if (best.second < 0 || t.median < best.first.median) best = {t, lp};
-  }
-  return best;
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
-}
-
 int run_bench(const BenchArgs& a) {
   const ViewportSize size = parse_size(a.size);
   std::vector<int> thread_counts;
@@ -102,29 +57,32 @@ int run_bench(const BenchArgs& a) {
       const View view = make_view(scene, cam, size);
       const std::string camera = cam == kDefaultCamera ? "default" : "cam" + std::to_string(cam);
       for (int threads : thread_counts) {
-        const auto [mesa, lp] = time_mesa(scene, view, threads, a.repeat);
+        Image mesa_frame;
+        int lp = 0;
+        const FrameTimes mesa = time_llvmpipe_fastest(scene, view, threads, a.repeat, mesa_frame, lp);
         const auto cpu = make_renderer("cpu");
         for (const std::string& model : models) {
           RenderOptions o;
           o.model = model;
           o.threads = threads;
           o.colour8 = true;  // the same target as llvmpipe's
-          const Timing t = time_frames(*cpu, scene, view, o, a.repeat);
+          Image last;
+          const FrameTimes t = time_frames(*cpu, scene, view, o, a.repeat, last);
           std::size_t shaded = 0;
-          for (std::uint8_t c : t.last.covered) shaded += c;
-          const double setup = std::stod(t.last.metadata.at("setup_ms")), raster = std::stod(t.last.metadata.at("raster_ms"));
+          for (std::uint8_t c : last.covered) shaded += c;
+          const double setup = std::stod(last.metadata.at("setup_ms")), raster = std::stod(last.metadata.at("raster_ms"));
           const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"model", model},
                             {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", t.median / mesa.median},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
                             {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
-                            {"peak_rss_mb", peak_rss_mb()}, {"simd", t.last.metadata.at("simd")},
+                            {"peak_rss_mb", peak_rss_mb()}, {"simd", last.metadata.at("simd")},
                             {"mesa", {{"median_ms", mesa.median}, {"min_ms", mesa.min}, {"max_ms", mesa.max},
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},
-                                      {"gl_renderer", mesa.last.metadata.at("gl_renderer")}}}};
+                                      {"gl_renderer", mesa_frame.metadata.at("gl_renderer")}}}};
           rows.push_back(row);
           std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
                       src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, t.median / mesa.median,
-                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), t.last.metadata.at("simd").c_str(),
+                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), last.metadata.at("simd").c_str(),
                       mesa.median, lp);
           std::fflush(stdout);
         }

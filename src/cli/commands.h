@@ -17,5 +17,6 @@ void register_trade(CLI::App& app, Action& run);    // trade
 void register_stability(CLI::App& app, Action& run);  // stability
 void register_conform(CLI::App& app, Action& run);    // conform, merge
 void register_bench(CLI::App& app, Action& run);      // bench
+void register_scaling(CLI::App& app, Action& run);    // scaling
 
 }  // namespace pcphong::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   register_stability(app, run);
   register_conform(app, run);
   register_bench(app, run);
+  register_scaling(app, run);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);

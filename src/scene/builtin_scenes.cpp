@@ -1,5 +1,6 @@
 #include "scene/builtin_scenes.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -196,6 +197,20 @@ Scene tiny() {
 }
 
 }  // namespace
+
+Scene sphere_of_triangles(int triangles) {
+  // uv_sphere(slices, stacks) has 2 slices (stacks - 1) triangles; slices about twice the stacks.
+  const int rings = std::max(1, int(std::lround(std::sqrt(double(triangles) / 4.0))));  // stacks - 1
+  const int slices = std::max(3, int(std::lround(double(triangles) / (2.0 * rings))));
+  Scene s;
+  s.name = "sphere-" + std::to_string(triangles);
+  s.materials = {material("plastic", {0.7f, 0.5f, 0.3f}, 0.0f, 0.4f)};
+  s.meshes = {uv_sphere(slices, rings + 1, 0)};
+  s.instances = {{0, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0, 0, 2.6}, {0, 0, 0}, 50.0, 0.5, 10.0)};
+  s.lights = {point_light({3, 4, 5}, {1, 1, 1}, 50.0f)};
+  return s;
+}
 
 const std::vector<BuiltinScene>& builtin_scenes() {
   static const std::vector<BuiltinScene> all = {

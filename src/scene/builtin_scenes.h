@@ -19,4 +19,9 @@ const std::vector<BuiltinScene>& builtin_scenes();
 // nullptr when no built-in scene has that name.
 const BuiltinScene* find_builtin_scene(const std::string& name);
 
+// One lit sphere filling the middle of its camera's view, tessellated into about `triangles`
+// triangles (within a few percent), for sweeps over triangle count at a fixed pixel count
+// (pcphong scaling).
+Scene sphere_of_triangles(int triangles);
+
 }  // namespace pcphong
