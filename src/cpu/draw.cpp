@@ -113,6 +113,7 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
         shade_span<double>(ctx, t, a, b, span, tw.data(), px.x0, y, 0.0f, frame);
       }
     }
+    if constexpr (std::is_same_v<T, float>) shade_triangle_done(ctx, frame);
   }
 }
 

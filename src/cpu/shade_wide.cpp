@@ -156,23 +156,90 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
   return hn::Or(hn::Or(rg, hn::ShiftLeft<16>(Unorm8(c.z))), hn::Set(di, int32_t(0xff000000u)));
 }
 
+constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+
+// Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
+// fills few lanes of a vector of 8 or 16, so the spans of one triangle are packed together before
+// lighting (a triangle of 20 rows of 6 pixels lights 8 vectors of 16, not 20). Held per thread,
+// emptied at the end of every triangle (ShadeFlushWide), so pixels are written in triangle order.
+struct Staging {
+  HWY_ALIGN float v[6][2 * kMaxLanes];        // normal xyz, position xyz; room for a vector past `count`
+  HWY_ALIGN std::int32_t pixel[2 * kMaxLanes];  // index into the frame
+  int count = 0;
+};
+thread_local Staging staging;
+
+// Normalize and Phong of a vector of pixels.
+HWY_INLINE V3 Light(const ShadeContext& ctx, V3 nrm, const V3& pos) {
+  nrm = Normalize(nrm);
+  if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
+  return Phong(*ctx.material, *ctx.lights, nrm, pos, ctx.orthographic);
+}
+
+// Lights the first `n` staged pixels (n <= lanes) and writes their colours.
+void LightStaged(const ShadeContext& ctx, Image& frame, int n) {
+  const D d;
+  const DI di;
+  const Staging& st = staging;
+  const V3 c = Light(ctx, V3{hn::Load(d, st.v[0]), hn::Load(d, st.v[1]), hn::Load(d, st.v[2])},
+                     V3{hn::Load(d, st.v[3]), hn::Load(d, st.v[4]), hn::Load(d, st.v[5])});
+  if (frame.format == ColourFormat::Unorm8) {
+    HWY_ALIGN std::int32_t packed[kMaxLanes];
+    hn::Store(PackRgba8(c), di, packed);
+    for (int k = 0; k < n; ++k) std::memcpy(&frame.rgba8[std::size_t(st.pixel[k])], &packed[k], sizeof(Rgba8));
+  } else {
+    HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+    hn::Store(c.x, d, r);
+    hn::Store(c.y, d, g);
+    hn::Store(c.z, d, b);
+    for (int k = 0; k < n; ++k) frame.rgba[std::size_t(st.pixel[k])] = glm::vec4(r[k], g[k], b[k], 1.0f);
+  }
+}
+
+// Lights a vector of contiguous pixels from `at` and writes the colours of those in `pass`.
+void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3& pos, M pass, std::size_t at) {
+  const D d;
+  const DI di;
+  const V3 c = Light(ctx, nrm, pos);
+  if (frame.format == ColourFormat::Unorm8) {
+    hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
+    return;
+  }
+  HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+  hn::Store(c.x, d, r);
+  hn::Store(c.y, d, g);
+  hn::Store(c.z, d, b);
+  HWY_ALIGN std::uint8_t pass_bits[8] = {};
+  hn::StoreMaskBits(d, pass, pass_bits);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, pass_bits, sizeof bits);
+  for (; bits != 0; bits &= bits - 1) {
+    const int k = __builtin_ctzll(bits);
+    frame.rgba[at + std::size_t(k)] = glm::vec4(r[k], g[k], b[k], 1.0f);
+  }
+}
+
+void ShadeFlushWide(const ShadeContext& ctx, Image& frame) {
+  if (staging.count > 0) LightStaged(ctx, frame, staging.count);
+  staging.count = 0;
+}
+
 void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                    const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
   const D d;
   const DI di;
-  constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
   const int lanes = int(hn::Lanes(d));
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
-  const bool colour8 = frame.format == ColourFormat::Unorm8;
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  HWY_ALIGN float out_r[kMaxLanes], out_g[kMaxLanes], out_b[kMaxLanes];
+  Staging& st = staging;
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
-    const V xv = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i)));
+    const auto lane_x = hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i));
+    const V xv = hn::ConvertTo(d, lane_x);
     const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
     // Masked loads and stores touch only the span's own pixels (no read or write past its end).
     const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
@@ -199,27 +266,32 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
         pos = {PlaneAt(t.varying[3], xv, yv), PlaneAt(t.varying[4], xv, yv), PlaneAt(t.varying[5], xv, yv)};
         break;
     }
-    nrm = Normalize(nrm);
-    if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
-    const V3 c = Phong(*ctx.material, *ctx.lights, nrm, pos, ctx.orthographic);
+    // What does not depend on lighting is written now; the colour when the pixel is lit.
     hn::BlendedStore(z, pass, d, &frame.depth[at]);
-    if (colour8) hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
-    else {
-      hn::Store(c.x, d, out_r);
-      hn::Store(c.y, d, out_g);
-      hn::Store(c.z, d, out_b);
-    }
     HWY_ALIGN std::uint8_t pass_bits[8] = {};
     hn::StoreMaskBits(d, pass, pass_bits);
     std::uint64_t bits = 0;
     std::memcpy(&bits, pass_bits, sizeof bits);
     for (; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
-      const int k = __builtin_ctzll(bits);
-      const std::size_t p = at + std::size_t(k);
-      if (!colour8) frame.rgba[p] = glm::vec4(out_r[k], out_g[k], out_b[k], 1.0f);
+      const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
       frame.covered[p] = 1;
       if (bounds) frame.error_bound_lsb[p] = bound_lsb;
       if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
+    }
+    // A vector more than half full is lit where it stands; fewer pixels wait for others.
+    if (2 * int(hn::CountTrue(d, pass)) > lanes) {
+      LightInPlace(ctx, frame, nrm, pos, pass, at);
+      continue;
+    }
+    const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
+    for (int k = 0; k < 6; ++k) hn::CompressStore(vary[k], pass, d, st.v[k] + st.count);
+    const auto pixel = hn::Add(lane_x, hn::Set(di, std::int32_t(row)));
+    st.count += int(hn::CompressStore(pixel, hn::RebindMask(di, pass), di, st.pixel + st.count));
+    if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
+      LightStaged(ctx, frame, lanes);
+      st.count -= lanes;
+      for (int k = 0; k < 6; ++k) std::memmove(st.v[k], st.v[k] + lanes, sizeof(float) * std::size_t(st.count));
+      std::memmove(st.pixel, st.pixel + lanes, sizeof(std::int32_t) * std::size_t(st.count));
     }
   }
 }
@@ -235,20 +307,23 @@ namespace {
 using WideKernel = void (*)(const ShadeContext&, const SetupTriangle&, const SpanEnd&, const SpanEnd&,
                         const SpanPixels<float>&, const float*, int, int, float, Image&);
 
+using FlushKernel = void (*)(const ShadeContext&, Image&);
+
 struct Target {
   const char* name;
   std::int64_t bit;
   WideKernel kernel;
+  FlushKernel flush;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::ShadeSpanWide},
+      {"avx3", HWY_AVX3, &N_AVX3::ShadeSpanWide, &N_AVX3::ShadeFlushWide},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::ShadeSpanWide},
+      {"avx2", HWY_AVX2, &N_AVX2::ShadeSpanWide, &N_AVX2::ShadeFlushWide},
 #endif
   };
   return t;
@@ -308,6 +383,12 @@ bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const Span
   if (!k) return false;
   k(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
   return true;
+}
+
+void shade_flush_wide(const ShadeContext& ctx, Image& frame) {
+  const WideKernel k = chosen();
+  for (const Target& t : compiled_targets())
+    if (t.kernel == k) t.flush(ctx, frame);
 }
 
 }  // namespace pcphong
