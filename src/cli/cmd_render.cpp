@@ -35,9 +35,11 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   Image image = make_renderer(renderer)->render(scene, view, options);
   image.metadata["scene"] = sources[0].name;
   write_image(a.output, image);
-  std::printf("%s: %s %s in %s ms -> %s\n", sources[0].name.c_str(), renderer.c_str(),
+  std::size_t shaded = 0;
+  for (std::uint8_t c : image.covered) shaded += c;
+  std::printf("%s: %s %s in %s ms, %zu pixels shaded -> %s\n", sources[0].name.c_str(), renderer.c_str(),
               renderer == "cpu" ? image.metadata["model"].c_str() : image.metadata["gl_renderer"].c_str(),
-              image.metadata["frame_ms"].c_str(), a.output.c_str());
+              image.metadata["frame_ms"].c_str(), shaded, a.output.c_str());
   return kExitPass;
 }
 
