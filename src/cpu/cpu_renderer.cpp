@@ -56,14 +56,17 @@ class CpuRenderer final : public Renderer {
   // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   template <class T>
   struct Buffers {
-    std::vector<SetupTriangleT<T>> batch;
-    std::vector<std::vector<SetupTriangleT<T>>> chunks;  // one per thread
+    std::vector<std::vector<SetupTriangleT<T>>> chunks;  // set-up triangles, one buffer per thread
     InstanceVertices<T> vertices;
+  };
+
+  // Where a share of set-up triangles lies: chunks[chunk][begin, end).
+  struct Share {
+    std::size_t chunk, begin, end;
   };
 
   template <class T>
   void render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
-    std::vector<SetupTriangleT<T>>& batch = buffers.batch;
     const std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear();
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
@@ -92,27 +95,33 @@ class CpuRenderer final : public Renderer {
 
     // Rows are dealt to threads (draw.h); each draws the batch's triangles in order, batch after
     // batch, so every pixel sees the scene's triangles in scene order whatever the thread count.
+    InstanceVertices<T>& vertices = buffers.vertices;
+    std::vector<std::vector<SetupTriangleT<T>>>& chunks = buffers.chunks;
+    chunks.resize(std::size_t(threads));
+    for (auto& c : chunks) c.clear();
+    std::vector<Share> shares;  // the batch: in draw order
+    std::size_t pending = 0;    // triangles in the batch
     auto draw_batch = [&] {
       const auto t0 = std::chrono::steady_clock::now();
+      std::vector<TriangleRun<T>> runs;
+      for (const Share& sh : shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
       auto work = [&](int worker) {
-        const RasterJob<T> job{batch, materials, lights, ortho, *model, edges, varyings,
+        const RasterJob<T> job{runs, materials, lights, ortho, *model, edges, varyings,
                                is_float && (model->needs_sensitivity() || options.record_bounds),
                                stats.empty() ? nullptr : &stats[std::size_t(worker)], view.viewport};
         raster_rows(job, {worker, threads}, frame);
       };
       std::vector<std::thread> pool;
-      for (int i = 1; i < threads && !batch.empty(); ++i) pool.emplace_back(work, i);
+      for (int i = 1; i < threads && pending > 0; ++i) pool.emplace_back(work, i);
       work(0);
       for (std::thread& th : pool) th.join();
-      rasterized += batch.size();
-      batch.clear();
+      rasterized += pending;
+      pending = 0;
+      shares.clear();
+      for (auto& c : chunks) c.clear();
       raster_ms += since(t0);
     };
 
-    InstanceVertices<T>& vertices = buffers.vertices;
-    std::vector<std::vector<SetupTriangleT<T>>>& chunks = buffers.chunks;
-    chunks.resize(std::size_t(threads));
-    batch.reserve(kBatchTriangles + kBatchTriangles / 4);
     for (int i = 0; i < int(scene.instances.size()); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       prepare_instance<T>(scene, view, i, vertices);
@@ -123,18 +132,20 @@ class CpuRenderer final : public Renderer {
       for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
         const auto t1 = std::chrono::steady_clock::now();
         const std::size_t count = std::min(kBatchTriangles, triangles - first);
-        // Each thread sets up a contiguous share of the range; the shares join in order. One
-        // thread appends to the batch directly.
-        const bool single = !splits(threads, count);
+        // Each thread appends a contiguous share of the range to its own buffer; the shares are
+        // listed in order and drawn where they lie.
+        const std::size_t workers = splits(threads, count) ? std::size_t(threads) : 1;
+        std::vector<std::size_t> begins(workers);
+        for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
         parallel_chunks(threads, count, [&](int w, std::size_t b, std::size_t e) {
-          std::vector<SetupTriangleT<T>>& out = single ? batch : chunks[std::size_t(w)];
-          if (!single) out.clear();
-          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, out);
+          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, chunks[std::size_t(w)]);
         });
-        for (int w = 0; !single && w < threads; ++w)
-          batch.insert(batch.end(), chunks[std::size_t(w)].begin(), chunks[std::size_t(w)].end());
+        for (std::size_t w = 0; w < workers; ++w) {
+          shares.push_back({w, begins[w], chunks[w].size()});
+          pending += chunks[w].size() - begins[w];
+        }
         setup_ms += since(t1);
-        if (batch.size() >= kBatchTriangles) draw_batch();
+        if (pending >= kBatchTriangles) draw_batch();
       }
     }
     draw_batch();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
@@ -71,50 +72,61 @@ void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const
   }
 }
 
+// The pixel rectangle a frame's draws may touch: the viewport within the frame.
+struct PixelBox {
+  int x_lo, x_hi, y_lo, y_hi;
+};
+
+// One triangle's rows that `owner` draws: span ends, t_w, shading (tw: scratch of a row's length).
+template <class T>
+void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, RowOwner owner, PixelBox box, T* tw,
+                     Image& frame) {
+  const RowRange rows = covered_rows(t, box.y_lo, box.y_hi);
+  if (!owner.owns_any(rows.y0, rows.y1)) return;
+  const EdgeWalkT<T> walk = make_edge_walk(t);
+  if (walk.degenerate) return;
+  const bool bounds = !frame.error_bound_lsb.empty();
+  const PhongMaterial& material = job.materials[std::size_t(t.instance)];
+  const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
+  for (int y = rows.y0; y < rows.y1; ++y) {
+    if (!owner.owns(y)) continue;
+    const PixelRange px = covered_range(t, y, box.x_lo, box.x_hi);
+    if (px.x0 >= px.x1) continue;
+    SpanEndT<T> a, b;
+    span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
+    if constexpr (std::is_same_v<T, float>) {
+      SpanParams span = span_params(a, b, px.x0, px.x1);
+      if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
+      const FillResult used = job.model.fill(span, tw);
+      const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
+      shade_span(ctx, t, a, b, span, tw, px.x0, y, bound, frame);
+      if (job.stats) {
+        const double h = span_h(span);
+        job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
+        job.stats->pixels.push_back(span.count);
+        ++job.stats->kernel_spans[std::size_t(used.kernel)];
+        job.stats->kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
+      }
+    } else {
+      const double length = b.x - a.x;
+      const SpanPixels<double> span{(px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, px.x1 - px.x0};
+      exact_tw_double(a, b, span, tw);
+      shade_span<double>(ctx, t, a, b, span, tw, px.x0, y, 0.0f, frame);
+    }
+  }
+  if constexpr (std::is_same_v<T, float>) shade_triangle_done(ctx, frame);
+}
+
 }  // namespace
 
 template <class T>
 void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
-  const bool bounds = !frame.error_bound_lsb.empty();
   const ViewportRect& vp = job.viewport;
-  const int x_lo = std::max(0, vp.x), x_hi = std::min(frame.width, vp.x + vp.width);
-  const int y_lo = std::max(0, vp.y), y_hi = std::min(frame.height, vp.y + vp.height);
+  const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
+                     std::min(frame.height, vp.y + vp.height)};
   std::vector<T> tw(static_cast<std::size_t>(frame.width) + 1);
-  for (const SetupTriangleT<T>& t : job.tris) {
-    const RowRange rows = covered_rows(t, y_lo, y_hi);
-    if (!owner.owns_any(rows.y0, rows.y1)) continue;
-    const EdgeWalkT<T> walk = make_edge_walk(t);
-    if (walk.degenerate) continue;
-    const PhongMaterial& material = job.materials[std::size_t(t.instance)];
-    const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
-    for (int y = rows.y0; y < rows.y1; ++y) {
-      if (!owner.owns(y)) continue;
-      const PixelRange px = covered_range(t, y, x_lo, x_hi);
-      if (px.x0 >= px.x1) continue;
-      SpanEndT<T> a, b;
-      span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
-      if constexpr (std::is_same_v<T, float>) {
-        SpanParams span = span_params(a, b, px.x0, px.x1);
-        if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
-        const FillResult used = job.model.fill(span, tw.data());
-        const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-        shade_span(ctx, t, a, b, span, tw.data(), px.x0, y, bound, frame);
-        if (job.stats) {
-          const double h = span_h(span);
-          job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
-          job.stats->pixels.push_back(span.count);
-          ++job.stats->kernel_spans[std::size_t(used.kernel)];
-          job.stats->kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
-        }
-      } else {
-        const double length = b.x - a.x;
-        const SpanPixels<double> span{(px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, px.x1 - px.x0};
-        exact_tw_double(a, b, span, tw.data());
-        shade_span<double>(ctx, t, a, b, span, tw.data(), px.x0, y, 0.0f, frame);
-      }
-    }
-    if constexpr (std::is_same_v<T, float>) shade_triangle_done(ctx, frame);
-  }
+  for (const TriangleRun<T>& run : job.runs)
+    for (const SetupTriangleT<T>& t : std::span(run.first, run.count)) raster_triangle(job, t, owner, box, tw.data(), frame);
 }
 
 #define PCPHONG_DRAW(T)                                                                                       \

@@ -57,9 +57,19 @@ struct RowOwner {
   }
 };
 
+// Set-up triangles in draw order, as runs of triangles in the per-thread set-up buffers: threads
+// set up contiguous shares of a range side by side, and the shares are read in order where they
+// lie, not copied into one list (a copy of 376 bytes per triangle cost more than the set-up it
+// shared out: MetalRoughSpheresNoTextures).
+template <class T>
+struct TriangleRun {
+  const SetupTriangleT<T>* first = nullptr;
+  std::size_t count = 0;
+};
+
 template <class T>
 struct RasterJob {
-  const std::vector<SetupTriangleT<T>>& tris;
+  const std::vector<TriangleRun<T>>& runs;
   const std::vector<PhongMaterial>& materials;  // per instance
   const std::vector<EyeLight>& lights;
   bool ortho;
