@@ -19,6 +19,7 @@ void prepare_instance(const Scene& scene, const View& view, int instance_index, 
   out.cull = phong_material(scene, mesh.material).double_sided ? CullMode::None : CullMode::Back;
   out.clip.resize(mesh.positions.size());
   out.window.resize(mesh.positions.size());
+  out.inside.resize(mesh.positions.size());
 }
 
 template <class T>
@@ -27,6 +28,8 @@ void transform_vertices(const Scene& scene, const View& view, std::size_t begin,
   for (std::size_t i = begin; i < end; ++i) {
     v.clip[i] = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
     v.window[i] = to_window(v.clip[i], view.viewport);
+    const Vec4<T>& c = v.clip[i].clip;
+    v.inside[i] = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
   }
 }
 
@@ -37,7 +40,6 @@ void setup_triangles(const Scene& scene, const View& view, const InstanceVertice
   const std::vector<ClipVertexT<T>>& clip = v.clip;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
-  auto finite = [](const Vec4<T>& c) { return std::isfinite(c.x + c.y + c.z + c.w); };
   // Each triangle is set up in place at the end of `out` and kept when it survives.
   auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
     SetupTriangleT<T>& t = out.emplace_back();
@@ -49,8 +51,7 @@ void setup_triangles(const Scene& scene, const View& view, const InstanceVertice
   for (std::size_t tri = begin; tri < end; ++tri) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
-    const unsigned codes = outcode(clip[i0].clip) | outcode(clip[i1].clip) | outcode(clip[i2].clip);
-    if (codes == 0 && finite(clip[i0].clip) && finite(clip[i1].clip) && finite(clip[i2].clip)) {
+    if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
       emit(window[i0], window[i1], window[i2], std::uint32_t(tri));
       continue;
     }

@@ -25,6 +25,9 @@ struct InstanceVertices {
   CullMode cull = CullMode::Back;
   std::vector<ClipVertexT<T>> clip;
   std::vector<WindowVertexT<T>> window;
+  // 1 where the vertex is finite and inside every clip plane: a triangle of three such vertices
+  // needs no clipping. Found once per vertex, not once per triangle that shares it.
+  std::vector<std::uint8_t> inside;
 };
 
 // Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it,
