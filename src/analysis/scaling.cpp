@@ -139,8 +139,9 @@ std::string scaling_svg(const std::vector<ScalingRow>& rows) {
     for (const ScalingRow& r : rows) {
       if (r.sweep != p.sweep) continue;
       const double x = r.sweep == std::string("pixels") ? double(r.width) * r.height : double(r.triangles);
-      cpu[r.scene].push_back({x, r.cpu_ms});
-      lp[r.scene].push_back({x, r.llvmpipe_ms});
+      const std::string series = r.sweep == std::string("triangles") ? "sphere" : r.scene;  // one sphere, many counts
+      cpu[series].push_back({x, r.cpu_ms});
+      lp[series].push_back({x, r.llvmpipe_ms});
       xmin = std::min(xmin, x), xmax = std::max(xmax, x);
       ymin = std::min({ymin, r.cpu_ms, r.llvmpipe_ms}), ymax = std::max({ymax, r.cpu_ms, r.llvmpipe_ms});
     }
@@ -148,14 +149,15 @@ std::string scaling_svg(const std::vector<ScalingRow>& rows) {
     const LogPanel panel{p.ox, 40, 380, 300, std::floor(std::log10(xmin)), std::ceil(std::log10(xmax)),
                          std::floor(std::log10(ymin)), std::ceil(std::log10(ymax))};
     svg += panel.axes(p.title, p.xlabel);
-    const bool one_series = p.sweep == std::string("triangles");
     int k = 0, legend = 0;
-    for (const auto& [scene, pts] : cpu) {
+    const std::string clip = std::string("clip-") + p.sweep;
+    svg += "<clipPath id=\"" + clip + "\"><rect x=\"" + fmt("%.0f", panel.ox) + "\" y=\"" + fmt("%.0f", panel.oy) +
+           "\" width=\"" + fmt("%.0f", panel.w) + "\" height=\"" + fmt("%.0f", panel.h) + "\"/></clipPath>\n";
+    for (const auto& [name, pts] : cpu) {
       const std::string colour = colours[k++ % 5];
-      const std::string name = one_series ? "sphere" : scene;
-      svg += panel.linear_through(pts.back());
+      svg += "<g clip-path=\"url(#" + clip + ")\">" + panel.linear_through(pts.back()) + "</g>\n";
       svg += panel.line(pts, colour, "", name + ", CPU");
-      svg += panel.line(lp[scene], colour, "6 4", name + ", llvmpipe");
+      svg += panel.line(lp[name], colour, "6 4", name + ", llvmpipe");
       for (const char* what : {"CPU", "llvmpipe"}) {
         const double ly = 56 + 14 * legend++;
         svg += "<line x1=\"" + fmt("%.0f", p.ox + 10) + "\" y1=\"" + fmt("%.0f", ly - 4) + "\" x2=\"" + fmt("%.0f", p.ox + 34) +
@@ -163,7 +165,6 @@ std::string scaling_svg(const std::vector<ScalingRow>& rows) {
                (what[0] == 'l' ? " stroke-dasharray=\"6 4\"" : "") + "/>\n<text x=\"" + fmt("%.0f", p.ox + 40) + "\" y=\"" +
                fmt("%.0f", ly) + "\">" + name + ", " + what + "</text>\n";
       }
-      if (one_series) break;
     }
   }
   svg += "<text x=\"70\" y=\"410\" fill=\"#888\">grey: slope 1 (time proportional to the swept count) through each CPU series' largest point</text>\n";

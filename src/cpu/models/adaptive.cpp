@@ -15,7 +15,11 @@ namespace {
 // and a few multiplications per candidate per span.
 class Adaptive final : public TwModel {
  public:
-  explicit Adaptive(double tolerance) : tolerance_(tolerance) {}
+  // The minimax tables are built here, when the model is made, as make_minimax_model builds them,
+  // not inside the first frame's first span.
+  explicit Adaptive(double tolerance) : tolerance_(tolerance) {
+    for (int degree : {2, 3}) minimax_bounds(degree);
+  }
   std::string name() const override {
     char buf[64];
     std::snprintf(buf, sizeof buf, "adaptive:%g", tolerance_);
