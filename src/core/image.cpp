@@ -1,5 +1,6 @@
 #include "core/image.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcphong {
@@ -7,22 +8,34 @@ namespace pcphong {
 Image::Image(int w, int h, ColourFormat f) { reset(w, h, f); }
 
 void Image::reset(int w, int h, ColourFormat f) {
+  resize(w, h, f);
+  clear(0, pixel_count());
+}
+
+void Image::resize(int w, int h, ColourFormat f) {
   width = w;
   height = h;
   format = f;
   const std::size_t n = pixel_count();
   if (f == ColourFormat::Float) {
-    rgba.assign(n, glm::vec4(0.0f));
+    rgba.resize(n);
     std::vector<Rgba8>().swap(rgba8);
   } else {
-    rgba8.assign(n, Rgba8{});
+    rgba8.resize(n);
     std::vector<glm::vec4>().swap(rgba);
   }
-  depth.assign(n, 1.0f);
-  covered.assign(n, 0);
+  depth.resize(n);
+  covered.resize(n);
   error_bound_lsb.clear();
   primitive.clear();
   metadata.clear();
+}
+
+void Image::clear(std::size_t begin, std::size_t end) {
+  if (format == ColourFormat::Float) std::fill(rgba.begin() + std::ptrdiff_t(begin), rgba.begin() + std::ptrdiff_t(end), glm::vec4(0.0f));
+  else std::fill(rgba8.begin() + std::ptrdiff_t(begin), rgba8.begin() + std::ptrdiff_t(end), Rgba8{});
+  std::fill(depth.begin() + std::ptrdiff_t(begin), depth.begin() + std::ptrdiff_t(end), 1.0f);
+  std::fill(covered.begin() + std::ptrdiff_t(begin), covered.begin() + std::ptrdiff_t(end), std::uint8_t(0));
 }
 
 glm::vec4 Image::colour(std::size_t i) const {

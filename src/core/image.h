@@ -50,6 +50,10 @@ struct Image {
   // ids), as glClear does, reusing its storage when it already has that size: a renderer that
   // draws frame after frame into one Image does not allocate (or fault in) its pages again.
   void reset(int w, int h, ColourFormat f);
+  // The same in two steps, so that threads can share the clear: size the storage (contents
+  // undefined), then clear pixels [begin, end) each.
+  void resize(int w, int h, ColourFormat f);
+  void clear(std::size_t begin, std::size_t end);
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
   std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
   // Pixel i's colour in float whatever the format (8-bit values v as v / 255).

@@ -3,6 +3,7 @@
 // (--precision double: the exact model throughout). Rows are dealt to threads (draw.h), so the
 // output is bit-identical across thread counts.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -58,6 +59,7 @@ class CpuRenderer final : public Renderer {
   struct Buffers {
     std::vector<std::vector<SetupTriangleT<T>>> chunks;  // set-up triangles, one buffer per thread
     InstanceVertices<T> vertices;
+    BandBins<T> bins;
   };
 
   // Where a share of set-up triangles lies: chunks[chunk][begin, end).
@@ -83,7 +85,8 @@ class CpuRenderer final : public Renderer {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
     const bool is_float = std::is_same_v<T, float>;
 
-    frame.reset(view.size.width, view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    frame.resize(view.size.width, view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    parallel_chunks(threads, frame.pixel_count(), [&](int, std::size_t b, std::size_t e) { frame.clear(b, e); });
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     std::vector<SpanStats> stats(options.span_stats && is_float ? std::size_t(threads) : 0);
@@ -93,8 +96,8 @@ class CpuRenderer final : public Renderer {
       return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     };
 
-    // Rows are dealt to threads (draw.h); each draws the batch's triangles in order, batch after
-    // batch, so every pixel sees the scene's triangles in scene order whatever the thread count.
+    // The batch's triangles are binned to bands of rows, which threads take one at a time (draw.h);
+    // batch after batch, every pixel sees the scene's triangles in scene order.
     InstanceVertices<T>& vertices = buffers.vertices;
     std::vector<std::vector<SetupTriangleT<T>>>& chunks = buffers.chunks;
     chunks.resize(std::size_t(threads));
@@ -105,11 +108,17 @@ class CpuRenderer final : public Renderer {
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<TriangleRun<T>> runs;
       for (const Share& sh : shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
+      const ViewportRect& vp = view.viewport;
+      const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
+                         std::min(frame.height, vp.y + vp.height)};
+      bin_triangles(runs, box, buffers.bins);
+      std::atomic<int> next_band{0};
       auto work = [&](int worker) {
-        const RasterJob<T> job{runs, materials, lights, ortho, *model, edges, varyings,
+        const RasterJob<T> job{buffers.bins, materials, lights, ortho, *model, edges, varyings,
                                is_float && (model->needs_sensitivity() || options.record_bounds),
-                               stats.empty() ? nullptr : &stats[std::size_t(worker)], view.viewport};
-        raster_rows(job, {worker, threads}, frame);
+                               stats.empty() ? nullptr : &stats[std::size_t(worker)], box};
+        for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(buffers.bins.bands.size());)
+          raster_band(job, band, frame);
       };
       std::vector<std::thread> pool;
       for (int i = 1; i < threads && pending > 0; ++i) pool.emplace_back(work, i);

@@ -73,25 +73,18 @@ void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const
   }
 }
 
-// The pixel rectangle a frame's draws may touch: the viewport within the frame.
-struct PixelBox {
-  int x_lo, x_hi, y_lo, y_hi;
-};
-
-// One triangle's rows that `owner` draws: span ends, t_w, shading (tw: scratch of a row's length).
+// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading (tw: scratch of a row's length).
 template <class T>
-void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, RowOwner owner, PixelBox box, T* tw,
-                     Image& frame) {
-  const RowRange rows = covered_rows(t, box.y_lo, box.y_hi);
-  if (!owner.owns_any(rows.y0, rows.y1)) return;
+void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, Image& frame) {
+  const RowRange rows = covered_rows(t, y_lo, y_hi);
+  if (rows.y0 >= rows.y1) return;
   const EdgeWalkT<T> walk = make_edge_walk(t);
   if (walk.degenerate) return;
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.materials[std::size_t(t.instance)];
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
   for (int y = rows.y0; y < rows.y1; ++y) {
-    if (!owner.owns(y)) continue;
-    const PixelRange px = covered_range(t, y, box.x_lo, box.x_hi);
+    const PixelRange px = covered_range(t, y, job.box.x_lo, job.box.x_hi);
     if (px.x0 >= px.x1) continue;
     SpanEndT<T> a, b;
     span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
@@ -121,13 +114,23 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, RowOwn
 }  // namespace
 
 template <class T>
-void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
-  const ViewportRect& vp = job.viewport;
-  const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
-                     std::min(frame.height, vp.y + vp.height)};
-  std::vector<T> tw(static_cast<std::size_t>(frame.width) + 1);
-  for (const TriangleRun<T>& run : job.runs)
-    for (const SetupTriangleT<T>& t : std::span(run.first, run.count)) raster_triangle(job, t, owner, box, tw.data(), frame);
+void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBins<T>& bins) {
+  const int bands = std::max(0, (box.y_hi + kBandRows - 1) / kBandRows);
+  bins.bands.resize(std::size_t(bands));
+  for (auto& b : bins.bands) b.clear();
+  for (const TriangleRun<T>& run : runs)
+    for (const SetupTriangleT<T>& t : std::span(run.first, run.count)) {
+      const RowRange rows = covered_rows(t, box.y_lo, box.y_hi);
+      for (int b = rows.y0 / kBandRows; b * kBandRows < rows.y1; ++b) bins.bands[std::size_t(b)].push_back(&t);
+    }
+}
+
+template <class T>
+void raster_band(const RasterJob<T>& job, int band, Image& frame) {
+  const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
+  thread_local std::vector<T> tw;
+  tw.resize(static_cast<std::size_t>(frame.width) + 1);
+  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, tw.data(), frame);
 }
 
 #define PCPHONG_DRAW(T)                                                                                       \
@@ -138,7 +141,9 @@ void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame) {
 PCPHONG_DRAW(float)
 PCPHONG_DRAW(double)
 #undef PCPHONG_DRAW
-template void raster_rows(const RasterJob<float>&, RowOwner, Image&);
-template void raster_rows(const RasterJob<double>&, RowOwner, Image&);
+template void bin_triangles(const std::vector<TriangleRun<float>>&, PixelBox, BandBins<float>&);
+template void bin_triangles(const std::vector<TriangleRun<double>>&, PixelBox, BandBins<double>&);
+template void raster_band(const RasterJob<float>&, int, Image&);
+template void raster_band(const RasterJob<double>&, int, Image&);
 
 }  // namespace pcphong

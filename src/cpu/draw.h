@@ -43,23 +43,6 @@ template <class T>
 void setup_triangles(const Scene& scene, const View& view, const InstanceVertices<T>& v, std::size_t begin,
                      std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
 
-// Rows are dealt to threads in interleaved bands of kBandRows; a thread draws only its own rows,
-// and every thread walks the triangles in scene order, so each pixel sees the same sequence
-// whatever the thread count.
-constexpr int kBandRows = 16;
-struct RowOwner {
-  int worker = 0, workers = 1;
-  bool owns(int y) const { return (y / kBandRows) % workers == worker; }
-  // Whether any row of [y0, y1) is this thread's: a triangle of none is skipped before its edge walk
-  // is set up, so that per-triangle work is shared out, not repeated by every thread.
-  bool owns_any(int y0, int y1) const {
-    if (workers == 1) return y0 < y1;
-    for (int band = y0 / kBandRows; band * kBandRows < y1; ++band)
-      if (band % workers == worker) return true;
-    return false;
-  }
-};
-
 // Set-up triangles in draw order, as runs of triangles in the per-thread set-up buffers: threads
 // set up contiguous shares of a range side by side, and the shares are read in order where they
 // lie, not copied into one list (a copy of 376 bytes per triangle cost more than the set-up it
@@ -70,9 +53,29 @@ struct TriangleRun {
   std::size_t count = 0;
 };
 
+// The rectangle of pixels a frame's draws may touch: the viewport within the frame.
+struct PixelBox {
+  int x_lo, x_hi, y_lo, y_hi;
+};
+
+// Rows are drawn in bands of kBandRows. Each set-up triangle is listed, in draw order, in every
+// band its rows touch (bin_triangles); threads take bands one at a time from a shared counter and
+// draw each band's list in order. A pixel lies in one band, drawn by one thread, and sees the
+// scene's triangles in scene order: the output is the same whatever the thread count, and a thread
+// on a slower core takes fewer bands.
+constexpr int kBandRows = 16;
+
+template <class T>
+struct BandBins {
+  std::vector<std::vector<const SetupTriangleT<T>*>> bands;
+};
+
+template <class T>
+void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBins<T>& bins);
+
 template <class T>
 struct RasterJob {
-  const std::vector<TriangleRun<T>>& runs;
+  const BandBins<T>& bins;
   const std::vector<PhongMaterial>& materials;  // per instance
   const std::vector<EyeLight>& lights;
   bool ortho;
@@ -81,10 +84,11 @@ struct RasterJob {
   VaryingPlanes varyings;  // None: varyings from t_w along the span; else from the triangle's planes
   bool sensitivity;  // computed per span for the model or for the bounds (float only)
   SpanStats* stats;  // per thread, may be null
-  ViewportRect viewport;
+  PixelBox box;
 };
 
+// Draws band `band` of the bins: every listed triangle's rows in that band, in order.
 template <class T>
-void raster_rows(const RasterJob<T>& job, RowOwner owner, Image& frame);
+void raster_band(const RasterJob<T>& job, int band, Image& frame);
 
 }  // namespace pcphong
