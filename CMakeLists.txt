@@ -59,6 +59,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/shade.cpp
   src/cpu/shade_wide.cpp
   src/cpu/draw.cpp
+  src/cpu/worker_pool.cpp
   src/cpu/cpu_renderer.cpp
 )
 

@@ -11,6 +11,7 @@
 #include "core/renderer.h"
 #include "cpu/draw.h"
 #include "cpu/shade_wide.h"
+#include "cpu/worker_pool.h"
 
 namespace pcphong {
 namespace {
@@ -38,19 +39,17 @@ class CpuRenderer final : public Renderer {
   // Whether parallel_chunks splits n items over the workers, or runs them on the calling thread.
   static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }
 
-  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel when
-  // splits(workers, n), else as f(0, 0, n); returns after all have run.
+  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel on the pool
+  // when splits(workers, n), else as f(0, 0, n); returns after all have run.
   template <class F>
-  static void parallel_chunks(int workers, std::size_t n, F f) {
+  void parallel_chunks(int workers, std::size_t n, F f) {
     if (!splits(workers, n)) {
       f(0, std::size_t(0), n);
       return;
     }
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w)
-      pool.emplace_back(f, w, n * std::size_t(w) / std::size_t(workers), n * std::size_t(w + 1) / std::size_t(workers));
-    f(0, std::size_t(0), n / std::size_t(workers));
-    for (std::thread& th : pool) th.join();
+    pool_.run(workers, [&](int w) {
+      f(w, n * std::size_t(w) / std::size_t(workers), n * std::size_t(w + 1) / std::size_t(workers));
+    });
   }
 
   // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
@@ -120,10 +119,7 @@ class CpuRenderer final : public Renderer {
         for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(buffers.bins.bands.size());)
           raster_band(job, band, frame);
       };
-      std::vector<std::thread> pool;
-      for (int i = 1; i < threads && pending > 0; ++i) pool.emplace_back(work, i);
-      work(0);
-      for (std::thread& th : pool) th.join();
+      pool_.run(pending > 0 ? threads : 1, work);
       rasterized += pending;
       pending = 0;
       shares.clear();
@@ -172,6 +168,7 @@ class CpuRenderer final : public Renderer {
 
   Buffers<float> buffers_;
   Buffers<double> buffers_double_;
+  WorkerPool pool_;
 };
 
 }  // namespace

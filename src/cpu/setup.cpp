@@ -52,13 +52,31 @@ namespace {
 // point, snap()): a triangle whose box holds none covers no pixel, and is dropped before its planes
 // and edges are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures at
 // 1080p). Conservative: a box with a centre may still cover none.
-bool box_holds_a_centre(const FixedPoint p[3]) {
-  const auto centre_between = [](std::int64_t lo, std::int64_t hi) {
-    // ceil(lo / 256) <= floor(hi / 256), by arithmetic shifts (floor division by 256).
-    return -((-lo) >> 8) <= (hi >> 8);
-  };
-  return centre_between(std::min({p[0].x, p[1].x, p[2].x}), std::max({p[0].x, p[1].x, p[2].x})) &&
-         centre_between(std::min({p[0].y, p[1].y, p[2].y}), std::max({p[0].y, p[1].y, p[2].y}));
+// The pixel centres in the snapped bounding box, as pixel indices [x0, x1] x [y0, y1]
+// (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty when x0 > x1 or y0 > y1.
+struct CentreBox {
+  std::int64_t x0, x1, y0, y1;
+};
+CentreBox centre_box(const FixedPoint p[3]) {
+  return {-((-std::min({p[0].x, p[1].x, p[2].x})) >> 8), std::max({p[0].x, p[1].x, p[2].x}) >> 8,
+          -((-std::min({p[0].y, p[1].y, p[2].y})) >> 8), std::max({p[0].y, p[1].y, p[2].y}) >> 8};
+}
+
+// Whether a triangle whose box holds at most a few centres covers one of them: each is tested
+// against the three edge functions (the test covered_range applies row by row). Larger boxes
+// answer true without a test. A triangle that covers no pixel is dropped before its planes are set
+// up (MetalRoughSpheresNoTextures at 1080p: 807,236 triangles had a centre in their box, far fewer
+// covered one).
+bool covers_a_centre(const CentreBox& box, const Edge e[3]) {
+  constexpr std::int64_t kMaxTested = 4;
+  if ((box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1) > kMaxTested) return true;
+  for (std::int64_t y = box.y0; y <= box.y1; ++y)
+    for (std::int64_t x = box.x0; x <= box.x1; ++x) {
+      bool inside = true;
+      for (int i = 0; i < 3 && inside; ++i) inside = e[i].a * (x * 256) + e[i].b * (y * 256) + e[i].c + e[i].bias >= 0;
+      if (inside) return true;
+    }
+  return false;
 }
 
 // The terms llvmpipe's setup shares between all planes of a triangle (lp_state_setup.c,
@@ -122,24 +140,26 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
   for (int i = 0; i < 3; ++i) out.p[i] = snap(out.v[i].x, out.v[i].y);
-  if (!box_holds_a_centre(out.p)) return false;
+  const CentreBox box = centre_box(out.p);
+  if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
   const std::int64_t area = (out.p[1].x - out.p[0].x) * (out.p[2].y - out.p[0].y) -
                             (out.p[2].x - out.p[0].x) * (out.p[1].y - out.p[0].y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
   const bool ccw = area > 0;
   out.front_facing = ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
   if (cull == CullMode::Back && !out.front_facing) return false;
+  if (!ccw) {
+    std::swap(out.v[1], out.v[2]);
+    std::swap(out.p[1], out.p[2]);
+  }
+  for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
+  if (!covers_a_centre(box, out.e)) return false;
   // llvmpipe sets its planes up from (v0, v1, v2) when its fixed-point area, the negative of
   // ours, is positive, and from (v1, v0, v2) otherwise (lp_setup_tri.c, triangle_both and
   // triangle_cw with the last vertex provoking); the order changes the planes' rounding.
   const WindowVertexT<T>* plane_order[3] = {&a, &b, &c};
   if (ccw) std::swap(plane_order[0], plane_order[1]);
   setup_planes(plane_order, varyings, out);
-  if (!ccw) {
-    std::swap(out.v[1], out.v[2]);
-    std::swap(out.p[1], out.p[2]);
-  }
-  for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
   return true;
 }
 
