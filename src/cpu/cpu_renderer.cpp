@@ -33,8 +33,9 @@ class CpuRenderer final : public Renderer {
   // Work below this size runs on the calling thread: starting threads would cost more.
   static constexpr std::size_t kParallelMinimum = 4096;
   // Triangles are set up and drawn in batches of about this many, so that memory stays bounded
-  // whatever the scene's size (a set-up triangle is about 400 bytes).
-  static constexpr std::size_t kBatchTriangles = 1 << 16;
+  // whatever the scene's size: a set-up triangle is 376 bytes, a batch about 3 MB, which the
+  // raster stage finds still in cache.
+  static constexpr std::size_t kBatchTriangles = 1 << 13;
 
   // Whether parallel_chunks splits n items over the workers, or runs them on the calling thread.
   static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }

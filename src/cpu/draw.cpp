@@ -77,15 +77,19 @@ void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const
 template <class T>
 void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, Image& frame) {
   const RowRange rows = covered_rows(t, y_lo, y_hi);
-  if (rows.y0 >= rows.y1) return;
-  const EdgeWalkT<T> walk = make_edge_walk(t);
-  if (walk.degenerate) return;
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.materials[std::size_t(t.instance)];
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
+  EdgeWalkT<T> walk;
+  bool walking = false;  // the edge walk is set up at the first covered row: many small triangles have none here
   for (int y = rows.y0; y < rows.y1; ++y) {
     const PixelRange px = covered_range(t, y, job.box.x_lo, job.box.x_hi);
     if (px.x0 >= px.x1) continue;
+    if (!walking) {
+      walk = make_edge_walk(t);
+      if (walk.degenerate) return;
+      walking = true;
+    }
     SpanEndT<T> a, b;
     span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
     if constexpr (std::is_same_v<T, float>) {
@@ -108,7 +112,8 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       shade_span<double>(ctx, t, a, b, span, tw, px.x0, y, 0.0f, frame);
     }
   }
-  if constexpr (std::is_same_v<T, float>) shade_triangle_done(ctx, frame);
+  if constexpr (std::is_same_v<T, float>)
+    if (walking) shade_triangle_done(ctx, frame);
 }
 
 }  // namespace
