@@ -80,7 +80,7 @@ void BM_Span(benchmark::State& state) {
     std::fill(frame.depth.begin(), frame.depth.end(), 1.0f);
     model->fill(s, tw.data());
     shade_span(ctx, tri, a, b, s, tw.data(), 0, 0, 0.0f, frame);
-    shade_triangle_done(ctx, frame);
+    shade_flush(frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }
   state.SetItemsProcessed(state.iterations() * length);

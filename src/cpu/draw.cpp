@@ -112,8 +112,6 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       shade_span<double>(ctx, t, a, b, span, tw, px.x0, y, 0.0f, frame);
     }
   }
-  if constexpr (std::is_same_v<T, float>)
-    if (walking) shade_triangle_done(ctx, frame);
 }
 
 }  // namespace
@@ -136,6 +134,7 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   thread_local std::vector<T> tw;
   tw.resize(static_cast<std::size_t>(frame.width) + 1);
   for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, tw.data(), frame);
+  if constexpr (std::is_same_v<T, float>) shade_flush(frame);
 }
 
 #define PCPHONG_DRAW(T)                                                                                       \

@@ -72,7 +72,7 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
   }
 }
 
-void shade_triangle_done(const ShadeContext& ctx, Image& frame) { shade_flush_wide(ctx, frame); }
+void shade_flush(Image& frame) { shade_flush_wide(frame); }
 
 template void shade_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,
                          const SpanEndT<float>&, const SpanPixels<float>&, const float*, int, int, float, Image&);

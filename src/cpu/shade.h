@@ -36,9 +36,9 @@ template <class T>
 void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                 const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame);
 
-// After the last span of a triangle (float): pixels the wide kernel held back to fill a vector are
-// lit and written (shade_wide.h), before the next triangle's.
-void shade_triangle_done(const ShadeContext& ctx, Image& frame);
+// After the last span of a band of rows (float): pixels the wide kernel held back to fill a vector
+// are lit and written (shade_wide.h).
+void shade_flush(Image& frame);
 
 // The float renderer's call: the span as the model saw it.
 inline void shade_span(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,

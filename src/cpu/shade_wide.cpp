@@ -159,13 +159,20 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
-// fills few lanes of a vector of 8 or 16, so the spans of one triangle are packed together before
-// lighting (a triangle of 20 rows of 6 pixels lights 8 vectors of 16, not 20). Held per thread,
-// emptied at the end of every triangle (ShadeFlushWide), so pixels are written in triangle order.
+// fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
+// it that are lit alike (same material, lights and facing), are packed together before lighting
+// (a triangle of a pixel or two no longer lights a whole vector). Held per thread. Colours are the
+// only writes that wait, and they are written in the order the pixels were staged, so a later
+// triangle's colour still lands last: staged pixels are lit before any pixel of a later triangle is
+// lit where it stands, and before the lighting changes (ShadeSpanWide), and at the end of a band of
+// rows (ShadeFlushWide).
 struct Staging {
   HWY_ALIGN float v[6][2 * kMaxLanes];        // normal xyz, position xyz; room for a vector past `count`
   HWY_ALIGN std::int32_t pixel[2 * kMaxLanes];  // index into the frame
   int count = 0;
+  ShadeContext ctx;                // how the staged pixels are lit
+  const void* triangle = nullptr;  // the triangle that staged last
+  int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
 };
 thread_local Staging staging;
 
@@ -219,9 +226,16 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3
   }
 }
 
-void ShadeFlushWide(const ShadeContext& ctx, Image& frame) {
-  if (staging.count > 0) LightStaged(ctx, frame, staging.count);
+void ShadeFlushWide(Image& frame) {
+  if (staging.count > 0) LightStaged(staging.ctx, frame, staging.count);
   staging.count = 0;
+  staging.triangle = nullptr;
+  staging.from_triangle = 0;
+}
+
+bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
+  return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
+         a.flip_normal == b.flip_normal;
 }
 
 void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
@@ -235,6 +249,8 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   Staging& st = staging;
+  if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(frame);
+  st.ctx = ctx;
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
@@ -280,16 +296,25 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     }
     // A vector more than half full is lit where it stands; fewer pixels wait for others.
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
+      const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
+      if (earlier) ShadeFlushWide(frame);  // earlier triangles' colours first
       LightInPlace(ctx, frame, nrm, pos, pass, at);
       continue;
+    }
+    if (st.triangle != &t) {
+      st.triangle = &t;
+      st.from_triangle = 0;
     }
     const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
     for (int k = 0; k < 6; ++k) hn::CompressStore(vary[k], pass, d, st.v[k] + st.count);
     const auto pixel = hn::Add(lane_x, hn::Set(di, std::int32_t(row)));
-    st.count += int(hn::CompressStore(pixel, hn::RebindMask(di, pass), di, st.pixel + st.count));
+    const int added = int(hn::CompressStore(pixel, hn::RebindMask(di, pass), di, st.pixel + st.count));
+    st.count += added;
+    st.from_triangle += added;
     if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
-      LightStaged(ctx, frame, lanes);
+      LightStaged(st.ctx, frame, lanes);
       st.count -= lanes;
+      st.from_triangle = std::min(st.from_triangle, st.count);
       for (int k = 0; k < 6; ++k) std::memmove(st.v[k], st.v[k] + lanes, sizeof(float) * std::size_t(st.count));
       std::memmove(st.pixel, st.pixel + lanes, sizeof(std::int32_t) * std::size_t(st.count));
     }
@@ -307,7 +332,7 @@ namespace {
 using WideKernel = void (*)(const ShadeContext&, const SetupTriangle&, const SpanEnd&, const SpanEnd&,
                         const SpanPixels<float>&, const float*, int, int, float, Image&);
 
-using FlushKernel = void (*)(const ShadeContext&, Image&);
+using FlushKernel = void (*)(Image&);
 
 struct Target {
   const char* name;
@@ -385,10 +410,10 @@ bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const Span
   return true;
 }
 
-void shade_flush_wide(const ShadeContext& ctx, Image& frame) {
+void shade_flush_wide(Image& frame) {
   const WideKernel k = chosen();
   for (const Target& t : compiled_targets())
-    if (t.kernel == k) t.flush(ctx, frame);
+    if (t.kernel == k) t.flush(frame);
 }
 
 }  // namespace pcphong

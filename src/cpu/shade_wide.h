@@ -13,12 +13,13 @@ namespace pcphong {
 // Shades the span as shade_span<float> would and returns true, or returns false when no wide
 // kernel runs (no suitable target on this CPU, or the scalar code was asked for). Depth, coverage,
 // bounds and ids are written at once; a colour may wait until a vector of pixels is full, at the
-// latest until shade_flush_wide, which must follow the last span of each triangle.
+// latest until shade_flush_wide, which must follow the last span of a band of rows (before other
+// code reads the frame or another thread draws those rows).
 bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                      const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame);
 
-// Lights and writes the pixels the wide kernel still holds (none on the scalar path).
-void shade_flush_wide(const ShadeContext& ctx, Image& frame);
+// Lights and writes the pixels this thread's wide kernel still holds (none on the scalar path).
+void shade_flush_wide(Image& frame);
 
 // The wide targets this build has and this CPU runs, best first ("avx3", "avx2"); "scalar" is
 // always possible.
