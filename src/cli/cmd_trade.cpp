@@ -66,7 +66,7 @@ int run_trade(const TradeArgs& a) {
   const std::string header = "Measured on " + machine_description() + "; " + mesa_name + std::to_string(opt.size.width) + "x" +
                              std::to_string(opt.size.height) + ", " + std::to_string(opt.repeat) + " timed repeats after one warm-up, " +
                              std::to_string(opt.threads) + " thread(s) for the CPU renderer and for llvmpipe (LP_NUM_THREADS). " +
-                             "Times are frame times (Mesa: draw + glFinish; CPU: transform to framebuffer), comparable within this run only.";
+                             "Times are frame times (each side: clear and draw into a framebuffer it keeps, 8-bit colour), comparable within this run only.";
   fs::create_directories(a.out);
   write_text_file((fs::path(a.out) / "trade.md").string(), trade_markdown(rows, header));
   write_text_file((fs::path(a.out) / "trade.csv").string(), trade_csv(rows));
