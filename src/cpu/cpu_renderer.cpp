@@ -1,7 +1,7 @@
 // The CPU renderer: transform -> clip -> setup -> raster -> interpolate -> shade (cpu/draw.h),
 // over the same Scene the Mesa reference draws, in float, or in double as the reference path
-// (--precision double: the exact model throughout). Rows are dealt to threads (draw.h), so the
-// output is bit-identical across thread counts.
+// (--precision double: the exact model throughout). Bands of rows are dealt to threads (draw.h),
+// so the output is bit-identical across thread counts.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -67,104 +67,130 @@ class CpuRenderer final : public Renderer {
     std::size_t chunk, begin, end;
   };
 
+  // One frame's settings and progress, shared by its steps below.
+  template <class T>
+  struct FrameState {
+    const Scene& scene;
+    const View& view;
+    const RenderOptions& options;
+    Buffers<T>& buffers;
+    Image& frame;
+    std::unique_ptr<TwModel> model;
+    EdgeMode edges;
+    VaryingPlanes varyings;
+    ClipAttributes clip_mode;
+    int threads;
+    std::vector<PhongMaterial> materials;  // per instance
+    std::vector<EyeLight> lights;
+    bool ortho;
+    std::vector<SpanStats> stats;  // per thread, when asked for
+    std::vector<Share> shares;     // the batch, in draw order
+    std::size_t pending = 0;       // triangles in the batch
+    std::size_t rasterized = 0;
+    double setup_ms = 0, raster_ms = 0;
+  };
+
+  static double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
   template <class T>
   void render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
-    const std::unique_ptr<TwModel> model = make_model(options.model);
-    const bool linear = model->screen_linear();
+    const auto start = std::chrono::steady_clock::now();
+    FrameState<T> f = begin_frame(scene, view, options, buffers, frame);
+    for (int i = 0; i < int(scene.instances.size()); ++i) set_up_instance(f, i);
+    draw_batch(f);
+    for (const SpanStats& s : f.stats) options.span_stats->merge(s);
+    const bool is_float = std::is_same_v<T, float>;
+    frame.metadata = {{"renderer", "cpu"}, {"model", f.model->name()},
+                      {"edges", f.edges == EdgeMode::ScreenLinear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
+                      {"precision", is_float ? "float" : "double"},
+                      {"colour", options.colour8 ? "rgba8" : "float"}, {"threads", std::to_string(f.threads)},
+                      {"simd", is_float ? simd_target() : "scalar"},
+                      {"triangles_rasterized", std::to_string(f.rasterized)}, {"frame_ms", std::to_string(ms_since(start))},
+                      {"setup_ms", std::to_string(f.setup_ms)}, {"raster_ms", std::to_string(f.raster_ms)}};
+  }
+
+  // The frame's settings, and the framebuffer cleared (the threads share the clear).
+  template <class T>
+  FrameState<T> begin_frame(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers,
+                            Image& frame) {
+    std::unique_ptr<TwModel> model = make_model(options.model);
+    const bool linear = model->screen_linear(), is_float = std::is_same_v<T, float>;
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
     const VaryingPlanes varyings = !model->uses_planes() ? VaryingPlanes::None
                                    : linear              ? VaryingPlanes::Linear
                                                          : VaryingPlanes::Perspective;
-    const ClipAttributes clip_mode = linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth;
-    const auto start = std::chrono::steady_clock::now();
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
-
-    std::vector<PhongMaterial> materials;
-    for (const Instance& inst : scene.instances) materials.push_back(phong_material(scene, scene.meshes[inst.mesh].material));
-    const std::vector<EyeLight> lights = eye_lights(scene, view.view);
-    const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
-    const bool is_float = std::is_same_v<T, float>;
-
+    FrameState<T> f{scene, view, options, buffers, frame, std::move(model), edges, varyings,
+                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, {}, eye_lights(scene, view.view),
+                    view.resolved.projection == Camera::Projection::Orthographic,
+                    std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0)};
+    for (const Instance& inst : scene.instances) f.materials.push_back(phong_material(scene, scene.meshes[inst.mesh].material));
     frame.resize(view.size.width, view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     parallel_chunks(threads, frame.pixel_count(), [&](int, std::size_t b, std::size_t e) { frame.clear(b, e); });
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
-    std::vector<SpanStats> stats(options.span_stats && is_float ? std::size_t(threads) : 0);
-    double setup_ms = 0, raster_ms = 0;
-    std::size_t rasterized = 0;
-    auto since = [](std::chrono::steady_clock::time_point t0) {
-      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    };
+    buffers.chunks.resize(std::size_t(threads));
+    for (auto& c : buffers.chunks) c.clear();
+    return f;
+  }
 
-    // The batch's triangles are binned to bands of rows, which threads take one at a time (draw.h);
-    // batch after batch, every pixel sees the scene's triangles in scene order.
-    InstanceVertices<T>& vertices = buffers.vertices;
-    std::vector<std::vector<SetupTriangleT<T>>>& chunks = buffers.chunks;
-    chunks.resize(std::size_t(threads));
-    for (auto& c : chunks) c.clear();
-    std::vector<Share> shares;  // the batch: in draw order
-    std::size_t pending = 0;    // triangles in the batch
-    auto draw_batch = [&] {
-      const auto t0 = std::chrono::steady_clock::now();
-      std::vector<TriangleRun<T>> runs;
-      for (const Share& sh : shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
-      const ViewportRect& vp = view.viewport;
-      const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
-                         std::min(frame.height, vp.y + vp.height)};
-      bin_triangles(runs, box, buffers.bins);
-      std::atomic<int> next_band{0};
-      auto work = [&](int worker) {
-        const RasterJob<T> job{buffers.bins, materials, lights, ortho, *model, edges, varyings,
-                               is_float && (model->needs_sensitivity() || options.record_bounds),
-                               stats.empty() ? nullptr : &stats[std::size_t(worker)], box};
-        for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(buffers.bins.bands.size());)
-          raster_band(job, band, frame);
-      };
-      pool_.run(pending > 0 ? threads : 1, work);
-      rasterized += pending;
-      pending = 0;
-      shares.clear();
-      for (auto& c : chunks) c.clear();
-      raster_ms += since(t0);
-    };
-
-    for (int i = 0; i < int(scene.instances.size()); ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      prepare_instance<T>(scene, view, i, vertices);
-      parallel_chunks(threads, vertices.clip.size(),
-                      [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(scene, view, b, e, vertices); });
-      const std::size_t triangles = scene.meshes[scene.instances[std::size_t(i)].mesh].indices.size() / 3;
-      setup_ms += since(t0);
-      for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
-        const auto t1 = std::chrono::steady_clock::now();
-        const std::size_t count = std::min(kBatchTriangles, triangles - first);
-        // Each thread appends a contiguous share of the range to its own buffer; the shares are
-        // listed in order and drawn where they lie.
-        const std::size_t workers = splits(threads, count) ? std::size_t(threads) : 1;
-        std::vector<std::size_t> begins(workers);
-        for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
-        parallel_chunks(threads, count, [&](int w, std::size_t b, std::size_t e) {
-          setup_triangles<T>(scene, view, vertices, first + b, first + e, clip_mode, varyings, chunks[std::size_t(w)]);
-        });
-        for (std::size_t w = 0; w < workers; ++w) {
-          shares.push_back({w, begins[w], chunks[w].size()});
-          pending += chunks[w].size() - begins[w];
-        }
-        setup_ms += since(t1);
-        if (pending >= kBatchTriangles) draw_batch();
+  // Transforms instance i's vertices and sets its triangles up, batch by batch; each thread appends
+  // a contiguous share of a range to its own buffer, and the shares are listed in order.
+  template <class T>
+  void set_up_instance(FrameState<T>& f, int i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    InstanceVertices<T>& vertices = f.buffers.vertices;
+    std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
+    prepare_instance<T>(f.scene, f.view, i, vertices);
+    parallel_chunks(f.threads, vertices.clip.size(),
+                    [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(f.scene, f.view, b, e, vertices); });
+    const std::size_t triangles = f.scene.meshes[f.scene.instances[std::size_t(i)].mesh].indices.size() / 3;
+    f.setup_ms += ms_since(t0);
+    for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::size_t count = std::min(kBatchTriangles, triangles - first);
+      const std::size_t workers = splits(f.threads, count) ? std::size_t(f.threads) : 1;
+      std::vector<std::size_t> begins(workers);
+      for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
+      parallel_chunks(f.threads, count, [&](int w, std::size_t b, std::size_t e) {
+        setup_triangles<T>(f.scene, f.view, vertices, first + b, first + e, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
+      });
+      for (std::size_t w = 0; w < workers; ++w) {
+        f.shares.push_back({w, begins[w], chunks[w].size()});
+        f.pending += chunks[w].size() - begins[w];
       }
+      f.setup_ms += ms_since(t1);
+      if (f.pending >= kBatchTriangles) draw_batch(f);
     }
-    draw_batch();
-    for (const SpanStats& s : stats) options.span_stats->merge(s);
+  }
 
-    const double ms = since(start);
-    frame.metadata = {{"renderer", "cpu"}, {"model", model->name()},
-                      {"edges", linear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
-                      {"precision", is_float ? "float" : "double"},
-                      {"colour", options.colour8 ? "rgba8" : "float"}, {"threads", std::to_string(threads)},
-                      {"simd", is_float ? simd_target() : "scalar"},
-                      {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms)},
-                      {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
+  // Draws the batch: its triangles binned to bands of rows, which the threads take one at a time
+  // (draw.h); batch after batch, every pixel sees the scene's triangles in scene order.
+  template <class T>
+  void draw_batch(FrameState<T>& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
+    std::vector<TriangleRun<T>> runs;
+    for (const Share& sh : f.shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
+    const ViewportRect& vp = f.view.viewport;
+    const PixelBox box{std::max(0, vp.x), std::min(f.frame.width, vp.x + vp.width), std::max(0, vp.y),
+                       std::min(f.frame.height, vp.y + vp.height)};
+    bin_triangles(runs, box, f.buffers.bins);
+    const bool sensitivity = std::is_same_v<T, float> && (f.model->needs_sensitivity() || f.options.record_bounds);
+    std::atomic<int> next_band{0};
+    pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
+      const RasterJob<T> job{f.buffers.bins, f.materials, f.lights, f.ortho, *f.model, f.edges, f.varyings, sensitivity,
+                             f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box};
+      for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
+        raster_band(job, band, f.frame);
+    });
+    f.rasterized += f.pending;
+    f.pending = 0;
+    f.shares.clear();
+    for (auto& c : chunks) c.clear();
+    f.raster_ms += ms_since(t0);
   }
 
   Buffers<float> buffers_;
