@@ -243,7 +243,8 @@ class MesaRenderer final : public Renderer {
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-    image.reset(w, h, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    // Sized, not cleared: the reads below write every pixel's colour, depth and coverage.
+    image.resize(w, h, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     static_assert(sizeof(Rgba8) == 4);
     if (options.colour8) gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba8.data());

@@ -48,12 +48,10 @@ Edge make_edge(FixedPoint from, FixedPoint to) {
 
 namespace {
 
-// Whether the snapped triangle's bounding box holds a pixel centre (a multiple of 256 in fixed
-// point, snap()): a triangle whose box holds none covers no pixel, and is dropped before its planes
-// and edges are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures at
-// 1080p). Conservative: a box with a centre may still cover none.
-// The pixel centres in the snapped bounding box, as pixel indices [x0, x1] x [y0, y1]
-// (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty when x0 > x1 or y0 > y1.
+// The pixel centres (multiples of 256 in fixed point, snap()) in the snapped bounding box, as pixel
+// indices [x0, x1] x [y0, y1] (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty
+// when x0 > x1 or y0 > y1. A triangle whose box holds none covers no pixel, and is dropped before
+// its edges and planes are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures).
 struct CentreBox {
   std::int64_t x0, x1, y0, y1;
 };
