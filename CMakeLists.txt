@@ -58,6 +58,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
   src/cpu/shade_wide.cpp
+  src/cpu/draw_list.cpp
   src/cpu/draw.cpp
   src/cpu/worker_pool.cpp
   src/cpu/cpu_renderer.cpp

@@ -1,32 +1,30 @@
 // The CPU renderer: transform -> clip -> setup -> raster -> interpolate -> shade (cpu/draw.h),
-// over the same Scene the Mesa reference draws, in float, or in double as the reference path
-// (--precision double: the exact model throughout). Bands of rows are dealt to threads (draw.h),
-// so the output is bit-identical across thread counts.
+// over the same Scene the Mesa reference draws (resolved to a DrawList), in float, or in double as
+// the reference path (--precision double: the exact model throughout). Bands of rows are dealt to
+// threads (draw.h), so the output is bit-identical across thread counts.
+#include "cpu/cpu_renderer.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
 
 #include "core/lighting.h"
-#include "core/renderer.h"
 #include "cpu/draw.h"
 #include "cpu/shade_wide.h"
 #include "cpu/worker_pool.h"
 
 namespace pcphong {
-namespace {
 
-class CpuRenderer final : public Renderer {
+class CpuRenderer::Pipeline {
  public:
-  std::string name() const override { return "cpu"; }
-
-  void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override {
+  void render(const DrawList& list, const RenderOptions& options, Image& frame) {
     if (options.precision == Precision::Double) {
       if (options.model != "exact" && options.model != "plane")
         throw RenderError("--precision double is the exact reference path; it takes --model exact or plane only");
-      return render_as<double>(scene, view, options, buffers_double_, frame);
+      return render_as<double>(list, options, buffers_double_, frame);
     }
-    render_as<float>(scene, view, options, buffers_, frame);
+    render_as<float>(list, options, buffers_, frame);
   }
 
  private:
@@ -70,8 +68,7 @@ class CpuRenderer final : public Renderer {
   // One frame's settings and progress, shared by its steps below.
   template <class T>
   struct FrameState {
-    const Scene& scene;
-    const View& view;
+    const DrawList& list;
     const RenderOptions& options;
     Buffers<T>& buffers;
     Image& frame;
@@ -81,8 +78,6 @@ class CpuRenderer final : public Renderer {
     ClipAttributes clip_mode;
     int threads;
     std::vector<PhongMaterial> materials;  // per instance
-    std::vector<EyeLight> lights;
-    bool ortho;
     std::vector<SpanStats> stats;  // per thread, when asked for
     std::vector<Share> shares;     // the batch, in draw order
     std::size_t pending = 0;       // triangles in the batch
@@ -95,10 +90,10 @@ class CpuRenderer final : public Renderer {
   }
 
   template <class T>
-  void render_as(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
+  void render_as(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     const auto start = std::chrono::steady_clock::now();
-    FrameState<T> f = begin_frame(scene, view, options, buffers, frame);
-    for (int i = 0; i < int(scene.instances.size()); ++i) set_up_instance(f, i);
+    FrameState<T> f = begin_frame(list, options, buffers, frame);
+    for (int i = 0; i < int(list.items.size()); ++i) set_up_instance(f, i);
     draw_batch(f);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
@@ -113,8 +108,7 @@ class CpuRenderer final : public Renderer {
 
   // The frame's settings, and the framebuffer cleared (the threads share the clear).
   template <class T>
-  FrameState<T> begin_frame(const Scene& scene, const View& view, const RenderOptions& options, Buffers<T>& buffers,
-                            Image& frame) {
+  FrameState<T> begin_frame(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     std::unique_ptr<TwModel> model = make_model(options.model);
     const bool linear = model->screen_linear(), is_float = std::is_same_v<T, float>;
     const EdgeMode edges = linear ? EdgeMode::ScreenLinear : options.exact_edges ? EdgeMode::Exact : EdgeMode::Model;
@@ -122,12 +116,11 @@ class CpuRenderer final : public Renderer {
                                    : linear              ? VaryingPlanes::Linear
                                                          : VaryingPlanes::Perspective;
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
-    FrameState<T> f{scene, view, options, buffers, frame, std::move(model), edges, varyings,
-                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, {}, eye_lights(scene, view.view),
-                    view.resolved.projection == Camera::Projection::Orthographic,
-                    std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0)};
-    for (const Instance& inst : scene.instances) f.materials.push_back(phong_material(scene, scene.meshes[inst.mesh].material));
-    frame.resize(view.size.width, view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings,
+                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, {},
+                    std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0), {}};
+    for (const DrawItem& item : list.items) f.materials.push_back(item.material);
+    frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     parallel_chunks(threads, frame.pixel_count(), [&](int, std::size_t b, std::size_t e) { frame.clear(b, e); });
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
@@ -143,10 +136,10 @@ class CpuRenderer final : public Renderer {
     const auto t0 = std::chrono::steady_clock::now();
     InstanceVertices<T>& vertices = f.buffers.vertices;
     std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
-    prepare_instance<T>(f.scene, f.view, i, vertices);
+    prepare_instance<T>(f.list, i, vertices);
     parallel_chunks(f.threads, vertices.clip.size(),
-                    [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(f.scene, f.view, b, e, vertices); });
-    const std::size_t triangles = f.scene.meshes[f.scene.instances[std::size_t(i)].mesh].indices.size() / 3;
+                    [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(f.list, b, e, vertices); });
+    const std::size_t triangles = f.list.items[std::size_t(i)].mesh.indices.size() / 3;
     f.setup_ms += ms_since(t0);
     for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
       const auto t1 = std::chrono::steady_clock::now();
@@ -155,7 +148,7 @@ class CpuRenderer final : public Renderer {
       std::vector<std::size_t> begins(workers);
       for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
       parallel_chunks(f.threads, count, [&](int w, std::size_t b, std::size_t e) {
-        setup_triangles<T>(f.scene, f.view, vertices, first + b, first + e, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
+        setup_triangles<T>(f.list, vertices, first + b, first + e, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
       });
       for (std::size_t w = 0; w < workers; ++w) {
         f.shares.push_back({w, begins[w], chunks[w].size()});
@@ -174,14 +167,14 @@ class CpuRenderer final : public Renderer {
     std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
     std::vector<TriangleRun<T>> runs;
     for (const Share& sh : f.shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
-    const ViewportRect& vp = f.view.viewport;
+    const ViewportRect& vp = f.list.view.viewport;
     const PixelBox box{std::max(0, vp.x), std::min(f.frame.width, vp.x + vp.width), std::max(0, vp.y),
                        std::min(f.frame.height, vp.y + vp.height)};
     bin_triangles(runs, box, f.buffers.bins);
     const bool sensitivity = std::is_same_v<T, float> && (f.model->needs_sensitivity() || f.options.record_bounds);
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
-      const RasterJob<T> job{f.buffers.bins, f.materials, f.lights, f.ortho, *f.model, f.edges, f.varyings, sensitivity,
+      const RasterJob<T> job{f.buffers.bins, f.materials, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                              f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
         raster_band(job, band, f.frame);
@@ -198,7 +191,16 @@ class CpuRenderer final : public Renderer {
   WorkerPool pool_;
 };
 
-}  // namespace
+CpuRenderer::CpuRenderer() : pipeline_(std::make_unique<Pipeline>()) {}
+CpuRenderer::~CpuRenderer() = default;
+
+void CpuRenderer::render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) {
+  pipeline_->render(draw_list(scene, view), options, frame);
+}
+
+void CpuRenderer::render_list(const DrawList& list, const RenderOptions& options, Image& frame) {
+  pipeline_->render(list, options, frame);
+}
 
 std::unique_ptr<Renderer> make_cpu_renderer() { return std::make_unique<CpuRenderer>(); }
 

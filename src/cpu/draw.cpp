@@ -11,32 +11,32 @@
 namespace pcphong {
 
 template <class T>
-void prepare_instance(const Scene& scene, const View& view, int instance_index, InstanceVertices<T>& out) {
-  const Instance& inst = scene.instances[std::size_t(instance_index)];
-  const Mesh& mesh = scene.meshes[inst.mesh];
+void prepare_instance(const DrawList& list, int instance_index, InstanceVertices<T>& out) {
+  const DrawItem& item = list.items[std::size_t(instance_index)];
+  const MeshArrays& mesh = item.mesh;
   out.instance = instance_index;
-  out.matrices = draw_matrices_as<T>(view, inst);
-  out.cull = phong_material(scene, mesh.material).double_sided ? CullMode::None : CullMode::Back;
+  out.matrices = item_matrices<T>(list, item);
+  out.cull = item.material.double_sided ? CullMode::None : CullMode::Back;
   out.clip.resize(mesh.positions.size());
   out.window.resize(mesh.positions.size());
   out.inside.resize(mesh.positions.size());
 }
 
 template <class T>
-void transform_vertices(const Scene& scene, const View& view, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
-  const Mesh& mesh = scene.meshes[scene.instances[std::size_t(v.instance)].mesh];
+void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
+  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   for (std::size_t i = begin; i < end; ++i) {
     v.clip[i] = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
-    v.window[i] = to_window(v.clip[i], view.viewport);
+    v.window[i] = to_window(v.clip[i], list.view.viewport);
     const Vec4<T>& c = v.clip[i].clip;
     v.inside[i] = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
   }
 }
 
 template <class T>
-void setup_triangles(const Scene& scene, const View& view, const InstanceVertices<T>& v, std::size_t begin,
-                     std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
-  const Mesh& mesh = scene.meshes[scene.instances[std::size_t(v.instance)].mesh];
+void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
+                     ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
+  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   const std::vector<ClipVertexT<T>>& clip = v.clip;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
@@ -57,7 +57,7 @@ void setup_triangles(const Scene& scene, const View& view, const InstanceVertice
     }
     if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
-    for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], view.viewport);
+    for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], list.view.viewport);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
     for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
   }
@@ -138,9 +138,9 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
 }
 
 #define PCPHONG_DRAW(T)                                                                                       \
-  template void prepare_instance(const Scene&, const View&, int, InstanceVertices<T>&);                       \
-  template void transform_vertices(const Scene&, const View&, std::size_t, std::size_t, InstanceVertices<T>&); \
-  template void setup_triangles(const Scene&, const View&, const InstanceVertices<T>&, std::size_t, std::size_t, \
+  template void prepare_instance(const DrawList&, int, InstanceVertices<T>&);                                 \
+  template void transform_vertices(const DrawList&, std::size_t, std::size_t, InstanceVertices<T>&);          \
+  template void setup_triangles(const DrawList&, const InstanceVertices<T>&, std::size_t, std::size_t,        \
                                 ClipAttributes, VaryingPlanes, std::vector<SetupTriangleT<T>>&);
 PCPHONG_DRAW(float)
 PCPHONG_DRAW(double)

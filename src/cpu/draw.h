@@ -6,8 +6,7 @@
 
 #include "core/image.h"
 #include "core/lighting.h"
-#include "core/scene.h"
-#include "core/view.h"
+#include "cpu/draw_list.h"
 #include "cpu/clip.h"
 #include "cpu/models/tw_model.h"
 #include "cpu/raster.h"
@@ -33,14 +32,14 @@ struct InstanceVertices {
 // Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it,
 // so that threads can share the work.
 template <class T>
-void prepare_instance(const Scene& scene, const View& view, int instance_index, InstanceVertices<T>& out);
+void prepare_instance(const DrawList& list, int instance_index, InstanceVertices<T>& out);
 template <class T>
-void transform_vertices(const Scene& scene, const View& view, std::size_t begin, std::size_t end, InstanceVertices<T>& v);
+void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v);
 
 // Clips and sets up the instance's triangles [begin, end) (stages 2 and 3), appending the
 // survivors in the order llvmpipe draws them, each with the plane equations `varyings` asks for.
 template <class T>
-void setup_triangles(const Scene& scene, const View& view, const InstanceVertices<T>& v, std::size_t begin,
+void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin,
                      std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
 
 // Set-up triangles in draw order, as runs of triangles in the per-thread set-up buffers: threads

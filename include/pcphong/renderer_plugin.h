@@ -1,0 +1,160 @@
+/* pcphong renderer plug-in ABI, version 1.
+ *
+ * A renderer plug-in is a shared library that pcphong loads with dlopen (`--renderer PATH.so`) and
+ * holds against Mesa pixel by pixel, exactly as it holds its own CPU renderer (which is registered
+ * through this same interface: src/cpu/cpu_plugin.cpp). It exports one function,
+ *
+ *     const pcphong_renderer_plugin* pcphong_renderer_plugin_entry(void);
+ *
+ * returning a descriptor that lives as long as the library. pcphong reads `abi_version` first and
+ * refuses a descriptor whose version is not PCPHONG_PLUGIN_ABI_VERSION.
+ *
+ * The scene arrives loaded and resolved for one view, as the reference's shaders receive it:
+ * meshes in object space, per instance the float matrices of the vertex shader, materials as Phong
+ * coefficients, lights in eye space, and the GL view (projection, viewport, framebuffer size). The
+ * plug-in draws it into a frame it owns (RGBA colour in float or 8-bit, window depth, coverage),
+ * which pcphong reads and checks before the next call (as glReadPixels reads a framebuffer).
+ *
+ * Conventions: matrices are column-major (glUniformMatrix4fv order); rows of every per-pixel array
+ * run bottom to top (GL window coordinates: pixel (x, y) is element y * width + x); depth is window
+ * depth in [0, 1], 1 where nothing was drawn. Lighting is pcphong's Phong (src/core/lighting.h,
+ * shaders/phong.frag). Only C types cross this boundary; every pointer pcphong passes is valid for
+ * the duration of the call only.
+ */
+#ifndef PCPHONG_RENDERER_PLUGIN_H
+#define PCPHONG_RENDERER_PLUGIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PCPHONG_PLUGIN_ABI_VERSION 1u
+
+#if defined(_WIN32)
+#define PCPHONG_PLUGIN_EXPORT __declspec(dllexport)
+#else
+#define PCPHONG_PLUGIN_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* One triangle list with one material. */
+typedef struct pcphong_mesh {
+  const float* positions;   /* 3 floats per vertex, object space */
+  const float* normals;     /* 3 floats per vertex, unit length */
+  uint32_t vertex_count;
+  const uint32_t* indices;  /* 3 per triangle, each < vertex_count; counter-clockwise is front */
+  uint32_t index_count;
+} pcphong_mesh;
+
+/* A mesh placed in the world, with the matrices the reference's vertex shader receives (rounded to
+ * float from double products, so that a plug-in that starts from them starts from Mesa's bits). */
+typedef struct pcphong_instance {
+  uint32_t mesh;              /* index into pcphong_scene.meshes */
+  uint32_t material;          /* index into pcphong_scene.materials */
+  float model_view[16];       /* object to eye */
+  float mvp[16];              /* object to clip */
+  float normal_matrix[9];     /* inverse transpose of model_view's upper 3x3 (column-major 3x3) */
+  int32_t mirrored;           /* 1: negative determinant, the winding flips (glTF 2.0 spec. 3.5.3) */
+  double world[16];           /* object to world, for plug-ins that compute their own products */
+} pcphong_instance;
+
+/* Phong coefficients (src/core/lighting.h: mapped from glTF metallic-roughness). */
+typedef struct pcphong_material {
+  float ambient[3];
+  float diffuse[3];
+  float specular[3];
+  float shininess;
+  int32_t double_sided;       /* 0: back faces are culled */
+} pcphong_material;
+
+enum {
+  PCPHONG_LIGHT_DIRECTIONAL = 0,
+  PCPHONG_LIGHT_POINT = 1,
+  PCPHONG_LIGHT_SPOT = 2
+};
+
+/* A light in eye space, its intensity folded into its colour (the shader's uniforms). */
+typedef struct pcphong_light {
+  int32_t type;               /* PCPHONG_LIGHT_* */
+  float position[3];          /* point, spot */
+  float to_light[3];          /* directional: unit, towards the light */
+  float spot_direction[3];    /* spot: unit, the direction it shines */
+  float color[3];
+  float range;                /* 0 = infinite */
+  float cos_outer, cos_inner; /* spot cone */
+} pcphong_light;
+
+typedef struct pcphong_view {
+  uint32_t width, height;     /* the framebuffer */
+  int32_t viewport[4];        /* glViewport(x, y, w, h) inside it */
+  double view[16];            /* world to eye */
+  double projection[16];      /* eye to clip, GL conventions (depth range [-1, 1]) */
+  int32_t orthographic;       /* 1: the eye vector is +Z, not -position */
+} pcphong_view;
+
+typedef struct pcphong_scene {
+  const pcphong_mesh* meshes;
+  uint32_t mesh_count;
+  const pcphong_instance* instances;  /* drawn in this order */
+  uint32_t instance_count;
+  const pcphong_material* materials;
+  uint32_t material_count;
+  const pcphong_light* lights;        /* at most 8 */
+  uint32_t light_count;
+  pcphong_view view;
+  const char* name;                   /* for messages */
+} pcphong_scene;
+
+enum {
+  PCPHONG_COLOUR_FLOAT = 0,   /* 4 floats per pixel, unclamped (a GL_RGBA32F target) */
+  PCPHONG_COLOUR_UNORM8 = 1   /* 4 bytes per pixel, as GL converts to an RGBA8 target */
+};
+
+/* What pcphong asks of one render. */
+typedef struct pcphong_request {
+  uint32_t colour_format;     /* PCPHONG_COLOUR_*: the format pcphong would like; either is accepted */
+  uint32_t threads;           /* threads the plug-in may use; 0 = its own choice */
+  int32_t want_primitives;    /* 1: fill pcphong_frame.primitive if the plug-in can */
+  int32_t want_error_bounds;  /* 1: fill pcphong_frame.error_bound_lsb if the plug-in can */
+  /* Renderer settings as "key=value" strings, NULL-terminated (`--renderer-option`; for pcphong's
+   * own renderer model=, edges=, precision=). A plug-in fails on a key it does not know. */
+  const char* const* options;
+} pcphong_request;
+
+/* The frame a plug-in drew, in memory it owns until its next render or destroy call. */
+typedef struct pcphong_frame {
+  uint32_t width, height;     /* must equal the view's framebuffer size */
+  uint32_t colour_format;     /* PCPHONG_COLOUR_* */
+  const void* colour;         /* width * height pixels */
+  const float* depth;         /* width * height */
+  const uint8_t* covered;     /* width * height, 1 where a fragment was written, else 0 */
+  const uint32_t* primitive;  /* optional (NULL): 2 per pixel, triangle index in its mesh and
+                                 instance index, 0xffffffff where nothing was drawn */
+  const float* error_bound_lsb;  /* optional (NULL): a bound on each pixel's colour error, in LSB */
+  const char* const* metadata;   /* optional (NULL): "key", "value", ..., NULL; shown in reports */
+} pcphong_frame;
+
+/* Every call returns 0 on success; on failure, non-zero with a one-line message written to `error`
+ * (at most error_size bytes, NUL-terminated). */
+typedef struct pcphong_renderer_plugin {
+  uint32_t abi_version;       /* PCPHONG_PLUGIN_ABI_VERSION; read before anything else */
+  const char* name;           /* short, no spaces: names the renderer in reports */
+  const char* description;    /* one line */
+  int (*create)(void** instance, char* error, size_t error_size);
+  int (*render)(void* instance, const pcphong_scene* scene, const pcphong_request* request, pcphong_frame* frame,
+                char* error, size_t error_size);
+  void (*destroy)(void* instance);
+} pcphong_renderer_plugin;
+
+/* The one symbol a plug-in exports. */
+#define PCPHONG_PLUGIN_ENTRY_SYMBOL "pcphong_renderer_plugin_entry"
+typedef const pcphong_renderer_plugin* (*pcphong_renderer_plugin_entry_fn)(void);
+PCPHONG_PLUGIN_EXPORT const pcphong_renderer_plugin* pcphong_renderer_plugin_entry(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PCPHONG_RENDERER_PLUGIN_H */

@@ -1,0 +1,25 @@
+// The CPU renderer's C++ face: a Renderer over a Scene, and the same over a DrawList (a scene already
+// resolved for one view: what its plug-in registration, cpu/cpu_plugin.cpp, receives). It keeps its
+// buffers and worker threads from frame to frame.
+#pragma once
+#include <memory>
+
+#include "core/renderer.h"
+#include "cpu/draw_list.h"
+
+namespace pcphong {
+
+class CpuRenderer final : public Renderer {
+ public:
+  CpuRenderer();
+  ~CpuRenderer() override;
+  std::string name() const override { return "cpu"; }
+  void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override;
+  void render_list(const DrawList& list, const RenderOptions& options, Image& frame);
+
+ private:
+  class Pipeline;
+  std::unique_ptr<Pipeline> pipeline_;
+};
+
+}  // namespace pcphong
