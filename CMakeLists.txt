@@ -100,12 +100,23 @@ configure_file(src/report/html_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/html_as
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              src/report/html/index.html src/report/html/report.js src/report/html/report.css)
 
+# The CPU renderer and its registration through the plug-in ABI: position-independent, since the
+# affine example plug-in (examples/) links it into a shared library.
+add_library(pcphong_cpu STATIC ${PCPHONG_PURE_SOURCES} src/core/plugin_abi.cpp src/cpu/cpu_plugin.cpp)
+set_target_properties(pcphong_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(pcphong_cpu PUBLIC cxx_std_20)
+target_compile_options(pcphong_cpu PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
+target_include_directories(pcphong_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(pcphong_cpu PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pcphong_cpu PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF hwy::hwy)
+
 add_library(pcphong_core STATIC
-  ${PCPHONG_PURE_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
   src/report/html_report.cpp
   src/core/renderer_registry.cpp
+  src/core/plugin_renderer.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
   src/analysis/timing.cpp
@@ -125,12 +136,8 @@ add_library(pcphong_core STATIC
   reference/egl_context.cpp
   reference/osmesa_context.cpp
 )
-target_compile_features(pcphong_core PUBLIC cxx_std_20)
-target_compile_options(pcphong_core PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
-target_include_directories(pcphong_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(pcphong_core PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pcphong_core
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PUBLIC pcphong_cpu
   PRIVATE TinyGLTF::TinyGLTF PNG::PNG OpenEXR::OpenEXR OpenGL::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
 target_include_directories(pcphong_core PRIVATE ${OSMESA_INCLUDE_DIRS})
 

@@ -19,6 +19,38 @@ std::size_t drawn(const Image& im) {
   return n;
 }
 
+// Per-pixel rates, and speed against the exact model's time when there is one.
+void finish_rows(std::vector<TradeRow>& rows, double exact_ms = 0) {
+  for (TradeRow& r : rows) {
+    if (r.shaded_pixels && r.median_ms > 0) {
+      r.mpixels_per_s = double(r.shaded_pixels) / (r.median_ms * 1e3);
+      r.ns_per_pixel = r.median_ms * 1e6 / double(r.shaded_pixels);
+    }
+    r.speed_vs_exact = exact_ms > 0 && r.median_ms > 0 ? exact_ms / r.median_ms : 0.0;
+  }
+}
+
+// A plug-in's row: its frame time and its error against Mesa smooth, with its own bounds if it
+// records them; span statistics are the built-in renderer's only.
+TradeRow renderer_row(const Scene& scene, const std::string& scene_name, const View& view, const TradeOptions& opt,
+                      RenderOptions o, Renderer& renderer, const Image& smooth) {
+  TradeRow r;
+  r.scene = scene_name;
+  r.model = renderer.name();
+  r.edges = "-";
+  Image im;
+  const FrameTimes t = time_frames(renderer, scene, view, o, opt.repeat, im);
+  r.median_ms = t.median;
+  r.min_ms = t.min;
+  r.max_ms = t.max;
+  r.shaded_pixels = drawn(im);
+  const CompareResult c = compare_images(smooth, im, {});
+  r.max_lsb = c.max_error;
+  r.percent_over_1 = c.percent(c.over_fail);
+  r.psnr = c.psnr;
+  return r;
+}
+
 }  // namespace
 
 std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene_name, const View& view,
@@ -26,6 +58,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
   std::vector<TradeRow> rows;
   RenderOptions base;
   base.threads = opt.threads;
+  base.renderer_options = opt.renderer_options;
   base.colour8 = true;  // both sides' fast path (an RGBA8 target): the comparison reads 8-bit colour
   Image smooth;
   {
@@ -40,6 +73,11 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
     r.shaded_pixels = drawn(smooth);
     r.renderer = smooth.metadata.at("gl_renderer") + ", Mesa " + smooth.metadata.at("mesa_version");
     rows.push_back(r);
+  }
+  if (cpu.name() != "cpu") {  // a plug-in: one row, its own renderer, judged as every model is
+    rows.push_back(renderer_row(scene, scene_name, view, opt, base, cpu, smooth));
+    finish_rows(rows);
+    return rows;
   }
   SpanStats h_stats;
   {
@@ -95,13 +133,7 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
       rows.push_back(r);
     }
   }
-  for (TradeRow& r : rows) {
-    if (r.shaded_pixels && r.median_ms > 0) {
-      r.mpixels_per_s = double(r.shaded_pixels) / (r.median_ms * 1e3);
-      r.ns_per_pixel = r.median_ms * 1e6 / double(r.shaded_pixels);
-    }
-    r.speed_vs_exact = exact_ms > 0 && r.median_ms > 0 ? exact_ms / r.median_ms : 0.0;
-  }
+  finish_rows(rows, exact_ms);
   return rows;
 }
 

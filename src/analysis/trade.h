@@ -29,9 +29,12 @@ struct TradeOptions {
   ViewportSize size{640, 480};
   int repeat = 5;
   int threads = 1;  // CPU renderer threads, and LP_NUM_THREADS for llvmpipe
+  std::vector<std::string> renderer_options;  // a plug-in's settings (RenderOptions::renderer_options)
 };
 
-// Rows for one scene: Mesa first, then each model. `mesa` keeps its context across calls.
+// Rows for one scene: Mesa first, then each model. `mesa` keeps its context across calls. `cpu` is
+// the built-in renderer's C++ face (make_cpu_renderer: the rows carry its span statistics), or a
+// plug-in, which gives one row of its own (named after it) instead of one per model.
 std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene_name, const View& view,
                                     const TradeOptions& options, Renderer& cpu, Renderer& mesa);
 

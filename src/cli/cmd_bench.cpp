@@ -33,7 +33,20 @@ struct BenchArgs {
   std::string cameras = "scene";
   int repeat = 5;
   std::string json, out;
+  std::string renderer = "cpu";
+  std::vector<std::string> renderer_options;
 };
+
+// A stage time the renderer reported, or -1 when it reports none (a plug-in need not).
+double stage_ms(const Image& frame, const char* key) {
+  const auto it = frame.metadata.find(key);
+  return it == frame.metadata.end() ? -1.0 : std::stod(it->second);
+}
+
+std::string metadata_or(const Image& frame, const char* key, const char* fallback) {
+  const auto it = frame.metadata.find(key);
+  return it == frame.metadata.end() ? fallback : it->second;
+}
 
 int run_bench(const BenchArgs& a) {
   const ViewportSize size = parse_size(a.size);
@@ -43,8 +56,12 @@ int run_bench(const BenchArgs& a) {
     if (n < 1 || n > 64) throw UsageError("--threads: '" + t + "' is not a thread count from 1 to 64");
     thread_counts.push_back(n);
   }
-  const std::vector<std::string> models = split_list(a.models);
-  for (const std::string& m : models) check_model(m);
+  // A plug-in has no t_w models of ours: one row per thread count, under its own name.
+  const bool builtin = is_builtin_cpu(a.renderer);
+  const std::vector<std::string> models = builtin ? split_list(a.models) : std::vector<std::string>{""};
+  if (builtin)
+    for (const std::string& m : models) check_model(m);
+  make_renderer(a.renderer);  // a plug-in that cannot be loaded fails before any timing
   json rows = json::array();
   std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | Mpx/s | set-up ms | raster+shade ms | "
               "peak MB | SIMD | llvmpipe ms (LP_NUM_THREADS) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -60,29 +77,32 @@ int run_bench(const BenchArgs& a) {
         Image mesa_frame;
         int lp = 0;
         const FrameTimes mesa = time_llvmpipe_fastest(scene, view, threads, a.repeat, mesa_frame, lp);
-        const auto cpu = make_renderer("cpu");
-        for (const std::string& model : models) {
+        const auto cpu = make_renderer(a.renderer);
+        for (const std::string& name : models) {
           RenderOptions o;
-          o.model = model;
+          if (builtin) o.model = name;
+          o.renderer_options = a.renderer_options;
           o.threads = threads;
+          const std::string model = render_label(*cpu, o);
           o.colour8 = true;  // the same target as llvmpipe's
           Image last;
           const FrameTimes t = time_frames(*cpu, scene, view, o, a.repeat, last);
           std::size_t shaded = 0;
           for (std::uint8_t c : last.covered) shaded += c;
-          const double setup = std::stod(last.metadata.at("setup_ms")), raster = std::stod(last.metadata.at("raster_ms"));
-          const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"model", model},
+          const double setup = stage_ms(last, "setup_ms"), raster = stage_ms(last, "raster_ms");
+          const std::string simd = metadata_or(last, "simd", "-");
+          const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"renderer", cpu->name()}, {"model", model},
                             {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", t.median / mesa.median},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
                             {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
-                            {"peak_rss_mb", peak_rss_mb()}, {"simd", last.metadata.at("simd")},
+                            {"peak_rss_mb", peak_rss_mb()}, {"simd", simd},
                             {"mesa", {{"median_ms", mesa.median}, {"min_ms", mesa.min}, {"max_ms", mesa.max},
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},
                                       {"gl_renderer", mesa_frame.metadata.at("gl_renderer")}}}};
           rows.push_back(row);
           std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
                       src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, t.median / mesa.median,
-                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), last.metadata.at("simd").c_str(),
+                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), simd.c_str(),
                       mesa.median, lp);
           std::fflush(stdout);
         }
@@ -112,6 +132,7 @@ void register_bench(CLI::App& app, Action& run) {
   cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--json", a->json, "Write the rows as JSON here");
   cmd->add_option("--out", a->out, "Directory for bench.json");
+  add_renderer_options(*cmd, a->renderer, a->renderer_options);
   cmd->callback([&run, a] { run = [a] { return run_bench(*a); }; });
 }
 

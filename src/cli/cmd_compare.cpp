@@ -30,12 +30,13 @@ struct CompareArgs {
 };
 
 int run_compare(const CompareArgs& a) {
-  check_model(a.o.render.model);
+  const bool builtin = is_builtin_cpu(a.o.renderer);
+  if (builtin) check_model(a.o.render.model);
   parse_viewport(a.o.viewport, parse_size(a.o.size));
-  const CaseSettings settings{a.o, !a.against.empty() ? a.against : default_against(a.o.render.model), a.t, a.bounds,
-                              a.out};
+  const std::string against = !a.against.empty() ? a.against : builtin ? default_against(a.o.render.model) : "smooth";
+  const CaseSettings settings{a.o, against, a.t, a.bounds, a.out};
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
-  const std::unique_ptr<Renderer> cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
+  const std::unique_ptr<Renderer> cpu = make_renderer(a.o.renderer), mesa = make_renderer("mesa");
   std::vector<CaseReport> cases;
   int exit_code = kExitPass, unreadable = 0;
   for (const SceneSource& src : sources) {
@@ -82,6 +83,7 @@ void register_compare(CLI::App& app, Action& run) {
       "Exit codes: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 file, scene or GL error, 5 usage error.");
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin', .gltf/.glb files or directories")->required();
   add_cpu_options(*cmd, a->o);
+  add_renderer_options(*cmd, a->o);
   add_mesa_options(*cmd, a->o);
   add_view_options(*cmd, a->o);
   cmd->add_option("--against", a->against, "Mesa interpolation: smooth | noperspective (default: noperspective for affine, else smooth)")

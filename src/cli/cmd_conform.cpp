@@ -45,6 +45,8 @@ struct ConformArgs {
   std::string shard = "1/1";
   std::vector<std::string> skip;
   int repeat = 3;
+  std::string renderer = "cpu";
+  std::vector<std::string> renderer_options;
 };
 
 bool skipped(const ConformArgs& a, const std::string& what) {
@@ -53,10 +55,18 @@ bool skipped(const ConformArgs& a, const std::string& what) {
 
 // How conform judges each model: the plane models must equal Mesa on every pixel; exact and affine
 // meet the conformance bar (compare's defaults); every approximation stays within its own bound.
+// A plug-in is judged as exact is, against Mesa smooth.
 CaseSettings settings_for(const std::string& model, const ConformArgs& a, const fs::path& cases_root) {
   CaseSettings s;
   s.o.size = a.size;
   s.o.camera = "scene";
+  s.o.render.renderer_options = a.renderer_options;
+  s.out = (cases_root / folder_name(model)).string();
+  s.inspector = true;
+  if (!is_builtin_cpu(a.renderer)) {
+    s.against = "smooth";
+    return s;
+  }
   s.o.render.model = model;
   s.against = default_against(model);
   if (model.rfind("plane", 0) == 0) {
@@ -65,8 +75,6 @@ CaseSettings settings_for(const std::string& model, const ConformArgs& a, const 
   } else if (model != "exact" && model != "affine") {
     s.bounds = true;
   }
-  s.out = (cases_root / folder_name(model)).string();
-  s.inspector = true;
   return s;
 }
 
@@ -137,15 +145,22 @@ json run_job(const std::function<json()>& job) {
 
 int run_conform(const ConformArgs& a) {
   const Shard shard = parse_shard(a.shard);
-  const std::vector<std::string> models = split_list(a.models);
-  for (const std::string& m : models) check_model(m);
+  // One llvmpipe thread throughout: the trade needs it (same thread count as the CPU renderer),
+  // and Mesa's output does not depend on it (MESA.md).
+  setenv("LP_NUM_THREADS", "1", 1);
+  const bool builtin = is_builtin_cpu(a.renderer);
+  // The renderer held against Mesa through the plug-in ABI (the built-in one too); the jobs use
+  // the built-in renderer's C++ face for its span statistics.
+  const std::unique_ptr<Renderer> cpu = make_renderer(a.renderer), mesa = make_renderer("mesa");
+  const std::unique_ptr<Renderer> cpu_direct = builtin ? make_cpu_renderer() : nullptr;
+  Renderer& job_renderer = builtin ? *cpu_direct : *cpu;
+  const std::vector<std::string> models = builtin ? split_list(a.models) : std::vector<std::string>{cpu->name()};
+  if (builtin)
+    for (const std::string& m : models) check_model(m);
   parse_size(a.size);
   for (const std::string& s : a.skip)
     if (s != "conformance" && std::find(kJobs.begin(), kJobs.end(), s) == kJobs.end())
       throw UsageError("--skip: unknown part '" + s + "' (conformance, error-table, stability, trade)");
-  // One llvmpipe thread throughout: the trade needs it (same thread count as the CPU renderer),
-  // and Mesa's output does not depend on it (MESA.md).
-  setenv("LP_NUM_THREADS", "1", 1);
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes.empty() ? std::vector<std::string>{"builtin"} : a.scenes);
   const fs::path out = a.out, partial = out / "report.partial";
   fs::remove_all(partial);
@@ -174,11 +189,11 @@ int run_conform(const ConformArgs& a) {
   }
   std::erase_if(plan, [&](const PlannedCase& p) { return !shard.owns(p.index); });
   std::vector<std::string> jobs_here;
+  // The error table and the stability sweep are of pcphong's own models: a plug-in gets the trade.
   if (shard.k == 1)
     for (const std::string& j : kJobs)
-      if (!skipped(a, j)) jobs_here.push_back(j);
+      if (!skipped(a, j) && (builtin || j == "trade")) jobs_here.push_back(j);
 
-  const auto cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
   Progress progress(plan.size() + jobs_here.size());
   for (const PlannedCase& p : plan) {
     const std::string& scene_name = sources[p.scene].name;
@@ -211,7 +226,7 @@ int run_conform(const ConformArgs& a) {
         json all = json::array();
         bool pass = true;
         for (const StabilityCase& c : stability_cases()) {
-          const StabilityResult r = run_stability_case(c, *cpu, *mesa);
+          const StabilityResult r = run_stability_case(c, job_renderer, *mesa);
           md += stability_markdown_row(r);
           all.push_back(stability_json(c, r));
           pass = pass && r.pass;
@@ -225,7 +240,9 @@ int run_conform(const ConformArgs& a) {
       jobs["trade"] = run_job([&] {
         TradeOptions opt;
         opt.models = models;
-        if (std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end()) opt.models.insert(opt.models.begin(), "exact");
+        if (builtin && std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end())
+          opt.models.insert(opt.models.begin(), "exact");
+        opt.renderer_options = a.renderer_options;
         opt.size = parse_size(a.size);
         opt.repeat = a.repeat;
         opt.both_edge_modes = false;
@@ -233,7 +250,7 @@ int run_conform(const ConformArgs& a) {
         for (std::size_t i = 0; i < sources.size(); ++i) {
           if (!scenes[i]) continue;
           const View view = make_view(*scenes[i], scenes[i]->cameras.empty() ? kDefaultCamera : 0, opt.size);
-          const std::vector<TradeRow> r = measure_trade(*scenes[i], sources[i].name, view, opt, *cpu, *mesa);
+          const std::vector<TradeRow> r = measure_trade(*scenes[i], sources[i].name, view, opt, job_renderer, *mesa);
           rows.insert(rows.end(), r.begin(), r.end());
         }
         const std::string header = "Measured on " + machine_description() + "; " + std::to_string(opt.repeat) +
@@ -310,6 +327,7 @@ void register_conform(CLI::App& app, Action& run) {
       ->capture_default_str();
   cmd->add_option("--skip", a->skip, "Parts to leave out: conformance, error-table, stability, trade")->delimiter(',');
   cmd->add_option("--repeat", a->repeat, "Timed renders per model in the trade")->capture_default_str()->check(CLI::Range(1, 1000));
+  add_renderer_options(*cmd, a->renderer, a->renderer_options);
   cmd->callback([&run, a] { run = [a] { return run_conform(*a); }; });
 
   auto m = std::make_shared<MergeArgs>();

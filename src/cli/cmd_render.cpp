@@ -19,7 +19,7 @@ struct RenderArgs {
 Interp parse_interp(const std::string& s) { return s == "noperspective" ? Interp::NoPerspective : Interp::Smooth; }
 
 int render_one(const RenderArgs& a, const std::string& renderer) {
-  if (renderer == "cpu") check_model(a.o.render.model);
+  if (is_builtin_cpu(renderer)) check_model(a.o.render.model);
   if (a.o.render.precision == Precision::Double && a.o.render.model != "exact" && a.o.render.model != "plane")
     throw UsageError("--precision: double is the reference path of exact and plane; use it with one of them");
   const std::vector<SceneSource> sources = resolve_scenes({a.scene});
@@ -32,13 +32,14 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   options.interp = parse_interp(a.o.interp);
   // A PNG holds 8-bit colour: the renderers' 8-bit path writes exactly what it would be converted to.
   options.colour8 = std::filesystem::path(a.output).extension() == ".png";
-  Image image = make_renderer(renderer)->render(scene, view, options);
+  const std::unique_ptr<Renderer> r = make_renderer(renderer);
+  Image image = r->render(scene, view, options);
   image.metadata["scene"] = sources[0].name;
   write_image(a.output, image);
   std::size_t shaded = 0;
   for (std::uint8_t c : image.covered) shaded += c;
-  std::printf("%s: %s %s in %s ms, %zu pixels shaded -> %s\n", sources[0].name.c_str(), renderer.c_str(),
-              renderer == "cpu" ? image.metadata["model"].c_str() : image.metadata["gl_renderer"].c_str(),
+  const std::string label = r->name() == "mesa" ? image.metadata["gl_renderer"] : render_label(*r, options);
+  std::printf("%s: %s %s in %s ms, %zu pixels shaded -> %s\n", sources[0].name.c_str(), r->name().c_str(), label.c_str(),
               image.metadata["frame_ms"].c_str(), shaded, a.output.c_str());
   return kExitPass;
 }
@@ -57,7 +58,8 @@ void register_render(CLI::App& app, Action& run) {
   auto cpu = std::make_shared<RenderArgs>();
   CLI::App* render = add_render_command(app, "render", "Render a scene with the CPU rasterizer", cpu);
   add_cpu_options(*render, cpu->o);
-  render->callback([&run, cpu] { run = [cpu] { return render_one(*cpu, "cpu"); }; });
+  add_renderer_options(*render, cpu->o);
+  render->callback([&run, cpu] { run = [cpu] { return render_one(*cpu, cpu->o.renderer); }; });
 
   auto mesa = std::make_shared<RenderArgs>();
   CLI::App* reference = add_render_command(app, "reference", "Render a scene with Mesa OpenGL (the reference)", mesa);

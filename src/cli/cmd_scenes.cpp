@@ -59,7 +59,7 @@ int print_info(const std::string& arg, const CommonOptions& o) {
     SpanStats stats;
     RenderOptions options;
     options.span_stats = &stats;
-    make_renderer("cpu")->render(scene, view, options);
+    make_cpu_renderer()->render(scene, view, options);  // span statistics: the C++ face
     const HDistribution d = h_distribution(stats);
     std::printf("span h       %zu spans, %zu pixels: median %.4g, p90 %.4g, p99 %.4g, max %.4g\n", d.spans, d.pixels,
                 d.median, d.p90, d.p99, d.max);

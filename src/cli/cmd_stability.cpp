@@ -29,7 +29,7 @@ int run_stability(const StabilityArgs& a) {
     for (const StabilityCase& c : stability_cases()) known = known || c.name == n;
     if (!known) throw UsageError("--case: unknown case '" + n + "' (pcphong stability --list)");
   }
-  const auto cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
+  const auto cpu = make_cpu_renderer(), mesa = make_renderer("mesa");  // its span statistics: the C++ face
   std::string md = stability_markdown_header();
   nlohmann::json all = nlohmann::json::array();
   bool pass = true;

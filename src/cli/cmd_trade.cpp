@@ -28,6 +28,8 @@ struct TradeArgs {
   std::string edges = "both";
   int repeat = 5;
   int threads = 1;
+  std::string renderer = "cpu";
+  std::vector<std::string> renderer_options;
 };
 
 std::vector<std::string> parse_models(const std::string& list) {
@@ -44,15 +46,18 @@ std::vector<std::string> parse_models(const std::string& list) {
 
 int run_trade(const TradeArgs& a) {
   TradeOptions opt;
-  opt.models = parse_models(a.models);
+  if (is_builtin_cpu(a.renderer)) opt.models = parse_models(a.models);
   opt.size = parse_size(a.size);
   opt.repeat = a.repeat;
   opt.threads = a.threads;
+  opt.renderer_options = a.renderer_options;
   opt.both_edge_modes = a.edges == "both";
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
   // llvmpipe reads its thread count when the context is made: the same count as the CPU renderer.
   setenv("LP_NUM_THREADS", std::to_string(a.threads).c_str(), 1);
-  const std::unique_ptr<Renderer> cpu = make_renderer("cpu"), mesa = make_renderer("mesa");
+  // The built-in renderer's C++ face gives the span statistics of its rows; a plug-in, one row.
+  const std::unique_ptr<Renderer> cpu = is_builtin_cpu(a.renderer) ? make_cpu_renderer() : make_renderer(a.renderer),
+                                  mesa = make_renderer("mesa");
   std::vector<TradeRow> rows;
   for (const SceneSource& src : sources) {
     const Scene scene = load_scene(src);
@@ -90,6 +95,7 @@ void register_trade(CLI::App& app, Action& run) {
   cmd->add_option("--edges", a->edges, "exact: span ends always exact; both: also each approximation on the edges")
       ->capture_default_str()->check(CLI::IsMember({"exact", "both"}));
   cmd->add_option("--out", a->out, "Directory for trade.md, trade.csv, trade.json, trade.svg")->capture_default_str();
+  add_renderer_options(*cmd, a->renderer, a->renderer_options);
   cmd->callback([&run, a] { run = [a] { return run_trade(*a); }; });
 }
 

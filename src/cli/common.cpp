@@ -114,6 +114,20 @@ void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
       ->capture_default_str()->check(CLI::Range(0, 256))->group("CPU renderer");
 }
 
+void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options) {
+  cmd.add_option("--renderer", renderer,
+                 "The renderer held against Mesa: cpu (built in) | PATH.so (a plug-in built against "
+                 "include/pcphong/renderer_plugin.h)")
+      ->capture_default_str()->group("Renderer");
+  cmd.add_option("--renderer-option", options, "KEY=VALUE passed to the renderer (repeatable)")
+      ->check([](const std::string& v) { return v.find('=') == std::string::npos ? "'" + v + "' is not KEY=VALUE" : ""; })
+      ->group("Renderer");
+}
+
+std::string render_label(const Renderer& renderer, const RenderOptions& options) {
+  return renderer.name() == "cpu" ? options.model : renderer.name();
+}
+
 void add_mesa_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--backend", o.render.backend, "egl | osmesa")
       ->capture_default_str()->check(CLI::IsMember({"egl", "osmesa"}))->group("Mesa reference");

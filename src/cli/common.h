@@ -54,10 +54,22 @@ struct CommonOptions {
   std::string interp = "smooth";
   bool approximate_edges = false;
   std::string precision = "float";
+  std::string renderer = "cpu";  // the renderer held against Mesa (--renderer)
 };
 void add_cpu_options(CLI::App& cmd, CommonOptions& o);
 void add_mesa_options(CLI::App& cmd, CommonOptions& o);
 void add_view_options(CLI::App& cmd, CommonOptions& o);
+// --renderer NAME|PATH.so (the renderer held against Mesa: the built-in "cpu", or a plug-in) and
+// --renderer-option KEY=VALUE (repeatable; a plug-in's own settings).
+void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options);
+inline void add_renderer_options(CLI::App& cmd, CommonOptions& o) {
+  add_renderer_options(cmd, o.renderer, o.render.renderer_options);
+}
+// Whether --renderer names pcphong's own CPU renderer, whose --model, --precision and edges apply.
+inline bool is_builtin_cpu(const std::string& renderer) { return renderer == "cpu"; }
+// The label of a render by `renderer`: its model for the built-in one, else the renderer's name.
+std::string render_label(const Renderer& renderer, const RenderOptions& options);
+
 // Checks the model name early (exit 5, naming --model).
 void check_model(const std::string& name);
 

@@ -47,11 +47,13 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   const Image reference = mesa.render(scene, view, options);
   options.colour8 = true;  // the comparison reads 8-bit colour; the CPU's fast path writes it
   const Image candidate = cpu.render(scene, view, options);
+  if (s.bounds && candidate.error_bound_lsb.empty())
+    throw RenderError(cpu.name() + ": records no per-pixel error bounds, which --bounds judges by");
   CaseReport c;
   c.scene = scene_name;
   c.camera = camera == kDefaultCamera ? "default" : "cam" + std::to_string(camera);
   c.name = several ? scene_name + "@" + c.camera : scene_name;
-  c.model = s.o.render.model;
+  c.model = render_label(cpu, s.o.render);
   c.against = s.against;
   c.backend = options.backend;
   c.driver = options.driver;

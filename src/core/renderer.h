@@ -1,6 +1,7 @@
-// The renderer plug-in interface. The CPU rasterizer (src/cpu/cpu_renderer.cpp) and the Mesa
-// reference (reference/gl_renderer.cpp) implement it over the same Scene and View; a third
-// renderer is one file and one line in src/core/renderer_registry.cpp.
+// The renderer interface. The CPU rasterizer (src/cpu/cpu_renderer.cpp) and the Mesa reference
+// (reference/gl_renderer.cpp) implement it over the same Scene and View; a third renderer is one
+// file and one line in src/core/renderer_registry.cpp, or a shared library written against the C
+// plug-in ABI (include/pcphong/renderer_plugin.h), loaded with --renderer PATH.so.
 #pragma once
 #include <functional>
 #include <memory>
@@ -32,6 +33,7 @@ struct RenderOptions {
   Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe
+  std::vector<std::string> renderer_options;  // plug-ins: "key=value" settings (--renderer-option)
 };
 
 // Thrown for a request a renderer cannot honour (unknown driver, no context). The CLI maps it to
@@ -63,11 +65,15 @@ struct RendererEntry {
 };
 
 const std::vector<RendererEntry>& renderer_registry();
-// Throws RenderError for an unknown name.
+// A registered name, or a plug-in's path (names_plugin_file, core/plugin_renderer.h). Throws
+// RenderError for an unknown name or a plug-in that cannot be loaded.
 std::unique_ptr<Renderer> make_renderer(const std::string& name);
 
-// One factory per renderer file, listed once in the registry.
+// One factory per renderer file, listed once in the registry. make_cpu_renderer is the CPU
+// renderer's C++ face, with what the plug-in ABI does not carry (RenderOptions::span_stats); the
+// registry's "cpu" is the same renderer through the plug-in ABI.
 std::unique_ptr<Renderer> make_cpu_renderer();
+std::unique_ptr<Renderer> make_cpu_plugin_renderer();
 std::unique_ptr<Renderer> make_mesa_renderer();
 
 }  // namespace pcphong

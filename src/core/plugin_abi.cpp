@@ -1,0 +1,157 @@
+#include "core/plugin_abi.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/lighting.h"
+#include "core/renderer.h"
+
+namespace pcphong {
+namespace {
+
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "mesh arrays are lent to plug-ins as packed floats");
+static_assert(sizeof(glm::vec4) == 4 * sizeof(float) && sizeof(Rgba8) == 4, "a frame's colour is read as packed pixels");
+static_assert(sizeof(PrimitiveId) == 2 * sizeof(std::uint32_t), "primitive ids are read as pairs of 32-bit words");
+
+template <int N, class M>
+void copy_matrix(const M& m, float (&out)[N]) {
+  std::memcpy(out, glm::value_ptr(m), sizeof out);
+}
+
+void copy3(const glm::vec3& v, float (&out)[3]) { std::memcpy(out, glm::value_ptr(v), sizeof out); }
+
+pcphong_material plugin_material(const PhongMaterial& m) {
+  pcphong_material out{};
+  copy3(m.ambient, out.ambient);
+  copy3(m.diffuse, out.diffuse);
+  copy3(m.specular, out.specular);
+  out.shininess = m.shininess;
+  out.double_sided = m.double_sided ? 1 : 0;
+  return out;
+}
+
+pcphong_light plugin_light(const EyeLight& l) {
+  pcphong_light out{};
+  out.type = l.type;
+  copy3(l.position, out.position);
+  copy3(l.to_light, out.to_light);
+  copy3(l.spot_direction, out.spot_direction);
+  copy3(l.color, out.color);
+  out.range = l.range;
+  out.cos_outer = l.cos_outer;
+  out.cos_inner = l.cos_inner;
+  return out;
+}
+
+pcphong_view plugin_view(const View& view) {
+  pcphong_view out{};
+  out.width = std::uint32_t(view.size.width);
+  out.height = std::uint32_t(view.size.height);
+  out.viewport[0] = view.viewport.x;
+  out.viewport[1] = view.viewport.y;
+  out.viewport[2] = view.viewport.width;
+  out.viewport[3] = view.viewport.height;
+  std::memcpy(out.view, glm::value_ptr(view.view), sizeof out.view);
+  std::memcpy(out.projection, glm::value_ptr(view.projection), sizeof out.projection);
+  out.orthographic = view.resolved.projection == Camera::Projection::Orthographic ? 1 : 0;
+  return out;
+}
+
+[[noreturn]] void bad_frame(const std::string& label, const std::string& what) {
+  throw RenderError(label + ": bad frame: " + what);
+}
+
+std::string pixel_name(std::size_t i, int width) {
+  return "pixel (" + std::to_string(i % std::size_t(width)) + ", " + std::to_string(i / std::size_t(width)) + ")";
+}
+
+}  // namespace
+
+void make_plugin_scene(const Scene& scene, const View& view, PluginScene& out) {
+  out.meshes.clear();
+  for (const Mesh& m : scene.meshes)
+    out.meshes.push_back({m.positions.empty() ? nullptr : &m.positions.front().x,
+                          m.normals.empty() ? nullptr : &m.normals.front().x, std::uint32_t(m.positions.size()),
+                          m.indices.data(), std::uint32_t(m.indices.size())});
+  out.materials.clear();
+  for (const Material& m : scene.materials) out.materials.push_back(plugin_material(phong_material(m)));
+  const std::uint32_t default_material = std::uint32_t(out.materials.size());
+  out.materials.push_back(plugin_material(phong_material(Material{})));
+  out.instances.clear();
+  for (const Instance& inst : scene.instances) {
+    const DrawMatrices d = draw_matrices(view, inst);
+    const int material = scene.meshes[std::size_t(inst.mesh)].material;
+    pcphong_instance pi{};
+    pi.mesh = std::uint32_t(inst.mesh);
+    pi.material = material >= 0 && material < int(scene.materials.size()) ? std::uint32_t(material) : default_material;
+    copy_matrix(d.model_view, pi.model_view);
+    copy_matrix(d.mvp, pi.mvp);
+    copy_matrix(d.normal_matrix, pi.normal_matrix);
+    pi.mirrored = d.mirrored ? 1 : 0;
+    std::memcpy(pi.world, glm::value_ptr(inst.world), sizeof pi.world);
+    out.instances.push_back(pi);
+  }
+  out.lights.clear();
+  for (const EyeLight& l : eye_lights(scene, view.view)) out.lights.push_back(plugin_light(l));
+  out.scene = {out.meshes.data(),    std::uint32_t(out.meshes.size()),    out.instances.data(),
+               std::uint32_t(out.instances.size()), out.materials.data(), std::uint32_t(out.materials.size()),
+               out.lights.data(),    std::uint32_t(out.lights.size()),    plugin_view(view),
+               scene.name.c_str()};
+}
+
+View view_of(const pcphong_view& v) {
+  View view;
+  view.size = {int(v.width), int(v.height)};
+  view.viewport = {v.viewport[0], v.viewport[1], v.viewport[2], v.viewport[3]};
+  view.view = glm::make_mat4(v.view);
+  view.projection = glm::make_mat4(v.projection);
+  view.resolved.projection = v.orthographic ? Camera::Projection::Orthographic : Camera::Projection::Perspective;
+  return view;
+}
+
+void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, bool colour8, const std::string& label,
+                       Image& image) {
+  if (frame.width != view.width || frame.height != view.height)
+    bad_frame(label, std::to_string(frame.width) + "x" + std::to_string(frame.height) + " for a " +
+                         std::to_string(view.width) + "x" + std::to_string(view.height) + " view");
+  if (frame.colour_format != PCPHONG_COLOUR_FLOAT && frame.colour_format != PCPHONG_COLOUR_UNORM8)
+    bad_frame(label, "unknown colour format " + std::to_string(frame.colour_format));
+  if (!frame.colour || !frame.depth || !frame.covered) bad_frame(label, "no colour, depth or coverage array");
+  const int width = int(frame.width);
+  const std::size_t n = std::size_t(frame.width) * frame.height;
+  const bool is_float = frame.colour_format == PCPHONG_COLOUR_FLOAT;
+  const auto* rgba = static_cast<const glm::vec4*>(frame.colour);
+  // Checked before anything is written, so that a bad frame leaves `image` as it was.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (frame.covered[i] > 1) bad_frame(label, pixel_name(i, width) + ": coverage " + std::to_string(frame.covered[i]) + ", not 0 or 1");
+    if (!(frame.depth[i] >= 0.0f && frame.depth[i] <= 1.0f)) bad_frame(label, pixel_name(i, width) + ": depth " + std::to_string(frame.depth[i]) + " outside [0, 1]");
+    if (is_float && !std::isfinite(rgba[i].r + rgba[i].g + rgba[i].b + rgba[i].a))
+      bad_frame(label, pixel_name(i, width) + ": colour is not finite");
+    if (frame.error_bound_lsb && !(frame.error_bound_lsb[i] >= 0.0f))
+      bad_frame(label, pixel_name(i, width) + ": error bound " + std::to_string(frame.error_bound_lsb[i]) + " is not >= 0");
+  }
+  const bool to8 = colour8 || !is_float;
+  image.resize(width, int(frame.height), to8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+  if (!is_float)
+    std::memcpy(image.rgba8.data(), frame.colour, n * sizeof(Rgba8));
+  else if (to8)
+    std::transform(rgba, rgba + n, image.rgba8.begin(), [](const glm::vec4& c) { return to_rgba8(c); });
+  else
+    std::copy(rgba, rgba + n, image.rgba.begin());
+  std::copy(frame.depth, frame.depth + n, image.depth.begin());
+  std::copy(frame.covered, frame.covered + n, image.covered.begin());
+  image.primitive.clear();
+  if (frame.primitive) {
+    image.primitive.resize(n);
+    std::memcpy(image.primitive.data(), frame.primitive, n * sizeof(PrimitiveId));
+  }
+  image.error_bound_lsb.clear();
+  if (frame.error_bound_lsb) image.error_bound_lsb.assign(frame.error_bound_lsb, frame.error_bound_lsb + n);
+  image.metadata.clear();
+  for (const char* const* kv = frame.metadata; kv && kv[0] && kv[1]; kv += 2) image.metadata[kv[0]] = kv[1];
+}
+
+}  // namespace pcphong

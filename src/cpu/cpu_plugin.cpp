@@ -1,0 +1,142 @@
+#include "cpu/cpu_plugin.h"
+
+#include <cstdio>
+#include <new>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/plugin_abi.h"
+#include "cpu/cpu_renderer.h"
+#include "cpu/models/tw_model.h"
+
+namespace pcphong {
+namespace {
+
+// What one plug-in instance keeps: the renderer (its buffers and threads) and the frame it lends.
+struct CpuPlugin {
+  CpuRenderer renderer;
+  Image frame;
+  std::vector<std::string> metadata;
+  std::vector<const char*> metadata_pointers;
+};
+
+static_assert(sizeof(PrimitiveId) == 2 * sizeof(std::uint32_t), "primitive ids are lent as pairs of 32-bit words");
+
+glm::vec3 vec3_of(const float (&v)[3]) { return {v[0], v[1], v[2]}; }
+
+// The C scene as the pipeline's DrawList: mesh arrays are lent on, not copied.
+DrawList draw_list_of(const pcphong_scene& s) {
+  DrawList list;
+  list.view = view_of(s.view);
+  list.orthographic = s.view.orthographic != 0;
+  for (std::uint32_t i = 0; i < s.instance_count; ++i) {
+    const pcphong_instance& inst = s.instances[i];
+    if (inst.mesh >= s.mesh_count || inst.material >= s.material_count) throw RenderError("instance " + std::to_string(i) + " names no mesh or material");
+    const pcphong_mesh& m = s.meshes[inst.mesh];
+    const auto* positions = reinterpret_cast<const glm::vec3*>(m.positions);
+    const auto* normals = reinterpret_cast<const glm::vec3*>(m.normals);
+    const pcphong_material& mat = s.materials[inst.material];
+    const PhongMaterial material{vec3_of(mat.ambient), vec3_of(mat.diffuse), vec3_of(mat.specular), mat.shininess,
+                                 mat.double_sided != 0};
+    list.items.push_back({{{positions, m.vertex_count}, {normals, m.vertex_count}, {m.indices, m.index_count}},
+                          glm::make_mat4(inst.world), material});
+  }
+  for (std::uint32_t i = 0; i < s.light_count; ++i) {
+    const pcphong_light& l = s.lights[i];
+    list.lights.push_back({l.type, vec3_of(l.position), vec3_of(l.to_light), vec3_of(l.spot_direction), vec3_of(l.color),
+                           l.range, l.cos_outer, l.cos_inner});
+  }
+  return list;
+}
+
+RenderOptions options_of(const pcphong_request& r) {
+  RenderOptions o;
+  o.threads = int(r.threads);
+  o.colour8 = r.colour_format == PCPHONG_COLOUR_UNORM8;
+  o.record_primitives = r.want_primitives != 0;
+  o.record_bounds = r.want_error_bounds != 0;
+  for (const char* const* kv = r.options; kv && *kv; ++kv) {
+    const std::string option = *kv;
+    const std::size_t eq = option.find('=');
+    const std::string key = option.substr(0, eq), value = eq == std::string::npos ? "" : option.substr(eq + 1);
+    if (key == "model") {
+      make_model(value);  // throws for an unknown model
+      o.model = value;
+    } else if (key == "edges" && (value == "exact" || value == "model")) {
+      o.exact_edges = value == "exact";
+    } else if (key == "precision" && (value == "float" || value == "double")) {
+      o.precision = value == "double" ? Precision::Double : Precision::Float;
+    } else {
+      throw RenderError("unknown option '" + option + "' (cpu takes model=NAME, edges=exact|model, precision=float|double)");
+    }
+  }
+  return o;
+}
+
+// The frame's arrays, lent until the next render or destroy.
+void lend_frame(CpuPlugin& p, pcphong_frame& out) {
+  const Image& im = p.frame;
+  out.width = std::uint32_t(im.width);
+  out.height = std::uint32_t(im.height);
+  out.colour_format = im.format == ColourFormat::Unorm8 ? PCPHONG_COLOUR_UNORM8 : PCPHONG_COLOUR_FLOAT;
+  out.colour = im.format == ColourFormat::Unorm8 ? static_cast<const void*>(im.rgba8.data()) : im.rgba.data();
+  out.depth = im.depth.data();
+  out.covered = im.covered.data();
+  out.primitive = im.primitive.empty() ? nullptr : &im.primitive.front().primitive;
+  out.error_bound_lsb = im.error_bound_lsb.empty() ? nullptr : im.error_bound_lsb.data();
+  p.metadata.clear();
+  for (const auto& [k, v] : im.metadata) p.metadata.insert(p.metadata.end(), {k, v});
+  p.metadata_pointers.clear();
+  for (const std::string& s : p.metadata) p.metadata_pointers.push_back(s.c_str());
+  p.metadata_pointers.push_back(nullptr);
+  out.metadata = p.metadata_pointers.data();
+}
+
+void set_error(char* error, std::size_t size, const char* message) {
+  if (size) std::snprintf(error, size, "%s", message);
+}
+
+// No exception crosses the C boundary: each becomes the call's error message.
+int create(void** instance, char* error, std::size_t size) {
+  try {
+    *instance = new CpuPlugin;
+    return 0;
+  } catch (const std::exception& e) {
+    set_error(error, size, e.what());
+    return 1;
+  }
+}
+
+int render(void* instance, const pcphong_scene* scene, const pcphong_request* request, pcphong_frame* frame, char* error,
+           std::size_t size) {
+  try {
+    CpuPlugin& p = *static_cast<CpuPlugin*>(instance);
+    p.renderer.render_list(draw_list_of(*scene), options_of(*request), p.frame);
+    lend_frame(p, *frame);
+    return 0;
+  } catch (const std::bad_alloc&) {
+    set_error(error, size, "out of memory");
+  } catch (const std::exception& e) {
+    set_error(error, size, e.what());
+  }
+  return 1;
+}
+
+void destroy(void* instance) { delete static_cast<CpuPlugin*>(instance); }
+
+constexpr pcphong_renderer_plugin kCpuPlugin{PCPHONG_PLUGIN_ABI_VERSION, "cpu",
+                                             "pcphong's scanline rasterizer with a selectable t_w model", create, render,
+                                             destroy};
+
+}  // namespace
+
+const pcphong_renderer_plugin* cpu_renderer_plugin() { return &kCpuPlugin; }
+
+std::vector<std::string> cpu_plugin_options(const RenderOptions& o) {
+  std::vector<std::string> out{"model=" + o.model, std::string("edges=") + (o.exact_edges ? "exact" : "model"),
+                               std::string("precision=") + (o.precision == Precision::Double ? "double" : "float")};
+  out.insert(out.end(), o.renderer_options.begin(), o.renderer_options.end());
+  return out;
+}
+
+}  // namespace pcphong
