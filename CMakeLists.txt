@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pcphong VERSION 0.1.0 LANGUAGES CXX)
+project(pcphong VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
@@ -167,6 +167,26 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)  # a commit or checkout re
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)
 endif()
 target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_REVISION}")
+
+# The plug-in ABI (include/pcphong/renderer_plugin.h): a header-only target, pcphong::plugin, for
+# plug-in authors, here and once installed (cmake/install.cmake).
+add_library(pcphong_plugin INTERFACE)
+add_library(pcphong::plugin ALIAS pcphong_plugin)
+target_include_directories(pcphong_plugin INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
+
+# The example plug-ins, built into build/plugins/: the minimal one in C, and the affine model wrapped
+# (the CPU renderer linked in, its symbols kept inside the plug-in).
+add_library(flat_colour MODULE examples/flat_colour/flat_colour_plugin.c)
+target_link_libraries(flat_colour PRIVATE pcphong::plugin m)
+add_library(affine_plugin MODULE examples/affine/affine_plugin.cpp)
+target_link_libraries(affine_plugin PRIVATE pcphong_cpu)
+target_link_options(affine_plugin PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(flat_colour affine_plugin PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+set_target_properties(affine_plugin PROPERTIES OUTPUT_NAME affine)
+
+include(cmake/install.cmake)
 
 if(PCPHONG_TESTS)
   enable_testing()
