@@ -172,6 +172,7 @@ target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_R
 # plug-in authors, here and once installed (cmake/install.cmake).
 add_library(pcphong_plugin INTERFACE)
 add_library(pcphong::plugin ALIAS pcphong_plugin)
+set_target_properties(pcphong_plugin PROPERTIES EXPORT_NAME plugin)
 target_include_directories(pcphong_plugin INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                     $<INSTALL_INTERFACE:include>)
 

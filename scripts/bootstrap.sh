@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # Shared by ./run and ./test: install the Debian packages pcphong needs (only those missing),
 # then configure and build with CMake (Release, Ninja) into build/. With --test, also what the
-# tests need beyond the build: Debian's chromium (the report's browser test) and python3 (its driver).
+# tests need beyond the build: Debian's chromium (the report's browser test), python3 (its driver),
+# and dpkg-dev and file (cpack -G DEB finds the package's library dependencies with them).
 set -euo pipefail
 
 PACKAGES=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build gcc g++ pkg-config
   libglm-dev libtinygltf-dev libpng-dev libopenexr-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhwy-dev
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   googletest libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
 if [ "${1:-}" = --test ]; then
-  PACKAGES+=(chromium python3)
+  PACKAGES+=(chromium python3 dpkg-dev file)
 fi
 
 missing=()

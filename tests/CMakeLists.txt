@@ -15,13 +15,30 @@ add_executable(pcphong_tests
   test_conform.cpp
   test_wide.cpp
   test_cli.cpp
+  test_plugin.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
+
+# Plug-ins that each break one rule of the ABI (plugins/bad_plugin.c), and one that breaks none.
+set(PCPHONG_BAD_PLUGINS good abi no_entry create render size nan depth)
+foreach(kind ${PCPHONG_BAD_PLUGINS})
+  add_library(bad_${kind} MODULE plugins/bad_plugin.c)
+  target_link_libraries(bad_${kind} PRIVATE pcphong::plugin)
+  string(TOUPPER ${kind} define)
+  target_compile_definitions(bad_${kind} PRIVATE BAD_${define})
+  set_target_properties(bad_${kind} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(pcphong_tests bad_${kind})
+endforeach()
+add_dependencies(pcphong_tests affine_plugin flat_colour)
 # Tests and benchmarks read third-party scenes from ../shared/scenes; they skip, saying so,
 # when it is absent.
 get_filename_component(PCPHONG_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" ABSOLUTE)
 target_compile_definitions(pcphong_tests PRIVATE PCPHONG_SHARED_SCENES="${PCPHONG_SHARED_SCENES}"
-                                                PCPHONG_BINARY="$<TARGET_FILE:pcphong>")
+                                                PCPHONG_BINARY="$<TARGET_FILE:pcphong>"
+                                                PCPHONG_TEST_PLUGINS="${CMAKE_CURRENT_BINARY_DIR}/plugins"
+                                                PCPHONG_AFFINE_PLUGIN="$<TARGET_FILE:affine_plugin>"
+                                                PCPHONG_FLAT_PLUGIN="$<TARGET_FILE:flat_colour>")
 add_dependencies(pcphong_tests pcphong)
 include(GoogleTest)
 gtest_discover_tests(pcphong_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -125,3 +142,11 @@ add_test(NAME report.browser
                         ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/report_browser_test.py \
                         ${CMAKE_BINARY_DIR}/report-test/report ${CMAKE_BINARY_DIR}/report-screenshot.png")
 set_tests_properties(report.browser PROPERTIES LABELS report TIMEOUT 300)
+
+# Plug-ins from the command line (tests/plugin_cli_test.sh) and from an installed package
+# (tests/install_test.sh: cmake --install, an out-of-tree build against find_package(pcphong) and
+# pkg-config, the installed CLI's compare, cpack -G DEB).
+add_test(NAME plugin.cli COMMAND ${PROJECT_SOURCE_DIR}/tests/plugin_cli_test.sh $<TARGET_FILE:pcphong>
+                                 ${CMAKE_CURRENT_BINARY_DIR}/plugins ${CMAKE_BINARY_DIR}/plugins)
+add_test(NAME plugin.install COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(plugin.cli plugin.install PROPERTIES LABELS plugin TIMEOUT 300)
