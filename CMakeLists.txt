@@ -103,7 +103,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 # The CPU renderer and its registration through the plug-in ABI: position-independent, since the
 # affine example plug-in (examples/) links it into a shared library.
 add_library(pcphong_cpu STATIC ${PCPHONG_PURE_SOURCES} src/core/plugin_abi.cpp src/cpu/cpu_plugin.cpp)
-set_target_properties(pcphong_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden symbols and no semantic interposition: position-independent code then costs nothing in the
+# executable (calls stay direct and inlinable; callgrind counted 2-3 % more instructions per frame
+# without them), and the affine plug-in exports its entry point alone.
+set_target_properties(pcphong_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(pcphong_cpu PRIVATE -fno-semantic-interposition)
 target_compile_features(pcphong_cpu PUBLIC cxx_std_20)
 target_compile_options(pcphong_cpu PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
 target_include_directories(pcphong_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}

@@ -8,6 +8,7 @@
 #include "core/lighting.h"
 #include "cpu/models/tw_model.h"
 #include "cpu/shade.h"
+#include "cpu/shade_wide.h"
 
 namespace pcphong {
 namespace {
@@ -60,7 +61,8 @@ void BM_Span(benchmark::State& state) {
   point.position = glm::vec3(1, 2, -3);
   point.color = glm::vec3(8.0f);
   lights.push_back(point);
-  const ShadeContext ctx{&pm, &lights, false, false};
+  ShadeStaging staging;
+  const ShadeContext ctx{&pm, &lights, false, false, VaryingPlanes::None, &staging};
   SpanEnd a, b;
   a.x = 0;
   b.x = float(length);
@@ -80,7 +82,7 @@ void BM_Span(benchmark::State& state) {
     std::fill(frame.depth.begin(), frame.depth.end(), 1.0f);
     model->fill(s, tw.data());
     shade_span(ctx, tri, a, b, s, tw.data(), 0, 0, 0.0f, frame);
-    shade_flush(frame);
+    shade_flush(staging, frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }
   state.SetItemsProcessed(state.iterations() * length);

@@ -146,7 +146,7 @@ void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, boo
   image.primitive.clear();
   if (frame.primitive) {
     image.primitive.resize(n);
-    std::memcpy(image.primitive.data(), frame.primitive, n * sizeof(PrimitiveId));
+    std::memcpy(static_cast<void*>(image.primitive.data()), frame.primitive, n * sizeof(PrimitiveId));
   }
   image.error_bound_lsb.clear();
   if (frame.error_bound_lsb) image.error_bound_lsb.assign(frame.error_bound_lsb, frame.error_bound_lsb + n);

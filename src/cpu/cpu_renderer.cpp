@@ -125,6 +125,7 @@ class CpuRenderer::Pipeline {
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads));
+    staging_.resize(std::size_t(threads));
     for (auto& c : buffers.chunks) c.clear();
     return f;
   }
@@ -175,7 +176,8 @@ class CpuRenderer::Pipeline {
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
       const RasterJob<T> job{f.buffers.bins, f.materials, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
-                             f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box};
+                             f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
+                             std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
         raster_band(job, band, f.frame);
     });
@@ -188,6 +190,7 @@ class CpuRenderer::Pipeline {
 
   Buffers<float> buffers_;
   Buffers<double> buffers_double_;
+  std::vector<ShadeStaging> staging_;  // one per worker
   WorkerPool pool_;
 };
 

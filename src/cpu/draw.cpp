@@ -79,7 +79,8 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const RowRange rows = covered_rows(t, y_lo, y_hi);
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.materials[std::size_t(t.instance)];
-  const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings};
+  const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
+                         job.staging};
   EdgeWalkT<T> walk;
   bool walking = false;  // the edge walk is set up at the first covered row: many small triangles have none here
   for (int y = rows.y0; y < rows.y1; ++y) {
@@ -134,7 +135,7 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   thread_local std::vector<T> tw;
   tw.resize(static_cast<std::size_t>(frame.width) + 1);
   for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, tw.data(), frame);
-  if constexpr (std::is_same_v<T, float>) shade_flush(frame);
+  if (job.staging) shade_flush(*job.staging, frame);
 }
 
 #define PCPHONG_DRAW(T)                                                                                       \

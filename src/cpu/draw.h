@@ -11,6 +11,7 @@
 #include "cpu/models/tw_model.h"
 #include "cpu/raster.h"
 #include "cpu/setup.h"
+#include "cpu/shade_wide.h"
 #include "cpu/span_stats.h"
 
 namespace pcphong {
@@ -84,6 +85,7 @@ struct RasterJob {
   bool sensitivity;  // computed per span for the model or for the bounds (float only)
   SpanStats* stats;  // per thread, may be null
   PixelBox box;
+  ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
 };
 
 // Draws band `band` of the bins: every listed triangle's rows in that band, in order.

@@ -10,12 +10,16 @@
 
 namespace pcphong {
 
+struct ShadeStaging;  // shade_wide.h
+
 struct ShadeContext {
   const PhongMaterial* material = nullptr;
   const std::vector<EyeLight>* lights = nullptr;
   bool orthographic = false;
   bool flip_normal = false;  // back face of a double-sided material (glTF 2.0 spec. 3.9.2)
   VaryingPlanes varyings = VaryingPlanes::None;  // None: from t_w along the span
+  // The drawing thread's staging for the wide kernel (shade_wide.h); null runs the scalar code.
+  ShadeStaging* staging = nullptr;
 };
 
 // Pixel i of a span has t_v = (offset0 + i) * inv_length (tw_model.h).
@@ -36,9 +40,9 @@ template <class T>
 void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                 const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame);
 
-// After the last span of a band of rows (float): pixels the wide kernel held back to fill a vector
-// are lit and written (shade_wide.h).
-void shade_flush(Image& frame);
+// After the last span of a band of rows (float): pixels the wide kernel held back in `staging` to
+// fill a vector are lit and written (shade_wide.h).
+void shade_flush(ShadeStaging& staging, Image& frame);
 
 // The float renderer's call: the span as the model saw it.
 inline void shade_span(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,

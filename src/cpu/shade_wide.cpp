@@ -158,23 +158,10 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
 
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
-// Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
-// fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
-// it that are lit alike (same material, lights and facing), are packed together before lighting
-// (a triangle of a pixel or two no longer lights a whole vector). Held per thread. Colours are the
-// only writes that wait, and they are written in the order the pixels were staged, so a later
-// triangle's colour still lands last: staged pixels are lit before any pixel of a later triangle is
-// lit where it stands, and before the lighting changes (ShadeSpanWide), and at the end of a band of
-// rows (ShadeFlushWide).
-struct Staging {
-  HWY_ALIGN float v[6][2 * kMaxLanes];        // normal xyz, position xyz; room for a vector past `count`
-  HWY_ALIGN std::int32_t pixel[2 * kMaxLanes];  // index into the frame
-  int count = 0;
-  ShadeContext ctx;                // how the staged pixels are lit
-  const void* triangle = nullptr;  // the triangle that staged last
-  int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
-};
-thread_local Staging staging;
+// The staging (shade_wide.h) holds room for a vector past `count`.
+static_assert(ShadeStaging::kCapacity >= 2 * kMaxLanes);
+static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded as aligned vectors
+using Staging = ShadeStaging;
 
 // Normalize and Phong of a vector of pixels.
 HWY_INLINE V3 Light(const ShadeContext& ctx, V3 nrm, const V3& pos) {
@@ -184,16 +171,15 @@ HWY_INLINE V3 Light(const ShadeContext& ctx, V3 nrm, const V3& pos) {
 }
 
 // Lights the first `n` staged pixels (n <= lanes) and writes their colours.
-void LightStaged(const ShadeContext& ctx, Image& frame, int n) {
+void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n) {
   const D d;
   const DI di;
-  const Staging& st = staging;
   const V3 c = Light(ctx, V3{hn::Load(d, st.v[0]), hn::Load(d, st.v[1]), hn::Load(d, st.v[2])},
                      V3{hn::Load(d, st.v[3]), hn::Load(d, st.v[4]), hn::Load(d, st.v[5])});
   if (frame.format == ColourFormat::Unorm8) {
     HWY_ALIGN std::int32_t packed[kMaxLanes];
     hn::Store(PackRgba8(c), di, packed);
-    for (int k = 0; k < n; ++k) std::memcpy(&frame.rgba8[std::size_t(st.pixel[k])], &packed[k], sizeof(Rgba8));
+    for (int k = 0; k < n; ++k) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(st.pixel[k])]), &packed[k], sizeof(Rgba8));
   } else {
     HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
     hn::Store(c.x, d, r);
@@ -226,11 +212,11 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3
   }
 }
 
-void ShadeFlushWide(Image& frame) {
-  if (staging.count > 0) LightStaged(staging.ctx, frame, staging.count);
-  staging.count = 0;
-  staging.triangle = nullptr;
-  staging.from_triangle = 0;
+void ShadeFlushWide(Staging& st, Image& frame) {
+  if (st.count > 0) LightStaged(st, st.ctx, frame, st.count);
+  st.count = 0;
+  st.triangle = nullptr;
+  st.from_triangle = 0;
 }
 
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
@@ -248,8 +234,8 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  Staging& st = staging;
-  if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(frame);
+  Staging& st = *ctx.staging;
+  if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
   st.ctx = ctx;
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
@@ -297,7 +283,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     // A vector more than half full is lit where it stands; fewer pixels wait for others.
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
-      if (earlier) ShadeFlushWide(frame);  // earlier triangles' colours first
+      if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
       LightInPlace(ctx, frame, nrm, pos, pass, at);
       continue;
     }
@@ -312,7 +298,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     st.count += added;
     st.from_triangle += added;
     if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
-      LightStaged(st.ctx, frame, lanes);
+      LightStaged(st, st.ctx, frame, lanes);
       st.count -= lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
       for (int k = 0; k < 6; ++k) std::memmove(st.v[k], st.v[k] + lanes, sizeof(float) * std::size_t(st.count));
@@ -332,7 +318,7 @@ namespace {
 using WideKernel = void (*)(const ShadeContext&, const SetupTriangle&, const SpanEnd&, const SpanEnd&,
                         const SpanPixels<float>&, const float*, int, int, float, Image&);
 
-using FlushKernel = void (*)(Image&);
+using FlushKernel = void (*)(ShadeStaging&, Image&);
 
 struct Target {
   const char* name;
@@ -410,10 +396,10 @@ bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const Span
   return true;
 }
 
-void shade_flush_wide(Image& frame) {
+void shade_flush_wide(ShadeStaging& staging, Image& frame) {
   const WideKernel k = chosen();
   for (const Target& t : compiled_targets())
-    if (t.kernel == k) t.flush(frame);
+    if (t.kernel == k) t.flush(staging, frame);
 }
 
 }  // namespace pcphong

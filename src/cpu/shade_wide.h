@@ -3,12 +3,33 @@
 // multiply-adds). It must equal the scalar code bit for bit (tests/test_wide.cpp); shade.cpp is the
 // specification. The only file that includes Highway is shade_wide.cpp.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "cpu/shade.h"
 
 namespace pcphong {
+
+// Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
+// fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
+// it that are lit alike (same material, lights and facing), are packed together before lighting
+// (a triangle of a pixel or two no longer lights a whole vector). One per drawing thread, owned by
+// its caller and reached through ShadeContext::staging: a thread_local here cost a call to
+// __tls_get_addr per span once the renderer is position-independent code (2.5 % of the shade
+// stage's instructions on 'tiny', callgrind). Colours are the only writes that wait, and they are
+// written in the order the pixels were staged, so a later triangle's colour still lands last:
+// staged pixels are lit before any pixel of a later triangle is lit where it stands, and before
+// the lighting changes, and at the end of a band of rows (shade_flush_wide).
+struct alignas(64) ShadeStaging {
+  static constexpr int kCapacity = 32;  // two vectors of the widest target (AVX-512: 16 floats)
+  float v[6][kCapacity];                // normal xyz, position xyz
+  std::int32_t pixel[kCapacity];        // index into the frame
+  int count = 0;
+  ShadeContext ctx;                // how the staged pixels are lit
+  const void* triangle = nullptr;  // the triangle that staged last
+  int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
+};
 
 // Shades the span as shade_span<float> would and returns true, or returns false when no wide
 // kernel runs (no suitable target on this CPU, or the scalar code was asked for). Depth, coverage,
@@ -18,8 +39,8 @@ namespace pcphong {
 bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                      const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame);
 
-// Lights and writes the pixels this thread's wide kernel still holds (none on the scalar path).
-void shade_flush_wide(Image& frame);
+// Lights and writes the pixels `staging` still holds (none on the scalar path).
+void shade_flush_wide(ShadeStaging& staging, Image& frame);
 
 // The wide targets this build has and this CPU runs, best first ("avx3", "avx2"); "scalar" is
 // always possible.
