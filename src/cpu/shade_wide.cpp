@@ -219,6 +219,23 @@ void ShadeFlushWide(Staging& st, Image& frame) {
   st.from_triangle = 0;
 }
 
+// Appends the lanes of v that `pass` (mask_bits: its bits) selects to `out`, which has room for a
+// vector. AVX-512 compresses natively; on AVX2, Highway 1.0.3's CompressStore builds its 1 KiB
+// index table on the stack at every call (a local constexpr array), which was 36 % of the raster
+// stage's instructions on 'spheres' (callgrind, 640x480), so the few lanes are copied one by one.
+template <class DV, class VV, class MV, class T>
+HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
+#if HWY_TARGET <= HWY_AVX3
+  (void)mask_bits;
+  hn::CompressStore(v, pass, d, out);
+#else
+  (void)pass;
+  HWY_ALIGN T lanes[kMaxLanes];
+  hn::Store(v, d, lanes);
+  for (; mask_bits != 0; mask_bits &= mask_bits - 1) *out++ = lanes[__builtin_ctzll(mask_bits)];
+#endif
+}
+
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
   return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
          a.flip_normal == b.flip_normal;
@@ -272,9 +289,9 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     hn::BlendedStore(z, pass, d, &frame.depth[at]);
     HWY_ALIGN std::uint8_t pass_bits[8] = {};
     hn::StoreMaskBits(d, pass, pass_bits);
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, pass_bits, sizeof bits);
-    for (; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
+    std::uint64_t pass_mask = 0;
+    std::memcpy(&pass_mask, pass_bits, sizeof pass_mask);
+    for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
       const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
       frame.covered[p] = 1;
       if (bounds) frame.error_bound_lsb[p] = bound_lsb;
@@ -292,9 +309,10 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
       st.from_triangle = 0;
     }
     const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
-    for (int k = 0; k < 6; ++k) hn::CompressStore(vary[k], pass, d, st.v[k] + st.count);
+    for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
     const auto pixel = hn::Add(lane_x, hn::Set(di, std::int32_t(row)));
-    const int added = int(hn::CompressStore(pixel, hn::RebindMask(di, pass), di, st.pixel + st.count));
+    Append(di, pixel, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
+    const int added = __builtin_popcountll(pass_mask);
     st.count += added;
     st.from_triangle += added;
     if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
