@@ -1,7 +1,9 @@
 // Whole frames of the CPU renderer: each built-in scene at 1920x1080, exact model, 8-bit colour
 // (the bench subcommand's fast path), one and two threads, one framebuffer reused across frames.
 // Items are shaded pixels. For profiles of the CPU side alone (perf record build/bench/pcphong_bench
-// --benchmark_filter=BM_Frame/spheres); `pcphong bench` is the comparison against llvmpipe.
+// --benchmark_filter=BM_Frame/spheres); `pcphong bench` is the comparison against llvmpipe. The
+// renderer's C++ face: the plug-in ABI's readback (a copy and a check of the frame, outside the
+// timed call in `pcphong bench`) is not the renderer's time.
 #include <benchmark/benchmark.h>
 
 #include "core/renderer.h"
@@ -16,7 +18,7 @@ void BM_Frame(benchmark::State& state, const BuiltinScene* builtin, int threads)
   RenderOptions o;
   o.threads = threads;
   o.colour8 = true;
-  const auto cpu = make_renderer("cpu");
+  const auto cpu = make_cpu_renderer();
   Image frame;
   cpu->render_into(scene, view, o, frame);  // warm-up: buffers allocated, pages faulted in
   std::size_t shaded = 0;

@@ -62,6 +62,7 @@ void BM_Span(benchmark::State& state) {
   point.color = glm::vec3(8.0f);
   lights.push_back(point);
   ShadeStaging staging;
+  staging.kernel = wide_shade_kernel();
   const ShadeContext ctx{&pm, &lights, false, false, VaryingPlanes::None, &staging};
   SpanEnd a, b;
   a.x = 0;

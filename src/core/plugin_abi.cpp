@@ -68,6 +68,47 @@ std::string pixel_name(std::size_t i, int width) {
   return "pixel (" + std::to_string(i % std::size_t(width)) + ", " + std::to_string(i / std::size_t(width)) + ")";
 }
 
+// Whether every pixel has coverage 0 or 1, depth in [0, 1], finite float colour and a bound >= 0.
+bool frame_is_clean(const pcphong_frame& frame, std::size_t n) {
+  bool bad = false;
+  for (std::size_t i = 0; i < n; ++i) bad |= frame.covered[i] > 1;
+  for (std::size_t i = 0; i < n; ++i) bad |= !(frame.depth[i] >= 0.0f && frame.depth[i] <= 1.0f);
+  if (frame.colour_format == PCPHONG_COLOUR_FLOAT) {
+    // Not finite: all exponent bits set (Inf, NaN).
+    const auto* words = static_cast<const std::uint32_t*>(frame.colour);
+    std::uint32_t all_ones = 0;
+    for (std::size_t i = 0; i < 4 * n; ++i) all_ones |= (words[i] & 0x7f800000u) == 0x7f800000u;
+    bad |= all_ones != 0;
+  }
+  if (frame.error_bound_lsb)
+    for (std::size_t i = 0; i < n; ++i) bad |= !(frame.error_bound_lsb[i] >= 0.0f);
+  return !bad;
+}
+
+void copy_plugin_frame(const pcphong_frame& frame, std::size_t n, bool colour8, Image& image) {
+  const bool is_float = frame.colour_format == PCPHONG_COLOUR_FLOAT;
+  const auto* rgba = static_cast<const glm::vec4*>(frame.colour);
+  const bool to8 = colour8 || !is_float;
+  image.resize(int(frame.width), int(frame.height), to8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+  if (!is_float)
+    std::memcpy(image.rgba8.data(), frame.colour, n * sizeof(Rgba8));
+  else if (to8)
+    std::transform(rgba, rgba + n, image.rgba8.begin(), [](const glm::vec4& c) { return to_rgba8(c); });
+  else
+    std::copy(rgba, rgba + n, image.rgba.begin());
+  std::copy(frame.depth, frame.depth + n, image.depth.begin());
+  std::copy(frame.covered, frame.covered + n, image.covered.begin());
+  image.primitive.clear();
+  if (frame.primitive) {
+    image.primitive.resize(n);
+    std::memcpy(static_cast<void*>(image.primitive.data()), frame.primitive, n * sizeof(PrimitiveId));
+  }
+  image.error_bound_lsb.clear();
+  if (frame.error_bound_lsb) image.error_bound_lsb.assign(frame.error_bound_lsb, frame.error_bound_lsb + n);
+  image.metadata.clear();
+  for (const char* const* kv = frame.metadata; kv && kv[0] && kv[1]; kv += 2) image.metadata[kv[0]] = kv[1];
+}
+
 }  // namespace
 
 void make_plugin_scene(const Scene& scene, const View& view, PluginScene& out) {
@@ -124,34 +165,19 @@ void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, boo
   const std::size_t n = std::size_t(frame.width) * frame.height;
   const bool is_float = frame.colour_format == PCPHONG_COLOUR_FLOAT;
   const auto* rgba = static_cast<const glm::vec4*>(frame.colour);
-  // Checked before anything is written, so that a bad frame leaves `image` as it was.
+  // Checked before anything is written, so that a bad frame leaves `image` as it was: first a
+  // pass without branches (it vectorises; the frame is read at every render, the built-in
+  // renderer's too), then, if it found anything, the first bad pixel named.
+  if (frame_is_clean(frame, n)) return copy_plugin_frame(frame, n, colour8, image);
   for (std::size_t i = 0; i < n; ++i) {
     if (frame.covered[i] > 1) bad_frame(label, pixel_name(i, width) + ": coverage " + std::to_string(frame.covered[i]) + ", not 0 or 1");
     if (!(frame.depth[i] >= 0.0f && frame.depth[i] <= 1.0f)) bad_frame(label, pixel_name(i, width) + ": depth " + std::to_string(frame.depth[i]) + " outside [0, 1]");
-    if (is_float && !std::isfinite(rgba[i].r + rgba[i].g + rgba[i].b + rgba[i].a))
+    if (is_float && !(std::isfinite(rgba[i].r) && std::isfinite(rgba[i].g) && std::isfinite(rgba[i].b) && std::isfinite(rgba[i].a)))
       bad_frame(label, pixel_name(i, width) + ": colour is not finite");
     if (frame.error_bound_lsb && !(frame.error_bound_lsb[i] >= 0.0f))
       bad_frame(label, pixel_name(i, width) + ": error bound " + std::to_string(frame.error_bound_lsb[i]) + " is not >= 0");
   }
-  const bool to8 = colour8 || !is_float;
-  image.resize(width, int(frame.height), to8 ? ColourFormat::Unorm8 : ColourFormat::Float);
-  if (!is_float)
-    std::memcpy(image.rgba8.data(), frame.colour, n * sizeof(Rgba8));
-  else if (to8)
-    std::transform(rgba, rgba + n, image.rgba8.begin(), [](const glm::vec4& c) { return to_rgba8(c); });
-  else
-    std::copy(rgba, rgba + n, image.rgba.begin());
-  std::copy(frame.depth, frame.depth + n, image.depth.begin());
-  std::copy(frame.covered, frame.covered + n, image.covered.begin());
-  image.primitive.clear();
-  if (frame.primitive) {
-    image.primitive.resize(n);
-    std::memcpy(static_cast<void*>(image.primitive.data()), frame.primitive, n * sizeof(PrimitiveId));
-  }
-  image.error_bound_lsb.clear();
-  if (frame.error_bound_lsb) image.error_bound_lsb.assign(frame.error_bound_lsb, frame.error_bound_lsb + n);
-  image.metadata.clear();
-  for (const char* const* kv = frame.metadata; kv && kv[0] && kv[1]; kv += 2) image.metadata[kv[0]] = kv[1];
+  bad_frame(label, "a fault frame_is_clean found and the pixel loop did not");  // the two checks disagree
 }
 
 }  // namespace pcphong

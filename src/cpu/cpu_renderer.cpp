@@ -126,6 +126,7 @@ class CpuRenderer::Pipeline {
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads));
     staging_.resize(std::size_t(threads));
+    for (ShadeStaging& s : staging_) s.kernel = wide_shade_kernel();  // the target, once per draw
     for (auto& c : buffers.chunks) c.clear();
     return f;
   }

@@ -41,7 +41,7 @@ template <class T>
 void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                 const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame) {
   if constexpr (std::is_same_v<T, float>)  // the same computation, a vector of pixels at a time
-    if (ctx.staging && shade_span_wide(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame)) return;
+    if (ctx.staging && ctx.staging->kernel) return ctx.staging->kernel(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
   const PlaneT<T>* planes = t.varying;
   switch (ctx.varyings) {
     case VaryingPlanes::None: {
@@ -72,7 +72,9 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
   }
 }
 
-void shade_flush(ShadeStaging& staging, Image& frame) { shade_flush_wide(staging, frame); }
+void shade_flush(ShadeStaging& staging, Image& frame) {
+  if (staging.kernel) shade_flush_wide(staging, frame);
+}
 
 template void shade_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,
                          const SpanEndT<float>&, const SpanPixels<float>&, const float*, int, int, float, Image&);

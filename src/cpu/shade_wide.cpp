@@ -333,8 +333,7 @@ HWY_AFTER_NAMESPACE();
 namespace pcphong {
 namespace {
 
-using WideKernel = void (*)(const ShadeContext&, const SetupTriangle&, const SpanEnd&, const SpanEnd&,
-                        const SpanPixels<float>&, const float*, int, int, float, Image&);
+using WideKernel = WideShadeKernel;
 
 using FlushKernel = void (*)(ShadeStaging&, Image&);
 
@@ -406,18 +405,11 @@ std::string simd_target() {
   return "scalar";
 }
 
-bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                     const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
-  const WideKernel k = chosen();
-  if (!k) return false;
-  k(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
-  return true;
-}
+WideShadeKernel wide_shade_kernel() { return chosen(); }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {
-  const WideKernel k = chosen();
   for (const Target& t : compiled_targets())
-    if (t.kernel == k) t.flush(staging, frame);
+    if (t.kernel == staging.kernel) t.flush(staging, frame);  // the target that staged the pixels
 }
 
 }  // namespace pcphong

@@ -11,6 +11,14 @@
 
 namespace pcphong {
 
+// Shades the span as shade_span<float> would. Depth, coverage, bounds and ids are written at once;
+// a colour may wait in ctx.staging until a vector of pixels is full, at the latest until
+// shade_flush_wide, which must follow the last span of a band of rows (before other code reads the
+// frame or another thread draws those rows).
+using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                                 const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                                 Image& frame);
+
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
 // it that are lit alike (same material, lights and facing), are packed together before lighting
@@ -29,17 +37,14 @@ struct alignas(64) ShadeStaging {
   ShadeContext ctx;                // how the staged pixels are lit
   const void* triangle = nullptr;  // the triangle that staged last
   int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
+  WideShadeKernel kernel = nullptr;  // wide_shade_kernel(), set by the renderer once per draw
 };
 
-// Shades the span as shade_span<float> would and returns true, or returns false when no wide
-// kernel runs (no suitable target on this CPU, or the scalar code was asked for). Depth, coverage,
-// bounds and ids are written at once; a colour may wait until a vector of pixels is full, at the
-// latest until shade_flush_wide, which must follow the last span of a band of rows (before other
-// code reads the frame or another thread draws those rows).
-bool shade_span_wide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                     const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame);
+// The chosen target's kernel, or null where the scalar code runs (no suitable target on this CPU,
+// or the scalar code was asked for). Looked up once per draw (ShadeStaging::kernel), not per span.
+WideShadeKernel wide_shade_kernel();
 
-// Lights and writes the pixels `staging` still holds (none on the scalar path).
+// Lights and writes the pixels `staging` still holds.
 void shade_flush_wide(ShadeStaging& staging, Image& frame);
 
 // The wide targets this build has and this CPU runs, best first ("avx3", "avx2"); "scalar" is
