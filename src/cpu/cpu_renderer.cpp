@@ -81,6 +81,7 @@ class CpuRenderer::Pipeline {
     std::vector<SpanStats> stats;  // per thread, when asked for
     std::vector<Share> shares;     // the batch, in draw order
     std::size_t pending = 0;       // triangles in the batch
+    bool cleared = false;          // the first batch clears each band it draws
     std::size_t rasterized = 0;
     double setup_ms = 0, raster_ms = 0;
   };
@@ -106,7 +107,9 @@ class CpuRenderer::Pipeline {
                       {"setup_ms", std::to_string(f.setup_ms)}, {"raster_ms", std::to_string(f.raster_ms)}};
   }
 
-  // The frame's settings, and the framebuffer cleared (the threads share the clear).
+  // The frame's settings, and the framebuffer sized; it is cleared band by band as the first batch
+  // draws each band (draw_batch), so that a band's pixels are touched once, in cache, not in a
+  // separate pass over the whole frame first.
   template <class T>
   FrameState<T> begin_frame(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     std::unique_ptr<TwModel> model = make_model(options.model);
@@ -121,7 +124,6 @@ class CpuRenderer::Pipeline {
                     std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0), {}};
     for (const DrawItem& item : list.items) f.materials.push_back(item.material);
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
-    parallel_chunks(threads, frame.pixel_count(), [&](int, std::size_t b, std::size_t e) { frame.clear(b, e); });
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads));
@@ -173,12 +175,18 @@ class CpuRenderer::Pipeline {
     const PixelBox box{std::max(0, vp.x), std::min(f.frame.width, vp.x + vp.width), std::max(0, vp.y),
                        std::min(f.frame.height, vp.y + vp.height)};
     bin_triangles(runs, box, f.buffers.bins);
+    const bool clear = !f.cleared;
+    if (clear) {  // rows above the last band (a viewport below the top of the frame)
+      const std::size_t banded = std::min(f.buffers.bins.bands.size() * kBandRows, std::size_t(f.frame.height));
+      f.frame.clear(f.frame.index(0, int(banded)), f.frame.pixel_count());
+      f.cleared = true;
+    }
     const bool sensitivity = std::is_same_v<T, float> && (f.model->needs_sensitivity() || f.options.record_bounds);
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
       const RasterJob<T> job{f.buffers.bins, f.materials, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                              f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
-                             std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr};
+                             std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
         raster_band(job, band, f.frame);
     });

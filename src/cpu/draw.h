@@ -86,9 +86,11 @@ struct RasterJob {
   SpanStats* stats;  // per thread, may be null
   PixelBox box;
   ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
+  bool clear_bands;       // clear each band's rows (all columns) before drawing it: the frame's first batch
 };
 
-// Draws band `band` of the bins: every listed triangle's rows in that band, in order.
+// Draws band `band` of the bins: every listed triangle's rows in that band, in order (after
+// clearing the band's rows, with clear_bands).
 template <class T>
 void raster_band(const RasterJob<T>& job, int band, Image& frame);
 
