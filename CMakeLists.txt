@@ -11,8 +11,11 @@ option(PCPHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PCPHONG_FUZZ_ONLY "Build only the libFuzzer target (clang), from the sources that need no GL or image library" OFF)
 
 # Floating-point rules are part of the conformance contract with llvmpipe: no contraction of
-# a*b+c into an FMA unless the code asks for std::fma explicitly.
-set(PCPHONG_FP_FLAGS -ffp-contract=off -fno-fast-math)
+# a*b+c into an FMA unless the code asks for std::fma explicitly. -fno-math-errno changes no value
+# (nothing reads errno after a math call): it lets llrint and sqrt compile to one instruction
+# (cvtss2si rounds to nearest even, as llrint does in the default rounding mode) instead of a
+# libm call; the set-up's snap called llrintf six times a triangle (perf: 8 % of set-up, 'tiny').
+set(PCPHONG_FP_FLAGS -ffp-contract=off -fno-fast-math -fno-math-errno)
 
 if(PCPHONG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
