@@ -18,7 +18,7 @@ expect() {
   [ "$rc" -eq "$code" ] || { fail "exit $rc, not $code: $*"; cat "$tmp/out" "$tmp/err"; }
 }
 
-for bad in abi no_entry create render size nan depth; do
+for bad in abi no_entry create render size nan depth name; do
   so="$plugins/bad_$bad.so"
   expect 4 "$pcphong" render spheres --renderer "$so" --size 64x48 -o "$tmp/$bad.png"
   [ "$(wc -l < "$tmp/err")" -eq 1 ] || fail "$bad: stderr is not one line: $(cat "$tmp/err")"

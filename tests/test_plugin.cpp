@@ -106,6 +106,7 @@ TEST(Plugin, EachBrokenRuleIsOneLineNamingTheFileAndTheCause) {
   expect_rejected("bad_size.so", "bad frame: 32x48 for a 64x48 view");
   expect_rejected("bad_nan.so", "bad frame: pixel (32, 24): colour is not finite");
   expect_rejected("bad_depth.so", "bad frame: pixel (0, 24): depth 2.000000 outside [0, 1]");
+  expect_rejected("bad_name.so", "names itself 'cpu', a built-in renderer's name");
   expect_rejected("missing.so", "no such plug-in file");
 }
 

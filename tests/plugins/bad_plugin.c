@@ -65,7 +65,12 @@ static const pcphong_renderer_plugin plugin = {
 #else
     PCPHONG_PLUGIN_ABI_VERSION,
 #endif
-    "grey-square", "a grey square, or a broken rule (tests)", create, render, destroy};
+#ifdef BAD_NAME
+    "cpu",
+#else
+    "grey-square",
+#endif
+    "a grey square, or a broken rule (tests)", create, render, destroy};
 
 #ifndef BAD_NO_ENTRY
 PCPHONG_PLUGIN_EXPORT const pcphong_renderer_plugin *pcphong_renderer_plugin_entry(void) { return &plugin; }
