@@ -128,7 +128,11 @@ class CpuRenderer::Pipeline {
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads));
     staging_.resize(std::size_t(threads));
-    for (ShadeStaging& s : staging_) s.kernel = wide_shade_kernel();  // the target, once per draw
+    for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the target, once per draw
+      s.count = s.from_triangle = 0;
+      s.triangle = nullptr;
+      s.kernel = wide_shade_kernel();
+    }
     for (auto& c : buffers.chunks) c.clear();
     return f;
   }
