@@ -40,12 +40,16 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   const std::vector<ClipVertexT<T>>& clip = v.clip;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
-  // Each triangle is set up in place at the end of `out` and kept when it survives.
+  // Each triangle is snapped and tested first; one that survives is set up in place at the end of
+  // `out` (a record of 376 bytes is written only for those: back faces and triangles with no
+  // pixel centre never get one), and kept when it covers a centre.
   auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
+    SnappedTriangle snapped;
+    if (!snap_triangle(a, b, c, mirrored, v.cull, snapped)) return;
     SetupTriangleT<T>& t = out.emplace_back();
     t.instance = v.instance;
     t.primitive = tri;
-    if (!setup_triangle(a, b, c, mirrored, v.cull, t, varyings)) out.pop_back();
+    if (!setup_snapped(a, b, c, snapped, t, varyings)) out.pop_back();
   };
   ClipPolygonT<T> poly;
   for (std::size_t tri = begin; tri < end; ++tri) {

@@ -52,9 +52,6 @@ namespace {
 // indices [x0, x1] x [y0, y1] (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty
 // when x0 > x1 or y0 > y1. A triangle whose box holds none covers no pixel, and is dropped before
 // its edges and planes are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures).
-struct CentreBox {
-  std::int64_t x0, x1, y0, y1;
-};
 CentreBox centre_box(const FixedPoint p[3]) {
   return {-((-std::min({p[0].x, p[1].x, p[2].x})) >> 8), std::max({p[0].x, p[1].x, p[2].x}) >> 8,
           -((-std::min({p[0].y, p[1].y, p[2].y})) >> 8), std::max({p[0].y, p[1].y, p[2].y}) >> 8};
@@ -125,11 +122,8 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
 }  // namespace
 
 template <class T>
-bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                    CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
-  out.v[0] = a;
-  out.v[1] = b;
-  out.v[2] = c;
+bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                   CullMode cull, SnappedTriangle& out) {
   // After clipping every window position lies within the viewport (at most 16384 px) up to
   // rounding; one that is not finite or beyond 2^22 px can only come from clip arithmetic that
   // overflowed, and it would overflow the 64-bit edge functions below (found by the fuzzer).
@@ -137,28 +131,47 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   constexpr T kLimit = T(1 << 22);
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
-  for (int i = 0; i < 3; ++i) out.p[i] = snap(out.v[i].x, out.v[i].y);
-  const CentreBox box = centre_box(out.p);
-  if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
+  out.p[0] = snap(a.x, a.y);
+  out.p[1] = snap(b.x, b.y);
+  out.p[2] = snap(c.x, c.y);
+  out.box = centre_box(out.p);
+  if (out.box.x0 > out.box.x1 || out.box.y0 > out.box.y1) return false;  // no pixel centre in its box: covers none
   const std::int64_t area = (out.p[1].x - out.p[0].x) * (out.p[2].y - out.p[0].y) -
                             (out.p[2].x - out.p[0].x) * (out.p[1].y - out.p[0].y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
-  const bool ccw = area > 0;
-  out.front_facing = ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
-  if (cull == CullMode::Back && !out.front_facing) return false;
-  if (!ccw) {
+  out.ccw = area > 0;
+  out.front_facing = out.ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
+  return cull == CullMode::None || out.front_facing;
+}
+
+template <class T>
+bool setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings) {
+  out.v[0] = a;
+  out.v[1] = b;
+  out.v[2] = c;
+  for (int i = 0; i < 3; ++i) out.p[i] = snapped.p[i];
+  out.front_facing = snapped.front_facing;
+  if (!snapped.ccw) {
     std::swap(out.v[1], out.v[2]);
     std::swap(out.p[1], out.p[2]);
   }
   for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
-  if (!covers_a_centre(box, out.e)) return false;
+  if (!covers_a_centre(snapped.box, out.e)) return false;
   // llvmpipe sets its planes up from (v0, v1, v2) when its fixed-point area, the negative of
   // ours, is positive, and from (v1, v0, v2) otherwise (lp_setup_tri.c, triangle_both and
   // triangle_cw with the last vertex provoking); the order changes the planes' rounding.
   const WindowVertexT<T>* plane_order[3] = {&a, &b, &c};
-  if (ccw) std::swap(plane_order[0], plane_order[1]);
+  if (snapped.ccw) std::swap(plane_order[0], plane_order[1]);
   setup_planes(plane_order, varyings, out);
   return true;
+}
+
+template <class T>
+bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                    CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
+  SnappedTriangle snapped;
+  return snap_triangle(a, b, c, mirrored, cull, snapped) && setup_snapped(a, b, c, snapped, out, varyings);
 }
 
 template WindowVertexT<float> to_window(const ClipVertexT<float>&, const ViewportRect&);
@@ -167,6 +180,14 @@ template FixedPoint snap(float, float);
 template FixedPoint snap(double, double);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
+template bool snap_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
+                            CullMode, SnappedTriangle&);
+template bool snap_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&, bool,
+                            CullMode, SnappedTriangle&);
+template bool setup_snapped(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&,
+                            const SnappedTriangle&, SetupTriangleT<float>&, VaryingPlanes);
+template bool setup_snapped(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
+                            const SnappedTriangle&, SetupTriangleT<double>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
                              bool, CullMode, SetupTriangleT<double>&, VaryingPlanes);
 

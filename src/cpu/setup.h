@@ -75,7 +75,30 @@ using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
 
-// Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
+// The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
+// with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
+// zero snapped area, back-facing under CullMode::Back), made before a set-up record is written.
+// The pixel centres in a snapped triangle's bounding box, as pixel indices [x0, x1] x [y0, y1].
+struct CentreBox {
+  std::int64_t x0, x1, y0, y1;
+};
+
+struct SnappedTriangle {
+  FixedPoint p[3];    // a, b, c snapped (not yet reordered)
+  CentreBox box;
+  bool ccw = false;   // counter-clockwise in window coordinates
+  bool front_facing = true;
+};
+template <class T>
+bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                   CullMode cull, SnappedTriangle& out);
+// The second half: edges, the covered-centre test and the planes, into `out`. False when it covers
+// no pixel centre.
+template <class T>
+bool setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings);
+
+// Both halves. Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
 // `mirrored` flips which winding is front (an instance with a negative determinant). (a, b, c) is
 // the order in which llvmpipe receives the triangle: index order, or for a triangle the clipper
 // made, (p[i-1], p[i], p[0]) of its polygon (draw_pipe_clip.c, emit_poly).
