@@ -77,7 +77,6 @@ class CpuRenderer::Pipeline {
     VaryingPlanes varyings;
     ClipAttributes clip_mode;
     int threads;
-    std::vector<PhongMaterial> materials;  // per instance
     std::vector<SpanStats> stats;  // per thread, when asked for
     std::vector<Share> shares;     // the batch, in draw order
     std::size_t pending = 0;       // triangles in the batch
@@ -120,9 +119,8 @@ class CpuRenderer::Pipeline {
                                                          : VaryingPlanes::Perspective;
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings,
-                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, {},
+                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads,
                     std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0), {}};
-    for (const DrawItem& item : list.items) f.materials.push_back(item.material);
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
@@ -188,7 +186,7 @@ class CpuRenderer::Pipeline {
     const bool sensitivity = std::is_same_v<T, float> && (f.model->needs_sensitivity() || f.options.record_bounds);
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
-      const RasterJob<T> job{f.buffers.bins, f.materials, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
+      const RasterJob<T> job{f.buffers.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                              f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
                              std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)

@@ -82,7 +82,7 @@ template <class T>
 void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, Image& frame) {
   const RowRange rows = covered_rows(t, y_lo, y_hi);
   const bool bounds = !frame.error_bound_lsb.empty();
-  const PhongMaterial& material = job.materials[std::size_t(t.instance)];
+  const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
                          job.staging};
   EdgeWalkT<T> walk;

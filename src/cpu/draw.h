@@ -76,7 +76,7 @@ void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBi
 template <class T>
 struct RasterJob {
   const BandBins<T>& bins;
-  const std::vector<PhongMaterial>& materials;  // per instance
+  const std::vector<DrawItem>& items;  // per instance: its material (DrawList::items)
   const std::vector<EyeLight>& lights;
   bool ortho;
   const TwModel& model;  // float only; the double path is the exact formula
