@@ -63,7 +63,7 @@ void BM_Span(benchmark::State& state) {
   lights.push_back(point);
   ShadeStaging staging;
   staging.kernel = wide_shade_kernel();
-  const ShadeContext ctx{&pm, &lights, false, false, VaryingPlanes::None, &staging};
+  const ShadeContext ctx{&pm, &lights, false, false, VaryingPlanes::None, InlineTw::None, &staging};
   SpanEnd a, b;
   a.x = 0;
   b.x = float(length);

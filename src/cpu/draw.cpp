@@ -77,32 +77,57 @@ void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const
   }
 }
 
-// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading (tw: scratch of a row's length).
+// A covered row of a triangle, with its span's ends.
 template <class T>
-void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, Image& frame) {
+struct RowSpan {
+  int y;
+  PixelRange px;
+  SpanEndT<T> a, b;
+};
+
+// The covered rows of t in [y_lo, y_hi) (at most kBandRows) with their span ends, into `out`;
+// returns how many. All rows' ends are found before any is shaded: the ends' divisions of
+// successive rows are independent and overlap in the processor, where interleaved with shading
+// each row's waited for the previous row's pixels (spans of a few pixels: 'spheres', Suzanne).
+template <class T>
+int row_spans(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, RowSpan<T>* out) {
   const RowRange rows = covered_rows(t, y_lo, y_hi);
-  const bool bounds = !frame.error_bound_lsb.empty();
-  const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
-  const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
-                         job.staging};
-  EdgeWalkT<T> walk;
-  bool walking = false;  // the edge walk is set up at the first covered row: many small triangles have none here
+  int n = 0;
   for (int y = rows.y0; y < rows.y1; ++y) {
     const PixelRange px = covered_range(t, y, job.box.x_lo, job.box.x_hi);
-    if (px.x0 >= px.x1) continue;
-    if (!walking) {
-      walk = make_edge_walk(t);
-      if (walk.degenerate) return;
-      walking = true;
-    }
-    SpanEndT<T> a, b;
-    span_ends(walk, T(y) + T(0.5), job.edges, job.model, a, b);
+    if (px.x0 < px.x1) out[n++] = {y, px, {}, {}};
+  }
+  if (n == 0) return 0;  // many small triangles cover no pixel in this band: no edge walk for them
+  const EdgeWalkT<T> walk = make_edge_walk(t);
+  if (walk.degenerate) return 0;
+  for (int i = 0; i < n; ++i) span_ends(walk, T(out[i].y) + T(0.5), job.edges, job.model, out[i].a, out[i].b);
+  return n;
+}
+
+// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading (tw: scratch of a row's length;
+// spans: of kBandRows rows).
+template <class T>
+void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, RowSpan<T>* spans,
+                     Image& frame) {
+  const int n = row_spans(job, t, y_lo, y_hi, spans);
+  if (n == 0) return;
+  const bool bounds = !frame.error_bound_lsb.empty();
+  const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
+  // Without statistics or bounds, nothing but the shade stage reads t_w: a model whose t_w is a
+  // formula the shade stage knows (exact, screen-linear) is not called, and its t_w is computed
+  // there per pixel, a vector at a time (InlineTw).
+  const InlineTw inline_tw = bounds || job.stats ? InlineTw::None : job.model.inline_tw();
+  const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
+                         std::is_same_v<T, float> ? inline_tw : InlineTw::None, job.staging};
+  for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
+    const SpanEndT<T>& a = row.a;
+    const SpanEndT<T>& b = row.b;
     if constexpr (std::is_same_v<T, float>) {
-      SpanParams span = span_params(a, b, px.x0, px.x1);
+      SpanParams span = span_params(a, b, row.px.x0, row.px.x1);
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
-      const FillResult used = job.model.fill(span, tw);
+      const FillResult used = inline_tw == InlineTw::None ? job.model.fill(span, tw) : FillResult{};
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-      shade_span(ctx, t, a, b, span, tw, px.x0, y, bound, frame);
+      shade_span(ctx, t, a, b, span, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);
         job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
@@ -112,9 +137,9 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       }
     } else {
       const double length = b.x - a.x;
-      const SpanPixels<double> span{(px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, px.x1 - px.x0};
+      const SpanPixels<double> span{(row.px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, row.px.x1 - row.px.x0};
       exact_tw_double(a, b, span, tw);
-      shade_span<double>(ctx, t, a, b, span, tw, px.x0, y, 0.0f, frame);
+      shade_span<double>(ctx, t, a, b, span, tw, row.px.x0, row.y, 0.0f, frame);
     }
   }
 }
@@ -140,8 +165,10 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
     frame.clear(frame.index(0, std::min(frame.height, band * kBandRows)),
                 frame.index(0, std::min(frame.height, (band + 1) * kBandRows)));
   thread_local std::vector<T> tw;
+  thread_local std::vector<RowSpan<T>> spans(kBandRows);
   tw.resize(static_cast<std::size_t>(frame.width) + 1);
-  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, tw.data(), frame);
+  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)])
+    raster_triangle(job, *t, y_lo, y_hi, tw.data(), spans.data(), frame);
   if (job.staging) shade_flush(*job.staging, frame);
 }
 

@@ -47,8 +47,9 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
     case VaryingPlanes::None: {
       const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
       shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int i, int, Vec3<T>& n, Vec3<T>& p) {
-        n = a.normal + tw[i] * dn;
-        p = a.position + tw[i] * dp;
+        const T w = span_tw(ctx, span, a, b, tw, i);
+        n = a.normal + w * dn;
+        p = a.position + w * dp;
       });
       break;
     }

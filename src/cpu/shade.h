@@ -1,6 +1,6 @@
-// Stage 6, shade: one span's pixels, given its ends and the t_w the model chose. It knows nothing
-// of models: varyings from t_w (or from the triangle's planes), normalize, Phong
-// (core/lighting.h), depth test LESS, write.
+// Stage 6, shade: one span's pixels, given its ends and the t_w the model chose (or, for the exact
+// and screen-linear t_w, computed here per pixel: InlineTw): varyings from t_w (or from the
+// triangle's planes), normalize, Phong (core/lighting.h), depth test LESS, write.
 #pragma once
 #include <vector>
 
@@ -18,6 +18,10 @@ struct ShadeContext {
   bool orthographic = false;
   bool flip_normal = false;  // back face of a double-sided material (glTF 2.0 spec. 3.9.2)
   VaryingPlanes varyings = VaryingPlanes::None;  // None: from t_w along the span
+  // Not None: t_w is not read from the span's array but computed per pixel, as the model's fill()
+  // would write it (float only): a vector of pixels at a time in the wide kernel, without the
+  // array's store and load (1/Z at the ends is the ends' oow).
+  InlineTw inline_tw = InlineTw::None;
   // The drawing thread's staging for the wide kernel (shade_wide.h); null runs the scalar code.
   ShadeStaging* staging = nullptr;
 };
@@ -29,6 +33,17 @@ struct SpanPixels {
   int count = 0;
   T tv(int i) const { return (offset0 + T(i)) * inv_length; }
 };
+
+// Pixel i's t_w: the array's, or the formula ctx.inline_tw names (tw_model.h).
+template <class T>
+T span_tw(const ShadeContext& ctx, const SpanPixels<T>& span, const SpanEndT<T>& a, const SpanEndT<T>& b, const T* tw,
+          int i) {
+  if constexpr (std::is_same_v<T, float>) {
+    if (ctx.inline_tw == InlineTw::Exact) return exact_tw(span.tv(i), a.oow, b.oow);
+    if (ctx.inline_tw == InlineTw::Linear) return span.tv(i);
+  }
+  return tw[i];
+}
 
 // Shades pixels [x0, x0 + count) of row y of triangle t. Depth is the triangle's depth plane
 // evaluated per pixel as llvmpipe evaluates it (setup.h, PlaneT; GL 4.6 core spec. 14.6.1,

@@ -236,6 +236,35 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 #endif
 }
 
+// span_tw of shade.h for the lanes from pixel i of the span: the array's, or the formula's.
+HWY_INLINE V SpanTw(const ShadeContext& ctx, const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b,
+                    const float* tw, int i, M inside) {
+  const D d;
+  const DI di;
+  if (ctx.inline_tw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
+  const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
+  const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), index), hn::Set(d, span.inv_length));  // SpanPixels::tv
+  if (ctx.inline_tw == InlineTw::Linear) return t;
+  const V q = hn::Mul(t, hn::Set(d, b.oow));  // exact_tw
+  return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, a.oow)), q));
+}
+
+// covered = 1 for the lanes in `pass` of the vector of pixels from `at`. Where the vector lies in
+// its row (`in_row`), one read-modify-write of its bytes (covered is 0 or 1, so OR-ing 1 in leaves
+// the others as they are; the row is this thread's); else lane by lane.
+HWY_INLINE void MarkCovered(Image& frame, std::size_t at, M pass, std::uint64_t pass_mask, bool in_row) {
+  const D d;
+  const DI di;
+  const hn::Rebind<std::uint8_t, D> d8;
+  if (!in_row) {
+    for (; pass_mask != 0; pass_mask &= pass_mask - 1) frame.covered[at + std::size_t(__builtin_ctzll(pass_mask))] = 1;
+    return;
+  }
+  const auto ones = hn::DemoteTo(d8, hn::And(hn::BitCast(di, hn::VecFromMask(d, pass)), hn::Set(di, 1)));
+  std::uint8_t* bytes = &frame.covered[at];
+  hn::StoreU(hn::Or(hn::LoadU(d8, bytes), ones), d8, bytes);
+}
+
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
   return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
          a.flip_normal == b.flip_normal;
@@ -266,7 +295,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     V3 nrm{zero, zero, zero}, pos{zero, zero, zero};
     switch (ctx.varyings) {
       case VaryingPlanes::None: {
-        const V w = hn::MaskedLoad(inside, d, tw + i);
+        const V w = SpanTw(ctx, span, a, b, tw, i, inside);
         auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w, hn::Set(d, delta))); };
         nrm = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
         pos = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
@@ -291,12 +320,13 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     hn::StoreMaskBits(d, pass, pass_bits);
     std::uint64_t pass_mask = 0;
     std::memcpy(&pass_mask, pass_bits, sizeof pass_mask);
-    for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
-      const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
-      frame.covered[p] = 1;
-      if (bounds) frame.error_bound_lsb[p] = bound_lsb;
-      if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
-    }
+    MarkCovered(frame, at, pass, pass_mask, x0 + i + lanes <= frame.width);
+    if (bounds || ids)
+      for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
+        const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
+        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
+        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
+      }
     // A vector more than half full is lit where it stands; fewer pixels wait for others.
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
@@ -319,8 +349,10 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
       LightStaged(st, st.ctx, frame, lanes);
       st.count -= lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
-      for (int k = 0; k < 6; ++k) std::memmove(st.v[k], st.v[k] + lanes, sizeof(float) * std::size_t(st.count));
-      std::memmove(st.pixel, st.pixel + lanes, sizeof(std::int32_t) * std::size_t(st.count));
+      // The rest moved down a whole vector at a time (lanes past count are never read): a call to
+      // memmove per array cost more than the lighting's share of the pixels (callgrind, 'spheres').
+      for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lanes), d, st.v[k]);
+      hn::Store(hn::Load(di, st.pixel + lanes), di, st.pixel);
     }
   }
 }

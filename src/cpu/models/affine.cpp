@@ -12,6 +12,7 @@ class Affine final : public TwModel {
  public:
   std::string name() const override { return "affine"; }
   bool screen_linear() const override { return true; }
+  InlineTw inline_tw() const override { return InlineTw::Linear; }
   FillResult fill(const SpanParams& s, float* tw) const override {
     for (int i = 0; i < s.count; ++i) tw[i] = span_tv(s, i);
     return {Kernel::Affine, linear_error_bound(span_h(s))};

@@ -11,11 +11,7 @@ namespace pcphong {
 //   t_w = t_v / Z_B / ((1 - t_v) / Z_A + t_v / Z_B)
 // One division per pixel: what llvmpipe does (ANCHORS.md) and what GLSL smooth specifies.
 void fill_exact(const SpanParams& s, float* tw, int begin, int end) {
-  for (int i = begin; i < end; ++i) {
-    const float t = span_tv(s, i);
-    const float b = t * s.oow_b;
-    tw[i] = b / ((1.0f - t) * s.oow_a + b);
-  }
+  for (int i = begin; i < end; ++i) tw[i] = exact_tw(span_tv(s, i), s.oow_a, s.oow_b);
 }
 
 FillResult fill_exact_fallback(const SpanParams& s, float* tw) {
@@ -29,6 +25,7 @@ namespace {
 class Exact final : public TwModel {
  public:
   std::string name() const override { return "exact"; }
+  InlineTw inline_tw() const override { return InlineTw::Exact; }
   FillResult fill(const SpanParams& s, float* tw) const override {
     fill_exact(s, tw, 0, s.count);
     return {Kernel::Exact, float_rounding(span_h(s))};

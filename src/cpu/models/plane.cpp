@@ -20,6 +20,7 @@ class Plane final : public TwModel {
   std::string name() const override { return perspective_ ? "plane" : "plane-noperspective"; }
   bool screen_linear() const override { return !perspective_; }
   bool uses_planes() const override { return true; }
+  InlineTw inline_tw() const override { return perspective_ ? InlineTw::Exact : InlineTw::Linear; }
   FillResult fill(const SpanParams& s, float* tw) const override {
     if (perspective_) {
       fill_exact(s, tw, 0, s.count);

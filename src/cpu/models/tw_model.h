@@ -25,6 +25,11 @@ struct SpanParams {
 inline double span_h(const SpanParams& s) { return double(s.oow_a) / double(s.oow_b); }
 
 // The computation a span was actually given, for statistics and error bounds.
+// A t_w simple enough for the shade stage to evaluate per pixel itself, a vector of pixels at a
+// time, when nothing else reads the span's t_w array (no span statistics, no error bounds): the
+// exact formula (exact_tw), or t_w = t_v. The values are the ones fill() writes, to the bit.
+enum class InlineTw { None, Exact, Linear };
+
 enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4, Plane };
 constexpr int kKernelCount = 12;
 const char* kernel_name(Kernel k);
@@ -49,6 +54,8 @@ class TwModel {
   // equations (setup.h, PlaneT) as llvmpipe does, not from t_w along the span. Their fill() still
   // writes the t_w they are equivalent to, for statistics and bounds.
   virtual bool uses_planes() const { return false; }
+  // Whether the shade stage may compute this model's t_w itself instead of calling fill().
+  virtual InlineTw inline_tw() const { return InlineTw::None; }
   // Writes t_w for the span's count pixels. Approximations keep it within [0, 1]; exact and
   // affine extrapolate, as GL's plane equations do, for pixel centres a snapping step beyond the
   // span's ends.
@@ -70,6 +77,13 @@ inline float clamp01(float v) { return v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v; }
 
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
+
+// Perspective-correct t_w at screen parameter t, paper eq. 4 multiplied through by Z_A Z_B
+// (models/exact.cpp): t / Z_B / ((1 - t) / Z_A + t / Z_B), from the ends' screen-linear 1/Z.
+inline float exact_tw(float t, float oow_a, float oow_b) {
+  const float b = t * oow_b;
+  return b / ((1.0f - t) * oow_a + b);
+}
 
 // Exact t_w for pixels [begin, end) of the span (paper eq. 4).
 void fill_exact(const SpanParams& s, float* tw, int begin, int end);
