@@ -1,7 +1,8 @@
 // The wide shade kernel (cpu/shade_wide.h) equals the scalar code bit for bit: every built-in
 // scene, every model, every SIMD target this machine runs, colour, depth, coverage, bounds and
 // triangle ids alike; and the 8-bit colour path (Image::rgba8) holds to_rgba8 of the float colour
-// on every target.
+// on every target. The 8-bit frames are the fast path's, without bounds or ids: their t_w is the
+// shade stage's own (InlineTw) where the model allows, so they also show it equals fill()'s.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -21,8 +22,8 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
   o.colour8 = colour8;
   o.model = model;
   o.threads = 2;
-  o.record_bounds = true;
-  o.record_primitives = true;
+  o.record_bounds = !colour8;  // 8-bit: what compare and bench draw, t_w computed in the shade kernel
+  o.record_primitives = !colour8;
   return make_renderer("cpu")->render(scene, view, o);
 }
 
