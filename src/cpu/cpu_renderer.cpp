@@ -28,8 +28,10 @@ class CpuRenderer::Pipeline {
   }
 
  private:
-  // Work below this size runs on the calling thread: starting threads would cost more.
-  static constexpr std::size_t kParallelMinimum = 4096;
+  // Work below this size runs on the calling thread: starting threads would cost more. A triangle's
+  // set-up takes about 0.18 us (Suzanne, 3,936 in 0.71 ms), so 1,024 are ~180 us of work, where a
+  // worker still spinning from the previous step (worker_pool.cpp) starts at once.
+  static constexpr std::size_t kParallelMinimum = 1024;
   // Triangles are set up and drawn in batches of about this many, so that memory stays bounded
   // whatever the scene's size: a set-up triangle is 376 bytes, a batch about 3 MB, which the
   // raster stage finds still in cache.
@@ -56,7 +58,7 @@ class CpuRenderer::Pipeline {
   template <class T>
   struct Buffers {
     std::vector<std::vector<SetupTriangleT<T>>> chunks;  // set-up triangles, one buffer per thread
-    InstanceVertices<T> vertices;
+    std::vector<InstanceVertices<T>> vertices;          // of the instances set up together
     BandBins<T> bins;
   };
 
@@ -93,7 +95,15 @@ class CpuRenderer::Pipeline {
   void render_as(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     const auto start = std::chrono::steady_clock::now();
     FrameState<T> f = begin_frame(list, options, buffers, frame);
-    for (int i = 0; i < int(list.items.size()); ++i) set_up_instance(f, i);
+    const int instances = int(list.items.size());
+    for (int first = 0, last = 0; first < instances; first = last) {
+      // Instances are set up together, up to a batch of triangles (or one larger instance alone), so
+      // that a scene of many small instances shares its set-up out too ('spheres': 20 of ~960).
+      std::size_t triangles = triangle_count(list, last++);
+      while (last < instances && triangles + triangle_count(list, last) <= kBatchTriangles)
+        triangles += triangle_count(list, last++);
+      set_up_instances(f, first, last);
+    }
     draw_batch(f);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
@@ -135,26 +145,51 @@ class CpuRenderer::Pipeline {
     return f;
   }
 
-  // Transforms instance i's vertices and sets its triangles up, batch by batch; each thread appends
-  // a contiguous share of a range to its own buffer, and the shares are listed in order.
+  static std::size_t triangle_count(const DrawList& list, int i) { return list.items[std::size_t(i)].mesh.indices.size() / 3; }
+
+  // Calls f(k, b, e) for the part in each list k of [begin, end) of lists laid end to end, list k
+  // starting at starts[k] (starts.back(): the total).
+  template <class F>
+  static void for_each_part(const std::vector<std::size_t>& starts, std::size_t begin, std::size_t end, F f) {
+    for (std::size_t k = 0; k + 1 < starts.size() && begin < end; ++k) {
+      const std::size_t b = std::max(begin, starts[k]), e = std::min(end, starts[k + 1]);
+      if (b < e) f(k, b - starts[k], e - starts[k]);
+    }
+  }
+
+  // Transforms the vertices of instances [first, last) and sets their triangles up, batch by batch;
+  // each thread takes a contiguous share of the instances' vertices, then of a batch of their
+  // triangles laid end to end, appending to its own buffer, and the shares are listed in order.
   template <class T>
-  void set_up_instance(FrameState<T>& f, int i) {
+  void set_up_instances(FrameState<T>& f, int first, int last) {
     const auto t0 = std::chrono::steady_clock::now();
-    InstanceVertices<T>& vertices = f.buffers.vertices;
+    std::vector<InstanceVertices<T>>& vertices = f.buffers.vertices;
     std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
-    prepare_instance<T>(f.list, i, vertices);
-    parallel_chunks(f.threads, vertices.clip.size(),
-                    [&](int, std::size_t b, std::size_t e) { transform_vertices<T>(f.list, b, e, vertices); });
-    const std::size_t triangles = f.list.items[std::size_t(i)].mesh.indices.size() / 3;
+    vertices.resize(std::size_t(last - first));
+    std::vector<std::size_t> vertex_starts{0}, triangle_starts{0};
+    for (int i = first; i < last; ++i) {
+      InstanceVertices<T>& v = vertices[std::size_t(i - first)];
+      prepare_instance<T>(f.list, i, v);
+      vertex_starts.push_back(vertex_starts.back() + v.clip.size());
+      triangle_starts.push_back(triangle_starts.back() + triangle_count(f.list, i));
+    }
+    parallel_chunks(f.threads, vertex_starts.back(), [&](int, std::size_t b, std::size_t e) {
+      for_each_part(vertex_starts, b, e, [&](std::size_t k, std::size_t vb, std::size_t ve) {
+        transform_vertices<T>(f.list, vb, ve, vertices[k]);
+      });
+    });
     f.setup_ms += ms_since(t0);
-    for (std::size_t first = 0; first < triangles; first += kBatchTriangles) {
+    const std::size_t triangles = triangle_starts.back();
+    for (std::size_t from = 0; from < triangles; from += kBatchTriangles) {
       const auto t1 = std::chrono::steady_clock::now();
-      const std::size_t count = std::min(kBatchTriangles, triangles - first);
+      const std::size_t count = std::min(kBatchTriangles, triangles - from);
       const std::size_t workers = splits(f.threads, count) ? std::size_t(f.threads) : 1;
       std::vector<std::size_t> begins(workers);
       for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
       parallel_chunks(f.threads, count, [&](int w, std::size_t b, std::size_t e) {
-        setup_triangles<T>(f.list, vertices, first + b, first + e, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
+        for_each_part(triangle_starts, from + b, from + e, [&](std::size_t k, std::size_t tb, std::size_t te) {
+          setup_triangles<T>(f.list, vertices[k], tb, te, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
+        });
       });
       for (std::size_t w = 0; w < workers; ++w) {
         f.shares.push_back({w, begins[w], chunks[w].size()});
