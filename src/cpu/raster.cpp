@@ -35,9 +35,11 @@ T edge_tw(T s, T oow_p, T oow_q, EdgeMode mode, const TwModel& model) {
   return b / ((T(1) - s) * oow_p + b);
 }
 
-// The point where row yc meets the edge line p -> q, with its attributes.
+// The point where row yc meets the edge line p -> q, with its attributes. Always inlined, as
+// centre_box (setup.cpp) is: returned through the stack, its 4-byte stores were copied out with
+// 16-byte loads that the processor cannot forward from them.
 template <class T>
-SpanEndT<T> on_edge(const WindowVertexT<T>& p, const WindowVertexT<T>& q, T yc, EdgeMode mode, const TwModel& model) {
+[[gnu::always_inline]] inline SpanEndT<T> on_edge(const WindowVertexT<T>& p, const WindowVertexT<T>& q, T yc, EdgeMode mode, const TwModel& model) {
   const T s = (yc - p.y) / (q.y - p.y);
   SpanEndT<T> e;
   e.x = p.x + s * (q.x - p.x);

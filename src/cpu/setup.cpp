@@ -52,7 +52,9 @@ namespace {
 // indices [x0, x1] x [y0, y1] (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty
 // when x0 > x1 or y0 > y1. A triangle whose box holds none covers no pixel, and is dropped before
 // its edges and planes are set up (scenes of sub-pixel triangles: 'tiny', MetalRoughSpheresNoTextures).
-CentreBox centre_box(const FixedPoint p[3]) {
+// Always inlined: returned through the stack, its 8-byte stores were read back as 16-byte loads,
+// which the processor cannot forward (perf: a third of snap_triangle's time on 'tiny').
+[[gnu::always_inline]] inline CentreBox centre_box(const FixedPoint p[3]) {
   return {-((-std::min({p[0].x, p[1].x, p[2].x})) >> 8), std::max({p[0].x, p[1].x, p[2].x}) >> 8,
           -((-std::min({p[0].y, p[1].y, p[2].y})) >> 8), std::max({p[0].y, p[1].y, p[2].y}) >> 8};
 }
