@@ -23,11 +23,17 @@ struct ClipVertexT {
 };
 using ClipVertex = ClipVertexT<float>;
 
-// Matrix times vector, columns accumulated left to right: (((c0 x + c1 y) + c2 z) + c3 w).
+// Matrix times vector, columns accumulated left to right: (((c0 x + c1 y) + c2 z) + c3 w) in
+// every component, each step rounded. Always inlined: returned through the stack, its 4-byte
+// stores were read back as one 16-byte load, which the processor cannot forward (perf, 'tiny').
 template <class T>
-Vec4<T> multiply(const glm::mat<4, 4, T>& m, const Vec4<T>& v);
+[[gnu::always_inline]] inline Vec4<T> multiply(const glm::mat<4, 4, T>& m, const Vec4<T>& v) {
+  return ((m[0] * v.x + m[1] * v.y) + m[2] * v.z) + m[3] * v.w;
+}
 template <class T>
-Vec3<T> multiply(const glm::mat<3, 3, T>& m, const Vec3<T>& v);
+[[gnu::always_inline]] inline Vec3<T> multiply(const glm::mat<3, 3, T>& m, const Vec3<T>& v) {
+  return (m[0] * v.x + m[1] * v.y) + m[2] * v.z;
+}
 
 // Runs the vertex shader on one vertex (mesh data is float; the arithmetic is T).
 template <class T>
