@@ -95,7 +95,10 @@ int row_spans(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int
   int n = 0;
   for (int y = rows.y0; y < rows.y1; ++y) {
     const PixelRange px = covered_range(t, y, job.box.x_lo, job.box.x_hi);
-    if (px.x0 < px.x1) out[n++] = {y, px, {}, {}};
+    if (px.x0 < px.x1) {  // the ends are written below (not value-initialised here first)
+      out[n].y = y;
+      out[n++].px = px;
+    }
   }
   if (n == 0) return 0;  // many small triangles cover no pixel in this band: no edge walk for them
   const EdgeWalkT<T> walk = make_edge_walk(t);
