@@ -37,27 +37,46 @@ class CpuRenderer::Pipeline {
   // raster stage finds still in cache.
   static constexpr std::size_t kBatchTriangles = 1 << 13;
 
-  // Whether parallel_chunks splits n items over the workers, or runs them on the calling thread.
-  static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }
+  // Work split over threads is cut into this many pieces per thread, which the threads take one at a
+  // time: on this VM one core runs the set-up 1.3 to 1.9 times slower than the other (taskset, one
+  // thread: 'tiny' 26.5 ms on cpu0, 36 ms on cpu1), and halves fixed in advance made the slower
+  // core's half the whole step's time.
+  static constexpr int kPiecesPerThread = 4;
 
-  // Runs f(worker, begin, end) over [0, n) in `workers` contiguous chunks, in parallel on the pool
-  // when splits(workers, n), else as f(0, 0, n); returns after all have run.
+  // Whether parallel_pieces splits n items over the workers, or runs them on the calling thread.
+  static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }
+  static std::size_t piece_count(int workers, std::size_t n) {
+    return splits(workers, n) ? std::size_t(workers) * kPiecesPerThread : 1;
+  }
+
+  // Runs f(piece, begin, end) for the piece_count(workers, n) contiguous pieces of [0, n), in
+  // parallel on the pool when splits(workers, n) (each thread takes the next piece not yet taken),
+  // else as f(0, 0, n); returns after all have run. What a piece does must not depend on which
+  // thread runs it.
   template <class F>
-  void parallel_chunks(int workers, std::size_t n, F f) {
-    if (!splits(workers, n)) {
-      f(0, std::size_t(0), n);
+  void parallel_pieces(int workers, std::size_t n, F f) {
+    const std::size_t pieces = piece_count(workers, n);
+    if (pieces == 1) {
+      f(std::size_t(0), std::size_t(0), n);
       return;
     }
-    pool_.run(workers, [&](int w) {
-      f(w, n * std::size_t(w) / std::size_t(workers), n * std::size_t(w + 1) / std::size_t(workers));
+    std::atomic<std::size_t> next{0};
+    pool_.run(workers, [&](int) {
+      for (std::size_t p; (p = next.fetch_add(1, std::memory_order_relaxed)) < pieces;) f(p, n * p / pieces, n * (p + 1) / pieces);
     });
   }
 
   // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
   // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
+  // One piece's set-up triangles, on cache lines of its own: the vectors' end pointers, which every
+  // appended triangle writes, sat side by side on one line, and the two threads' set-up took longer
+  // than one thread's ('tiny': 13.6 ms with one thread or two).
+  template <class T>
+  struct alignas(64) SetupBuffer : std::vector<SetupTriangleT<T>> {};
+
   template <class T>
   struct Buffers {
-    std::vector<std::vector<SetupTriangleT<T>>> chunks;  // set-up triangles, one buffer per thread
+    std::vector<SetupBuffer<T>> chunks;  // set-up triangles, one buffer per piece (parallel_pieces)
     std::vector<InstanceVertices<T>> vertices;          // of the instances set up together
     BandBins<T> bins;
   };
@@ -134,7 +153,7 @@ class CpuRenderer::Pipeline {
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
-    buffers.chunks.resize(std::size_t(threads));
+    buffers.chunks.resize(std::size_t(threads) * kPiecesPerThread);
     staging_.resize(std::size_t(threads));
     for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the target, once per draw
       s.count = s.from_triangle = 0;
@@ -158,13 +177,14 @@ class CpuRenderer::Pipeline {
   }
 
   // Transforms the vertices of instances [first, last) and sets their triangles up, batch by batch;
-  // each thread takes a contiguous share of the instances' vertices, then of a batch of their
-  // triangles laid end to end, appending to its own buffer, and the shares are listed in order.
+  // the threads take contiguous pieces of the instances' vertices, then of a batch of their
+  // triangles laid end to end, each piece appending to its own buffer, and the pieces are listed in
+  // order.
   template <class T>
   void set_up_instances(FrameState<T>& f, int first, int last) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<InstanceVertices<T>>& vertices = f.buffers.vertices;
-    std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
+    std::vector<SetupBuffer<T>>& chunks = f.buffers.chunks;
     vertices.resize(std::size_t(last - first));
     std::vector<std::size_t> vertex_starts{0}, triangle_starts{0};
     for (int i = first; i < last; ++i) {
@@ -173,7 +193,7 @@ class CpuRenderer::Pipeline {
       vertex_starts.push_back(vertex_starts.back() + v.clip.size());
       triangle_starts.push_back(triangle_starts.back() + triangle_count(f.list, i));
     }
-    parallel_chunks(f.threads, vertex_starts.back(), [&](int, std::size_t b, std::size_t e) {
+    parallel_pieces(f.threads, vertex_starts.back(), [&](std::size_t, std::size_t b, std::size_t e) {
       for_each_part(vertex_starts, b, e, [&](std::size_t k, std::size_t vb, std::size_t ve) {
         transform_vertices<T>(f.list, vb, ve, vertices[k]);
       });
@@ -183,17 +203,17 @@ class CpuRenderer::Pipeline {
     for (std::size_t from = 0; from < triangles; from += kBatchTriangles) {
       const auto t1 = std::chrono::steady_clock::now();
       const std::size_t count = std::min(kBatchTriangles, triangles - from);
-      const std::size_t workers = splits(f.threads, count) ? std::size_t(f.threads) : 1;
-      std::vector<std::size_t> begins(workers);
-      for (std::size_t w = 0; w < workers; ++w) begins[w] = chunks[w].size();
-      parallel_chunks(f.threads, count, [&](int w, std::size_t b, std::size_t e) {
+      const std::size_t pieces = piece_count(f.threads, count);
+      std::vector<std::size_t> begins(pieces);
+      for (std::size_t p = 0; p < pieces; ++p) begins[p] = chunks[p].size();
+      parallel_pieces(f.threads, count, [&](std::size_t p, std::size_t b, std::size_t e) {
         for_each_part(triangle_starts, from + b, from + e, [&](std::size_t k, std::size_t tb, std::size_t te) {
-          setup_triangles<T>(f.list, vertices[k], tb, te, f.clip_mode, f.varyings, chunks[std::size_t(w)]);
+          setup_triangles<T>(f.list, vertices[k], tb, te, f.clip_mode, f.varyings, chunks[p]);
         });
       });
-      for (std::size_t w = 0; w < workers; ++w) {
-        f.shares.push_back({w, begins[w], chunks[w].size()});
-        f.pending += chunks[w].size() - begins[w];
+      for (std::size_t p = 0; p < pieces; ++p) {  // in piece order, which is draw order
+        f.shares.push_back({p, begins[p], chunks[p].size()});
+        f.pending += chunks[p].size() - begins[p];
       }
       f.setup_ms += ms_since(t1);
       if (f.pending >= kBatchTriangles) draw_batch(f);
@@ -205,7 +225,7 @@ class CpuRenderer::Pipeline {
   template <class T>
   void draw_batch(FrameState<T>& f) {
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<std::vector<SetupTriangleT<T>>>& chunks = f.buffers.chunks;
+    std::vector<SetupBuffer<T>>& chunks = f.buffers.chunks;
     std::vector<TriangleRun<T>> runs;
     for (const Share& sh : f.shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
     const ViewportRect& vp = f.list.view.viewport;

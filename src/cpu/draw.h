@@ -43,8 +43,8 @@ template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin,
                      std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
 
-// Set-up triangles in draw order, as runs of triangles in the per-thread set-up buffers: threads
-// set up contiguous shares of a range side by side, and the shares are read in order where they
+// Set-up triangles in draw order, as runs of triangles in the per-piece set-up buffers: threads
+// set up contiguous pieces of a range side by side, and the pieces are read in order where they
 // lie, not copied into one list (a copy of 376 bytes per triangle cost more than the set-up it
 // shared out: MetalRoughSpheresNoTextures).
 template <class T>

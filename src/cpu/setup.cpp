@@ -143,37 +143,38 @@ bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
   out.ccw = area > 0;
   out.front_facing = out.ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
-  return cull == CullMode::None || out.front_facing;
+  if (cull == CullMode::Back && !out.front_facing) return false;
+  if (!out.ccw) std::swap(out.p[1], out.p[2]);
+  for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
+  return covers_a_centre(out.box, out.e);
 }
 
 template <class T>
-bool setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
                    const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   out.v[0] = a;
-  out.v[1] = b;
-  out.v[2] = c;
-  for (int i = 0; i < 3; ++i) out.p[i] = snapped.p[i];
-  out.front_facing = snapped.front_facing;
-  if (!snapped.ccw) {
-    std::swap(out.v[1], out.v[2]);
-    std::swap(out.p[1], out.p[2]);
+  out.v[1] = snapped.ccw ? b : c;
+  out.v[2] = snapped.ccw ? c : b;
+  for (int i = 0; i < 3; ++i) {
+    out.p[i] = snapped.p[i];
+    out.e[i] = snapped.e[i];
   }
-  for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
-  if (!covers_a_centre(snapped.box, out.e)) return false;
+  out.front_facing = snapped.front_facing;
   // llvmpipe sets its planes up from (v0, v1, v2) when its fixed-point area, the negative of
   // ours, is positive, and from (v1, v0, v2) otherwise (lp_setup_tri.c, triangle_both and
   // triangle_cw with the last vertex provoking); the order changes the planes' rounding.
   const WindowVertexT<T>* plane_order[3] = {&a, &b, &c};
   if (snapped.ccw) std::swap(plane_order[0], plane_order[1]);
   setup_planes(plane_order, varyings, out);
-  return true;
 }
 
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   SnappedTriangle snapped;
-  return snap_triangle(a, b, c, mirrored, cull, snapped) && setup_snapped(a, b, c, snapped, out, varyings);
+  if (!snap_triangle(a, b, c, mirrored, cull, snapped)) return false;
+  setup_snapped(a, b, c, snapped, out, varyings);
+  return true;
 }
 
 template WindowVertexT<float> to_window(const ClipVertexT<float>&, const ViewportRect&);
@@ -186,9 +187,9 @@ template bool snap_triangle(const WindowVertexT<float>&, const WindowVertexT<flo
                             CullMode, SnappedTriangle&);
 template bool snap_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&, bool,
                             CullMode, SnappedTriangle&);
-template bool setup_snapped(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&,
+template void setup_snapped(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&,
                             const SnappedTriangle&, SetupTriangleT<float>&, VaryingPlanes);
-template bool setup_snapped(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
+template void setup_snapped(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
                             const SnappedTriangle&, SetupTriangleT<double>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
                              bool, CullMode, SetupTriangleT<double>&, VaryingPlanes);

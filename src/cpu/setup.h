@@ -77,25 +77,26 @@ enum class CullMode { Back, None };
 
 // The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
 // with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
-// zero snapped area, back-facing under CullMode::Back), made before a set-up record is written.
+// zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
+// set-up record is written.
 // The pixel centres in a snapped triangle's bounding box, as pixel indices [x0, x1] x [y0, y1].
 struct CentreBox {
   std::int64_t x0, x1, y0, y1;
 };
 
 struct SnappedTriangle {
-  FixedPoint p[3];    // a, b, c snapped (not yet reordered)
+  FixedPoint p[3];    // a, b, c snapped, reordered counter-clockwise (a, c, b when !ccw)
+  Edge e[3];          // p[i] -> p[i + 1]
   CentreBox box;
-  bool ccw = false;   // counter-clockwise in window coordinates
+  bool ccw = false;   // (a, b, c) counter-clockwise in window coordinates
   bool front_facing = true;
 };
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out);
-// The second half: edges, the covered-centre test and the planes, into `out`. False when it covers
-// no pixel centre.
+// The second half: the record, with the planes, into `out`.
 template <class T>
-bool setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
                    const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings);
 
 // Both halves. Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.

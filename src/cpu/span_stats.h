@@ -9,7 +9,9 @@
 
 namespace pcphong {
 
-struct SpanStats {
+// One per drawing thread, each on cache lines of its own (every span writes the vectors' ends and
+// the counts; see the set-up buffers in cpu_renderer.cpp for what sharing a line cost).
+struct alignas(64) SpanStats {
   std::vector<float> h;       // max(Z_B / Z_A, Z_A / Z_B) of every span drawn
   std::vector<int> pixels;    // its pixel count (before the depth test)
   std::array<std::size_t, kKernelCount> kernel_spans{}, kernel_pixels{};
