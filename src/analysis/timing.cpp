@@ -16,14 +16,52 @@ FrameTimes time_frames(Renderer& r, const Scene& scene, const View& view, const 
     r.render_into(scene, view, o, last);
     ms.push_back(std::stod(last.metadata.at("frame_ms")));
   }
+  return summarize(std::move(ms));
+}
+
+FrameTimes summarize(std::vector<double> ms) {
   std::sort(ms.begin(), ms.end());
   return {ms[ms.size() / 2], ms.front(), ms.back()};
 }
 
-FrameTimes time_llvmpipe_fastest(const Scene& scene, const View& view, int threads, int repeat, Image& last,
-                                 int& lp_num_threads) {
+void time_interleaved(std::vector<TimedRenderer>& renderers, const Scene& scene, const View& view, int repeat) {
+  for (TimedRenderer& r : renderers) {
+    r.renderer->render_into(scene, view, r.options, r.last);  // warm-up
+    r.ms.clear();
+  }
+  for (int i = 0; i < repeat; ++i)
+    for (TimedRenderer& r : renderers) {
+      r.renderer->render_into(scene, view, r.options, r.last);
+      r.ms.push_back(std::stod(r.last.metadata.at("frame_ms")));
+    }
+}
+
+double median_ratio(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> r;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) r.push_back(a[i] / b[i]);
+  return r.empty() ? 0.0 : summarize(r).median;
+}
+
+RenderOptions llvmpipe_fastest_options() {
   RenderOptions o;
   o.colour8 = true;
+  return o;
+}
+
+std::unique_ptr<Renderer> make_llvmpipe_fastest(const Scene& scene, const View& view, int threads, int repeat,
+                                                int& lp_num_threads) {
+  lp_num_threads = threads;
+  if (threads == 1) {  // the choice between 0 and 1 is made on a few frames; the timing is the caller's
+    Image frame;
+    time_llvmpipe_fastest(scene, view, threads, std::min(repeat, 3), frame, lp_num_threads);
+  }
+  setenv("LP_NUM_THREADS", std::to_string(lp_num_threads).c_str(), 1);
+  return make_renderer("mesa");
+}
+
+FrameTimes time_llvmpipe_fastest(const Scene& scene, const View& view, int threads, int repeat, Image& last,
+                                 int& lp_num_threads) {
+  const RenderOptions o = llvmpipe_fastest_options();
   FrameTimes best;
   lp_num_threads = -1;
   for (int lp : threads == 1 ? std::vector<int>{0, 1} : std::vector<int>{threads}) {

@@ -74,36 +74,46 @@ int run_bench(const BenchArgs& a) {
       const View view = make_view(scene, cam, size);
       const std::string camera = cam == kDefaultCamera ? "default" : "cam" + std::to_string(cam);
       for (int threads : thread_counts) {
-        Image mesa_frame;
+        // llvmpipe and every model drawn in turn, frame by frame (analysis/timing.h): each ratio
+        // is the median of a frame's time over the llvmpipe frame drawn beside it.
         int lp = 0;
-        const FrameTimes mesa = time_llvmpipe_fastest(scene, view, threads, a.repeat, mesa_frame, lp);
+        const auto mesa = make_llvmpipe_fastest(scene, view, threads, a.repeat, lp);
         const auto cpu = make_renderer(a.renderer);
+        std::vector<TimedRenderer> timed{{mesa.get(), llvmpipe_fastest_options(), {}, {}}};
+        std::vector<std::string> labels;
         for (const std::string& name : models) {
           RenderOptions o;
           if (builtin) o.model = name;
           o.renderer_options = a.renderer_options;
           o.threads = threads;
-          const std::string model = render_label(*cpu, o);
+          labels.push_back(render_label(*cpu, o));
           o.colour8 = true;  // the same target as llvmpipe's
-          Image last;
-          const FrameTimes t = time_frames(*cpu, scene, view, o, a.repeat, last);
+          timed.push_back({cpu.get(), o, {}, {}});
+        }
+        time_interleaved(timed, scene, view, a.repeat);
+        const FrameTimes m = summarize(timed[0].ms);
+        const Image& mesa_frame = timed[0].last;
+        for (std::size_t k = 1; k < timed.size(); ++k) {
+          const Image& last = timed[k].last;
+          const FrameTimes t = summarize(timed[k].ms);
+          const double ratio = median_ratio(timed[k].ms, timed[0].ms);
+          const std::string& model = labels[k - 1];
           std::size_t shaded = 0;
           for (std::uint8_t c : last.covered) shaded += c;
           const double setup = stage_ms(last, "setup_ms"), raster = stage_ms(last, "raster_ms");
           const std::string simd = metadata_or(last, "simd", "-");
           const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"renderer", cpu->name()}, {"model", model},
-                            {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", t.median / mesa.median},
+                            {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", ratio},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
                             {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
                             {"peak_rss_mb", peak_rss_mb()}, {"simd", simd},
-                            {"mesa", {{"median_ms", mesa.median}, {"min_ms", mesa.min}, {"max_ms", mesa.max},
+                            {"mesa", {{"median_ms", m.median}, {"min_ms", m.min}, {"max_ms", m.max},
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},
                                       {"gl_renderer", mesa_frame.metadata.at("gl_renderer")}}}};
           rows.push_back(row);
           std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
-                      src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, t.median / mesa.median,
-                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), simd.c_str(),
-                      mesa.median, lp);
+                      src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, ratio,
+                      double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), simd.c_str(), m.median, lp);
           std::fflush(stdout);
         }
       }
