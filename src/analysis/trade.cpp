@@ -30,52 +30,89 @@ void finish_rows(std::vector<TradeRow>& rows, double exact_ms = 0) {
   }
 }
 
-// A plug-in's row: its frame time and its error against Mesa smooth, with its own bounds if it
-// records them; span statistics are the built-in renderer's only.
-TradeRow renderer_row(const Scene& scene, const std::string& scene_name, const View& view, const TradeOptions& opt,
-                      RenderOptions o, Renderer& renderer, const Image& smooth) {
-  TradeRow r;
-  r.scene = scene_name;
-  r.model = renderer.name();
-  r.edges = "-";
-  Image im;
-  const FrameTimes t = time_frames(renderer, scene, view, o, opt.repeat, im);
-  r.median_ms = t.median;
-  r.min_ms = t.min;
-  r.max_ms = t.max;
-  r.shaded_pixels = drawn(im);
+// The row's frame times, from the interleaved timing.
+void set_times(TradeRow& r, const TimedRenderer& t) {
+  const FrameTimes f = summarize(t.ms);
+  r.median_ms = f.median;
+  r.min_ms = f.min;
+  r.max_ms = f.max;
+}
+
+// Every model is judged against the correct image, Mesa smooth: for affine that is the price of
+// ignoring perspective (against noperspective it matches, see compare).
+void set_errors(TradeRow& r, const Image& smooth, const Image& im) {
   const CompareResult c = compare_images(smooth, im, {});
   r.max_lsb = c.max_error;
   r.percent_over_1 = c.percent(c.over_fail);
   r.psnr = c.psnr;
-  return r;
+}
+
+// One more, untimed render of a model for its span statistics and per-pixel bounds.
+void set_statistics(TradeRow& r, Renderer& cpu, const Scene& scene, const View& view, RenderOptions o) {
+  SpanStats stats;
+  o.span_stats = &stats;
+  o.record_bounds = true;
+  const Image counted = cpu.render(scene, view, o);
+  r.shaded_pixels = drawn(counted);
+  std::vector<float> bounds;
+  for (std::size_t p = 0; p < counted.pixel_count(); ++p)
+    if (counted.covered[p]) bounds.push_back(counted.error_bound_lsb[p]);
+  if (!bounds.empty()) {
+    std::sort(bounds.begin(), bounds.end());
+    r.median_bound_lsb = bounds[bounds.size() / 2];
+    r.max_bound_lsb = bounds.back();
+  }
+  std::size_t spans = 0;
+  for (std::size_t k : stats.kernel_spans) spans += k;
+  for (int k = 0; k < kKernelCount; ++k)
+    r.kernel_share[std::size_t(k)] = spans ? double(stats.kernel_spans[std::size_t(k)]) / double(spans) : 0.0;
 }
 
 }  // namespace
 
 std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene_name, const View& view,
                                     const TradeOptions& opt, Renderer& cpu, Renderer& mesa) {
-  std::vector<TradeRow> rows;
   RenderOptions base;
   base.threads = opt.threads;
   base.renderer_options = opt.renderer_options;
   base.colour8 = true;  // both sides' fast path (an RGBA8 target): the comparison reads 8-bit colour
-  Image smooth;
-  {
-    TradeRow r;
-    r.scene = scene_name;
-    r.model = "mesa";
-    r.edges = "-";
-    const FrameTimes t = time_frames(mesa, scene, view, base, opt.repeat, smooth);
-    r.median_ms = t.median;
-    r.min_ms = t.min;
-    r.max_ms = t.max;
-    r.shaded_pixels = drawn(smooth);
-    r.renderer = smooth.metadata.at("gl_renderer") + ", Mesa " + smooth.metadata.at("mesa_version");
-    rows.push_back(r);
+  // The rows: Mesa, then a plug-in's one row (its own renderer, judged as every model is), or each
+  // model of the built-in renderer with exact edges (and with the model's own, when asked).
+  std::vector<TradeRow> rows(1);
+  std::vector<TimedRenderer> timed{{&mesa, base, {}, {}}};
+  rows[0].model = "mesa";
+  const bool plugin = cpu.name() != "cpu";
+  if (plugin) {
+    rows.emplace_back().model = cpu.name();
+    timed.push_back({&cpu, base, {}, {}});
+  } else {
+    for (const std::string& model : opt.models) {
+      const bool linear = make_model(model)->screen_linear();
+      const bool approximate = model != "exact" && !linear;
+      for (int pass = 0; pass < (approximate && opt.both_edge_modes ? 2 : 1); ++pass) {
+        RenderOptions o = base;
+        o.model = model;
+        o.exact_edges = pass == 0;
+        TradeRow& r = rows.emplace_back();
+        r.model = model;
+        r.edges = linear ? "-" : pass == 0 ? "exact" : "model";
+        timed.push_back({&cpu, o, {}, {}});
+      }
+    }
   }
-  if (cpu.name() != "cpu") {  // a plug-in: one row, its own renderer, judged as every model is
-    rows.push_back(renderer_row(scene, scene_name, view, opt, base, cpu, smooth));
+  // All rows' renderers draw in turn, frame by frame, so that their times are comparable on a
+  // machine whose pace changes (analysis/timing.h).
+  time_interleaved(timed, scene, view, opt.repeat);
+  const Image& smooth = timed[0].last;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].scene = scene_name;
+    if (rows[k].edges.empty()) rows[k].edges = "-";
+    set_times(rows[k], timed[k]);
+    rows[k].shaded_pixels = drawn(timed[k].last);
+  }
+  rows[0].renderer = smooth.metadata.at("gl_renderer") + ", Mesa " + smooth.metadata.at("mesa_version");
+  if (plugin) {
+    set_errors(rows[1], smooth, timed[1].last);
     finish_rows(rows);
     return rows;
   }
@@ -86,52 +123,13 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
     cpu.render(scene, view, o);
   }
   const HDistribution h = h_distribution(h_stats);
-  rows.front().h = h;
   double exact_ms = 0;
-  for (const std::string& model : opt.models) {
-    const bool linear = make_model(model)->screen_linear();
-    const bool approximate = model != "exact" && !linear;
-    for (int pass = 0; pass < (approximate && opt.both_edge_modes ? 2 : 1); ++pass) {
-      RenderOptions o = base;
-      o.model = model;
-      o.exact_edges = pass == 0;
-      TradeRow r;
-      r.scene = scene_name;
-      r.model = model;
-      r.edges = linear ? "-" : pass == 0 ? "exact" : "model";
-      Image im;
-      const FrameTimes t = time_frames(cpu, scene, view, o, opt.repeat, im);
-      r.median_ms = t.median;
-      r.min_ms = t.min;
-      r.max_ms = t.max;
-      // One more, untimed render for the statistics and the per-pixel bounds.
-      SpanStats stats;
-      o.span_stats = &stats;
-      o.record_bounds = true;
-      const Image counted = cpu.render(scene, view, o);
-      r.shaded_pixels = drawn(counted);
-      std::vector<float> bounds;
-      for (std::size_t p = 0; p < counted.pixel_count(); ++p)
-        if (counted.covered[p]) bounds.push_back(counted.error_bound_lsb[p]);
-      if (!bounds.empty()) {
-        std::sort(bounds.begin(), bounds.end());
-        r.median_bound_lsb = bounds[bounds.size() / 2];
-        r.max_bound_lsb = bounds.back();
-      }
-      std::size_t spans = 0;
-      for (std::size_t k : stats.kernel_spans) spans += k;
-      for (int k = 0; k < kKernelCount; ++k)
-        r.kernel_share[std::size_t(k)] = spans ? double(stats.kernel_spans[std::size_t(k)]) / double(spans) : 0.0;
-      // Every model is judged against the correct image, Mesa smooth: for affine that is the price
-      // of ignoring perspective (against noperspective it matches, see compare).
-      const CompareResult c = compare_images(smooth, im, {});
-      r.max_lsb = c.max_error;
-      r.percent_over_1 = c.percent(c.over_fail);
-      r.psnr = c.psnr;
-      r.h = h;
-      if (model == "exact") exact_ms = r.median_ms;
-      rows.push_back(r);
-    }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].h = h;
+    if (k == 0) continue;
+    set_statistics(rows[k], cpu, scene, view, timed[k].options);
+    set_errors(rows[k], smooth, timed[k].last);
+    if (rows[k].model == "exact") exact_ms = rows[k].median_ms;
   }
   finish_rows(rows, exact_ms);
   return rows;
