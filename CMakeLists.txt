@@ -38,7 +38,6 @@ set(PCPHONG_PURE_SOURCES
   src/scene/gltf_export.cpp
   src/scene/builtin_scenes.cpp
   src/scene/scene_stats.cpp
-  src/cpu/transform.cpp
   src/cpu/clip.cpp
   src/cpu/setup.cpp
   src/cpu/raster.cpp

@@ -7,27 +7,6 @@
 namespace pcphong {
 
 template <class T>
-WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& vp) {
-  WindowVertexT<T> w;
-  w.oow = T(1) / v.clip.w;
-  const T sx = T(0.5) * T(vp.width), sy = T(0.5) * T(vp.height), sz = T(0.5);
-  const T tx = T(vp.x) + sx, ty = T(vp.y) + sy, tz = T(0.5);
-  const T nx = v.clip.x * w.oow, ny = v.clip.y * w.oow, nz = v.clip.z * w.oow;
-  if (v.made_by_clipper) {
-    w.x = nx * sx + tx;
-    w.y = ny * sy + ty;
-    w.z = nz * sz + tz;
-  } else {
-    w.x = std::fma(nx, sx, tx);
-    w.y = std::fma(ny, sy, ty);
-    w.z = std::fma(nz, sz, tz);
-  }
-  w.normal = v.normal;
-  w.position = v.position;
-  return w;
-}
-
-template <class T>
 FixedPoint snap(T x, T y) {
   // llrint rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
   return {std::llrint((x - T(0.5)) * T(256)), std::llrint((y - T(0.5)) * T(256))};
@@ -177,8 +156,6 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   return true;
 }
 
-template WindowVertexT<float> to_window(const ClipVertexT<float>&, const ViewportRect&);
-template WindowVertexT<double> to_window(const ClipVertexT<double>&, const ViewportRect&);
 template FixedPoint snap(float, float);
 template FixedPoint snap(double, double);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,

@@ -21,8 +21,29 @@ using WindowVertex = WindowVertexT<float>;
 // The viewport transform, with llvmpipe's rounding (MESA.md): an original vertex uses
 // fma(x * oow, 0.5 * width, x0 + 0.5 * width); a clipper-made one ((x * oow) * sx) + tx with every
 // step rounded. oow is a real division, 1 / w.
+// Always inlined: returned through the stack, its small stores were read back by 16-byte loads,
+// which the processor cannot forward (perf: most of transform_vertices' time on 'tiny').
 template <class T>
-WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& viewport);
+[[gnu::always_inline]] inline WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& vp) {
+  WindowVertexT<T> w;
+  w.oow = T(1) / v.clip.w;
+  const T sx = T(0.5) * T(vp.width), sy = T(0.5) * T(vp.height), sz = T(0.5);
+  const T tx = T(vp.x) + sx, ty = T(vp.y) + sy, tz = T(0.5);
+  const T nx = v.clip.x * w.oow, ny = v.clip.y * w.oow, nz = v.clip.z * w.oow;
+  if (v.made_by_clipper) {
+    w.x = nx * sx + tx;
+    w.y = ny * sy + ty;
+    w.z = nz * sz + tz;
+  } else {
+    w.x = std::fma(nx, sx, tx);
+    w.y = std::fma(ny, sy, ty);
+    w.z = std::fma(nz, sz, tz);
+  }
+  w.normal = v.normal;
+  w.position = v.position;
+  return w;
+}
+
 
 // Fixed-point position: window position minus the half-pixel offset, times 256, rounded half to
 // even. Pixel (px, py) has its centre at (256 px, 256 py) in these units.

@@ -36,7 +36,16 @@ template <class T>
 }
 
 // Runs the vertex shader on one vertex (mesh data is float; the arithmetic is T).
+// Always inlined, as multiply is.
 template <class T>
-ClipVertexT<T> transform_vertex(const DrawMatricesT<T>& d, const glm::vec3& position, const glm::vec3& normal);
+[[gnu::always_inline]] inline ClipVertexT<T> transform_vertex(const DrawMatricesT<T>& d, const glm::vec3& position, const glm::vec3& normal) {
+  const Vec4<T> p(Vec3<T>(position), T(1));
+  ClipVertexT<T> v;
+  v.position = Vec3<T>(multiply(d.model_view, p));
+  v.normal = multiply(d.normal_matrix, Vec3<T>(normal));
+  v.clip = multiply(d.mvp, p);
+  return v;
+}
+
 
 }  // namespace pcphong
