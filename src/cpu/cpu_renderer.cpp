@@ -38,9 +38,9 @@ class CpuRenderer::Pipeline {
   static constexpr std::size_t kBatchTriangles = 1 << 13;
 
   // Work split over threads is cut into this many pieces per thread, which the threads take one at a
-  // time: on this VM one core runs the set-up 1.3 to 1.9 times slower than the other (taskset, one
-  // thread: 'tiny' 26.5 ms on cpu0, 36 ms on cpu1), and halves fixed in advance made the slower
-  // core's half the whole step's time.
+  // time: at times one of this VM's cores runs well behind the other (taskset, one thread, 'tiny':
+  // 26.5 ms on cpu0 and 36 ms on cpu1; equal half an hour later), and halves fixed in advance made
+  // the slower core's half the whole step's time.
   static constexpr int kPiecesPerThread = 4;
 
   // Whether parallel_pieces splits n items over the workers, or runs them on the calling thread.
@@ -69,8 +69,7 @@ class CpuRenderer::Pipeline {
   // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
   // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   // One piece's set-up triangles, on cache lines of its own: the vectors' end pointers, which every
-  // appended triangle writes, sat side by side on one line, and the two threads' set-up took longer
-  // than one thread's ('tiny': 13.6 ms with one thread or two).
+  // appended triangle writes, sat side by side on one line that both threads wrote.
   template <class T>
   struct alignas(64) SetupBuffer : std::vector<SetupTriangleT<T>> {};
 
