@@ -62,8 +62,11 @@ struct PixelBox {
 // band its rows touch (bin_triangles); threads take bands one at a time from a shared counter and
 // draw each band's list in order. A pixel lies in one band, drawn by one thread, and sees the
 // scene's triangles in scene order: the output is the same whatever the thread count, and a thread
-// on a slower core takes fewer bands.
-constexpr int kBandRows = 16;
+// on a slower core takes fewer bands. 32 rows: fewer triangles straddle two bands than with 16
+// (drawn in each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions,
+// 'tiny' 1-3 % faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels
+// (0.55 MB of colour, depth and coverage) stays in a 1 MB L2 cache while it is drawn.
+constexpr int kBandRows = 32;
 
 template <class T>
 struct BandBins {
