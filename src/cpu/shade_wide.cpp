@@ -281,8 +281,10 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   Staging& st = *ctx.staging;
-  if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
-  st.ctx = ctx;
+  if (st.triangle != &t) {  // the staged pixels' lighting is this triangle's when it staged them last
+    if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
+    st.ctx = ctx;
+  }
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
