@@ -1,4 +1,5 @@
-// Whole frames of the CPU renderer: each built-in scene at 1920x1080, exact model, 8-bit colour
+// Whole frames of the CPU renderer: each built-in scene, and the Khronos scenes of many small
+// triangles when ../shared/scenes is there, at 1920x1080, exact model, 8-bit colour
 // (the bench subcommand's fast path), one and two threads, one framebuffer reused across frames.
 // Items are shaded pixels. For profiles of the CPU side alone (perf record build/bench/pcphong_bench
 // --benchmark_filter=BM_Frame/spheres); `pcphong bench` is the comparison against llvmpipe. The
@@ -6,14 +7,18 @@
 // timed call in `pcphong bench`) is not the renderer's time.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <filesystem>
+
 #include "core/renderer.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf_io.h"
 
 namespace pcphong {
 namespace {
 
-void BM_Frame(benchmark::State& state, const BuiltinScene* builtin, int threads) {
-  const Scene scene = builtin->make();
+void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
+  const Scene& scene = *scene_ptr;
   const View view = make_view(scene, scene.cameras.empty() ? kDefaultCamera : 0, {1920, 1080});
   RenderOptions o;
   o.threads = threads;
@@ -30,12 +35,37 @@ void BM_Frame(benchmark::State& state, const BuiltinScene* builtin, int threads)
   state.SetItemsProcessed(state.iterations() * std::int64_t(shaded));
 }
 
+// The Khronos scenes of many triangles a few pixels across, where the bar is hardest (README).
+const char* const kKhronosScenes[] = {"Suzanne/Suzanne.gltf", "Duck/Duck.glb",
+                                      "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf"};
+
+void register_frame(const std::string& name, const Scene* scene) {
+  for (int threads : {1, 2})
+    benchmark::RegisterBenchmark(("BM_Frame/" + name + "/threads:" + std::to_string(threads)).c_str(), BM_Frame, scene, threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
 const bool registered = [] {
-  for (const BuiltinScene& s : builtin_scenes())
-    for (int threads : {1, 2})
-      benchmark::RegisterBenchmark(("BM_Frame/" + s.name + "/threads:" + std::to_string(threads)).c_str(), BM_Frame, &s, threads)
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+  static std::vector<Scene> scenes;  // registered benchmarks keep pointers to them
+  scenes.reserve(builtin_scenes().size() + std::size(kKhronosScenes));
+  std::vector<std::string> names;
+  for (const BuiltinScene& s : builtin_scenes()) {
+    scenes.push_back(s.make());
+    names.push_back(s.name);
+  }
+  const std::filesystem::path khronos = std::filesystem::path(PCPHONG_SHARED_SCENES) / "khronos";
+  for (const char* file : kKhronosScenes) {
+    const std::filesystem::path path = khronos / file;
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "BM_Frame: SKIPPED %s: not found (the Khronos scenes are read from ../shared/scenes)\n",
+                   path.string().c_str());
+      continue;
+    }
+    scenes.push_back(load_gltf(path.string()));
+    names.push_back(path.parent_path().filename().string());
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) register_frame(names[i], &scenes[i]);
   return true;
 }();
 
