@@ -66,17 +66,17 @@ class CpuRenderer::Pipeline {
     });
   }
 
-  // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
-  // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   // One piece's set-up triangles, on cache lines of its own: the vectors' end pointers, which every
   // appended triangle writes, sat side by side on one line that both threads wrote.
   template <class T>
   struct alignas(64) SetupBuffer : std::vector<SetupTriangleT<T>> {};
 
+  // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
+  // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   template <class T>
   struct Buffers {
-    std::vector<SetupBuffer<T>> chunks;  // set-up triangles, one buffer per piece (parallel_pieces)
-    std::vector<InstanceVertices<T>> vertices;          // of the instances set up together
+    std::vector<SetupBuffer<T>> chunks;         // set-up triangles, one buffer per piece (parallel_pieces)
+    std::vector<InstanceVertices<T>> vertices;  // of the instances set up together
     BandBins<T> bins;
   };
 

@@ -24,12 +24,12 @@ struct SpanParams {
 
 inline double span_h(const SpanParams& s) { return double(s.oow_a) / double(s.oow_b); }
 
-// The computation a span was actually given, for statistics and error bounds.
 // A t_w simple enough for the shade stage to evaluate per pixel itself, a vector of pixels at a
 // time, when nothing else reads the span's t_w array (no span statistics, no error bounds): the
 // exact formula (exact_tw), or t_w = t_v. The values are the ones fill() writes, to the bit.
 enum class InlineTw { None, Exact, Linear };
 
+// The computation a span was actually given, for statistics and error bounds.
 enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4, Plane };
 constexpr int kKernelCount = 12;
 const char* kernel_name(Kernel k);
