@@ -237,11 +237,17 @@ class CpuRenderer::Pipeline {
       f.frame.clear(f.frame.index(0, int(banded)), f.frame.pixel_count());
       f.cleared = true;
     }
-    const bool sensitivity = std::is_same_v<T, float> && (f.model->needs_sensitivity() || f.options.record_bounds);
+    const bool is_float = std::is_same_v<T, float>;
+    const bool sensitivity = is_float && (f.model->needs_sensitivity() || f.options.record_bounds);
+    // Without statistics or bounds, nothing but the shade stage reads t_w: a model whose t_w is a
+    // formula the shade stage knows (exact, screen-linear) is not called, and its t_w is computed
+    // there per pixel, a vector at a time (InlineTw).
+    const InlineTw inline_tw =
+        is_float && !f.options.record_bounds && f.stats.empty() ? f.model->inline_tw() : InlineTw::None;
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
       const RasterJob<T> job{f.buffers.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
-                             f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
+                             inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
                              std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
         raster_band(job, band, f.frame);

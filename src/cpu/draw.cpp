@@ -117,19 +117,15 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   if (n == 0) return;
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
-  // Without statistics or bounds, nothing but the shade stage reads t_w: a model whose t_w is a
-  // formula the shade stage knows (exact, screen-linear) is not called, and its t_w is computed
-  // there per pixel, a vector at a time (InlineTw).
-  const InlineTw inline_tw = bounds || job.stats ? InlineTw::None : job.model.inline_tw();
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
-                         std::is_same_v<T, float> ? inline_tw : InlineTw::None, job.staging};
+                         job.inline_tw, job.staging};
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const SpanEndT<T>& a = row.a;
     const SpanEndT<T>& b = row.b;
     if constexpr (std::is_same_v<T, float>) {
       SpanParams span = span_params(a, b, row.px.x0, row.px.x1);
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
-      const FillResult used = inline_tw == InlineTw::None ? job.model.fill(span, tw) : FillResult{};
+      const FillResult used = job.inline_tw == InlineTw::None ? job.model.fill(span, tw) : FillResult{};
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
       shade_span(ctx, t, a, b, span, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {

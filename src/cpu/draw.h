@@ -86,6 +86,9 @@ struct RasterJob {
   EdgeMode edges;
   VaryingPlanes varyings;  // None: varyings from t_w along the span; else from the triangle's planes
   bool sensitivity;  // computed per span for the model or for the bounds (float only)
+  // The model's t_w computed by the shade stage itself (TwModel::inline_tw), chosen once per draw:
+  // None with bounds or span statistics (they read the model's fill()) and for the double path.
+  InlineTw inline_tw;
   SpanStats* stats;  // per thread, may be null
   PixelBox box;
   ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
