@@ -28,11 +28,17 @@ void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
   cpu->render_into(scene, view, o, frame);  // warm-up: buffers allocated, pages faulted in
   std::size_t shaded = 0;
   for (std::uint8_t c : frame.covered) shaded += c;
+  double setup_ms = 0, raster_ms = 0;
   for (auto _ : state) {
     cpu->render_into(scene, view, o, frame);
     benchmark::DoNotOptimize(frame.rgba8.data());
+    setup_ms += std::stod(frame.metadata.at("setup_ms"));
+    raster_ms += std::stod(frame.metadata.at("raster_ms"));
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(shaded));
+  // The stages' shares of the frame (mean ms), as `pcphong bench` reports them.
+  state.counters["setup_ms"] = benchmark::Counter(setup_ms / double(state.iterations()));
+  state.counters["raster_ms"] = benchmark::Counter(raster_ms / double(state.iterations()));
 }
 
 // The Khronos scenes of many triangles a few pixels across, where the bar is hardest (README).
