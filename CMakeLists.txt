@@ -44,7 +44,6 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/models/tw_model.cpp
   src/cpu/models/exact.cpp
   src/cpu/models/affine.cpp
-  src/cpu/models/polynomial.cpp
   src/cpu/models/paper_polynomials.cpp
   src/cpu/models/error_bounds.cpp
   src/cpu/models/polynomial_model.cpp

@@ -82,7 +82,7 @@ void BM_Span(benchmark::State& state) {
   for (auto _ : state) {
     std::fill(frame.depth.begin(), frame.depth.end(), 1.0f);
     model->fill(s, tw.data());
-    shade_span(ctx, tri, a, b, s, tw.data(), 0, 0, 0.0f, frame);
+    shade_span(ctx, tri, a, b, s, nullptr, tw.data(), 0, 0, 0.0f, frame);
     shade_flush(staging, frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }

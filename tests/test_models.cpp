@@ -51,12 +51,24 @@ TEST(PaperErrata, PrintedPiecewiseSecondHalfDoesNotReachOne) {
   }
 }
 
-TEST(ForwardDifferences, MatchDirectEvaluationOverLongSpans) {
+// A span's polynomial per pixel (polynomial.h) is the polynomial at t_i, to double rounding, and
+// reflected it is 1 - p(1 - t_i).
+TEST(SpanPolynomial, MatchesDirectEvaluationOverLongSpans) {
   const Poly p = paper_cubic(7.0);
-  std::vector<float> out(2000);
-  step_polynomial(p, 0.0005, 1.0 / 2000, 0, 2000, false, out.data());
-  for (int i = 0; i < 2000; ++i)
-    EXPECT_NEAR(out[std::size_t(i)], std::clamp(p(0.0005 + i / 2000.0), 0.0, 1.0), 1e-7) << i;
+  SpanPolynomial s;
+  s.degree = p.degree;
+  for (int k = 0; k <= p.degree; ++k) s.c[0][k] = s.c[1][k] = p.c[k];
+  s.split = 2000;
+  s.t0 = 0.0005;
+  s.dt = 1.0 / 2000;
+  for (bool reflect : {false, true}) {
+    s.reflect = reflect;
+    for (int i = 0; i < 2000; ++i) {
+      const double t = 0.0005 + i / 2000.0;
+      const double want = reflect ? 1.0 - p(1.0 - t) : p(t);
+      EXPECT_NEAR(span_polynomial_tw(s, i), std::clamp(want, 0.0, 1.0), 1e-7) << i << " " << reflect;
+    }
+  }
 }
 
 TEST(Minimax, EquioscillatesAndBeatsThePaperAtTheSameDegree) {

@@ -125,9 +125,13 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
     if constexpr (std::is_same_v<T, float>) {
       SpanParams span = span_params(a, b, row.px.x0, row.px.x1);
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
-      const FillResult used = job.inline_tw == InlineTw::None ? job.model.fill(span, tw) : FillResult{};
+      FillResult used{};
+      SpanPolynomial poly;
+      const SpanPolynomial* inline_poly = nullptr;
+      if (job.inline_tw == InlineTw::None) used = job.model.fill(span, tw);
+      else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, poly, tw)) inline_poly = &poly;
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-      shade_span(ctx, t, a, b, span, tw, row.px.x0, row.y, bound, frame);
+      shade_span(ctx, t, a, b, span, inline_poly, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);
         job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));

@@ -31,6 +31,8 @@ template <class T>
 struct SpanPixels {
   T offset0 = 0, inv_length = 0;
   int count = 0;
+  // With InlineTw::Polynomial: the span's polynomial, or null where the model wrote the t_w array.
+  const SpanPolynomial* poly = nullptr;
   T tv(int i) const { return (offset0 + T(i)) * inv_length; }
 };
 
@@ -41,6 +43,7 @@ T span_tw(const ShadeContext& ctx, const SpanPixels<T>& span, const SpanEndT<T>&
   if constexpr (std::is_same_v<T, float>) {
     if (ctx.inline_tw == InlineTw::Exact) return exact_tw(span.tv(i), a.oow, b.oow);
     if (ctx.inline_tw == InlineTw::Linear) return span.tv(i);
+    if (ctx.inline_tw == InlineTw::Polynomial && span.poly) return span_polynomial_tw(*span.poly, i);
   }
   return tw[i];
 }
@@ -59,10 +62,12 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
 // fill a vector are lit and written (shade_wide.h).
 void shade_flush(ShadeStaging& staging, Image& frame);
 
-// The float renderer's call: the span as the model saw it.
+// The float renderer's call: the span as the model saw it (and its polynomial, if the shade stage
+// evaluates it).
 inline void shade_span(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                       const SpanParams& s, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
-  shade_span<float>(ctx, t, a, b, SpanPixels<float>{s.offset0, s.inv_length, s.count}, tw, x0, y, bound_lsb, frame);
+                       const SpanParams& s, const SpanPolynomial* poly, const float* tw, int x0, int y, float bound_lsb,
+                       Image& frame) {
+  shade_span<float>(ctx, t, a, b, SpanPixels<float>{s.offset0, s.inv_length, s.count, poly}, tw, x0, y, bound_lsb, frame);
 }
 
 }  // namespace pcphong

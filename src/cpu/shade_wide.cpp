@@ -236,12 +236,42 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 #endif
 }
 
+// span_polynomial_tw (models/polynomial.h) of the lanes from pixel i: each half of the vector's
+// lanes in doubles, every step the scalar step.
+HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i) {
+  const D d;
+#if HWY_TARGET == HWY_SCALAR  // built as Highway's baseline, never dispatched to (compiled_targets)
+  return hn::Set(d, span_polynomial_tw(p, i));
+#else
+  const DI di;
+  const hn::Half<D> dh;
+  const hn::Half<DI> dih;
+  const hn::Rebind<double, hn::Half<D>> dd;
+  const auto index = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
+  const auto zero = hn::Zero(dd), one = hn::Set(dd, 1.0);
+  auto half = [&](hn::Vec<hn::Half<DI>> lane_index) {
+    const auto pixel = hn::PromoteTo(dd, lane_index);
+    const auto first = hn::Lt(pixel, hn::Set(dd, double(p.split)));  // piece 0's lanes
+    auto t = hn::Add(hn::Set(dd, p.t0), hn::Mul(pixel, hn::Set(dd, p.dt)));
+    if (p.reflect) t = hn::Sub(one, t);
+    auto coefficient = [&](int k) { return hn::IfThenElse(first, hn::Set(dd, p.c[0][k]), hn::Set(dd, p.c[1][k])); };
+    auto v = coefficient(p.degree);
+    for (int k = p.degree - 1; k >= 0; --k) v = hn::Add(hn::Mul(v, t), coefficient(k));
+    if (p.reflect) v = hn::Sub(one, v);
+    v = hn::IfThenElse(hn::Lt(v, zero), zero, hn::IfThenElse(hn::Gt(v, one), one, v));
+    return hn::DemoteTo(dh, v);
+  };
+  return hn::Combine(d, half(hn::UpperHalf(dih, index)), half(hn::LowerHalf(dih, index)));
+#endif
+}
+
 // span_tw of shade.h for the lanes from pixel i of the span: the array's, or the formula's.
 HWY_INLINE V SpanTw(const ShadeContext& ctx, const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b,
                     const float* tw, int i, M inside) {
   const D d;
   const DI di;
   if (ctx.inline_tw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
+  if (ctx.inline_tw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i) : hn::MaskedLoad(inside, d, tw + i);
   const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
   const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), index), hn::Set(d, span.inv_length));  // SpanPixels::tv
   if (ctx.inline_tw == InlineTw::Linear) return t;

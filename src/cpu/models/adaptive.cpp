@@ -27,21 +27,38 @@ class Adaptive final : public TwModel {
   }
   bool needs_sensitivity() const override { return true; }
   FillResult fill(const SpanParams& s, float* tw) const override {
-    const double h = span_h(s), sens = s.sensitivity;
-    const double overshoot = overshoot_bound(s);
-    const double linear = linear_error_bound(h) + overshoot;
-    if (linear * sens <= tolerance_) {
-      for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
-      return {Kernel::Linear, linear};
+    switch (const int choice = choose(s)) {
+      case kLinear:
+        for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
+        return {Kernel::Linear, linear_error_bound(span_h(s)) + overshoot_bound(s)};
+      case kExact:
+        return fill_exact_fallback(s, tw);
+      default:
+        return fill_polynomial(minimax_family(choice), minimax_bounds(choice), s, tw);
     }
-    for (int degree : {2, 3}) {
-      const BoundTable& table = minimax_bounds(degree);
-      if ((table.bound(h) + overshoot) * sens <= tolerance_) return fill_polynomial(minimax_family(degree), table, s, tw);
-    }
-    return fill_exact_fallback(s, tw);
+  }
+  // The minimax spans' polynomials are evaluated by the shade stage; linear and exact spans are
+  // written by fill().
+  InlineTw inline_tw() const override { return InlineTw::Polynomial; }
+  bool span_polynomial(const SpanParams& s, SpanPolynomial& out, float* tw) const override {
+    const int choice = choose(s);
+    if (choice != kLinear && choice != kExact && pcphong::span_polynomial(minimax_family(choice), minimax_bounds(choice), s, out))
+      return true;
+    fill(s, tw);
+    return false;
   }
 
  private:
+  static constexpr int kLinear = 1, kExact = 0;  // else the minimax degree, 2 or 3
+  int choose(const SpanParams& s) const {
+    const double h = span_h(s), sens = s.sensitivity;
+    const double overshoot = overshoot_bound(s);
+    if ((linear_error_bound(h) + overshoot) * sens <= tolerance_) return kLinear;
+    for (int degree : {2, 3})
+      if ((minimax_bounds(degree).bound(h) + overshoot) * sens <= tolerance_) return degree;
+    return kExact;
+  }
+
   double tolerance_;
 };
 

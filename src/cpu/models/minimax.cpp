@@ -128,7 +128,7 @@ Poly minimax_poly(int degree, double h) {
 }
 
 // minimax:D — for each span the tabulated near-best polynomial of degree D with exact ends,
-// stepped by forward differences like the paper's polynomials (D additions per pixel).
+// evaluated per pixel like the paper's polynomials (polynomial.h, span_polynomial_tw).
 const PolynomialFamily& minimax_family(int degree) {
   static const PolynomialFamily families[3] = {
       {Kernel::Minimax2, [](double h) { return minimax_poly(2, h); }, {}},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace pcphong {
 
@@ -14,23 +15,34 @@ BoundTable make_bound_table(const PolynomialFamily& f) {
   return BoundTable([&f](double tv, double h) { return evaluate(f, tv, h); });
 }
 
-FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, float* tw) {
+bool span_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, SpanPolynomial& out) {
   const double h = span_h(s);
-  const double bound = table.bound(h);
-  if (!(bound < 1e30) || s.inv_length == 0.0f) return fill_exact_fallback(s, tw);
-  const bool reflect = h < 1.0;
-  const double g = reflect ? 1.0 / h : h;
-  const double t0 = double(s.offset0) * s.inv_length, dt = s.inv_length;
-  if (!f.second) {
-    step_polynomial(f.first(g), t0, dt, 0, s.count, reflect, tw);
-  } else {
+  if (!table.usable(h) || s.inv_length == 0.0f) return false;
+  out.reflect = h < 1.0;
+  const double g = out.reflect ? 1.0 / h : h;
+  out.t0 = double(s.offset0) * s.inv_length;
+  out.dt = s.inv_length;
+  Poly lower = f.first(g), upper = lower;
+  out.split = s.count;
+  if (f.second) {
     // Pixels [0, split) have t_v < 1/2. Reflected, they lie in the second half of the frame u = 1 - t_v.
-    const int split = std::clamp(int(std::ceil((0.5 - t0) / dt)), 0, s.count);
-    const Poly lower = f.first(g), upper = f.second(g);
-    step_polynomial(reflect ? upper : lower, t0, dt, 0, split, reflect, tw);
-    step_polynomial(reflect ? lower : upper, t0, dt, split, s.count, reflect, tw);
+    upper = f.second(g);
+    out.split = std::clamp(int(std::ceil((0.5 - out.t0) / out.dt)), 0, s.count);
+    if (out.reflect) std::swap(lower, upper);
   }
-  return {f.kernel, bound + overshoot_bound(s)};
+  out.degree = std::max(lower.degree, upper.degree);
+  for (int k = 0; k <= out.degree; ++k) {
+    out.c[0][k] = k <= lower.degree ? lower.c[k] : 0.0;
+    out.c[1][k] = k <= upper.degree ? upper.c[k] : 0.0;
+  }
+  return true;
+}
+
+FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, float* tw) {
+  SpanPolynomial p;
+  if (!span_polynomial(f, table, s, p)) return fill_exact_fallback(s, tw);
+  for (int i = 0; i < s.count; ++i) tw[i] = span_polynomial_tw(p, i);
+  return {f.kernel, table.bound(span_h(s)) + overshoot_bound(s)};
 }
 
 }  // namespace pcphong

@@ -1,5 +1,5 @@
 // What the polynomial models share: evaluating a family p_h(t_v), reflecting it for h < 1, falling
-// back to exact where its bound table marks h unusable, and stepping it by forward differences.
+// back to exact where its bound table marks h unusable, and a span's polynomial (polynomial.h).
 #pragma once
 #include <functional>
 
@@ -26,8 +26,11 @@ const PolynomialFamily& cubic_family();
 // The family's bound table (built on first use by the caller and kept).
 BoundTable make_bound_table(const PolynomialFamily& f);
 
-// Fills the span: exact where the table says the family cannot follow h, else the polynomial for
-// max(h, 1/h), reflected when h < 1, clamped to [0, 1].
+// The span's polynomial: the family's for max(h, 1/h), reflected when h < 1. False where the
+// table says the family cannot follow h (or the span has no length): then the model is exact.
+bool span_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, SpanPolynomial& out);
+
+// Fills the span: exact where span_polynomial is false, else span_polynomial_tw per pixel.
 FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, const SpanParams& s, float* tw);
 
 // A TwModel over a polynomial family.
@@ -37,6 +40,12 @@ class PolynomialModel : public TwModel {
       : name_(std::move(name)), family_(std::move(family)), table_(table) {}
   std::string name() const override { return name_; }
   FillResult fill(const SpanParams& s, float* tw) const override { return fill_polynomial(family_, table_, s, tw); }
+  InlineTw inline_tw() const override { return InlineTw::Polynomial; }
+  bool span_polynomial(const SpanParams& s, SpanPolynomial& out, float* tw) const override {
+    if (pcphong::span_polynomial(family_, table_, s, out)) return true;
+    fill_exact_fallback(s, tw);
+    return false;
+  }
   const BoundTable& table() const { return table_; }
 
  private:

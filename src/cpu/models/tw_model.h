@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cpu/models/polynomial.h"
+
 namespace pcphong {
 
 // One span, as a model sees it. Pixel i (0 <= i < count) has t_v = (offset0 + i) * inv_length.
@@ -26,8 +28,9 @@ inline double span_h(const SpanParams& s) { return double(s.oow_a) / double(s.oo
 
 // A t_w simple enough for the shade stage to evaluate per pixel itself, a vector of pixels at a
 // time, when nothing else reads the span's t_w array (no span statistics, no error bounds): the
-// exact formula (exact_tw), or t_w = t_v. The values are the ones fill() writes, to the bit.
-enum class InlineTw { None, Exact, Linear };
+// exact formula (exact_tw), t_w = t_v, or the span's polynomial (TwModel::span_polynomial,
+// polynomial.h). The values are the ones fill() writes, to the bit.
+enum class InlineTw { None, Exact, Linear, Polynomial };
 
 // The computation a span was actually given, for statistics and error bounds.
 enum class Kernel { Exact, Affine, Linear, Quadratic, Piecewise, Cubic, Subdiv, Newton, Minimax2, Minimax3, Minimax4, Plane };
@@ -56,6 +59,13 @@ class TwModel {
   virtual bool uses_planes() const { return false; }
   // Whether the shade stage may compute this model's t_w itself instead of calling fill().
   virtual InlineTw inline_tw() const { return InlineTw::None; }
+  // For InlineTw::Polynomial: the span's polynomial, or false after writing the span's t_w to `tw`
+  // as fill() would (spans where the model does not use a polynomial).
+  virtual bool span_polynomial(const SpanParams& s, SpanPolynomial& out, float* tw) const {
+    (void)out;
+    fill(s, tw);
+    return false;
+  }
   // Writes t_w for the span's count pixels. Approximations keep it within [0, 1]; exact and
   // affine extrapolate, as GL's plane equations do, for pixel centres a snapping step beyond the
   // span's ends.
