@@ -108,11 +108,20 @@ int row_spans(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int
   return n;
 }
 
-// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading (tw: scratch of a row's length;
-// spans: of kBandRows rows).
+// Scratch of the thread drawing a band: one row's t_w, a band's rows, a span's polynomial.
 template <class T>
-void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, T* tw, RowSpan<T>* spans,
+struct BandScratch {
+  std::vector<T> tw;
+  std::vector<RowSpan<T>> spans = std::vector<RowSpan<T>>(kBandRows);
+  SpanPolynomial poly;  // the span's, when the shade stage evaluates the model's polynomial
+};
+
+// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading.
+template <class T>
+void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, BandScratch<T>& scratch,
                      Image& frame) {
+  T* tw = scratch.tw.data();
+  RowSpan<T>* spans = scratch.spans.data();
   const int n = row_spans(job, t, y_lo, y_hi, spans);
   if (n == 0) return;
   const bool bounds = !frame.error_bound_lsb.empty();
@@ -126,10 +135,10 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       SpanParams span = span_params(a, b, row.px.x0, row.px.x1);
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
       FillResult used{};
-      SpanPolynomial poly;
       const SpanPolynomial* inline_poly = nullptr;
       if (job.inline_tw == InlineTw::None) used = job.model.fill(span, tw);
-      else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, poly, tw)) inline_poly = &poly;
+      else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, scratch.poly, tw))
+        inline_poly = &scratch.poly;
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
       shade_span(ctx, t, a, b, span, inline_poly, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
@@ -168,11 +177,9 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   if (job.clear_bands)
     frame.clear(frame.index(0, std::min(frame.height, band * kBandRows)),
                 frame.index(0, std::min(frame.height, (band + 1) * kBandRows)));
-  thread_local std::vector<T> tw;
-  thread_local std::vector<RowSpan<T>> spans(kBandRows);
-  tw.resize(static_cast<std::size_t>(frame.width) + 1);
-  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)])
-    raster_triangle(job, *t, y_lo, y_hi, tw.data(), spans.data(), frame);
+  thread_local BandScratch<T> scratch;
+  scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
+  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, scratch, frame);
   if (job.staging) shade_flush(*job.staging, frame);
 }
 
