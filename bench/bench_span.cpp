@@ -62,7 +62,7 @@ void BM_Span(benchmark::State& state) {
   point.color = glm::vec3(8.0f);
   lights.push_back(point);
   ShadeStaging staging;
-  staging.kernel = wide_shade_kernel();
+  set_wide_kernels(staging, WideDraw{});  // varyings from t_w, read from the array the model fills
   const ShadeContext ctx{&pm, &lights, false, false, VaryingPlanes::None, InlineTw::None, &staging};
   SpanEnd a, b;
   a.x = 0;

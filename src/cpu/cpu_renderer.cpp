@@ -95,6 +95,7 @@ class CpuRenderer::Pipeline {
     std::unique_ptr<TwModel> model;
     EdgeMode edges;
     VaryingPlanes varyings;
+    InlineTw inline_tw;  // the t_w the shade stage computes itself (RasterJob::inline_tw)
     ClipAttributes clip_mode;
     int threads;
     std::vector<SpanStats> stats;  // per thread, when asked for
@@ -146,18 +147,24 @@ class CpuRenderer::Pipeline {
                                    : linear              ? VaryingPlanes::Linear
                                                          : VaryingPlanes::Perspective;
     const int threads = std::max(1, options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()));
-    FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings,
+    const bool stats = options.span_stats && is_float;
+    // Without statistics or bounds, nothing but the shade stage reads t_w: a model whose t_w is a
+    // formula the shade stage knows (exact, screen-linear, a span's polynomial) is not asked to
+    // fill an array, and its t_w is computed there per pixel, a vector at a time (InlineTw).
+    const InlineTw inline_tw = is_float && !options.record_bounds && !stats ? model->inline_tw() : InlineTw::None;
+    FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
                     linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads,
-                    std::vector<SpanStats>(options.span_stats && is_float ? std::size_t(threads) : 0), {}};
+                    std::vector<SpanStats>(stats ? std::size_t(threads) : 0), {}};
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads) * kPiecesPerThread);
     staging_.resize(std::size_t(threads));
-    for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the target, once per draw
+    const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives};
+    for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the kernel, once per draw
       s.count = s.from_triangle = 0;
       s.triangle = nullptr;
-      s.kernel = wide_shade_kernel();
+      set_wide_kernels(s, draw);
     }
     for (auto& c : buffers.chunks) c.clear();
     return f;
@@ -239,15 +246,10 @@ class CpuRenderer::Pipeline {
     }
     const bool is_float = std::is_same_v<T, float>;
     const bool sensitivity = is_float && (f.model->needs_sensitivity() || f.options.record_bounds);
-    // Without statistics or bounds, nothing but the shade stage reads t_w: a model whose t_w is a
-    // formula the shade stage knows (exact, screen-linear) is not called, and its t_w is computed
-    // there per pixel, a vector at a time (InlineTw).
-    const InlineTw inline_tw =
-        is_float && !f.options.record_bounds && f.stats.empty() ? f.model->inline_tw() : InlineTw::None;
     std::atomic<int> next_band{0};
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
       const RasterJob<T> job{f.buffers.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
-                             inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
+                             f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
                              std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
       for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
         raster_band(job, band, f.frame);

@@ -266,15 +266,15 @@ HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i) {
 }
 
 // span_tw of shade.h for the lanes from pixel i of the span: the array's, or the formula's.
-HWY_INLINE V SpanTw(const ShadeContext& ctx, const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b,
-                    const float* tw, int i, M inside) {
+template <InlineTw kTw>
+HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b, const float* tw, int i, M inside) {
   const D d;
   const DI di;
-  if (ctx.inline_tw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
-  if (ctx.inline_tw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i) : hn::MaskedLoad(inside, d, tw + i);
+  if constexpr (kTw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
+  if constexpr (kTw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i) : hn::MaskedLoad(inside, d, tw + i);
   const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
   const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), index), hn::Set(d, span.inv_length));  // SpanPixels::tv
-  if (ctx.inline_tw == InlineTw::Linear) return t;
+  if constexpr (kTw == InlineTw::Linear) return t;
   const V q = hn::Mul(t, hn::Set(d, b.oow));  // exact_tw
   return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, a.oow)), q));
 }
@@ -300,13 +300,16 @@ bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
          a.flip_normal == b.flip_normal;
 }
 
+// The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
+// t_w the kernel computes itself, whether bounds or ids are recorded; no branch on them per vector.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords>
 void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                    const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
-  const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
+  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
@@ -325,9 +328,9 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
     if (hn::AllFalse(d, pass)) continue;
     V3 nrm{zero, zero, zero}, pos{zero, zero, zero};
-    switch (ctx.varyings) {
+    switch (kVaryings) {
       case VaryingPlanes::None: {
-        const V w = SpanTw(ctx, span, a, b, tw, i, inside);
+        const V w = SpanTw<kTw>(span, a, b, tw, i, inside);
         auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w, hn::Set(d, delta))); };
         nrm = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
         pos = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
@@ -353,7 +356,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     std::uint64_t pass_mask = 0;
     std::memcpy(&pass_mask, pass_bits, sizeof pass_mask);
     MarkCovered(frame, at, pass, pass_mask, x0 + i + lanes <= frame.width);
-    if (bounds || ids)
+    if (kRecords && (bounds || ids))
       for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
         const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
         if (bounds) frame.error_bound_lsb[p] = bound_lsb;
@@ -389,6 +392,27 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   }
 }
 
+// The instantiation of ShadeSpanWide for a kind of draw.
+template <VaryingPlanes kVaryings, InlineTw kTw>
+WideShadeKernel KernelWithRecords(bool records) {
+  return records ? &ShadeSpanWide<kVaryings, kTw, true> : &ShadeSpanWide<kVaryings, kTw, false>;
+}
+
+WideShadeKernel SelectKernel(const WideDraw& draw) {
+  switch (draw.varyings) {
+    case VaryingPlanes::Perspective: return KernelWithRecords<VaryingPlanes::Perspective, InlineTw::None>(draw.records);
+    case VaryingPlanes::Linear: return KernelWithRecords<VaryingPlanes::Linear, InlineTw::None>(draw.records);
+    case VaryingPlanes::None: break;
+  }
+  switch (draw.inline_tw) {
+    case InlineTw::Exact: return KernelWithRecords<VaryingPlanes::None, InlineTw::Exact>(draw.records);
+    case InlineTw::Linear: return KernelWithRecords<VaryingPlanes::None, InlineTw::Linear>(draw.records);
+    case InlineTw::Polynomial: return KernelWithRecords<VaryingPlanes::None, InlineTw::Polynomial>(draw.records);
+    case InlineTw::None: break;
+  }
+  return KernelWithRecords<VaryingPlanes::None, InlineTw::None>(draw.records);
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace pcphong
 HWY_AFTER_NAMESPACE();
@@ -397,14 +421,13 @@ HWY_AFTER_NAMESPACE();
 namespace pcphong {
 namespace {
 
-using WideKernel = WideShadeKernel;
-
 using FlushKernel = void (*)(ShadeStaging&, Image&);
+using KernelSelector = WideShadeKernel (*)(const WideDraw&);
 
 struct Target {
   const char* name;
   std::int64_t bit;
-  WideKernel kernel;
+  KernelSelector select;
   FlushKernel flush;
 };
 
@@ -412,26 +435,26 @@ struct Target {
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::ShadeSpanWide, &N_AVX3::ShadeFlushWide},
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::ShadeFlushWide},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::ShadeSpanWide, &N_AVX2::ShadeFlushWide},
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::ShadeFlushWide},
 #endif
   };
   return t;
 }
 
-WideKernel& chosen() {
-  static WideKernel k = [] {
+// The best available target that `name` allows ("auto": any), or null.
+const Target* find_target(const std::string& name) {
+  for (const Target& t : compiled_targets())
+    if ((hwy::SupportedTargets() & t.bit) && (name == "auto" || name == t.name)) return &t;
+  return nullptr;
+}
+
+const Target*& chosen() {  // null: the scalar code
+  static const Target* k = [] {
     const char* env = std::getenv("PCPHONG_SIMD");
-    std::string name = env && *env ? env : "auto";
-    WideKernel best = nullptr;
-    for (const Target& t : compiled_targets())
-      if ((hwy::SupportedTargets() & t.bit) && (name == "auto" || name == t.name)) {
-        best = t.kernel;
-        break;
-      }
-    return best;
+    return find_target(env && *env ? env : "auto");
   }();
   return k;
 }
@@ -450,30 +473,25 @@ void set_simd_target(const std::string& name) {
     chosen() = nullptr;
     return;
   }
-  for (const Target& t : compiled_targets())
-    if ((hwy::SupportedTargets() & t.bit) && (name == "auto" || name == t.name)) {
-      chosen() = t.kernel;
-      return;
-    }
-  if (name == "auto") {
-    chosen() = nullptr;
+  const Target* t = find_target(name);
+  if (t || name == "auto") {
+    chosen() = t;
     return;
   }
   throw std::invalid_argument("SIMD target '" + name + "' is not available here (scalar, auto" +
                               [] { std::string s; for (const auto& n : available_simd_targets()) s += ", " + n; return s; }() + ")");
 }
 
-std::string simd_target() {
-  for (const Target& t : compiled_targets())
-    if (chosen() == t.kernel) return t.name;
-  return "scalar";
+std::string simd_target() { return chosen() ? chosen()->name : "scalar"; }
+
+void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
+  const Target* t = chosen();
+  staging.kernel = t ? t->select(draw) : nullptr;
+  staging.flush = t ? t->flush : nullptr;
 }
 
-WideShadeKernel wide_shade_kernel() { return chosen(); }
-
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {
-  for (const Target& t : compiled_targets())
-    if (t.kernel == staging.kernel) t.flush(staging, frame);  // the target that staged the pixels
+  if (staging.flush) staging.flush(staging, frame);  // the target that staged the pixels
 }
 
 }  // namespace pcphong

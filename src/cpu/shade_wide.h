@@ -37,12 +37,27 @@ struct alignas(64) ShadeStaging {
   ShadeContext ctx;                // how the staged pixels are lit
   const void* triangle = nullptr;  // the triangle that staged last
   int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
-  WideShadeKernel kernel = nullptr;  // wide_shade_kernel(), set by the renderer once per draw
+  // The chosen target's kernel for the draw and its flush (set_wide_kernels, once per draw); null
+  // where the scalar code runs.
+  WideShadeKernel kernel = nullptr;
+  void (*flush)(ShadeStaging&, Image&) = nullptr;
 };
 
-// The chosen target's kernel, or null where the scalar code runs (no suitable target on this CPU,
-// or the scalar code was asked for). Looked up once per draw (ShadeStaging::kernel), not per span.
-WideShadeKernel wide_shade_kernel();
+// What a draw asks of the shade stage, the same for all its spans: the kernel is compiled for each
+// kind (templates), so that none of these is tested per vector of pixels. (Specialising the
+// lighting on each light's kind as well was measured and left out: a kernel with corridor's three
+// lights fixed at compile time ran 31.3 M instructions against the generic loop's 31.4 M,
+// callgrind, 640x480, and no faster.)
+struct WideDraw {
+  VaryingPlanes varyings = VaryingPlanes::None;
+  InlineTw inline_tw = InlineTw::None;  // with VaryingPlanes::None
+  bool records = false;                 // error bounds or triangle ids are written
+};
+
+// Sets staging's kernel and flush for a draw of this kind on the chosen target, or null where
+// the scalar code runs (no suitable target on this CPU, or the scalar code was asked for). Looked
+// up once per draw, not per span.
+void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw);
 
 // Lights and writes the pixels `staging` still holds.
 void shade_flush_wide(ShadeStaging& staging, Image& frame);
