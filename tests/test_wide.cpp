@@ -33,20 +33,30 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   std::vector<std::string> models = model_names();
   models.push_back("plane-noperspective");
   std::size_t pixels = 0;
-  for (const BuiltinScene& b : builtin_scenes()) {
-    const Scene scene = b.make();
+  // Every built-in scene, and one seen through an orthographic camera (the kernel is compiled for
+  // each projection: shade_wide.h, WideDraw).
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const BuiltinScene& b : builtin_scenes()) scenes.emplace_back(b.name, b.make());
+  Scene ortho = find_builtin_scene("spheres")->make();
+  ortho.cameras[0].projection = Camera::Projection::Orthographic;
+  ortho.cameras[0].xmag = 4.0;
+  ortho.cameras[0].ymag = 3.0;
+  ortho.cameras[0].zfar = 100.0;
+  scenes.emplace_back("spheres (orthographic)", std::move(ortho));
+  for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {320, 240});
+    if (name == "spheres (orthographic)") ASSERT_EQ(view.resolved.projection, Camera::Projection::Orthographic);
     for (const std::string& model : models) {
       const Image scalar = render(scene, view, model, "scalar");
       for (const std::string& target : targets) {
         const Image wide = render(scene, view, model, target);
         ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0)
-            << b.name << " " << model << " " << target;
+            << name << " " << model << " " << target;
         ASSERT_EQ(std::memcmp(scalar.depth.data(), wide.depth.data(), scalar.depth.size() * sizeof(float)), 0)
-            << b.name << " " << model << " " << target;
-        ASSERT_EQ(scalar.covered, wide.covered) << b.name << " " << model << " " << target;
-        ASSERT_EQ(scalar.error_bound_lsb, wide.error_bound_lsb) << b.name << " " << model << " " << target;
-        ASSERT_TRUE(scalar.primitive == wide.primitive) << b.name << " " << model << " " << target;
+            << name << " " << model << " " << target;
+        ASSERT_EQ(scalar.covered, wide.covered) << name << " " << model << " " << target;
+        ASSERT_EQ(scalar.error_bound_lsb, wide.error_bound_lsb) << name << " " << model << " " << target;
+        ASSERT_TRUE(scalar.primitive == wide.primitive) << name << " " << model << " " << target;
       }
       std::vector<Rgba8> expected(scalar.pixel_count());
       for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = to_rgba8(scalar.rgba[i]);
@@ -56,7 +66,7 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
         const Image eight = render(scene, view, model, target, true);
         ASSERT_EQ(eight.format, ColourFormat::Unorm8);
         ASSERT_TRUE(eight.rgba.empty());
-        ASSERT_TRUE(eight.rgba8 == expected) << b.name << " " << model << " " << target << " (8-bit colour)";
+        ASSERT_TRUE(eight.rgba8 == expected) << name << " " << model << " " << target << " (8-bit colour)";
         ASSERT_EQ(std::memcmp(scalar.depth.data(), eight.depth.data(), scalar.depth.size() * sizeof(float)), 0);
         ASSERT_EQ(scalar.covered, eight.covered);
       }

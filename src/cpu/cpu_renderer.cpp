@@ -160,7 +160,8 @@ class CpuRenderer::Pipeline {
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     buffers.chunks.resize(std::size_t(threads) * kPiecesPerThread);
     staging_.resize(std::size_t(threads));
-    const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives};
+    const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives,
+                        list.orthographic};
     for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the kernel, once per draw
       s.count = s.from_triangle = 0;
       s.triangle = nullptr;

@@ -92,10 +92,11 @@ HWY_INLINE V Pow(V x, float y) {
 }
 
 // phong_as<float> of core/lighting.cpp.
-HWY_INLINE V3 Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3& n, const V3& p, bool ortho) {
+template <bool kOrtho>
+HWY_INLINE V3 Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3& n, const V3& p) {
   const D d;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  const V3 v = ortho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)});
+  const V3 v = kOrtho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)});
   V3 c{hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
   for (const EyeLight& light : lights) {
     V3 l{hn::Set(d, light.to_light.x), hn::Set(d, light.to_light.y), hn::Set(d, light.to_light.z)};
@@ -164,17 +165,19 @@ static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded
 using Staging = ShadeStaging;
 
 // Normalize and Phong of a vector of pixels.
+template <bool kOrtho>
 HWY_INLINE V3 Light(const ShadeContext& ctx, V3 nrm, const V3& pos) {
   nrm = Normalize(nrm);
   if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
-  return Phong(*ctx.material, *ctx.lights, nrm, pos, ctx.orthographic);
+  return Phong<kOrtho>(*ctx.material, *ctx.lights, nrm, pos);
 }
 
 // Lights the first `n` staged pixels (n <= lanes) and writes their colours.
+template <bool kOrtho>
 void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n) {
   const D d;
   const DI di;
-  const V3 c = Light(ctx, V3{hn::Load(d, st.v[0]), hn::Load(d, st.v[1]), hn::Load(d, st.v[2])},
+  const V3 c = Light<kOrtho>(ctx, V3{hn::Load(d, st.v[0]), hn::Load(d, st.v[1]), hn::Load(d, st.v[2])},
                      V3{hn::Load(d, st.v[3]), hn::Load(d, st.v[4]), hn::Load(d, st.v[5])});
   if (frame.format == ColourFormat::Unorm8) {
     HWY_ALIGN std::int32_t packed[kMaxLanes];
@@ -190,10 +193,11 @@ void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n
 }
 
 // Lights a vector of contiguous pixels from `at` and writes the colours of those in `pass`.
+template <bool kOrtho>
 void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3& pos, M pass, std::size_t at) {
   const D d;
   const DI di;
-  const V3 c = Light(ctx, nrm, pos);
+  const V3 c = Light<kOrtho>(ctx, nrm, pos);
   if (frame.format == ColourFormat::Unorm8) {
     hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
     return;
@@ -213,7 +217,12 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3
 }
 
 void ShadeFlushWide(Staging& st, Image& frame) {
-  if (st.count > 0) LightStaged(st, st.ctx, frame, st.count);
+  if (st.count == 0) {
+  } else if (st.ctx.orthographic) {
+    LightStaged<true>(st, st.ctx, frame, st.count);
+  } else {
+    LightStaged<false>(st, st.ctx, frame, st.count);
+  }
   st.count = 0;
   st.triangle = nullptr;
   st.from_triangle = 0;
@@ -301,8 +310,9 @@ bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
 }
 
 // The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
-// t_w the kernel computes itself, whether bounds or ids are recorded; no branch on them per vector.
-template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords>
+// t_w the kernel computes itself, whether bounds or ids are recorded, orthographic or perspective;
+// no branch on them per vector.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords, bool kOrtho>
 void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                    const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
@@ -366,7 +376,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
       if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
-      LightInPlace(ctx, frame, nrm, pos, pass, at);
+      LightInPlace<kOrtho>(ctx, frame, nrm, pos, pass, at);
       continue;
     }
     if (st.triangle != &t) {
@@ -381,7 +391,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     st.count += added;
     st.from_triangle += added;
     if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
-      LightStaged(st, st.ctx, frame, lanes);
+      LightStaged<kOrtho>(st, st.ctx, frame, lanes);
       st.count -= lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
       // The rest moved down a whole vector at a time (lanes past count are never read): a call to
@@ -394,23 +404,25 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
 
 // The instantiation of ShadeSpanWide for a kind of draw.
 template <VaryingPlanes kVaryings, InlineTw kTw>
-WideShadeKernel KernelWithRecords(bool records) {
-  return records ? &ShadeSpanWide<kVaryings, kTw, true> : &ShadeSpanWide<kVaryings, kTw, false>;
+WideShadeKernel KernelFor(const WideDraw& draw) {
+  if (draw.records)
+    return draw.orthographic ? &ShadeSpanWide<kVaryings, kTw, true, true> : &ShadeSpanWide<kVaryings, kTw, true, false>;
+  return draw.orthographic ? &ShadeSpanWide<kVaryings, kTw, false, true> : &ShadeSpanWide<kVaryings, kTw, false, false>;
 }
 
 WideShadeKernel SelectKernel(const WideDraw& draw) {
   switch (draw.varyings) {
-    case VaryingPlanes::Perspective: return KernelWithRecords<VaryingPlanes::Perspective, InlineTw::None>(draw.records);
-    case VaryingPlanes::Linear: return KernelWithRecords<VaryingPlanes::Linear, InlineTw::None>(draw.records);
+    case VaryingPlanes::Perspective: return KernelFor<VaryingPlanes::Perspective, InlineTw::None>(draw);
+    case VaryingPlanes::Linear: return KernelFor<VaryingPlanes::Linear, InlineTw::None>(draw);
     case VaryingPlanes::None: break;
   }
   switch (draw.inline_tw) {
-    case InlineTw::Exact: return KernelWithRecords<VaryingPlanes::None, InlineTw::Exact>(draw.records);
-    case InlineTw::Linear: return KernelWithRecords<VaryingPlanes::None, InlineTw::Linear>(draw.records);
-    case InlineTw::Polynomial: return KernelWithRecords<VaryingPlanes::None, InlineTw::Polynomial>(draw.records);
+    case InlineTw::Exact: return KernelFor<VaryingPlanes::None, InlineTw::Exact>(draw);
+    case InlineTw::Linear: return KernelFor<VaryingPlanes::None, InlineTw::Linear>(draw);
+    case InlineTw::Polynomial: return KernelFor<VaryingPlanes::None, InlineTw::Polynomial>(draw);
     case InlineTw::None: break;
   }
-  return KernelWithRecords<VaryingPlanes::None, InlineTw::None>(draw.records);
+  return KernelFor<VaryingPlanes::None, InlineTw::None>(draw);
 }
 
 }  // namespace HWY_NAMESPACE

@@ -52,6 +52,7 @@ struct WideDraw {
   VaryingPlanes varyings = VaryingPlanes::None;
   InlineTw inline_tw = InlineTw::None;  // with VaryingPlanes::None
   bool records = false;                 // error bounds or triangle ids are written
+  bool orthographic = false;            // the view vector is (0, 0, 1), not normalize(-position)
 };
 
 // Sets staging's kernel and flush for a draw of this kind on the chosen target, or null where
