@@ -14,6 +14,7 @@ add_executable(pcphong_tests
   test_shader_math.cpp
   test_conform.cpp
   test_wide.cpp
+  test_worker_pool.cpp
   test_cli.cpp
   test_plugin.cpp
 )

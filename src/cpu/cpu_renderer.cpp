@@ -38,9 +38,10 @@ class CpuRenderer::Pipeline {
   static constexpr std::size_t kBatchTriangles = 1 << 13;
 
   // Work split over threads is cut into this many pieces per thread, which the threads take one at a
-  // time: at times one of this VM's cores runs well behind the other (taskset, one thread, 'tiny':
-  // 26.5 ms on cpu0 and 36 ms on cpu1; equal half an hour later), and halves fixed in advance made
-  // the slower core's half the whole step's time.
+  // time, each its own block of them first (PieceQueue, worker_pool.h): at times one of this VM's
+  // cores runs well behind the other (taskset, one thread, 'tiny': 26.5 ms on cpu0 and 36 ms on
+  // cpu1; equal half an hour later), and halves fixed in advance made the slower core's half the
+  // whole step's time.
   static constexpr int kPiecesPerThread = 4;
 
   // Whether parallel_pieces splits n items over the workers, or runs them on the calling thread.
@@ -50,7 +51,7 @@ class CpuRenderer::Pipeline {
   }
 
   // Runs f(piece, begin, end) for the piece_count(workers, n) contiguous pieces of [0, n), in
-  // parallel on the pool when splits(workers, n) (each thread takes the next piece not yet taken),
+  // parallel on the pool when splits(workers, n) (each thread takes pieces from a PieceQueue),
   // else as f(0, 0, n); returns after all have run. What a piece does must not depend on which
   // thread runs it.
   template <class F>
@@ -60,9 +61,9 @@ class CpuRenderer::Pipeline {
       f(std::size_t(0), std::size_t(0), n);
       return;
     }
-    std::atomic<std::size_t> next{0};
-    pool_.run(workers, [&](int) {
-      for (std::size_t p; (p = next.fetch_add(1, std::memory_order_relaxed)) < pieces;) f(p, n * p / pieces, n * (p + 1) / pieces);
+    PieceQueue queue(pieces, workers);
+    pool_.run(workers, [&](int worker) {
+      for (std::size_t p; queue.next(worker, p);) f(p, n * p / pieces, n * (p + 1) / pieces);
     });
   }
 
@@ -247,13 +248,12 @@ class CpuRenderer::Pipeline {
     }
     const bool is_float = std::is_same_v<T, float>;
     const bool sensitivity = is_float && (f.model->needs_sensitivity() || f.options.record_bounds);
-    std::atomic<int> next_band{0};
+    PieceQueue bands(f.buffers.bins.bands.size(), f.threads);
     pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
       const RasterJob<T> job{f.buffers.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                              f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
                              std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
-      for (int band; (band = next_band.fetch_add(1, std::memory_order_relaxed)) < int(f.buffers.bins.bands.size());)
-        raster_band(job, band, f.frame);
+      for (std::size_t band; bands.next(worker, band);) raster_band(job, int(band), f.frame);
     });
     f.rasterized += f.pending;
     f.pending = 0;

@@ -59,8 +59,8 @@ struct PixelBox {
 };
 
 // Rows are drawn in bands of kBandRows. Each set-up triangle is listed, in draw order, in every
-// band its rows touch (bin_triangles); threads take bands one at a time from a shared counter and
-// draw each band's list in order. A pixel lies in one band, drawn by one thread, and sees the
+// band its rows touch (bin_triangles); threads take bands one at a time (a PieceQueue: each its
+// own block of bands first, worker_pool.h) and draw each band's list in order. A pixel lies in one band, drawn by one thread, and sees the
 // scene's triangles in scene order: the output is the same whatever the thread count, and a thread
 // on a slower core takes fewer bands. 32 rows: fewer triangles straddle two bands than with 16
 // (drawn in each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions,
