@@ -198,7 +198,7 @@ class CpuRenderer::Pipeline {
     for (int i = first; i < last; ++i) {
       InstanceVertices<T>& v = vertices[std::size_t(i - first)];
       prepare_instance<T>(f.list, i, v);
-      vertex_starts.push_back(vertex_starts.back() + v.clip.size());
+      vertex_starts.push_back(vertex_starts.back() + v.window.size());
       triangle_starts.push_back(triangle_starts.back() + triangle_count(f.list, i));
     }
     parallel_pieces(f.threads, vertex_starts.back(), [&](std::size_t, std::size_t b, std::size_t e) {

@@ -17,7 +17,6 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
   out.instance = instance_index;
   out.matrices = item_matrices<T>(list, item);
   out.cull = item.material.double_sided ? CullMode::None : CullMode::Back;
-  out.clip.resize(mesh.positions.size());
   out.window.resize(mesh.positions.size());
   out.inside.resize(mesh.positions.size());
 }
@@ -26,9 +25,9 @@ template <class T>
 void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   for (std::size_t i = begin; i < end; ++i) {
-    v.clip[i] = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
-    v.window[i] = to_window(v.clip[i], list.view.viewport);
-    const Vec4<T>& c = v.clip[i].clip;
+    const ClipVertexT<T> clip = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
+    v.window[i] = to_window(clip, list.view.viewport);
+    const Vec4<T>& c = clip.clip;
     v.inside[i] = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
   }
 }
@@ -37,7 +36,6 @@ template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
                      ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
-  const std::vector<ClipVertexT<T>>& clip = v.clip;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
   // Each triangle is snapped and tested first; one that survives is set up in place at the end of
@@ -60,7 +58,8 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
       emit(window[i0], window[i1], window[i2], std::uint32_t(tri));
       continue;
     }
-    if (!clip_triangle(clip[i0], clip[i1], clip[i2], clip_mode, poly)) continue;
+    auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
+    if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) continue;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], list.view.viewport);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).

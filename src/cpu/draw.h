@@ -23,7 +23,9 @@ struct InstanceVertices {
   int instance = 0;
   DrawMatricesT<T> matrices;
   CullMode cull = CullMode::Back;
-  std::vector<ClipVertexT<T>> clip;
+  // Window positions, not clip ones: only the triangles that need clipping use those, and they are
+  // computed again for them (transform_vertex is a pure function of the vertex). Storing them for
+  // every vertex doubled what the vertex loop wrote (44 more bytes a vertex).
   std::vector<WindowVertexT<T>> window;
   // 1 where the vertex is finite and inside every clip plane: a triangle of three such vertices
   // needs no clipping. Found once per vertex, not once per triangle that shares it.
