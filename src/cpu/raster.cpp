@@ -55,12 +55,7 @@ template <class T>
 
 template <class T>
 RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi) {
-  const std::int64_t a = std::min({t.p[0].y, t.p[1].y, t.p[2].y});
-  const std::int64_t b = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
-  RowRange r;
-  r.y0 = int(std::clamp<std::int64_t>(ceil_div(a, 256), lo, hi));
-  r.y1 = int(std::clamp<std::int64_t>(floor_div(b, 256) + 1, lo, hi));
-  return r;
+  return {std::clamp(t.row0, lo, hi), std::clamp(t.row1, lo, hi)};
 }
 
 template <class T>

@@ -84,7 +84,10 @@ enum class VaryingPlanes { None, Perspective, Linear };
 template <class T>
 struct SetupTriangleT {
   WindowVertexT<T> v[3];
-  FixedPoint p[3];
+  // Rows [row0, row1) hold the pixel centres of the snapped bounding box (CentreBox), before
+  // limiting to the viewport: all the raster stage needs of the snapped vertices besides the edges
+  // (the record is written and read once per triangle: 40 bytes fewer than the three positions).
+  int row0 = 0, row1 = 0;
   Edge e[3];
   PlaneT<T> z, oow;        // window depth and 1/w_clip, both screen-linear
   PlaneT<T> varying[6];    // normal xyz, position xyz (VaryingPlanes)
