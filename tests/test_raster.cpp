@@ -20,8 +20,8 @@ WindowVertex at(float x, float y) {
 
 // Brute-force half-space coverage of one pixel centre.
 bool covers(const SetupTriangle& t, int px, int py) {
-  for (const Edge& e : t.e)
-    if (e.a * (256 * std::int64_t(px)) + e.b * (256 * std::int64_t(py)) + e.c + e.bias < 0) return false;
+  for (const CoverageEdge& e : t.e)
+    if (e.a * (256 * std::int64_t(px)) + e.b * (256 * std::int64_t(py)) + e.c < 0) return false;
   return true;
 }
 

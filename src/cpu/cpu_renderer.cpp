@@ -33,7 +33,7 @@ class CpuRenderer::Pipeline {
   // worker still spinning from the previous step (worker_pool.cpp) starts at once.
   static constexpr std::size_t kParallelMinimum = 1024;
   // Triangles are set up and drawn in batches of about this many, so that memory stays bounded
-  // whatever the scene's size: a set-up triangle is 336 bytes, a batch under 3 MB, which the
+  // whatever the scene's size: a set-up triangle is 312 bytes, a batch about 2.5 MB, which the
   // raster stage finds still in cache.
   static constexpr std::size_t kBatchTriangles = 1 << 13;
 

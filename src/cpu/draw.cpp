@@ -39,7 +39,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
   // Each triangle is snapped and tested first; one that survives is set up in place at the end of
-  // `out`: a record of 336 bytes is written only for those (back faces and triangles that cover no
+  // `out`: a record of 312 bytes is written only for those (back faces and triangles that cover no
   // pixel centre never get one: MetalRoughSpheresNoTextures at 1080p writes 442,694 records for its
   // 1,040,409 triangles).
   auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {

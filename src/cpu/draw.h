@@ -47,7 +47,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
 
 // Set-up triangles in draw order, as runs of triangles in the per-piece set-up buffers: threads
 // set up contiguous pieces of a range side by side, and the pieces are read in order where they
-// lie, not copied into one list (a copy of 376 bytes (now 336) per triangle cost more than the set-up it
+// lie, not copied into one list (a copy of 376 bytes (now 312) per triangle cost more than the set-up it
 // shared out: MetalRoughSpheresNoTextures).
 template <class T>
 struct TriangleRun {

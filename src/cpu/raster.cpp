@@ -62,9 +62,9 @@ template <class T>
 PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) {
   std::int64_t lo = lo_x, hi = hi_x - 1;  // inclusive pixel bounds
   const std::int64_t Y = std::int64_t(y) * 256;
-  for (const Edge& e : t.e) {
+  for (const CoverageEdge& e : t.e) {
     // Covered when a*256*px + k >= 0.
-    const std::int64_t k = e.b * Y + e.c + e.bias;
+    const std::int64_t k = e.b * Y + e.c;
     if (e.a > 0) lo = std::max(lo, ceil_div(-k, e.a * 256));
     else if (e.a < 0) hi = std::min(hi, floor_div(k, -e.a * 256));
     else if (k < 0) return {0, 0};

@@ -136,7 +136,7 @@ void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   out.v[2] = snapped.ccw ? c : b;
   out.row0 = int(snapped.box.y0);  // |y| < 2^22 pixels (snap_triangle)
   out.row1 = int(snapped.box.y1 + 1);
-  for (int i = 0; i < 3; ++i) out.e[i] = snapped.e[i];
+  for (int i = 0; i < 3; ++i) out.e[i] = {snapped.e[i].a, snapped.e[i].b, snapped.e[i].c + snapped.e[i].bias};
   out.front_facing = snapped.front_facing;
   // llvmpipe sets its planes up from (v0, v1, v2) when its fixed-point area, the negative of
   // ours, is positive, and from (v1, v0, v2) otherwise (lp_setup_tri.c, triangle_both and

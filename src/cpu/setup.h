@@ -60,6 +60,13 @@ struct Edge {
   std::int64_t a = 0, b = 0, c = 0, bias = 0;
 };
 
+// An edge function as the raster stage tests it, the tie bias folded into c: a pixel centre is on
+// the covered side when a X + b Y + c >= 0 (Edge's c + bias; 8 bytes fewer an edge in a set-up
+// record).
+struct CoverageEdge {
+  std::int64_t a = 0, b = 0, c = 0;
+};
+
 // Top-left's GL twin in llvmpipe (MESA.md): a centre on an edge is covered when the edge's inward
 // normal n has n.x > 0, or n.x == 0 and n.y > 0 (left and bottom edges in, right and top out).
 Edge make_edge(FixedPoint from, FixedPoint to);
@@ -88,7 +95,7 @@ struct SetupTriangleT {
   // limiting to the viewport: all the raster stage needs of the snapped vertices besides the edges
   // (the record is written and read once per triangle: 40 bytes fewer than the three positions).
   int row0 = 0, row1 = 0;
-  Edge e[3];
+  CoverageEdge e[3];
   PlaneT<T> z, oow;        // window depth and 1/w_clip, both screen-linear
   PlaneT<T> varying[6];    // normal xyz, position xyz (VaryingPlanes)
   bool front_facing = true;
