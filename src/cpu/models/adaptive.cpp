@@ -26,25 +26,15 @@ class Adaptive final : public TwModel {
     return buf;
   }
   bool needs_sensitivity() const override { return true; }
-  FillResult fill(const SpanParams& s, float* tw) const override {
-    switch (const int choice = choose(s)) {
-      case kLinear:
-        for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
-        return {Kernel::Linear, linear_error_bound(span_h(s)) + overshoot_bound(s)};
-      case kExact:
-        return fill_exact_fallback(s, tw);
-      default:
-        return fill_polynomial(minimax_family(choice), minimax_bounds(choice), s, tw);
-    }
-  }
+  FillResult fill(const SpanParams& s, float* tw) const override { return fill_as(choose(s), s, tw); }
   // The minimax spans' polynomials are evaluated by the shade stage; linear and exact spans are
-  // written by fill().
+  // written by fill_as.
   InlineTw inline_tw() const override { return InlineTw::Polynomial; }
   bool span_polynomial(const SpanParams& s, SpanPolynomial& out, float* tw) const override {
     const int choice = choose(s);
     if (choice != kLinear && choice != kExact && pcphong::span_polynomial(minimax_family(choice), minimax_bounds(choice), s, out))
       return true;
-    fill(s, tw);
+    fill_as(choice, s, tw);
     return false;
   }
 
@@ -57,6 +47,17 @@ class Adaptive final : public TwModel {
     for (int degree : {2, 3})
       if ((minimax_bounds(degree).bound(h) + overshoot) * sens <= tolerance_) return degree;
     return kExact;
+  }
+  static FillResult fill_as(int choice, const SpanParams& s, float* tw) {
+    switch (choice) {
+      case kLinear:
+        for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
+        return {Kernel::Linear, linear_error_bound(span_h(s)) + overshoot_bound(s)};
+      case kExact:
+        return fill_exact_fallback(s, tw);
+      default:
+        return fill_polynomial(minimax_family(choice), minimax_bounds(choice), s, tw);
+    }
   }
 
   double tolerance_;
