@@ -63,7 +63,7 @@ TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
     }
     const EdgeWalkT<float> walk = make_edge_walk(t);
     if (walk.degenerate) continue;
-    const float yc = std::floor(0.5f * (walk.bottom.y + walk.top.y)) + 0.5f;
+    const float yc = std::floor(0.5f * (walk.bottom->y + walk.top->y)) + 0.5f;
     SpanEnd a, b;
     span_ends(walk, yc, EdgeMode::Exact, *model, a, b);
     for (const SpanEnd* e : {&a, &b}) {

@@ -134,12 +134,13 @@ TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {
 TEST(Setup, ViewportTransformOfOriginalAndClipperVertices) {
   ClipVertex v;
   v.clip = glm::vec4(0.25f, -0.5f, 0.0f, 1.0f);
-  WindowVertex w = to_window(v, ViewportRect{0, 0, 640, 480});
+  WindowVertex w;
+  to_window(v, ViewportRect{0, 0, 640, 480}, w);
   EXPECT_FLOAT_EQ(w.x, 400.0f);
   EXPECT_FLOAT_EQ(w.y, 120.0f);
   EXPECT_FLOAT_EQ(w.z, 0.5f);
   v.made_by_clipper = true;
-  w = to_window(v, ViewportRect{0, 0, 640, 480});
+  to_window(v, ViewportRect{0, 0, 640, 480}, w);
   EXPECT_FLOAT_EQ(w.x, 400.0f);
 }
 

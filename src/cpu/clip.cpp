@@ -6,17 +6,6 @@
 namespace pcphong {
 namespace {
 
-template <class T>
-T clip_distance(const Vec4<T>& p, int plane) {
-  switch (plane) {
-    case 0: return p.w - p.x;
-    case 1: return p.x + p.w;
-    case 2: return p.w - p.y;
-    case 3: return p.y + p.w;
-    case 4: return p.z + p.w;
-    default: return p.w - p.z;
-  }
-}
 
 // a + t (b - a) per component, every step rounded (no FMA): the clipper's arithmetic.
 template <class V, class T>
@@ -88,14 +77,6 @@ int clip_against(const ClipVertexT<T>* in, int n, int plane, ClipAttributes mode
 }  // namespace
 
 template <class T>
-unsigned outcode(const Vec4<T>& clip) {
-  unsigned code = 0;
-  for (int k = 0; k < 6; ++k)
-    if (clip_distance(clip, k) < T(0)) code |= 1u << k;
-  return code;
-}
-
-template <class T>
 bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipVertexT<T>& c, ClipAttributes mode,
                    ClipPolygonT<T>& out) {
   for (const ClipVertexT<T>* v : {&a, &b, &c})
@@ -117,8 +98,6 @@ bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipV
   return out.count >= 3;
 }
 
-template unsigned outcode(const Vec4<float>&);
-template unsigned outcode(const Vec4<double>&);
 template bool clip_triangle(const ClipVertexT<float>&, const ClipVertexT<float>&, const ClipVertexT<float>&,
                             ClipAttributes, ClipPolygonT<float>&);
 template bool clip_triangle(const ClipVertexT<double>&, const ClipVertexT<double>&, const ClipVertexT<double>&,

@@ -23,9 +23,28 @@ using ClipPolygon = ClipPolygonT<float>;
 //  differ, and writes 0 where that t is undefined (MESA.md; measured on 50,000 triangles).
 enum class ClipAttributes { Smooth, NoPerspective };
 
-// Outcode bit k is set when clip distance k is negative: w-x, x+w, w-y, y+w, z+w, w-z.
+// Clip distance k: w-x, x+w, w-y, y+w, z+w, w-z.
 template <class T>
-unsigned outcode(const Vec4<T>& clip);
+T clip_distance(const Vec4<T>& p, int plane) {
+  switch (plane) {
+    case 0: return p.w - p.x;
+    case 1: return p.x + p.w;
+    case 2: return p.w - p.y;
+    case 3: return p.y + p.w;
+    case 4: return p.z + p.w;
+    default: return p.w - p.z;
+  }
+}
+
+// Outcode bit k is set when clip distance k is negative. Inline: the vertex loop tests every
+// vertex (a call per vertex was 1 % of 'tiny').
+template <class T>
+unsigned outcode(const Vec4<T>& clip) {
+  unsigned code = 0;
+  for (int k = 0; k < 6; ++k)
+    if (clip_distance(clip, k) < T(0)) code |= 1u << k;
+  return code;
+}
 
 // Clips triangle (a, b, c). Returns false when nothing is left (all vertices outside one plane,
 // fewer than three vertices, or a NaN/Inf clip distance, which discards the triangle).

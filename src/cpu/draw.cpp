@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "cpu/clip.h"
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
 #include "cpu/transform.h"
@@ -21,15 +22,43 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
   out.inside.resize(mesh.positions.size());
 }
 
+namespace {
+
 template <class T>
-void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
+[[gnu::always_inline]] inline void transform_range(const DrawList& list, std::size_t begin, std::size_t end,
+                                                   InstanceVertices<T>& v) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   for (std::size_t i = begin; i < end; ++i) {
     const ClipVertexT<T> clip = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
-    v.window[i] = to_window(clip, list.view.viewport);
+    to_window(clip, list.view.viewport, v.window[i]);
     const Vec4<T>& c = clip.clip;
     v.inside[i] = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
   }
+}
+
+#if defined(__x86_64__) && !defined(__FMA__)
+// The same loop built for processors with fused multiply-add: the viewport's three std::fma
+// (to_window) become an instruction each instead of a call into libm. Both round once, as
+// std::fma must, so the two builds write the same bits.
+[[gnu::target("fma")]] void transform_range_fma(const DrawList& list, std::size_t begin, std::size_t end,
+                                                InstanceVertices<float>& v) {
+  transform_range(list, begin, end, v);
+}
+bool has_fma() {
+  static const bool has = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
+  return has;
+}
+#endif
+
+}  // namespace
+
+template <class T>
+void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
+#if defined(__x86_64__) && !defined(__FMA__)
+  if constexpr (std::is_same_v<T, float>)
+    if (has_fma()) return transform_range_fma(list, begin, end, v);
+#endif
+  transform_range(list, begin, end, v);
 }
 
 template <class T>
@@ -46,9 +75,9 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     SnappedTriangle snapped;
     if (!snap_triangle(a, b, c, mirrored, v.cull, snapped)) return;
     SetupTriangleT<T>& t = out.emplace_back();
+    setup_snapped(a, b, c, snapped, t, varyings);
     t.instance = v.instance;
     t.primitive = tri;
-    setup_snapped(a, b, c, snapped, t, varyings);
   };
   ClipPolygonT<T> poly;
   for (std::size_t tri = begin; tri < end; ++tri) {
@@ -61,7 +90,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
     if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) continue;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
-    for (int j = 0; j < poly.count; ++j) fan[j] = to_window(poly.v[j], list.view.viewport);
+    for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
     for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
   }

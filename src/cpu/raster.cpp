@@ -75,13 +75,13 @@ PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) 
 
 template <class T>
 EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t) {
-  WindowVertexT<T> v[3] = {t.v[0], t.v[1], t.v[2]};
-  std::sort(v, v + 3, [](const WindowVertexT<T>& a, const WindowVertexT<T>& b) { return a.y < b.y; });
+  const WindowVertexT<T>* v[3] = {&t.v[0], &t.v[1], &t.v[2]};
+  std::sort(v, v + 3, [](const WindowVertexT<T>* a, const WindowVertexT<T>* b) { return a->y < b->y; });
   EdgeWalkT<T> w;
   w.bottom = v[0];
   w.middle = v[1];
   w.top = v[2];
-  w.degenerate = !(w.top.y > w.bottom.y);
+  w.degenerate = !(w.top->y > w.bottom->y);
   return w;
 }
 
@@ -89,9 +89,10 @@ template <class T>
 void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
   // The long edge spans every row; the short one is bottom->middle below the middle vertex,
   // middle->top above it (or whichever of the two is not horizontal).
-  a = on_edge(w.bottom, w.top, yc, mode, model);
-  const bool lower = (yc < w.middle.y && w.middle.y > w.bottom.y) || !(w.top.y > w.middle.y);
-  b = lower ? on_edge(w.bottom, w.middle, yc, mode, model) : on_edge(w.middle, w.top, yc, mode, model);
+  const WindowVertexT<T>&bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
+  a = on_edge(bottom, top, yc, mode, model);
+  const bool lower = (yc < middle.y && middle.y > bottom.y) || !(top.y > middle.y);
+  b = lower ? on_edge(bottom, middle, yc, mode, model) : on_edge(middle, top, yc, mode, model);
   if (b.x < a.x) std::swap(a, b);
 }
 

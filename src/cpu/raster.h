@@ -37,10 +37,13 @@ enum class EdgeMode { Exact, Model, ScreenLinear };
 
 // The two edges a scanline crosses, chosen once per triangle from the unsnapped vertices sorted
 // by y. Rows beyond the float triangle (possible after snapping) extrapolate along the same edge
-// lines, which keeps every attribute on the triangle's plane.
+// lines, which keeps every attribute on the triangle's plane. It points into the triangle's
+// record, which outlives it (copies of the three vertices cost more than the walk: 'tiny', perf).
 template <class T>
 struct EdgeWalkT {
-  WindowVertexT<T> bottom, middle, top;  // sorted by window y
+  const WindowVertexT<T>* bottom = nullptr;  // the three, sorted by window y
+  const WindowVertexT<T>* middle = nullptr;
+  const WindowVertexT<T>* top = nullptr;
   bool degenerate = false;
 };
 template <class T>

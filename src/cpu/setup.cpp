@@ -88,7 +88,10 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   const PlaneBasis<T> basis = plane_basis(*v[0], *v[1], *v[2]);
   out.z = plane(basis, v[0]->z, v[1]->z, v[2]->z);
   out.oow = plane(basis, v[0]->oow, v[1]->oow, v[2]->oow);
-  if (varyings == VaryingPlanes::None) return;
+  if (varyings == VaryingPlanes::None) {  // unused; zeros rather than whatever the memory held
+    for (PlaneT<T>& p : out.varying) p = {T(0), T(0), T(0)};
+    return;
+  }
   const bool perspective = varyings == VaryingPlanes::Perspective;
   for (int k = 0; k < 6; ++k) {
     T a[3];

@@ -21,11 +21,11 @@ using WindowVertex = WindowVertexT<float>;
 // The viewport transform, with llvmpipe's rounding (MESA.md): an original vertex uses
 // fma(x * oow, 0.5 * width, x0 + 0.5 * width); a clipper-made one ((x * oow) * sx) + tx with every
 // step rounded. oow is a real division, 1 / w.
-// Always inlined: returned through the stack, its small stores were read back by 16-byte loads,
-// which the processor cannot forward (perf: most of transform_vertices' time on 'tiny').
+// Written field by field into `w`, and always inlined: a vertex returned through the stack had
+// its small stores read back by 16-byte loads, which the processor cannot forward (perf: most of
+// transform_vertices' time on 'tiny').
 template <class T>
-[[gnu::always_inline]] inline WindowVertexT<T> to_window(const ClipVertexT<T>& v, const ViewportRect& vp) {
-  WindowVertexT<T> w;
+[[gnu::always_inline]] inline void to_window(const ClipVertexT<T>& v, const ViewportRect& vp, WindowVertexT<T>& w) {
   w.oow = T(1) / v.clip.w;
   const T sx = T(0.5) * T(vp.width), sy = T(0.5) * T(vp.height), sz = T(0.5);
   const T tx = T(vp.x) + sx, ty = T(vp.y) + sy, tz = T(0.5);
@@ -39,16 +39,20 @@ template <class T>
     w.y = std::fma(ny, sy, ty);
     w.z = std::fma(nz, sz, tz);
   }
-  w.normal = v.normal;
-  w.position = v.position;
-  return w;
+  for (int k = 0; k < 3; ++k) {
+    w.normal[k] = v.normal[k];
+    w.position[k] = v.position[k];
+  }
 }
 
 
 // Fixed-point position: window position minus the half-pixel offset, times 256, rounded half to
 // even. Pixel (px, py) has its centre at (256 px, 256 py) in these units.
+// Like Edge and SnappedTriangle, it has no default member values: set-up declares one per triangle
+// and writes every field, and a zero fill first was a `rep stos` that cost a third of the set-up
+// loop's own time ('tiny', perf).
 struct FixedPoint {
-  std::int64_t x = 0, y = 0;
+  std::int64_t x, y;
 };
 template <class T>
 FixedPoint snap(T x, T y);
@@ -57,14 +61,14 @@ FixedPoint snap(T x, T y);
 // counter-clockwise triangle. `bias` is 0 when a centre exactly on the edge is covered, -1
 // otherwise, so that coverage is E + bias >= 0.
 struct Edge {
-  std::int64_t a = 0, b = 0, c = 0, bias = 0;
+  std::int64_t a, b, c, bias;
 };
 
 // An edge function as the raster stage tests it, the tie bias folded into c: a pixel centre is on
 // the covered side when a X + b Y + c >= 0 (Edge's c + bias; 8 bytes fewer an edge in a set-up
 // record).
 struct CoverageEdge {
-  std::int64_t a = 0, b = 0, c = 0;
+  std::int64_t a, b, c;
 };
 
 // Top-left's GL twin in llvmpipe (MESA.md): a centre on an edge is covered when the edge's inward
@@ -77,7 +81,7 @@ Edge make_edge(FixedPoint from, FixedPoint to);
 // of the pixel centre folded into a0 (MESA.md, "Interpolation").
 template <class T>
 struct PlaneT {
-  T a0 = 0, dadx = 0, dady = 0;
+  T a0, dadx, dady;
   T at(int x, int y) const { return std::fma(dady, T(y), std::fma(dadx, T(x), a0)); }
 };
 
@@ -90,6 +94,10 @@ enum class VaryingPlanes { None, Perspective, Linear };
 // needed), with its edges and facing, and the plane equations llvmpipe would give it.
 template <class T>
 struct SetupTriangleT {
+  // Leaves the edges and planes unset: set-up writes them (setup_snapped). A record appended to a
+  // vector is value-initialised, and without a constructor of its own that was a zero fill of its
+  // 312 bytes first (`rep stos`, a third of the set-up loop's own time on 'tiny', perf).
+  SetupTriangleT() {}
   WindowVertexT<T> v[3];
   // Rows [row0, row1) hold the pixel centres of the snapped bounding box (CentreBox), before
   // limiting to the viewport: all the raster stage needs of the snapped vertices besides the edges
@@ -119,13 +127,14 @@ struct SnappedTriangle {
   FixedPoint p[3];    // a, b, c snapped, reordered counter-clockwise (a, c, b when !ccw)
   Edge e[3];          // p[i] -> p[i + 1]
   CentreBox box;
-  bool ccw = false;   // (a, b, c) counter-clockwise in window coordinates
-  bool front_facing = true;
+  bool ccw;           // (a, b, c) counter-clockwise in window coordinates
+  bool front_facing;
 };
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out);
-// The second half: the record, with the planes, into `out`.
+// The second half: the record, with the planes, into `out` (instance and primitive left to the
+// caller).
 template <class T>
 void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
                    const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings);
