@@ -161,14 +161,17 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
     const SpanEndT<T>& b = row.b;
     if constexpr (std::is_same_v<T, float>) {
       SpanParams span = span_params(a, b, row.px.x0, row.px.x1);
+      // Taken from the values just computed, before `span` goes by reference to the model: read
+      // back from it, two of its 4-byte fields came as one 8-byte load that waited on their stores
+      // (perf, Duck: a third of this loop's own time).
+      SpanPixels<float> pixels{span.offset0, span.inv_length, span.count};
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
       FillResult used{};
-      const SpanPolynomial* inline_poly = nullptr;
       if (job.inline_tw == InlineTw::None) used = job.model.fill(span, tw);
       else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, scratch.poly, tw))
-        inline_poly = &scratch.poly;
+        pixels.poly = &scratch.poly;
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-      shade_span(ctx, t, a, b, span, inline_poly, tw, row.px.x0, row.y, bound, frame);
+      shade_span<float>(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);
         job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));

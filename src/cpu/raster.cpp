@@ -96,17 +96,6 @@ void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model,
   if (b.x < a.x) std::swap(a, b);
 }
 
-SpanParams span_params(const SpanEnd& a, const SpanEnd& b, int x0, int x1) {
-  SpanParams s;
-  const float length = b.x - a.x;
-  s.offset0 = (float(x0) + 0.5f) - a.x;
-  s.inv_length = length > 0.0f ? 1.0f / length : 0.0f;
-  s.count = x1 - x0;
-  s.oow_a = a.oow;
-  s.oow_b = b.oow;
-  return s;
-}
-
 #define PCPHONG_RASTER(T)                                                                                   \
   template RowRange covered_rows(const SetupTriangleT<T>&, int, int);                                      \
   template PixelRange covered_range(const SetupTriangleT<T>&, int, int, int);                              \

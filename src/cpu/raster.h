@@ -55,7 +55,18 @@ using EdgeWalk = EdgeWalkT<float>;
 template <class T>
 void span_ends(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b);
 
-// The model's view of the pixels [x0, x1) of a span between a and b.
-SpanParams span_params(const SpanEnd& a, const SpanEnd& b, int x0, int x1);
+// The model's view of the pixels [x0, x1) of a span between a and b. Inline: returned through
+// memory from a call, its fields were read back before the division's result had been stored
+// (half of raster_band's own time on Duck, perf).
+inline SpanParams span_params(const SpanEnd& a, const SpanEnd& b, int x0, int x1) {
+  SpanParams s;
+  const float length = b.x - a.x;
+  s.offset0 = (float(x0) + 0.5f) - a.x;
+  s.inv_length = length > 0.0f ? 1.0f / length : 0.0f;
+  s.count = x1 - x0;
+  s.oow_a = a.oow;
+  s.oow_b = b.oow;
+  return s;
+}
 
 }  // namespace pcphong
