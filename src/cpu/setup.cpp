@@ -115,20 +115,24 @@ bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   constexpr T kLimit = T(1 << 22);
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
-  out.p[0] = snap(a.x, a.y);
-  out.p[1] = snap(b.x, b.y);
-  out.p[2] = snap(c.x, c.y);
-  out.box = centre_box(out.p);
-  if (out.box.x0 > out.box.x1 || out.box.y0 > out.box.y1) return false;  // no pixel centre in its box: covers none
-  const std::int64_t area = (out.p[1].x - out.p[0].x) * (out.p[2].y - out.p[0].y) -
-                            (out.p[2].x - out.p[0].x) * (out.p[1].y - out.p[0].y);
+  // The snapped positions stay in locals: only the edges, box and facing go into `out`.
+  const FixedPoint pa = snap(a.x, a.y), pb = snap(b.x, b.y), pc = snap(c.x, c.y);
+  const FixedPoint snapped[3] = {pa, pb, pc};
+  const CentreBox box = centre_box(snapped);
+  if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
+  const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
-  out.ccw = area > 0;
-  out.front_facing = out.ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
-  if (cull == CullMode::Back && !out.front_facing) return false;
-  if (!out.ccw) std::swap(out.p[1], out.p[2]);
-  for (int i = 0; i < 3; ++i) out.e[i] = make_edge(out.p[i], out.p[(i + 1) % 3]);
-  return covers_a_centre(out.box, out.e);
+  const bool ccw = area > 0;
+  const bool front_facing = ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
+  if (cull == CullMode::Back && !front_facing) return false;
+  const FixedPoint p1 = ccw ? pb : pc, p2 = ccw ? pc : pb;  // counter-clockwise: (a, c, b) when not
+  out.e[0] = make_edge(pa, p1);
+  out.e[1] = make_edge(p1, p2);
+  out.e[2] = make_edge(p2, pa);
+  out.box = box;
+  out.ccw = ccw;
+  out.front_facing = front_facing;
+  return covers_a_centre(box, out.e);
 }
 
 template <class T>

@@ -124,8 +124,7 @@ struct CentreBox {
 };
 
 struct SnappedTriangle {
-  FixedPoint p[3];    // a, b, c snapped, reordered counter-clockwise (a, c, b when !ccw)
-  Edge e[3];          // p[i] -> p[i + 1]
+  Edge e[3];          // p[i] -> p[i + 1] of a, b, c snapped, counter-clockwise (a, c, b when !ccw)
   CentreBox box;
   bool ccw;           // (a, b, c) counter-clockwise in window coordinates
   bool front_facing;
