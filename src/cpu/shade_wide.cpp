@@ -309,44 +309,49 @@ bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
          a.flip_normal == b.flip_normal;
 }
 
-// A span of one pixel with the varyings from t_w (most spans of 'tiny' and of
-// MetalRoughSpheresNoTextures): the vector path's operations on its one lane, in scalars, each the
-// same rounded step (std::fma where it has MulAdd; span_tw of shade.h), and the pixel staged as
-// that path stages a lone lane. Without a vector's fixed costs (masks, lane indices, broadcasts)
-// per such span, 'tiny' at 1080p runs 5 % fewer instructions a frame (callgrind, AVX2).
+// A span of a pixel or two with the varyings from t_w (most spans of 'tiny' and of
+// MetalRoughSpheresNoTextures): the vector path's operations on each lane, in scalars, each the
+// same rounded step (std::fma where it has MulAdd; span_tw of shade.h), and the pixels staged in
+// lane order as that path stages them (a vector of at least twice as many lanes always stages
+// them). Without a vector's fixed costs (masks, lane indices, broadcasts) per such span, 'tiny' at
+// 1080p runs 5 % fewer instructions a frame with spans of one pixel so (callgrind, AVX2).
+constexpr int kFewPixels = 2;
+
 template <InlineTw kTw, bool kRecords, bool kOrtho>
-HWY_INLINE void ShadePixel(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                           const SpanPixels<float>& span, const float* tw, int x, int y, float bound_lsb,
-                           Image& frame, Staging& st, int lanes) {
-  const std::size_t at = frame.index(x, y);
-  const float z = std::clamp(std::fma(t.z.dady, float(y), std::fma(t.z.dadx, float(x), t.z.a0)), 0.0f, 1.0f);
-  if (!(z < frame.depth[at])) return;
-  float w;
-  if constexpr (kTw == InlineTw::None) w = tw[0];
-  else if constexpr (kTw == InlineTw::Polynomial) w = span.poly ? span_polynomial_tw(*span.poly, 0) : tw[0];
-  else if constexpr (kTw == InlineTw::Linear) w = span.tv(0);
-  else w = exact_tw(span.tv(0), a.oow, b.oow);
-  frame.depth[at] = z;
-  frame.covered[at] = 1;
-  if constexpr (kRecords) {
-    if (!frame.error_bound_lsb.empty()) frame.error_bound_lsb[at] = bound_lsb;
-    if (!frame.primitive.empty()) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
-  }
-  if (st.triangle != &t) {
-    st.triangle = &t;
-    st.from_triangle = 0;
-  }
-  for (int k = 0; k < 3; ++k) {
-    st.v[k][st.count] = a.normal[k] + w * (b.normal[k] - a.normal[k]);
-    st.v[3 + k][st.count] = a.position[k] + w * (b.position[k] - a.position[k]);
-  }
-  st.pixel[st.count] = std::int32_t(at);
-  ++st.count;
-  ++st.from_triangle;
-  if (st.count >= lanes) {  // a full vector: lit; nothing is left over (one pixel was added)
-    LightStaged<kOrtho>(st, st.ctx, frame, lanes);
-    st.count = 0;
-    st.from_triangle = 0;
+HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
+                               const float* tw, int x0, int y, float bound_lsb, Image& frame, Staging& st, int lanes) {
+  for (int i = 0; i < span.count; ++i) {
+    const int x = x0 + i;
+    const std::size_t at = frame.index(x, y);
+    const float z = std::clamp(std::fma(t.z.dady, float(y), std::fma(t.z.dadx, float(x), t.z.a0)), 0.0f, 1.0f);
+    if (!(z < frame.depth[at])) continue;
+    float w;
+    if constexpr (kTw == InlineTw::None) w = tw[i];
+    else if constexpr (kTw == InlineTw::Polynomial) w = span.poly ? span_polynomial_tw(*span.poly, i) : tw[i];
+    else if constexpr (kTw == InlineTw::Linear) w = span.tv(i);
+    else w = exact_tw(span.tv(i), a.oow, b.oow);
+    frame.depth[at] = z;
+    frame.covered[at] = 1;
+    if constexpr (kRecords) {
+      if (!frame.error_bound_lsb.empty()) frame.error_bound_lsb[at] = bound_lsb;
+      if (!frame.primitive.empty()) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+    }
+    if (st.triangle != &t) {
+      st.triangle = &t;
+      st.from_triangle = 0;
+    }
+    for (int k = 0; k < 3; ++k) {
+      st.v[k][st.count] = a.normal[k] + w * (b.normal[k] - a.normal[k]);
+      st.v[3 + k][st.count] = a.position[k] + w * (b.position[k] - a.position[k]);
+    }
+    st.pixel[st.count] = std::int32_t(at);
+    ++st.count;
+    ++st.from_triangle;
+    if (st.count >= lanes) {  // a full vector: lit; nothing is left over (one pixel was added)
+      LightStaged<kOrtho>(st, st.ctx, frame, lanes);
+      st.count = 0;
+      st.from_triangle = 0;
+    }
   }
 }
 
@@ -369,9 +374,9 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
     st.ctx = ctx;
   }
-  if constexpr (kVaryings == VaryingPlanes::None) {  // a lone lane is staged on every target but scalar
-    if (span.count == 1 && lanes > 2)
-      return ShadePixel<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
+  if constexpr (kVaryings == VaryingPlanes::None) {  // staged as the loop below would stage them
+    if (span.count <= kFewPixels && 2 * kFewPixels <= lanes)
+      return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
   }
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
