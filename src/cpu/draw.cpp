@@ -7,6 +7,7 @@
 #include "cpu/clip.h"
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
+#include "cpu/shade_wide.h"
 #include "cpu/transform.h"
 
 namespace pcphong {
@@ -171,7 +172,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, scratch.poly, tw))
         pixels.poly = &scratch.poly;
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
-      shade_span<float>(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
+      shade_span_float(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);
         job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));

@@ -43,6 +43,16 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
 };
 
+// The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
+// called directly (a call fewer per span than through shade_span<float>: 1.5 % of the frame's
+// instructions on 'tiny', Duck and Suzanne at 1080p, callgrind), else the scalar code.
+inline void shade_span_float(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                             const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                             Image& frame) {
+  if (ctx.staging && ctx.staging->kernel) return ctx.staging->kernel(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
+  shade_span<float>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
+}
+
 // What a draw asks of the shade stage, the same for all its spans: the kernel is compiled for each
 // kind (templates), so that none of these is tested per vector of pixels. (Specialising the
 // lighting on each light's kind as well was measured and left out: a kernel with corridor's three
