@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 #include "core/renderer.h"
 #include "cpu/models/tw_model.h"
@@ -75,6 +76,39 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   }
   set_simd_target("auto");
   std::printf("scalar and %zu wide target(s) agree on %zu shaded pixels\n", targets.size(), pixels);
+}
+
+// The wide clear (ShadeStaging::clear, the bands' clear before drawing) writes what Image::clear
+// writes, and nothing outside its pixels, on every target, for ranges that do not fill whole
+// vectors, in both colour formats.
+TEST(Wide, ClearEqualsImageClear) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  for (const std::string& target : targets)
+    for (ColourFormat format : {ColourFormat::Float, ColourFormat::Unorm8}) {
+      set_simd_target(target);
+      ShadeStaging staging;
+      set_wide_kernels(staging, WideDraw{});
+      ASSERT_NE(staging.clear, nullptr) << target;
+      for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 640 * 32}, {3, 1000}, {17, 18}, {5, 5}}) {
+        Image want(40, 600, format), got(40, 600, format);
+        for (Image* im : {&want, &got}) {  // something to overwrite
+          for (std::size_t i = 0; i < im->pixel_count(); ++i) {
+            im->depth[i] = 0.25f + float(i % 7);
+            im->covered[i] = 1;
+            if (format == ColourFormat::Float) im->rgba[i] = glm::vec4(0.5f);
+            else im->rgba8[i] = {1, 2, 3, 4};
+          }
+        }
+        want.clear(begin, end);
+        staging.clear(got, begin, end);
+        EXPECT_EQ(std::memcmp(want.depth.data(), got.depth.data(), want.depth.size() * sizeof(float)), 0) << target << " " << begin;
+        EXPECT_EQ(want.covered, got.covered) << target << " " << begin;
+        EXPECT_EQ(want.rgba8, got.rgba8) << target << " " << begin;
+        EXPECT_EQ(std::memcmp(want.rgba.data(), got.rgba.data(), want.rgba.size() * sizeof(glm::vec4)), 0) << target;
+      }
+    }
+  set_simd_target("auto");
 }
 
 TEST(Wide, UnknownTargetsAreRefused) {

@@ -206,9 +206,12 @@ void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBi
 template <class T>
 void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
-  if (job.clear_bands)
-    frame.clear(frame.index(0, std::min(frame.height, band * kBandRows)),
-                frame.index(0, std::min(frame.height, (band + 1) * kBandRows)));
+  if (job.clear_bands) {
+    const std::size_t begin = frame.index(0, std::min(frame.height, band * kBandRows));
+    const std::size_t end = frame.index(0, std::min(frame.height, (band + 1) * kBandRows));
+    if (job.staging && job.staging->clear) job.staging->clear(frame, begin, end);
+    else frame.clear(begin, end);
+  }
   thread_local BandScratch<T> scratch;
   scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
   for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, scratch, frame);

@@ -15,6 +15,9 @@ namespace pcphong {
 // a colour may wait in ctx.staging until a vector of pixels is full, at the latest until
 // shade_flush_wide, which must follow the last span of a band of rows (before other code reads the
 // frame or another thread draws those rows).
+// Image::clear(begin, end) with the chosen target's stores (the same values).
+using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
+
 using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                  const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
                                  Image& frame);
@@ -41,6 +44,7 @@ struct alignas(64) ShadeStaging {
   // where the scalar code runs.
   WideShadeKernel kernel = nullptr;
   void (*flush)(ShadeStaging&, Image&) = nullptr;
+  WideClear clear = nullptr;  // the band's clear before it is drawn (raster_band)
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
