@@ -105,7 +105,7 @@ TEST(Wide, ClearEqualsImageClear) {
         EXPECT_EQ(std::memcmp(want.depth.data(), got.depth.data(), want.depth.size() * sizeof(float)), 0) << target << " " << begin;
         EXPECT_EQ(want.covered, got.covered) << target << " " << begin;
         EXPECT_EQ(want.rgba8, got.rgba8) << target << " " << begin;
-        EXPECT_EQ(std::memcmp(want.rgba.data(), got.rgba.data(), want.rgba.size() * sizeof(glm::vec4)), 0) << target;
+        EXPECT_TRUE(want.rgba == got.rgba) << target << " " << begin;  // empty for Unorm8: no memcmp of null
       }
     }
   set_simd_target("auto");

@@ -48,9 +48,6 @@ template <class T>
 
 // Fixed-point position: window position minus the half-pixel offset, times 256, rounded half to
 // even. Pixel (px, py) has its centre at (256 px, 256 py) in these units.
-// Like Edge and SnappedTriangle, it has no default member values: set-up declares one per triangle
-// and writes every field, and a zero fill first was a `rep stos` that cost a third of the set-up
-// loop's own time ('tiny', perf).
 struct FixedPoint {
   std::int64_t x, y;
 };
@@ -114,21 +111,25 @@ using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
 
-// The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
-// with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
-// zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
-// set-up record is written.
 // The pixel centres in a snapped triangle's bounding box, as pixel indices [x0, x1] x [y0, y1].
 struct CentreBox {
   std::int64_t x0, x1, y0, y1;
 };
 
+// No default member values, like Edge's: set-up declares one per triangle and writes every field
+// before it is read, and a zero fill first was a `rep stos`, a third of the set-up loop's own time
+// ('tiny', perf).
 struct SnappedTriangle {
   Edge e[3];          // p[i] -> p[i + 1] of a, b, c snapped, counter-clockwise (a, c, b when !ccw)
   CentreBox box;
   bool ccw;           // (a, b, c) counter-clockwise in window coordinates
   bool front_facing;
 };
+
+// The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
+// with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
+// zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
+// set-up record is written.
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out);
