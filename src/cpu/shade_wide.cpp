@@ -328,22 +328,23 @@ bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
 }
 
 // A span of a pixel or two with the varyings from t_w (most spans of 'tiny' and of
-// MetalRoughSpheresNoTextures): the vector path's operations on each lane, in scalars, each the
-// same rounded step (std::fma where it has MulAdd; span_tw of shade.h), and the pixels staged in
+// MetalRoughSpheresNoTextures): the scalar code's depth and t_w (PlaneT::at, span_tw of shade.h),
+// which the vector path equals on each lane, and its lerp step for step, and the pixels staged in
 // lane order as that path stages them (a vector of at least twice as many lanes always stages
 // them). Without a vector's fixed costs (masks, lane indices, broadcasts) per such span, 'tiny' at
 // 1080p runs 5 % fewer instructions a frame with spans of one pixel so (callgrind, AVX2).
 constexpr int kFewPixels = 2;
 
 template <InlineTw kTw, bool kRecords, bool kOrtho>
-HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
-                               const float* tw, int x0, int y, float bound_lsb, Image& frame, Staging& st, int lanes) {
+HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                               const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                               Image& frame, Staging& st, int lanes) {
   for (int i = 0; i < span.count; ++i) {
     const int x = x0 + i;
     const std::size_t at = frame.index(x, y);
-    const float z = std::clamp(std::fma(t.z.dady, float(y), std::fma(t.z.dadx, float(x), t.z.a0)), 0.0f, 1.0f);
+    const float z = std::clamp(t.z.at(x, y), 0.0f, 1.0f);  // shade_pixels' depth
     if (!(z < frame.depth[at])) continue;
-    float w;
+    float w;  // span_tw of shade.h, its branch on the draw's InlineTw taken at compile time
     if constexpr (kTw == InlineTw::None) w = tw[i];
     else if constexpr (kTw == InlineTw::Polynomial) w = span.poly ? span_polynomial_tw(*span.poly, i) : tw[i];
     else if constexpr (kTw == InlineTw::Linear) w = span.tv(i);

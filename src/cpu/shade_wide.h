@@ -15,12 +15,12 @@ namespace pcphong {
 // a colour may wait in ctx.staging until a vector of pixels is full, at the latest until
 // shade_flush_wide, which must follow the last span of a band of rows (before other code reads the
 // frame or another thread draws those rows).
-// Image::clear(begin, end) with the chosen target's stores (the same values).
-using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
-
 using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                  const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
                                  Image& frame);
+
+// Image::clear(begin, end) with the chosen target's stores (the same values).
+using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
