@@ -54,11 +54,6 @@ template <class T>
 }  // namespace
 
 template <class T>
-RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi) {
-  return {std::clamp(t.row0, lo, hi), std::clamp(t.row1, lo, hi)};
-}
-
-template <class T>
 PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) {
   std::int64_t lo = lo_x, hi = hi_x - 1;  // inclusive pixel bounds
   const std::int64_t Y = std::int64_t(y) * 256;
@@ -74,18 +69,6 @@ PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) 
 }
 
 template <class T>
-EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t) {
-  const WindowVertexT<T>* v[3] = {&t.v[0], &t.v[1], &t.v[2]};
-  std::sort(v, v + 3, [](const WindowVertexT<T>* a, const WindowVertexT<T>* b) { return a->y < b->y; });
-  EdgeWalkT<T> w;
-  w.bottom = v[0];
-  w.middle = v[1];
-  w.top = v[2];
-  w.degenerate = !(w.top->y > w.bottom->y);
-  return w;
-}
-
-template <class T>
 void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
   // The long edge spans every row; the short one is bottom->middle below the middle vertex,
   // middle->top above it (or whichever of the two is not horizontal).
@@ -97,9 +80,7 @@ void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model,
 }
 
 #define PCPHONG_RASTER(T)                                                                                   \
-  template RowRange covered_rows(const SetupTriangleT<T>&, int, int);                                      \
   template PixelRange covered_range(const SetupTriangleT<T>&, int, int, int);                              \
-  template EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>&);                                          \
   template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&);
 PCPHONG_RASTER(float)
 PCPHONG_RASTER(double)

@@ -1,6 +1,9 @@
 // Stage 4, raster: per scanline, the exact covered pixel range from the integer edge functions,
 // and the span's two ends on the triangle's edges with their attributes (the paper's edge walk).
 #pragma once
+#include <algorithm>
+#include <utility>
+
 #include "cpu/models/tw_model.h"
 #include "cpu/setup.h"
 
@@ -18,8 +21,12 @@ PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo, int hi);
 struct RowRange {
   int y0 = 0, y1 = 0;
 };
+// Inline: two calls per triangle, one to bin it and one to draw it (MetalRoughSpheresNoTextures:
+// 0.9 M calls a frame).
 template <class T>
-RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi);
+RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi) {
+  return {std::clamp(t.row0, lo, hi), std::clamp(t.row1, lo, hi)};
+}
 
 // One end of a span: where the scanline meets an edge, with the attributes there.
 template <class T>
@@ -47,7 +54,23 @@ struct EdgeWalkT {
   bool degenerate = false;
 };
 template <class T>
-EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t);
+inline EdgeWalkT<T> make_edge_walk(const SetupTriangleT<T>& t) {
+  // Sorted by y, equal ones kept in record order: the insertion sort std::sort runs on three
+  // elements, written out (as a call it moved the pointers through memcpy: 3 % of the raster
+  // stage's instructions on MetalRoughSpheresNoTextures, callgrind).
+  const WindowVertexT<T>* v[3] = {&t.v[0], &t.v[1], &t.v[2]};
+  if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
+  if (v[2]->y < v[1]->y) {
+    std::swap(v[1], v[2]);
+    if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
+  }
+  EdgeWalkT<T> w;
+  w.bottom = v[0];
+  w.middle = v[1];
+  w.top = v[2];
+  w.degenerate = !(w.top->y > w.bottom->y);
+  return w;
+}
 using EdgeWalk = EdgeWalkT<float>;
 
 // Span ends A (left) and B (right) at window y = row + 0.5. `model` is used with EdgeMode::Model
