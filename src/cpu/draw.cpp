@@ -21,6 +21,7 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
   out.cull = item.material.double_sided ? CullMode::None : CullMode::Back;
   out.window.resize(mesh.positions.size());
   out.inside.resize(mesh.positions.size());
+  out.snapped.resize(mesh.positions.size());
 }
 
 namespace {
@@ -33,7 +34,12 @@ template <class T>
     const ClipVertexT<T> clip = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
     to_window(clip, list.view.viewport, v.window[i]);
     const Vec4<T>& c = clip.clip;
-    v.inside[i] = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
+    const bool inside = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
+    v.inside[i] = inside;
+    if (inside) {  // in the viewport: 32 bits hold it (SnappedVertex)
+      const FixedPoint p = snap(v.window[i].x, v.window[i].y);
+      v.snapped[i] = {std::int32_t(p.x), std::int32_t(p.y)};
+    }
   }
 }
 
@@ -72,20 +78,25 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   // `out`: a record of 312 bytes is written only for those (back faces and triangles that cover no
   // pixel centre never get one: MetalRoughSpheresNoTextures at 1080p writes 442,694 records for its
   // 1,040,409 triangles).
-  auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
-    SnappedTriangle snapped;
-    if (!snap_triangle(a, b, c, mirrored, v.cull, snapped)) return;
+  auto record = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                    const SnappedTriangle& snapped, std::uint32_t tri) {
     SetupTriangleT<T>& t = out.emplace_back();
     setup_snapped(a, b, c, snapped, t, varyings);
     t.instance = v.instance;
     t.primitive = tri;
+  };
+  auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
+    SnappedTriangle snapped;
+    if (snap_triangle(a, b, c, mirrored, v.cull, snapped)) record(a, b, c, snapped, tri);
   };
   ClipPolygonT<T> poly;
   for (std::size_t tri = begin; tri < end; ++tri) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
-      emit(window[i0], window[i1], window[i2], std::uint32_t(tri));
+      SnappedTriangle snapped;
+      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, snapped))
+        record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
       continue;
     }
     auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };

@@ -30,6 +30,8 @@ struct InstanceVertices {
   // 1 where the vertex is finite and inside every clip plane: a triangle of three such vertices
   // needs no clipping. Found once per vertex, not once per triangle that shares it.
   std::vector<std::uint8_t> inside;
+  // The window position snapped (snap()), where `inside` is 1; unset elsewhere.
+  std::vector<SnappedVertex> snapped;
 };
 
 // Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it,

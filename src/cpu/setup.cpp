@@ -6,12 +6,6 @@
 
 namespace pcphong {
 
-template <class T>
-FixedPoint snap(T x, T y) {
-  // llrint rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
-  return {std::llrint((x - T(0.5)) * T(256)), std::llrint((y - T(0.5)) * T(256))};
-}
-
 Edge make_edge(FixedPoint from, FixedPoint to) {
   const std::int64_t dx = to.x - from.x, dy = to.y - from.y;
   Edge e;
@@ -115,16 +109,21 @@ bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   constexpr T kLimit = T(1 << 22);
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
-  // The snapped positions stay in locals: only the edges, box and facing go into `out`.
-  const FixedPoint pa = snap(a.x, a.y), pb = snap(b.x, b.y), pc = snap(c.x, c.y);
-  const FixedPoint snapped[3] = {pa, pb, pc};
-  const CentreBox box = centre_box(snapped);
-  if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
+  return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, out);
+}
+
+bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull, SnappedTriangle& out) {
+  // Facing first, then the box: a back face (half the triangles of a closed mesh) is dropped after
+  // two multiplications, before its box is found ('tiny': 5 % fewer set-up instructions).
   const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
   const bool ccw = area > 0;
   const bool front_facing = ccw != mirrored;  // glFrontFace(GL_CCW), or GL_CW for a mirrored instance
   if (cull == CullMode::Back && !front_facing) return false;
+  // The snapped positions stay in locals: only the edges, box and facing go into `out`.
+  const FixedPoint snapped[3] = {pa, pb, pc};
+  const CentreBox box = centre_box(snapped);
+  if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
   const FixedPoint p1 = ccw ? pb : pc, p2 = ccw ? pc : pb;  // counter-clockwise: (a, c, b) when not
   out.e[0] = make_edge(pa, p1);
   out.e[1] = make_edge(p1, p2);
@@ -162,8 +161,6 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   return true;
 }
 
-template FixedPoint snap(float, float);
-template FixedPoint snap(double, double);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool snap_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,

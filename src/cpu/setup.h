@@ -52,7 +52,16 @@ struct FixedPoint {
   std::int64_t x, y;
 };
 template <class T>
-FixedPoint snap(T x, T y);
+FixedPoint snap(T x, T y) {
+  // llrint rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
+  return {std::llrint((x - T(0.5)) * T(256)), std::llrint((y - T(0.5)) * T(256))};
+}
+// A snapped position inside the viewport (|x|, |y| < 2^15 pixels, 2^23 units), kept per vertex in
+// half the bytes of a FixedPoint.
+struct SnappedVertex {
+  std::int32_t x, y;
+  operator FixedPoint() const { return {x, y}; }
+};
 
 // An edge function E(X, Y) = a X + b Y + c over fixed-point positions, positive inside a
 // counter-clockwise triangle. `bias` is 0 when a centre exactly on the edge is covered, -1
@@ -133,6 +142,11 @@ struct SnappedTriangle {
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out);
+// The same for a triangle whose vertices were snapped already (snap()): the vertex loop snaps each
+// vertex inside the view volume once, where the triangles that share it (two per vertex on
+// MetalRoughSpheresNoTextures) each snapped it again. Such positions lie in the viewport, within
+// the range snap_triangle checks for.
+bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull, SnappedTriangle& out);
 // The second half: the record, with the planes, into `out` (instance and primitive left to the
 // caller).
 template <class T>
