@@ -61,6 +61,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/shade_wide.cpp
   src/cpu/draw_list.cpp
   src/cpu/draw.cpp
+  src/cpu/transform.cpp
   src/cpu/worker_pool.cpp
   src/cpu/cpu_renderer.cpp
 )
@@ -112,6 +113,11 @@ set_target_properties(pcphong_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VI
 target_compile_options(pcphong_cpu PRIVATE -fno-semantic-interposition)
 target_compile_features(pcphong_cpu PUBLIC cxx_std_20)
 target_compile_options(pcphong_cpu PUBLIC ${PCPHONG_FP_FLAGS} -Wall -Wextra)
+# -fno-trapping-math changes no value either: it only lets the compiler ignore floating-point
+# exception flags, which nothing reads. The vertex loop needs it to be built of vector
+# instructions: with it GCC may select between values computed for every lane (the snapped
+# position of a vertex inside the view volume, 0 elsewhere) instead of branching per vertex.
+set_source_files_properties(src/cpu/transform.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(pcphong_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(pcphong_cpu PUBLIC PCPHONG_VERSION="${PROJECT_VERSION}")

@@ -5,10 +5,15 @@
 // shade stage's own (InlineTw) where the model allows, so they also show it equals fill()'s.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <utility>
 
 #include "core/renderer.h"
+#include "cpu/draw.h"
+#include "cpu/draw_list.h"
 #include "cpu/models/tw_model.h"
 #include "cpu/shade_wide.h"
 #include "scene/builtin_scenes.h"
@@ -109,6 +114,62 @@ TEST(Wide, ClearEqualsImageClear) {
       }
     }
   set_simd_target("auto");
+}
+
+// The vertex loop (transform_vertices, built for each target's vectors: cpu/transform.cpp) writes
+// what the scalar functions give vertex by vertex: transform_vertex, to_window, the clip-volume
+// test and snap. The vertices are the 'nearplane' scene's, whose boxes cross the near and side
+// planes, and random ones in and around the view volume, behind the eye, on the eye plane (w = 0),
+// huge and not finite, in numbers that leave partial vectors at the end of a block.
+TEST(Wide, VertexLoopEqualsTheScalarFunctionsOnEveryTarget) {
+  const Scene scene = find_builtin_scene("nearplane")->make();
+  const View view = make_view(scene, 0, {321, 239});
+  DrawList list = draw_list(scene, view);
+  std::vector<glm::vec3> positions(list.items[0].mesh.positions.begin(), list.items[0].mesh.positions.end());
+  std::vector<glm::vec3> normals(list.items[0].mesh.normals.begin(), list.items[0].mesh.normals.end());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-30.0f, 30.0f);
+  for (int i = 0; i < 1001; ++i) {
+    positions.push_back({u(rng), u(rng), u(rng)});
+    normals.push_back({u(rng), u(rng), u(rng)});
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  for (const glm::vec3& p : {glm::vec3(std::nanf(""), 0, 0), glm::vec3(inf, 1, 1), glm::vec3(3e38f, -3e38f, 1),
+                             glm::vec3(0, 0, 0), glm::vec3(1e-30f, 0, 0)}) {
+    positions.push_back(p);
+    normals.push_back({0, 1, 0});
+  }
+  list.items[0].mesh.positions = positions;
+  list.items[0].mesh.normals = normals;
+  const std::vector<std::uint32_t> no_triangles;
+  list.items[0].mesh.indices = no_triangles;
+  std::vector<std::string> every = {"scalar"};
+  for (const std::string& t : available_simd_targets()) every.push_back(t);
+  std::size_t inside = 0;
+  for (const std::string& target : every) {
+    set_simd_target(target);
+    InstanceVertices<float> v;
+    prepare_instance(list, 0, v);
+    transform_vertices(list, 0, 13, v);  // a partial block, then the rest from an odd start
+    transform_vertices(list, 13, positions.size(), v);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      const ClipVertex clip = transform_vertex(v.matrices, positions[i], normals[i]);
+      WindowVertex want;
+      to_window(clip, list.view.viewport, want);
+      const Vec4<float>& c = clip.clip;
+      const bool want_inside = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
+      ASSERT_EQ(std::memcmp(&want, &v.window[i], sizeof want), 0) << target << " vertex " << i;
+      ASSERT_EQ(v.inside[i], want_inside) << target << " vertex " << i;
+      if (!want_inside) continue;
+      const FixedPoint p = snap(want.x, want.y);
+      ASSERT_EQ(v.snapped[i].x, p.x) << target << " vertex " << i;
+      ASSERT_EQ(v.snapped[i].y, p.y) << target << " vertex " << i;
+      inside += target == "scalar";
+    }
+  }
+  set_simd_target("auto");
+  EXPECT_GT(inside, 100u);  // the test sees vertices that are snapped, and (below) ones that are not
+  EXPECT_LT(inside, positions.size() - 100);
 }
 
 TEST(Wide, UnknownTargetsAreRefused) {

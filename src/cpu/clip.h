@@ -36,13 +36,12 @@ T clip_distance(const Vec4<T>& p, int plane) {
   }
 }
 
-// Outcode bit k is set when clip distance k is negative. Inline: the vertex loop tests every
-// vertex (a call per vertex was 1 % of 'tiny').
+// Outcode bit k is set when clip distance k is negative. Inline and without branches: the vertex
+// loop tests every vertex, a vector of vertices at a time (transform.cpp).
 template <class T>
 unsigned outcode(const Vec4<T>& clip) {
   unsigned code = 0;
-  for (int k = 0; k < 6; ++k)
-    if (clip_distance(clip, k) < T(0)) code |= 1u << k;
+  for (int k = 0; k < 6; ++k) code |= unsigned(clip_distance(clip, k) < T(0)) << k;
   return code;
 }
 

@@ -24,50 +24,6 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
   out.snapped.resize(mesh.positions.size());
 }
 
-namespace {
-
-template <class T>
-[[gnu::always_inline]] inline void transform_range(const DrawList& list, std::size_t begin, std::size_t end,
-                                                   InstanceVertices<T>& v) {
-  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
-  for (std::size_t i = begin; i < end; ++i) {
-    const ClipVertexT<T> clip = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
-    to_window(clip, list.view.viewport, v.window[i]);
-    const Vec4<T>& c = clip.clip;
-    const bool inside = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
-    v.inside[i] = inside;
-    if (inside) {  // in the viewport: 32 bits hold it (SnappedVertex)
-      const FixedPoint p = snap(v.window[i].x, v.window[i].y);
-      v.snapped[i] = {std::int32_t(p.x), std::int32_t(p.y)};
-    }
-  }
-}
-
-#if defined(__x86_64__) && !defined(__FMA__)
-// The same loop built for processors with fused multiply-add: the viewport's three std::fma
-// (to_window) become an instruction each instead of a call into libm. Both round once, as
-// std::fma must, so the two builds write the same bits.
-[[gnu::target("fma")]] void transform_range_fma(const DrawList& list, std::size_t begin, std::size_t end,
-                                                InstanceVertices<float>& v) {
-  transform_range(list, begin, end, v);
-}
-bool has_fma() {
-  static const bool has = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
-  return has;
-}
-#endif
-
-}  // namespace
-
-template <class T>
-void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v) {
-#if defined(__x86_64__) && !defined(__FMA__)
-  if constexpr (std::is_same_v<T, float>)
-    if (has_fma()) return transform_range_fma(list, begin, end, v);
-#endif
-  transform_range(list, begin, end, v);
-}
-
 template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
                      ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
@@ -231,7 +187,6 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
 
 #define PCPHONG_DRAW(T)                                                                                       \
   template void prepare_instance(const DrawList&, int, InstanceVertices<T>&);                                 \
-  template void transform_vertices(const DrawList&, std::size_t, std::size_t, InstanceVertices<T>&);          \
   template void setup_triangles(const DrawList&, const InstanceVertices<T>&, std::size_t, std::size_t,        \
                                 ClipAttributes, VaryingPlanes, std::vector<SetupTriangleT<T>>&);
 PCPHONG_DRAW(float)

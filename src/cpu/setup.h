@@ -52,9 +52,13 @@ struct FixedPoint {
   std::int64_t x, y;
 };
 template <class T>
+T snap_units(T x) {
+  return (x - T(0.5)) * T(256);
+}
+template <class T>
 FixedPoint snap(T x, T y) {
   // llrint rounds half to even in the default rounding mode, as llvmpipe's util_iround does.
-  return {std::llrint((x - T(0.5)) * T(256)), std::llrint((y - T(0.5)) * T(256))};
+  return {std::llrint(snap_units(x)), std::llrint(snap_units(y))};
 }
 // A snapped position inside the viewport (|x|, |y| < 2^15 pixels, 2^23 units), kept per vertex in
 // half the bytes of a FixedPoint.
