@@ -374,12 +374,13 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
   }
 }
 
-// The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
-// t_w the kernel computes itself, whether bounds or ids are recorded, orthographic or perspective;
-// no branch on them per vector.
+// The span a vector of pixels at a time (ShadeSpanWide). Not inlined into it: a span of a pixel
+// or two, which does not come here, no longer pays for this loop's registers and stack on entry
+// (MetalRoughSpheresNoTextures at 1080p: 1.8 % fewer instructions a frame, 'tiny' 0.5 %; callgrind).
 template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords, bool kOrtho>
-void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                   const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                               const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                               Image& frame, Staging& st) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
   const D d;
   const DI di;
@@ -388,15 +389,6 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  Staging& st = *ctx.staging;
-  if (st.triangle != &t) {  // the staged pixels' lighting is this triangle's when it staged them last
-    if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
-    st.ctx = ctx;
-  }
-  if constexpr (kVaryings == VaryingPlanes::None) {  // staged as the loop below would stage them
-    if (span.count <= kFewPixels && 2 * kFewPixels <= lanes)
-      return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
-  }
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
@@ -469,6 +461,25 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
       hn::Store(hn::Load(di, st.pixel + lanes), di, st.pixel);
     }
   }
+}
+
+// The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
+// t_w the kernel computes itself, whether bounds or ids are recorded, orthographic or perspective;
+// no branch on them per vector.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords, bool kOrtho>
+void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                   const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  Staging& st = *ctx.staging;
+  if (st.triangle != &t) {  // the staged pixels' lighting is this triangle's when it staged them last
+    if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
+    st.ctx = ctx;
+  }
+  if constexpr (kVaryings == VaryingPlanes::None) {  // staged as the loop would stage them
+    const int lanes = int(hn::Lanes(D()));
+    if (span.count <= kFewPixels && 2 * kFewPixels <= lanes)
+      return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
+  }
+  ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
 // The instantiation of ShadeSpanWide for a kind of draw.
