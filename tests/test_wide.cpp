@@ -51,7 +51,9 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   scenes.emplace_back("spheres (orthographic)", std::move(ortho));
   for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {320, 240});
-    if (name == "spheres (orthographic)") ASSERT_EQ(view.resolved.projection, Camera::Projection::Orthographic);
+    if (name == "spheres (orthographic)") {
+      ASSERT_EQ(view.resolved.projection, Camera::Projection::Orthographic);
+    }
     for (const std::string& model : models) {
       const Image scalar = render(scene, view, model, "scalar");
       for (const std::string& target : targets) {

@@ -4,65 +4,11 @@
 #include <cmath>
 #include <span>
 
-#include "cpu/clip.h"
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
 #include "cpu/shade_wide.h"
-#include "cpu/transform.h"
 
 namespace pcphong {
-
-template <class T>
-void prepare_instance(const DrawList& list, int instance_index, InstanceVertices<T>& out) {
-  const DrawItem& item = list.items[std::size_t(instance_index)];
-  const MeshArrays& mesh = item.mesh;
-  out.instance = instance_index;
-  out.matrices = item_matrices<T>(list, item);
-  out.cull = item.material.double_sided ? CullMode::None : CullMode::Back;
-  out.window.resize(mesh.positions.size());
-  out.inside.resize(mesh.positions.size());
-  out.snapped.resize(mesh.positions.size());
-}
-
-template <class T>
-void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
-                     ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
-  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
-  const std::vector<WindowVertexT<T>>& window = v.window;
-  const bool mirrored = v.matrices.mirrored;
-  // Each triangle is snapped and tested first; one that survives is set up in place at the end of
-  // `out`: a record of 312 bytes is written only for those (back faces and triangles that cover no
-  // pixel centre never get one: MetalRoughSpheresNoTextures at 1080p writes 442,694 records for its
-  // 1,040,409 triangles).
-  auto record = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
-                    const SnappedTriangle& snapped, std::uint32_t tri) {
-    SetupTriangleT<T>& t = out.emplace_back();
-    setup_snapped(a, b, c, snapped, t, varyings);
-    t.instance = v.instance;
-    t.primitive = tri;
-  };
-  auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
-    SnappedTriangle snapped;
-    if (snap_triangle(a, b, c, mirrored, v.cull, snapped)) record(a, b, c, snapped, tri);
-  };
-  ClipPolygonT<T> poly;
-  for (std::size_t tri = begin; tri < end; ++tri) {
-    const std::size_t k = tri * 3;
-    const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
-    if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
-      SnappedTriangle snapped;
-      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, snapped))
-        record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
-      continue;
-    }
-    auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
-    if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) continue;
-    WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
-    for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
-    // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
-    for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
-  }
-}
 
 namespace {
 
@@ -185,13 +131,6 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   if (job.staging) shade_flush(*job.staging, frame);
 }
 
-#define PCPHONG_DRAW(T)                                                                                       \
-  template void prepare_instance(const DrawList&, int, InstanceVertices<T>&);                                 \
-  template void setup_triangles(const DrawList&, const InstanceVertices<T>&, std::size_t, std::size_t,        \
-                                ClipAttributes, VaryingPlanes, std::vector<SetupTriangleT<T>>&);
-PCPHONG_DRAW(float)
-PCPHONG_DRAW(double)
-#undef PCPHONG_DRAW
 template void bin_triangles(const std::vector<TriangleRun<float>>&, PixelBox, BandBins<float>&);
 template void bin_triangles(const std::vector<TriangleRun<double>>&, PixelBox, BandBins<double>&);
 template void raster_band(const RasterJob<float>&, int, Image&);

@@ -1,6 +1,9 @@
 // The CPU pipeline's two passes over a draw, templated on the scalar type: setup (transform ->
 // clip -> setup for every triangle of an instance) and raster (spans -> t_w -> shade for the rows
 // one thread owns). cpu_renderer.cpp runs them; float is the renderer, double the reference path.
+// Each is defined beside its stage: prepare_instance and transform_vertices in transform.cpp,
+// setup_triangles in setup.cpp (where the per-triangle set-up inlines into its loop), the raster
+// pass in draw.cpp.
 #pragma once
 #include <vector>
 

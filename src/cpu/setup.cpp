@@ -4,6 +4,9 @@
 #include <cmath>
 #include <utility>
 
+#include "cpu/clip.h"
+#include "cpu/draw.h"
+
 namespace pcphong {
 
 Edge make_edge(FixedPoint from, FixedPoint to) {
@@ -37,7 +40,7 @@ namespace {
 // answer true without a test. A triangle that covers no pixel is dropped before its planes are set
 // up (MetalRoughSpheresNoTextures at 1080p: 807,236 triangles had a centre in their box, far fewer
 // covered one).
-bool covers_a_centre(const CentreBox& box, const Edge e[3]) {
+[[gnu::always_inline]] inline bool covers_a_centre(const CentreBox& box, const Edge e[3]) {
   constexpr std::int64_t kMaxTested = 4;
   if ((box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1) > kMaxTested) return true;
   for (std::int64_t y = box.y0; y <= box.y1; ++y)
@@ -97,22 +100,13 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   }
 }
 
-}  // namespace
-
-template <class T>
-bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                   CullMode cull, SnappedTriangle& out) {
-  // After clipping every window position lies within the viewport (at most 16384 px) up to
-  // rounding; one that is not finite or beyond 2^22 px can only come from clip arithmetic that
-  // overflowed, and it would overflow the 64-bit edge functions below (found by the fuzzer).
-  // Such a triangle is discarded, as llvmpipe discards one with a NaN or Inf clip distance.
-  constexpr T kLimit = T(1 << 22);
-  for (const WindowVertexT<T>* v : {&a, &b, &c})
-    if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
-  return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, out);
-}
-
-bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull, SnappedTriangle& out) {
+// The edges, box and facing of a triangle whose vertices are snapped (snap()), and the tests that
+// drop it; snap_triangle's second half, and what setup_triangles runs on a triangle inside the view
+// volume, whose vertices the vertex loop snapped once each (InstanceVertices::snapped): two per
+// vertex on MetalRoughSpheresNoTextures. Always inlined into that loop (a call per triangle cost
+// 4 % of that scene's 1080p frame, callgrind).
+[[gnu::always_inline]] inline bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull,
+                                                    SnappedTriangle& out) {
   // Facing first, then the box: a back face (half the triangles of a closed mesh) is dropped after
   // two multiplications, before its box is found ('tiny': 5 % fewer set-up instructions).
   const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
@@ -134,9 +128,29 @@ bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored
   return covers_a_centre(box, out.e);
 }
 
+}  // namespace
+
 template <class T>
-void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
-                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings) {
+bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
+                   CullMode cull, SnappedTriangle& out) {
+  // After clipping every window position lies within the viewport (at most 16384 px) up to
+  // rounding; one that is not finite or beyond 2^22 px can only come from clip arithmetic that
+  // overflowed, and it would overflow the 64-bit edge functions below (found by the fuzzer).
+  // Such a triangle is discarded, as llvmpipe discards one with a NaN or Inf clip distance.
+  constexpr T kLimit = T(1 << 22);
+  for (const WindowVertexT<T>* v : {&a, &b, &c})
+    if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
+  return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, out);
+}
+
+namespace {
+
+// setup_snapped's body, always inlined into setup_triangles' loop (a call per record was 1.5 % of
+// a 1080p frame of MetalRoughSpheresNoTextures, 711.4 M -> 699.7 M instructions, callgrind).
+template <class T>
+[[gnu::always_inline]] inline void write_record(const WindowVertexT<T>& a, const WindowVertexT<T>& b,
+                                                const WindowVertexT<T>& c, const SnappedTriangle& snapped,
+                                                SetupTriangleT<T>& out, VaryingPlanes varyings) {
   out.v[0] = a;
   out.v[1] = snapped.ccw ? b : c;
   out.v[2] = snapped.ccw ? c : b;
@@ -152,6 +166,14 @@ void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   setup_planes(plane_order, varyings, out);
 }
 
+}  // namespace
+
+template <class T>
+void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings) {
+  write_record(a, b, c, snapped, out, varyings);
+}
+
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
@@ -161,6 +183,50 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
   return true;
 }
 
+template <class T>
+void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
+                     ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
+  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
+  const std::vector<WindowVertexT<T>>& window = v.window;
+  const bool mirrored = v.matrices.mirrored;
+  // Each triangle is snapped and tested first; one that survives is set up in place at the end of
+  // `out`: a record of 312 bytes is written only for those (back faces and triangles that cover no
+  // pixel centre never get one: MetalRoughSpheresNoTextures at 1080p writes 442,694 records for its
+  // 1,040,409 triangles).
+  auto record = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                    const SnappedTriangle& snapped, std::uint32_t tri) {
+    SetupTriangleT<T>& t = out.emplace_back();
+    write_record(a, b, c, snapped, t, varyings);
+    t.instance = v.instance;
+    t.primitive = tri;
+  };
+  auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
+    SnappedTriangle snapped;
+    if (snap_triangle(a, b, c, mirrored, v.cull, snapped)) record(a, b, c, snapped, tri);
+  };
+  ClipPolygonT<T> poly;
+  for (std::size_t tri = begin; tri < end; ++tri) {
+    const std::size_t k = tri * 3;
+    const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
+    if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
+      SnappedTriangle snapped;
+      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, snapped))
+        record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
+      continue;
+    }
+    auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
+    if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) continue;
+    WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
+    for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
+    // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
+    for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
+  }
+}
+
+template void setup_triangles(const DrawList&, const InstanceVertices<float>&, std::size_t, std::size_t, ClipAttributes,
+                              VaryingPlanes, std::vector<SetupTriangleT<float>>&);
+template void setup_triangles(const DrawList&, const InstanceVertices<double>&, std::size_t, std::size_t, ClipAttributes,
+                              VaryingPlanes, std::vector<SetupTriangleT<double>>&);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool snap_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,

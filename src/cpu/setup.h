@@ -146,11 +146,6 @@ struct SnappedTriangle {
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out);
-// The same for a triangle whose vertices were snapped already (snap()): the vertex loop snaps each
-// vertex inside the view volume once, where the triangles that share it (two per vertex on
-// MetalRoughSpheresNoTextures) each snapped it again. Such positions lie in the viewport, within
-// the range snap_triangle checks for.
-bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull, SnappedTriangle& out);
 // The second half: the record, with the planes, into `out` (instance and primitive left to the
 // caller).
 template <class T>

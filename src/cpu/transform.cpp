@@ -122,6 +122,20 @@ void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end
   transform_range(list, begin, end, v);
 }
 
+template <class T>
+void prepare_instance(const DrawList& list, int instance_index, InstanceVertices<T>& out) {
+  const DrawItem& item = list.items[std::size_t(instance_index)];
+  const MeshArrays& mesh = item.mesh;
+  out.instance = instance_index;
+  out.matrices = item_matrices<T>(list, item);
+  out.cull = item.material.double_sided ? CullMode::None : CullMode::Back;
+  out.window.resize(mesh.positions.size());
+  out.inside.resize(mesh.positions.size());
+  out.snapped.resize(mesh.positions.size());
+}
+
+template void prepare_instance(const DrawList&, int, InstanceVertices<float>&);
+template void prepare_instance(const DrawList&, int, InstanceVertices<double>&);
 template void transform_vertices(const DrawList&, std::size_t, std::size_t, InstanceVertices<float>&);
 template void transform_vertices(const DrawList&, std::size_t, std::size_t, InstanceVertices<double>&);
 
