@@ -8,15 +8,6 @@
 namespace pcphong {
 namespace {
 
-// d > 0. C++ division truncates, and a non-zero remainder has the sign of n: it is negative
-// exactly when the quotient was rounded up. Written so, without the branch on n's sign, a 1080p
-// frame of MetalRoughSpheresNoTextures runs 10 M fewer instructions (callgrind, 769 M -> 759 M).
-std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-  return n / d - std::int64_t(n % d < 0);
-}
-
-std::int64_t ceil_div(std::int64_t n, std::int64_t d) { return -floor_div(-n, d); }  // d > 0
-
 // The edge parameter s_w that is perspective-correct for screen parameter s (paper eq. 4 along
 // the edge), or what the model makes of it.
 template <class T>
@@ -55,21 +46,6 @@ template <class T>
 }  // namespace
 
 template <class T>
-PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int hi_x) {
-  std::int64_t lo = lo_x, hi = hi_x - 1;  // inclusive pixel bounds
-  const std::int64_t Y = std::int64_t(y) * 256;
-  for (const CoverageEdge& e : t.e) {
-    // Covered when a*256*px + k >= 0.
-    const std::int64_t k = e.b * Y + e.c;
-    if (e.a > 0) lo = std::max(lo, ceil_div(-k, e.a * 256));
-    else if (e.a < 0) hi = std::min(hi, floor_div(k, -e.a * 256));
-    else if (k < 0) return {0, 0};
-  }
-  if (lo > hi) return {0, 0};
-  return {int(lo), int(hi + 1)};
-}
-
-template <class T>
 void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
   // The long edge spans every row; the short one is bottom->middle below the middle vertex,
   // middle->top above it (or whichever of the two is not horizontal).
@@ -81,7 +57,6 @@ void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model,
 }
 
 #define PCPHONG_RASTER(T)                                                                                   \
-  template PixelRange covered_range(const SetupTriangleT<T>&, int, int, int);                              \
   template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&);
 PCPHONG_RASTER(float)
 PCPHONG_RASTER(double)
