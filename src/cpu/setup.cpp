@@ -101,14 +101,15 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
 }
 
 // The edges, box and facing of a triangle whose vertices are snapped (snap()), and the tests that
-// drop it; snap_triangle's second half, and what setup_triangles runs on a triangle inside the view
-// volume, whose vertices the vertex loop snapped once each (InstanceVertices::snapped): two per
-// vertex on MetalRoughSpheresNoTextures. Always inlined into that loop (a call per triangle cost
-// 4 % of that scene's 1080p frame, callgrind).
+// drop it: snap_triangle's second half, and all that setup_triangles runs on a triangle inside the
+// view volume, whose vertices the vertex loop snapped once each (InstanceVertices::snapped), not
+// once for each of the triangles that share them (about two a vertex on
+// MetalRoughSpheresNoTextures). Always inlined into that loop (a call per triangle cost 4 % of
+// that scene's 1080p frame, callgrind).
 [[gnu::always_inline]] inline bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull,
                                                     SnappedTriangle& out) {
   // Facing first, then the box: a back face (half the triangles of a closed mesh) is dropped after
-  // two multiplications, before its box is found ('tiny': 5 % fewer set-up instructions).
+  // two multiplications, before its box is found ('tiny': 3 % fewer instructions a 1080p frame).
   const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
   if (area == 0) return false;  // zero snapped area: dropped (MESA.md)
   const bool ccw = area > 0;
