@@ -9,12 +9,6 @@
 
 namespace pcphong {
 
-// Pixels [x0, x1) of row y whose centres pass all three edge tests (the same set a half-space
-// test over the bounding box gives), limited to [lo, hi). Empty when x0 >= x1.
-struct PixelRange {
-  int x0 = 0, x1 = 0;
-};
-
 namespace raster_detail {
 // floor(n / d) for d > 0. C++ division truncates, and a non-zero remainder has the sign of n: it
 // is negative exactly when the quotient was rounded up. Written so, without the branch on n's
@@ -23,6 +17,12 @@ namespace raster_detail {
 inline std::int64_t floor_div(std::int64_t n, std::int64_t d) { return n / d - std::int64_t(n % d < 0); }
 inline std::int64_t ceil_div(std::int64_t n, std::int64_t d) { return -floor_div(-n, d); }
 }  // namespace raster_detail
+
+// Pixels [x0, x1) of row y whose centres pass all three edge tests (the same set a half-space
+// test over the bounding box gives), limited to [lo_x, hi_x). Empty when x0 >= x1.
+struct PixelRange {
+  int x0 = 0, x1 = 0;
+};
 
 // Inline: once per row of every triangle (MetalRoughSpheresNoTextures at 1080p: 0.7 M calls a
 // frame; 697 M instructions a frame against 700 M as a call, 'tiny' 199 M against 201 M).

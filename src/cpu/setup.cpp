@@ -24,6 +24,21 @@ Edge make_edge(FixedPoint from, FixedPoint to) {
 
 namespace {
 
+// The pixel centres in a snapped triangle's bounding box, as pixel indices [x0, x1] x [y0, y1].
+struct CentreBox {
+  std::int64_t x0, x1, y0, y1;
+};
+
+// No default member values, like Edge's: set-up declares one per triangle and writes every field
+// before it is read, and a zero fill first was a `rep stos`, a third of the set-up loop's own time
+// ('tiny', perf).
+struct SnappedTriangle {
+  Edge e[3];          // p[i] -> p[i + 1] of a, b, c snapped, counter-clockwise (a, c, b when !ccw)
+  CentreBox box;
+  bool ccw;           // (a, b, c) counter-clockwise in window coordinates
+  bool front_facing;
+};
+
 // The pixel centres (multiples of 256 in fixed point, snap()) in the snapped bounding box, as pixel
 // indices [x0, x1] x [y0, y1] (ceil(lo / 256) .. floor(hi / 256) by arithmetic shifts); empty
 // when x0 > x1 or y0 > y1. A triangle whose box holds none covers no pixel, and is dropped before
@@ -129,8 +144,10 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   return covers_a_centre(box, out.e);
 }
 
-}  // namespace
-
+// The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
+// with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
+// zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
+// set-up record is written.
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                    CullMode cull, SnappedTriangle& out) {
@@ -144,12 +161,11 @@ bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, out);
 }
 
-namespace {
-
-// setup_snapped's body, always inlined into setup_triangles' loop (a call per record was 1.5 % of
-// a 1080p frame of MetalRoughSpheresNoTextures, 711.4 M -> 699.7 M instructions, callgrind).
+// The second half: the record, with the planes, into `out` (instance and primitive left to the
+// caller). Always inlined into setup_triangles' loop (a call per record was 1.5 % of a 1080p frame
+// of MetalRoughSpheresNoTextures, 711.4 M -> 699.7 M instructions, callgrind).
 template <class T>
-[[gnu::always_inline]] inline void write_record(const WindowVertexT<T>& a, const WindowVertexT<T>& b,
+[[gnu::always_inline]] inline void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b,
                                                 const WindowVertexT<T>& c, const SnappedTriangle& snapped,
                                                 SetupTriangleT<T>& out, VaryingPlanes varyings) {
   out.v[0] = a;
@@ -168,12 +184,6 @@ template <class T>
 }
 
 }  // namespace
-
-template <class T>
-void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
-                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings) {
-  write_record(a, b, c, snapped, out, varyings);
-}
 
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
@@ -197,7 +207,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   auto record = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
                     const SnappedTriangle& snapped, std::uint32_t tri) {
     SetupTriangleT<T>& t = out.emplace_back();
-    write_record(a, b, c, snapped, t, varyings);
+    setup_snapped(a, b, c, snapped, t, varyings);
     t.instance = v.instance;
     t.primitive = tri;
   };
@@ -230,14 +240,6 @@ template void setup_triangles(const DrawList&, const InstanceVertices<double>&, 
                               VaryingPlanes, std::vector<SetupTriangleT<double>>&);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
-template bool snap_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
-                            CullMode, SnappedTriangle&);
-template bool snap_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&, bool,
-                            CullMode, SnappedTriangle&);
-template void setup_snapped(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&,
-                            const SnappedTriangle&, SetupTriangleT<float>&, VaryingPlanes);
-template void setup_snapped(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
-                            const SnappedTriangle&, SetupTriangleT<double>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,
                              bool, CullMode, SetupTriangleT<double>&, VaryingPlanes);
 

@@ -104,7 +104,7 @@ enum class VaryingPlanes { None, Perspective, Linear };
 // needed), with its edges and facing, and the plane equations llvmpipe would give it.
 template <class T>
 struct SetupTriangleT {
-  // Leaves the edges and planes unset: set-up writes them (setup_snapped). A record appended to a
+  // Leaves the edges and planes unset: set-up writes them (setup.cpp). A record appended to a
   // vector is value-initialised, and without a constructor of its own that was a zero fill of its
   // 312 bytes first (`rep stos`, a third of the set-up loop's own time on 'tiny', perf).
   SetupTriangleT() {}
@@ -124,35 +124,9 @@ using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
 
-// The pixel centres in a snapped triangle's bounding box, as pixel indices [x0, x1] x [y0, y1].
-struct CentreBox {
-  std::int64_t x0, x1, y0, y1;
-};
-
-// No default member values, like Edge's: set-up declares one per triangle and writes every field
-// before it is read, and a zero fill first was a `rep stos`, a third of the set-up loop's own time
-// ('tiny', perf).
-struct SnappedTriangle {
-  Edge e[3];          // p[i] -> p[i + 1] of a, b, c snapped, counter-clockwise (a, c, b when !ccw)
-  CentreBox box;
-  bool ccw;           // (a, b, c) counter-clockwise in window coordinates
-  bool front_facing;
-};
-
-// The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
-// with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
-// zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
-// set-up record is written.
-template <class T>
-bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                   CullMode cull, SnappedTriangle& out);
-// The second half: the record, with the planes, into `out` (instance and primitive left to the
-// caller).
-template <class T>
-void setup_snapped(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
-                   const SnappedTriangle& snapped, SetupTriangleT<T>& out, VaryingPlanes varyings);
-
-// Both halves. Returns false when the triangle is dropped: zero snapped area, or back-facing under CullMode::Back.
+// Sets triangle (a, b, c) up into `out`: snapped, tested, its edges and the planes `varyings` asks
+// for (setup.cpp; instance and primitive left to the caller). Returns false when the triangle is
+// dropped: zero snapped area, back-facing under CullMode::Back, or no pixel centre covered.
 // `mirrored` flips which winding is front (an instance with a negative determinant). (a, b, c) is
 // the order in which llvmpipe receives the triangle: index order, or for a triangle the clipper
 // made, (p[i-1], p[i], p[0]) of its polygon (draw_pipe_clip.c, emit_poly).
