@@ -62,7 +62,7 @@ namespace pcphong {
 namespace {
 
 // Rendering is deterministic: the same scene gives bit-identical images across runs and thread
-// counts (rows are dealt to threads, each pixel sees the triangles in scene order).
+// counts (each band of rows is one thread's, and each pixel sees the triangles in scene order).
 TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
   auto cpu = make_renderer("cpu");
   for (const char* name : {"nearplane", "tiny", "corridor"}) {
@@ -80,6 +80,8 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
             << name << " " << model << " threads " << threads;
         ASSERT_EQ(first.depth, again.depth) << name << " " << model << " threads " << threads;
         ASSERT_EQ(first.covered, again.covered);
+        // Each thread sets up the triangles on its own rows, some of them twice: each is counted once.
+        ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized"));
       }
     }
   }

@@ -105,6 +105,28 @@ TEST(Raster, CoveredRangeEqualsBruteForceHalfSpaceTest) {
   }
 }
 
+// A thread's share of rows (cpu_renderer.cpp): a triangle is set up by every thread whose bands
+// its rows touch, and counted by exactly one of them, for any thread count.
+TEST(Setup, RowSharesTouchTheirOwnBandsAndCountEachTriangleOnce) {
+  constexpr int kShift = 2;  // bands of 4 rows
+  for (int threads = 1; threads <= 5; ++threads)
+    for (std::int64_t y0 = -6; y0 < 40; ++y0)
+      for (std::int64_t y1 = y0; y1 < y0 + 30; ++y1) {
+        int counted = 0;
+        for (int w = 0; w < threads; ++w) {
+          const RowShare share{kShift, threads, w};
+          bool owns_a_row = false;
+          for (std::int64_t y = y0; y <= y1; ++y) owns_a_row |= share.owns(share.band(y));
+          ASSERT_EQ(share.touches(y0, y1), owns_a_row) << threads << " " << w << " " << y0 << " " << y1;
+          if (share.counts(y0)) {
+            ++counted;
+            EXPECT_TRUE(share.touches(y0, y1));  // the thread that counts it draws it
+          }
+        }
+        ASSERT_EQ(counted, 1) << threads << " " << y0 << " " << y1;
+      }
+}
+
 TEST(Setup, ZeroSnappedAreaIsDropped) {
   SetupTriangle t;
   // Collinear after snapping: the third vertex is 1/1024 px off the line.

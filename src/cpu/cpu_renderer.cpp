@@ -1,11 +1,11 @@
 // The CPU renderer: transform -> clip -> setup -> raster -> interpolate -> shade (cpu/draw.h),
 // over the same Scene the Mesa reference draws (resolved to a DrawList), in float, or in double as
-// the reference path (--precision double: the exact model throughout). Bands of rows are dealt to
-// threads (draw.h), so the output is bit-identical across thread counts.
+// the reference path (--precision double: the exact model throughout). Each thread draws its own
+// bands of rows, all of the frame's triangles that touch them in scene order (draw.h), so the
+// output is bit-identical across thread counts.
 #include "cpu/cpu_renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -28,62 +28,34 @@ class CpuRenderer::Pipeline {
   }
 
  private:
-  // Work below this size runs on the calling thread: starting threads would cost more. A triangle's
-  // set-up takes about 0.18 us (Suzanne, 3,936 in 0.71 ms), so 1,024 are ~180 us of work, where a
-  // worker still spinning from the previous step (worker_pool.cpp) starts at once.
-  static constexpr std::size_t kParallelMinimum = 1024;
-  // Triangles are set up and drawn in batches of about this many, so that memory stays bounded
-  // whatever the scene's size: a set-up triangle is 312 bytes, a batch about 2.5 MB, which the
-  // raster stage finds still in cache.
-  static constexpr std::size_t kBatchTriangles = 1 << 13;
+  // Instances are transformed together up to about this many triangles (or one larger instance
+  // alone), so that their vertices are still in cache when their triangles are set up.
+  static constexpr std::size_t kStepTriangles = 1 << 13;
+  // A thread sets up this many of an instance's triangles at a time, and draws what it set up once
+  // kDrawAt records wait (a record is 312 bytes: 0.6 MB, which the raster stage finds in its core's
+  // cache), so memory stays bounded whatever the scene's size. 2^11 against 2^12 and 2^13: the
+  // same on one thread, MetalRoughSpheresNoTextures 2 % faster on two (BM_Frame, 2026-12-17).
+  static constexpr std::size_t kSetupPiece = 1 << 10;
+  static constexpr std::size_t kDrawAt = 1 << 11;
 
-  // Work split over threads is cut into this many pieces per thread, which the threads take one at a
-  // time, each its own block of them first (PieceQueue, worker_pool.h): at times one of this VM's
-  // cores runs well behind the other (taskset, one thread, 'tiny': 26.5 ms on cpu0 and 36 ms on
-  // cpu1; equal half an hour later), and halves fixed in advance made the slower core's half the
-  // whole step's time.
-  static constexpr int kPiecesPerThread = 4;
-
-  // Whether parallel_pieces splits n items over the workers, or runs them on the calling thread.
-  static bool splits(int workers, std::size_t n) { return workers > 1 && n >= kParallelMinimum; }
-  static std::size_t piece_count(int workers, std::size_t n) {
-    return splits(workers, n) ? std::size_t(workers) * kPiecesPerThread : 1;
-  }
-
-  // Runs f(piece, begin, end) for the piece_count(workers, n) contiguous pieces of [0, n), in
-  // parallel on the pool when splits(workers, n) (each thread takes pieces from a PieceQueue),
-  // else as f(0, 0, n); returns after all have run. What a piece does must not depend on which
-  // thread runs it.
-  template <class F>
-  void parallel_pieces(int workers, std::size_t n, F f) {
-    const std::size_t pieces = piece_count(workers, n);
-    if (pieces == 1) {
-      f(std::size_t(0), std::size_t(0), n);
-      return;
-    }
-    PieceQueue queue(pieces, workers);
-    pool_.run(workers, [&](int worker) {
-      for (std::size_t p; queue.next(worker, p);) f(p, n * p / pieces, n * (p + 1) / pieces);
-    });
-  }
-
-  // One piece's set-up triangles, on cache lines of its own: the vectors' end pointers, which every
-  // appended triangle writes, sat side by side on one line that both threads wrote.
+  // A thread's own: the triangles it set up and has not drawn yet, their bins, and its progress.
+  // Nothing here is written by another thread, and on its own cache lines (records set up on one
+  // core and drawn on the other made two threads' set-up twice as slow as one's, README).
   template <class T>
-  struct alignas(64) SetupBuffer : std::vector<SetupTriangleT<T>> {};
+  struct alignas(64) Worker {
+    std::vector<InstanceVertices<T>> vertices;  // of the instances it transformed together
+    std::vector<SetupTriangleT<T>> records;
+    BandBins<T> bins;
+    bool cleared = false;     // its bands are cleared (by its first draw, each just before it is drawn)
+    std::size_t counted = 0;  // triangles drawn that it counts (RowShare::counts)
+    double setup_ms = 0, raster_ms = 0;
+  };
 
   // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
   // page faults than the rasterization of a scene of small triangles (perf, 'tiny').
   template <class T>
   struct Buffers {
-    std::vector<SetupBuffer<T>> chunks;         // set-up triangles, one buffer per piece (parallel_pieces)
-    std::vector<InstanceVertices<T>> vertices;  // of the instances set up together
-    BandBins<T> bins;
-  };
-
-  // Where a share of set-up triangles lies: chunks[chunk][begin, end).
-  struct Share {
-    std::size_t chunk, begin, end;
+    std::vector<Worker<T>> workers;
   };
 
   // One frame's settings and progress, shared by its steps below.
@@ -99,46 +71,57 @@ class CpuRenderer::Pipeline {
     InlineTw inline_tw;  // the t_w the shade stage computes itself (RasterJob::inline_tw)
     ClipAttributes clip_mode;
     int threads;
+    PixelBox box;                  // the viewport within the frame
     std::vector<SpanStats> stats;  // per thread, when asked for
-    std::vector<Share> shares;     // the batch, in draw order
-    std::size_t pending = 0;       // triangles in the batch
-    bool cleared = false;          // the first batch clears each band it draws
-    std::size_t rasterized = 0;
-    double setup_ms = 0, raster_ms = 0;
   };
 
   static double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
+  // Worker w's rows: every kBandRows-row band whose index is w modulo the thread count. Interleaved,
+  // so that a scene's triangles and pixels fall evenly on the threads wherever they lie on screen.
+  static RowShare row_share(int threads, int worker) { return {kBandShift, threads, worker}; }
+
   template <class T>
   void render_as(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     const auto start = std::chrono::steady_clock::now();
     FrameState<T> f = begin_frame(list, options, buffers, frame);
-    const int instances = int(list.items.size());
-    for (int first = 0, last = 0; first < instances; first = last) {
-      // Instances are set up together, up to a batch of triangles (or one larger instance alone), so
-      // that a scene of many small instances shares its set-up out too ('spheres': 20 of ~960).
-      std::size_t triangles = triangle_count(list, last++);
-      while (last < instances && triangles + triangle_count(list, last) <= kBatchTriangles)
-        triangles += triangle_count(list, last++);
-      set_up_instances(f, first, last);
+    // Every thread draws the whole frame's triangles on its own rows, from the first instance to
+    // the last, and meets the others only at the end.
+    pool_.run(f.threads, [&](int worker) {
+      const int instances = int(list.items.size());
+      for (int first = 0, last = 0; first < instances; first = last) {
+        std::size_t triangles = triangle_count(list, last++);
+        while (last < instances && triangles + triangle_count(list, last) <= kStepTriangles)
+          triangles += triangle_count(list, last++);
+        draw_instances(f, worker, first, last);
+      }
+      draw_records(f, worker);  // what it still holds; a thread that drew nothing clears its bands
+    });
+    std::size_t rasterized = 0;
+    double setup_ms = 0, raster_ms = 0;
+    for (const Worker<T>& w : buffers.workers) {
+      rasterized += w.counted;
+      setup_ms += w.setup_ms / f.threads;
+      raster_ms += w.raster_ms / f.threads;
     }
-    draw_batch(f);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
+    // setup_ms: the vertex transform's and set-up's time, and raster_ms the raster stage's, each the
+    // threads' mean (a thread transforms, sets up and draws in turn).
     frame.metadata = {{"renderer", "cpu"}, {"model", f.model->name()},
                       {"edges", f.edges == EdgeMode::ScreenLinear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
                       {"precision", is_float ? "float" : "double"},
                       {"colour", options.colour8 ? "rgba8" : "float"}, {"threads", std::to_string(f.threads)},
                       {"simd", is_float ? simd_target() : "scalar"},
-                      {"triangles_rasterized", std::to_string(f.rasterized)}, {"frame_ms", std::to_string(ms_since(start))},
-                      {"setup_ms", std::to_string(f.setup_ms)}, {"raster_ms", std::to_string(f.raster_ms)}};
+                      {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms_since(start))},
+                      {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
   }
 
-  // The frame's settings, and the framebuffer sized; it is cleared band by band as the first batch
-  // draws each band (draw_batch), so that a band's pixels are touched once, in cache, not in a
-  // separate pass over the whole frame first.
+  // The frame's settings, and the framebuffer sized; each band is cleared by its thread's first
+  // draw, just before the band is drawn (raster_band), so that its pixels are touched once, in
+  // cache, not in a separate pass over the whole frame first.
   template <class T>
   FrameState<T> begin_frame(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     std::unique_ptr<TwModel> model = make_model(options.model);
@@ -153,13 +136,25 @@ class CpuRenderer::Pipeline {
     // formula the shade stage knows (exact, screen-linear, a span's polynomial) is not asked to
     // fill an array, and its t_w is computed there per pixel, a vector at a time (InlineTw).
     const InlineTw inline_tw = is_float && !options.record_bounds && !stats ? model->inline_tw() : InlineTw::None;
-    FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
-                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads,
-                    std::vector<SpanStats>(stats ? std::size_t(threads) : 0), {}};
+    const ViewportRect& vp = list.view.viewport;
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
+                       std::min(frame.height, vp.y + vp.height)};
+    FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
+                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, box,
+                    std::vector<SpanStats>(stats ? std::size_t(threads) : 0)};
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
-    buffers.chunks.resize(std::size_t(threads) * kPiecesPerThread);
+    // Rows above the last band (a viewport below the top of the frame) are nobody's to draw.
+    const std::size_t banded = std::min(std::size_t((box.y_hi + kBandRows - 1) / kBandRows) * kBandRows, std::size_t(frame.height));
+    frame.clear(frame.index(0, int(banded)), frame.pixel_count());
+    buffers.workers.resize(std::size_t(threads));
+    for (Worker<T>& w : buffers.workers) {
+      w.records.clear();
+      w.cleared = false;
+      w.counted = 0;
+      w.setup_ms = w.raster_ms = 0;
+    }
     staging_.resize(std::size_t(threads));
     const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives,
                         list.orthographic};
@@ -168,98 +163,59 @@ class CpuRenderer::Pipeline {
       s.triangle = nullptr;
       set_wide_kernels(s, draw);
     }
-    for (auto& c : buffers.chunks) c.clear();
     return f;
   }
 
   static std::size_t triangle_count(const DrawList& list, int i) { return list.items[std::size_t(i)].mesh.indices.size() / 3; }
 
-  // Calls f(k, b, e) for the part in each list k of [begin, end) of lists laid end to end, list k
-  // starting at starts[k] (starts.back(): the total).
-  template <class F>
-  static void for_each_part(const std::vector<std::size_t>& starts, std::size_t begin, std::size_t end, F f) {
-    for (std::size_t k = 0; k + 1 < starts.size() && begin < end; ++k) {
-      const std::size_t b = std::max(begin, starts[k]), e = std::min(end, starts[k + 1]);
-      if (b < e) f(k, b - starts[k], e - starts[k]);
-    }
-  }
-
-  // Transforms the vertices of instances [first, last) and sets their triangles up, batch by batch;
-  // the threads take contiguous pieces of the instances' vertices, then of a batch of their
-  // triangles laid end to end, each piece appending to its own buffer, and the pieces are listed in
-  // order.
+  // Worker `worker` transforms the vertices of instances [first, last), then sets up, in order,
+  // those of their triangles that touch its rows, drawing them whenever kDrawAt wait. Each thread
+  // transforms every vertex for itself: a vertex is a few nanoseconds (MetalRoughSpheresNoTextures:
+  // 3.4 ms a 1080p frame), and sharing the work out made the threads wait for each other after
+  // every step, a sixth of a two-thread frame there (setup_ms and raster_ms against frame_ms).
   template <class T>
-  void set_up_instances(FrameState<T>& f, int first, int last) {
+  void draw_instances(FrameState<T>& f, int worker, int first, int last) {
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<InstanceVertices<T>>& vertices = f.buffers.vertices;
-    std::vector<SetupBuffer<T>>& chunks = f.buffers.chunks;
-    vertices.resize(std::size_t(last - first));
-    std::vector<std::size_t> vertex_starts{0}, triangle_starts{0};
+    Worker<T>& w = f.buffers.workers[std::size_t(worker)];
+    w.vertices.resize(std::size_t(last - first));
     for (int i = first; i < last; ++i) {
-      InstanceVertices<T>& v = vertices[std::size_t(i - first)];
+      InstanceVertices<T>& v = w.vertices[std::size_t(i - first)];
       prepare_instance<T>(f.list, i, v);
-      vertex_starts.push_back(vertex_starts.back() + v.window.size());
-      triangle_starts.push_back(triangle_starts.back() + triangle_count(f.list, i));
+      transform_vertices<T>(f.list, 0, v.window.size(), v);
     }
-    parallel_pieces(f.threads, vertex_starts.back(), [&](std::size_t, std::size_t b, std::size_t e) {
-      for_each_part(vertex_starts, b, e, [&](std::size_t k, std::size_t vb, std::size_t ve) {
-        transform_vertices<T>(f.list, vb, ve, vertices[k]);
-      });
-    });
-    f.setup_ms += ms_since(t0);
-    const std::size_t triangles = triangle_starts.back();
-    for (std::size_t from = 0; from < triangles; from += kBatchTriangles) {
-      const auto t1 = std::chrono::steady_clock::now();
-      const std::size_t count = std::min(kBatchTriangles, triangles - from);
-      const std::size_t pieces = piece_count(f.threads, count);
-      std::vector<std::size_t> begins(pieces);
-      for (std::size_t p = 0; p < pieces; ++p) begins[p] = chunks[p].size();
-      parallel_pieces(f.threads, count, [&](std::size_t p, std::size_t b, std::size_t e) {
-        for_each_part(triangle_starts, from + b, from + e, [&](std::size_t k, std::size_t tb, std::size_t te) {
-          setup_triangles<T>(f.list, vertices[k], tb, te, f.clip_mode, f.varyings, chunks[p]);
-        });
-      });
-      for (std::size_t p = 0; p < pieces; ++p) {  // in piece order, which is draw order
-        f.shares.push_back({p, begins[p], chunks[p].size()});
-        f.pending += chunks[p].size() - begins[p];
+    w.setup_ms += ms_since(t0);
+    const RowShare share = row_share(f.threads, worker);
+    for (int i = first; i < last; ++i)
+      for (std::size_t from = 0, n = triangle_count(f.list, i); from < n; from += kSetupPiece) {
+        const auto t1 = std::chrono::steady_clock::now();
+        setup_triangles<T>(f.list, w.vertices[std::size_t(i - first)], from, std::min(n, from + kSetupPiece), f.clip_mode,
+                           f.varyings, share, w.records);
+        w.setup_ms += ms_since(t1);
+        if (w.records.size() >= kDrawAt) draw_records(f, worker);
       }
-      f.setup_ms += ms_since(t1);
-      if (f.pending >= kBatchTriangles) draw_batch(f);
-    }
   }
 
-  // Draws the batch: its triangles binned to bands of rows, which the threads take one at a time
-  // (draw.h); batch after batch, every pixel sees the scene's triangles in scene order.
+  // Worker `worker` draws the triangles it set up, binned to its bands, band by band (draw.h);
+  // draw after draw, every pixel sees the scene's triangles in scene order. Its first draw clears
+  // each of its bands, whether or not a triangle touches it.
   template <class T>
-  void draw_batch(FrameState<T>& f) {
+  void draw_records(FrameState<T>& f, int worker) {
+    Worker<T>& w = f.buffers.workers[std::size_t(worker)];
+    if (w.records.empty() && w.cleared) return;
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<SetupBuffer<T>>& chunks = f.buffers.chunks;
-    std::vector<TriangleRun<T>> runs;
-    for (const Share& sh : f.shares) runs.push_back({chunks[sh.chunk].data() + sh.begin, sh.end - sh.begin});
-    const ViewportRect& vp = f.list.view.viewport;
-    const PixelBox box{std::max(0, vp.x), std::min(f.frame.width, vp.x + vp.width), std::max(0, vp.y),
-                       std::min(f.frame.height, vp.y + vp.height)};
-    bin_triangles(runs, box, f.buffers.bins);
-    const bool clear = !f.cleared;
-    if (clear) {  // rows above the last band (a viewport below the top of the frame)
-      const std::size_t banded = std::min(f.buffers.bins.bands.size() * kBandRows, std::size_t(f.frame.height));
-      f.frame.clear(f.frame.index(0, int(banded)), f.frame.pixel_count());
-      f.cleared = true;
-    }
+    const RowShare share = row_share(f.threads, worker);
+    bin_triangles<T>(w.records, f.box, share, w.bins);
     const bool is_float = std::is_same_v<T, float>;
     const bool sensitivity = is_float && (f.model->needs_sensitivity() || f.options.record_bounds);
-    PieceQueue bands(f.buffers.bins.bands.size(), f.threads);
-    pool_.run(f.pending > 0 ? f.threads : 1, [&](int worker) {
-      const RasterJob<T> job{f.buffers.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
-                             f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], box,
-                             std::is_same_v<T, float> ? &staging_[std::size_t(worker)] : nullptr, clear};
-      for (std::size_t band; bands.next(worker, band);) raster_band(job, int(band), f.frame);
-    });
-    f.rasterized += f.pending;
-    f.pending = 0;
-    f.shares.clear();
-    for (auto& c : chunks) c.clear();
-    f.raster_ms += ms_since(t0);
+    const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
+                           f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
+                           is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared};
+    for (std::size_t band = std::size_t(worker); band < w.bins.bands.size(); band += std::size_t(f.threads))
+      raster_band(job, int(band), f.frame);
+    w.cleared = true;
+    for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
+    w.records.clear();
+    w.raster_ms += ms_since(t0);
   }
 
   Buffers<float> buffers_;

@@ -105,15 +105,15 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
 }  // namespace
 
 template <class T>
-void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBins<T>& bins) {
+void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, const RowShare& share, BandBins<T>& bins) {
   const int bands = std::max(0, (box.y_hi + kBandRows - 1) / kBandRows);
   bins.bands.resize(std::size_t(bands));
   for (auto& b : bins.bands) b.clear();
-  for (const TriangleRun<T>& run : runs)
-    for (const SetupTriangleT<T>& t : std::span(run.first, run.count)) {
-      const RowRange rows = covered_rows(t, box.y_lo, box.y_hi);
-      for (int b = rows.y0 / kBandRows; b * kBandRows < rows.y1; ++b) bins.bands[std::size_t(b)].push_back(&t);
-    }
+  for (const SetupTriangleT<T>& t : triangles) {
+    const RowRange rows = covered_rows(t, box.y_lo, box.y_hi);
+    for (int b = rows.y0 / kBandRows; b * kBandRows < rows.y1; ++b)
+      if (share.owns(b)) bins.bands[std::size_t(b)].push_back(&t);
+  }
 }
 
 template <class T>
@@ -131,8 +131,8 @@ void raster_band(const RasterJob<T>& job, int band, Image& frame) {
   if (job.staging) shade_flush(*job.staging, frame);
 }
 
-template void bin_triangles(const std::vector<TriangleRun<float>>&, PixelBox, BandBins<float>&);
-template void bin_triangles(const std::vector<TriangleRun<double>>&, PixelBox, BandBins<double>&);
+template void bin_triangles(std::span<const SetupTriangleT<float>>, PixelBox, const RowShare&, BandBins<float>&);
+template void bin_triangles(std::span<const SetupTriangleT<double>>, PixelBox, const RowShare&, BandBins<double>&);
 template void raster_band(const RasterJob<float>&, int, Image&);
 template void raster_band(const RasterJob<double>&, int, Image&);
 

@@ -5,6 +5,7 @@
 // setup_triangles in setup.cpp (where the per-triangle set-up inlines into its loop), the raster
 // pass in draw.cpp.
 #pragma once
+#include <span>
 #include <vector>
 
 #include "core/image.h"
@@ -44,44 +45,38 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
 template <class T>
 void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end, InstanceVertices<T>& v);
 
-// Clips and sets up the instance's triangles [begin, end) (stages 2 and 3), appending the
-// survivors in the order llvmpipe draws them, each with the plane equations `varyings` asks for.
+// Clips and sets up the instance's triangles [begin, end) (stages 2 and 3) that touch `share`'s
+// rows, appending the survivors in the order llvmpipe draws them, each with the plane equations
+// `varyings` asks for.
 template <class T>
-void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin,
-                     std::size_t end, ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out);
-
-// Set-up triangles in draw order, as runs of triangles in the per-piece set-up buffers: threads
-// set up contiguous pieces of a range side by side, and the pieces are read in order where they
-// lie, not copied into one list (a copy of 376 bytes (now 312) per triangle cost more than the set-up it
-// shared out: MetalRoughSpheresNoTextures).
-template <class T>
-struct TriangleRun {
-  const SetupTriangleT<T>* first = nullptr;
-  std::size_t count = 0;
-};
+void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
+                     ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
+                     std::vector<SetupTriangleT<T>>& out);
 
 // The rectangle of pixels a frame's draws may touch: the viewport within the frame.
 struct PixelBox {
   int x_lo, x_hi, y_lo, y_hi;
 };
 
-// Rows are drawn in bands of kBandRows. Each set-up triangle is listed, in draw order, in every
-// band its rows touch (bin_triangles); threads take bands one at a time (a PieceQueue: each its
-// own block of bands first, worker_pool.h) and draw each band's list in order. A pixel lies in one band, drawn by one thread, and sees the
-// scene's triangles in scene order: the output is the same whatever the thread count, and a thread
-// on a slower core takes fewer bands. 32 rows: fewer triangles straddle two bands than with 16
-// (drawn in each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions,
-// 'tiny' 1-3 % faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels
-// (0.55 MB of colour, depth and coverage) stays in a 1 MB L2 cache while it is drawn.
-constexpr int kBandRows = 32;
+// Rows are drawn in bands of kBandRows, and each band by one thread, its owner (RowShare, setup.h):
+// a thread sets up the scene's triangles that touch its bands, in scene order, lists each in the
+// bands of its own that its rows touch (bin_triangles), and draws each band's list in order. A
+// pixel lies in one band and sees the scene's triangles in scene order: the output is the same
+// whatever the thread count. 32 rows: fewer triangles straddle two bands than with 16 (drawn in
+// each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions, 'tiny' 1-3 %
+// faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels (0.55 MB of colour,
+// depth and coverage) stays in a 1 MB L2 cache while it is drawn.
+constexpr int kBandShift = 5;
+constexpr int kBandRows = 1 << kBandShift;
 
 template <class T>
 struct BandBins {
   std::vector<std::vector<const SetupTriangleT<T>*>> bands;
 };
 
+// Lists each of `triangles`, in order, in every band of `share` that its rows within `box` touch.
 template <class T>
-void bin_triangles(const std::vector<TriangleRun<T>>& runs, PixelBox box, BandBins<T>& bins);
+void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, const RowShare& share, BandBins<T>& bins);
 
 template <class T>
 struct RasterJob {
@@ -99,7 +94,7 @@ struct RasterJob {
   SpanStats* stats;  // per thread, may be null
   PixelBox box;
   ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
-  bool clear_bands;       // clear each band's rows (all columns) before drawing it: the frame's first batch
+  bool clear_bands;       // clear each band's rows (all columns) before drawing it: the thread's first draw
 };
 
 // Draws band `band` of the bins: every listed triangle's rows in that band, in order (after

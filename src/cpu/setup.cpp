@@ -122,7 +122,7 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
 // MetalRoughSpheresNoTextures). Always inlined into that loop (a call per triangle cost 4 % of
 // that scene's 1080p frame, callgrind).
 [[gnu::always_inline]] inline bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull,
-                                                    SnappedTriangle& out) {
+                                                    const RowShare& share, SnappedTriangle& out) {
   // Facing first, then the box: a back face (half the triangles of a closed mesh) is dropped after
   // two multiplications, before its box is found ('tiny': 3 % fewer instructions a 1080p frame).
   const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
@@ -134,6 +134,7 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   const FixedPoint snapped[3] = {pa, pb, pc};
   const CentreBox box = centre_box(snapped);
   if (box.x0 > box.x1 || box.y0 > box.y1) return false;  // no pixel centre in its box: covers none
+  if (!share.touches(box.y0, box.y1)) return false;       // another thread's rows only
   const FixedPoint p1 = ccw ? pb : pc, p2 = ccw ? pc : pb;  // counter-clockwise: (a, c, b) when not
   out.e[0] = make_edge(pa, p1);
   out.e[1] = make_edge(p1, p2);
@@ -150,7 +151,7 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
 // set-up record is written.
 template <class T>
 bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
-                   CullMode cull, SnappedTriangle& out) {
+                   CullMode cull, const RowShare& share, SnappedTriangle& out) {
   // After clipping every window position lies within the viewport (at most 16384 px) up to
   // rounding; one that is not finite or beyond 2^22 px can only come from clip arithmetic that
   // overflowed, and it would overflow the 64-bit edge functions below (found by the fuzzer).
@@ -158,7 +159,7 @@ bool snap_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const W
   constexpr T kLimit = T(1 << 22);
   for (const WindowVertexT<T>* v : {&a, &b, &c})
     if (!(std::abs(v->x) < kLimit && std::abs(v->y) < kLimit)) return false;
-  return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, out);
+  return snapped_triangle(snap(a.x, a.y), snap(b.x, b.y), snap(c.x, c.y), mirrored, cull, share, out);
 }
 
 // The second half: the record, with the planes, into `out` (instance and primitive left to the
@@ -189,14 +190,15 @@ template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   SnappedTriangle snapped;
-  if (!snap_triangle(a, b, c, mirrored, cull, snapped)) return false;
+  if (!snap_triangle(a, b, c, mirrored, cull, RowShare{}, snapped)) return false;
   setup_snapped(a, b, c, snapped, out, varyings);
   return true;
 }
 
 template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
-                     ClipAttributes clip_mode, VaryingPlanes varyings, std::vector<SetupTriangleT<T>>& out) {
+                     ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
+                     std::vector<SetupTriangleT<T>>& out) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
@@ -213,7 +215,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   };
   auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
     SnappedTriangle snapped;
-    if (snap_triangle(a, b, c, mirrored, v.cull, snapped)) record(a, b, c, snapped, tri);
+    if (snap_triangle(a, b, c, mirrored, v.cull, share, snapped)) record(a, b, c, snapped, tri);
   };
   ClipPolygonT<T> poly;
   for (std::size_t tri = begin; tri < end; ++tri) {
@@ -221,7 +223,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
       SnappedTriangle snapped;
-      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, snapped))
+      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped))
         record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
       continue;
     }
@@ -235,9 +237,9 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
 }
 
 template void setup_triangles(const DrawList&, const InstanceVertices<float>&, std::size_t, std::size_t, ClipAttributes,
-                              VaryingPlanes, std::vector<SetupTriangleT<float>>&);
+                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<float>>&);
 template void setup_triangles(const DrawList&, const InstanceVertices<double>&, std::size_t, std::size_t, ClipAttributes,
-                              VaryingPlanes, std::vector<SetupTriangleT<double>>&);
+                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<double>>&);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,

@@ -1,6 +1,7 @@
 // Stage 3, setup: perspective divide and viewport (GL 4.6 core spec. 13.8.1), snapping to the
 // 1/256-pixel grid, integer edge functions with llvmpipe's tie rule, zero-area and face culling.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -123,6 +124,27 @@ struct SetupTriangleT {
 using SetupTriangle = SetupTriangleT<float>;
 
 enum class CullMode { Back, None };
+
+// The rows one thread draws (cpu_renderer.cpp): bands of 2^band_shift rows, those whose index b
+// has b % stride == offset; stride 1 is every row. Set-up keeps only the triangles whose snapped
+// box touches one of them, so that each thread sets up and draws its own triangles and no record
+// crosses between cores (a triangle on rows of two threads is set up by both).
+struct RowShare {
+  int band_shift = 0, stride = 1, offset = 0;
+  // The band of row y; rows below 0 are band 0's (a triangle there is nobody's to draw, and band 0's
+  // owner keeps it, as one thread would).
+  std::int64_t band(std::int64_t y) const { return std::max<std::int64_t>(y, 0) >> band_shift; }
+  bool owns(std::int64_t band) const { return stride == 1 || band % stride == offset; }
+  // Whether rows [y0, y1] (inclusive, y0 <= y1) touch this share.
+  bool touches(std::int64_t y0, std::int64_t y1) const {
+    if (stride == 1) return true;
+    const std::int64_t b0 = band(y0), b1 = band(y1);
+    return b1 - b0 + 1 >= stride || b0 + (offset - b0 % stride + stride) % stride <= b1;
+  }
+  // Whether this share counts a triangle whose rows start at y0: the owner of its first band, so
+  // that every triangle is counted once whatever the number of threads.
+  bool counts(std::int64_t y0) const { return owns(band(y0)); }
+};
 
 // Sets triangle (a, b, c) up into `out`: snapped, tested, its edges and the planes `varyings` asks
 // for (setup.cpp; instance and primitive left to the caller). Returns false when the triangle is

@@ -57,26 +57,4 @@ void WorkerPool::loop(int index, std::uint64_t seen) {
   }
 }
 
-PieceQueue::PieceQueue(std::size_t pieces, int workers) : blocks_(std::size_t(std::max(workers, 1))) {
-  const std::size_t w = blocks_.size();
-  for (std::size_t k = 0; k < w; ++k) {
-    blocks_[k].next.store(pieces * k / w, std::memory_order_relaxed);
-    blocks_[k].end = pieces * (k + 1) / w;
-  }
-}
-
-bool PieceQueue::next(int worker, std::size_t& piece) {
-  const std::size_t w = blocks_.size();
-  for (std::size_t k = 0; k < w; ++k) {  // its own block first, then the next ones round
-    Block& b = blocks_[(std::size_t(worker) + k) % w];
-    if (b.next.load(std::memory_order_relaxed) >= b.end) continue;
-    const std::size_t p = b.next.fetch_add(1, std::memory_order_relaxed);
-    if (p < b.end) {
-      piece = p;
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace pcphong

@@ -39,27 +39,4 @@ class WorkerPool {
   bool stop_ = false;
 };
 
-// Pieces [0, n) of a step dealt to workers: each worker has a contiguous block of them, the same
-// block for the same n and worker count step after step, and takes its own block's pieces in
-// order before it takes what is left of the others' (front first). Data that a worker writes
-// then stays in its own core's cache from one frame to the next: with pieces taken from one shared
-// counter, a vertex written by one core had last been read by the other, and each such write
-// waited for the other core to give up the line (2 threads, 'tiny': the vertex transform's pieces
-// took 7.4 ms of thread time against 2.6 ms on one thread; two independent processes, one per
-// core, ran at full speed). Taking the others' pieces keeps a slower core from holding up the
-// step (cpu_renderer.cpp, kPiecesPerThread).
-class PieceQueue {
- public:
-  PieceQueue(std::size_t pieces, int workers);
-  // The next piece for `worker`; false when every piece has been taken.
-  bool next(int worker, std::size_t& piece);
-
- private:
-  struct alignas(64) Block {  // each on its own cache line: the workers write them
-    std::atomic<std::size_t> next{0};
-    std::size_t end = 0;
-  };
-  std::vector<Block> blocks_;
-};
-
 }  // namespace pcphong
