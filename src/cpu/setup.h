@@ -105,11 +105,16 @@ enum class VaryingPlanes { None, Perspective, Linear };
 // needed), with its edges and facing, and the plane equations llvmpipe would give it.
 template <class T>
 struct SetupTriangleT {
-  // Leaves the edges and planes unset: set-up writes them (setup.cpp). A record appended to a
-  // vector is value-initialised, and without a constructor of its own that was a zero fill of its
-  // 312 bytes first (`rep stos`, a third of the set-up loop's own time on 'tiny', perf).
+  // Leaves the vertices, edges and planes unset: set-up writes them (setup.cpp). A record appended
+  // to a vector is value-initialised, and without a constructor of its own that was a zero fill of
+  // its 312 bytes first (`rep stos`, a third of the set-up loop's own time on 'tiny', perf).
   SetupTriangleT() {}
-  WindowVertexT<T> v[3];
+  // In a union so that they are not given WindowVertexT's default values either, which was a
+  // `rep stos` of their 120 bytes per record (8 % of set-up's time on MetalRoughSpheresNoTextures,
+  // perf); WindowVertexT is trivially copyable, and so the record stays.
+  union {
+    WindowVertexT<T> v[3];
+  };
   // Rows [row0, row1) hold the pixel centres of the snapped bounding box (CentreBox), before
   // limiting to the viewport: all the raster stage needs of the snapped vertices besides the edges
   // (the record is written and read once per triangle: 40 bytes fewer than the three positions).
