@@ -1,6 +1,8 @@
 // Perspective-correct values at the span ends and across spans, against the formula in double.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <random>
 
 #include "cpu/models/tw_model.h"
@@ -90,6 +92,40 @@ TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
     }
   }
   EXPECT_GT(checked, 900);
+}
+
+// span_ends for float runs vector code (raster.cpp): it must equal the scalar specification bit
+// for bit, every field of both ends, on every row of random triangles (rows beyond the triangle
+// included, which extrapolate along the edges and may swap the ends), for exact and screen-linear
+// edges. Compared as bytes: -0.0 against 0.0 or a NaN would show.
+TEST(SpanEnds, VectorCodeEqualsTheScalarCode) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> pos(-20.0f, 220.0f), w(0.05f, 50.0f), attr(-3.0f, 3.0f);
+  const auto model = make_model("exact");
+  int rows = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    SetupTriangle t;
+    for (WindowVertex& v : t.v) {
+      v.x = pos(rng);
+      v.y = trial % 7 == 0 ? std::floor(pos(rng) / 8.0f) : pos(rng);  // some horizontal edges
+      v.z = attr(rng);
+      v.oow = 1.0f / w(rng);
+      v.normal = glm::vec3(attr(rng), attr(rng), attr(rng));
+      v.position = glm::vec3(attr(rng), attr(rng), attr(rng)) * 100.0f;
+    }
+    const EdgeWalkT<float> walk = make_edge_walk(t);
+    if (walk.degenerate) continue;
+    for (EdgeMode mode : {EdgeMode::Exact, EdgeMode::ScreenLinear})
+      for (float yc = std::floor(walk.bottom->y) - 1.5f; yc < walk.top->y + 2.0f; yc += 1.0f) {
+        SpanEnd a, b, sa, sb;
+        span_ends(walk, yc, mode, *model, a, b);
+        span_ends_scalar(walk, yc, mode, *model, sa, sb);
+        ASSERT_EQ(std::memcmp(&a, &sa, sizeof a), 0) << trial << " " << yc;
+        ASSERT_EQ(std::memcmp(&b, &sb, sizeof b), 0) << trial << " " << yc;
+        ++rows;
+      }
+  }
+  EXPECT_GT(rows, 100000);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -35,6 +37,7 @@ template <class T>
   const T s = (yc - p.y) / (q.y - p.y);
   SpanEndT<T> e;
   e.x = p.x + s * (q.x - p.x);
+  e.y = p.y + s * (q.y - p.y);
   e.z = p.z + s * (q.z - p.z);
   e.oow = p.oow + s * (q.oow - p.oow);
   const T sw = edge_tw(s, p.oow, q.oow, mode, model);
@@ -43,10 +46,71 @@ template <class T>
   return e;
 }
 
+// The scalar span_ends below is the specification; for float, with exact or screen-linear edges,
+// span_ends_wide computes the same values in vectors: both ends' divisions at once, and each
+// end's attributes, in WindowVertexT's order, as three vectors of four lanes (x y z oow, nx ny nz
+// px, py pz), with the same rounded steps lane by lane as on_edge's (tests/test_interpolate.cpp
+// holds them equal). The scalar code, once per row of every triangle, was 12 % of a 1080p Duck
+// frame's time (perf); this one is 8 %, and the frame 3-5 % fewer instructions (callgrind).
+using Lanes4 = float __attribute__((vector_size(16)));
+
+inline Lanes4 load4(const float* p) {
+  Lanes4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// Two lanes built from their values: a copy of 8 bytes into a zeroed vector went through the
+// stack, and the 16-byte load that followed could not take the 8-byte store's data (perf: a third
+// of span_ends' time).
+inline Lanes4 load2(const float* p) { return Lanes4{p[0], p[1], 0.0f, 0.0f}; }
+
+inline void store_lanes(float* p, Lanes4 v, int n) { std::memcpy(p, &v, sizeof(float) * std::size_t(n)); }
+
+// One end: p + f * (q - p) on each lane, f = s for x y z oow and sw for the varyings.
+[[gnu::always_inline]] inline void lerp_end(const WindowVertex& p, const WindowVertex& q, float s, float sw, SpanEnd& out) {
+  const float* pf = &p.x;
+  const float* qf = &q.x;
+  float* o = &out.x;
+  const Lanes4 f0 = {s, s, s, s}, f1 = {sw, sw, sw, sw};
+  const Lanes4 p0 = load4(pf), p1 = load4(pf + 4), p2 = load2(pf + 8);
+  const Lanes4 q0 = load4(qf), q1 = load4(qf + 4), q2 = load2(qf + 8);
+  store_lanes(o, p0 + f0 * (q0 - p0), 4);
+  store_lanes(o + 4, p1 + f1 * (q1 - p1), 4);
+  store_lanes(o + 8, p2 + f1 * (q2 - p2), 2);
+}
+
+void span_ends_wide(const EdgeWalk& w, float yc, EdgeMode mode, SpanEnd& a, SpanEnd& b) {
+  const WindowVertex &bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
+  const bool lower = (yc < middle.y && middle.y > bottom.y) || !(top.y > middle.y);
+  const WindowVertex& p_short = lower ? bottom : middle;
+  const WindowVertex& q_short = lower ? middle : top;
+  // Lanes 0 and 1: the long edge (bottom -> top) and the short one; 2 and 3 idle.
+  const Lanes4 py = {bottom.y, p_short.y, 0.0f, 0.0f}, qy = {top.y, q_short.y, 1.0f, 1.0f};
+  const Lanes4 s = (Lanes4{yc, yc, 0.0f, 0.0f} - py) / (qy - py);
+  Lanes4 sw = s;
+  if (mode == EdgeMode::Exact) {  // edge_tw: b / ((1 - s) oow_p + b), b = s oow_q
+    const Lanes4 oow_p = {bottom.oow, p_short.oow, 1.0f, 1.0f}, oow_q = {top.oow, q_short.oow, 1.0f, 1.0f};
+    const Lanes4 one = {1.0f, 1.0f, 1.0f, 1.0f};
+    const Lanes4 q = s * oow_q;
+    sw = q / ((one - s) * oow_p + q);
+  }
+  // a is the left end: the two x are found first (lane 0's arithmetic), and each end is written
+  // where it belongs, not copied there.
+  const float x_long = bottom.x + s[0] * (top.x - bottom.x), x_short = p_short.x + s[1] * (q_short.x - p_short.x);
+  const bool swapped = x_short < x_long;
+  lerp_end(bottom, top, s[0], sw[0], swapped ? b : a);
+  lerp_end(p_short, q_short, s[1], sw[1], swapped ? a : b);
+}
+
+static_assert(sizeof(WindowVertex) == 10 * sizeof(float) && sizeof(SpanEnd) == 10 * sizeof(float) &&
+                  offsetof(SpanEnd, normal) == offsetof(WindowVertex, normal) &&
+                  offsetof(SpanEnd, position) == offsetof(WindowVertex, position) && offsetof(SpanEnd, oow) == 3 * sizeof(float),
+              "span_ends_wide reads a vertex and writes an end lane for lane");
+
 }  // namespace
 
 template <class T>
-void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
+void span_ends_scalar(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
   // The long edge spans every row; the short one is bottom->middle below the middle vertex,
   // middle->top above it (or whichever of the two is not horizontal).
   const WindowVertexT<T>&bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
@@ -56,8 +120,16 @@ void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model,
   if (b.x < a.x) std::swap(a, b);
 }
 
+template <class T>
+void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b) {
+  if constexpr (std::is_same_v<T, float>)
+    if (mode != EdgeMode::Model) return span_ends_wide(w, yc, mode, a, b);
+  span_ends_scalar(w, yc, mode, model, a, b);
+}
+
 #define PCPHONG_RASTER(T)                                                                                   \
-  template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&);
+  template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&); \
+  template void span_ends_scalar(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&);
 PCPHONG_RASTER(float)
 PCPHONG_RASTER(double)
 #undef PCPHONG_RASTER

@@ -53,9 +53,12 @@ RowRange covered_rows(const SetupTriangleT<T>& t, int lo, int hi) {
 }
 
 // One end of a span: where the scanline meets an edge, with the attributes there.
+// Laid out as WindowVertexT is, so that the wide span_ends finds each attribute in the same lane
+// of the edge's vertices and of its end (raster.cpp).
 template <class T>
 struct SpanEndT {
   T x = 0;    // window x
+  T y = 0;    // where the edge's lerp puts the row: its centre up to rounding (not read)
   T z = 0;    // window depth (screen-linear)
   T oow = 1;  // 1 / Z, screen-linear
   Vec3<T> normal{T(0)}, position{T(0)};
@@ -101,6 +104,10 @@ using EdgeWalk = EdgeWalkT<float>;
 // only (float).
 template <class T>
 void span_ends(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a, SpanEndT<T>& b);
+// The same, always by the scalar code (raster.cpp), which the wide code for float must equal.
+template <class T>
+void span_ends_scalar(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a,
+                      SpanEndT<T>& b);
 
 // The model's view of the pixels [x0, x1) of a span between a and b. Inline: returned through
 // memory from a call, its fields were read back before the division's result had been stored
