@@ -38,8 +38,8 @@ struct InstanceVertices {
   std::vector<SnappedVertex> snapped;
 };
 
-// Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it,
-// so that threads can share the work.
+// Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it
+// (the renderer's threads each fill all of it, for themselves: cpu_renderer.cpp).
 template <class T>
 void prepare_instance(const DrawList& list, int instance_index, InstanceVertices<T>& out);
 template <class T>
