@@ -210,8 +210,8 @@ class CpuRenderer::Pipeline {
     const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared};
-    for (std::size_t band = std::size_t(worker); band < w.bins.bands.size(); band += std::size_t(f.threads))
-      raster_band(job, int(band), f.frame);
+    for (std::size_t band = std::size_t(share.offset); band < w.bins.bands.size(); band += std::size_t(share.stride))
+      raster_band(job, int(band), f.frame);  // the bands share.owns
     w.cleared = true;
     for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
     w.records.clear();

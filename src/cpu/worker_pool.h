@@ -1,9 +1,9 @@
-// Threads kept for the life of a renderer, so that the many short parallel steps of a frame
-// (transform, set-up and raster per instance and batch) do not each start and join threads: on
-// this 2-vCPU VM a fresh thread (and the idle vCPU it wakes) cost tens of microseconds per step,
-// which for MetalRoughSpheresNoTextures (123 instances, 246 steps a frame) made two threads
-// slower than one. A worker spins briefly after each step before it sleeps, so that the next step
-// of the same frame finds it awake.
+// Threads kept for the life of a renderer, so that a frame's parallel step (one a frame since each
+// thread owns its rows end to end, cpu_renderer.cpp) does not start and join threads: on this
+// 2-vCPU VM a fresh thread (and the idle vCPU it wakes) cost tens of microseconds per step, which
+// when a frame had 246 steps (MetalRoughSpheresNoTextures, 123 instances) made two threads slower
+// than one. A worker spins briefly after each step before it sleeps, so that a step that follows
+// soon (the next frame of a benchmark) finds it awake.
 #pragma once
 #include <atomic>
 #include <condition_variable>
