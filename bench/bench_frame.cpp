@@ -3,14 +3,15 @@
 // (the bench subcommand's fast path), one and two threads, one framebuffer reused across frames.
 // Items are shaded pixels. For profiles of the CPU side alone (perf record build/bench/pcphong_bench
 // --benchmark_filter=BM_Frame/spheres); `pcphong bench` is the comparison against llvmpipe. The
-// renderer's C++ face: the plug-in ABI's readback (a copy and a check of the frame, outside the
-// timed call in `pcphong bench`) is not the renderer's time.
+// renderer's C++ face, the frame as drawn (render_list): the readback (coverage from alpha, and in
+// `pcphong bench` the plug-in ABI's copy and check of the frame, outside the timed call) is not the
+// renderer's time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
 
-#include "core/renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 
@@ -23,14 +24,14 @@ void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
   RenderOptions o;
   o.threads = threads;
   o.colour8 = true;
-  const auto cpu = make_cpu_renderer();
+  CpuRenderer cpu;
   Image frame;
-  cpu->render_into(scene, view, o, frame);  // warm-up: buffers allocated, pages faulted in
+  cpu.render_into(scene, view, o, frame);  // warm-up: buffers allocated, pages faulted in
   std::size_t shaded = 0;
   for (std::uint8_t c : frame.covered) shaded += c;
   double setup_ms = 0, raster_ms = 0;
   for (auto _ : state) {
-    cpu->render_into(scene, view, o, frame);
+    cpu.render_list(draw_list(scene, view), o, frame);
     benchmark::DoNotOptimize(frame.rgba8.data());
     setup_ms += std::stod(frame.metadata.at("setup_ms"));
     raster_ms += std::stod(frame.metadata.at("raster_ms"));

@@ -243,15 +243,15 @@ class MesaRenderer final : public Renderer {
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-    // Sized, not cleared: the reads below write every pixel's colour, depth and coverage.
+    // Sized, not cleared: the reads below write every pixel's colour and depth, and coverage is the
+    // colour's alpha (cleared to 0 above; the shader writes 1).
     image.resize(w, h, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     static_assert(sizeof(Rgba8) == 4);
     if (options.colour8) gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba8.data());
     else gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
     gl_.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.depth.data());
-    for (std::size_t i = 0; i < image.pixel_count(); ++i)
-      image.covered[i] = options.colour8 ? image.rgba8[i].a > 0 : image.rgba[i].a > 0.0f;
+    fill_coverage_from_alpha(image);
     if (primitives) {
       image.primitive.resize(image.pixel_count());
       static_assert(sizeof(PrimitiveId) == 8);

@@ -21,7 +21,7 @@ add_executable(pcphong_tests
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
 
 # Plug-ins that each break one rule of the ABI (plugins/bad_plugin.c), and one that breaks none.
-set(PCPHONG_BAD_PLUGINS good abi no_entry create render size nan depth name)
+set(PCPHONG_BAD_PLUGINS good alpha_coverage abi no_entry create render size nan depth coverage name)
 foreach(kind ${PCPHONG_BAD_PLUGINS})
   add_library(bad_${kind} MODULE plugins/bad_plugin.c)
   target_link_libraries(bad_${kind} PRIVATE pcphong::plugin)

@@ -79,6 +79,48 @@ TEST(Plugin, AGoodPluginFillsTheImageAndReportsItsFrameTime) {
   EXPECT_EQ(im.metadata.at("renderer"), "grey-square");
 }
 
+// A frame lent without a coverage array is covered where its alpha is above 0, as pcphong reads
+// Mesa's framebuffer (and as the built-in renderer lends its frame).
+TEST(Plugin, AFrameWithoutCoverageIsCoveredWhereItsAlphaIsAboveZero) {
+  const Scene scene = find_builtin_scene("spheres")->make();
+  const View view = make_view(scene, 0, {64, 48});
+  const Image with = make_renderer(PCPHONG_TEST_PLUGINS "/bad_good.so")->render(scene, view, {});
+  for (bool colour8 : {false, true}) {
+    RenderOptions o;
+    o.colour8 = colour8;  // the float frame converted to 8 bits: coverage from its own alpha
+    const Image without = make_renderer(PCPHONG_TEST_PLUGINS "/bad_alpha_coverage.so")->render(scene, view, o);
+    EXPECT_EQ(without.covered, with.covered) << colour8;
+    std::size_t covered = 0;
+    for (std::uint8_t c : without.covered) covered += c;
+    EXPECT_GT(covered, 0u);
+  }
+}
+
+// The built-in renderer's C++ face draws without coverage (render_list) and reads it from alpha
+// after (render_into): covered exactly where a fragment was written, the pixels whose depth is
+// below the cleared 1 (a fragment passes GL_LESS only below it), on every built-in scene.
+TEST(Plugin, TheBuiltinRendererIsCoveredWhereItWroteAFragment) {
+  const auto cpu = make_cpu_renderer();
+  for (const BuiltinScene& b : builtin_scenes()) {
+    const Scene scene = b.make();
+    for (bool colour8 : {false, true})
+      for (bool records : {false, true}) {  // the fast path's kernel, and the one that records ids
+        RenderOptions o = options("exact", colour8);
+        o.record_bounds = o.record_primitives = records;
+        const Image im = cpu->render(scene, make_view(scene, 0, {320, 240}), o);
+        ASSERT_EQ(im.covered.size(), im.pixel_count()) << b.name;
+        std::size_t covered = 0;
+        for (std::size_t i = 0; i < im.pixel_count(); ++i) {
+          ASSERT_EQ(im.covered[i], im.depth[i] < 1.0f ? 1 : 0) << b.name << " pixel " << i;
+          if (records)
+            ASSERT_EQ(im.primitive[i].primitive != PrimitiveId::kNone, im.covered[i] == 1) << b.name << " pixel " << i;
+          covered += im.covered[i];
+        }
+        EXPECT_GT(covered, 1000u) << b.name;
+      }
+  }
+}
+
 // Loading or rendering with `file` throws a RenderError of one line naming the file and `cause`.
 void expect_rejected(const std::string& file, const std::string& cause) {
   const std::string path = PCPHONG_TEST_PLUGINS "/" + file;
@@ -106,6 +148,7 @@ TEST(Plugin, EachBrokenRuleIsOneLineNamingTheFileAndTheCause) {
   expect_rejected("bad_size.so", "bad frame: 32x48 for a 64x48 view");
   expect_rejected("bad_nan.so", "bad frame: pixel (32, 24): colour is not finite");
   expect_rejected("bad_depth.so", "bad frame: pixel (0, 24): depth 2.000000 outside [0, 1]");
+  expect_rejected("bad_coverage.so", "bad frame: pixel (3, 24): coverage 2, not 0 or 1");
   expect_rejected("bad_name.so", "names itself 'cpu', a built-in renderer's name");
   expect_rejected("missing.so", "no such plug-in file");
 }

@@ -86,8 +86,8 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
 }
 
 // The wide clear (ShadeStaging::clear, the bands' clear before drawing) writes what Image::clear
-// writes, and nothing outside its pixels, on every target, for ranges that do not fill whole
-// vectors, in both colour formats.
+// writes to a frame drawn without coverage (Image::covered), and nothing outside its pixels, on
+// every target, for ranges that do not fill whole vectors, in both colour formats.
 TEST(Wide, ClearEqualsImageClear) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
@@ -100,9 +100,9 @@ TEST(Wide, ClearEqualsImageClear) {
       for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 640 * 32}, {3, 1000}, {17, 18}, {5, 5}}) {
         Image want(40, 600, format), got(40, 600, format);
         for (Image* im : {&want, &got}) {  // something to overwrite
+          im->covered.clear();
           for (std::size_t i = 0; i < im->pixel_count(); ++i) {
             im->depth[i] = 0.25f + float(i % 7);
-            im->covered[i] = 1;
             if (format == ColourFormat::Float) im->rgba[i] = glm::vec4(0.5f);
             else im->rgba8[i] = {1, 2, 3, 4};
           }
@@ -110,7 +110,6 @@ TEST(Wide, ClearEqualsImageClear) {
         want.clear(begin, end);
         staging.clear(got, begin, end);
         EXPECT_EQ(std::memcmp(want.depth.data(), got.depth.data(), want.depth.size() * sizeof(float)), 0) << target << " " << begin;
-        EXPECT_EQ(want.covered, got.covered) << target << " " << begin;
         EXPECT_EQ(want.rgba8, got.rgba8) << target << " " << begin;
         EXPECT_TRUE(want.rgba == got.rgba) << target << " " << begin;  // empty for Unorm8: no memcmp of null
       }

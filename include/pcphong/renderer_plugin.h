@@ -12,8 +12,9 @@
  * The scene arrives loaded and resolved for one view, as the reference's shaders receive it:
  * meshes in object space, per instance the float matrices of the vertex shader, materials as Phong
  * coefficients, lights in eye space, and the GL view (projection, viewport, framebuffer size). The
- * plug-in draws it into a frame it owns (RGBA colour in float or 8-bit, window depth, coverage),
- * which pcphong reads and checks before the next call (as glReadPixels reads a framebuffer).
+ * plug-in draws it into a frame it owns (RGBA colour in float or 8-bit, window depth, optionally
+ * coverage), which pcphong reads and checks before the next call (as glReadPixels reads a
+ * framebuffer).
  *
  * Conventions: matrices are column-major (glUniformMatrix4fv order); rows of every per-pixel array
  * run bottom to top (GL window coordinates: pixel (x, y) is element y * width + x); depth is window
@@ -129,7 +130,10 @@ typedef struct pcphong_frame {
   uint32_t colour_format;     /* PCPHONG_COLOUR_* */
   const void* colour;         /* width * height pixels */
   const float* depth;         /* width * height */
-  const uint8_t* covered;     /* width * height, 1 where a fragment was written, else 0 */
+  const uint8_t* covered;     /* optional (NULL): width * height, 1 where a fragment was written,
+                                 else 0. NULL: the colour's alpha is the coverage (a pixel is covered
+                                 where alpha > 0), as pcphong reads Mesa's framebuffer and as its own
+                                 renderer lends its frame: cleared to alpha 0, alpha 1 written */
   const uint32_t* primitive;  /* optional (NULL): 2 per pixel, triangle index in its mesh and
                                  instance index, 0xffffffff where nothing was drawn */
   const float* error_bound_lsb;  /* optional (NULL): a bound on each pixel's colour error, in LSB */

@@ -35,7 +35,20 @@ void Image::clear(std::size_t begin, std::size_t end) {
   if (format == ColourFormat::Float) std::fill(rgba.begin() + std::ptrdiff_t(begin), rgba.begin() + std::ptrdiff_t(end), glm::vec4(0.0f));
   else std::fill(rgba8.begin() + std::ptrdiff_t(begin), rgba8.begin() + std::ptrdiff_t(end), Rgba8{});
   std::fill(depth.begin() + std::ptrdiff_t(begin), depth.begin() + std::ptrdiff_t(end), 1.0f);
-  std::fill(covered.begin() + std::ptrdiff_t(begin), covered.begin() + std::ptrdiff_t(end), std::uint8_t(0));
+  if (!covered.empty()) std::fill(covered.begin() + std::ptrdiff_t(begin), covered.begin() + std::ptrdiff_t(end), std::uint8_t(0));
+}
+
+void fill_coverage_from_alpha(Image& image) {
+  const std::size_t n = image.pixel_count();
+  image.covered.resize(n);
+  std::uint8_t* covered = image.covered.data();
+  if (image.format == ColourFormat::Float) {
+    const glm::vec4* rgba = image.rgba.data();
+    for (std::size_t i = 0; i < n; ++i) covered[i] = rgba[i].a > 0.0f;
+  } else {
+    const Rgba8* rgba8 = image.rgba8.data();
+    for (std::size_t i = 0; i < n; ++i) covered[i] = rgba8[i].a != 0;
+  }
 }
 
 glm::vec4 Image::colour(std::size_t i) const {

@@ -1,5 +1,5 @@
 // A rendered frame as both renderers return it: RGBA colour (float, or 8-bit as an RGBA8 target
-// holds it), window depth and a coverage bit per pixel. Rows follow GL window coordinates: row 0 is
+// holds it), window depth and, once read back, a coverage bit per pixel. Rows follow GL window coordinates: row 0 is
 // the bottom row (glReadPixels order).
 #pragma once
 #include <cstdint>
@@ -36,7 +36,12 @@ struct Image {
   std::vector<glm::vec4> rgba;          // Float: unclamped, as glReadPixels(GL_FLOAT) returns it
   std::vector<Rgba8> rgba8;             // Unorm8: as glReadPixels(GL_UNSIGNED_BYTE) returns it
   std::vector<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
-  std::vector<std::uint8_t> covered;    // 1 where a fragment was written
+  // 1 where a fragment was written. Both renderers clear alpha to 0 and write alpha 1 (the GLSL
+  // shader, shade.cpp), so alpha is coverage, as in a GL framebuffer: frames are drawn without this
+  // array (llvmpipe has none; the CPU renderer no longer clears and writes a byte a pixel for it)
+  // and the readback fills it from alpha (fill_coverage_from_alpha). Empty in a frame a renderer
+  // has drawn and not yet read back (CpuRenderer::render_list, the plug-in's lent frame).
+  std::vector<std::uint8_t> covered;
   std::map<std::string, std::string> metadata;  // renderer, GL strings, model, timings
   // CPU renderer with RenderOptions::record_bounds: per pixel, the analytic bound (LSB) of its
   // colour error against the exact model, from the span that wrote it. Empty otherwise.
@@ -53,7 +58,7 @@ struct Image {
   // The same in two steps, so that threads can share the clear: size the storage (contents
   // undefined), then clear pixels [begin, end) each.
   void resize(int w, int h, ColourFormat f);
-  void clear(std::size_t begin, std::size_t end);
+  void clear(std::size_t begin, std::size_t end);  // coverage too, where the image holds it
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
   std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
   // Pixel i's colour in float whatever the format (8-bit values v as v / 255).
@@ -66,6 +71,10 @@ std::uint8_t to_unorm8(float v);
 
 // to_unorm8 of each channel.
 Rgba8 to_rgba8(const glm::vec4& c);
+
+// covered = 1 where the colour's alpha is above 0, else 0 (sized to the image): the readback's
+// coverage (Image::covered).
+void fill_coverage_from_alpha(Image& image);
 
 // The 8-bit RGBA bytes of an image, rows top to bottom (file order), alpha 0 where uncovered.
 std::vector<std::uint8_t> to_rgba8_top_down(const Image& image);

@@ -68,10 +68,12 @@ std::string pixel_name(std::size_t i, int width) {
   return "pixel (" + std::to_string(i % std::size_t(width)) + ", " + std::to_string(i / std::size_t(width)) + ")";
 }
 
-// Whether every pixel has coverage 0 or 1, depth in [0, 1], finite float colour and a bound >= 0.
+// Whether every pixel has coverage 0 or 1 (when given), depth in [0, 1], finite float colour and a
+// bound >= 0.
 bool frame_is_clean(const pcphong_frame& frame, std::size_t n) {
   bool bad = false;
-  for (std::size_t i = 0; i < n; ++i) bad |= frame.covered[i] > 1;
+  if (frame.covered)
+    for (std::size_t i = 0; i < n; ++i) bad |= frame.covered[i] > 1;
   for (std::size_t i = 0; i < n; ++i) bad |= !(frame.depth[i] >= 0.0f && frame.depth[i] <= 1.0f);
   if (frame.colour_format == PCPHONG_COLOUR_FLOAT) {
     // Not finite: all exponent bits set (Inf, NaN).
@@ -97,7 +99,13 @@ void copy_plugin_frame(const pcphong_frame& frame, std::size_t n, bool colour8, 
   else
     std::copy(rgba, rgba + n, image.rgba.begin());
   std::copy(frame.depth, frame.depth + n, image.depth.begin());
-  std::copy(frame.covered, frame.covered + n, image.covered.begin());
+  if (frame.covered) {
+    std::copy(frame.covered, frame.covered + n, image.covered.begin());
+  } else if (!is_float || !to8) {
+    fill_coverage_from_alpha(image);  // the colour as the plug-in wrote it
+  } else {  // its alpha before the conversion to 8 bits, as in the plug-in's own format
+    for (std::size_t i = 0; i < n; ++i) image.covered[i] = rgba[i].a > 0.0f;
+  }
   image.primitive.clear();
   if (frame.primitive) {
     image.primitive.resize(n);
@@ -160,7 +168,7 @@ void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, boo
                          std::to_string(view.width) + "x" + std::to_string(view.height) + " view");
   if (frame.colour_format != PCPHONG_COLOUR_FLOAT && frame.colour_format != PCPHONG_COLOUR_UNORM8)
     bad_frame(label, "unknown colour format " + std::to_string(frame.colour_format));
-  if (!frame.colour || !frame.depth || !frame.covered) bad_frame(label, "no colour, depth or coverage array");
+  if (!frame.colour || !frame.depth) bad_frame(label, "no colour or depth array");
   const int width = int(frame.width);
   const std::size_t n = std::size_t(frame.width) * frame.height;
   const bool is_float = frame.colour_format == PCPHONG_COLOUR_FLOAT;
@@ -170,7 +178,7 @@ void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, boo
   // renderer's too), then, if it found anything, the first bad pixel named.
   if (frame_is_clean(frame, n)) return copy_plugin_frame(frame, n, colour8, image);
   for (std::size_t i = 0; i < n; ++i) {
-    if (frame.covered[i] > 1) bad_frame(label, pixel_name(i, width) + ": coverage " + std::to_string(frame.covered[i]) + ", not 0 or 1");
+    if (frame.covered && frame.covered[i] > 1) bad_frame(label, pixel_name(i, width) + ": coverage " + std::to_string(frame.covered[i]) + ", not 0 or 1");
     if (!(frame.depth[i] >= 0.0f && frame.depth[i] <= 1.0f)) bad_frame(label, pixel_name(i, width) + ": depth " + std::to_string(frame.depth[i]) + " outside [0, 1]");
     if (is_float && !(std::isfinite(rgba[i].r) && std::isfinite(rgba[i].g) && std::isfinite(rgba[i].b) && std::isfinite(rgba[i].a)))
       bad_frame(label, pixel_name(i, width) + ": colour is not finite");

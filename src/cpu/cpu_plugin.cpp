@@ -81,7 +81,7 @@ void lend_frame(CpuPlugin& p, pcphong_frame& out) {
   out.colour_format = im.format == ColourFormat::Unorm8 ? PCPHONG_COLOUR_UNORM8 : PCPHONG_COLOUR_FLOAT;
   out.colour = im.format == ColourFormat::Unorm8 ? static_cast<const void*>(im.rgba8.data()) : im.rgba.data();
   out.depth = im.depth.data();
-  out.covered = im.covered.data();
+  out.covered = nullptr;  // the alpha is the coverage: pcphong reads it from there (Image::covered)
   out.primitive = im.primitive.empty() ? nullptr : &im.primitive.front().primitive;
   out.error_bound_lsb = im.error_bound_lsb.empty() ? nullptr : im.error_bound_lsb.data();
   p.metadata.clear();

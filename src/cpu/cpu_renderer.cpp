@@ -138,6 +138,7 @@ class CpuRenderer::Pipeline {
     const InlineTw inline_tw = is_float && !options.record_bounds && !stats ? model->inline_tw() : InlineTw::None;
     const ViewportRect& vp = list.view.viewport;
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
+    frame.covered.clear();  // drawn without it: alpha is the coverage (Image::covered); capacity kept
     const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
                        std::min(frame.height, vp.y + vp.height)};
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
@@ -229,6 +230,7 @@ CpuRenderer::~CpuRenderer() = default;
 
 void CpuRenderer::render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) {
   pipeline_->render(draw_list(scene, view), options, frame);
+  fill_coverage_from_alpha(frame);  // the readback's part, after frame_ms (as the Mesa renderer's)
 }
 
 void CpuRenderer::render_list(const DrawList& list, const RenderOptions& options, Image& frame) {

@@ -14,7 +14,9 @@ class CpuRenderer final : public Renderer {
   CpuRenderer();
   ~CpuRenderer() override;
   std::string name() const override { return "cpu"; }
+  // The frame as the rest of pcphong reads it, coverage filled from alpha (Image::covered).
   void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override;
+  // The frame as drawn: colour and depth, `covered` left empty (the plug-in lends it so).
   void render_list(const DrawList& list, const RenderOptions& options, Image& frame);
 
  private:

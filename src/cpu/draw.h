@@ -64,8 +64,8 @@ struct PixelBox {
 // pixel lies in one band and sees the scene's triangles in scene order: the output is the same
 // whatever the thread count. 32 rows: fewer triangles straddle two bands than with 16 (drawn in
 // each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions, 'tiny' 1-3 %
-// faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels (0.55 MB of colour,
-// depth and coverage) stays in a 1 MB L2 cache while it is drawn.
+// faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels (0.49 MB of colour
+// and depth) stays in a 1 MB L2 cache while it is drawn.
 constexpr int kBandShift = 5;
 constexpr int kBandRows = 1 << kBandShift;
 

@@ -28,8 +28,7 @@ void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     const glm::vec4 colour(glm::vec3(c), 1.0f);
     if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
     else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
-    frame.depth[at] = z;
-    frame.covered[at] = 1;
+    frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)
     if (bounds) frame.error_bound_lsb[at] = bound_lsb;
     if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }

@@ -184,7 +184,8 @@ void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n
     hn::Store(PackRgba8(c), di, packed);
     for (int k = 0; k < n; ++k) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(st.pixel[k])]), &packed[k], sizeof(Rgba8));
   } else {
-    HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+    // Zeroed: GCC cannot see that n is at most a vector's lanes, which the stores fill.
+    HWY_ALIGN float r[kMaxLanes] = {}, g[kMaxLanes] = {}, b[kMaxLanes] = {};
     hn::Store(c.x, d, r);
     hn::Store(c.y, d, g);
     hn::Store(c.z, d, b);
@@ -216,8 +217,8 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3
   }
 }
 
-// Image::clear of pixels [begin, end), with the target's widest stores: colour and coverage are
-// zero bytes (memset), depth 1.0f a vector at a time. A 1080p frame that stays in the cache cleared
+// Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
+// target's widest stores: colour zero bytes (memset), depth 1.0f a vector at a time. A 1080p frame that stays in the cache cleared
 // in 0.30–0.34 ms so against 0.41–0.53 ms with the baseline build's 16-byte stores (this machine,
 // 2026-12-17), and that is 15 % of a Duck frame.
 void ClearWide(Image& frame, std::size_t begin, std::size_t end) {
@@ -225,7 +226,6 @@ void ClearWide(Image& frame, std::size_t begin, std::size_t end) {
   const std::size_t n = end - begin;
   if (frame.format == ColourFormat::Float) std::memset(static_cast<void*>(frame.rgba.data() + begin), 0, n * sizeof(glm::vec4));
   else std::memset(static_cast<void*>(frame.rgba8.data() + begin), 0, n * sizeof(Rgba8));
-  std::memset(frame.covered.data() + begin, 0, n);
   float* depth = frame.depth.data() + begin;
   const std::size_t lanes = hn::Lanes(d);
   const V one = hn::Set(d, 1.0f);
@@ -306,22 +306,6 @@ HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanE
   return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, a.oow)), q));
 }
 
-// covered = 1 for the lanes in `pass` of the vector of pixels from `at`. Where the vector lies in
-// its row (`in_row`), one read-modify-write of its bytes (covered is 0 or 1, so OR-ing 1 in leaves
-// the others as they are; the row is this thread's); else lane by lane.
-HWY_INLINE void MarkCovered(Image& frame, std::size_t at, M pass, std::uint64_t pass_mask, bool in_row) {
-  const D d;
-  const DI di;
-  const hn::Rebind<std::uint8_t, D> d8;
-  if (!in_row) {
-    for (; pass_mask != 0; pass_mask &= pass_mask - 1) frame.covered[at + std::size_t(__builtin_ctzll(pass_mask))] = 1;
-    return;
-  }
-  const auto ones = hn::DemoteTo(d8, hn::And(hn::BitCast(di, hn::VecFromMask(d, pass)), hn::Set(di, 1)));
-  std::uint8_t* bytes = &frame.covered[at];
-  hn::StoreU(hn::Or(hn::LoadU(d8, bytes), ones), d8, bytes);
-}
-
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
   return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
          a.flip_normal == b.flip_normal;
@@ -350,7 +334,6 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
     else if constexpr (kTw == InlineTw::Linear) w = span.tv(i);
     else w = exact_tw(span.tv(i), a.oow, b.oow);
     frame.depth[at] = z;
-    frame.covered[at] = 1;
     if constexpr (kRecords) {
       if (!frame.error_bound_lsb.empty()) frame.error_bound_lsb[at] = bound_lsb;
       if (!frame.primitive.empty()) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
@@ -426,7 +409,6 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
     hn::StoreMaskBits(d, pass, pass_bits);
     std::uint64_t pass_mask = 0;
     std::memcpy(&pass_mask, pass_bits, sizeof pass_mask);
-    MarkCovered(frame, at, pass, pass_mask, x0 + i + lanes <= frame.width);
     if (kRecords && (bounds || ids))
       for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
         const std::size_t p = at + std::size_t(__builtin_ctzll(bits));

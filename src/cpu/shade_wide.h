@@ -11,7 +11,7 @@
 
 namespace pcphong {
 
-// Shades the span as shade_span<float> would. Depth, coverage, bounds and ids are written at once;
+// Shades the span as shade_span<float> would. Depth, bounds and ids are written at once;
 // a colour may wait in ctx.staging until a vector of pixels is full, at the latest until
 // shade_flush_wide, which must follow the last span of a band of rows (before other code reads the
 // frame or another thread draws those rows).

@@ -55,7 +55,13 @@ static int render(void *instance, const pcphong_scene *s, const pcphong_request 
 #ifdef BAD_DEPTH
   f->depth[n / 2] = 2.0f;
 #endif
+#ifdef BAD_COVERAGE
+  f->covered[n / 2 + 3] = 2;
+#endif
   *out = (pcphong_frame){w, h, PCPHONG_COLOUR_FLOAT, f->rgba, f->depth, f->covered, NULL, NULL, NULL};
+#ifdef BAD_ALPHA_COVERAGE /* breaks no rule: no coverage array, the alpha says it */
+  out->covered = NULL;
+#endif
   return 0;
 }
 
