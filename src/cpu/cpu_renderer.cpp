@@ -120,8 +120,8 @@ class CpuRenderer::Pipeline {
   }
 
   // The frame's settings, and the framebuffer sized; each band is cleared by its thread's first
-  // draw, just before the band is drawn (raster_band), so that its pixels are touched once, in
-  // cache, not in a separate pass over the whole frame first.
+  // draw, as it draws (raster_bands), so that its pixels are touched once, in cache, not in a
+  // separate pass over the whole frame first.
   template <class T>
   FrameState<T> begin_frame(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
     std::unique_ptr<TwModel> model = make_model(options.model);
@@ -211,8 +211,7 @@ class CpuRenderer::Pipeline {
     const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared};
-    for (std::size_t band = std::size_t(share.offset); band < w.bins.bands.size(); band += std::size_t(share.stride))
-      raster_band(job, int(band), f.frame);  // the bands share.owns
+    raster_bands(job, share, f.frame);
     w.cleared = true;
     for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
     w.records.clear();

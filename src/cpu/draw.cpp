@@ -102,6 +102,44 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   }
 }
 
+template <class T>
+void clear_pixels(const RasterJob<T>& job, Image& frame, std::size_t begin, std::size_t end) {
+  if (job.staging && job.staging->clear) job.staging->clear(frame, begin, end);
+  else frame.clear(begin, end);
+}
+
+// Band `band`: cleared first with clear_bands, then its triangles in order. Each line of a cold
+// frame must come from memory before it can be written, and a loop of stores waits for every one:
+// the clear was a third of Duck's one-thread frame in `pcphong bench` (0.8-0.9 ms of 2.4, against
+// 0.3 ms when the frame is in cache). So while a band is drawn, the lines of `next` (the band this
+// thread clears next) are prefetched, a share after each triangle, and that memory's latency
+// overlaps shading instead of stalling the next clear.
+template <class T>
+void raster_band(const RasterJob<T>& job, int band, int next, Image& frame) {
+  const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
+  const auto rows = [&](int b) { return frame.index(0, std::min(frame.height, b * kBandRows)); };
+  if (job.clear_bands) clear_pixels(job, frame, rows(band), rows(band + 1));
+  thread_local BandScratch<T> scratch;
+  scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
+  const auto& triangles = job.bins.bands[std::size_t(band)];
+  // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel), `step`
+  // after each triangle.
+  const bool prefetch = job.clear_bands && frame.format == ColourFormat::Unorm8 && !triangles.empty();
+  const std::size_t lines = prefetch ? (rows(next + 1) - rows(next)) * sizeof(Rgba8) / 64 : 0;
+  const std::size_t step = lines ? (lines + triangles.size() - 1) / triangles.size() : 0;
+  const char* colour = reinterpret_cast<const char*>(frame.rgba8.data() + rows(next));
+  const char* depth = reinterpret_cast<const char*>(frame.depth.data() + rows(next));
+  std::size_t fetched = 0;
+  for (const SetupTriangleT<T>* t : triangles) {
+    raster_triangle(job, *t, y_lo, y_hi, scratch, frame);
+    for (const std::size_t to = std::min(lines, fetched + step); fetched < to; ++fetched) {
+      __builtin_prefetch(colour + 64 * fetched, 1, 3);
+      __builtin_prefetch(depth + 64 * fetched, 1, 3);
+    }
+  }
+  if (job.staging) shade_flush(*job.staging, frame);
+}
+
 }  // namespace
 
 template <class T>
@@ -117,23 +155,14 @@ void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, c
 }
 
 template <class T>
-void raster_band(const RasterJob<T>& job, int band, Image& frame) {
-  const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
-  if (job.clear_bands) {
-    const std::size_t begin = frame.index(0, std::min(frame.height, band * kBandRows));
-    const std::size_t end = frame.index(0, std::min(frame.height, (band + 1) * kBandRows));
-    if (job.staging && job.staging->clear) job.staging->clear(frame, begin, end);
-    else frame.clear(begin, end);
-  }
-  thread_local BandScratch<T> scratch;
-  scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
-  for (const SetupTriangleT<T>* t : job.bins.bands[std::size_t(band)]) raster_triangle(job, *t, y_lo, y_hi, scratch, frame);
-  if (job.staging) shade_flush(*job.staging, frame);
+void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame) {
+  for (int band = share.offset, bands = int(job.bins.bands.size()); band < bands; band += share.stride)
+    if (job.clear_bands || !job.bins.bands[std::size_t(band)].empty()) raster_band(job, band, band + share.stride, frame);
 }
 
 template void bin_triangles(std::span<const SetupTriangleT<float>>, PixelBox, const RowShare&, BandBins<float>&);
 template void bin_triangles(std::span<const SetupTriangleT<double>>, PixelBox, const RowShare&, BandBins<double>&);
-template void raster_band(const RasterJob<float>&, int, Image&);
-template void raster_band(const RasterJob<double>&, int, Image&);
+template void raster_bands(const RasterJob<float>&, const RowShare&, Image&);
+template void raster_bands(const RasterJob<double>&, const RowShare&, Image&);
 
 }  // namespace pcphong

@@ -94,12 +94,12 @@ struct RasterJob {
   SpanStats* stats;  // per thread, may be null
   PixelBox box;
   ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
-  bool clear_bands;       // clear each band's rows (all columns) before drawing it: the thread's first draw
+  bool clear_bands;       // clear the bands' rows (all columns) as they are drawn: the thread's first draw
 };
 
-// Draws band `band` of the bins: every listed triangle's rows in that band, in order (after
-// clearing the band's rows, with clear_bands).
+// Draws the bands `share` owns, each band's listed triangles in order. With clear_bands, every
+// owned band is cleared too, whether or not a triangle touches it, just before it is drawn.
 template <class T>
-void raster_band(const RasterJob<T>& job, int band, Image& frame);
+void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame);
 
 }  // namespace pcphong

@@ -44,7 +44,7 @@ struct alignas(64) ShadeStaging {
   // where the scalar code runs.
   WideShadeKernel kernel = nullptr;
   void (*flush)(ShadeStaging&, Image&) = nullptr;
-  WideClear clear = nullptr;  // the band's clear before it is drawn (raster_band)
+  WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
