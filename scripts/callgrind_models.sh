@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Instructions per shaded pixel of the CPU renderer's raster stage (span ends, t_w, shading,
-# framebuffer: everything under raster_band), per model, counted by callgrind: a cost that does
+# framebuffer: everything under raster_bands), per model, counted by callgrind: a cost that does
 # not move with the machine's load. Usage: scripts/callgrind_models.sh [SCENE] [WxH] [MODELS]
 # Defaults: corridor 640x480 and every model. One thread; the SIMD target is AVX2 (valgrind 3.19
 # decodes no AVX-512, and Highway then picks AVX2), so counts are AVX2's.
@@ -22,7 +22,7 @@ echo "|---|---|---|---|"
 IFS=, read -ra list <<<"$models"
 for m in "${list[@]}"; do
   out=$(LD_PRELOAD="$work/libhwy_timer_stub.so" valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" \
-        --toggle-collect='*raster_band*' "$root/build/pcphong" render "$scene" --size "$size" --threads 1 \
+        --toggle-collect='*raster_bands*' "$root/build/pcphong" render "$scene" --size "$size" --threads 1 \
         --model "$m" -o "$work/frame.png" 2>&1)
   ir=$(grep -o 'Collected : [0-9]*' <<<"$out" | grep -o '[0-9]*$')
   px=$(grep -o '[0-9]* pixels shaded' <<<"$out" | grep -o '^[0-9]*')

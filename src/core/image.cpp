@@ -9,6 +9,7 @@ Image::Image(int w, int h, ColourFormat f) { reset(w, h, f); }
 
 void Image::reset(int w, int h, ColourFormat f) {
   resize(w, h, f);
+  covered.resize(pixel_count());
   clear(0, pixel_count());
 }
 
@@ -25,7 +26,7 @@ void Image::resize(int w, int h, ColourFormat f) {
     std::vector<glm::vec4>().swap(rgba);
   }
   depth.resize(n);
-  covered.resize(n);
+  covered.clear();  // sized by the readback that fills it (capacity kept: no allocation a frame)
   error_bound_lsb.clear();
   primitive.clear();
   metadata.clear();

@@ -56,7 +56,7 @@ struct Image {
   // draws frame after frame into one Image does not allocate (or fault in) its pages again.
   void reset(int w, int h, ColourFormat f);
   // The same in two steps, so that threads can share the clear: size the storage (contents
-  // undefined), then clear pixels [begin, end) each.
+  // undefined; coverage left empty, for the readback to fill), then clear pixels [begin, end) each.
   void resize(int w, int h, ColourFormat f);
   void clear(std::size_t begin, std::size_t end);  // coverage too, where the image holds it
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }

@@ -99,6 +99,7 @@ void copy_plugin_frame(const pcphong_frame& frame, std::size_t n, bool colour8, 
   else
     std::copy(rgba, rgba + n, image.rgba.begin());
   std::copy(frame.depth, frame.depth + n, image.depth.begin());
+  image.covered.resize(n);
   if (frame.covered) {
     std::copy(frame.covered, frame.covered + n, image.covered.begin());
   } else if (!is_float || !to8) {

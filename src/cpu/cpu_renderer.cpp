@@ -138,7 +138,6 @@ class CpuRenderer::Pipeline {
     const InlineTw inline_tw = is_float && !options.record_bounds && !stats ? model->inline_tw() : InlineTw::None;
     const ViewportRect& vp = list.view.viewport;
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
-    frame.covered.clear();  // drawn without it: alpha is the coverage (Image::covered); capacity kept
     const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
                        std::min(frame.height, vp.y + vp.height)};
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
