@@ -123,12 +123,13 @@ void raster_band(const RasterJob<T>& job, int band, int next, Image& frame) {
   scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
   const auto& triangles = job.bins.bands[std::size_t(band)];
   // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel), `step`
-  // after each triangle.
+  // after each triangle. Written out in this loop: in a helper function of prefetches alone, GCC 12
+  // finds the function changes nothing and drops its calls (the assembly, -O1 and above).
   const bool prefetch = job.clear_bands && frame.format == ColourFormat::Unorm8 && !triangles.empty();
   const std::size_t lines = prefetch ? (rows(next + 1) - rows(next)) * sizeof(Rgba8) / 64 : 0;
   const std::size_t step = lines ? (lines + triangles.size() - 1) / triangles.size() : 0;
-  const char* colour = reinterpret_cast<const char*>(frame.rgba8.data() + rows(next));
-  const char* depth = reinterpret_cast<const char*>(frame.depth.data() + rows(next));
+  const char* colour = prefetch ? reinterpret_cast<const char*>(frame.rgba8.data() + rows(next)) : nullptr;
+  const char* depth = prefetch ? reinterpret_cast<const char*>(frame.depth.data() + rows(next)) : nullptr;
   std::size_t fetched = 0;
   for (const SetupTriangleT<T>* t : triangles) {
     raster_triangle(job, *t, y_lo, y_hi, scratch, frame);
