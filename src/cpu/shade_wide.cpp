@@ -39,6 +39,15 @@ struct V3 {
   V x, y, z;
 };
 
+// The lanes of m as bits, lane 0 the lowest.
+HWY_INLINE std::uint64_t MaskBits(M m) {
+  HWY_ALIGN std::uint8_t bytes[8] = {};
+  hn::StoreMaskBits(D(), m, bytes);
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, bytes, sizeof bits);
+  return bits;
+}
+
 // std::max(a, b) and std::clamp(v, lo, hi), with their comparisons.
 HWY_INLINE V StdMax(V a, V b) { return hn::IfThenElse(hn::Lt(a, b), b, a); }
 HWY_INLINE V StdClamp(V v, V lo, V hi) { return hn::IfThenElse(hn::Lt(v, lo), lo, hn::IfThenElse(hn::Lt(hi, v), hi, v)); }
@@ -207,20 +216,16 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3
   hn::Store(c.x, d, r);
   hn::Store(c.y, d, g);
   hn::Store(c.z, d, b);
-  HWY_ALIGN std::uint8_t pass_bits[8] = {};
-  hn::StoreMaskBits(d, pass, pass_bits);
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, pass_bits, sizeof bits);
-  for (; bits != 0; bits &= bits - 1) {
+  for (std::uint64_t bits = MaskBits(pass); bits != 0; bits &= bits - 1) {
     const int k = __builtin_ctzll(bits);
     frame.rgba[at + std::size_t(k)] = glm::vec4(r[k], g[k], b[k], 1.0f);
   }
 }
 
 // Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
-// target's widest stores: colour zero bytes (memset), depth 1.0f a vector at a time. A 1080p frame that stays in the cache cleared
-// in 0.30–0.34 ms so against 0.41–0.53 ms with the baseline build's 16-byte stores (this machine,
-// 2026-12-17), and that is 15 % of a Duck frame.
+// target's widest stores: colour zero bytes (memset), depth 1.0f a vector at a time. A 1080p frame
+// that stays in the cache cleared in 0.30–0.34 ms so against 0.41–0.53 ms with the baseline
+// build's 16-byte stores (this machine, 2026-12-17), and that is 15 % of a Duck frame.
 void ClearWide(Image& frame, std::size_t begin, std::size_t end) {
   const D d;
   const std::size_t n = end - begin;
@@ -405,12 +410,8 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
     }
     // What does not depend on lighting is written now; the colour when the pixel is lit.
     hn::BlendedStore(z, pass, d, &frame.depth[at]);
-    HWY_ALIGN std::uint8_t pass_bits[8] = {};
-    hn::StoreMaskBits(d, pass, pass_bits);
-    std::uint64_t pass_mask = 0;
-    std::memcpy(&pass_mask, pass_bits, sizeof pass_mask);
     if (kRecords && (bounds || ids))
-      for (std::uint64_t bits = pass_mask; bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
+      for (std::uint64_t bits = MaskBits(pass); bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
         const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
         if (bounds) frame.error_bound_lsb[p] = bound_lsb;
         if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
@@ -426,6 +427,7 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
       st.triangle = &t;
       st.from_triangle = 0;
     }
+    const std::uint64_t pass_mask = MaskBits(pass);  // only the staged lanes need them as bits
     const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
     for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
     const auto pixel = hn::Add(lane_x, hn::Set(di, std::int32_t(row)));
