@@ -145,6 +145,18 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   return covers_a_centre(box, out.e);
 }
 
+// Whether a triangle of three snapped vertices lies in one band that `share` does not own: each
+// vertex's row floor(y / 256) falls in the same band, so every pixel centre in its box does too
+// (its rows are ceil(min y / 256) .. floor(max y / 256)), and snapped_triangle would drop it, by
+// its box or by share.touches, after its facing, area and box. On two threads half the triangles
+// of a scene of small ones are another thread's: this test, on the y coordinates alone, drops
+// them for a few instructions.
+[[gnu::always_inline]] inline bool in_another_band(std::int32_t y0, std::int32_t y1, std::int32_t y2,
+                                                   const RowShare& share) {
+  const std::int64_t band = share.band(y0 >> 8);  // arithmetic shifts: floor(y / 256)
+  return band == share.band(y1 >> 8) && band == share.band(y2 >> 8) && !share.owns(band);
+}
+
 // The first half of set-up, on the triangle's three window positions alone: snapped to fixed point,
 // with the tests that drop most triangles of small-triangle scenes (no pixel centre in the box,
 // zero snapped area, back-facing under CullMode::Back, no pixel centre covered), made before a
@@ -218,10 +230,12 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     if (snap_triangle(a, b, c, mirrored, v.cull, share, snapped)) record(a, b, c, snapped, tri);
   };
   ClipPolygonT<T> poly;
+  const bool shared = share.stride > 1;
   for (std::size_t tri = begin; tri < end; ++tri) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
+      if (shared && in_another_band(v.snapped[i0].y, v.snapped[i1].y, v.snapped[i2].y, share)) continue;
       SnappedTriangle snapped;
       if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped))
         record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
