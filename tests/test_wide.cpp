@@ -85,9 +85,10 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   std::printf("scalar and %zu wide target(s) agree on %zu shaded pixels\n", targets.size(), pixels);
 }
 
-// The wide clear (ShadeStaging::clear, the bands' clear before drawing) writes what Image::clear
-// writes to a frame drawn without coverage (Image::covered), and nothing outside its pixels, on
-// every target, for ranges that do not fill whole vectors, in both colour formats.
+// The wide clears (ShadeStaging::clear, the bands' clear before drawing, and clear_stream, its
+// non-temporal stores for the columns nothing draws) write what Image::clear writes to a frame
+// drawn without coverage (Image::covered), and nothing outside its pixels, on every target, for
+// ranges that do not fill whole vectors or lines, in both colour formats.
 TEST(Wide, ClearEqualsImageClear) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
@@ -97,21 +98,26 @@ TEST(Wide, ClearEqualsImageClear) {
       ShadeStaging staging;
       set_wide_kernels(staging, WideDraw{});
       ASSERT_NE(staging.clear, nullptr) << target;
-      for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, 640 * 32}, {3, 1000}, {17, 18}, {5, 5}}) {
-        Image want(40, 600, format), got(40, 600, format);
-        for (Image* im : {&want, &got}) {  // something to overwrite
-          im->covered.clear();
-          for (std::size_t i = 0; i < im->pixel_count(); ++i) {
-            im->depth[i] = 0.25f + float(i % 7);
-            if (format == ColourFormat::Float) im->rgba[i] = glm::vec4(0.5f);
-            else im->rgba8[i] = {1, 2, 3, 4};
+      ASSERT_NE(staging.clear_stream, nullptr) << target;
+      const std::pair<std::size_t, std::size_t> ranges[] = {{0, 640 * 32}, {3, 1000}, {17, 18}, {5, 5}, {1, 47}, {16, 64}};
+      for (const auto& [name, clear] : {std::pair{"clear", staging.clear}, std::pair{"clear_stream", staging.clear_stream}}) {
+        for (const auto& [begin, end] : ranges) {
+          Image want(40, 600, format), got(40, 600, format);
+          for (Image* im : {&want, &got}) {  // something to overwrite
+            im->covered.clear();
+            for (std::size_t i = 0; i < im->pixel_count(); ++i) {
+              im->depth[i] = 0.25f + float(i % 7);
+              if (format == ColourFormat::Float) im->rgba[i] = glm::vec4(0.5f);
+              else im->rgba8[i] = {1, 2, 3, 4};
+            }
           }
+          want.clear(begin, end);
+          clear(got, begin, end);
+          const std::string where = target + " " + name + " " + std::to_string(begin);
+          EXPECT_EQ(std::memcmp(want.depth.data(), got.depth.data(), want.depth.size() * sizeof(float)), 0) << where;
+          EXPECT_EQ(want.rgba8, got.rgba8) << where;
+          EXPECT_TRUE(want.rgba == got.rgba) << where;  // empty for Unorm8: no memcmp of null
         }
-        want.clear(begin, end);
-        staging.clear(got, begin, end);
-        EXPECT_EQ(std::memcmp(want.depth.data(), got.depth.data(), want.depth.size() * sizeof(float)), 0) << target << " " << begin;
-        EXPECT_EQ(want.rgba8, got.rgba8) << target << " " << begin;
-        EXPECT_TRUE(want.rgba == got.rgba) << target << " " << begin;  // empty for Unorm8: no memcmp of null
       }
     }
   set_simd_target("auto");

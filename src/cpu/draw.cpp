@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include "cpu/sensitivity.h"
@@ -108,34 +109,73 @@ void clear_pixels(const RasterJob<T>& job, Image& frame, std::size_t begin, std:
   else frame.clear(begin, end);
 }
 
+// Columns [x0, x1) of a band that its triangles may draw: their window x, a pixel wider each side
+// (a covered centre lies within the snapped triangle, within 1/256 px of the float one); empty
+// when no triangle lies in the band.
+struct Columns {
+  int x0 = 0, x1 = 0;
+};
+
+template <class T>
+Columns band_columns(const std::vector<const SetupTriangleT<T>*>& triangles, int width) {
+  if (triangles.empty()) return {};
+  T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+  for (const SetupTriangleT<T>* t : triangles)
+    for (const WindowVertexT<T>& v : t->v) {
+      lo = std::min(lo, v.x);
+      hi = std::max(hi, v.x);
+    }
+  return {int(std::clamp<T>(std::floor(lo) - 1, 0, T(width))), int(std::clamp<T>(std::ceil(hi) + 2, 0, T(width)))};
+}
+
+// Clears band `band`'s rows. A line of a cold frame must be read from memory before a store can
+// write it; where the band's triangles will not draw, nothing reads it again this frame, and
+// non-temporal stores write it without that read (a cold 1080p clear 1.53 -> 0.68 ms, this Zen 3,
+// 2026-12-19). The columns its triangles may draw are cleared through the cache, for them.
+template <class T>
+void clear_band(const RasterJob<T>& job, Image& frame, int band, Columns columns) {
+  const int y0 = band * kBandRows, y1 = std::min(frame.height, (band + 1) * kBandRows);
+  const WideClear stream = job.staging && frame.format == ColourFormat::Unorm8 ? job.staging->clear_stream : nullptr;
+  if (!stream) return clear_pixels(job, frame, frame.index(0, y0), frame.index(0, y1));
+  if (columns.x0 >= columns.x1) return stream(frame, frame.index(0, y0), frame.index(0, y1));
+  for (int y = y0; y < y1; ++y) {
+    const std::size_t row = frame.index(0, y);
+    if (columns.x0 > 0) stream(frame, row, row + std::size_t(columns.x0));
+    clear_pixels(job, frame, row + std::size_t(columns.x0), row + std::size_t(columns.x1));
+    if (columns.x1 < frame.width) stream(frame, row + std::size_t(columns.x1), row + std::size_t(frame.width));
+  }
+}
+
 // Band `band`: cleared first with clear_bands, then its triangles in order. Each line of a cold
 // frame must come from memory before it can be written, and a loop of stores waits for every one:
 // the clear was a third of Duck's one-thread frame in `pcphong bench` (0.8-0.9 ms of 2.4, against
 // 0.3 ms when the frame is in cache). So while a band is drawn, the lines of `next` (the band this
-// thread clears next) are prefetched, a share after each triangle, and that memory's latency
-// overlaps shading instead of stalling the next clear.
+// thread clears next) that its triangles may draw are prefetched, a share after each triangle,
+// and that memory's latency overlaps shading instead of stalling the next clear.
 template <class T>
-void raster_band(const RasterJob<T>& job, int band, int next, Image& frame) {
+void raster_band(const RasterJob<T>& job, int band, Columns columns, int next, Columns next_columns, Image& frame) {
   const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
-  const auto rows = [&](int b) { return frame.index(0, std::min(frame.height, b * kBandRows)); };
-  if (job.clear_bands) clear_pixels(job, frame, rows(band), rows(band + 1));
+  if (job.clear_bands) clear_band(job, frame, band, columns);
   thread_local BandScratch<T> scratch;
   scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
   const auto& triangles = job.bins.bands[std::size_t(band)];
-  // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel), `step`
-  // after each triangle. Written out in this loop: in a helper function of prefetches alone, GCC 12
-  // finds the function changes nothing and drops its calls (the assembly, -O1 and above).
-  const bool prefetch = job.clear_bands && frame.format == ColourFormat::Unorm8 && !triangles.empty();
-  const std::size_t lines = prefetch ? (rows(next + 1) - rows(next)) * sizeof(Rgba8) / 64 : 0;
+  // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel) in its
+  // columns, `step` after each triangle. Written out in this loop: in a helper function of
+  // prefetches alone, GCC 12 finds the function changes nothing and drops its calls (the assembly,
+  // -O1 and above).
+  const int next_y0 = std::min(frame.height, next * kBandRows), next_y1 = std::min(frame.height, (next + 1) * kBandRows);
+  const bool prefetch = job.clear_bands && frame.format == ColourFormat::Unorm8 && !triangles.empty() &&
+                        next_columns.x0 < next_columns.x1 && next_y0 < next_y1;
+  const std::size_t per_row = prefetch ? std::size_t(next_columns.x1 - next_columns.x0 + 15) / 16 : 0;
+  const std::size_t lines = per_row * std::size_t(next_y1 - next_y0);
   const std::size_t step = lines ? (lines + triangles.size() - 1) / triangles.size() : 0;
-  const char* colour = prefetch ? reinterpret_cast<const char*>(frame.rgba8.data() + rows(next)) : nullptr;
-  const char* depth = prefetch ? reinterpret_cast<const char*>(frame.depth.data() + rows(next)) : nullptr;
   std::size_t fetched = 0;
   for (const SetupTriangleT<T>* t : triangles) {
     raster_triangle(job, *t, y_lo, y_hi, scratch, frame);
     for (const std::size_t to = std::min(lines, fetched + step); fetched < to; ++fetched) {
-      __builtin_prefetch(colour + 64 * fetched, 1, 3);
-      __builtin_prefetch(depth + 64 * fetched, 1, 3);
+      const std::size_t at = frame.index(next_columns.x0, next_y0 + int(fetched / per_row)) + 16 * (fetched % per_row);
+      __builtin_prefetch(frame.rgba8.data() + at, 1, 3);
+      __builtin_prefetch(frame.depth.data() + at, 1, 3);
     }
   }
   if (job.staging) shade_flush(*job.staging, frame);
@@ -157,8 +197,17 @@ void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, c
 
 template <class T>
 void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame) {
-  for (int band = share.offset, bands = int(job.bins.bands.size()); band < bands; band += share.stride)
-    if (job.clear_bands || !job.bins.bands[std::size_t(band)].empty()) raster_band(job, band, band + share.stride, frame);
+  const int bands = int(job.bins.bands.size());
+  auto columns = [&](int band) {
+    return job.clear_bands && band < bands ? band_columns(job.bins.bands[std::size_t(band)], frame.width) : Columns{};
+  };
+  Columns here = columns(share.offset);
+  for (int band = share.offset; band < bands; band += share.stride) {
+    const Columns next = columns(band + share.stride);
+    if (job.clear_bands || !job.bins.bands[std::size_t(band)].empty())
+      raster_band(job, band, here, band + share.stride, next, frame);
+    here = next;
+  }
 }
 
 template void bin_triangles(std::span<const SetupTriangleT<float>>, PixelBox, const RowShare&, BandBins<float>&);

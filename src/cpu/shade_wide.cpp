@@ -12,6 +12,7 @@
 #define HWY_TARGET_INCLUDE "cpu/shade_wide.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <hwy/cache_control.h>
 #include <hwy/highway.h>
 
 #include <algorithm>
@@ -239,6 +240,29 @@ void ClearWide(Image& frame, std::size_t begin, std::size_t end) {
   for (; i < n; ++i) depth[i] = 1.0f;
 }
 
+// Stores `value` to out[0, n): whole 64-byte lines with non-temporal stores (past the cache,
+// without reading the lines first), plain stores to the part-lines at either end. A part-line
+// streamed is written to memory as a part: a frame cleared so, a row in three pieces, took 3.2 ms
+// against 0.7 ms in whole lines (microbenchmark, this Zen 3, 2026-12-19).
+template <class DV>
+HWY_INLINE void StreamFill(DV d, hn::TFromD<DV> value, hn::TFromD<DV>* out, std::size_t n) {
+  constexpr std::size_t kLine = 64 / sizeof(value);
+  const std::size_t lanes = hn::Lanes(d);
+  std::size_t i = 0;
+  for (; i < n && reinterpret_cast<std::uintptr_t>(out + i) % 64 != 0; ++i) out[i] = value;
+  const auto v = hn::Set(d, value);
+  for (; i + kLine <= n; i += kLine)
+    for (std::size_t k = 0; k < kLine; k += lanes) hn::Stream(v, d, out + i + k);
+  for (; i < n; ++i) out[i] = value;
+}
+
+// ClearWide's values for pixels [begin, end) of an 8-bit frame, streamed (StreamFill).
+void ClearStreamWide(Image& frame, std::size_t begin, std::size_t end) {
+  if (frame.format != ColourFormat::Unorm8) return ClearWide(frame, begin, end);
+  StreamFill(DI(), 0, reinterpret_cast<std::int32_t*>(frame.rgba8.data()) + begin, end - begin);
+  StreamFill(D(), 1.0f, frame.depth.data() + begin, end - begin);
+}
+
 void ShadeFlushWide(Staging& st, Image& frame) {
   if (st.count == 0) {
   } else if (st.ctx.orthographic) {
@@ -249,6 +273,7 @@ void ShadeFlushWide(Staging& st, Image& frame) {
   st.count = 0;
   st.triangle = nullptr;
   st.from_triangle = 0;
+  hwy::FlushStream();  // the band's non-temporal stores (ClearStreamWide) ordered before what follows
 }
 
 // Appends the lanes of v that `pass` (mask_bits: its bits) selects to `out`, which has room for a
@@ -506,16 +531,17 @@ struct Target {
   KernelSelector select;
   FlushKernel flush;
   WideClear clear;
+  WideClear clear_stream;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::ShadeFlushWide, &N_AVX3::ClearWide},
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::ShadeFlushWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::ShadeFlushWide, &N_AVX2::ClearWide},
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::ShadeFlushWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide},
 #endif
   };
   return t;
@@ -566,6 +592,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.kernel = t ? t->select(draw) : nullptr;
   staging.flush = t ? t->flush : nullptr;
   staging.clear = t ? t->clear : nullptr;
+  staging.clear_stream = t ? t->clear_stream : nullptr;
 }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {

@@ -45,6 +45,7 @@ struct alignas(64) ShadeStaging {
   WideShadeKernel kernel = nullptr;
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
+  WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
