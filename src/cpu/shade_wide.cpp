@@ -101,51 +101,78 @@ HWY_INLINE V Pow(V x, float y) {
   return hn::IfThenZeroElse(hn::Lt(hn::Abs(x), hn::Set(d, FLT_MIN)), exp2);  // 0 where x == 0 (denormals too)
 }
 
-// phong_as<float> of core/lighting.cpp.
-template <bool kOrtho>
-HWY_INLINE V3 Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3& n, const V3& p) {
+// phong_as<float> of core/lighting.cpp, on K vectors of pixels at once: every step is taken for
+// each of the K vectors in turn before the next step, so that the processor finds K independent
+// chains of divisions, square roots and pow polynomials side by side in its window; one vector's
+// lighting, hundreds of instructions long, is one chain (corridor: 97 instructions a pixel,
+// callgrind, at about 1.4 a cycle). Each lane still takes the scalar code's operations in order.
+template <bool kOrtho, int K>
+HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3 (&n)[K], const V3 (&p)[K],
+                      V3 (&c)[K]) {
   const D d;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  const V3 v = kOrtho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)});
-  V3 c{hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
+  V3 v[K];
+  for (int k = 0; k < K; ++k) {
+    v[k] = kOrtho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p[k].x), hn::Neg(p[k].y), hn::Neg(p[k].z)});
+    c[k] = {hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
+  }
   for (const EyeLight& light : lights) {
-    V3 l{hn::Set(d, light.to_light.x), hn::Set(d, light.to_light.y), hn::Set(d, light.to_light.z)};
-    V att = one;
+    V3 l[K];
+    V att[K];
+    for (int k = 0; k < K; ++k) {
+      l[k] = {hn::Set(d, light.to_light.x), hn::Set(d, light.to_light.y), hn::Set(d, light.to_light.z)};
+      att[k] = one;
+    }
     if (light.type != 0) {
-      const V3 dv{hn::Sub(hn::Set(d, light.position.x), p.x), hn::Sub(hn::Set(d, light.position.y), p.y),
-                  hn::Sub(hn::Set(d, light.position.z), p.z)};
-      const V dist2 = Dot(dv, dv);
-      l = Scale(dv, hn::Div(one, hn::Sqrt(dist2)));
-      att = hn::Div(one, StdMax(dist2, hn::Set(d, 1e-8f)));
-      if (light.range > 0.0f) {
-        const V r = hn::Div(dist2, hn::Set(d, light.range * light.range));
-        const V window = StdClamp(hn::Sub(one, hn::Mul(r, r)), zero, one);
-        att = hn::Mul(att, hn::Mul(window, window));
+      for (int k = 0; k < K; ++k) {
+        const V3 dv{hn::Sub(hn::Set(d, light.position.x), p[k].x), hn::Sub(hn::Set(d, light.position.y), p[k].y),
+                    hn::Sub(hn::Set(d, light.position.z), p[k].z)};
+        const V dist2 = Dot(dv, dv);
+        l[k] = Scale(dv, hn::Div(one, hn::Sqrt(dist2)));
+        att[k] = hn::Div(one, StdMax(dist2, hn::Set(d, 1e-8f)));
+        if (light.range > 0.0f) {
+          const V r = hn::Div(dist2, hn::Set(d, light.range * light.range));
+          const V window = StdClamp(hn::Sub(one, hn::Mul(r, r)), zero, one);
+          att[k] = hn::Mul(att[k], hn::Mul(window, window));
+        }
       }
       if (light.type == 2) {
         const V3 sd{hn::Set(d, light.spot_direction.x), hn::Set(d, light.spot_direction.y), hn::Set(d, light.spot_direction.z)};
-        const V cd = Dot(sd, V3{hn::Neg(l.x), hn::Neg(l.y), hn::Neg(l.z)});
         const float width = std::max(light.cos_inner - light.cos_outer, 1e-4f);
-        const V f = StdClamp(hn::Div(hn::Sub(cd, hn::Set(d, light.cos_outer)), hn::Set(d, width)), zero, one);
-        att = hn::Mul(att, hn::Mul(f, f));
+        for (int k = 0; k < K; ++k) {
+          const V cd = Dot(sd, V3{hn::Neg(l[k].x), hn::Neg(l[k].y), hn::Neg(l[k].z)});
+          const V f = StdClamp(hn::Div(hn::Sub(cd, hn::Set(d, light.cos_outer)), hn::Set(d, width)), zero, one);
+          att[k] = hn::Mul(att[k], hn::Mul(f, f));
+        }
       }
     }
-    const V ndl = Dot(n, l);
-    const M lit = hn::Gt(ndl, zero);
-    if (hn::AllFalse(d, lit)) continue;
-    const V two_ndl = hn::Mul(hn::Set(d, 2.0f), ndl);
-    const V3 r{hn::Sub(hn::Mul(two_ndl, n.x), l.x), hn::Sub(hn::Mul(two_ndl, n.y), l.y), hn::Sub(hn::Mul(two_ndl, n.z), l.z)};
-    const V pw = Pow(StdMax(Dot(r, v), zero), mat.shininess);
-    auto add = [&](V& ck, float colour, float diffuse, float specular) {
-      const V term = hn::Mul(hn::Mul(att, hn::Set(d, colour)),
-                             hn::Add(hn::Mul(hn::Set(d, diffuse), ndl), hn::Mul(hn::Set(d, specular), pw)));
-      ck = hn::IfThenElse(lit, hn::Add(ck, term), ck);
-    };
-    add(c.x, light.color.x, mat.diffuse.x, mat.specular.x);
-    add(c.y, light.color.y, mat.diffuse.y, mat.specular.y);
-    add(c.z, light.color.z, mat.diffuse.z, mat.specular.z);
+    V ndl[K];
+    M lit[K];
+    bool any = false;
+    for (int k = 0; k < K; ++k) {
+      ndl[k] = Dot(n[k], l[k]);
+      lit[k] = hn::Gt(ndl[k], zero);
+      any = any || !hn::AllFalse(d, lit[k]);
+    }
+    if (!any) continue;  // a vector none of whose lanes is lit keeps its colour below in any case
+    V pw[K];
+    for (int k = 0; k < K; ++k) {
+      const V two_ndl = hn::Mul(hn::Set(d, 2.0f), ndl[k]);
+      const V3 r{hn::Sub(hn::Mul(two_ndl, n[k].x), l[k].x), hn::Sub(hn::Mul(two_ndl, n[k].y), l[k].y),
+                 hn::Sub(hn::Mul(two_ndl, n[k].z), l[k].z)};
+      pw[k] = Pow(StdMax(Dot(r, v[k]), zero), mat.shininess);
+    }
+    for (int k = 0; k < K; ++k) {
+      auto add = [&](V& ck, float colour, float diffuse, float specular) {
+        const V term = hn::Mul(hn::Mul(att[k], hn::Set(d, colour)),
+                               hn::Add(hn::Mul(hn::Set(d, diffuse), ndl[k]), hn::Mul(hn::Set(d, specular), pw[k])));
+        ck = hn::IfThenElse(lit[k], hn::Add(ck, term), ck);
+      };
+      add(c[k].x, light.color.x, mat.diffuse.x, mat.specular.x);
+      add(c[k].y, light.color.y, mat.diffuse.y, mat.specular.y);
+      add(c[k].z, light.color.z, mat.diffuse.z, mat.specular.z);
+    }
   }
-  return c;
 }
 
 HWY_INLINE V PlaneAt(const PlaneT<float>& pl, V x, V y) {
@@ -169,58 +196,108 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
 
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
-// The staging (shade_wide.h) holds room for a vector past `count`.
-static_assert(ShadeStaging::kCapacity >= 2 * kMaxLanes);
+// Pixels are lit kLitTogether vectors at a time where as many are at hand (Phong: that many chains
+// side by side): vectors lit where they stand in pairs, staged pixels two vectors at a time.
+constexpr int kLitTogether = 4;
+
+// The staging (shade_wide.h) holds the vectors lit together and room for a vector past them.
+static_assert(ShadeStaging::kCapacity >= (kLitTogether + 1) * kMaxLanes);
 static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded as aligned vectors
 using Staging = ShadeStaging;
 
-// Normalize and Phong of a vector of pixels.
-template <bool kOrtho>
-HWY_INLINE V3 Light(const ShadeContext& ctx, V3 nrm, const V3& pos) {
-  nrm = Normalize(nrm);
-  if (ctx.flip_normal) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};
-  return Phong<kOrtho>(*ctx.material, *ctx.lights, nrm, pos);
+// Normalize and Phong of K vectors of pixels.
+template <bool kOrtho, int K>
+HWY_INLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K]) {
+  for (int k = 0; k < K; ++k) {
+    nrm[k] = Normalize(nrm[k]);
+    if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
+  }
+  Phong<kOrtho, K>(*ctx.material, *ctx.lights, nrm, pos, c);
 }
 
-// Lights the first `n` staged pixels (n <= lanes) and writes their colours.
-template <bool kOrtho>
+// Lights the first `n` staged pixels (n <= K vectors' lanes) and writes their colours, in the
+// order they were staged.
+template <bool kOrtho, int K>
 void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n) {
   const D d;
   const DI di;
-  const V3 c = Light<kOrtho>(ctx, V3{hn::Load(d, st.v[0]), hn::Load(d, st.v[1]), hn::Load(d, st.v[2])},
-                     V3{hn::Load(d, st.v[3]), hn::Load(d, st.v[4]), hn::Load(d, st.v[5])});
+  const std::size_t lanes = hn::Lanes(d);
+  V3 nrm[K], pos[K], c[K];
+  for (int k = 0; k < K; ++k) {
+    const std::size_t o = std::size_t(k) * lanes;
+    nrm[k] = {hn::Load(d, st.v[0] + o), hn::Load(d, st.v[1] + o), hn::Load(d, st.v[2] + o)};
+    pos[k] = {hn::Load(d, st.v[3] + o), hn::Load(d, st.v[4] + o), hn::Load(d, st.v[5] + o)};
+  }
+  Light<kOrtho, K>(ctx, nrm, pos, c);
   if (frame.format == ColourFormat::Unorm8) {
-    HWY_ALIGN std::int32_t packed[kMaxLanes];
-    hn::Store(PackRgba8(c), di, packed);
-    for (int k = 0; k < n; ++k) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(st.pixel[k])]), &packed[k], sizeof(Rgba8));
+    HWY_ALIGN std::int32_t packed[K * kMaxLanes];
+    for (int k = 0; k < K; ++k) hn::Store(PackRgba8(c[k]), di, packed + std::size_t(k) * lanes);
+    for (int i = 0; i < n; ++i) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(st.pixel[i])]), &packed[i], sizeof(Rgba8));
   } else {
-    // Zeroed: GCC cannot see that n is at most a vector's lanes, which the stores fill.
-    HWY_ALIGN float r[kMaxLanes] = {}, g[kMaxLanes] = {}, b[kMaxLanes] = {};
-    hn::Store(c.x, d, r);
-    hn::Store(c.y, d, g);
-    hn::Store(c.z, d, b);
-    for (int k = 0; k < n; ++k) frame.rgba[std::size_t(st.pixel[k])] = glm::vec4(r[k], g[k], b[k], 1.0f);
+    // Zeroed: GCC cannot see that n is at most K vectors' lanes, which the stores fill.
+    HWY_ALIGN float r[K * kMaxLanes] = {}, g[K * kMaxLanes] = {}, b[K * kMaxLanes] = {};
+    for (int k = 0; k < K; ++k) {
+      const std::size_t o = std::size_t(k) * lanes;
+      hn::Store(c[k].x, d, r + o);
+      hn::Store(c[k].y, d, g + o);
+      hn::Store(c[k].z, d, b + o);
+    }
+    for (int i = 0; i < n; ++i) frame.rgba[std::size_t(st.pixel[i])] = glm::vec4(r[i], g[i], b[i], 1.0f);
   }
 }
 
-// Lights a vector of contiguous pixels from `at` and writes the colours of those in `pass`.
-template <bool kOrtho>
-void LightInPlace(const ShadeContext& ctx, Image& frame, const V3& nrm, const V3& pos, M pass, std::size_t at) {
+// Lights the first `n` staged pixels (n <= kLitTogether vectors' lanes), as many vectors as they
+// fill.
+template <bool kOrtho, int K = kLitTogether>
+void LightStagedPixels(const Staging& st, const ShadeContext& ctx, Image& frame, int n) {
+  if constexpr (K > 1) {
+    if (n <= (K - 1) * int(hn::Lanes(D()))) return LightStagedPixels<kOrtho, K - 1>(st, ctx, frame, n);
+  }
+  LightStaged<kOrtho, K>(st, ctx, frame, n);
+}
+
+// A vector of contiguous pixels from `at`, whose lanes in `pass` are to be lit where they stand.
+struct InPlace {
+  V3 nrm, pos;
+  M pass;
+  std::size_t at;
+};
+
+// Lights K such vectors and writes their colours.
+template <bool kOrtho, int K>
+void LightInPlace(const ShadeContext& ctx, Image& frame, const InPlace* in) {
   const D d;
   const DI di;
-  const V3 c = Light<kOrtho>(ctx, nrm, pos);
-  if (frame.format == ColourFormat::Unorm8) {
-    hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
-    return;
+  V3 nrm[K], pos[K], c[K];
+  for (int k = 0; k < K; ++k) {
+    nrm[k] = in[k].nrm;
+    pos[k] = in[k].pos;
   }
-  HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
-  hn::Store(c.x, d, r);
-  hn::Store(c.y, d, g);
-  hn::Store(c.z, d, b);
-  for (std::uint64_t bits = MaskBits(pass); bits != 0; bits &= bits - 1) {
-    const int k = __builtin_ctzll(bits);
-    frame.rgba[at + std::size_t(k)] = glm::vec4(r[k], g[k], b[k], 1.0f);
+  Light<kOrtho, K>(ctx, nrm, pos, c);
+  for (int k = 0; k < K; ++k) {
+    if (frame.format == ColourFormat::Unorm8) {
+      hn::BlendedStore(PackRgba8(c[k]), hn::RebindMask(di, in[k].pass), di,
+                       reinterpret_cast<std::int32_t*>(&frame.rgba8[in[k].at]));
+      continue;
+    }
+    HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+    hn::Store(c[k].x, d, r);
+    hn::Store(c[k].y, d, g);
+    hn::Store(c[k].z, d, b);
+    for (std::uint64_t bits = MaskBits(in[k].pass); bits != 0; bits &= bits - 1) {
+      const int i = __builtin_ctzll(bits);
+      frame.rgba[in[k].at + std::size_t(i)] = glm::vec4(r[i], g[i], b[i], 1.0f);
+    }
   }
+}
+
+// Lights the first n (1 <= n <= kLitTogether) of such vectors.
+template <bool kOrtho, int K = kLitTogether>
+void LightInPlaceVectors(const ShadeContext& ctx, Image& frame, const InPlace* in, int n) {
+  if constexpr (K > 1) {
+    if (n < K) return LightInPlaceVectors<kOrtho, K - 1>(ctx, frame, in, n);
+  }
+  LightInPlace<kOrtho, K>(ctx, frame, in);
 }
 
 // Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
@@ -266,9 +343,9 @@ void ClearStreamWide(Image& frame, std::size_t begin, std::size_t end) {
 void ShadeFlushWide(Staging& st, Image& frame) {
   if (st.count == 0) {
   } else if (st.ctx.orthographic) {
-    LightStaged<true>(st, st.ctx, frame, st.count);
+    LightStagedPixels<true>(st, st.ctx, frame, st.count);
   } else {
-    LightStaged<false>(st, st.ctx, frame, st.count);
+    LightStagedPixels<false>(st, st.ctx, frame, st.count);
   }
   st.count = 0;
   st.triangle = nullptr;
@@ -379,8 +456,8 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
     st.pixel[st.count] = std::int32_t(at);
     ++st.count;
     ++st.from_triangle;
-    if (st.count >= lanes) {  // a full vector: lit; nothing is left over (one pixel was added)
-      LightStaged<kOrtho>(st, st.ctx, frame, lanes);
+    if (st.count >= kLitTogether * lanes) {  // full vectors: lit; nothing is left over (one pixel was added)
+      LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
       st.count = 0;
       st.from_triangle = 0;
     }
@@ -402,6 +479,8 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  InPlace held[kLitTogether];
+  int holding = 0;
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
@@ -442,10 +521,17 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
         if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
       }
     // A vector more than half full is lit where it stands; fewer pixels wait for others.
+    // Such vectors wait in `held` until kLitTogether of them are lit together; the staging then
+    // holds only this triangle's pixels (earlier triangles' are flushed first), and a triangle's
+    // pixels are distinct, so the order of their writes is free.
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
       if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
-      LightInPlace<kOrtho>(ctx, frame, nrm, pos, pass, at);
+      held[holding++] = {nrm, pos, pass, at};
+      if (holding == kLitTogether) {
+        LightInPlace<kOrtho, kLitTogether>(ctx, frame, held);
+        holding = 0;
+      }
       continue;
     }
     if (st.triangle != &t) {
@@ -460,16 +546,18 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
     const int added = __builtin_popcountll(pass_mask);
     st.count += added;
     st.from_triangle += added;
-    if (st.count >= lanes) {  // a full vector: light it, keep the rest (fewer than a vector)
-      LightStaged<kOrtho>(st, st.ctx, frame, lanes);
-      st.count -= lanes;
+    if (st.count >= kLitTogether * lanes) {  // full vectors: light them, keep the rest (fewer than a vector)
+      LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
+      st.count -= kLitTogether * lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
       // The rest moved down a whole vector at a time (lanes past count are never read): a call to
       // memmove per array cost more than the lighting's share of the pixels (callgrind, 'spheres').
-      for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lanes), d, st.v[k]);
-      hn::Store(hn::Load(di, st.pixel + lanes), di, st.pixel);
+      const std::size_t lit = std::size_t(kLitTogether * lanes);
+      for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lit), d, st.v[k]);
+      hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
     }
   }
+  if (holding > 0) LightInPlaceVectors<kOrtho>(ctx, frame, held, holding);
 }
 
 // The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which

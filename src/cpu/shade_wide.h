@@ -33,7 +33,9 @@ using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 // staged pixels are lit before any pixel of a later triangle is lit where it stands, and before
 // the lighting changes, and at the end of a band of rows (shade_flush_wide).
 struct alignas(64) ShadeStaging {
-  static constexpr int kCapacity = 32;  // two vectors of the widest target (AVX-512: 16 floats)
+  // The vectors lit together (kLitTogether, shade_wide.cpp) and a vector past them, of the widest
+  // target (AVX-512: 16 floats).
+  static constexpr int kCapacity = 80;
   float v[6][kCapacity];                // normal xyz, position xyz
   std::int32_t pixel[kCapacity];        // index into the frame
   int count = 0;
