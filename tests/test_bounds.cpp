@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
 
@@ -82,6 +83,43 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
         ASSERT_EQ(first.covered, again.covered);
         // Each thread sets up the triangles on its own rows, some of them twice: each is counted once.
         ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized"));
+      }
+    }
+  }
+}
+
+// The threads' shares of the bands change from frame to frame (CpuRenderer::Pipeline::rebalance)
+// and the image does not: with uneven shares fixed, and over frames that rebalance, two and three
+// threads draw the one-thread frame, bit for bit, in both colour formats.
+TEST(Determinism, BitIdenticalWhateverTheThreadsSharesOfTheBands) {
+  for (const char* name : {"spheres", "tiny", "nearplane"}) {
+    const Scene scene = find_builtin_scene(name)->make();
+    const View view = make_view(scene, 0, {320, 240});
+    for (bool colour8 : {false, true}) {
+      RenderOptions o;
+      o.colour8 = colour8;
+      o.threads = 1;
+      CpuRenderer one;
+      Image first;
+      one.render_into(scene, view, o, first);
+      for (const std::vector<double>& shares : std::vector<std::vector<double>>{{0.8, 0.2}, {0.3, 0.7}, {0.5, 0.25, 0.25}}) {
+        CpuRenderer cpu;
+        cpu.fix_band_shares(shares);
+        o.threads = int(shares.size());
+        Image again;
+        cpu.render_into(scene, view, o, again);
+        ASSERT_EQ(first.rgba8, again.rgba8) << name << " " << shares[0];
+        ASSERT_EQ(std::memcmp(first.rgba.data(), again.rgba.data(), first.rgba.size() * sizeof(glm::vec4)), 0) << name;
+        ASSERT_EQ(first.depth, again.depth) << name << " " << shares[0];
+        ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized")) << name;
+      }
+      CpuRenderer adapting;  // its shares follow its threads' times
+      o.threads = 2;
+      for (int frame = 0; frame < 6; ++frame) {
+        Image again;
+        adapting.render_into(scene, view, o, again);
+        ASSERT_EQ(first.rgba8, again.rgba8) << name << " frame " << frame;
+        ASSERT_EQ(first.depth, again.depth) << name << " frame " << frame;
       }
     }
   }

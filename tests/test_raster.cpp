@@ -1,6 +1,7 @@
 // Coverage: snapping, edge functions, the tie rule, and the span finder against brute force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -125,6 +126,43 @@ TEST(Setup, RowSharesTouchTheirOwnBandsAndCountEachTriangleOnce) {
         }
         ASSERT_EQ(counted, 1) << threads << " " << y0 << " " << y1;
       }
+}
+
+// The same with the bands dealt by an owner table (band_owners), as the renderer deals them from
+// the threads' shares; beyond the table the modulo rule holds.
+TEST(Setup, RowSharesOfAnOwnerTableTouchTheirOwnBandsAndCountEachTriangleOnce) {
+  constexpr int kShift = 2;
+  for (const std::vector<double>& shares : std::vector<std::vector<double>>{{0.5, 0.5}, {0.8, 0.2}, {0.3, 0.7}, {0.2, 0.3, 0.5}}) {
+    const std::vector<std::uint8_t> owner = band_owners(7, shares);
+    const int threads = int(shares.size());
+    for (std::int64_t y0 = -6; y0 < 50; ++y0)
+      for (std::int64_t y1 = y0; y1 < y0 + 30; ++y1) {
+        int counted = 0;
+        for (int w = 0; w < threads; ++w) {
+          const RowShare share{kShift, threads, w, owner.data(), std::int64_t(owner.size())};
+          bool owns_a_row = false;
+          for (std::int64_t y = y0; y <= y1; ++y) owns_a_row |= share.owns(share.band(y));
+          ASSERT_EQ(share.touches(y0, y1), owns_a_row) << shares[0] << " " << w << " " << y0 << " " << y1;
+          if (share.counts(y0)) {
+            ++counted;
+            EXPECT_TRUE(share.touches(y0, y1));
+          }
+        }
+        ASSERT_EQ(counted, 1) << shares[0] << " " << y0 << " " << y1;
+      }
+  }
+}
+
+// Equal shares deal the bands out in turn; uneven ones give each thread its share, spread out.
+TEST(Setup, BandOwnersFollowTheShares) {
+  for (int threads = 1; threads <= 4; ++threads) {
+    const std::vector<std::uint8_t> owner = band_owners(40, std::vector<double>(std::size_t(threads), 1.0 / threads));
+    for (std::size_t b = 0; b < owner.size(); ++b) ASSERT_EQ(owner[b], b % std::size_t(threads)) << threads;
+  }
+  const std::vector<std::uint8_t> owner = band_owners(100, {0.7, 0.3});
+  EXPECT_EQ(std::count(owner.begin(), owner.end(), 0), 70);
+  for (std::size_t b = 0; b + 3 < owner.size(); ++b)  // never more than three of thread 0's in a row
+    EXPECT_TRUE(owner[b] == 1 || owner[b + 1] == 1 || owner[b + 2] == 1 || owner[b + 3] == 1) << b;
 }
 
 TEST(Setup, ZeroSnappedAreaIsDropped) {

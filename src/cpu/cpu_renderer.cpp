@@ -18,6 +18,12 @@ namespace pcphong {
 
 class CpuRenderer::Pipeline {
  public:
+  // Fixed shares of a given thread count (fix_band_shares, cpu_renderer.h).
+  void fix_band_shares(const std::vector<double>& shares) {
+    shares_ = shares;
+    fixed_shares_ = true;
+  }
+
   void render(const DrawList& list, const RenderOptions& options, Image& frame) {
     if (options.precision == Precision::Double) {
       if (options.model != "exact" && options.model != "plane")
@@ -79,9 +85,35 @@ class CpuRenderer::Pipeline {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  // Worker w's rows: every kBandRows-row band whose index is w modulo the thread count. Interleaved,
-  // so that a scene's triangles and pixels fall evenly on the threads wherever they lie on screen.
-  static RowShare row_share(int threads, int worker) { return {kBandShift, threads, worker}; }
+  // Worker w's rows: the kBandRows-row bands the owner table gives it (band_owners, setup.h),
+  // spread over the frame so that a scene's triangles and pixels fall on the threads in proportion
+  // wherever they lie on screen.
+  RowShare row_share(int threads, int worker) const {
+    return {kBandShift, threads, worker, owners_.data(), std::int64_t(owners_.size())};
+  }
+
+  // The threads' shares of the bands for the next frame, from this frame's times. On this VM one
+  // vCPU can run a thread for a while at two thirds of the other's pace (tiny, two threads, in
+  // bench: 17 ms on one, 20 ms on the other at equal shares, frame after frame), and a static split
+  // waits for the slower; each share moves halfway to the one that would have made the threads
+  // finish together, within [1/2, 3/2] of an equal share. The image is the same whatever the
+  // shares (draw.h).
+  void rebalance(const std::vector<double>& thread_ms) {
+    const std::size_t n = thread_ms.size();
+    if (fixed_shares_ || n < 2 || *std::max_element(thread_ms.begin(), thread_ms.end()) < kRebalanceMs) return;
+    std::vector<double> speed(n);
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += speed[i] = shares_[i] / std::max(thread_ms[i], 1e-3);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double even = 1.0 / double(n);
+      shares_[i] = std::clamp(0.5 * shares_[i] + 0.5 * speed[i] / total, 0.5 * even, 1.5 * even);
+      sum += shares_[i];
+    }
+    for (double& s : shares_) s /= sum;
+  }
+  // Frames shorter than this on every thread leave the shares as they are (timer noise).
+  static constexpr double kRebalanceMs = 0.5;
 
   template <class T>
   void render_as(const DrawList& list, const RenderOptions& options, Buffers<T>& buffers, Image& frame) {
@@ -101,11 +133,14 @@ class CpuRenderer::Pipeline {
     });
     std::size_t rasterized = 0;
     double setup_ms = 0, raster_ms = 0;
+    std::vector<double> thread_ms;
     for (const Worker<T>& w : buffers.workers) {
       rasterized += w.counted;
       setup_ms += w.setup_ms / f.threads;
       raster_ms += w.raster_ms / f.threads;
+      thread_ms.push_back(w.setup_ms + w.raster_ms);
     }
+    rebalance(thread_ms);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
     // setup_ms: the vertex transform's and set-up's time, and raster_ms the raster stage's, each the
@@ -148,6 +183,11 @@ class CpuRenderer::Pipeline {
     // Rows above the last band (a viewport below the top of the frame) are nobody's to draw.
     const std::size_t banded = std::min(std::size_t((box.y_hi + kBandRows - 1) / kBandRows) * kBandRows, std::size_t(frame.height));
     frame.clear(frame.index(0, int(banded)), frame.pixel_count());
+    if (shares_.size() != std::size_t(threads)) {  // a new thread count starts from equal shares
+      shares_.assign(std::size_t(threads), 1.0 / threads);
+      fixed_shares_ = false;
+    }
+    owners_ = band_owners((box.y_hi + kBandRows - 1) / kBandRows, shares_);
     buffers.workers.resize(std::size_t(threads));
     for (Worker<T>& w : buffers.workers) {
       w.records.clear();
@@ -217,6 +257,9 @@ class CpuRenderer::Pipeline {
     w.raster_ms += ms_since(t0);
   }
 
+  std::vector<double> shares_;        // each thread's share of the bands (rebalance)
+  bool fixed_shares_ = false;         // set by fix_band_shares: no rebalancing
+  std::vector<std::uint8_t> owners_;  // this frame's band owners (band_owners of shares_)
   Buffers<float> buffers_;
   Buffers<double> buffers_double_;
   std::vector<ShadeStaging> staging_;  // one per worker
@@ -230,6 +273,8 @@ void CpuRenderer::render_into(const Scene& scene, const View& view, const Render
   pipeline_->render(draw_list(scene, view), options, frame);
   fill_coverage_from_alpha(frame);  // the readback's part, after frame_ms (as the Mesa renderer's)
 }
+
+void CpuRenderer::fix_band_shares(const std::vector<double>& shares) { pipeline_->fix_band_shares(shares); }
 
 void CpuRenderer::render_list(const DrawList& list, const RenderOptions& options, Image& frame) {
   pipeline_->render(list, options, frame);

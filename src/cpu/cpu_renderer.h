@@ -3,6 +3,7 @@
 // buffers and worker threads from frame to frame.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "core/renderer.h"
 #include "cpu/draw_list.h"
@@ -18,6 +19,10 @@ class CpuRenderer final : public Renderer {
   void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override;
   // The frame as drawn: colour and depth, `covered` left empty (the plug-in lends it so).
   void render_list(const DrawList& list, const RenderOptions& options, Image& frame);
+  // Each thread's share of the bands of rows, fixed from now on for frames of shares.size()
+  // threads (for tests: the image does not depend on it); by default, and for another thread
+  // count, the shares follow the threads' times frame by frame.
+  void fix_band_shares(const std::vector<double>& shares);
 
  private:
   class Pipeline;

@@ -198,15 +198,22 @@ void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, c
 template <class T>
 void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame) {
   const int bands = int(job.bins.bands.size());
+  auto owned_from = [&](int band) {  // the first band from `band` this thread owns, or `bands`
+    while (band < bands && !share.owns(band)) ++band;
+    return band;
+  };
   auto columns = [&](int band) {
     return job.clear_bands && band < bands ? band_columns(job.bins.bands[std::size_t(band)], frame.width) : Columns{};
   };
-  Columns here = columns(share.offset);
-  for (int band = share.offset; band < bands; band += share.stride) {
-    const Columns next = columns(band + share.stride);
+  int band = owned_from(0);
+  Columns here = columns(band);
+  while (band < bands) {
+    const int next = owned_from(band + 1);
+    const Columns next_columns = columns(next);
     if (job.clear_bands || !job.bins.bands[std::size_t(band)].empty())
-      raster_band(job, band, here, band + share.stride, next, frame);
-    here = next;
+      raster_band(job, band, here, next, next_columns, frame);
+    band = next;
+    here = next_columns;
   }
 }
 

@@ -9,6 +9,21 @@
 
 namespace pcphong {
 
+std::vector<std::uint8_t> band_owners(std::int64_t bands, const std::vector<double>& shares) {
+  // In whole units of 1/4096, so that equal shares tie exactly and the lowest index wins the tie.
+  std::vector<std::int64_t> weight(shares.size()), credit(shares.size(), 0);
+  std::int64_t total = 0;
+  for (std::size_t i = 0; i < shares.size(); ++i) total += weight[i] = std::max<std::int64_t>(1, std::llround(shares[i] * 4096.0));
+  std::vector<std::uint8_t> owner(std::size_t(std::max<std::int64_t>(bands, 0)));
+  for (std::uint8_t& o : owner) {
+    for (std::size_t i = 0; i < weight.size(); ++i) credit[i] += weight[i];
+    const std::size_t most = std::size_t(std::max_element(credit.begin(), credit.end()) - credit.begin());
+    o = std::uint8_t(most);
+    credit[most] -= total;
+  }
+  return owner;
+}
+
 Edge make_edge(FixedPoint from, FixedPoint to) {
   const std::int64_t dx = to.x - from.x, dy = to.y - from.y;
   Edge e;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "cpu/transform.h"
 
@@ -131,25 +132,48 @@ using SetupTriangle = SetupTriangleT<float>;
 enum class CullMode { Back, None };
 
 // The rows one thread draws (cpu_renderer.cpp): bands of 2^band_shift rows, those whose index b
-// has b % stride == offset; stride 1 is every row. Set-up keeps only the triangles whose snapped
-// box touches one of them, so that each thread sets up and draws its own triangles and no record
-// crosses between cores (a triangle on rows of two threads is set up by both).
+// has b % stride == offset, or, where an owner table is given, those of its first `bands` whose
+// entry is `offset` (the modulo rule beyond them); stride 1 is every row. Set-up keeps only the
+// triangles whose snapped box touches one of them, so that each thread sets up and draws its own
+// triangles and no record crosses between cores (a triangle on rows of two threads is set up by
+// both).
 struct RowShare {
   int band_shift = 0, stride = 1, offset = 0;
+  const std::uint8_t* owner = nullptr;  // band -> thread, for bands [0, bands) (band_owners)
+  std::int64_t bands = 0;
   // The band of row y; rows below 0 are band 0's (a triangle there is nobody's to draw, and band 0's
   // owner keeps it, as one thread would).
   std::int64_t band(std::int64_t y) const { return std::max<std::int64_t>(y, 0) >> band_shift; }
-  bool owns(std::int64_t band) const { return stride == 1 || band % stride == offset; }
+  bool owns(std::int64_t band) const {
+    if (stride == 1) return true;
+    return band < bands ? owner[band] == offset : band % stride == offset;
+  }
   // Whether rows [y0, y1] (inclusive, y0 <= y1) touch this share.
   bool touches(std::int64_t y0, std::int64_t y1) const {
     if (stride == 1) return true;
     const std::int64_t b0 = band(y0), b1 = band(y1);
-    return b1 - b0 + 1 >= stride || b0 + (offset - b0 % stride + stride) % stride <= b1;
+    if (owner && b0 < bands) {
+      for (std::int64_t b = b0; b <= b1 && b < bands; ++b)
+        if (owner[b] == offset) return true;
+      if (b1 < bands) return false;
+      return touches_by_modulo(bands, b1);
+    }
+    return touches_by_modulo(b0, b1);
   }
   // Whether this share counts a triangle whose rows start at y0: the owner of its first band, so
   // that every triangle is counted once whatever the number of threads.
   bool counts(std::int64_t y0) const { return owns(band(y0)); }
+
+ private:
+  bool touches_by_modulo(std::int64_t b0, std::int64_t b1) const {
+    return b1 - b0 + 1 >= stride || b0 + (offset - b0 % stride + stride) % stride <= b1;
+  }
 };
+
+// The owner of each of `bands` bands for threads whose shares of the rows are `shares` (summing to
+// 1): each band goes to the thread furthest behind its share, so that a thread's bands are spread
+// over the frame (equal shares deal them out in turn: band b to thread b % threads).
+std::vector<std::uint8_t> band_owners(std::int64_t bands, const std::vector<double>& shares);
 
 // Sets triangle (a, b, c) up into `out`: snapped, tested, its edges and the planes `varyings` asks
 // for (setup.cpp; instance and primitive left to the caller). Returns false when the triangle is
