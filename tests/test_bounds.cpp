@@ -109,7 +109,9 @@ TEST(Determinism, BitIdenticalWhateverTheThreadsSharesOfTheBands) {
         Image again;
         cpu.render_into(scene, view, o, again);
         ASSERT_EQ(first.rgba8, again.rgba8) << name << " " << shares[0];
-        ASSERT_EQ(std::memcmp(first.rgba.data(), again.rgba.data(), first.rgba.size() * sizeof(glm::vec4)), 0) << name;
+        ASSERT_EQ(first.rgba.size(), again.rgba.size()) << name;
+        if (!first.rgba.empty())  // float colour, bit for bit (no memcmp of the empty array's null)
+          ASSERT_EQ(std::memcmp(first.rgba.data(), again.rgba.data(), first.rgba.size() * sizeof(glm::vec4)), 0) << name;
         ASSERT_EQ(first.depth, again.depth) << name << " " << shares[0];
         ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized")) << name;
       }
