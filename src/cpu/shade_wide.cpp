@@ -21,6 +21,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/lighting.h"
 #include "core/shader_math.h"
@@ -197,8 +198,19 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
 // Pixels are lit kLitTogether vectors at a time where as many are at hand (Phong: that many chains
-// side by side): vectors lit where they stand in pairs, staged pixels two vectors at a time.
+// side by side), both the vectors lit where they stand and the staged pixels. 4 against 1, 2 and 8:
+// BM_Frame, Zen 3 AVX2, 2026-12-19 (README, Decisions).
 constexpr int kLitTogether = 4;
+
+// f(std::integral_constant<int, K>{}) for K = n (1 <= n <= kLitTogether): the instantiation for as
+// many vectors as are at hand.
+template <int K = kLitTogether, class F>
+HWY_INLINE void ForVectors(int n, const F& f) {
+  if constexpr (K > 1) {
+    if (n < K) return ForVectors<K - 1>(n, f);
+  }
+  f(std::integral_constant<int, K>{});
+}
 
 // The staging (shade_wide.h) holds the vectors lit together and room for a vector past them.
 static_assert(ShadeStaging::kCapacity >= (kLitTogether + 1) * kMaxLanes);
@@ -246,14 +258,12 @@ void LightStaged(const Staging& st, const ShadeContext& ctx, Image& frame, int n
   }
 }
 
-// Lights the first `n` staged pixels (n <= kLitTogether vectors' lanes), as many vectors as they
-// fill.
-template <bool kOrtho, int K = kLitTogether>
+// Lights the first `n` staged pixels (0 < n <= kLitTogether vectors' lanes), as many vectors as
+// they fill.
+template <bool kOrtho>
 void LightStagedPixels(const Staging& st, const ShadeContext& ctx, Image& frame, int n) {
-  if constexpr (K > 1) {
-    if (n <= (K - 1) * int(hn::Lanes(D()))) return LightStagedPixels<kOrtho, K - 1>(st, ctx, frame, n);
-  }
-  LightStaged<kOrtho, K>(st, ctx, frame, n);
+  const int lanes = int(hn::Lanes(D()));
+  ForVectors((n + lanes - 1) / lanes, [&](auto k) { LightStaged<kOrtho, decltype(k)::value>(st, ctx, frame, n); });
 }
 
 // A vector of contiguous pixels from `at`, whose lanes in `pass` are to be lit where they stand.
@@ -289,15 +299,6 @@ void LightInPlace(const ShadeContext& ctx, Image& frame, const InPlace* in) {
       frame.rgba[in[k].at + std::size_t(i)] = glm::vec4(r[i], g[i], b[i], 1.0f);
     }
   }
-}
-
-// Lights the first n (1 <= n <= kLitTogether) of such vectors.
-template <bool kOrtho, int K = kLitTogether>
-void LightInPlaceVectors(const ShadeContext& ctx, Image& frame, const InPlace* in, int n) {
-  if constexpr (K > 1) {
-    if (n < K) return LightInPlaceVectors<kOrtho, K - 1>(ctx, frame, in, n);
-  }
-  LightInPlace<kOrtho, K>(ctx, frame, in);
 }
 
 // Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
@@ -350,7 +351,14 @@ void ShadeFlushWide(Staging& st, Image& frame) {
   st.count = 0;
   st.triangle = nullptr;
   st.from_triangle = 0;
-  hwy::FlushStream();  // the band's non-temporal stores (ClearStreamWide) ordered before what follows
+}
+
+// The flush at the end of a band (shade_flush_wide): the staged pixels, and the band's
+// non-temporal stores (ClearStreamWide) ordered before what follows, once a band rather than at
+// every flush within it.
+void FlushBandWide(Staging& st, Image& frame) {
+  ShadeFlushWide(st, frame);
+  hwy::FlushStream();
 }
 
 // Appends the lanes of v that `pass` (mask_bits: its bits) selects to `out`, which has room for a
@@ -557,7 +565,7 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
       hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
     }
   }
-  if (holding > 0) LightInPlaceVectors<kOrtho>(ctx, frame, held, holding);
+  if (holding > 0) ForVectors(holding, [&](auto k) { LightInPlace<kOrtho, decltype(k)::value>(ctx, frame, held); });
 }
 
 // The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
@@ -626,10 +634,10 @@ struct Target {
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::ShadeFlushWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide},
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::ShadeFlushWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide},
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide},
 #endif
   };
   return t;
