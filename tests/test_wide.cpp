@@ -5,6 +5,9 @@
 // shade stage's own (InlineTw) where the model allows, so they also show it equals fill()'s.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -83,6 +86,54 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   }
   set_simd_target("auto");
   std::printf("scalar and %zu wide target(s) agree on %zu shaded pixels\n", targets.size(), pixels);
+}
+
+// Colours wait in the staging (ShadeStaging: staged pixels, and vectors held until four are lit
+// together, across spans and triangles lit alike), yet a later triangle's colour must land last
+// where it covers an earlier one's pixels. Stacks of small triangles of one to tens of pixels a
+// span, each drawn just after and in front of the one before, shifted a little and with other
+// normals (another colour), so that what waits is overdrawn while it waits: every target equals
+// the scalar code, which writes each pixel as it is shaded.
+Scene overlapping_stacks() {
+  Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
+  Mesh& m = scene.meshes[0];
+  m = Mesh{"stacks", {}, {}, {}, 0};
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), size(0.01f, 0.12f);
+  for (int stack = 0; stack < 400; ++stack) {
+    const glm::vec3 at(unit(random), 0.8f * unit(random), 0.0f);
+    const float s = size(random);
+    for (int layer = 0; layer < 4; ++layer) {  // later layers nearer the camera
+      const glm::vec3 o = at + glm::vec3(0.2f * s * float(layer), 0.1f * s * float(layer), 0.02f * float(layer));
+      const glm::vec3 n = glm::normalize(glm::vec3(0.5f * unit(random), 0.5f * unit(random), 1.0f));
+      const std::uint32_t base = std::uint32_t(m.positions.size());
+      m.positions.insert(m.positions.end(), {o, o + glm::vec3(s, 0.0f, 0.0f), o + glm::vec3(0.3f * s, s, 0.0f)});
+      m.normals.insert(m.normals.end(), {n, glm::normalize(n + glm::vec3(0.3f, 0, 0)), glm::normalize(n + glm::vec3(0, 0.3f, 0))});
+      m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    }
+  }
+  return scene;
+}
+
+TEST(Wide, LaterTrianglesColoursLandLastWhereTheyOverlap) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  const Scene scene = overlapping_stacks();
+  for (const int width : {320, 800}) {
+    const View view = make_view(scene, 0, {width, width * 3 / 4});
+    for (const std::string model : {"exact", "cubic", "plane"}) {
+      const Image scalar = render(scene, view, model, "scalar");
+      for (const std::string& target : targets) {
+        const Image wide = render(scene, view, model, target), eight = render(scene, view, model, target, true);
+        const std::string where = model + " " + target + " " + std::to_string(width);
+        ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << where;
+        ASSERT_TRUE(scalar.primitive == wide.primitive) << where;
+        for (std::size_t i = 0; i < eight.pixel_count(); ++i)
+          ASSERT_TRUE(eight.rgba8[i] == to_rgba8(scalar.rgba[i])) << where << " (8-bit colour) at pixel " << i;
+      }
+    }
+  }
+  set_simd_target("auto");
 }
 
 // The wide clears (ShadeStaging::clear, the bands' clear before drawing, and clear_stream, its

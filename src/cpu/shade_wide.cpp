@@ -214,6 +214,7 @@ HWY_INLINE void ForVectors(int n, const F& f) {
 
 // The staging (shade_wide.h) holds the vectors lit together and room for a vector past them.
 static_assert(ShadeStaging::kCapacity >= (kLitTogether + 1) * kMaxLanes);
+static_assert(ShadeStaging::kHeldLanes >= kLitTogether * kMaxLanes && kMaxLanes <= 16);
 static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded as aligned vectors
 using Staging = ShadeStaging;
 
@@ -266,39 +267,55 @@ void LightStagedPixels(const Staging& st, const ShadeContext& ctx, Image& frame,
   ForVectors((n + lanes - 1) / lanes, [&](auto k) { LightStaged<kOrtho, decltype(k)::value>(st, ctx, frame, n); });
 }
 
-// A vector of contiguous pixels from `at`, whose lanes in `pass` are to be lit where they stand.
-struct InPlace {
-  V3 nrm, pos;
-  M pass;
-  std::size_t at;
-};
-
-// Lights K such vectors and writes their colours.
-template <bool kOrtho, int K>
-void LightInPlace(const ShadeContext& ctx, Image& frame, const InPlace* in) {
+// Holds a vector of contiguous pixels from `at`, whose lanes in `pass` are to be lit where they
+// stand, until kLitTogether are at hand (ShadeStaging::held).
+HWY_INLINE void Hold(Staging& st, const V3& nrm, const V3& pos, M pass, std::size_t at) {
   const D d;
   const DI di;
+  const std::size_t o = std::size_t(st.holding) * hn::Lanes(d);
+  const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
+  for (int k = 0; k < 6; ++k) hn::Store(vary[k], d, st.held[k] + o);
+  hn::Store(hn::VecFromMask(di, hn::RebindMask(di, pass)), di, st.held_pass + o);
+  st.held_at[st.holding++] = at;
+}
+
+// Lights the K held vectors and writes their colours, in the order they were held.
+template <bool kOrtho, int K>
+void LightHeldVectors(const Staging& st, Image& frame) {
+  const D d;
+  const DI di;
+  const std::size_t lanes = hn::Lanes(d);
   V3 nrm[K], pos[K], c[K];
   for (int k = 0; k < K; ++k) {
-    nrm[k] = in[k].nrm;
-    pos[k] = in[k].pos;
+    const std::size_t o = std::size_t(k) * lanes;
+    nrm[k] = {hn::Load(d, st.held[0] + o), hn::Load(d, st.held[1] + o), hn::Load(d, st.held[2] + o)};
+    pos[k] = {hn::Load(d, st.held[3] + o), hn::Load(d, st.held[4] + o), hn::Load(d, st.held[5] + o)};
   }
-  Light<kOrtho, K>(ctx, nrm, pos, c);
+  Light<kOrtho, K>(st.ctx, nrm, pos, c);
   for (int k = 0; k < K; ++k) {
+    const std::size_t o = std::size_t(k) * lanes, at = st.held_at[k];
+    const auto pass = hn::MaskFromVec(hn::Load(di, st.held_pass + o));
     if (frame.format == ColourFormat::Unorm8) {
-      hn::BlendedStore(PackRgba8(c[k]), hn::RebindMask(di, in[k].pass), di,
-                       reinterpret_cast<std::int32_t*>(&frame.rgba8[in[k].at]));
+      hn::BlendedStore(PackRgba8(c[k]), pass, di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
       continue;
     }
     HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
     hn::Store(c[k].x, d, r);
     hn::Store(c[k].y, d, g);
     hn::Store(c[k].z, d, b);
-    for (std::uint64_t bits = MaskBits(in[k].pass); bits != 0; bits &= bits - 1) {
+    for (std::uint64_t bits = MaskBits(hn::RebindMask(d, pass)); bits != 0; bits &= bits - 1) {
       const int i = __builtin_ctzll(bits);
-      frame.rgba[in[k].at + std::size_t(i)] = glm::vec4(r[i], g[i], b[i], 1.0f);
+      frame.rgba[at + std::size_t(i)] = glm::vec4(r[i], g[i], b[i], 1.0f);
     }
   }
+}
+
+// Lights the held vectors, however many (the staging's lighting, st.ctx, is theirs).
+template <bool kOrtho>
+HWY_INLINE void LightHeld(Staging& st, Image& frame) {
+  if (st.holding == 0) return;
+  ForVectors(st.holding, [&](auto k) { LightHeldVectors<kOrtho, decltype(k)::value>(st, frame); });
+  st.holding = 0;
 }
 
 // Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
@@ -341,12 +358,14 @@ void ClearStreamWide(Image& frame, std::size_t begin, std::size_t end) {
   StreamFill(D(), 1.0f, frame.depth.data() + begin, end - begin);
 }
 
+// Lights what the staging holds: the held vectors first, then the staged pixels (ShadeStaging).
 void ShadeFlushWide(Staging& st, Image& frame) {
-  if (st.count == 0) {
-  } else if (st.ctx.orthographic) {
-    LightStagedPixels<true>(st, st.ctx, frame, st.count);
+  if (st.ctx.orthographic) {
+    LightHeld<true>(st, frame);
+    if (st.count > 0) LightStagedPixels<true>(st, st.ctx, frame, st.count);
   } else {
-    LightStagedPixels<false>(st, st.ctx, frame, st.count);
+    LightHeld<false>(st, frame);
+    if (st.count > 0) LightStagedPixels<false>(st, st.ctx, frame, st.count);
   }
   st.count = 0;
   st.triangle = nullptr;
@@ -465,6 +484,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
     ++st.count;
     ++st.from_triangle;
     if (st.count >= kLitTogether * lanes) {  // full vectors: lit; nothing is left over (one pixel was added)
+      LightHeld<kOrtho>(st, frame);  // earlier pixels first
       LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
       st.count = 0;
       st.from_triangle = 0;
@@ -476,7 +496,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
 // or two, which does not come here, no longer pays for this loop's registers and stack on entry
 // (MetalRoughSpheresNoTextures at 1080p: 1.8 % fewer instructions a frame, 'tiny' 0.5 %; callgrind).
 template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords, bool kOrtho>
-HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
                                Image& frame, Staging& st) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
@@ -487,8 +507,6 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  InPlace held[kLitTogether];
-  int holding = 0;
   for (int i = 0; i < span.count; i += lanes) {
     const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
     const std::size_t at = row + std::size_t(x0 + i);
@@ -529,17 +547,15 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
         if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
       }
     // A vector more than half full is lit where it stands; fewer pixels wait for others.
-    // Such vectors wait in `held` until kLitTogether of them are lit together; the staging then
-    // holds only this triangle's pixels (earlier triangles' are flushed first), and a triangle's
-    // pixels are distinct, so the order of their writes is free.
+    // Such vectors are held, across spans and triangles lit alike, until kLitTogether of them are
+    // lit together, in the order they were held; earlier triangles' staged pixels are lit first,
+    // so the staging then holds only this triangle's pixels, and a triangle's pixels are
+    // distinct, so their order against this vector's is free (ShadeStaging).
     if (2 * int(hn::CountTrue(d, pass)) > lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
       if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
-      held[holding++] = {nrm, pos, pass, at};
-      if (holding == kLitTogether) {
-        LightInPlace<kOrtho, kLitTogether>(ctx, frame, held);
-        holding = 0;
-      }
+      Hold(st, nrm, pos, pass, at);
+      if (st.holding == kLitTogether) LightHeld<kOrtho>(st, frame);
       continue;
     }
     if (st.triangle != &t) {
@@ -555,6 +571,7 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
     st.count += added;
     st.from_triangle += added;
     if (st.count >= kLitTogether * lanes) {  // full vectors: light them, keep the rest (fewer than a vector)
+      LightHeld<kOrtho>(st, frame);  // earlier pixels first
       LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
       st.count -= kLitTogether * lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
@@ -565,7 +582,6 @@ HWY_NOINLINE void ShadeVectors(const ShadeContext& ctx, const SetupTriangle& t, 
       hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
     }
   }
-  if (holding > 0) ForVectors(holding, [&](auto k) { LightInPlace<kOrtho, decltype(k)::value>(ctx, frame, held); });
 }
 
 // The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
@@ -576,7 +592,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
                    const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   Staging& st = *ctx.staging;
   if (st.triangle != &t) {  // the staged pixels' lighting is this triangle's when it staged them last
-    if (st.count > 0 && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
+    if ((st.count > 0 || st.holding > 0) && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
     st.ctx = ctx;
   }
   if constexpr (kVaryings == VaryingPlanes::None) {  // staged as the loop would stage them
@@ -584,7 +600,7 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
     if (span.count <= kFewPixels && 2 * kFewPixels <= lanes)
       return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
   }
-  ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+  ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
 // The instantiation of ShadeSpanWide for a kind of draw.

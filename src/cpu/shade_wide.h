@@ -32,6 +32,10 @@ using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 // written in the order the pixels were staged, so a later triangle's colour still lands last:
 // staged pixels are lit before any pixel of a later triangle is lit where it stands, and before
 // the lighting changes, and at the end of a band of rows (shade_flush_wide).
+// Vectors more than half full are lit where they stand, but they too wait, across spans and
+// triangles lit alike, until kLitTogether of them are at hand (held): they are lit in the order
+// they came, before any staged pixel, and staged pixels of an earlier triangle are lit before a
+// vector is held, so colours still land in scene order.
 struct alignas(64) ShadeStaging {
   // The vectors lit together (kLitTogether, shade_wide.cpp) and a vector past them, of the widest
   // target (AVX-512: 16 floats).
@@ -39,6 +43,12 @@ struct alignas(64) ShadeStaging {
   float v[6][kCapacity];                // normal xyz, position xyz
   std::int32_t pixel[kCapacity];        // index into the frame
   int count = 0;
+  // The held vectors: kLitTogether of the widest target's, slot k's lanes from k * lanes.
+  static constexpr int kHeldLanes = 64;
+  alignas(64) float held[6][kHeldLanes];           // normal xyz, position xyz
+  alignas(64) std::int32_t held_pass[kHeldLanes];  // the lanes to write: all bits set, or none
+  std::size_t held_at[kHeldLanes / 16];  // the frame index of each vector's first lane
+  int holding = 0;
   ShadeContext ctx;                // how the staged pixels are lit
   const void* triangle = nullptr;  // the triangle that staged last
   int from_triangle = 0;           // how many of the staged pixels (the last ones) are that triangle's
