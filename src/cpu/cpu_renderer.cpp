@@ -55,6 +55,7 @@ class CpuRenderer::Pipeline {
     bool cleared = false;     // its bands are cleared (by its first draw, each just before it is drawn)
     std::size_t counted = 0;  // triangles drawn that it counts (RowShare::counts)
     double setup_ms = 0, raster_ms = 0;
+    double start_ms = 0;  // when it started on the frame, from the frame's start (a pool thread wakes late)
   };
 
   // What a frame fills and the next reuses: re-allocating tens of megabytes per frame cost more in
@@ -95,19 +96,25 @@ class CpuRenderer::Pipeline {
   // The threads' shares of the bands for the next frame, from this frame's times. On this VM one
   // vCPU can run a thread for a while at two thirds of the other's pace (tiny, two threads, in
   // bench: 17 ms on one, 20 ms on the other at equal shares, frame after frame), and a static split
-  // waits for the slower; each share moves halfway to the one that would have made the threads
-  // finish together, within [1/2, 3/2] of an equal share. The image is the same whatever the
-  // shares (draw.h).
-  void rebalance(const std::vector<double>& thread_ms) {
-    const std::size_t n = thread_ms.size();
-    if (fixed_shares_ || n < 2 || *std::max_element(thread_ms.begin(), thread_ms.end()) < kRebalanceMs) return;
+  // waits for the slower; and a pool thread woken for the frame starts on it 0.04-0.1 ms after the
+  // calling thread (Suzanne at 1080p, 2.9 ms frames, in bench, 2026-12-19). Thread i, which started
+  // at s_i and ran at v_i = share_i / work_i, finishes with the others at T when its share is
+  // v_i (T - s_i), T = (1 + sum v_i s_i) / sum v_i; each share moves halfway to that one, within
+  // [1/2, 3/2] of an equal share. The image is the same whatever the shares (draw.h).
+  void rebalance(const std::vector<double>& start_ms, const std::vector<double>& work_ms) {
+    const std::size_t n = work_ms.size();
+    if (fixed_shares_ || n < 2 || *std::max_element(work_ms.begin(), work_ms.end()) < kRebalanceMs) return;
     std::vector<double> speed(n);
-    double total = 0;
-    for (std::size_t i = 0; i < n; ++i) total += speed[i] = shares_[i] / std::max(thread_ms[i], 1e-3);
+    double speeds = 0, started = 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      speeds += speed[i] = shares_[i] / std::max(work_ms[i], 1e-3);
+      started += speed[i] * start_ms[i];
+    }
+    const double together = started / speeds;
     double sum = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double even = 1.0 / double(n);
-      shares_[i] = std::clamp(0.5 * shares_[i] + 0.5 * speed[i] / total, 0.5 * even, 1.5 * even);
+      shares_[i] = std::clamp(0.5 * shares_[i] + 0.5 * speed[i] * (together - start_ms[i]), 0.5 * even, 1.5 * even);
       sum += shares_[i];
     }
     for (double& s : shares_) s /= sum;
@@ -122,6 +129,7 @@ class CpuRenderer::Pipeline {
     // Every thread draws the whole frame's triangles on its own rows, from the first instance to
     // the last, and meets the others only at the end.
     pool_.run(f.threads, [&](int worker) {
+      buffers.workers[std::size_t(worker)].start_ms = ms_since(start);
       const int instances = int(list.items.size());
       for (int first = 0, last = 0; first < instances; first = last) {
         std::size_t triangles = triangle_count(list, last++);
@@ -133,14 +141,15 @@ class CpuRenderer::Pipeline {
     });
     std::size_t rasterized = 0;
     double setup_ms = 0, raster_ms = 0;
-    std::vector<double> thread_ms;
+    std::vector<double> start_ms, work_ms;
     for (const Worker<T>& w : buffers.workers) {
       rasterized += w.counted;
       setup_ms += w.setup_ms / f.threads;
       raster_ms += w.raster_ms / f.threads;
-      thread_ms.push_back(w.setup_ms + w.raster_ms);
+      start_ms.push_back(w.start_ms);
+      work_ms.push_back(w.setup_ms + w.raster_ms);
     }
-    rebalance(thread_ms);
+    rebalance(start_ms, work_ms);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
     // setup_ms: the vertex transform's and set-up's time, and raster_ms the raster stage's, each the
