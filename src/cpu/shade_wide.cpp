@@ -568,12 +568,15 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
         if (bounds) frame.error_bound_lsb[p] = bound_lsb;
         if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
       }
-    // A vector more than half full is lit where it stands; fewer pixels wait for others.
+    // A vector more than three quarters full is lit where it stands; fewer pixels wait for
+    // others (more than half, before staging took a permutation on AVX2: BM_Frame one thread,
+    // spheres 13.6 -> 13.0 ms, tiny 17.4 -> 17.0, Suzanne 3.85 -> 3.76, corridor the same; all
+    // but full vectors staged was no better).
     // Such vectors are held, across spans and triangles lit alike, until kLitTogether of them are
     // lit together, in the order they were held; earlier triangles' staged pixels are lit first,
     // so the staging then holds only this triangle's pixels, and a triangle's pixels are
     // distinct, so their order against this vector's is free (ShadeStaging).
-    if (2 * int(hn::CountTrue(d, pass)) > lanes) {
+    if (4 * int(hn::CountTrue(d, pass)) > 3 * lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
       if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
       Hold(st, nrm, pos, pass, at);

@@ -32,10 +32,10 @@ using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 // written in the order the pixels were staged, so a later triangle's colour still lands last:
 // staged pixels are lit before any pixel of a later triangle is lit where it stands, and before
 // the lighting changes, and at the end of a band of rows (shade_flush_wide).
-// Vectors more than half full are lit where they stand, but they too wait, across spans and
-// triangles lit alike, until kLitTogether of them are at hand (held): they are lit in the order
-// they came, before any staged pixel, and staged pixels of an earlier triangle are lit before a
-// vector is held, so colours still land in scene order.
+// Vectors more than three quarters full are lit where they stand, but they too wait, across spans
+// and triangles lit alike, until kLitTogether of them are at hand (held): they are lit in the
+// order they came, before any staged pixel, and staged pixels of an earlier triangle are lit
+// before a vector is held, so colours still land in scene order.
 struct alignas(64) ShadeStaging {
   // The vectors lit together (kLitTogether, shade_wide.cpp) and a vector past them, of the widest
   // target (AVX-512: 16 floats).
