@@ -96,7 +96,7 @@ class CpuRenderer::Pipeline {
   // The threads' shares of the bands for the next frame, from this frame's times. On this VM one
   // vCPU can run a thread for a while at two thirds of the other's pace (tiny, two threads, in
   // bench: 17 ms on one, 20 ms on the other at equal shares, frame after frame), and a static split
-  // waits for the slower; and a pool thread woken for the frame starts on it 0.04-0.1 ms after the
+  // waits for the slower; and a pool thread woken for the frame starts on it 0.02-0.11 ms after the
   // calling thread (Suzanne at 1080p, 2.9 ms frames, in bench, 2026-12-19). Thread i, which started
   // at s_i and ran at v_i = share_i / work_i, finishes with the others at T when its share is
   // v_i (T - s_i), T = (1 + sum v_i s_i) / sum v_i; each share moves halfway to that one, within
