@@ -144,6 +144,12 @@ TEST_F(MesaConform, BenchTimesBothSidesPerThreadCount) {
     EXPECT_NEAR(r["ratio"].get<double>(), r["median_ms"].get<double>() / r["mesa"]["median_ms"].get<double>(), 1e-9);
     EXPECT_EQ(r["mesa"]["target"], "RGBA8");
     EXPECT_GT(r["shaded_pixels"].get<int>(), 0);
+    // Two threads' speed-up, from a one-thread frame drawn beside each frame; 1 on one thread.
+    if (r["threads"] == 1) {
+      EXPECT_EQ(r["speedup_over_1_thread"].get<double>(), 1.0);
+    } else {
+      EXPECT_GT(r["speedup_over_1_thread"].get<double>(), 0.0);
+    }
   }
   EXPECT_EQ(b["rows"][0]["mesa"]["lp_num_threads"].get<int>() <= 1, true);  // one thread: the faster of 0 and 1
   EXPECT_EQ(b["rows"][2]["mesa"]["lp_num_threads"], 2);

@@ -63,8 +63,9 @@ int run_bench(const BenchArgs& a) {
     for (const std::string& m : models) check_model(m);
   make_renderer(a.renderer);  // a plug-in that cannot be loaded fails before any timing
   json rows = json::array();
-  std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | Mpx/s | set-up ms | raster+shade ms | "
-              "peak MB | SIMD | llvmpipe ms (LP_NUM_THREADS) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | x 1 thread | Mpx/s | set-up ms | "
+              "raster+shade ms | peak MB | SIMD | llvmpipe ms (LP_NUM_THREADS) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const SceneSource& src : resolve_scenes(a.scenes)) {
     const Scene scene = load_scene(src);
     print_warnings(scene);
@@ -79,6 +80,12 @@ int run_bench(const BenchArgs& a) {
         int lp = 0;
         const auto mesa = make_llvmpipe_fastest(scene, view, threads, a.repeat, lp);
         const auto cpu = make_renderer(a.renderer);
+        // Above one thread each model is drawn on one thread as well, in the same rounds, so that
+        // the threads' speed-up is, like the ratio, the median of a frame's time over the frame
+        // drawn beside it: rows timed a minute apart can meet this VM at paces a third apart
+        // (README, Findings), which a speed-up taken across rows mixed in.
+        const bool one_thread_twin = threads > 1;
+        const auto cpu_one = one_thread_twin ? make_renderer(a.renderer) : nullptr;
         std::vector<TimedRenderer> timed{{mesa.get(), llvmpipe_fastest_options(), {}, {}}};
         std::vector<std::string> labels;
         for (const std::string& name : models) {
@@ -89,21 +96,27 @@ int run_bench(const BenchArgs& a) {
           labels.push_back(render_label(*cpu, o));
           o.colour8 = true;  // the same target as llvmpipe's
           timed.push_back({cpu.get(), o, {}, {}});
+          o.threads = 1;
+          if (one_thread_twin) timed.push_back({cpu_one.get(), o, {}, {}});
         }
         time_interleaved(timed, scene, view, a.repeat);
         const FrameTimes m = summarize(timed[0].ms);
         const Image& mesa_frame = timed[0].last;
-        for (std::size_t k = 1; k < timed.size(); ++k) {
+        const std::size_t per_model = one_thread_twin ? 2 : 1;
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+          const std::size_t k = 1 + i * per_model;
           const Image& last = timed[k].last;
           const FrameTimes t = summarize(timed[k].ms);
           const double ratio = median_ratio(timed[k].ms, timed[0].ms);
-          const std::string& model = labels[k - 1];
+          const double speedup = one_thread_twin ? median_ratio(timed[k + 1].ms, timed[k].ms) : 1.0;
+          const std::string& model = labels[i];
           std::size_t shaded = 0;
           for (std::uint8_t c : last.covered) shaded += c;
           const double setup = stage_ms(last, "setup_ms"), raster = stage_ms(last, "raster_ms");
           const std::string simd = metadata_or(last, "simd", "-");
           const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"renderer", cpu->name()}, {"model", model},
                             {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", ratio},
+                            {"speedup_over_1_thread", speedup},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
                             {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
                             {"peak_rss_mb", peak_rss_mb()}, {"simd", simd},
@@ -111,8 +124,8 @@ int run_bench(const BenchArgs& a) {
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},
                                       {"gl_renderer", mesa_frame.metadata.at("gl_renderer")}}}};
           rows.push_back(row);
-          std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
-                      src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, ratio,
+          std::printf("| %s | %s | %d | %s | %.2f | %.2f-%.2f | %.3f | %.2fx | %.1f | %.2f | %.2f | %.0f | %s | %.2f (%d) |\n",
+                      src.name.c_str(), camera.c_str(), threads, model.c_str(), t.median, t.min, t.max, ratio, speedup,
                       double(shaded) / t.median / 1000.0, setup, raster, peak_rss_mb(), simd.c_str(), m.median, lp);
           std::fflush(stdout);
         }
