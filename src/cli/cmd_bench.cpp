@@ -96,8 +96,10 @@ int run_bench(const BenchArgs& a) {
           labels.push_back(render_label(*cpu, o));
           o.colour8 = true;  // the same target as llvmpipe's
           timed.push_back({cpu.get(), o, {}, {}});
-          o.threads = 1;
-          if (one_thread_twin) timed.push_back({cpu_one.get(), o, {}, {}});
+          if (one_thread_twin) {
+            o.threads = 1;
+            timed.push_back({cpu_one.get(), o, {}, {}});
+          }
         }
         time_interleaved(timed, scene, view, a.repeat);
         const FrameTimes m = summarize(timed[0].ms);

@@ -319,6 +319,14 @@ HWY_INLINE void LightHeld(Staging& st, Image& frame) {
   st.holding = 0;
 }
 
+// Lights the staging's first kLitTogether vectors of staged pixels, once they are full: the held
+// vectors first, whose pixels came earlier (ShadeStaging).
+template <bool kOrtho>
+HWY_INLINE void LightFullStaging(Staging& st, Image& frame) {
+  LightHeld<kOrtho>(st, frame);
+  LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * int(hn::Lanes(D())));
+}
+
 // Image::clear of pixels [begin, end) of a frame drawn without coverage (Image::covered), with the
 // target's widest stores: colour zero bytes (memset), depth 1.0f a vector at a time. A 1080p frame
 // that stays in the cache cleared in 0.30–0.34 ms so against 0.41–0.53 ms with the baseline
@@ -506,8 +514,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
     ++st.count;
     ++st.from_triangle;
     if (st.count >= kLitTogether * lanes) {  // full vectors: lit; nothing is left over (one pixel was added)
-      LightHeld<kOrtho>(st, frame);  // earlier pixels first
-      LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
+      LightFullStaging<kOrtho>(st, frame);
       st.count = 0;
       st.from_triangle = 0;
     }
@@ -596,8 +603,7 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
     st.count += added;
     st.from_triangle += added;
     if (st.count >= kLitTogether * lanes) {  // full vectors: light them, keep the rest (fewer than a vector)
-      LightHeld<kOrtho>(st, frame);  // earlier pixels first
-      LightStaged<kOrtho, kLitTogether>(st, st.ctx, frame, kLitTogether * lanes);
+      LightFullStaging<kOrtho>(st, frame);
       st.count -= kLitTogether * lanes;
       st.from_triangle = std::min(st.from_triangle, st.count);
       // The rest moved down a whole vector at a time (lanes past count are never read): a call to
