@@ -81,7 +81,8 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
             << name << " " << model << " threads " << threads;
         ASSERT_EQ(first.depth, again.depth) << name << " " << model << " threads " << threads;
         ASSERT_EQ(first.covered, again.covered);
-        // Each thread sets up the triangles on its own rows, some of them twice: each is counted once.
+        // Each thread sets up the triangles on its own rows, some of them twice, or, in the frames of
+        // fewer than 2048 triangles (nearplane, corridor), every triangle: each is counted once.
         ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized"));
       }
     }
@@ -110,8 +111,9 @@ TEST(Determinism, BitIdenticalWhateverTheThreadsSharesOfTheBands) {
         cpu.render_into(scene, view, o, again);
         ASSERT_EQ(first.rgba8, again.rgba8) << name << " " << shares[0];
         ASSERT_EQ(first.rgba.size(), again.rgba.size()) << name;
-        if (!first.rgba.empty())  // float colour, bit for bit (no memcmp of the empty array's null)
+        if (!first.rgba.empty()) {  // float colour, bit for bit (no memcmp of the empty array's null)
           ASSERT_EQ(std::memcmp(first.rgba.data(), again.rgba.data(), first.rgba.size() * sizeof(glm::vec4)), 0) << name;
+        }
         ASSERT_EQ(first.depth, again.depth) << name << " " << shares[0];
         ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized")) << name;
       }

@@ -1,11 +1,13 @@
 // The CPU renderer: transform -> clip -> setup -> raster -> interpolate -> shade (cpu/draw.h),
 // over the same Scene the Mesa reference draws (resolved to a DrawList), in float, or in double as
 // the reference path (--precision double: the exact model throughout). Each thread draws its own
-// bands of rows, all of the frame's triangles that touch them in scene order (draw.h), so the
-// output is bit-identical across thread counts.
+// bands of rows (or, in a frame of few triangles, each band it claims next), all of the frame's
+// triangles that touch them in scene order (draw.h), so the output is bit-identical across thread
+// counts.
 #include "cpu/cpu_renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -78,6 +80,7 @@ class CpuRenderer::Pipeline {
     InlineTw inline_tw;  // the t_w the shade stage computes itself (RasterJob::inline_tw)
     ClipAttributes clip_mode;
     int threads;
+    bool queued;                   // every thread sets up every triangle and claims bands in turn
     PixelBox box;                  // the viewport within the frame
     std::vector<SpanStats> stats;  // per thread, when asked for
   };
@@ -89,8 +92,11 @@ class CpuRenderer::Pipeline {
   // Worker w's rows: the kBandRows-row bands the owner table gives it (band_owners, setup.h),
   // spread over the frame so that a scene's triangles and pixels fall on the threads in proportion
   // wherever they lie on screen.
-  RowShare row_share(int threads, int worker) const {
-    return {kBandShift, threads, worker, owners_.data(), std::int64_t(owners_.size())};
+  // With queued bands, every row.
+  template <class T>
+  RowShare row_share(const FrameState<T>& f, int worker) const {
+    if (f.queued) return {};
+    return {kBandShift, f.threads, worker, owners_.data(), std::int64_t(owners_.size())};
   }
 
   // The threads' shares of the bands for the next frame, from this frame's times. On this VM one
@@ -149,7 +155,7 @@ class CpuRenderer::Pipeline {
       start_ms.push_back(w.start_ms);
       work_ms.push_back(w.setup_ms + w.raster_ms);
     }
-    rebalance(start_ms, work_ms);
+    if (!f.queued) rebalance(start_ms, work_ms);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
     // setup_ms: the vertex transform's and set-up's time, and raster_ms the raster stage's, each the
@@ -184,19 +190,26 @@ class CpuRenderer::Pipeline {
     frame.resize(list.view.size.width, list.view.size.height, options.colour8 ? ColourFormat::Unorm8 : ColourFormat::Float);
     const PixelBox box{std::max(0, vp.x), std::min(frame.width, vp.x + vp.width), std::max(0, vp.y),
                        std::min(frame.height, vp.y + vp.height)};
+    if (shares_.size() != std::size_t(threads)) {  // a new thread count starts from equal shares
+      shares_.assign(std::size_t(threads), 1.0 / threads);
+      fixed_shares_ = false;
+    }
+    // A frame of fewer than kDrawAt triangles is set up whole by every thread (2 to 640 triangles
+    // in the built-in scenes of large triangles: microseconds), and its bands go to whichever
+    // thread is free next. On this VM a vCPU's pace changes from frame to frame, so shares fitted
+    // to the last frame missed by a sixth: corridor at 1080p on two threads, one thread done at
+    // 14.6 ms and the other at 18.8, then the other way round (2026-12-20).
+    const bool queued = threads > 1 && !fixed_shares_ && frame_triangles(list) < kDrawAt;
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
-                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, box,
+                    linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, queued, box,
                     std::vector<SpanStats>(stats ? std::size_t(threads) : 0)};
     if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     // Rows above the last band (a viewport below the top of the frame) are nobody's to draw.
     const std::size_t banded = std::min(std::size_t((box.y_hi + kBandRows - 1) / kBandRows) * kBandRows, std::size_t(frame.height));
     frame.clear(frame.index(0, int(banded)), frame.pixel_count());
-    if (shares_.size() != std::size_t(threads)) {  // a new thread count starts from equal shares
-      shares_.assign(std::size_t(threads), 1.0 / threads);
-      fixed_shares_ = false;
-    }
     owners_ = band_owners((box.y_hi + kBandRows - 1) / kBandRows, shares_);
+    band_queue_.store(0, std::memory_order_relaxed);  // the pool's start orders it before the threads' claims
     buffers.workers.resize(std::size_t(threads));
     for (Worker<T>& w : buffers.workers) {
       w.records.clear();
@@ -216,6 +229,11 @@ class CpuRenderer::Pipeline {
   }
 
   static std::size_t triangle_count(const DrawList& list, int i) { return list.items[std::size_t(i)].mesh.indices.size() / 3; }
+  static std::size_t frame_triangles(const DrawList& list) {
+    std::size_t n = 0;
+    for (int i = 0; i < int(list.items.size()); ++i) n += triangle_count(list, i);
+    return n;
+  }
 
   // Worker `worker` transforms the vertices of instances [first, last), then sets up, in order,
   // those of their triangles that touch its rows, drawing them whenever kDrawAt wait. Each thread
@@ -233,7 +251,7 @@ class CpuRenderer::Pipeline {
       transform_vertices<T>(f.list, 0, v.window.size(), v);
     }
     w.setup_ms += ms_since(t0);
-    const RowShare share = row_share(f.threads, worker);
+    const RowShare share = row_share(f, worker);
     for (int i = first; i < last; ++i)
       for (std::size_t from = 0, n = triangle_count(f.list, i); from < n; from += kSetupPiece) {
         const auto t1 = std::chrono::steady_clock::now();
@@ -252,16 +270,18 @@ class CpuRenderer::Pipeline {
     Worker<T>& w = f.buffers.workers[std::size_t(worker)];
     if (w.records.empty() && w.cleared) return;
     const auto t0 = std::chrono::steady_clock::now();
-    const RowShare share = row_share(f.threads, worker);
+    const RowShare share = row_share(f, worker);
     bin_triangles<T>(w.records, f.box, share, w.bins);
     const bool is_float = std::is_same_v<T, float>;
     const bool sensitivity = is_float && (f.model->needs_sensitivity() || f.options.record_bounds);
     const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
-                           is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared};
+                           is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
+                           f.queued ? &band_queue_ : nullptr};
     raster_bands(job, share, f.frame);
     w.cleared = true;
-    for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
+    if (!f.queued || worker == 0)  // queued, every thread holds every triangle
+      for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
     w.records.clear();
     w.raster_ms += ms_since(t0);
   }
@@ -272,6 +292,7 @@ class CpuRenderer::Pipeline {
   Buffers<float> buffers_;
   Buffers<double> buffers_double_;
   std::vector<ShadeStaging> staging_;  // one per worker
+  std::atomic<int> band_queue_{0};     // the next band to claim, in a queued frame
   WorkerPool pool_;
 };
 

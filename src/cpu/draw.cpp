@@ -198,17 +198,20 @@ void bin_triangles(std::span<const SetupTriangleT<T>> triangles, PixelBox box, c
 template <class T>
 void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame) {
   const int bands = int(job.bins.bands.size());
-  auto owned_from = [&](int band) {  // the first band from `band` this thread owns, or `bands`
-    while (band < bands && !share.owns(band)) ++band;
+  // The band this thread draws after `band` (-1: its first), or `bands` when there is none. A
+  // queued band is claimed one ahead, for its prefetch (raster_band).
+  auto following = [&](int band) {
+    if (job.band_queue) return std::min(bands, job.band_queue->fetch_add(1, std::memory_order_relaxed));
+    for (++band; band < bands && !share.owns(band);) ++band;
     return band;
   };
   auto columns = [&](int band) {
     return job.clear_bands && band < bands ? band_columns(job.bins.bands[std::size_t(band)], frame.width) : Columns{};
   };
-  int band = owned_from(0);
+  int band = following(-1);
   Columns here = columns(band);
   while (band < bands) {
-    const int next = owned_from(band + 1);
+    const int next = following(band);
     const Columns next_columns = columns(next);
     if (job.clear_bands || !job.bins.bands[std::size_t(band)].empty())
       raster_band(job, band, here, next, next_columns, frame);

@@ -5,6 +5,7 @@
 // setup_triangles in setup.cpp (where the per-triangle set-up inlines into its loop), the raster
 // pass in draw.cpp.
 #pragma once
+#include <atomic>
 #include <span>
 #include <vector>
 
@@ -58,11 +59,12 @@ struct PixelBox {
   int x_lo, x_hi, y_lo, y_hi;
 };
 
-// Rows are drawn in bands of kBandRows, and each band by one thread, its owner (RowShare, setup.h):
-// a thread sets up the scene's triangles that touch its bands, in scene order, lists each in the
-// bands of its own that its rows touch (bin_triangles), and draws each band's list in order. A
-// pixel lies in one band and sees the scene's triangles in scene order: the output is the same
-// whatever the thread count. 32 rows: fewer triangles straddle two bands than with 16 (drawn in
+// Rows are drawn in bands of kBandRows, and each band by one thread, its owner (RowShare, setup.h)
+// or whichever claims it first (RasterJob::band_queue): a thread sets up the scene's triangles
+// that touch its bands (with a queue, all of them), in scene order, lists each in the bands of its
+// own that its rows touch (bin_triangles), and draws each band's list in order. A pixel lies in
+// one band and sees the scene's triangles in scene order: the output is the same whatever the
+// thread count. 32 rows: fewer triangles straddle two bands than with 16 (drawn in
 // each, with their edge walk set up twice; 'spheres' 1 % fewer raster instructions, 'tiny' 1-3 %
 // faster), 1080p still gives 34 bands to share out, and a band of 1920 pixels (0.49 MB of colour
 // and depth) stays in a 1 MB L2 cache while it is drawn.
@@ -95,10 +97,14 @@ struct RasterJob {
   PixelBox box;
   ShadeStaging* staging;  // per thread (shade_wide.h); null for the double path
   bool clear_bands;       // clear the bands' rows (all columns) as they are drawn: the thread's first draw
+  // Shared by the frame's threads, when each has every band binned: the next band not yet claimed.
+  // Null: the thread draws the bands `share` owns.
+  std::atomic<int>* band_queue = nullptr;
 };
 
-// Draws the bands `share` owns, each band's listed triangles in order. With clear_bands, every
-// owned band is cleared too, whether or not a triangle touches it, just before it is drawn.
+// Draws the bands `share` owns, or, with a band queue, those it claims from it one after another,
+// each band's listed triangles in order. With clear_bands, every band drawn is cleared too,
+// whether or not a triangle touches it, just before it is drawn.
 template <class T>
 void raster_bands(const RasterJob<T>& job, const RowShare& share, Image& frame);
 
