@@ -84,6 +84,8 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
         // Each thread sets up the triangles on its own rows, some of them twice, or, in the frames of
         // fewer than 2048 triangles (nearplane, corridor), every triangle: each is counted once.
         ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized"));
+        const char* bands = threads == 1 ? "one thread" : std::string(name) == "tiny" ? "shares" : "queue";
+        ASSERT_EQ(again.metadata.at("bands"), bands) << name << " threads " << threads;
       }
     }
   }

@@ -147,8 +147,10 @@ TEST_F(MesaConform, BenchTimesBothSidesPerThreadCount) {
     // Two threads' speed-up, from a one-thread frame drawn beside each frame; 1 on one thread.
     if (r["threads"] == 1) {
       EXPECT_EQ(r["speedup_over_1_thread"].get<double>(), 1.0);
+      EXPECT_EQ(r["bands"], "one thread");
     } else {
       EXPECT_GT(r["speedup_over_1_thread"].get<double>(), 0.0);
+      EXPECT_EQ(r["bands"], "shares");  // spheres' 19,200 triangles: more than a queued frame's 2,047
     }
   }
   EXPECT_EQ(b["rows"][0]["mesa"]["lp_num_threads"].get<int>() <= 1, true);  // one thread: the faster of 0 and 1

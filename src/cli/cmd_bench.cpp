@@ -121,7 +121,7 @@ int run_bench(const BenchArgs& a) {
                             {"speedup_over_1_thread", speedup},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
                             {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
-                            {"peak_rss_mb", peak_rss_mb()}, {"simd", simd},
+                            {"peak_rss_mb", peak_rss_mb()}, {"simd", simd}, {"bands", metadata_or(last, "bands", "-")},
                             {"mesa", {{"median_ms", m.median}, {"min_ms", m.min}, {"max_ms", m.max},
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},
                                       {"gl_renderer", mesa_frame.metadata.at("gl_renderer")}}}};

@@ -164,6 +164,7 @@ class CpuRenderer::Pipeline {
                       {"edges", f.edges == EdgeMode::ScreenLinear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
                       {"precision", is_float ? "float" : "double"},
                       {"colour", options.colour8 ? "rgba8" : "float"}, {"threads", std::to_string(f.threads)},
+                      {"bands", f.threads == 1 ? "one thread" : f.queued ? "queue" : "shares"},
                       {"simd", is_float ? simd_target() : "scalar"},
                       {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms_since(start))},
                       {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
