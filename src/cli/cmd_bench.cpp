@@ -115,12 +115,15 @@ int run_bench(const BenchArgs& a) {
           std::size_t shaded = 0;
           for (std::uint8_t c : last.covered) shaded += c;
           const double setup = stage_ms(last, "setup_ms"), raster = stage_ms(last, "raster_ms");
+          const double transform = stage_ms(last, "transform_ms");
+          const double clip_setup = setup >= 0 && transform >= 0 ? setup - transform : -1.0;
           const std::string simd = metadata_or(last, "simd", "-");
           const json row = {{"scene", src.name}, {"camera", camera}, {"threads", threads}, {"renderer", cpu->name()}, {"model", model},
                             {"median_ms", t.median}, {"min_ms", t.min}, {"max_ms", t.max}, {"ratio", ratio},
                             {"speedup_over_1_thread", speedup},
                             {"shaded_pixels", shaded}, {"mpixels_per_s", double(shaded) / t.median / 1000.0},
-                            {"stages_ms", {{"transform_clip_setup", setup}, {"raster_shade", raster}}},
+                            {"stages_ms", {{"transform_clip_setup", setup}, {"transform", transform},
+                                           {"clip_setup", clip_setup}, {"raster_shade", raster}}},
                             {"peak_rss_mb", peak_rss_mb()}, {"simd", simd}, {"bands", metadata_or(last, "bands", "-")},
                             {"mesa", {{"median_ms", m.median}, {"min_ms", m.min}, {"max_ms", m.max},
                                       {"lp_num_threads", lp}, {"target", "RGBA8"},

@@ -57,6 +57,7 @@ class CpuRenderer::Pipeline {
     bool cleared = false;     // its bands are cleared (by its first draw, each just before it is drawn)
     std::size_t counted = 0;  // triangles drawn that it counts (RowShare::counts)
     double setup_ms = 0, raster_ms = 0;
+    double transform_ms = 0;  // the part of setup_ms that transformed vertices
     double start_ms = 0;  // when it started on the frame, from the frame's start (a pool thread wakes late)
   };
 
@@ -146,10 +147,11 @@ class CpuRenderer::Pipeline {
       draw_records(f, worker);  // what it still holds; a thread that drew nothing clears its bands
     });
     std::size_t rasterized = 0;
-    double setup_ms = 0, raster_ms = 0;
+    double setup_ms = 0, raster_ms = 0, transform_ms = 0;
     std::vector<double> start_ms, work_ms;
     for (const Worker<T>& w : buffers.workers) {
       rasterized += w.counted;
+      transform_ms += w.transform_ms / f.threads;
       setup_ms += w.setup_ms / f.threads;
       raster_ms += w.raster_ms / f.threads;
       start_ms.push_back(w.start_ms);
@@ -158,8 +160,12 @@ class CpuRenderer::Pipeline {
     if (!f.queued) rebalance(start_ms, work_ms);
     for (const SpanStats& s : f.stats) options.span_stats->merge(s);
     const bool is_float = std::is_same_v<T, float>;
-    // setup_ms: the vertex transform's and set-up's time, and raster_ms the raster stage's, each the
-    // threads' mean (a thread transforms, sets up and draws in turn).
+    // setup_ms: the vertex transform's, clipping's and set-up's time (transform_ms the first), and
+    // raster_ms the raster and shade stages', each the threads' mean (a thread transforms, sets up
+    // and draws in turn). Clipping runs inside set-up, triangle by triangle, and shading inside the
+    // raster stage, span by span and four vectors at a time: a clock read around each (38-40 ns
+    // on this VM, steady_clock::now() in a loop) would cost as much as a small triangle's clip or
+    // span, so neither has a clock of its own; callgrind counts them apart (README).
     frame.metadata = {{"renderer", "cpu"}, {"model", f.model->name()},
                       {"edges", f.edges == EdgeMode::ScreenLinear ? "screen-linear" : options.exact_edges ? "exact" : "model"},
                       {"precision", is_float ? "float" : "double"},
@@ -167,7 +173,8 @@ class CpuRenderer::Pipeline {
                       {"bands", f.threads == 1 ? "one thread" : f.queued ? "queue" : "shares"},
                       {"simd", is_float ? simd_target() : "scalar"},
                       {"triangles_rasterized", std::to_string(rasterized)}, {"frame_ms", std::to_string(ms_since(start))},
-                      {"setup_ms", std::to_string(setup_ms)}, {"raster_ms", std::to_string(raster_ms)}};
+                      {"setup_ms", std::to_string(setup_ms)}, {"transform_ms", std::to_string(transform_ms)},
+                      {"raster_ms", std::to_string(raster_ms)}};
   }
 
   // The frame's settings, and the framebuffer sized; each band is cleared by its thread's first
@@ -216,7 +223,7 @@ class CpuRenderer::Pipeline {
       w.records.clear();
       w.cleared = false;
       w.counted = 0;
-      w.setup_ms = w.raster_ms = 0;
+      w.setup_ms = w.raster_ms = w.transform_ms = 0;
     }
     staging_.resize(std::size_t(threads));
     const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives,
@@ -251,7 +258,9 @@ class CpuRenderer::Pipeline {
       prepare_instance<T>(f.list, i, v);
       transform_vertices<T>(f.list, 0, v.window.size(), v);
     }
-    w.setup_ms += ms_since(t0);
+    const double transform_ms = ms_since(t0);
+    w.transform_ms += transform_ms;
+    w.setup_ms += transform_ms;
     const RowShare share = row_share(f, worker);
     for (int i = first; i < last; ++i)
       for (std::size_t from = 0, n = triangle_count(f.list, i); from < n; from += kSetupPiece) {
