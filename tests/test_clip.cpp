@@ -69,8 +69,11 @@ TEST(Clip, VertexBehindTheEyeIsCutAtTheNearPlane) {
 TEST(Clip, SmoothAttributesAreLinearInClipSpace) {
   ClipPolygon p;
   ASSERT_TRUE(clip_triangle(cv(0, 0, 0, 1, 0.0f), cv(3, 0, 0, 1, 3.0f), cv(0, 0.5f, 0, 1, 0.0f), ClipAttributes::Smooth, p));
-  for (int i = 0; i < p.count; ++i)
-    if (p.v[i].made_by_clipper && p.v[i].clip.y == 0.0f) EXPECT_NEAR(p.v[i].normal.x, p.v[i].clip.x, 1e-6f);
+  for (int i = 0; i < p.count; ++i) {
+    if (p.v[i].made_by_clipper && p.v[i].clip.y == 0.0f) {
+      EXPECT_NEAR(p.v[i].normal.x, p.v[i].clip.x, 1e-6f);
+    }
+  }
 }
 
 TEST(Clip, NoPerspectiveAttributesAreRederivedInScreenSpace) {

@@ -41,7 +41,6 @@ struct Loader {
     std::size_t stride = 0;
   };
   View accessor_view(const tinygltf::Accessor& a, std::size_t element_size, const std::string& what) const {
-    if (a.count < 0) fail(what + ": negative accessor count");
     if (a.bufferView < 0) return {};  // all zeros (glTF 2.0 spec. 3.6.2.3), maybe sparse
     if (a.bufferView >= int(model.bufferViews.size())) fail(what + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[a.bufferView];
