@@ -52,6 +52,18 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   ortho.cameras[0].ymag = 3.0;
   ortho.cameras[0].zfar = 100.0;
   scenes.emplace_back("spheres (orthographic)", std::move(ortho));
+  // And two turned inside out (each triangle's winding reversed) with every material
+  // double-sided, so that what shows is back faces, drawn with their normals negated (staged and
+  // lit with front faces: Light in shade_wide.cpp): corridor's walls, spans of many pixels, and
+  // tiny's near side, spans of a pixel or two, with its far side, now front faces, drawn between
+  // them and hidden.
+  for (const char* open : {"corridor", "tiny"}) {
+    Scene two_sided = find_builtin_scene(open)->make();
+    for (Material& m : two_sided.materials) m.double_sided = true;
+    for (Mesh& m : two_sided.meshes)
+      for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) std::swap(m.indices[i + 1], m.indices[i + 2]);
+    scenes.emplace_back(std::string(open) + " (inside out, double-sided)", std::move(two_sided));
+  }
   for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {320, 240});
     if (name == "spheres (orthographic)") {
