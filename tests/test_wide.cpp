@@ -53,8 +53,8 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   ortho.cameras[0].zfar = 100.0;
   scenes.emplace_back("spheres (orthographic)", std::move(ortho));
   // And two turned inside out (each triangle's winding reversed) with every material
-  // double-sided, so that what shows is back faces, drawn with their normals negated (staged and
-  // lit with front faces: Light in shade_wide.cpp): corridor's walls, spans of many pixels, and
+  // double-sided, so that what shows is back faces, lit with their normals negated (Light in
+  // shade_wide.cpp, as shade.cpp does): corridor's walls, spans of many pixels, and
   // tiny's near side, spans of a pixel or two, with its far side, now front faces, drawn between
   // them and hidden.
   for (const char* open : {"corridor", "tiny"}) {

@@ -219,14 +219,13 @@ static_assert(ShadeStaging::kHeldLanes >= kLitTogether * kMaxLanes && kMaxLanes 
 static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded as aligned vectors
 using Staging = ShadeStaging;
 
-// Normalize and Phong of K vectors of pixels. A back face's normals come here already negated
-// (ShadeVectors, ShadeFewPixels): the scalar code negates the normalized normal (shade.cpp), and
-// normalize(-n) is -normalize(n) bit for bit (a dot product of squares, then a product: each
-// rounding is symmetric in sign), so front and back faces of a double-sided material are lit
-// together.
+// Normalize and Phong of K vectors of pixels.
 template <bool kOrtho, int K>
 HWY_INLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K]) {
-  for (int k = 0; k < K; ++k) nrm[k] = Normalize(nrm[k]);
+  for (int k = 0; k < K; ++k) {
+    nrm[k] = Normalize(nrm[k]);
+    if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
+  }
   Phong<kOrtho, K>(*ctx.material, *ctx.lights, nrm, pos, c);
 }
 
@@ -471,9 +470,9 @@ HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanE
   return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, a.oow)), q));
 }
 
-// Whether pixels of triangles with these contexts can be lit together; not their facing (Light).
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
-  return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic;
+  return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
+         a.flip_normal == b.flip_normal;
 }
 
 // A span of a pixel or two with the varyings from t_w (most spans of 'tiny' and of
@@ -487,8 +486,7 @@ constexpr int kFewPixels = 2;
 template <InlineTw kTw, bool kRecords, bool kOrtho>
 HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
-                               Image& frame, Staging& st, int lanes, bool flip) {
-  const float sign = flip ? -1.0f : 1.0f;  // a back face's normal, negated (Light): exact
+                               Image& frame, Staging& st, int lanes) {
   for (int i = 0; i < span.count; ++i) {
     const int x = x0 + i;
     const std::size_t at = frame.index(x, y);
@@ -509,7 +507,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
       st.from_triangle = 0;
     }
     for (int k = 0; k < 3; ++k) {
-      st.v[k][st.count] = sign * (a.normal[k] + w * (b.normal[k] - a.normal[k]));
+      st.v[k][st.count] = a.normal[k] + w * (b.normal[k] - a.normal[k]);
       st.v[3 + k][st.count] = a.position[k] + w * (b.position[k] - a.position[k]);
     }
     st.pixel[st.count] = std::int32_t(at);
@@ -529,7 +527,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
 template <VaryingPlanes kVaryings, InlineTw kTw, bool kRecords, bool kOrtho>
 HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
-                               Image& frame, Staging& st, bool flip) {
+                               Image& frame, Staging& st) {
   static_assert(sizeof(Rgba8) == sizeof(std::int32_t));
   const D d;
   const DI di;
@@ -569,7 +567,6 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
         pos = {PlaneAt(t.varying[3], xv, yv), PlaneAt(t.varying[4], xv, yv), PlaneAt(t.varying[5], xv, yv)};
         break;
     }
-    if (flip) nrm = {hn::Neg(nrm.x), hn::Neg(nrm.y), hn::Neg(nrm.z)};  // a back face's (Light)
     // What does not depend on lighting is written now; the colour when the pixel is lit.
     hn::BlendedStore(z, pass, d, &frame.depth[at]);
     if (kRecords && (bounds || ids))
@@ -632,9 +629,9 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   if constexpr (kVaryings == VaryingPlanes::None) {  // staged as the loop would stage them
     const int lanes = int(hn::Lanes(D()));
     if (span.count <= kFewPixels && 2 * kFewPixels <= lanes)
-      return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes, ctx.flip_normal);
+      return ShadeFewPixels<kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, lanes);
   }
-  ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st, ctx.flip_normal);
+  ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
 // The instantiation of ShadeSpanWide for a kind of draw.
