@@ -91,6 +91,40 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
   }
 }
 
+// A frame of fewer than 2,048 triangles is queued (every thread sets up every triangle and claims
+// bands in turn) and drawn once, at its end; clipping can make more set-up records than there are
+// triangles. Here 1,500 wide triangles each reach past the left and right sides of the view and
+// are clipped into three: over 2,048 records a thread, still drawn whole, as one thread draws them.
+TEST(Determinism, QueuedFrameOfMoreRecordsThanTrianglesIsDrawnWhole) {
+  Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
+  Mesh& m = scene.meshes[0];
+  m = Mesh{"wide", {}, {}, {}, 0};
+  for (int k = 0; k < 1500; ++k) {
+    const float y = -1.0f + 2.0f * float(k) / 1500.0f, z = 0.001f * float(k % 7);
+    const std::uint32_t base = std::uint32_t(m.positions.size());
+    m.positions.insert(m.positions.end(), {{-20.0f, y, z}, {20.0f, y, z}, {0.0f, y + 0.4f, z}});
+    m.normals.insert(m.normals.end(), 3, glm::normalize(glm::vec3(0.1f * float(k % 5), 0.2f, 1.0f)));
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+  }
+  const View view = make_view(scene, 0, {320, 240});
+  CpuRenderer cpu;
+  RenderOptions o;
+  o.colour8 = true;
+  o.threads = 1;
+  Image first;
+  cpu.render_into(scene, view, o, first);
+  ASSERT_GT(std::stoi(first.metadata.at("triangles_rasterized")), 2 * 2048);
+  for (int threads : {2, 3}) {
+    o.threads = threads;
+    Image again;
+    cpu.render_into(scene, view, o, again);
+    ASSERT_EQ(again.metadata.at("bands"), "queue");
+    ASSERT_EQ(first.rgba8, again.rgba8) << threads << " threads";
+    ASSERT_EQ(first.depth, again.depth) << threads << " threads";
+    ASSERT_EQ(first.metadata.at("triangles_rasterized"), again.metadata.at("triangles_rasterized"));
+  }
+}
+
 // The threads' shares of the bands change from frame to frame (CpuRenderer::Pipeline::rebalance)
 // and the image does not: with uneven shares fixed, and over frames that rebalance, two and three
 // threads draw the one-thread frame, bit for bit, in both colour formats.

@@ -268,7 +268,10 @@ class CpuRenderer::Pipeline {
         setup_triangles<T>(f.list, w.vertices[std::size_t(i - first)], from, std::min(n, from + kSetupPiece), f.clip_mode,
                            f.varyings, share, w.records);
         w.setup_ms += ms_since(t1);
-        if (w.records.size() >= kDrawAt) draw_records(f, worker);
+        // A queued frame is drawn once, at its end: its bands are claimed once, and clipping can
+        // make more records than triangles (a fan each: at most 14 a triangle, so a queued frame
+        // holds at most about 28,000 records, 9 MB, a thread).
+        if (!f.queued && w.records.size() >= kDrawAt) draw_records(f, worker);
       }
   }
 
