@@ -45,6 +45,9 @@ class CpuRenderer::Pipeline {
   // same on one thread, MetalRoughSpheresNoTextures 2 % faster on two (BM_Frame, 2026-12-17).
   static constexpr std::size_t kSetupPiece = 1 << 10;
   static constexpr std::size_t kDrawAt = 1 << 11;
+  // A frame of fewer triangles is queued (begin_frame): each thread sets all of them up, and draws
+  // once, at the frame's end, the bands it claims.
+  static constexpr std::size_t kQueuedBelow = 1 << 11;
 
   // A thread's own: the triangles it set up and has not drawn yet, their bins, and its progress.
   // Nothing here is written by another thread, and on its own cache lines (records set up on one
@@ -202,12 +205,12 @@ class CpuRenderer::Pipeline {
       shares_.assign(std::size_t(threads), 1.0 / threads);
       fixed_shares_ = false;
     }
-    // A frame of fewer than kDrawAt triangles is set up whole by every thread (2 to 640 triangles
-    // in the built-in scenes of large triangles: microseconds), and its bands go to whichever
-    // thread is free next. On this VM a vCPU's pace changes from frame to frame, so shares fitted
+    // A frame of fewer than kQueuedBelow triangles is set up whole by every thread (2 to 640
+    // triangles in the built-in scenes of large triangles: microseconds), and its bands go to
+    // whichever thread is free next. On this VM a vCPU's pace changes from frame to frame, so shares fitted
     // to the last frame missed by a sixth: corridor at 1080p on two threads, one thread done at
     // 14.6 ms and the other at 18.8, then the other way round (2026-12-20).
-    const bool queued = threads > 1 && !fixed_shares_ && frame_triangles(list) < kDrawAt;
+    const bool queued = threads > 1 && !fixed_shares_ && frame_triangles(list) < kQueuedBelow;
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
                     linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, queued, box,
                     std::vector<SpanStats>(stats ? std::size_t(threads) : 0)};
@@ -244,10 +247,11 @@ class CpuRenderer::Pipeline {
   }
 
   // Worker `worker` transforms the vertices of instances [first, last), then sets up, in order,
-  // those of their triangles that touch its rows, drawing them whenever kDrawAt wait. Each thread
-  // transforms every vertex for itself: a vertex is a few nanoseconds (MetalRoughSpheresNoTextures:
-  // 3.4 ms a 1080p frame), and sharing the work out made the threads wait for each other after
-  // every step, a sixth of a two-thread frame there (setup_ms and raster_ms against frame_ms).
+  // those of their triangles that touch its rows, drawing them whenever kDrawAt wait (a queued
+  // frame: all of them, drawn at its end). Each thread transforms every vertex for itself: a
+  // vertex is a few nanoseconds (MetalRoughSpheresNoTextures: 3.4 ms a 1080p frame), and sharing
+  // the work out made the threads wait for each other after every step, a sixth of a two-thread
+  // frame there (setup_ms and raster_ms against frame_ms).
   template <class T>
   void draw_instances(FrameState<T>& f, int worker, int first, int last) {
     const auto t0 = std::chrono::steady_clock::now();
