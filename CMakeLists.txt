@@ -40,6 +40,7 @@ set(PCPHONG_PURE_SOURCES
   src/scene/scene_stats.cpp
   src/cpu/clip.cpp
   src/cpu/setup.cpp
+  src/cpu/setup_wide.cpp
   src/cpu/raster.cpp
   src/cpu/models/tw_model.cpp
   src/cpu/models/exact.cpp

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "cpu/raster.h"
 #include "cpu/setup.h"
+#include "cpu/shade_wide.h"
 
 namespace pcphong {
 namespace {
@@ -189,6 +192,67 @@ TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {
   EXPECT_TRUE(setup_triangle(a, c, b, true, CullMode::Back, t));   // mirrored: clockwise is front
   ASSERT_TRUE(setup_triangle(a, c, b, false, CullMode::None, t));
   EXPECT_FALSE(t.front_facing);
+}
+
+// The wide filter (setup_wide.cpp) answers as set-up's scalar tests on every triangle it decides,
+// and decides every one inside the view volume of extent below 64 px: random triangles of a
+// fraction of a pixel to 80 px, their vertices on the 1/256 grid, half of them on a grid of half
+// pixels, so that edges run through pixel centres (the tie rule) and boxes start and end on them;
+// either winding, mirrored or not, culled or not, and some with a vertex outside the view volume.
+TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
+  std::vector<std::string> builds = {"sse4"};  // the lane-by-lane build: every target but AVX2's
+  for (const std::string& t : available_simd_targets())
+    if (t == "avx2") builds.push_back(t);
+  std::mt19937 rng(7);
+  const int extents[] = {64, 300, 1024, 4096, 20000};
+  for (const std::string& build : builds) {
+    const SetupFilter filter = setup_filter_for(build);
+    ASSERT_NE(filter, nullptr) << build;
+    std::size_t dropped = 0, kept = 0, undecided = 0;
+    for (int block = 0; block < 20000; ++block) {
+      std::uint32_t indices[3 * kFilterBlock];
+      SnappedVertex snapped[3 * kFilterBlock];
+      const bool mirrored = rng() & 1;
+      const CullMode cull = rng() & 2 ? CullMode::Back : CullMode::None;
+      for (int i = 0; i < 3 * kFilterBlock; ++i)  // vertex j of triangle t is vertex j * 8 + t
+        indices[i] = std::uint32_t(i % 3 * kFilterBlock + i / 3);
+      for (int t = 0; t < kFilterBlock; ++t) {
+        const int extent = extents[rng() % 5], ox = int(rng() % 60) * 256 - 512, oy = int(rng() % 60) * 256 - 512;
+        const bool halves = rng() & 1;
+        for (int j = 0; j < 3; ++j) {
+          auto coordinate = [&](int o) { return o + (halves ? int(rng() % (extent / 128 + 1)) * 128 : int(rng() % extent)); };
+          SnappedVertex& v = snapped[j * kFilterBlock + t];
+          v = {coordinate(ox), coordinate(oy)};
+        }
+        if (rng() % 16 == 0) snapped[int(rng() % 3) * kFilterBlock + t].x = kNotSnapped;
+      }
+      const FilterResult r = filter(indices, snapped, mirrored, cull);
+      for (int t = 0; t < kFilterBlock; ++t) {
+        const SnappedVertex* v[3] = {&snapped[t], &snapped[kFilterBlock + t], &snapped[2 * kFilterBlock + t]};
+        const bool inside = v[0]->x != kNotSnapped && v[1]->x != kNotSnapped && v[2]->x != kNotSnapped;
+        const auto [lx, hx] = std::minmax({v[0]->x, v[1]->x, v[2]->x});
+        const auto [ly, hy] = std::minmax({v[0]->y, v[1]->y, v[2]->y});
+        const bool decided = (r.decided >> t) & 1, keeps = (r.kept >> t) & 1;
+        ASSERT_EQ(decided, inside && hx - lx < 1 << 14 && hy - ly < 1 << 14) << build << " block " << block << " lane " << t;
+        if (!decided) {
+          ASSERT_TRUE(keeps) << build << " block " << block << " lane " << t;
+          ++undecided;
+          continue;
+        }
+        // The same triangle through set-up's scalar code: window positions that snap to these.
+        auto window = [](const SnappedVertex& s) { return at(float(s.x) / 256.0f + 0.5f, float(s.y) / 256.0f + 0.5f); };
+        SetupTriangle out;
+        const bool survives = setup_triangle(window(*v[0]), window(*v[1]), window(*v[2]), mirrored, cull, out);
+        ASSERT_EQ(keeps, survives) << build << " block " << block << " lane " << t << ": (" << v[0]->x << ", " << v[0]->y
+                                   << ") (" << v[1]->x << ", " << v[1]->y << ") (" << v[2]->x << ", " << v[2]->y << ")";
+        ++(keeps ? kept : dropped);
+      }
+    }
+    // Every kind of lane was met many times.
+    EXPECT_GT(dropped, 20000u) << build;
+    EXPECT_GT(kept, 20000u) << build;
+    EXPECT_GT(undecided, 10000u) << build;
+  }
 }
 
 TEST(Setup, ViewportTransformOfOriginalAndClipperVertices) {

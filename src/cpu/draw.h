@@ -35,7 +35,7 @@ struct InstanceVertices {
   // 1 where the vertex is finite and inside every clip plane: a triangle of three such vertices
   // needs no clipping. Found once per vertex, not once per triangle that shares it.
   std::vector<std::uint8_t> inside;
-  // The window position snapped (snap()), where `inside` is 1; unset elsewhere.
+  // The window position snapped (snap()), where `inside` is 1; elsewhere x is kNotSnapped.
   std::vector<SnappedVertex> snapped;
 };
 

@@ -1,11 +1,13 @@
 #include "cpu/setup.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <utility>
 
 #include "cpu/clip.h"
 #include "cpu/draw.h"
+#include "cpu/shade_wide.h"
 
 namespace pcphong {
 
@@ -135,9 +137,11 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
 // view volume, whose vertices the vertex loop snapped once each (InstanceVertices::snapped), not
 // once for each of the triangles that share them (about two a vertex on
 // MetalRoughSpheresNoTextures). Always inlined into that loop (a call per triangle cost 4 % of
-// that scene's 1080p frame, callgrind).
+// that scene's 1080p frame, callgrind). `filtered`: the wide filter has decided the triangle
+// (FilterResult::decided) and kept it, and the search for a covered centre, whose branches the
+// processor cannot predict, is not made again; the tests before it pass again, at little cost.
 [[gnu::always_inline]] inline bool snapped_triangle(FixedPoint pa, FixedPoint pb, FixedPoint pc, bool mirrored, CullMode cull,
-                                                    const RowShare& share, SnappedTriangle& out) {
+                                                    const RowShare& share, SnappedTriangle& out, bool filtered = false) {
   // Facing first, then the box: a back face (half the triangles of a closed mesh) is dropped after
   // two multiplications, before its box is found ('tiny': 3 % fewer instructions a 1080p frame).
   const std::int64_t area = (pb.x - pa.x) * (pc.y - pa.y) - (pc.x - pa.x) * (pb.y - pa.y);
@@ -157,7 +161,7 @@ void setup_planes(const WindowVertexT<T>* v[3], VaryingPlanes varyings, SetupTri
   out.box = box;
   out.ccw = ccw;
   out.front_facing = front_facing;
-  return covers_a_centre(box, out.e);
+  return filtered || covers_a_centre(box, out.e);
 }
 
 // Whether a triangle of three snapped vertices lies in one band that `share` does not own: each
@@ -246,23 +250,37 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   };
   ClipPolygonT<T> poly;
   const bool shared = share.stride > 1;
-  for (std::size_t tri = begin; tri < end; ++tri) {
+  auto triangle = [&](std::size_t tri, bool filtered) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
-      if (shared && in_another_band(v.snapped[i0].y, v.snapped[i1].y, v.snapped[i2].y, share)) continue;
+      if (shared && in_another_band(v.snapped[i0].y, v.snapped[i1].y, v.snapped[i2].y, share)) return;
       SnappedTriangle snapped;
-      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped))
+      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped, filtered))
         record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
-      continue;
+      return;
     }
     auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
-    if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) continue;
+    if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) return;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
     for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
-  }
+  };
+  // The wide filter drops, eight at a time and without a branch each, most of the triangles that
+  // set-up drops (MetalRoughSpheresNoTextures at 1080p: 597,698 of its 1,040,409), and the others
+  // take the scalar path above. Float only: the double path is the reference.
+  std::size_t tri = begin;
+  if constexpr (std::is_same_v<T, float>)
+    if (const SetupFilter filter = setup_filter_for(simd_target()))
+      for (; tri + kFilterBlock <= end; tri += kFilterBlock) {
+        const FilterResult r = filter(&mesh.indices[tri * 3], v.snapped.data(), mirrored, v.cull);
+        for (std::uint32_t kept = r.kept; kept != 0; kept &= kept - 1) {
+          const int t = std::countr_zero(kept);
+          triangle(tri + std::size_t(t), (r.decided >> t) & 1);
+        }
+      }
+  for (; tri < end; ++tri) triangle(tri, false);
 }
 
 template void setup_triangles(const DrawList&, const InstanceVertices<float>&, std::size_t, std::size_t, ClipAttributes,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cpu/transform.h"
@@ -63,7 +64,8 @@ FixedPoint snap(T x, T y) {
   return {std::llrint(snap_units(x)), std::llrint(snap_units(y))};
 }
 // A snapped position inside the viewport (|x|, |y| < 2^15 pixels, 2^23 units), kept per vertex in
-// half the bytes of a FixedPoint.
+// half the bytes of a FixedPoint; x is kNotSnapped for a vertex outside the view volume.
+constexpr std::int32_t kNotSnapped = INT32_MIN;
 struct SnappedVertex {
   std::int32_t x, y;
   operator FixedPoint() const { return {x, y}; }
@@ -184,5 +186,26 @@ std::vector<std::uint8_t> band_owners(std::int64_t bands, const std::vector<doub
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings = VaryingPlanes::None);
+
+// Set-up's wide filter (setup_wide.cpp), for scenes of many small triangles. It makes the tests
+// that drop a triangle whatever the thread's share (zero snapped area, a back face under
+// CullMode::Back, no pixel centre in its box, none covered in a box of at most four) on
+// kFilterBlock triangles at a time, given by `indices` (three a triangle) over a mesh's snapped
+// vertices (InstanceVertices::snapped, kNotSnapped outside the view volume), exactly as set-up
+// makes them (test_raster.cpp holds them equal).
+struct FilterResult {
+  // Bit t set where the filter made every one of those tests on triangle t: its vertices are
+  // inside the view volume and its extent is below 2^14 units (64 px), so that every value fits
+  // its 32-bit lane.
+  std::uint32_t decided;
+  // Bit t clear where triangle t is decided and dropped by one of them; set-up runs on the others.
+  std::uint32_t kept;
+};
+constexpr int kFilterBlock = 8;
+using SetupFilter = FilterResult (*)(const std::uint32_t* indices, const SnappedVertex* snapped, bool mirrored,
+                                     CullMode cull);
+// The filter's build for a SIMD target (simd_target()); none for "scalar", which runs set-up's
+// scalar code alone, the specification.
+SetupFilter setup_filter_for(const std::string& simd_target);
 
 }  // namespace pcphong

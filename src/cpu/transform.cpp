@@ -53,10 +53,11 @@ template <class T>
     b.inside[i] = inside;
     // snap() as a vector instruction can compute it: rounded half to even as llrint rounds, then
     // converted; a vertex inside the view volume lies in the viewport, well within 32 bits, and
-    // one outside is not converted (its value may not fit) but left 0. Rounded for every lane and
-    // then chosen, as a vector computes it (a rounding under the condition was not vectorised).
+    // one outside is not converted (its value may not fit) but marked, x = kNotSnapped (set-up's
+    // wide filter reads only these). Rounded for every lane and then chosen, as a vector computes
+    // it (a rounding under the condition was not vectorised).
     const T sx = std::rint(snap_units(w.x)), sy = std::rint(snap_units(w.y));
-    b.snapped_x[i] = std::int32_t(inside ? sx : T(0));
+    b.snapped_x[i] = std::int32_t(inside ? sx : T(kNotSnapped));
     b.snapped_y[i] = std::int32_t(inside ? sy : T(0));
   }
 }
