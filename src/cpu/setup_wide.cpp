@@ -123,7 +123,6 @@ FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* sna
 // fetched by gathers (vertex indices below 2^30, as every mesh's are: 8-byte vertices).
 [[gnu::target("avx2")]] FilterResult filter_avx2(const std::uint32_t* indices, const SnappedVertex* snapped,
                                                  bool mirrored, CullMode cull) {
-  const int* xy = reinterpret_cast<const int*>(snapped);
   // The 24 indices in three loads, dealt out to vertex j's lanes (index 3 t + j) by permutes and
   // blends: element 3 t + j lies in load (3 t + j) / 8.
   const __m256i* in = reinterpret_cast<const __m256i*>(indices);
@@ -138,11 +137,15 @@ FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* sna
       _mm256_blend_epi32(_mm256_blend_epi32(_mm256_permutevar8x32_epi32(l0, _mm256_setr_epi32(2, 5, 0, 0, 0, 0, 0, 0)),
                                             _mm256_permutevar8x32_epi32(l1, _mm256_setr_epi32(0, 0, 0, 3, 6, 0, 0, 0)), 0x1C),
                          _mm256_permutevar8x32_epi32(l2, _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 4, 7)), 0xE0)};
+  // Each vertex's (x, y) by one 8-byte gather, four vertices a gather, and then x and y apart.
+  const long long* xy64 = reinterpret_cast<const long long*>(snapped);
+  const __m256i apart = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
   Block b;
   for (int j = 0; j < 3; ++j) {
-    const __m256i at2 = _mm256_slli_epi32(at[j], 1);
-    b.x[j] = Lanes(_mm256_i32gather_epi32(xy, at2, 4));
-    b.y[j] = Lanes(_mm256_i32gather_epi32(xy + 1, at2, 4));
+    const __m256i lo = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64(xy64, _mm256_castsi256_si128(at[j]), 8), apart);
+    const __m256i hi = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64(xy64, _mm256_extracti128_si256(at[j], 1), 8), apart);
+    b.x[j] = Lanes(_mm256_permute2x128_si256(lo, hi, 0x20));
+    b.y[j] = Lanes(_mm256_permute2x128_si256(lo, hi, 0x31));
   }
   return filter_block(b, mirrored, cull);
 }
