@@ -198,7 +198,9 @@ TEST(Setup, BackFacesCulledAndMirroredInstancesFlipTheWinding) {
 // and decides every one inside the view volume of extent below 64 px: random triangles of a
 // fraction of a pixel to 80 px, their vertices on the 1/256 grid, half of them on a grid of half
 // pixels, so that edges run through pixel centres (the tie rule) and boxes start and end on them;
-// either winding, mirrored or not, culled or not, and some with a vertex outside the view volume.
+// either winding, mirrored or not, culled or not, and some with a vertex outside the view volume;
+// and it drops those in one band of another thread's (in_another_band, setup.cpp), for shares
+// of bands of 2 to 32 rows, by modulo and by an owner table, below band 64 and beyond it.
 TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
   std::vector<std::string> builds = {"sse4"};  // the lane-by-lane build: every target but AVX2's
   for (const std::string& t : available_simd_targets())
@@ -208,8 +210,19 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
   for (const std::string& build : builds) {
     const SetupFilter filter = setup_filter_for(build);
     ASSERT_NE(filter, nullptr) << build;
-    std::size_t dropped = 0, kept = 0, undecided = 0;
+    std::size_t dropped = 0, kept = 0, undecided = 0, elsewhere = 0;
+    const std::vector<std::uint8_t> owners = band_owners(40, {0.7, 0.3});
     for (int block = 0; block < 20000; ++block) {
+      RowShare share;  // every row, or one of two or three threads' bands
+      if (block % 4 != 0) {
+        share.band_shift = 1 + int(rng() % 5);
+        share.stride = 2 + int(rng() % 2);
+        share.offset = int(rng() % std::uint32_t(share.stride));
+        if (share.stride == 2 && rng() % 2) {
+          share.owner = owners.data();
+          share.bands = std::int64_t(owners.size());
+        }
+      }
       std::uint32_t indices[3 * kFilterBlock];
       SnappedVertex snapped[3 * kFilterBlock];
       const bool mirrored = rng() & 1;
@@ -217,7 +230,7 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
       for (int i = 0; i < 3 * kFilterBlock; ++i)  // vertex j of triangle t is vertex j * 8 + t
         indices[i] = std::uint32_t(i % 3 * kFilterBlock + i / 3);
       for (int t = 0; t < kFilterBlock; ++t) {
-        const int extent = extents[rng() % 5], ox = int(rng() % 60) * 256 - 512, oy = int(rng() % 60) * 256 - 512;
+        const int extent = extents[rng() % 5], ox = int(rng() % 60) * 256 - 512, oy = int(rng() % 160) * 256 - 512;
         const bool halves = rng() & 1;
         for (int j = 0; j < 3; ++j) {
           auto coordinate = [&](int o) { return o + (halves ? int(rng() % (extent / 128 + 1)) * 128 : int(rng() % extent)); };
@@ -226,7 +239,7 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
         }
         if (rng() % 16 == 0) snapped[int(rng() % 3) * kFilterBlock + t].x = kNotSnapped;
       }
-      const FilterResult r = filter(indices, snapped, mirrored, cull);
+      const FilterResult r = filter(indices, snapped, mirrored, cull, filter_share(share));
       for (int t = 0; t < kFilterBlock; ++t) {
         const SnappedVertex* v[3] = {&snapped[t], &snapped[kFilterBlock + t], &snapped[2 * kFilterBlock + t]};
         const bool inside = v[0]->x != kNotSnapped && v[1]->x != kNotSnapped && v[2]->x != kNotSnapped;
@@ -234,6 +247,13 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
         const auto [ly, hy] = std::minmax({v[0]->y, v[1]->y, v[2]->y});
         const bool decided = (r.decided >> t) & 1, keeps = (r.kept >> t) & 1;
         ASSERT_EQ(decided, inside && hx - lx < 1 << 14 && hy - ly < 1 << 14) << build << " block " << block << " lane " << t;
+        const std::int64_t band = share.band(v[0]->y >> 8);  // arithmetic shifts: floor(y / 256)
+        if (inside && band < 64 && band == share.band(v[1]->y >> 8) && band == share.band(v[2]->y >> 8) &&
+            !share.owns(band)) {
+          ASSERT_FALSE(keeps) << build << " block " << block << " lane " << t << ": band " << band;
+          ++elsewhere;
+          continue;
+        }
         if (!decided) {
           ASSERT_TRUE(keeps) << build << " block " << block << " lane " << t;
           ++undecided;
@@ -252,6 +272,7 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
     EXPECT_GT(dropped, 20000u) << build;
     EXPECT_GT(kept, 20000u) << build;
     EXPECT_GT(undecided, 10000u) << build;
+    EXPECT_GT(elsewhere, 20000u) << build;
   }
 }
 

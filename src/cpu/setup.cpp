@@ -26,6 +26,14 @@ std::vector<std::uint8_t> band_owners(std::int64_t bands, const std::vector<doub
   return owner;
 }
 
+FilterShare filter_share(const RowShare& share) {
+  FilterShare f;
+  f.band_shift = share.band_shift;
+  for (int b = 0; b < 64; ++b)
+    if (!share.owns(b)) f.owned &= ~(std::uint64_t(1) << b);
+  return f;
+}
+
 Edge make_edge(FixedPoint from, FixedPoint to) {
   const std::int64_t dx = to.x - from.x, dy = to.y - from.y;
   Edge e;
@@ -273,8 +281,8 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   std::size_t tri = begin;
   if constexpr (std::is_same_v<T, float>)
     if (const SetupFilter filter = setup_filter_for(simd_target()))
-      for (; tri + kFilterBlock <= end; tri += kFilterBlock) {
-        const FilterResult r = filter(&mesh.indices[tri * 3], v.snapped.data(), mirrored, v.cull);
+      for (const FilterShare bands = filter_share(share); tri + kFilterBlock <= end; tri += kFilterBlock) {
+        const FilterResult r = filter(&mesh.indices[tri * 3], v.snapped.data(), mirrored, v.cull, bands);
         for (std::uint32_t kept = r.kept; kept != 0; kept &= kept - 1) {
           const int t = std::countr_zero(kept);
           triangle(tri + std::size_t(t), (r.decided >> t) & 1);

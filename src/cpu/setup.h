@@ -198,12 +198,21 @@ struct FilterResult {
   // inside the view volume and its extent is below 2^14 units (64 px), so that every value fits
   // its 32-bit lane.
   std::uint32_t decided;
-  // Bit t clear where triangle t is decided and dropped by one of them; set-up runs on the others.
+  // Bit t clear where triangle t is decided and dropped by one of them, or lies inside the view
+  // volume in one of the first 64 bands, one that the share does not own (in_another_band,
+  // setup.cpp); set-up runs on the others.
   std::uint32_t kept;
 };
 constexpr int kFilterBlock = 8;
+// The filter's view of a RowShare: bit b of `owned` set where the share owns band b, for the
+// first 64 bands (2,048 rows in bands of 32).
+struct FilterShare {
+  std::uint64_t owned = ~std::uint64_t(0);
+  int band_shift = 0;
+};
+FilterShare filter_share(const RowShare& share);
 using SetupFilter = FilterResult (*)(const std::uint32_t* indices, const SnappedVertex* snapped, bool mirrored,
-                                     CullMode cull);
+                                     CullMode cull, FilterShare share);
 // The filter's build for a SIMD target (simd_target()); none for "scalar", which runs set-up's
 // scalar code alone, the specification.
 SetupFilter setup_filter_for(const std::string& simd_target);

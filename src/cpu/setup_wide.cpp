@@ -79,7 +79,7 @@ struct Corners {
 }
 
 // snapped_triangle's share-free tests on a block.
-[[gnu::always_inline]] inline FilterResult filter_block(Block b, bool mirrored, CullMode cull) {
+[[gnu::always_inline]] inline FilterResult filter_block(Block b, bool mirrored, CullMode cull, FilterShare share) {
   const Lanes zero = {};
   Lanes all_inside = zero - 1;
   for (int j = 0; j < 3; ++j) all_inside &= b.x[j] != kNotSnapped;
@@ -105,7 +105,15 @@ struct Corners {
   if (cull == CullMode::Back) dropped |= mirrored ? ccw : ~ccw;  // not front-facing
   const Lanes tested = count <= 4;
   dropped |= tested & ~covers_a_centre(c, ccw, (x0 << 8) - mx, (y0 << 8) - my, w, count);
-  const Lanes kept = ~(decided & dropped);
+  // in_another_band (setup.cpp): every vertex's row floor(y / 256) in band b of the share's
+  // first 64, and the share does not own b.
+  Lanes band[3];
+  for (int j = 0; j < 3; ++j) band[j] = max(b.y[j] >> 8, zero) >> share.band_shift;
+  const Lanes one_band = (band[0] == band[1]) & (band[1] == band[2]) & (band[0] < 64);
+  const Lanes owned_word = band[0] < 32 ? zero + std::int32_t(std::uint32_t(share.owned))
+                                        : zero + std::int32_t(std::uint32_t(share.owned >> 32));
+  const Lanes elsewhere = all_inside & one_band & (((owned_word >> (band[0] & 31)) & 1) == 0);
+  const Lanes kept = ~(decided & dropped) & ~elsewhere;
   FilterResult r{0, 0};
   for (int t = 0; t < kFilterBlock; ++t) {
     r.decided |= std::uint32_t(decided[t] & 1) << t;
@@ -114,15 +122,16 @@ struct Corners {
   return r;
 }
 
-FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* snapped, bool mirrored, CullMode cull) {
-  return filter_block(load_lanes(indices, snapped), mirrored, cull);
+FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* snapped, bool mirrored, CullMode cull,
+                          FilterShare share) {
+  return filter_block(load_lanes(indices, snapped), mirrored, cull, share);
 }
 
 #if defined(__x86_64__)
 // Built for AVX2: eight lanes a register, a 32-bit multiply an instruction, and the vertices
 // fetched by gathers (vertex indices below 2^30, as every mesh's are: 8-byte vertices).
 [[gnu::target("avx2")]] FilterResult filter_avx2(const std::uint32_t* indices, const SnappedVertex* snapped,
-                                                 bool mirrored, CullMode cull) {
+                                                 bool mirrored, CullMode cull, FilterShare share) {
   // The 24 indices in three loads, dealt out to vertex j's lanes (index 3 t + j) by permutes and
   // blends: element 3 t + j lies in load (3 t + j) / 8.
   const __m256i* in = reinterpret_cast<const __m256i*>(indices);
@@ -147,7 +156,7 @@ FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* sna
     b.x[j] = Lanes(_mm256_permute2x128_si256(lo, hi, 0x20));
     b.y[j] = Lanes(_mm256_permute2x128_si256(lo, hi, 0x31));
   }
-  return filter_block(b, mirrored, cull);
+  return filter_block(b, mirrored, cull, share);
 }
 #endif
 
