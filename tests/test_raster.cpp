@@ -246,7 +246,6 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
         const auto [lx, hx] = std::minmax({v[0]->x, v[1]->x, v[2]->x});
         const auto [ly, hy] = std::minmax({v[0]->y, v[1]->y, v[2]->y});
         const bool decided = (r.decided >> t) & 1, keeps = (r.kept >> t) & 1;
-        ASSERT_EQ(decided, inside && hx - lx < 1 << 14 && hy - ly < 1 << 14) << build << " block " << block << " lane " << t;
         const std::int64_t band = share.band(v[0]->y >> 8);  // arithmetic shifts: floor(y / 256)
         if (inside && band < 64 && band == share.band(v[1]->y >> 8) && band == share.band(v[2]->y >> 8) &&
             !share.owns(band)) {
@@ -254,6 +253,7 @@ TEST(Setup, WideFilterAnswersAsTheScalarTestsOnEveryTriangleItDecides) {
           ++elsewhere;
           continue;
         }
+        ASSERT_EQ(decided, inside && hx - lx < 1 << 14 && hy - ly < 1 << 14) << build << " block " << block << " lane " << t;
         if (!decided) {
           ASSERT_TRUE(keeps) << build << " block " << block << " lane " << t;
           ++undecided;

@@ -196,7 +196,8 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
 struct FilterResult {
   // Bit t set where the filter made every one of those tests on triangle t: its vertices are
   // inside the view volume and its extent is below 2^14 units (64 px), so that every value fits
-  // its 32-bit lane.
+  // its 32-bit lane. Read only where `kept` is set (a block wholly in another thread's bands is
+  // not tested further, and its bits are left clear).
   std::uint32_t decided;
   // Bit t clear where triangle t is decided and dropped by one of them, or lies inside the view
   // volume in one of the first 64 bands, one that the share does not own (in_another_band,

@@ -49,6 +49,14 @@ struct Block {
   return b;
 }
 
+// Bit t set where lane t of a comparison's result is set (all ones).
+[[gnu::always_inline]] inline std::uint32_t lanes(Lanes m) {
+  std::uint32_t bits = 0;
+  for (int t = 0; t < kFilterBlock; ++t) bits |= std::uint32_t(m[t] & 1) << t;
+  return bits;
+}
+constexpr std::uint32_t all_lanes = (1u << kFilterBlock) - 1;
+
 // The three vertices of triangle t, relative to its lowest corner, clamped to kExtent.
 struct Corners {
   Lanes x[3], y[3];
@@ -87,6 +95,16 @@ struct Corners {
     b.x[j] = all_inside ? b.x[j] : zero;
     b.y[j] = all_inside ? b.y[j] : zero;
   }
+  // First in_another_band (setup.cpp): every vertex's row floor(y / 256) in band b of the share's
+  // first 64, and the share does not own b. On two threads whole blocks
+  // of a mesh lie in the other thread's bands, and they end here.
+  Lanes band[3];
+  for (int j = 0; j < 3; ++j) band[j] = max(b.y[j] >> 8, zero) >> share.band_shift;
+  const Lanes one_band = (band[0] == band[1]) & (band[1] == band[2]) & (band[0] < 64);
+  const Lanes owned_word = band[0] < 32 ? zero + std::int32_t(std::uint32_t(share.owned))
+                                        : zero + std::int32_t(std::uint32_t(share.owned >> 32));
+  const Lanes elsewhere = all_inside & one_band & (((owned_word >> (band[0] & 31)) & 1) == 0);
+  if (lanes(elsewhere) == all_lanes) return {0, 0};
   const Lanes mx = min(min(b.x[0], b.x[1]), b.x[2]), my = min(min(b.y[0], b.y[1]), b.y[2]);
   const Lanes hx = max(max(b.x[0], b.x[1]), b.x[2]), hy = max(max(b.y[0], b.y[1]), b.y[2]);
   const Lanes decided = all_inside & (hx - mx < kExtent) & (hy - my < kExtent);
@@ -105,21 +123,8 @@ struct Corners {
   if (cull == CullMode::Back) dropped |= mirrored ? ccw : ~ccw;  // not front-facing
   const Lanes tested = count <= 4;
   dropped |= tested & ~covers_a_centre(c, ccw, (x0 << 8) - mx, (y0 << 8) - my, w, count);
-  // in_another_band (setup.cpp): every vertex's row floor(y / 256) in band b of the share's
-  // first 64, and the share does not own b.
-  Lanes band[3];
-  for (int j = 0; j < 3; ++j) band[j] = max(b.y[j] >> 8, zero) >> share.band_shift;
-  const Lanes one_band = (band[0] == band[1]) & (band[1] == band[2]) & (band[0] < 64);
-  const Lanes owned_word = band[0] < 32 ? zero + std::int32_t(std::uint32_t(share.owned))
-                                        : zero + std::int32_t(std::uint32_t(share.owned >> 32));
-  const Lanes elsewhere = all_inside & one_band & (((owned_word >> (band[0] & 31)) & 1) == 0);
   const Lanes kept = ~(decided & dropped) & ~elsewhere;
-  FilterResult r{0, 0};
-  for (int t = 0; t < kFilterBlock; ++t) {
-    r.decided |= std::uint32_t(decided[t] & 1) << t;
-    r.kept |= std::uint32_t(kept[t] & 1) << t;
-  }
-  return r;
+  return {lanes(decided), lanes(kept)};
 }
 
 FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* snapped, bool mirrored, CullMode cull,
