@@ -1,12 +1,12 @@
 // Set-up's wide filter: the tests of snapped_triangle (setup.cpp) that drop a triangle whatever the
 // thread's share (zero snapped area, a back face under CullMode::Back, no pixel centre in its box,
-// none covered in a box of at most four), eight triangles at a time in 32-bit lanes, branch-free.
-// On the triangles it decides it answers as set-up's scalar code, the specification, answers
-// (test_raster.cpp holds them equal): set-up drops those it drops, and on those it keeps set-up
-// does not search for a covered centre again. On scenes of sub-pixel triangles these tests are
-// most of set-up's work, and their branches the ones the processor mispredicted: on
-// MetalRoughSpheresNoTextures at 1080p, 645.0 M -> 593.3 M instructions a one-thread frame and
-// 3.42 M -> 1.81 M mispredicted branches (callgrind --branch-sim=yes).
+// none covered in a box of at most four), and in_another_band's, eight triangles at a time in
+// 32-bit lanes, branch-free. On every triangle it decides, its answer is that of set-up's scalar
+// code, the specification (test_raster.cpp holds them equal): set-up drops what it drops, and does
+// not search the box of one it keeps for a covered centre again. On scenes of sub-pixel triangles
+// these tests are most of set-up's work, and their branches were the ones the processor
+// mispredicted: MetalRoughSpheresNoTextures at 1080p, one thread, 645.0 M -> 601.5 M instructions
+// a frame and 3.42 M -> 1.81 M mispredicted branches (callgrind --branch-sim=yes).
 #include "cpu/setup.h"
 
 #include <cstdint>
@@ -96,8 +96,8 @@ struct Corners {
     b.y[j] = all_inside ? b.y[j] : zero;
   }
   // First in_another_band (setup.cpp): every vertex's row floor(y / 256) in band b of the share's
-  // first 64, and the share does not own b. On two threads whole blocks
-  // of a mesh lie in the other thread's bands, and they end here.
+  // first 64, and the share does not own b. On two threads whole blocks of a mesh lie in the
+  // other thread's bands, and they end here.
   Lanes band[3];
   for (int j = 0; j < 3; ++j) band[j] = max(b.y[j] >> 8, zero) >> share.band_shift;
   const Lanes one_band = (band[0] == band[1]) & (band[1] == band[2]) & (band[0] < 64);
@@ -134,7 +134,7 @@ FilterResult filter_lanes(const std::uint32_t* indices, const SnappedVertex* sna
 
 #if defined(__x86_64__)
 // Built for AVX2: eight lanes a register, a 32-bit multiply an instruction, and the vertices
-// fetched by gathers (vertex indices below 2^30, as every mesh's are: 8-byte vertices).
+// fetched by gathers, whose indices are signed 32-bit (a mesh's vertex indices are below 2^31).
 [[gnu::target("avx2")]] FilterResult filter_avx2(const std::uint32_t* indices, const SnappedVertex* snapped,
                                                  bool mirrored, CullMode cull, FilterShare share) {
   // The 24 indices in three loads, dealt out to vertex j's lanes (index 3 t + j) by permutes and
