@@ -15,8 +15,9 @@
 #include <immintrin.h>
 #endif
 
-// The lane helpers below return vectors and are always inlined: no call passes one, and GCC's
-// note that a call would pass it differently without AVX does not apply.
+// The lane helpers below return vectors (and take them by reference) and are always inlined: no
+// call passes one, and GCC's warning that a call would pass it differently without AVX does not
+// apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pcphong {
@@ -29,8 +30,8 @@ using Lanes = std::int32_t __attribute__((vector_size(4 * kFilterBlock)));
 // extent reaches kExtent (64 px) is not decided, and its results are not used.
 constexpr std::int32_t kExtent = 1 << 14;
 
-[[gnu::always_inline]] inline Lanes min(Lanes a, Lanes b) { return a < b ? a : b; }
-[[gnu::always_inline]] inline Lanes max(Lanes a, Lanes b) { return a > b ? a : b; }
+[[gnu::always_inline]] inline Lanes min(const Lanes& a, const Lanes& b) { return a < b ? a : b; }
+[[gnu::always_inline]] inline Lanes max(const Lanes& a, const Lanes& b) { return a > b ? a : b; }
 
 // The snapped vertices of eight triangles, vertex j of triangle t in lane t of x[j], y[j].
 struct Block {
@@ -50,7 +51,7 @@ struct Block {
 }
 
 // Bit t set where lane t of a comparison's result is set (all ones).
-[[gnu::always_inline]] inline std::uint32_t lanes(Lanes m) {
+[[gnu::always_inline]] inline std::uint32_t lanes(const Lanes& m) {
   std::uint32_t bits = 0;
   for (int t = 0; t < kFilterBlock; ++t) bits |= std::uint32_t(m[t] & 1) << t;
   return bits;
@@ -66,8 +67,8 @@ struct Corners {
 // centres, for w h <= 4: the centres covers_a_centre tests, row by row from (cx, cy), the first
 // centre relative to the lowest corner. The edges are counter-clockwise (reversed where `ccw` is
 // 0: the same lines, negated), with llvmpipe's tie rule as make_edge sets its bias.
-[[gnu::always_inline]] inline Lanes covers_a_centre(const Corners& c, Lanes ccw, Lanes cx, Lanes cy, Lanes w,
-                                                    Lanes count) {
+[[gnu::always_inline]] inline Lanes covers_a_centre(const Corners& c, const Lanes& ccw, const Lanes& cx,
+                                                    const Lanes& cy, const Lanes& w, const Lanes& count) {
   const Lanes zero = {}, one = zero + 1, two = zero + 2, three = zero + 3;
   // Centre k as the offsets (i, j) from the first, row-major over w columns.
   const Lanes is[4] = {zero, w >= 2 ? one : zero, w >= 3 ? two : zero, w == 4 ? three : (w == 2 ? one : zero)};
@@ -87,7 +88,9 @@ struct Corners {
 }
 
 // snapped_triangle's share-free tests on a block.
-[[gnu::always_inline]] inline FilterResult filter_block(Block b, bool mirrored, CullMode cull, FilterShare share) {
+[[gnu::always_inline]] inline FilterResult filter_block(const Block& in, bool mirrored, CullMode cull,
+                                                        FilterShare share) {
+  Block b = in;
   const Lanes zero = {};
   Lanes all_inside = zero - 1;
   for (int j = 0; j < 3; ++j) all_inside &= b.x[j] != kNotSnapped;
