@@ -81,13 +81,24 @@ if(PCPHONG_FUZZ_ONLY)
 endif()
 
 find_package(CLI11 CONFIG REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(PkgConfig REQUIRED)
-# OSMesa's header only: the library is loaded when an OSMesa context is asked for
-# (reference/osmesa_context.cpp), since loading it costs 48 MB of resident memory (libLLVM).
-pkg_check_modules(OSMESA REQUIRED osmesa)
+# EGL alone: the GL entry points are taken through eglGetProcAddress (reference/gl_functions.cpp), so
+# nothing links libGL or libOpenGL (CMake's FindOpenGL insists on one of them: libopengl-dev).
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# OSMesa's header only, and optional: the library is loaded when an OSMesa context is asked for
+# (reference/osmesa_context.cpp), since loading it costs 48 MB of resident memory (libLLVM). Mesa
+# 25.1 removed OSMesa (Debian unstable no longer packages it); without its header the EGL path is
+# the reference's only one, and --backend osmesa says so.
+pkg_check_modules(OSMESA QUIET osmesa)
+if(OSMESA_FOUND)
+  message(STATUS "OSMesa ${OSMESA_VERSION}: --backend osmesa available")
+else()
+  message(STATUS "OSMesa not found: the reference renders through EGL only")
+endif()
 find_package(PNG REQUIRED)
-find_package(OpenEXR CONFIG REQUIRED)
+# OpenEXR through pkg-config rather than its CMake package: Debian's Imath CMake package lists a
+# Python module that only python3-imath installs, and CMake warns about it on every configure.
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 find_package(ZLIB REQUIRED)  # the report's inspector data (src/report/inspector_data.cpp)
 
 # The GLSL shaders are embedded in the binary; editing them re-runs this step.
@@ -151,8 +162,11 @@ add_library(pcphong_core STATIC
 )
 target_link_libraries(pcphong_core
   PUBLIC pcphong_cpu
-  PRIVATE TinyGLTF::TinyGLTF PNG::PNG OpenEXR::OpenEXR OpenGL::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
-target_include_directories(pcphong_core PRIVATE ${OSMESA_INCLUDE_DIRS})
+  PRIVATE TinyGLTF::TinyGLTF PNG::PNG PkgConfig::OPENEXR PkgConfig::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
+if(OSMESA_FOUND)
+  target_include_directories(pcphong_core PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_definitions(pcphong_core PRIVATE PCPHONG_HAVE_OSMESA=1)
+endif()
 
 add_executable(pcphong
   src/cli/main.cpp

@@ -1,15 +1,28 @@
 // OSMesa context (MESA.md, "Contexts"): core profile 3.3 with a 1x1 default buffer; drawing goes to
 // the renderer's FBO because OSMesa's own buffer has 24-bit depth and is y-flipped. libOSMesa is
 // loaded here, when a context is asked for, not when the program starts: it brings libLLVM with
-// it (48 MB resident, measured), which a CPU-only run does not need.
+// it (48 MB resident, measured), which a CPU-only run does not need. OSMesa is optional at build
+// time (Mesa 25.1 removed it): without its header, asking for it is one clear error.
+#include "core/renderer.h"
+#include "reference/gl_context.h"
+
+#if !PCPHONG_HAVE_OSMESA
+
+namespace pcphong {
+
+std::unique_ptr<GlContext> make_osmesa_context() {
+  throw RenderError("OSMesa: this pcphong was built without OSMesa (no osmesa.h); use --backend egl");
+}
+
+}  // namespace pcphong
+
+#else
+
 #include <dlfcn.h>
 
 #include <vector>
 
 #include <GL/osmesa.h>
-
-#include "core/renderer.h"
-#include "reference/gl_context.h"
 
 namespace pcphong {
 namespace {
@@ -67,3 +80,5 @@ class OsMesaContext final : public GlContext {
 std::unique_ptr<GlContext> make_osmesa_context() { return std::make_unique<OsMesaContext>(); }
 
 }  // namespace pcphong
+
+#endif  // PCPHONG_HAVE_OSMESA

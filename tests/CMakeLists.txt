@@ -39,7 +39,8 @@ target_compile_definitions(pcphong_tests PRIVATE PCPHONG_SHARED_SCENES="${PCPHON
                                                 PCPHONG_BINARY="$<TARGET_FILE:pcphong>"
                                                 PCPHONG_TEST_PLUGINS="${CMAKE_CURRENT_BINARY_DIR}/plugins"
                                                 PCPHONG_AFFINE_PLUGIN="$<TARGET_FILE:affine_plugin>"
-                                                PCPHONG_FLAT_PLUGIN="$<TARGET_FILE:flat_colour>")
+                                                PCPHONG_FLAT_PLUGIN="$<TARGET_FILE:flat_colour>"
+                                                PCPHONG_HAVE_OSMESA=$<BOOL:${OSMESA_FOUND}>)
 add_dependencies(pcphong_tests pcphong)
 include(GoogleTest)
 gtest_discover_tests(pcphong_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -4,6 +4,7 @@
 // it took the exact division.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 

@@ -28,6 +28,12 @@ bool bit_identical(const Image& a, const Image& b) {
 }
 
 TEST(Mesa, EglAndOsmesaRendersAreIdentical) {
+#if !PCPHONG_HAVE_OSMESA
+  // Built without OSMesa (Mesa 25.1 and later have none): asking for it is one clear error.
+  const Scene spheres = find_builtin_scene("spheres")->make();
+  EXPECT_THROW(mesa(spheres, "osmesa", "llvmpipe"), RenderError);
+  GTEST_SKIP() << "built without OSMesa: only the EGL backend is tested";
+#endif
   for (const char* name : {"spheres", "nearplane", "horizon"}) {
     const Scene s = find_builtin_scene(name)->make();
     const Image egl = mesa(s, "egl", "llvmpipe"), osmesa = mesa(s, "osmesa", "llvmpipe");

@@ -2,6 +2,7 @@
 // model reports, the range of t_w, and the minimax construction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 

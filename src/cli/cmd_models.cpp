@@ -22,15 +22,17 @@ std::vector<double> parse_h_list(const std::string& s) {
   for (const std::string& item : split_list(s)) {
     char* end = nullptr;
     const double h = std::strtod(item.c_str(), &end);
-    if (*end != '\0' || !(h > 0) || !(h <= 1e6)) throw UsageError("--h: '" + item + "' is not a ratio in (0, 1e6]");
+    if (*end != '\0' || !(h > 0) || !(h <= 1e6)) throw UsageError("--ratios: '" + item + "' is not a ratio in (0, 1e6]");
     out.push_back(h);
   }
+  if (out.empty()) throw UsageError("--ratios: '" + s + "' names no ratio");
   return out;
 }
 
 int run_error_table(const TableArgs& a) {
   const std::vector<double> hs = parse_h_list(a.h);
   const std::vector<std::string> models = split_list(a.models);
+  if (models.empty()) throw UsageError("--models: '" + a.models + "' names no model");
   for (const std::string& m : models) check_model(m);
   std::printf("%s", error_table_markdown(hs, models, a.pixels).c_str());
   return kExitPass;
@@ -41,7 +43,7 @@ int run_error_table(const TableArgs& a) {
 void register_models(CLI::App& app, Action& run) {
   auto a = std::make_shared<TableArgs>();
   CLI::App* cmd = app.add_subcommand("error-table", "Measure every t_w model against eq. 5 and check the paper's claims");
-  cmd->add_option("--h", a->h, "Comma-separated span ratios h = Z_B / Z_A")->capture_default_str();
+  cmd->add_option("--ratios", a->h, "Comma-separated span ratios h = Z_B / Z_A, each in (0, 1e6]")->capture_default_str();
   cmd->add_option("--models", a->models, "Comma-separated models")->capture_default_str();
   cmd->add_option("--pixels", a->pixels, "Pixels in the measured span")->capture_default_str()->check(CLI::Range(3, 100000));
   cmd->callback([&run, a] { run = [a] { return run_error_table(*a); }; });

@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -19,6 +20,14 @@
 
 namespace pcphong {
 namespace {
+
+// A sparse accessor's byteOffset as a size: tinygltf 2.8 (Debian 12) stores it as an int, 2.9
+// (Debian 13) as a size_t; a negative int is read as 0, as before.
+template <class T>
+std::size_t non_negative(T value) {
+  if constexpr (std::is_signed_v<T>) return value < 0 ? 0 : std::size_t(value);
+  else return std::size_t(value);
+}
 
 namespace fs = std::filesystem;
 
@@ -104,11 +113,11 @@ struct Loader {
     tinygltf::Accessor ia;  // the sparse index and value arrays, checked like accessors
     ia.count = a.sparse.count;
     ia.bufferView = a.sparse.indices.bufferView;
-    ia.byteOffset = std::size_t(std::max(0, a.sparse.indices.byteOffset));
+    ia.byteOffset = non_negative(a.sparse.indices.byteOffset);
     const View iv = accessor_view(ia, isize, what + " (sparse indices)");
     tinygltf::Accessor va = ia;
     va.bufferView = a.sparse.values.bufferView;
-    va.byteOffset = std::size_t(std::max(0, a.sparse.values.byteOffset));
+    va.byteOffset = non_negative(a.sparse.values.byteOffset);
     const View vv = accessor_view(va, 12, what + " (sparse values)");
     if (a.sparse.count > 0 && (!iv.base || !vv.base)) fail(what + ": sparse accessor without buffer views");
     for (int i = 0; i < a.sparse.count; ++i) {
