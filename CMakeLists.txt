@@ -8,6 +8,7 @@ endif()
 option(PCPHONG_TESTS "Build the tests" ON)
 option(PCPHONG_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(PCPHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PCPHONG_MANPAGE "Build the man page pcphong(1) from the CLI's help (help2man)" ON)
 option(PCPHONG_FUZZ_ONLY "Build only the libFuzzer target (clang), from the sources that need no GL or image library" OFF)
 
 # Floating-point rules are part of the conformance contract with llvmpipe: no contraction of
@@ -139,7 +140,7 @@ add_library(pcphong_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
   src/report/html_report.cpp
-  src/core/renderer_registry.cpp
+  src/cli/renderer_registry.cpp
   src/core/plugin_renderer.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
@@ -194,6 +195,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)  # a commit or checkout re
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)
 endif()
 target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_REVISION}")
+
+# man pcphong: generated from the CLI's own help (cmake/manpage.sh), installed with the package.
+if(PCPHONG_MANPAGE)
+  find_program(HELP2MAN help2man REQUIRED)  # scripts/bootstrap.sh installs it; -DPCPHONG_MANPAGE=OFF to go without
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pcphong.1
+                     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/manpage.sh $<TARGET_FILE:pcphong> ${CMAKE_CURRENT_BINARY_DIR}/pcphong.1
+                     DEPENDS pcphong ${CMAKE_CURRENT_SOURCE_DIR}/cmake/manpage.sh
+                     COMMENT "Writing the man page pcphong.1 from pcphong --help")
+  add_custom_target(manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/pcphong.1)
+endif()
 
 # The plug-in ABI (include/pcphong/renderer_plugin.h): a header-only target, pcphong::plugin, for
 # plug-in authors, here and once installed (cmake/install.cmake).

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "scene/gltf_io.h"
 
 namespace {

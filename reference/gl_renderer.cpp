@@ -11,6 +11,7 @@
 #include "core/renderer.h"
 #include "reference/gl_context.h"
 #include "reference/gl_functions.h"
+#include "reference/mesa_renderer.h"
 #include "reference/shader_sources.h"
 
 namespace pcphong {

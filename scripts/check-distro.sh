@@ -55,6 +55,7 @@ cp /etc/resolv.conf "$dir/etc/resolv.conf"
 mount -t proc proc "$dir/proc"; mounted+=("$dir/proc")
 bind /sys
 bind /dev
+bind /dev/pts
 mkdir -p "$dir/dev/shm"; mount -t tmpfs tmpfs "$dir/dev/shm"; mounted+=("$dir/dev/shm")
 
 # A clone of HEAD, laid out as CI lays it: the repository, with shared/ beside it when asked for.

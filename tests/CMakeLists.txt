@@ -125,7 +125,7 @@ add_test(NAME stability.every_case_is_listed
 # error) on the perspective scenes.
 foreach(scene grazing corridor horizon)
   add_test(NAME discrimination.affine_vs_smooth.${scene}
-           COMMAND sh -c "$<TARGET_FILE:pcphong> compare ${scene} --model affine --against smooth --cameras scene; test $? -eq 2")
+           COMMAND sh -c "$<TARGET_FILE:pcphong> compare ${scene} --model affine --against smooth --camera first; test $? -eq 2")
   set_tests_properties(discrimination.affine_vs_smooth.${scene} PROPERTIES LABELS conformance)
 endforeach()
 

@@ -16,6 +16,13 @@ for f in bin/pcphong include/pcphong/renderer_plugin.h share/pcphong/shaders/pho
   [ -e "$prefix/$f" ] || { echo "FAIL: not installed: $f"; exit 1; }
 done
 ls "$prefix"/lib*/pcphong/plugins/flat_colour.so "$prefix"/lib*/pcphong/plugins/affine.so > /dev/null
+# man pcphong: generated from the CLI's help, every subcommand's help and examples in it.
+page="$prefix/share/man/man1/pcphong.1"
+[ -s "$page" ] || { echo "FAIL: not installed: share/man/man1/pcphong.1"; exit 1; }
+for sub in scenes info render reference compare error-table trade stability conform merge bench scaling; do
+  grep -q "^\.SS $sub\$" "$page" || { echo "FAIL: the man page has no section for $sub"; exit 1; }
+done
+grep -q "pcphong compare builtin --model exact" "$page" || { echo "FAIL: the man page lacks compare's examples"; exit 1; }
 
 # The example, copied out of the source tree, against the installed package only.
 cp -r "$prefix"/share/doc/pcphong/examples/flat_colour "$tmp/author"
@@ -40,7 +47,7 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/deb" > "$tmp/cpack.log
 deb=$(ls "$tmp"/deb/pcphong_*.deb)
 dpkg-deb -c "$deb" > "$tmp/contents"
 for f in ./usr/bin/pcphong ./usr/include/pcphong/renderer_plugin.h ./usr/share/cmake/pcphong/pcphongConfig.cmake \
-         ./usr/share/pkgconfig/pcphong.pc; do
+         ./usr/share/pkgconfig/pcphong.pc ./usr/share/man/man1/pcphong.1; do
   grep -q " $f\$" "$tmp/contents" || { echo "FAIL: $deb lacks $f"; exit 1; }
 done
 depends=$(dpkg-deb -f "$deb" Depends)

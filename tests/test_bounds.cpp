@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "cli/renderer_registry.h"
 #include "core/renderer.h"
 #include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"

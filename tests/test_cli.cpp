@@ -285,12 +285,59 @@ TEST_F(BadCommandLine, ViewportOutsideTheFramebuffer) {
 }
 TEST_F(BadCommandLine, NoSubcommand) { expect_usage_error("", "subcommand"); }
 
+// One camera option, validated alike by every subcommand that draws: an index the scene does not
+// have (every built-in scene has one camera) is one line naming --camera, exit 5, and nothing written.
+TEST_F(BadCommandLine, CameraOutOfRangeInEverySubcommand) {
+  const std::string out = (dir_ / "out").string();
+  for (const std::string& args : std::vector<std::string>{
+           "render spheres -o " + out + ".png --camera 5", "reference spheres -o " + out + ".png --camera 5",
+        "info spheres --camera 5", "compare spheres --camera 5 --out " + out, "conform spheres --camera 5 --out " + out,
+        "bench spheres --camera 5 --repeat 1 --json " + out + ".json", "compare spheres --camera 0,5",
+        "compare corridor --camera 1"}) {
+    expect_usage_error(args, "--camera");
+    EXPECT_FALSE(fs::exists(out)) << args;
+    EXPECT_FALSE(fs::exists(out + ".png")) << args;
+    EXPECT_FALSE(fs::exists(out + ".json")) << args;
+  }
+}
+TEST_F(BadCommandLine, CameraValueThatNamesSeveralViewsWhereOneIsDrawn) {
+  for (const char* v : {"all", "scene", "0,1"})
+    expect_usage_error("render spheres -o " + (dir_ / "x.png").string() + " --camera " + v, "--camera");
+  expect_usage_error("info spheres --camera all", "--camera");
+}
+TEST_F(BadCommandLine, CameraValueOfNoKnownForm) {
+  expect_usage_error("compare spheres --camera frist", "--camera");
+  expect_usage_error("compare spheres --camera -1", "--camera");
+}
+TEST_F(BadCommandLine, OldCamerasOptionPointsToTheNewOne) { expect_usage_error("compare spheres --cameras all", "--camera"); }
+
+// Every threshold and count is range-checked, with the same one-line error and exit 5.
+TEST_F(BadCommandLine, ThresholdsAndCountsOutOfRange) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"compare spheres --fail -1", "--fail"},          {"compare spheres --warn -3", "--warn"},
+      {"compare spheres --failpercent 200", "--failpercent"}, {"compare spheres --warnpercent -1", "--warnpercent"},
+      {"compare spheres --coverpercent 101", "--coverpercent"}, {"compare spheres --hardfail nan", "--hardfail"},
+      {"trade spheres --repeat 0", "--repeat"},         {"bench spheres --repeat 0", "--repeat"},
+      {"conform spheres --repeat 0", "--repeat"},       {"scaling --repeat 0", "--repeat"},
+      {"trade spheres --threads 0", "--threads"},       {"scaling --threads 65", "--threads"},
+      {"compare spheres --threads -1", "--threads"},    {"bench spheres --threads 0", "--threads"},
+      {"error-table --pixels 2", "--pixels"},           {"error-table --ratios 0", "--ratios"},
+      {"scaling --sizes 0", "--sizes"},                 {"conform spheres --shard 3/2", "--shard"},
+      {"bench spheres --repeat 1.5", "--repeat"}};
+  for (const auto& [args, flag] : cases) {
+    const CliRun r = pcphong(args, dir_);
+    EXPECT_EQ(r.code, 5) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(flag), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 // In the Mesa suite: it creates a GL context (in the child), so the sanitizer run checks it without
 // leak detection, as the other Mesa tests (./test).
 TEST(Mesa, CompareWithAnOffCentreViewportPasses) {
   const fs::path dir = fs::temp_directory_path() / ("pcphong_cli_viewport_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const CliRun r = pcphong("compare nearplane --cameras scene --size 160x120 --viewport 20,10,100,80", dir);
+  const CliRun r = pcphong("compare nearplane --camera first --size 160x120 --viewport 20,10,100,80", dir);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos);
   fs::remove_all(dir);

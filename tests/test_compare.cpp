@@ -2,6 +2,7 @@
 // renderer that is one pixel or 2 LSB off.
 #include <gtest/gtest.h>
 
+#include "cli/renderer_registry.h"
 #include "compare/compare.h"
 #include "core/renderer.h"
 #include "scene/builtin_scenes.h"

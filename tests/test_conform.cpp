@@ -49,8 +49,7 @@ class MesaConform : public ::testing::Test {
 json without_timings(json results) {
   results.erase("provenance");
   for (json& c : results["cases"]) {
-    c.erase("cpu_ms");
-    c.erase("mesa_ms");
+    c.erase("case_seconds");
   }
   return results;
 }
@@ -97,7 +96,7 @@ TEST_F(MesaConform, ShardsMergedEqualOneRun) {
       EXPECT_TRUE(read_rgba8(e.path().string(), w, h) == read_rgba8(other.string(), w2, h2)) << rel;
     } else if (e.path().filename() == "result.json") {
       json a = json::parse(slurp(e.path())), b = json::parse(slurp(other));
-      for (json* j : {&a, &b}) j->erase("cpu_ms"), j->erase("mesa_ms");
+      for (json* j : {&a, &b}) j->erase("case_seconds");
       EXPECT_EQ(a, b) << rel;
     } else {
       EXPECT_TRUE(slurp(e.path()) == slurp(other)) << rel;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "cli/renderer_registry.h"
 #include "compare/compare.h"
 #include "core/renderer.h"
 #include "scene/builtin_scenes.h"

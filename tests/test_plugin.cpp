@@ -6,8 +6,10 @@
 
 #include <cstring>
 
+#include "cli/renderer_registry.h"
 #include "core/plugin_renderer.h"
 #include "core/renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
 
@@ -112,8 +114,9 @@ TEST(Plugin, TheBuiltinRendererIsCoveredWhereItWroteAFragment) {
         std::size_t covered = 0;
         for (std::size_t i = 0; i < im.pixel_count(); ++i) {
           ASSERT_EQ(im.covered[i], im.depth[i] < 1.0f ? 1 : 0) << b.name << " pixel " << i;
-          if (records)
+          if (records) {
             ASSERT_EQ(im.primitive[i].primitive != PrimitiveId::kNone, im.covered[i] == 1) << b.name << " pixel " << i;
+          }
           covered += im.covered[i];
         }
         EXPECT_GT(covered, 1000u) << b.name;

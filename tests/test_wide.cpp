@@ -14,6 +14,7 @@
 #include <random>
 #include <utility>
 
+#include "cli/renderer_registry.h"
 #include "core/renderer.h"
 #include "cpu/draw.h"
 #include "cpu/draw_list.h"

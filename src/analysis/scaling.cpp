@@ -87,21 +87,21 @@ struct LogPanel {
 
 }  // namespace
 
-std::vector<ScalingRow> measure_scaling(const ScalingOptions& o, const std::function<void(const ScalingRow&)>& progress) {
+std::vector<ScalingRow> measure_scaling(const ScalingOptions& o, Renderer& cpu,
+                                        const std::function<void(const ScalingRow&)>& progress) {
   std::vector<ScalingRow> rows;
-  const auto cpu = make_renderer("cpu");
   for (const std::string& name : o.pixel_scenes) {
     const BuiltinScene* b = find_builtin_scene(name);
     if (!b) throw RenderError("scaling: no built-in scene '" + name + "'");
     const Scene scene = b->make();
     for (int n : o.sizes) {
-      rows.push_back(measure("pixels", scene, {n, n}, o, *cpu));
+      rows.push_back(measure("pixels", scene, {n, n}, o, cpu));
       progress(rows.back());
     }
   }
   for (int t : o.triangle_counts) {
     const Scene scene = sphere_of_triangles(t);
-    rows.push_back(measure("triangles", scene, o.triangle_size, o, *cpu));
+    rows.push_back(measure("triangles", scene, o.triangle_size, o, cpu));
     progress(rows.back());
   }
   return rows;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/renderer.h"
 #include "core/view.h"
 
 namespace pcphong {
@@ -32,7 +33,8 @@ struct ScalingOptions {
 };
 
 // Every row of both sweeps, each passed to `progress` as it is measured.
-std::vector<ScalingRow> measure_scaling(const ScalingOptions& options, const std::function<void(const ScalingRow&)>& progress);
+std::vector<ScalingRow> measure_scaling(const ScalingOptions& options, Renderer& cpu,
+                                        const std::function<void(const ScalingRow&)>& progress);
 
 // A Markdown table of the rows, with ns per shaded pixel and per triangle.
 std::string scaling_markdown(const std::vector<ScalingRow>& rows);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "reference/mesa_renderer.h"
+
 namespace pcphong {
 
 FrameTimes time_frames(Renderer& r, const Scene& scene, const View& view, const RenderOptions& o, int repeat, Image& last) {
@@ -56,7 +58,7 @@ std::unique_ptr<Renderer> make_llvmpipe_fastest(const Scene& scene, const View& 
     time_llvmpipe_fastest(scene, view, threads, std::min(repeat, 3), frame, lp_num_threads);
   }
   setenv("LP_NUM_THREADS", std::to_string(lp_num_threads).c_str(), 1);
-  return make_renderer("mesa");
+  return make_mesa_renderer();
 }
 
 FrameTimes time_llvmpipe_fastest(const Scene& scene, const View& view, int threads, int repeat, Image& last,
@@ -66,7 +68,7 @@ FrameTimes time_llvmpipe_fastest(const Scene& scene, const View& view, int threa
   lp_num_threads = -1;
   for (int lp : threads == 1 ? std::vector<int>{0, 1} : std::vector<int>{threads}) {
     setenv("LP_NUM_THREADS", std::to_string(lp).c_str(), 1);
-    const auto mesa = make_renderer("mesa");
+    const auto mesa = make_mesa_renderer();
     Image frame;
     const FrameTimes t = time_frames(*mesa, scene, view, o, repeat, frame);
     if (lp_num_threads < 0 || t.median < best.median) {

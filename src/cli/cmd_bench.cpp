@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/compare_cases.h"
+#include "cli/renderer_registry.h"
 #include "cpu/shade_wide.h"
 #include "io/image_io.h"
 
@@ -30,7 +31,7 @@ struct BenchArgs {
   std::string size = "1920x1080";
   std::string threads = "1,2";
   std::string models = "exact";
-  std::string cameras = "scene";
+  CameraChoice camera{"scene"};
   int repeat = 5;
   std::string json, out;
   std::string renderer = "cpu";
@@ -69,11 +70,9 @@ int run_bench(const BenchArgs& a) {
   for (const SceneSource& src : resolve_scenes(a.scenes)) {
     const Scene scene = load_scene(src);
     print_warnings(scene);
-    std::vector<int> cams = cameras_to_compare(a.cameras == "scene" ? "all" : a.cameras, scene);
-    if (a.cameras == "scene" && cams.size() > 1) cams.erase(cams.begin());  // the scene's own cameras
-    for (int cam : cams) {
-      const View view = make_view(scene, cam, size);
-      const std::string camera = cam == kDefaultCamera ? "default" : "cam" + std::to_string(cam);
+    for (int cam : resolve_cameras(a.camera, scene, src.name)) {
+      const View view = make_view(scene, cam, size, {}, a.camera.aspect_policy());
+      const std::string camera = camera_label(cam);
       for (int threads : thread_counts) {
         // llvmpipe and every model drawn in turn, frame by frame (analysis/timing.h): each ratio
         // is the median of a frame's time over the llvmpipe frame drawn beside it.
@@ -152,12 +151,16 @@ int run_bench(const BenchArgs& a) {
 void register_bench(CLI::App& app, Action& run) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the CPU renderer (each model) against llvmpipe in its fastest configuration");
+  set_footer(*cmd, "",
+             {"pcphong bench builtin --size 1920x1080 --threads 1,2 --json bench.json",
+              "pcphong bench spheres --models exact,affine,newton --repeat 9",
+              "pcphong bench builtin --renderer ./my_renderer.so --threads 1,2"});
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin', .gltf/.glb files or directories")->required();
   cmd->add_option("--size", a->size, "Viewport WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Comma-separated thread counts (both sides)")->capture_default_str();
   cmd->add_option("--models", a->models, "Comma-separated models")->capture_default_str();
-  cmd->add_option("--cameras", a->cameras, "scene (its cameras, else the default) | all | default | N")->capture_default_str();
-  cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(CLI::Range(1, 1000));
+  add_camera_options(*cmd, a->camera, false);
+  cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(whole_number(1, 1000));
   cmd->add_option("--json", a->json, "Write the rows as JSON here");
   cmd->add_option("--out", a->out, "Directory for bench.json");
   add_renderer_options(*cmd, a->renderer, a->renderer_options);

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/compare_cases.h"
+#include "cli/renderer_registry.h"
 #include "compare/compare.h"
 #include "compare/report.h"
 #include "cpu/models/tw_model.h"
@@ -23,7 +24,6 @@ struct CompareArgs {
   std::vector<std::string> scenes;
   CommonOptions o;
   std::string against;  // empty: noperspective for screen-linear models, smooth otherwise
-  std::string cameras = "all";
   std::string out, json, junit;
   bool bounds = false;
   CompareThresholds t;
@@ -50,7 +50,7 @@ int run_compare(const CompareArgs& a) {
       continue;
     }
     print_warnings(scene);
-    const std::vector<int> cams = cameras_to_compare(a.cameras, scene);
+    const std::vector<int> cams = resolve_cameras(a.o.camera, scene, src.name);
     for (int cam : cams) {
       cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings, *cpu, *mesa));
       std::printf("%s\n", case_line(cases.back()).c_str());
@@ -77,26 +77,28 @@ int run_compare(const CompareArgs& a) {
 void register_compare(CLI::App& app, Action& run) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand("compare", "Render with the CPU and with Mesa, compare pixel by pixel, give a verdict");
-  cmd->footer(
-      "FAILURE if coverage mismatches > coverpercent % of covered pixels, or pixels over --fail > failpercent %,\n"
-      "or any pixel over --hardfail; WARNING if pixels over --warn > warnpercent %; PASS otherwise.\n"
-      "Exit codes: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 file, scene or GL error, 5 usage error.");
+  set_footer(*cmd,
+             "FAILURE if coverage mismatches > coverpercent % of covered pixels, or pixels over --fail > failpercent %,\n"
+             "or any pixel over --hardfail; WARNING if pixels over --warn > warnpercent %; PASS otherwise.\n"
+             "Exit codes: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 file, scene or GL error, 5 usage error.",
+             {"pcphong compare builtin --model exact --out out/cmp --junit out/cmp.xml",
+              "pcphong compare builtin --model plane --fail 0 --warn 0 --hardfail 0 --coverpercent 0   # the identity gate",
+              "pcphong compare corridor --model cubic --bounds   # judged against the model's own error bound"});
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin', .gltf/.glb files or directories")->required();
   add_cpu_options(*cmd, a->o);
   add_renderer_options(*cmd, a->o);
   add_mesa_options(*cmd, a->o);
-  add_view_options(*cmd, a->o);
+  a->o.camera.spec = "all";
+  add_view_options(*cmd, a->o, false);
   cmd->add_option("--against", a->against, "Mesa interpolation: smooth | noperspective (default: noperspective for affine, else smooth)")
       ->check(CLI::IsMember({"smooth", "noperspective"}))->group("Mesa reference");
-  cmd->add_option("--cameras", a->cameras, "all (default camera and every scene camera) | scene | default | N")
-      ->capture_default_str()->group("View");
-  cmd->add_option("--fail", a->t.fail, "LSB; a pixel fails above this")->capture_default_str()->group("Thresholds");
-  cmd->add_option("--failpercent", a->t.failpercent, "% of covered pixels allowed to fail")->capture_default_str()->group("Thresholds");
-  cmd->add_option("--hardfail", a->t.hardfail, "LSB; any pixel above fails the case (default: off)")->group("Thresholds");
-  cmd->add_option("--warn", a->t.warn, "LSB; a pixel warns above this")->capture_default_str()->group("Thresholds");
-  cmd->add_option("--warnpercent", a->t.warnpercent, "% of covered pixels allowed to warn")->capture_default_str()->group("Thresholds");
+  cmd->add_option("--fail", a->t.fail, "LSB; a pixel fails above this")->capture_default_str()->check(number(0, 255))->group("Thresholds");
+  cmd->add_option("--failpercent", a->t.failpercent, "% of covered pixels allowed to fail")->capture_default_str()->check(number(0, 100))->group("Thresholds");
+  cmd->add_option("--hardfail", a->t.hardfail, "LSB; any pixel above fails the case (default: off)")->check(number(0, 255))->group("Thresholds");
+  cmd->add_option("--warn", a->t.warn, "LSB; a pixel warns above this")->capture_default_str()->check(number(0, 255))->group("Thresholds");
+  cmd->add_option("--warnpercent", a->t.warnpercent, "% of covered pixels allowed to warn")->capture_default_str()->check(number(0, 100))->group("Thresholds");
   cmd->add_option("--coverpercent", a->t.coverpercent, "% of covered pixels allowed to differ in coverage")
-      ->capture_default_str()->group("Thresholds");
+      ->capture_default_str()->check(number(0, 100))->group("Thresholds");
   cmd->add_flag("--bounds", a->bounds,
                 "Judge each pixel against the model's analytic error bound: thresholds become fail + floor(bound)")
       ->group("Thresholds");

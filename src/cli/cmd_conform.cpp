@@ -19,6 +19,8 @@
 #include "cli/common.h"
 #include "cli/compare_cases.h"
 #include "cli/conform_results.h"
+#include "cli/renderer_registry.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "io/image_io.h"
 #include "report/html_report.h"
@@ -41,7 +43,7 @@ struct ConformArgs {
   std::string out = "out/conform";
   std::string models = kDefaultModels;
   std::string size = "640x480";
-  std::string cameras = "all";
+  CameraChoice camera{"all"};
   std::string shard = "1/1";
   std::vector<std::string> skip;
   int repeat = 3;
@@ -59,7 +61,7 @@ bool skipped(const ConformArgs& a, const std::string& what) {
 CaseSettings settings_for(const std::string& model, const ConformArgs& a, const fs::path& cases_root) {
   CaseSettings s;
   s.o.size = a.size;
-  s.o.camera = "scene";
+  s.o.camera = a.camera;
   s.o.render.renderer_options = a.renderer_options;
   s.out = (cases_root / folder_name(model)).string();
   s.inspector = true;
@@ -163,8 +165,6 @@ int run_conform(const ConformArgs& a) {
       throw UsageError("--skip: unknown part '" + s + "' (conformance, error-table, stability, trade)");
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes.empty() ? std::vector<std::string>{"builtin"} : a.scenes);
   const fs::path out = a.out, partial = out / "report.partial";
-  fs::remove_all(partial);
-  fs::create_directories(partial / "cases");
 
   // The full, deterministic case list; this shard takes every N-th case.
   std::vector<std::optional<Scene>> scenes;
@@ -182,7 +182,7 @@ int run_conform(const ConformArgs& a) {
       continue;
     }
     print_warnings(*scenes.back());
-    const std::vector<int> cams = cameras_to_compare(a.cameras, *scenes.back());
+    const std::vector<int> cams = resolve_cameras(a.camera, *scenes.back(), sources[i].name);
     if (skipped(a, "conformance")) continue;
     for (const std::string& m : models)
       for (int cam : cams) plan.push_back({index++, i, cam, cams.size() > 1, m});
@@ -194,6 +194,9 @@ int run_conform(const ConformArgs& a) {
     for (const std::string& j : kJobs)
       if (!skipped(a, j) && (builtin || j == "trade")) jobs_here.push_back(j);
 
+  // Nothing is written before the command line has been checked against every scene (--camera).
+  fs::remove_all(partial);
+  fs::create_directories(partial / "cases");
   Progress progress(plan.size() + jobs_here.size());
   for (const PlannedCase& p : plan) {
     const std::string& scene_name = sources[p.scene].name;
@@ -317,21 +320,26 @@ void register_conform(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand(
       "conform", "The main job: every model against live Mesa, the error table, the trade and the stability sweep; "
                  "a summary, one verdict and an HTML report (DIR/report/index.html)");
-  cmd->footer("Exit codes: 0 pass, 1 warning, 2 failure, 4 a scene, file or GL error (the rest still runs), 5 usage error.");
+  set_footer(*cmd, "Exit codes: 0 pass, 1 warning, 2 failure, 4 a scene, file or GL error (the rest still runs), 5 usage error.",
+             {"pcphong conform builtin --out out/conform   # then open out/conform/report/index.html",
+              "pcphong conform my_scene.glb --models plane,exact,newton --skip trade,stability",
+              "pcphong conform builtin --shard 2/4 --out shard-2   # then: pcphong merge shard-* --out all"});
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin' (the default), .gltf/.glb files or directories");
   cmd->add_option("--out", a->out, "Directory for results.json, junit.xml and report/")->capture_default_str();
   cmd->add_option("--models", a->models, "Comma-separated models")->capture_default_str();
   cmd->add_option("--size", a->size, "Viewport WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--cameras", a->cameras, "all (default camera and every scene camera) | scene | default | N")->capture_default_str();
+  add_camera_options(*cmd, a->camera, false);
   cmd->add_option("--shard", a->shard, "K/N: run every N-th case from the K-th (jobs run on shard 1); join with merge")
       ->capture_default_str();
   cmd->add_option("--skip", a->skip, "Parts to leave out: conformance, error-table, stability, trade")->delimiter(',');
-  cmd->add_option("--repeat", a->repeat, "Timed renders per model in the trade")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--repeat", a->repeat, "Timed renders per model in the trade")->capture_default_str()->check(whole_number(1, 1000));
   add_renderer_options(*cmd, a->renderer, a->renderer_options);
   cmd->callback([&run, a] { run = [a] { return run_conform(*a); }; });
 
   auto m = std::make_shared<MergeArgs>();
   CLI::App* merge = app.add_subcommand("merge", "Join the results and reports of conform --shard K/N runs into one");
+  set_footer(*merge, "Exit codes: the merged run's verdict, as conform's.",
+             {"pcphong merge shard-1 shard-2 shard-3 shard-4 --out conform", "pcphong merge shard-* --out conform"});
   merge->add_option("DIR", m->dirs, "The shards' --out directories")->required();
   merge->add_option("--out", m->out, "Directory for the merged results.json, junit.xml and report/")->required();
   merge->callback([&run, m] { run = [m] { return run_merge(*m); }; });

@@ -43,9 +43,10 @@ int run_error_table(const TableArgs& a) {
 void register_models(CLI::App& app, Action& run) {
   auto a = std::make_shared<TableArgs>();
   CLI::App* cmd = app.add_subcommand("error-table", "Measure every t_w model against eq. 5 and check the paper's claims");
+  set_footer(*cmd, "", {"pcphong error-table", "pcphong error-table --ratios 2,3,5,10 --models piecewise,cubic,minimax:3"});
   cmd->add_option("--ratios", a->h, "Comma-separated span ratios h = Z_B / Z_A, each in (0, 1e6]")->capture_default_str();
   cmd->add_option("--models", a->models, "Comma-separated models")->capture_default_str();
-  cmd->add_option("--pixels", a->pixels, "Pixels in the measured span")->capture_default_str()->check(CLI::Range(3, 100000));
+  cmd->add_option("--pixels", a->pixels, "Pixels in the measured span")->capture_default_str()->check(whole_number(3, 100000));
   cmd->callback([&run, a] { run = [a] { return run_error_table(*a); }; });
 }
 

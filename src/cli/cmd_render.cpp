@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/renderer_registry.h"
 #include "io/image_io.h"
 
 namespace pcphong::cli {
@@ -27,7 +28,8 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   const Scene scene = load_scene(sources[0]);
   print_warnings(scene);
   const ViewportSize size = parse_size(a.o.size);
-  const View view = make_view(scene, parse_camera(a.o.camera, scene), size, parse_viewport(a.o.viewport, size));
+  const View view = make_view(scene, resolve_cameras(a.o.camera, scene, sources[0].name, true)[0], size,
+                              parse_viewport(a.o.viewport, size), a.o.camera.aspect_policy());
   RenderOptions options = a.o.render;
   options.interp = parse_interp(a.o.interp);
   // A PNG holds 8-bit colour: the renderers' 8-bit path writes exactly what it would be converted to.
@@ -48,7 +50,7 @@ CLI::App* add_render_command(CLI::App& app, const char* name, const char* help, 
   CLI::App* cmd = app.add_subcommand(name, help);
   cmd->add_option("SCENE", a->scene, "Built-in name or .gltf/.glb file")->required();
   cmd->add_option("-o,--output", a->output, "Output image: .png (8-bit, as GL converts) or .exr (float)")->required();
-  add_view_options(*cmd, a->o);
+  add_view_options(*cmd, a->o, true);
   return cmd;
 }
 
@@ -57,12 +59,17 @@ CLI::App* add_render_command(CLI::App& app, const char* name, const char* help, 
 void register_render(CLI::App& app, Action& run) {
   auto cpu = std::make_shared<RenderArgs>();
   CLI::App* render = add_render_command(app, "render", "Render a scene with the CPU rasterizer", cpu);
+  set_footer(*render, "", {"pcphong render grazing -o cpu.png --model cubic --size 800x600",
+                           "pcphong render horizon -o ref.exr --precision double",
+                           "pcphong render corridor -o mine.png --renderer ./my_renderer.so --renderer-option quality=high"});
   add_cpu_options(*render, cpu->o);
   add_renderer_options(*render, cpu->o);
   render->callback([&run, cpu] { run = [cpu] { return render_one(*cpu, cpu->o.renderer); }; });
 
   auto mesa = std::make_shared<RenderArgs>();
   CLI::App* reference = add_render_command(app, "reference", "Render a scene with Mesa OpenGL (the reference)", mesa);
+  set_footer(*reference, "", {"pcphong reference grazing -o mesa.png",
+                              "pcphong reference grazing -o mesa.exr --backend osmesa --driver softpipe --interp noperspective"});
   add_mesa_options(*reference, mesa->o);
   reference->add_option("--interp", mesa->o.interp, "GLSL interpolation of normal and position: smooth | noperspective")
       ->capture_default_str()->check(CLI::IsMember({"smooth", "noperspective"}))->group("Mesa reference");

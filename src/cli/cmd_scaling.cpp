@@ -11,6 +11,7 @@
 #include "analysis/trade.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/renderer_registry.h"
 #include "io/image_io.h"
 
 namespace pcphong::cli {
@@ -50,7 +51,8 @@ int run_scaling(const ScalingArgs& a) {
   o.repeat = a.repeat;
   std::printf("Frame times, median of %d after a warm-up; CPU model %s, %d thread(s); llvmpipe RGBA8, fastest LP_NUM_THREADS\n",
               o.repeat, o.model.c_str(), o.threads);
-  const std::vector<ScalingRow> rows = measure_scaling(o, [](const ScalingRow& r) {
+  const auto cpu = make_renderer("cpu");
+  const std::vector<ScalingRow> rows = measure_scaling(o, *cpu, [](const ScalingRow& r) {
     std::printf("%s %s %dx%d: %zu triangles, CPU %.2f ms, llvmpipe %.2f ms\n", r.sweep.c_str(), r.scene.c_str(), r.width,
                 r.height, r.triangles, r.cpu_ms, r.llvmpipe_ms);
     std::fflush(stdout);
@@ -80,13 +82,15 @@ int run_scaling(const ScalingArgs& a) {
 void register_scaling(CLI::App& app, Action& run) {
   auto a = std::make_shared<ScalingArgs>();
   CLI::App* cmd = app.add_subcommand("scaling", "Frame time against pixel count and triangle count, CPU and llvmpipe");
+  set_footer(*cmd, "", {"pcphong scaling --out out/scaling",
+                        "pcphong scaling --sizes 256,1024 --triangles 1000,100000 --repeat 3"});
   cmd->add_option("--sizes", a->sizes, "Square viewport sizes of the pixel sweep")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "Built-in scenes of the pixel sweep")->capture_default_str();
   cmd->add_option("--triangles", a->triangles, "Triangle counts of the sphere sweep")->capture_default_str();
   cmd->add_option("--triangle-size", a->triangle_size, "Viewport of the triangle sweep")->capture_default_str();
   cmd->add_option("--model", a->model, "CPU model")->capture_default_str();
-  cmd->add_option("--threads", a->threads, "Threads on both sides")->capture_default_str()->check(CLI::Range(1, 64));
-  cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", a->threads, "Threads on both sides")->capture_default_str()->check(whole_number(1, 64));
+  cmd->add_option("--repeat", a->repeat, "Timed frames per row, after one warm-up")->capture_default_str()->check(whole_number(1, 1000));
   cmd->add_option("--out", a->out, "Directory for scaling.json, scaling.md and scaling.svg");
   cmd->callback([&run, a] { run = [a] { return run_scaling(*a); }; });
 }

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "core/renderer.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/span_stats.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
@@ -39,7 +40,8 @@ int print_info(const std::string& arg, const CommonOptions& o) {
     const Scene scene = load_scene(src);
     print_warnings(scene);
     const ViewportSize size = parse_size(o.size);
-    const View view = make_view(scene, parse_camera(o.camera, scene), size, parse_viewport(o.viewport, size));
+    const int camera = resolve_cameras(o.camera, scene, src.name, true)[0];
+    const View view = make_view(scene, camera, size, parse_viewport(o.viewport, size), o.camera.aspect_policy());
     const SceneInfo s = scene_info(scene, view);
     std::printf("scene        %s%s%s\n", src.name.c_str(), src.path.empty() ? " (built-in)" : "  ", src.path.c_str());
     std::printf("triangles    %zu drawn (%zu vertices)\n", s.triangles_drawn, s.vertices);
@@ -50,7 +52,7 @@ int print_info(const std::string& arg, const CommonOptions& o) {
     std::printf("bounds       (%g, %g, %g) to (%g, %g, %g)\n", s.bounds.min.x, s.bounds.min.y, s.bounds.min.z, s.bounds.max.x,
                 s.bounds.max.y, s.bounds.max.z);
     const Camera& c = view.resolved;
-    std::printf("view camera  %s: %s, znear %g, zfar %s\n", o.camera.c_str(),
+    std::printf("view camera  %s: %s, znear %g, zfar %s\n", camera_label(camera).c_str(),
                 c.projection == Camera::Projection::Perspective ? "perspective" : "orthographic", c.znear,
                 c.zfar > 0 ? std::to_string(c.zfar).c_str() : "infinite");
     std::printf("eye depth    %g to %g (far/near %g), %zu vertices nearer than znear\n", s.eye_depth_min, s.eye_depth_max,
@@ -74,6 +76,7 @@ int print_info(const std::string& arg, const CommonOptions& o) {
 void register_scenes(CLI::App& app, Action& run) {
   CLI::App* scenes = app.add_subcommand("scenes", "The built-in, procedurally generated scenes");
   scenes->require_subcommand(1);
+  set_footer(*scenes, "", {"pcphong scenes list", "pcphong scenes export /tmp/scenes --format glb"});
   scenes->add_subcommand("list", "List the built-in scenes")->callback([&run] { run = list_scenes; });
   CLI::App* ex = scenes->add_subcommand("export", "Write every built-in scene as glTF 2.0 into DIR");
   auto dir = std::make_shared<std::string>();
@@ -83,10 +86,11 @@ void register_scenes(CLI::App& app, Action& run) {
   ex->callback([&run, dir, format] { run = [dir, format] { return export_scenes(*dir, *format); }; });
 
   CLI::App* info = app.add_subcommand("info", "Print what a scene holds and its depth range from a camera");
+  set_footer(*info, "", {"pcphong info grazing", "pcphong info scene.glb --camera 3 --size 1920x1080"});
   auto scene = std::make_shared<std::string>();
   auto o = std::make_shared<CommonOptions>();
   info->add_option("SCENE", *scene, "Built-in name, 'builtin', .gltf/.glb file or directory")->required();
-  add_view_options(*info, *o);
+  add_view_options(*info, *o, true);
   info->callback([&run, scene, o] { run = [scene, o] { return print_info(*scene, *o); }; });
 }
 

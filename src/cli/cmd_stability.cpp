@@ -8,6 +8,8 @@
 #include "analysis/stability.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/renderer_registry.h"
+#include "cpu/cpu_renderer.h"
 #include "io/image_io.h"
 #include "report/stability_report.h"
 
@@ -55,6 +57,8 @@ int run_stability(const StabilityArgs& a) {
 void register_stability(CLI::App& app, Action& run) {
   auto a = std::make_shared<StabilityArgs>();
   CLI::App* cmd = app.add_subcommand("stability", "Draw the numerical-extremes sweep with every model, the double path and Mesa");
+  set_footer(*cmd, "Exit codes: 0 every case passed, 2 a case failed.",
+             {"pcphong stability --out out/stability", "pcphong stability --list", "pcphong stability --case near-1e-6 --case h-1e6"});
   cmd->add_option("--out", a->out, "Write stability.md and stability.json here");
   cmd->add_option("--case", a->cases, "Run only these cases (repeatable)");
   auto list = std::make_shared<bool>(false);

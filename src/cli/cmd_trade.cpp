@@ -9,6 +9,8 @@
 #include "analysis/trade.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/renderer_registry.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "io/image_io.h"
 #include "report/trade_report.h"
@@ -87,11 +89,13 @@ int run_trade(const TradeArgs& a) {
 void register_trade(CLI::App& app, Action& run) {
   auto a = std::make_shared<TradeArgs>();
   CLI::App* cmd = app.add_subcommand("trade", "Time every model and Mesa on each scene; error against Mesa; Pareto plot");
+  set_footer(*cmd, "", {"pcphong trade builtin --repeat 9 --out out/trade",
+                        "pcphong trade corridor --models exact,cubic,newton,adaptive --edges both"});
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin', .gltf/.glb files or directories")->required();
   cmd->add_option("--models", a->models, "Comma-separated models, or 'all'")->capture_default_str();
   cmd->add_option("--size", a->size, "Viewport WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--repeat", a->repeat, "Timed renders per model (after one warm-up)")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--threads", a->threads, "Threads for the CPU renderer and for llvmpipe")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--repeat", a->repeat, "Timed renders per model (after one warm-up)")->capture_default_str()->check(whole_number(1, 1000));
+  cmd->add_option("--threads", a->threads, "Threads for the CPU renderer and for llvmpipe")->capture_default_str()->check(whole_number(1, 64));
   cmd->add_option("--edges", a->edges, "exact: span ends always exact; both: also each approximation on the edges")
       ->capture_default_str()->check(CLI::IsMember({"exact", "both"}));
   cmd->add_option("--out", a->out, "Directory for trade.md, trade.csv, trade.json, trade.svg")->capture_default_str();

@@ -3,9 +3,12 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
@@ -78,24 +81,81 @@ ViewportRect parse_viewport(const std::string& text, ViewportSize fb) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-int parse_camera(const std::string& text, const Scene& scene) {
-  if (text == "scene") return scene.cameras.empty() ? kDefaultCamera : 0;
-  if (text == "default") return kDefaultCamera;
-  try {
-    std::size_t used = 0;
-    const int n = std::stoi(text, &used);
-    if (used == text.size() && n >= 0 && n < int(scene.cameras.size())) return n;
-  } catch (const std::exception&) {
+namespace {
+
+// N[,N...] as indices, or nothing when `spec` is not such a list.
+std::optional<std::vector<int>> camera_indices(const std::string& spec) {
+  std::vector<int> out;
+  for (const std::string& item : split_list(spec)) {
+    if (item.empty() || item.size() > 6 || item.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    out.push_back(std::stoi(item));
   }
-  throw UsageError("--camera: '" + text + "' is not 'scene', 'default' or a camera index below " +
-                   std::to_string(scene.cameras.size()));
+  if (out.empty()) return std::nullopt;
+  return out;
 }
 
-void add_view_options(CLI::App& cmd, CommonOptions& o) {
+bool is_camera_keyword(const std::string& spec) {
+  return spec == "default" || spec == "first" || spec == "scene" || spec == "all";
+}
+
+}  // namespace
+
+void add_camera_options(CLI::App& cmd, CameraChoice& c, bool one_view) {
+  const std::string values = one_view ? "default | first (the scene's first camera, else default) | N"
+                                      : "all (default and every scene camera) | scene (every scene camera, else "
+                                        "default) | first | default (frame the bounds) | N[,N...]";
+  cmd.add_option("--camera", c.spec, values)
+      ->capture_default_str()
+      ->group("View")
+      ->check([one_view](const std::string& v) -> std::string {
+        if (!is_camera_keyword(v) && !camera_indices(v)) return "'" + v + "' is not " + (one_view ? "default, first or N" : "all, scene, first, default or N[,N...]");
+        if (one_view && (v == "all" || v == "scene" || camera_indices(v).value_or(std::vector<int>{0}).size() > 1))
+          return "'" + v + "' names several views; this command draws one (default, first or N)";
+        return "";
+      });
+  cmd.add_option("--camera-aspect", c.aspect,
+                 "viewport (a glTF camera's yfov kept, the viewport's aspect: no stretching, glTF 3.10.1) | "
+                 "scene (its aspectRatio as given, stretched to the viewport)")
+      ->capture_default_str()->check(CLI::IsMember({"viewport", "scene"}))->group("View");
+  // The old name, refused with a pointer to the new one rather than taken as a second option.
+  static std::string old_name_value;
+  cmd.add_option("--cameras", old_name_value)
+      ->check(CLI::Validator([](std::string&) { return std::string("--cameras is now --camera (the same values)"); }, "", ""))
+      ->group("");
+}
+
+std::vector<int> resolve_cameras(const CameraChoice& c, const Scene& scene, const std::string& scene_name, bool one_view) {
+  const int count = int(scene.cameras.size());
+  std::vector<int> cams;
+  if (c.spec == "default") {
+    cams = {kDefaultCamera};
+  } else if (c.spec == "first") {
+    cams = {count > 0 ? 0 : kDefaultCamera};
+  } else if (c.spec == "scene" || c.spec == "all") {
+    if (c.spec == "all" || count == 0) cams.push_back(kDefaultCamera);
+    for (int i = 0; i < count; ++i) cams.push_back(i);
+  } else if (const auto indices = camera_indices(c.spec)) {
+    for (int n : *indices) {
+      if (n >= count)
+        throw UsageError("--camera: " + std::to_string(n) + " is not a camera of " + scene_name + ", which has " +
+                         (count == 0 ? std::string("none (use default)") : std::to_string(count) + " (0 to " + std::to_string(count - 1) + ")"));
+      cams.push_back(n);
+    }
+  } else {
+    throw UsageError("--camera: '" + c.spec + "' is not all, scene, first, default or N[,N...]");
+  }
+  if (one_view && cams.size() != 1)
+    throw UsageError("--camera: '" + c.spec + "' names " + std::to_string(cams.size()) + " views of " + scene_name +
+                     "; this command draws one (default, first or N)");
+  return cams;
+}
+
+std::string camera_label(int camera) { return camera == kDefaultCamera ? "default" : "cam" + std::to_string(camera); }
+
+void add_view_options(CLI::App& cmd, CommonOptions& o, bool one_view) {
   cmd.add_option("--size", o.size, "Viewport WIDTHxHEIGHT, each 1..16384")->capture_default_str()->group("View");
   cmd.add_option("--viewport", o.viewport, "glViewport X,Y,W,H inside the framebuffer (default: all of it)")->group("View");
-  cmd.add_option("--camera", o.camera, "scene (its first camera, else default) | default (frame the bounds) | N")
-      ->capture_default_str()->group("View");
+  add_camera_options(cmd, o.camera, one_view);
 }
 
 void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
@@ -111,7 +171,7 @@ void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
       ->capture_default_str()->check(CLI::IsMember({"float", "double"}))->group("CPU renderer")
       ->each([&o](const std::string& v) { o.render.precision = v == "double" ? Precision::Double : Precision::Float; });
   cmd.add_option("--threads", o.render.threads, "Render threads, 0 = one per core")
-      ->capture_default_str()->check(CLI::Range(0, 256))->group("CPU renderer");
+      ->capture_default_str()->check(whole_number(0, 256))->group("CPU renderer");
 }
 
 void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options) {
@@ -133,6 +193,46 @@ void add_mesa_options(CLI::App& cmd, CommonOptions& o) {
       ->capture_default_str()->check(CLI::IsMember({"egl", "osmesa"}))->group("Mesa reference");
   cmd.add_option("--driver", o.render.driver, "llvmpipe | softpipe")
       ->capture_default_str()->check(CLI::IsMember({"llvmpipe", "softpipe"}))->group("Mesa reference");
+}
+
+namespace {
+std::string format_bound(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
+
+CLI::Validator whole_number(long lo, long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& v) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long n = v.empty() ? 0 : std::strtol(v.c_str(), &end, 10);
+        if (v.empty() || *end != '\0' || errno == ERANGE || n < lo || n > hi)
+          return "'" + v + "' is not a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+        return "";
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "");
+}
+
+CLI::Validator number(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = v.empty() ? 0.0 : std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !(x >= lo && x <= hi))  // NaN fails both
+          return "'" + v + "' is not a number from " + format_bound(lo) + " to " + format_bound(hi);
+        return "";
+      },
+      "NUMBER in [" + format_bound(lo) + ", " + format_bound(hi) + "]", "");
+}
+
+void set_footer(CLI::App& cmd, const std::string& notes, std::initializer_list<const char*> examples) {
+  std::string text = notes.empty() ? "" : notes + "\n\n";
+  text += "Examples:";
+  for (const char* e : examples) text += std::string("\n  ") + e;
+  cmd.footer(text);
 }
 
 void check_model(const std::string& name) {

@@ -41,15 +41,33 @@ ViewportSize parse_size(const std::string& text);  // "WxH"; throws UsageError n
 // "X,Y,W,H" inside the framebuffer, or empty for the whole of it; throws UsageError naming --viewport.
 ViewportRect parse_viewport(const std::string& text, ViewportSize framebuffer);
 
-// --camera: "scene" (the scene's first camera, or the default one if it has none), "default"
-// (frame the bounding box), or an index.
-int parse_camera(const std::string& text, const Scene& scene);
+// --camera, the one camera option of every subcommand that draws, its values the same in each:
+//   default   the camera that frames the scene's bounding box;
+//   first     the scene's first camera, else default;
+//   scene     every scene camera, else default;
+//   all       default and every scene camera;
+//   N[,N...]  scene cameras by index.
+// --camera-aspect viewport|scene: where a glTF camera's aspect comes from (core/view.h).
+struct CameraChoice {
+  std::string spec;
+  std::string aspect = "viewport";
+  CameraAspect aspect_policy() const { return aspect == "scene" ? CameraAspect::Scene : CameraAspect::Viewport; }
+};
+// Adds --camera (default `spec`) and --camera-aspect. With one_view, the subcommand draws one view
+// and refuses a value that names several.
+void add_camera_options(CLI::App& cmd, CameraChoice& c, bool one_view);
+// The cameras `c` names in `scene`; throws UsageError naming --camera and the scene for an index
+// the scene does not have, or, with one_view, for a value that names several views.
+std::vector<int> resolve_cameras(const CameraChoice& c, const Scene& scene, const std::string& scene_name,
+                                 bool one_view = false);
+// The case-name suffix of a camera: "default" or "camN".
+std::string camera_label(int camera);
 
 // Options shared by render, reference, compare and trade.
 struct CommonOptions {
   std::string size = "640x480";
   std::string viewport;  // empty: the whole framebuffer
-  std::string camera = "scene";
+  CameraChoice camera{"first"};
   RenderOptions render;
   std::string interp = "smooth";
   bool approximate_edges = false;
@@ -58,7 +76,8 @@ struct CommonOptions {
 };
 void add_cpu_options(CLI::App& cmd, CommonOptions& o);
 void add_mesa_options(CLI::App& cmd, CommonOptions& o);
-void add_view_options(CLI::App& cmd, CommonOptions& o);
+// --size, --viewport, --camera and --camera-aspect (one_view: see add_camera_options).
+void add_view_options(CLI::App& cmd, CommonOptions& o, bool one_view);
 // --renderer NAME|PATH.so (the renderer held against Mesa: the built-in "cpu", or a plug-in) and
 // --renderer-option KEY=VALUE (repeatable; a plug-in's own settings).
 void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options);
@@ -69,6 +88,14 @@ inline void add_renderer_options(CLI::App& cmd, CommonOptions& o) {
 inline bool is_builtin_cpu(const std::string& renderer) { return renderer == "cpu"; }
 // The label of a render by `renderer`: its model for the built-in one, else the renderer's name.
 std::string render_label(const Renderer& renderer, const RenderOptions& options);
+
+// The check of every numeric option, one message for all: "--repeat: '0' is not a whole number from
+// 1 to 1000" (CLI11 puts the option's name first; exit code 5). NaN and text are refused too.
+CLI::Validator whole_number(long lo, long hi);
+CLI::Validator number(double lo, double hi);
+
+// A subcommand's help ends with `notes` (if any), then its examples, two or three command lines.
+void set_footer(CLI::App& cmd, const std::string& notes, std::initializer_list<const char*> examples);
 
 // Checks the model name early (exit 5, naming --model).
 void check_model(const std::string& name);

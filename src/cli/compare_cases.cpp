@@ -1,5 +1,6 @@
 #include "cli/compare_cases.h"
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -10,13 +11,6 @@
 namespace pcphong::cli {
 
 namespace fs = std::filesystem;
-
-std::vector<int> cameras_to_compare(const std::string& spec, const Scene& scene) {
-  if (spec != "all") return {parse_camera(spec, scene)};
-  std::vector<int> cams = {kDefaultCamera};
-  for (int i = 0; i < int(scene.cameras.size()); ++i) cams.push_back(i);
-  return cams;
-}
 
 std::string default_against(const std::string& model) {
   return make_model(model)->screen_linear() ? "noperspective" : "smooth";
@@ -37,8 +31,9 @@ void write_case_images(const std::string& dir, const Image& cpu, const Image& me
 
 CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
                         const CaseSettings& s, Renderer& cpu, Renderer& mesa) {
+  const auto started = std::chrono::steady_clock::now();
   const ViewportSize size = parse_size(s.o.size);
-  const View view = make_view(scene, camera, size, parse_viewport(s.o.viewport, size));
+  const View view = make_view(scene, camera, size, parse_viewport(s.o.viewport, size), s.o.camera.aspect_policy());
   RenderOptions options = s.o.render;
   options.record_primitives = true;  // both sides say which triangle won each pixel
   options.interp = s.against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
@@ -51,7 +46,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
     throw RenderError(cpu.name() + ": records no per-pixel error bounds, which --bounds judges by");
   CaseReport c;
   c.scene = scene_name;
-  c.camera = camera == kDefaultCamera ? "default" : "cam" + std::to_string(camera);
+  c.camera = camera_label(camera);
   c.name = several ? scene_name + "@" + c.camera : scene_name;
   c.model = render_label(cpu, s.o.render);
   c.against = s.against;
@@ -62,8 +57,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   c.bounds = s.bounds;
   c.thresholds = s.t;
   c.result = compare_images(reference, candidate, s.t, s.bounds ? &candidate.error_bound_lsb : nullptr);
-  c.cpu_ms = std::stod(candidate.metadata.at("frame_ms"));
-  c.mesa_ms = std::stod(reference.metadata.at("frame_ms"));
+  c.case_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!s.out.empty()) {
     const std::string dir = (fs::path(s.out) / c.name).string();
     write_case_images(dir, candidate, reference, c);

@@ -19,9 +19,6 @@ struct CaseSettings {
   bool inspector = false;  // also <out>/<case name>/pixels.js, the report's pixel inspector data
 };
 
-// The cameras a case list covers: "all" = the default framing camera plus every scene camera.
-std::vector<int> cameras_to_compare(const std::string& spec, const Scene& scene);
-
 // Mesa `noperspective` for screen-linear models, `smooth` for the others.
 std::string default_against(const std::string& model);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   using namespace pcphong::cli;
   CLI::App app{"pcphong: perspective-correct Phong shading (Romanyuk, Kryshchuk, Blahodyr 2012), "
                "a CPU rasterizer checked pixel by pixel against Mesa OpenGL."};
+  app.name("pcphong");  // the name help and the man page show, whatever path ran it
   app.footer(kExitCodes);
   app.require_subcommand(1);
   app.set_version_flag("--version", "pcphong " PCPHONG_VERSION);
@@ -42,7 +43,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "pcphong: " << e.what() << " (see pcphong --help)\n";
+    // A hidden option's error has no name before its colon (CLI11 names hidden options ""); its
+    // message names it itself.
+    std::string message = e.what();
+    if (message.rfind(": ", 0) == 0) message.erase(0, 2);
+    std::cerr << "pcphong: " << message << " (see pcphong --help)\n";
     return kExitUsage;
   }
   // SceneError, ImageFileError and RenderError (file, scene or GL) are all exit code 4, as is

@@ -66,7 +66,7 @@ nlohmann::json case_json(const CaseReport& c) {
       {"thresholds", {{"fail", t.fail}, {"failpercent", t.failpercent}, {"hardfail", finite_or(t.hardfail, -1)},
                       {"warn", t.warn}, {"warnpercent", t.warnpercent}, {"coverpercent", t.coverpercent}}},
       {"judged_against_bounds", c.bounds}, {"max_bound_allowance_lsb", r.max_allowance},
-      {"verdict", verdict_name(r.verdict)}, {"cpu_ms", c.cpu_ms}, {"mesa_ms", c.mesa_ms}, {"line", case_line(c)}};
+      {"verdict", verdict_name(r.verdict)}, {"case_seconds", c.case_seconds}, {"line", case_line(c)}};
 }
 
 nlohmann::json summary_json(const std::vector<CaseReport>& cases) {
@@ -110,15 +110,14 @@ std::string junit_xml(const nlohmann::json& cases) {
        std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\">\n";
   for (const nlohmann::json& c : cases) {
     const std::string v = c.value("verdict", "error");
-    const double seconds = (c.value("cpu_ms", 0.0) + c.value("mesa_ms", 0.0)) / 1000.0;
+    const double seconds = c.value("case_seconds", 0.0);
     x += "  <testcase classname=\"pcphong." + xml_escape(c.value("model", "") + "_vs_" + c.value("against", "")) +
          "\" name=\"" + xml_escape(c.value("case", "")) + "\" time=\"" + format("%.3f", seconds) + "\">\n";
     if (v == "error")
       x += "    <error message=\"" + xml_escape(c.value("error", "")) + "\"/>\n";
     else if (v != "pass") {
-      nlohmann::json figures = c;  // the timings are the testcase's time attribute already
-      figures.erase("cpu_ms");
-      figures.erase("mesa_ms");
+      nlohmann::json figures = c;  // the case's duration is the testcase's time attribute already
+      figures.erase("case_seconds");
       x += "    <failure message=\"" + xml_escape(v) + "\">" + xml_escape(c.value("line", "")) + "\n" +
            xml_escape(figures.dump(1)) + "</failure>\n";
     }

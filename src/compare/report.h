@@ -15,7 +15,9 @@ struct CaseReport {
   std::string scene, camera, model, against, backend, driver, gl_renderer, mesa_version;
   CompareResult result;
   CompareThresholds thresholds;  // what the verdict was judged against
-  double cpu_ms = 0, mesa_ms = 0;
+  // The case's wall time (both renders and the comparison): JUnit's test duration, no
+  // measure of a renderer's speed, which is the trade's and bench's (repeated, warmed-up frames).
+  double case_seconds = 0;
   bool bounds = false;  // judged against the model's per-pixel analytic bound
   std::string error;    // not empty: the case could not run (unreadable scene, GL error); no verdict
   int index = 0;        // its place in the full case list (conform, shards and merge)

@@ -91,12 +91,7 @@ std::unique_ptr<Renderer> load_plugin_renderer(const std::string& path) {
   std::shared_ptr<void> library(handle, [](void* h) { dlclose(h); });
   auto entry = reinterpret_cast<pcphong_renderer_plugin_entry_fn>(dlsym(handle, PCPHONG_PLUGIN_ENTRY_SYMBOL));
   if (!entry) throw RenderError(path + ": no " PCPHONG_PLUGIN_ENTRY_SYMBOL " symbol: not a pcphong renderer plug-in");
-  std::unique_ptr<Renderer> r =
-      make_plugin_renderer(entry(), path, [](const RenderOptions& o) { return o.renderer_options; }, std::move(library));
-  // The reports and the trade tell renderers apart by name: a plug-in may not take a built-in's.
-  for (const RendererEntry& e : renderer_registry())
-    if (r->name() == e.name) throw RenderError(path + ": names itself '" + e.name + "', a built-in renderer's name");
-  return r;
+  return make_plugin_renderer(entry(), path, [](const RenderOptions& o) { return o.renderer_options; }, std::move(library));
 }
 
 bool names_plugin_file(const std::string& renderer) {

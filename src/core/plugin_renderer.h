@@ -1,6 +1,6 @@
 // A Renderer over a plug-in descriptor (include/pcphong/renderer_plugin.h): a shared library loaded
 // with dlopen (`--renderer PATH.so`), or a descriptor linked in, as pcphong's own CPU renderer is
-// registered (core/renderer_registry.cpp). Every error is a RenderError (exit 4) of one line that
+// registered (cli/renderer_registry.cpp). Every error is a RenderError (exit 4) of one line that
 // begins with the plug-in's label.
 #pragma once
 #include <functional>

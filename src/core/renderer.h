@@ -1,6 +1,6 @@
 // The renderer interface. The CPU rasterizer (src/cpu/cpu_renderer.cpp) and the Mesa reference
 // (reference/gl_renderer.cpp) implement it over the same Scene and View; a third renderer is one
-// file and one line in src/core/renderer_registry.cpp, or a shared library written against the C
+// file and one line in src/cli/renderer_registry.cpp, or a shared library written against the C
 // plug-in ABI (include/pcphong/renderer_plugin.h), loaded with --renderer PATH.so.
 #pragma once
 #include <functional>
@@ -58,22 +58,5 @@ class Renderer {
   }
 };
 
-struct RendererEntry {
-  std::string name;
-  std::string description;
-  std::function<std::unique_ptr<Renderer>()> make;
-};
-
-const std::vector<RendererEntry>& renderer_registry();
-// A registered name, or a plug-in's path (names_plugin_file, core/plugin_renderer.h). Throws
-// RenderError for an unknown name or a plug-in that cannot be loaded.
-std::unique_ptr<Renderer> make_renderer(const std::string& name);
-
-// One factory per renderer file, listed once in the registry. make_cpu_renderer is the CPU
-// renderer's C++ face, with what the plug-in ABI does not carry (RenderOptions::span_stats); the
-// registry's "cpu" is the same renderer through the plug-in ABI.
-std::unique_ptr<Renderer> make_cpu_renderer();
-std::unique_ptr<Renderer> make_cpu_plugin_renderer();
-std::unique_ptr<Renderer> make_mesa_renderer();
 
 }  // namespace pcphong

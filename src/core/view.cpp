@@ -69,7 +69,7 @@ Camera default_camera(const Scene& scene) {
   return c;
 }
 
-View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect viewport) {
+View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect viewport, CameraAspect aspect) {
   View v;
   v.camera = camera;
   v.size = size;
@@ -89,6 +89,7 @@ View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect v
     if (len > 0.0) w[i] /= len;
   }
   v.view = glm::inverse(w);
+  if (aspect == CameraAspect::Viewport) v.resolved.aspect = 0.0;  // 0: the viewport's (scene.h)
   v.projection = projection_matrix(v.resolved, double(v.viewport.width) / double(v.viewport.height));
   return v;
 }

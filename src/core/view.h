@@ -31,11 +31,19 @@ struct View {
   Camera resolved;             // the camera actually used
 };
 
+// Where a perspective projection's aspect ratio comes from when a glTF camera gives aspectRatio.
+// glTF 2.0 (3.10.3) uses aspectRatio in the projection matrix, and says of a viewport whose aspect
+// differs (3.10.1): "client implementations SHOULD NOT crop or perform non-uniform scaling
+// ("stretching") to fill the viewport". So by default the viewport's aspect is used and the
+// vertical field of view kept (Viewport), as an independent renderer draws the same camera;
+// Scene takes aspectRatio as given, stretching the image when the viewport's aspect differs.
+enum class CameraAspect { Viewport, Scene };
+
 // Builds the View for a scene, camera and viewport. Throws std::runtime_error for a camera index
 // out of range.
-// With `viewport` of zero size the view fills the framebuffer; the projection's aspect follows the
-// viewport.
-View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect viewport = {});
+// With `viewport` of zero size the view fills the framebuffer.
+View make_view(const Scene& scene, int camera, ViewportSize size, ViewportRect viewport = {},
+               CameraAspect aspect = CameraAspect::Viewport);
 
 // The perspective projection of glTF 2.0 (spec. 3.10.3): finite, or infinite when zfar == 0.
 glm::dmat4 projection_matrix(const Camera& camera, double viewport_aspect);

@@ -10,6 +10,10 @@
 
 namespace pcphong {
 
+// The CPU renderer's C++ face, with what the plug-in ABI does not carry (RenderOptions::span_stats);
+// the registry's "cpu" (cli/renderer_registry.h) is the same renderer through the plug-in ABI.
+std::unique_ptr<Renderer> make_cpu_renderer();
+
 class CpuRenderer final : public Renderer {
  public:
   CpuRenderer();

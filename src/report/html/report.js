@@ -25,8 +25,11 @@ const COLUMNS = [
   ["% > fail", (c) => c.percent_over_fail, false], ["coverage", (c) => c.coverage_mismatches, false],
   ["shading", (c) => c.differing_pixels && c.differing_pixels.shading, false],
   ["depth tie", (c) => c.differing_pixels && c.differing_pixels.depth_tie, false],
-  ["CPU ms", (c) => c.cpu_ms, false], ["Mesa ms", (c) => c.mesa_ms, false], ["heat", null, true],
+  ["heat", null, true],
 ];
+// No timing column: a case draws one cold frame a side, which says nothing of speed. Speed is the
+// trade's, measured over repeated, warmed-up frames drawn in turn (#trade).
+const OVERVIEW_HEADINGS = COLUMNS.map(([name]) => name);
 let sortColumn = 0, sortDown = false;
 
 function cell(c, [name, get]) {
@@ -35,7 +38,7 @@ function cell(c, [name, get]) {
   }
   let v = get(c);
   if (name === "verdict") return el("td", {class: "verdict " + v}, v);
-  if (typeof v === "number") v = name.includes("%") ? pct(v, 3) : name.includes("ms") ? pct(v, 1) : String(v);
+  if (typeof v === "number") v = name.includes("%") ? pct(v, 3) : String(v);
   const td = el("td", {class: typeof get(c) === "number" ? "" : "text"}, v === undefined ? "" : v);
   if (name === "scene" && c.error) td.title = c.error;
   return td;
@@ -261,6 +264,18 @@ async function selftest() {
   await Promise.all(thumbs.map((img) => decoded(img.src).catch(() => problems.push("image did not decode: " + img.src))));
   const rows = document.querySelectorAll("#overview tbody tr.case-row").length;
   if (rows !== D.cases.length) problems.push(`overview has ${rows} rows for ${D.cases.length} cases`);
+  // The overview's columns are the ones named above, and none of them is a timing.
+  const headings = [...document.querySelectorAll("#overview thead th")].map((th) => th.textContent.replace(/ [▲▼]$/, ""));
+  if (JSON.stringify(headings) !== JSON.stringify(OVERVIEW_HEADINGS)) problems.push("overview columns: " + headings.join(", "));
+  if (headings.some((h) => /\bms\b|time/i.test(h))) problems.push("the overview shows a timing: " + headings.join(", "));
+  // Every section shows its content when its job ran, and says "Not run" only when it did not.
+  for (const [key, id] of [["trade", "trade-body"], ["stability", "stability-body"], ["error table", "errors-body"]]) {
+    const text = $(id).textContent, ran = Boolean(D.jobs[key]);
+    if (ran && (text.includes("Not run") || !$(id).querySelector("table"))) problems.push(`section ${id}: job '${key}' ran but shows no table`);
+    if (!ran && !text.includes("Not run")) problems.push(`section ${id}: job '${key}' did not run but the section does not say so`);
+  }
+  if (!$("provenance-body").querySelector("dd")) problems.push("provenance is empty");
+  if (!rows) problems.push("the overview is empty");
   const t = D.selftest;
   if (t) {
     step("open case");
@@ -303,7 +318,7 @@ function main() {
   renderOverview();
   job("trade-body", D.jobs.trade, D.jobs.trade && D.jobs.trade.rows ? tradePlots(D.jobs.trade.rows) : null);
   job("stability-body", D.jobs.stability);
-  job("errors-body", D.jobs.error_table);
+  job("errors-body", D.jobs["error table"]);
   provenance();
   window.onhashchange = route;
   // The browser test (tests/report_browser_test.py) awaits window.pcphongSelftest.

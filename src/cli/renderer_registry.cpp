@@ -1,6 +1,8 @@
+#include "cli/renderer_registry.h"
+
 #include "core/plugin_renderer.h"
-#include "core/renderer.h"
 #include "cpu/cpu_plugin.h"
+#include "reference/mesa_renderer.h"
 
 namespace pcphong {
 
@@ -17,7 +19,13 @@ const std::vector<RendererEntry>& renderer_registry() {
 }
 
 std::unique_ptr<Renderer> make_renderer(const std::string& name) {
-  if (names_plugin_file(name)) return load_plugin_renderer(name);
+  if (names_plugin_file(name)) {
+    std::unique_ptr<Renderer> r = load_plugin_renderer(name);
+    // The reports and the trade tell renderers apart by name: a plug-in may not take a built-in's.
+    for (const RendererEntry& e : renderer_registry())
+      if (r->name() == e.name) throw RenderError(name + ": names itself '" + e.name + "', a built-in renderer's name");
+    return r;
+  }
   for (const RendererEntry& e : renderer_registry())
     if (e.name == name) return e.make();
   throw RenderError("unknown renderer '" + name + "' (a registered name, or a plug-in's path: ./NAME.so)");
