@@ -152,3 +152,10 @@ add_test(NAME plugin.cli COMMAND ${PROJECT_SOURCE_DIR}/tests/plugin_cli_test.sh 
                                  ${CMAKE_CURRENT_BINARY_DIR}/plugins ${CMAKE_BINARY_DIR}/plugins)
 add_test(NAME plugin.install COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(plugin.cli plugin.install PROPERTIES LABELS plugin TIMEOUT 300)
+
+# The newcomer test (tests/readme_test.py): README.md at most 300 lines, every link of README.md,
+# CHANGELOG.md and docs/ resolves, and every command of the README's sh blocks runs as shown.
+add_test(NAME readme.newcomer COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_test.py
+                                      ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(readme.newcomer PROPERTIES LABELS newcomer TIMEOUT 600)
+

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,28 @@ TEST(Khronos, CamerasAndPunctualLights) {
   const Scene lamp = load_gltf(khronos_file("LightsPunctualLamp").string());
   EXPECT_EQ(lamp.lights.size(), 5u);
   for (const Light& l : lamp.lights) EXPECT_EQ(l.type, Light::Type::Point);
+}
+
+// glTF 2.0 3.10.1: a viewport of another aspect than the camera's aspectRatio is not stretched by
+// default (the viewport's aspect, yfov kept); --camera-aspect scene takes aspectRatio as given.
+TEST(Gltf, CameraAspectRatioStretchesOnlyWhenAskedTo) {
+  Scene s;
+  Camera c;
+  c.yfov = 0.8;
+  c.aspect = 2.0;
+  c.znear = 0.1;
+  c.zfar = 10.0;
+  s.cameras.push_back(c);
+  const ViewportSize size{640, 480};
+  const double t = 1.0 / std::tan(0.4);
+  const View kept = make_view(s, 0, size);
+  EXPECT_DOUBLE_EQ(kept.projection[1][1], t);
+  EXPECT_DOUBLE_EQ(kept.projection[0][0], t / (640.0 / 480.0));
+  const View stretched = make_view(s, 0, size, {}, CameraAspect::Scene);
+  EXPECT_DOUBLE_EQ(stretched.projection[1][1], t);
+  EXPECT_DOUBLE_EQ(stretched.projection[0][0], t / 2.0);
+  // The scene's own camera is not changed by the choice.
+  EXPECT_EQ(s.cameras[0].aspect, 2.0);
 }
 
 // ---- Synthetic files written by the tests.
