@@ -159,3 +159,9 @@ add_test(NAME readme.newcomer COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(readme.newcomer PROPERTIES LABELS newcomer TIMEOUT 600)
 
+# A fresh configure prints no CMake warning the user did not cause (the newcomer's first screen).
+add_test(NAME newcomer.configure_without_warnings
+         COMMAND sh -c "d=$(mktemp -d) && cmake -S ${PROJECT_SOURCE_DIR} -B $d/build -G Ninja > $d/log 2>&1; rc=$?; \
+                        if [ $rc -ne 0 ] || grep -Eq 'CMake (Deprecation )?Warning' $d/log; then cat $d/log; rm -rf $d; exit 1; fi; rm -rf $d")
+set_tests_properties(newcomer.configure_without_warnings PROPERTIES LABELS newcomer TIMEOUT 300)
+

@@ -74,9 +74,13 @@ namespace {
 // printf into a std::string.
 template <class... Args>
 std::string format(const char* fmt, Args... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, fmt, args...);
-  return buf;
+  if constexpr (sizeof...(Args) == 0) {
+    return fmt;  // nothing to format (and no printf of a format that is not a literal)
+  } else {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    return buf;
+  }
 }
 
 }  // namespace

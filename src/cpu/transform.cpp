@@ -41,7 +41,8 @@ template <class T>
     WindowVertexT<T> w;
     to_window(clip, vp, w);
     const Vec4<T>& c = clip.clip;
-    const bool inside = (outcode(c) == 0) & std::isfinite(c.x + c.y + c.z + c.w);
+    // & on purpose, not &&: both sides are computed for every lane, without a branch.
+    const bool inside = int(outcode(c) == 0) & int(std::isfinite(c.x + c.y + c.z + c.w));
     b.x[i] = w.x;
     b.y[i] = w.y;
     b.z[i] = w.z;

@@ -20,7 +20,7 @@ std::string kernels(const TradeRow& r) {
   std::string s;
   for (int k = 0; k < kKernelCount; ++k)
     if (r.kernel_share[std::size_t(k)] > 0.0005)
-      s += (s.empty() ? "" : " ") + std::string(kernel_name(Kernel(k))) + " " + fmt("%.1f%%", 100 * r.kernel_share[std::size_t(k)]);
+      s.append(s.empty() ? "" : " ").append(kernel_name(Kernel(k))).append(" ").append(fmt("%.1f%%", 100 * r.kernel_share[std::size_t(k)]));
   return s.empty() ? "-" : s;
 }
 
@@ -78,8 +78,8 @@ std::string trade_csv(const std::vector<TradeRow>& rows) {
     for (double v : {r.median_ms, r.min_ms, r.max_ms, double(r.shaded_pixels), r.mpixels_per_s, r.ns_per_pixel, r.speed_vs_exact,
                      r.max_lsb, r.percent_over_1, std::isfinite(r.psnr) ? r.psnr : 999.0, r.median_bound_lsb, r.max_bound_lsb, r.h.median, r.h.p90,
                      r.h.p99, r.h.spans_over_3})
-      csv += "," + fmt("%.6g", v);
-    for (double s : r.kernel_share) csv += "," + fmt("%.6g", s);
+      csv.append(",").append(fmt("%.6g", v));
+    for (double s : r.kernel_share) csv.append(",").append(fmt("%.6g", s));
     csv += "\n";
   }
   return csv;

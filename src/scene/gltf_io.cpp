@@ -218,7 +218,7 @@ struct Loader {
         }
         Mesh m = load_primitive(p, what);
         m.name = gm.name.empty() ? "mesh" + std::to_string(mi) : gm.name;
-        if (gm.primitives.size() > 1) m.name += "/" + std::to_string(pi);
+        if (gm.primitives.size() > 1) m.name.append("/").append(std::to_string(pi));
         meshes_of_gltf_mesh.back().push_back(int(scene.meshes.size()));
         scene.meshes.push_back(std::move(m));
       }
