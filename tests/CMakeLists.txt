@@ -130,15 +130,16 @@ foreach(scene grazing corridor horizon)
 endforeach()
 
 # The report in a real browser (Debian's chromium, which ./test installs): conform writes a report
-# of three models on two scenes, the page checks itself (images decode, one row per case, flicker
-# swaps, the inspector shows the comparison's values at its worst pixel) and two screenshots are
+# of three models on two scenes with every job, the page checks itself (images decode, one row per
+# case, the overview's columns and no timing among them, every section shows its job's table,
+# flicker swaps, the inspector shows the comparison's values at its worst pixel) and two screenshots are
 # saved beside this test's output: report-screenshot.png (a case) and report-screenshot-overview.png.
 find_package(Python3 COMPONENTS Interpreter)  # not REQUIRED: without it this one test fails, saying why
 if(NOT Python3_FOUND)
   set(Python3_EXECUTABLE python3)
 endif()
 add_test(NAME report.browser
-         COMMAND sh -c "$<TARGET_FILE:pcphong> conform spheres corridor --models plane,exact,cubic --skip stability --repeat 1 \
+         COMMAND sh -c "$<TARGET_FILE:pcphong> conform spheres corridor --models plane,exact,cubic --repeat 1 \
                         --out ${CMAKE_BINARY_DIR}/report-test > ${CMAKE_BINARY_DIR}/report-test.log 2>&1; \
                         test $? -le 1 || { cat ${CMAKE_BINARY_DIR}/report-test.log; exit 1; }; \
                         ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/report_browser_test.py \
