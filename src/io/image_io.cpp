@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 // A temporary name beside the target that keeps its extension.
 std::string temporary_name(const std::string& path) {
   const fs::path p(path);
-  return (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(getpid()) + p.extension().string())).string();
+  std::string name = ".";  // appended, not "." + string: GCC 12 warns falsely of the latter (-Wrestrict)
+  name.append(p.stem().string()).append(".tmp").append(std::to_string(getpid())).append(p.extension().string());
+  return (p.parent_path() / name).string();
 }
 
 void publish(const std::string& tmp, const std::string& path) {
