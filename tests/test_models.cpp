@@ -111,6 +111,8 @@ TEST(BoundTable, HoldsAgainstSixteenTimesDenserSampling) {
 
 // Random spans of every kind: any h from 1e-6 to 1e6, lengths from a pixel to 4000, pixel
 // centres a little beyond the ends as after snapping.
+// Within the span's ends every approximation stays in [0, 1] and within its bound of eq. 4; beyond
+// them (pixel centres coverage reaches past the ends) it is eq. 4 itself, bit for bit.
 TEST(Models, EveryModelStaysInRangeAndWithinItsBound) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> lg(-6.0, 6.0), len(0.0, 3.6), off(-0.004, 0.5);
@@ -129,10 +131,13 @@ TEST(Models, EveryModelStaysInRangeAndWithinItsBound) {
       std::vector<float> tw(std::size_t(s.count));
       const FillResult r = model->fill(s, tw.data());
       for (int i = 0; i < s.count; ++i) {
+        const float t = span_tv(s, i);
+        if (beyond_span_ends(t)) {  // eq. 4 extrapolated, as exact and GL's planes (polynomial.h)
+          ASSERT_EQ(tw[std::size_t(i)], exact_tw(t, s.oow_a, s.oow_b)) << name << " i=" << i << " t_v=" << t;
+          continue;
+        }
         ASSERT_GE(tw[std::size_t(i)], 0.0f) << name;
         ASSERT_LE(tw[std::size_t(i)], 1.0f) << name;
-        const double t = span_tv(s, i);
-        if (t < 0.0 || t > 1.0) continue;  // bounds speak of t_v in [0, 1]
         ASSERT_LE(std::abs(tw[std::size_t(i)] - exact_tw(t, span_h(s))), r.tw_error_bound)
             << name << " h=" << h << " length=" << length << " i=" << i << " kernel " << kernel_name(r.kernel);
       }

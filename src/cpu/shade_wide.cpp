@@ -428,10 +428,12 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 }
 
 // span_polynomial_tw (models/polynomial.h) of the lanes from pixel i: each half of the vector's
-// lanes in doubles, every step the scalar step.
-HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i) {
+// lanes in doubles, every step the scalar step; lanes beyond the span's ends take eq. 4, as the
+// scalar code does (a division only for a vector that holds such a lane of the span's, `inside`).
+HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i, M inside) {
   const D d;
 #if HWY_TARGET == HWY_SCALAR  // built as Highway's baseline, never dispatched to (compiled_targets)
+  (void)inside;
   return hn::Set(d, span_polynomial_tw(p, i));
 #else
   const DI di;
@@ -452,7 +454,12 @@ HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i) {
     v = hn::IfThenElse(hn::Lt(v, zero), zero, hn::IfThenElse(hn::Gt(v, one), one, v));
     return hn::DemoteTo(dh, v);
   };
-  return hn::Combine(d, half(hn::UpperHalf(dih, index)), half(hn::LowerHalf(dih, index)));
+  const V tw = hn::Combine(d, half(hn::UpperHalf(dih, index)), half(hn::LowerHalf(dih, index)));
+  const V t = hn::Mul(hn::Add(hn::Set(d, p.offset0), hn::ConvertTo(d, index)), hn::Set(d, p.inv_length));  // span_tv
+  const M within = hn::And(hn::Ge(t, hn::Zero(d)), hn::Le(t, hn::Set(d, 1.0f)));  // !beyond_span_ends
+  if (hn::AllFalse(d, hn::AndNot(within, inside))) return tw;
+  const V q = hn::Mul(t, hn::Set(d, p.oow_b));  // exact_tw
+  return hn::IfThenElse(within, tw, hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, p.oow_a)), q)));
 #endif
 }
 
@@ -462,7 +469,7 @@ HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanE
   const D d;
   const DI di;
   if constexpr (kTw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
-  if constexpr (kTw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i) : hn::MaskedLoad(inside, d, tw + i);
+  if constexpr (kTw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i, inside) : hn::MaskedLoad(inside, d, tw + i);
   const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
   const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), index), hn::Set(d, span.inv_length));  // SpanPixels::tv
   if constexpr (kTw == InlineTw::Linear) return t;

@@ -42,17 +42,19 @@ class Adaptive final : public TwModel {
   static constexpr int kLinear = 1, kExact = 0;  // else the minimax degree, 2 or 3
   int choose(const SpanParams& s) const {
     const double h = span_h(s), sens = s.sensitivity;
-    const double overshoot = overshoot_bound(s);
-    if ((linear_error_bound(h) + overshoot) * sens <= tolerance_) return kLinear;
+    if (linear_error_bound(h) * sens <= tolerance_) return kLinear;
     for (int degree : {2, 3})
-      if ((minimax_bounds(degree).bound(h) + overshoot) * sens <= tolerance_) return degree;
+      if (minimax_bounds(degree).bound(h) * sens <= tolerance_) return degree;
     return kExact;
   }
   static FillResult fill_as(int choice, const SpanParams& s, float* tw) {
     switch (choice) {
       case kLinear:
-        for (int i = 0; i < s.count; ++i) tw[i] = clamp01(span_tv(s, i));
-        return {Kernel::Linear, linear_error_bound(span_h(s)) + overshoot_bound(s)};
+        for (int i = 0; i < s.count; ++i) {
+          const float tv = span_tv(s, i);
+          tw[i] = approximation_tw(tv, tv, s.oow_a, s.oow_b);
+        }
+        return {Kernel::Linear, linear_error_bound(span_h(s))};
       case kExact:
         return fill_exact_fallback(s, tw);
       default:

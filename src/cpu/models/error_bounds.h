@@ -15,9 +15,10 @@ double float_rounding(double h);
 
 struct SpanParams;
 
-// Pixel centres may lie a little beyond the span's ends (coverage uses snapped vertices, the ends
-// unsnapped ones). There the exact t_w extrapolates, as GL's plane equations do, while every
-// approximation clamps to [0, 1]; the two then differ by at most g times the overshoot in t_v.
+// Pixel centres may lie beyond the span's ends (coverage uses snapped vertices, the ends unsnapped
+// ones; polynomial.h, beyond_span_ends). Those pixels take eq. 4 in every model, but subdiv's
+// anchors and newton's reciprocal chain start at the span's first pixel, so the pixels within the
+// ends inherit what eq. 4 extrapolated there: at most g times the overshoot in t_v.
 double overshoot_bound(const SpanParams& s);
 
 // Linear interpolation of t_w between exact span ends: max_t |t_v - t_w| = (sqrt(h)-1)/(sqrt(h)+1),

@@ -16,8 +16,7 @@ void fill_exact(const SpanParams& s, float* tw, int begin, int end) {
 
 FillResult fill_exact_fallback(const SpanParams& s, float* tw) {
   fill_exact(s, tw, 0, s.count);
-  for (int i = 0; i < s.count; ++i) tw[i] = clamp01(tw[i]);
-  return {Kernel::Exact, float_rounding(span_h(s)) + overshoot_bound(s)};
+  return {Kernel::Exact, float_rounding(span_h(s))};
 }
 
 namespace {

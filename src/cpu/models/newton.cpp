@@ -24,12 +24,12 @@ class Newton final : public TwModel {
     if (!(r_max <= 0.1) || s.count == 0) return fill_exact_fallback(s, tw);
     float t = span_tv(s, 0);
     float r = 1.0f / ((1.0f - t) * s.oow_a + t * s.oow_b);
-    tw[0] = std::clamp(t * s.oow_b * r, 0.0f, 1.0f);
+    tw[0] = approximation_tw(t * s.oow_b * r, t, s.oow_a, s.oow_b);
     for (int i = 1; i < s.count; ++i) {
       t = span_tv(s, i);
       const float d = (1.0f - t) * s.oow_a + t * s.oow_b;
       r = r * (2.0f - d * r);
-      tw[i] = std::clamp(t * s.oow_b * r, 0.0f, 1.0f);
+      tw[i] = approximation_tw(t * s.oow_b * r, t, s.oow_a, s.oow_b);
     }
     return {Kernel::Newton, 2.0 * r_max * r_max + float_rounding(h) + overshoot_bound(s)};
   }

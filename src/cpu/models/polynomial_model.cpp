@@ -22,6 +22,10 @@ bool span_polynomial(const PolynomialFamily& f, const BoundTable& table, const S
   const double g = out.reflect ? 1.0 / h : h;
   out.t0 = double(s.offset0) * s.inv_length;
   out.dt = s.inv_length;
+  out.offset0 = s.offset0;
+  out.inv_length = s.inv_length;
+  out.oow_a = s.oow_a;
+  out.oow_b = s.oow_b;
   Poly lower = f.first(g), upper = lower;
   out.split = s.count;
   if (f.second) {
@@ -42,7 +46,7 @@ FillResult fill_polynomial(const PolynomialFamily& f, const BoundTable& table, c
   SpanPolynomial p;
   if (!span_polynomial(f, table, s, p)) return fill_exact_fallback(s, tw);
   for (int i = 0; i < s.count; ++i) tw[i] = span_polynomial_tw(p, i);
-  return {f.kernel, table.bound(span_h(s)) + overshoot_bound(s)};
+  return {f.kernel, table.bound(span_h(s))};
 }
 
 }  // namespace pcphong

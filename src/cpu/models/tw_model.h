@@ -39,8 +39,8 @@ const char* kernel_name(Kernel k);
 
 struct FillResult {
   Kernel kernel = Kernel::Exact;
-  // Upper bound of |t_w(model) - t_w(exact)| over the span's pixels with t_v in [0, 1], float
-  // rounding included (error_bounds.h).
+  // Upper bound of |t_w(model) - t_w(exact)| over the span's pixels within its ends, float
+  // rounding included (error_bounds.h); beyond them every model but affine is exact's t_w.
   double tw_error_bound = 0.0;
 };
 
@@ -66,9 +66,10 @@ class TwModel {
     fill(s, tw);
     return false;
   }
-  // Writes t_w for the span's count pixels. Approximations keep it within [0, 1]; exact and
-  // affine extrapolate, as GL's plane equations do, for pixel centres a snapping step beyond the
-  // span's ends.
+  // Writes t_w for the span's count pixels. Approximations keep it within [0, 1] between the
+  // span's ends; beyond them (pixel centres that coverage reaches past the ends) every model but
+  // affine takes eq. 4, extrapolated as GL's plane equations are (polynomial.h, beyond_span_ends),
+  // and affine extrapolates t_v, as noperspective does.
   virtual FillResult fill(const SpanParams& span, float* tw) const = 0;
 };
 
@@ -88,16 +89,9 @@ inline float clamp01(float v) { return v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v; }
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
 
-// Perspective-correct t_w at screen parameter t, paper eq. 4 multiplied through by Z_A Z_B
-// (models/exact.cpp): t / Z_B / ((1 - t) / Z_A + t / Z_B), from the ends' screen-linear 1/Z.
-inline float exact_tw(float t, float oow_a, float oow_b) {
-  const float b = t * oow_b;
-  return b / ((1.0f - t) * oow_a + b);
-}
-
 // Exact t_w for pixels [begin, end) of the span (paper eq. 4).
 void fill_exact(const SpanParams& s, float* tw, int begin, int end);
-// The approximations' fallback: exact, clamped to [0, 1], with its bound (overshoot included).
+// The approximations' fallback: exact, extrapolated beyond the ends as exact is, with its bound.
 FillResult fill_exact_fallback(const SpanParams& s, float* tw);
 
 // One factory per model file.
