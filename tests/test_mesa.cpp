@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "cli/renderer_registry.h"
 #include "compare/compare.h"
 #include "core/renderer.h"
 #include "scene/builtin_scenes.h"
+#include "test_scenes.h"
 
 namespace pcphong {
 namespace {
@@ -113,46 +113,6 @@ TEST(Mesa, UnknownDriverOrBackendIsAClearError) {
 }
 
 }  // namespace
-// Thin slivers (a twentieth as wide as long), 2-6 px long, at depths 2-8, each vertex with its own random normal: many covered
-// pixel centres lie beyond their span's ends (coverage comes from the snapped vertices, the ends
-// from the unsnapped edges).
-Scene sliver_scene() {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  auto in = [&](float lo, float hi) { return lo + (hi - lo) * u(rng); };
-  auto random_normal = [&] {
-    for (;;) {
-      glm::vec3 v(in(-1, 1), in(-1, 1), in(-1, 1));
-      const float l = glm::length(v);
-      if (l > 0.1f && l <= 1.0f) return glm::vec3(v.x, v.y, std::abs(v.z)) / l;
-    }
-  };
-  Scene s;
-  s.name = "slivers";
-  Mesh m;
-  for (int t = 0; t < 20000; ++t) {
-    const glm::vec3 c(in(-2, 2), in(-1.5f, 1.5f), in(-8, -2));
-    const float size = in(0.005f, 0.03f), a = in(0, 6.283f);
-    const glm::vec3 d1(std::cos(a) * size * 3, std::sin(a) * size * 3, in(-1, 1) * size * 6);
-    const glm::vec3 d2(-std::sin(a) * size * 0.05f, std::cos(a) * size * 0.05f, in(-1, 1) * size);
-    for (const glm::vec3& p : {c, c + d1, c + d2 + 0.5f * glm::vec3(d1.x, d1.y, 0.0f)}) {
-      m.indices.push_back(std::uint32_t(m.positions.size()));
-      m.positions.push_back(p);
-      m.normals.push_back(random_normal());
-    }
-  }
-  m.material = 0;
-  s.meshes.push_back(m);
-  s.instances.push_back({});
-  s.materials.push_back({"sliver", glm::vec3(0.8f, 0.7f, 0.6f), 0.3f, 0.3f, true});
-  Camera cam;
-  cam.yfov = 0.9;
-  cam.znear = 0.5;
-  cam.zfar = 50.0;
-  s.cameras.push_back(cam);
-  return s;
-}
-
 // Beyond a span's ends every model but affine takes eq. 4 (models/polynomial.h,
 // beyond_span_ends), so on slivers, where such pixels are many and the approximations' own error
 // is small, every approximation is as close to Mesa as exact is. Clamped to [0, 1] there, as they

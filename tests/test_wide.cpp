@@ -21,6 +21,7 @@
 #include "cpu/models/tw_model.h"
 #include "cpu/shade_wide.h"
 #include "scene/builtin_scenes.h"
+#include "test_scenes.h"
 
 namespace pcphong {
 namespace {
@@ -99,6 +100,26 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   }
   set_simd_target("auto");
   std::printf("scalar and %zu wide target(s) agree on %zu shaded pixels\n", targets.size(), pixels);
+}
+
+// Pixels beyond their span's ends take eq. 4 in every model (models/polynomial.h); the slivers
+// have many, in spans of a few pixels: every target equals the scalar code there too.
+TEST(Wide, EveryTargetEqualsTheScalarCodeBeyondTheSpanEnds) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  for (const Scene& scene : {sliver_scene(), flat_sliver_scene()}) {
+    const View view = make_view(scene, 0, {640, 480});
+    for (const std::string model : {"quadratic", "piecewise", "cubic", "minimax:2", "minimax:4", "adaptive:0.5", "newton", "subdiv:8"}) {
+      const Image scalar = render(scene, view, model, "scalar");
+      for (const std::string& target : targets) {
+        const Image wide = render(scene, view, model, target), eight = render(scene, view, model, target, true);
+        ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << model << " " << target;
+        for (std::size_t i = 0; i < eight.pixel_count(); ++i)
+          ASSERT_TRUE(eight.rgba8[i] == to_rgba8(scalar.rgba[i])) << model << " " << target << " (8-bit colour) at pixel " << i;
+      }
+    }
+  }
+  set_simd_target("auto");
 }
 
 // Colours wait in the staging (ShadeStaging: staged pixels, and vectors held until four are lit

@@ -429,7 +429,8 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 
 // span_polynomial_tw (models/polynomial.h) of the lanes from pixel i: each half of the vector's
 // lanes in doubles, every step the scalar step; lanes beyond the span's ends take eq. 4, as the
-// scalar code does (a division only for a vector that holds such a lane of the span's, `inside`).
+// scalar code does (tested only on spans that reach beyond an end, and a division only for a
+// vector that holds such a lane of the span's, `inside`).
 HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i, M inside) {
   const D d;
 #if HWY_TARGET == HWY_SCALAR  // built as Highway's baseline, never dispatched to (compiled_targets)
@@ -455,6 +456,7 @@ HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i, M inside) {
     return hn::DemoteTo(dh, v);
   };
   const V tw = hn::Combine(d, half(hn::UpperHalf(dih, index)), half(hn::LowerHalf(dih, index)));
+  if (p.within_ends) return tw;
   const V t = hn::Mul(hn::Add(hn::Set(d, p.offset0), hn::ConvertTo(d, index)), hn::Set(d, p.inv_length));  // span_tv
   const M within = hn::And(hn::Ge(t, hn::Zero(d)), hn::Le(t, hn::Set(d, 1.0f)));  // !beyond_span_ends
   if (hn::AllFalse(d, hn::AndNot(within, inside))) return tw;

@@ -56,6 +56,9 @@ struct SpanPolynomial {
   // The span's own t_v in float (SpanParams::offset0, inv_length) and its ends' 1/w, for the
   // pixels beyond its ends (beyond_span_ends).
   float offset0 = 0, inv_length = 0, oow_a = 0, oow_b = 0;
+  // Whether the span's first and last pixels, and so all between (t_v is monotone in the pixel),
+  // lie within its ends: then no pixel needs the test.
+  bool within_ends = false;
 };
 
 // Pixel i's t_w: t_i in double, Horner's rule from the leading coefficient, each multiply and add
@@ -71,8 +74,10 @@ inline float span_polynomial_tw(const SpanPolynomial& s, int i) {
   double v = c[s.degree];
   for (int k = s.degree - 1; k >= 0; --k) v = v * t + c[k];
   if (s.reflect) v = 1.0 - v;
-  const float tv = (s.offset0 + float(i)) * s.inv_length;  // span_tv (tw_model.h)
-  if (beyond_span_ends(tv)) return exact_tw(tv, s.oow_a, s.oow_b);
+  if (!s.within_ends) {
+    const float tv = (s.offset0 + float(i)) * s.inv_length;  // span_tv (tw_model.h)
+    if (beyond_span_ends(tv)) return exact_tw(tv, s.oow_a, s.oow_b);
+  }
   return float(v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v);
 }
 
