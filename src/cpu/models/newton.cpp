@@ -22,16 +22,25 @@ class Newton final : public TwModel {
     const double h = span_h(s);
     const double r_max = (std::max(h, 1.0 / h) - 1.0) * s.inv_length;
     if (!(r_max <= 0.1) || s.count == 0) return fill_exact_fallback(s, tw);
+    if (span_within_ends(s)) chain<false>(s, tw);
+    else chain<true>(s, tw);
+    return {Kernel::Newton, 2.0 * r_max * r_max + float_rounding(h) + overshoot_bound(s)};
+  }
+
+ private:
+  // The reciprocal's chain; kBeyond: some pixel lies beyond the span's ends (eq. 4 there).
+  template <bool kBeyond>
+  static void chain(const SpanParams& s, float* tw) {
+    auto store = [&s](float w, float t) { return kBeyond ? approximation_tw(w, t, s.oow_a, s.oow_b) : clamp01(w); };
     float t = span_tv(s, 0);
     float r = 1.0f / ((1.0f - t) * s.oow_a + t * s.oow_b);
-    tw[0] = approximation_tw(t * s.oow_b * r, t, s.oow_a, s.oow_b);
+    tw[0] = store(t * s.oow_b * r, t);
     for (int i = 1; i < s.count; ++i) {
       t = span_tv(s, i);
       const float d = (1.0f - t) * s.oow_a + t * s.oow_b;
       r = r * (2.0f - d * r);
-      tw[i] = approximation_tw(t * s.oow_b * r, t, s.oow_a, s.oow_b);
+      tw[i] = store(t * s.oow_b * r, t);
     }
-    return {Kernel::Newton, 2.0 * r_max * r_max + float_rounding(h) + overshoot_bound(s)};
   }
 };
 

@@ -26,7 +26,7 @@ bool span_polynomial(const PolynomialFamily& f, const BoundTable& table, const S
   out.inv_length = s.inv_length;
   out.oow_a = s.oow_a;
   out.oow_b = s.oow_b;
-  out.within_ends = s.count > 0 && !beyond_span_ends(span_tv(s, 0)) && !beyond_span_ends(span_tv(s, s.count - 1));
+  out.within_ends = span_within_ends(s);
   Poly lower = f.first(g), upper = lower;
   out.split = s.count;
   if (f.second) {

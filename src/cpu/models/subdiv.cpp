@@ -27,7 +27,11 @@ class Subdiv final : public TwModel {
       const float step = (tw[b] - tw[a]) / float(b - a);
       for (int i = a + 1; i < b; ++i) tw[i] = tw[a] + float(i - a) * step;
     }
-    for (int i = 0; i < s.count; ++i) tw[i] = approximation_tw(tw[i], span_tv(s, i), s.oow_a, s.oow_b);
+    if (span_within_ends(s)) {
+      for (int i = 0; i < s.count; ++i) tw[i] = clamp01(tw[i]);
+    } else {
+      for (int i = 0; i < s.count; ++i) tw[i] = approximation_tw(tw[i], span_tv(s, i), s.oow_a, s.oow_b);
+    }
     return {Kernel::Subdiv, bound(s)};
   }
 

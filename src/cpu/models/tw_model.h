@@ -89,6 +89,12 @@ inline float clamp01(float v) { return v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v; }
 // The pixel's screen parameter, shared by every model.
 inline float span_tv(const SpanParams& s, int i) { return (s.offset0 + float(i)) * s.inv_length; }
 
+// Whether every pixel of the span lies within its ends (polynomial.h, beyond_span_ends): t_v is
+// monotone in the pixel, so its first and last tell. Then no pixel needs the test.
+inline bool span_within_ends(const SpanParams& s) {
+  return s.count > 0 && !beyond_span_ends(span_tv(s, 0)) && !beyond_span_ends(span_tv(s, s.count - 1));
+}
+
 // Exact t_w for pixels [begin, end) of the span (paper eq. 4).
 void fill_exact(const SpanParams& s, float* tw, int begin, int end);
 // The approximations' fallback: exact, extrapolated beyond the ends as exact is, with its bound.
