@@ -427,6 +427,20 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 #endif
 }
 
+// The screen parameter t_v of the lanes from pixel i (span_tv, SpanPixels::tv), and eq. 4 at it
+// (exact_tw, models/polynomial.h), each the scalar code's operations in its order.
+HWY_INLINE V LaneTv(float offset0, float inv_length, int i) {
+  const D d;
+  const DI di;
+  const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
+  return hn::Mul(hn::Add(hn::Set(d, offset0), index), hn::Set(d, inv_length));
+}
+HWY_INLINE V ExactTw(V t, float oow_a, float oow_b) {
+  const D d;
+  const V q = hn::Mul(t, hn::Set(d, oow_b));
+  return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, oow_a)), q));
+}
+
 // span_polynomial_tw (models/polynomial.h) of the lanes from pixel i: each half of the vector's
 // lanes in doubles, every step the scalar step; lanes beyond the span's ends take eq. 4, as the
 // scalar code does (tested only on spans that reach beyond an end, and a division only for a
@@ -457,11 +471,10 @@ HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i, M inside) {
   };
   const V tw = hn::Combine(d, half(hn::UpperHalf(dih, index)), half(hn::LowerHalf(dih, index)));
   if (p.within_ends) return tw;
-  const V t = hn::Mul(hn::Add(hn::Set(d, p.offset0), hn::ConvertTo(d, index)), hn::Set(d, p.inv_length));  // span_tv
+  const V t = LaneTv(p.offset0, p.inv_length, i);
   const M within = hn::And(hn::Ge(t, hn::Zero(d)), hn::Le(t, hn::Set(d, 1.0f)));  // !beyond_span_ends
   if (hn::AllFalse(d, hn::AndNot(within, inside))) return tw;
-  const V q = hn::Mul(t, hn::Set(d, p.oow_b));  // exact_tw
-  return hn::IfThenElse(within, tw, hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, p.oow_a)), q)));
+  return hn::IfThenElse(within, tw, ExactTw(t, p.oow_a, p.oow_b));
 #endif
 }
 
@@ -469,14 +482,11 @@ HWY_INLINE V PolynomialTw(const SpanPolynomial& p, int i, M inside) {
 template <InlineTw kTw>
 HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b, const float* tw, int i, M inside) {
   const D d;
-  const DI di;
   if constexpr (kTw == InlineTw::None) return hn::MaskedLoad(inside, d, tw + i);
   if constexpr (kTw == InlineTw::Polynomial) return span.poly ? PolynomialTw(*span.poly, i, inside) : hn::MaskedLoad(inside, d, tw + i);
-  const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
-  const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), index), hn::Set(d, span.inv_length));  // SpanPixels::tv
+  const V t = LaneTv(span.offset0, span.inv_length, i);
   if constexpr (kTw == InlineTw::Linear) return t;
-  const V q = hn::Mul(t, hn::Set(d, b.oow));  // exact_tw
-  return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, a.oow)), q));
+  return ExactTw(t, a.oow, b.oow);
 }
 
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {

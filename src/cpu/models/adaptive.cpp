@@ -50,10 +50,8 @@ class Adaptive final : public TwModel {
   static FillResult fill_as(int choice, const SpanParams& s, float* tw) {
     switch (choice) {
       case kLinear:
-        for (int i = 0; i < s.count; ++i) {
-          const float tv = span_tv(s, i);
-          tw[i] = approximation_tw(tv, tv, s.oow_a, s.oow_b);
-        }
+        for (int i = 0; i < s.count; ++i) tw[i] = span_tv(s, i);
+        finish_approximation(s, tw);
         return {Kernel::Linear, linear_error_bound(span_h(s))};
       case kExact:
         return fill_exact_fallback(s, tw);

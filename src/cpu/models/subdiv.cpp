@@ -27,11 +27,7 @@ class Subdiv final : public TwModel {
       const float step = (tw[b] - tw[a]) / float(b - a);
       for (int i = a + 1; i < b; ++i) tw[i] = tw[a] + float(i - a) * step;
     }
-    if (span_within_ends(s)) {
-      for (int i = 0; i < s.count; ++i) tw[i] = clamp01(tw[i]);
-    } else {
-      for (int i = 0; i < s.count; ++i) tw[i] = approximation_tw(tw[i], span_tv(s, i), s.oow_a, s.oow_b);
-    }
+    finish_approximation(s, tw);
     return {Kernel::Subdiv, bound(s)};
   }
 

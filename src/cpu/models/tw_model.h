@@ -95,6 +95,16 @@ inline bool span_within_ends(const SpanParams& s) {
   return s.count > 0 && !beyond_span_ends(span_tv(s, 0)) && !beyond_span_ends(span_tv(s, s.count - 1));
 }
 
+// An approximation's span of t_w made final: clamped to [0, 1] within the span's ends, eq. 4
+// beyond them (approximation_tw), the test per pixel only when the span reaches beyond an end.
+inline void finish_approximation(const SpanParams& s, float* tw) {
+  if (span_within_ends(s)) {
+    for (int i = 0; i < s.count; ++i) tw[i] = clamp01(tw[i]);
+  } else {
+    for (int i = 0; i < s.count; ++i) tw[i] = approximation_tw(tw[i], span_tv(s, i), s.oow_a, s.oow_b);
+  }
+}
+
 // Exact t_w for pixels [begin, end) of the span (paper eq. 4).
 void fill_exact(const SpanParams& s, float* tw, int begin, int end);
 // The approximations' fallback: exact, extrapolated beyond the ends as exact is, with its bound.
