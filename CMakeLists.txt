@@ -57,6 +57,8 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/models/newton.cpp
   src/cpu/models/adaptive.cpp
   src/cpu/models/plane.cpp
+  src/cpu/models/gouraud.cpp
+  src/cpu/models/rate.cpp
   src/cpu/sensitivity.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
@@ -64,6 +66,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/draw_list.cpp
   src/cpu/draw.cpp
   src/cpu/transform.cpp
+  src/cpu/vertex_lighting.cpp
   src/cpu/worker_pool.cpp
   src/cpu/cpu_renderer.cpp
 )
@@ -105,8 +108,12 @@ find_package(ZLIB REQUIRED)  # the report's inspector data (src/report/inspector
 # The GLSL shaders are embedded in the binary; editing them re-runs this step.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.vert PHONG_VERT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong.frag PHONG_FRAG)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/phong_lighting.glsl PHONG_LIGHTING)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gouraud.vert GOURAUD_VERT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gouraud.frag GOURAUD_FRAG)
 configure_file(reference/shader_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shaders/phong.vert shaders/phong.frag
+             shaders/phong_lighting.glsl shaders/gouraud.vert shaders/gouraud.frag)
 # The report's page, script and style sheet, likewise embedded.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/index.html REPORT_INDEX_HTML)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/report/html/report.js REPORT_JS)

@@ -10,7 +10,7 @@ if(PCPHONG_MANPAGE)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcphong.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
 install(FILES include/pcphong/renderer_plugin.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcphong)
-install(FILES shaders/phong.vert shaders/phong.frag DESTINATION ${CMAKE_INSTALL_DATADIR}/pcphong/shaders)
+install(FILES shaders/phong.vert shaders/phong.frag shaders/phong_lighting.glsl shaders/gouraud.vert shaders/gouraud.frag DESTINATION ${CMAKE_INSTALL_DATADIR}/pcphong/shaders)
 install(TARGETS flat_colour affine_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pcphong/plugins)
 install(FILES examples/flat_colour/flat_colour_plugin.c examples/flat_colour/CMakeLists.txt
         DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples/flat_colour)

@@ -89,19 +89,26 @@ class MesaRenderer final : public Renderer {
     return s;
   }
 
-  // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp); `primitives`
-  // defines PRIMITIVE_ID, the fragment shader's second output.
+  // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp) and LIGHTING the
+  // lighting shared by both programs (shaders/phong_lighting.glsl); Interp::Gouraud is the program
+  // that lights the vertices (shaders/gouraud.*). `primitives` defines PRIMITIVE_ID, the fragment
+  // shader's second output.
   GLuint program_for(Interp interp, bool primitives) {
-    GLuint& p = programs_[(interp == Interp::Smooth ? 0 : 1) + (primitives ? 2 : 0)];
+    GLuint& p = programs_[int(interp) + (primitives ? 3 : 0)];
     if (p) return p;
-    const std::string qualifier = interp == Interp::Smooth ? "smooth" : "noperspective";
+    const std::string qualifier = interp == Interp::NoPerspective ? "noperspective" : "smooth";
     auto substitute = [&](std::string s) {
-      for (auto at = s.find("INTERP"); at != std::string::npos; at = s.find("INTERP", at)) s.replace(at, 6, qualifier);
+      auto replace = [&](const std::string& from, const std::string& to) {
+        for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+      };
+      replace("\nLIGHTING\n", "\n" + std::string(kPhongLighting) + "\n");  // the line, not the word in comments
+      replace("INTERP", qualifier);
       if (primitives) s.insert(s.find('\n', s.find("#version")) + 1, "#define PRIMITIVE_ID\n");
       return s;
     };
-    const GLuint vs = compile(GL_VERTEX_SHADER, substitute(kPhongVertexShader));
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, substitute(kPhongFragmentShader));
+    const bool gouraud = interp == Interp::Gouraud;
+    const GLuint vs = compile(GL_VERTEX_SHADER, substitute(gouraud ? kGouraudVertexShader : kPhongVertexShader));
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, substitute(gouraud ? kGouraudFragmentShader : kPhongFragmentShader));
     p = gl_.CreateProgram();
     gl_.AttachShader(p, vs);
     gl_.AttachShader(p, fs);
@@ -274,7 +281,7 @@ class MesaRenderer final : public Renderer {
     if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
 
     image.metadata = {{"renderer", "mesa"}, {"backend", options.backend}, {"driver", options.driver},
-                      {"interp", options.interp == Interp::Smooth ? "smooth" : "noperspective"},
+                      {"interp", interp_name(options.interp)},
                       {"gl_renderer", renderer_string_}, {"gl_version", version_string_},
                       {"mesa_version", mesa_version(version_string_)}, {"frame_ms", std::to_string(frame_ms)}};
   }
@@ -282,7 +289,7 @@ class MesaRenderer final : public Renderer {
   std::unique_ptr<GlContext> context_;
   GlFunctions gl_;
   std::string backend_, driver_, renderer_string_, version_string_;
-  GLuint programs_[4] = {0, 0, 0, 0};  // smooth, noperspective; then the same with PRIMITIVE_ID
+  GLuint programs_[6] = {};  // smooth, noperspective, gouraud; then the same with PRIMITIVE_ID
 };
 
 }  // namespace

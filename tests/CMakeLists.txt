@@ -63,6 +63,11 @@ foreach(size 640x480 1920x1080)
   add_test(NAME identical.builtin.plane-noperspective.${size}
            COMMAND pcphong compare builtin --model plane-noperspective --against noperspective --size ${size}
                    ${PCPHONG_IDENTICAL})
+  # The second zero-noise baseline: gouraud (lit at the vertices) against its Mesa twin
+  # (shaders/gouraud.vert), every pixel.
+  add_test(NAME identical.builtin.gouraud.${size}
+           COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
+  set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}
            COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)
@@ -74,6 +79,10 @@ string(REPLACE ";" " " identical_flags "${PCPHONG_IDENTICAL}")
 add_test(NAME discrimination.identity_gate.exact.spheres
          COMMAND sh -c "$<TARGET_FILE:pcphong> compare spheres --model exact ${identical_flags}; test $? -eq 2")
 set_tests_properties(discrimination.identity_gate.exact.spheres PROPERTIES LABELS conformance)
+# And gouraud's gate tells Gouraud from Phong: against Mesa smooth it fails (exit code 2).
+add_test(NAME discrimination.identity_gate.gouraud.spheres
+         COMMAND sh -c "$<TARGET_FILE:pcphong> compare spheres --model gouraud --against smooth ${identical_flags}; test $? -eq 2")
+set_tests_properties(discrimination.identity_gate.gouraud.spheres PROPERTIES LABELS conformance)
 
 set(KHRONOS "${PCPHONG_SHARED_SCENES}/khronos")
 if(EXISTS "${KHRONOS}")
@@ -89,7 +98,9 @@ if(EXISTS "${KHRONOS}")
         set_tests_properties(conformance.khronos.${model}.${name} PROPERTIES LABELS conformance)
       endforeach()
       add_test(NAME identical.khronos.plane.${name} COMMAND pcphong compare ${f} --model plane ${PCPHONG_IDENTICAL})
-      set_tests_properties(identical.khronos.plane.${name} PROPERTIES LABELS conformance)
+      add_test(NAME identical.khronos.gouraud.${name}
+               COMMAND pcphong compare ${f} --model gouraud --against gouraud --size 1920x1080 ${PCPHONG_IDENTICAL})
+      set_tests_properties(identical.khronos.plane.${name} identical.khronos.gouraud.${name} PROPERTIES LABELS conformance)
     endforeach()
   endforeach()
 else()

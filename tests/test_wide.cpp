@@ -155,7 +155,7 @@ TEST(Wide, LaterTrianglesColoursLandLastWhereTheyOverlap) {
   const Scene scene = overlapping_stacks();
   for (const int width : {320, 800}) {
     const View view = make_view(scene, 0, {width, width * 3 / 4});
-    for (const std::string model : {"exact", "cubic", "plane"}) {
+    for (const std::string model : {"exact", "cubic", "plane", "rate:2", "rate:8", "gouraud"}) {
       const Image scalar = render(scene, view, model, "scalar");
       for (const std::string& target : targets) {
         const Image wide = render(scene, view, model, target), eight = render(scene, view, model, target, true);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compare/compare.h"
+#include "cpu/models/tw_model.h"
 #include "cpu/span_stats.h"
 
 namespace pcphong {
@@ -21,7 +22,7 @@ bool all_finite(const Image& im) {
 
 const std::vector<std::string>& stability_models() {
   static const std::vector<std::string> m = {"exact", "quadratic", "piecewise", "cubic", "subdiv:8",
-                                             "newton", "minimax:3", "adaptive:0.5"};
+                                             "newton", "minimax:3", "adaptive:0.5", "gouraud"};
   return m;
 }
 
@@ -33,6 +34,11 @@ StabilityResult run_stability_case(const StabilityCase& c, Renderer& cpu, Render
   RenderOptions o;
   const Image reference = mesa.render(scene, view, o);
   r.mesa_finite = all_finite(reference);
+  // gouraud is held against its Mesa twin, the lighting in the vertex shader (Interp::Gouraud).
+  RenderOptions g = o;
+  g.interp = Interp::Gouraud;
+  const Image gouraud_reference = mesa.render(scene, view, g);
+  r.mesa_finite = r.mesa_finite && all_finite(gouraud_reference);
   RenderOptions d = o;
   d.precision = Precision::Double;
   const Image precise = cpu.render(scene, view, d);
@@ -49,7 +55,8 @@ StabilityResult run_stability_case(const StabilityCase& c, Renderer& cpu, Render
     out.finite = all_finite(im);
     finite = finite && out.finite;
     out.max_vs_double = compare_images(precise, im, {}).max_error;
-    const CompareResult against = compare_images(reference, im, {}, &im.error_bound_lsb);
+    const bool twin = make_model(model)->lights_vertices();
+    const CompareResult against = compare_images(twin ? gouraud_reference : reference, im, {}, &im.error_bound_lsb);
     out.max_vs_mesa = against.max_error;
     out.over_bound_percent = against.percent(against.over_fail);
     if (model == "exact") {

@@ -35,7 +35,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr const char* kDefaultModels = "plane,exact,affine,quadratic,piecewise,cubic,subdiv:8,newton,minimax:3,adaptive:0.5";
+constexpr const char* kDefaultModels = "plane,gouraud,exact,affine,quadratic,piecewise,cubic,subdiv:8,newton,minimax:3,adaptive:0.5";
 const std::vector<std::string> kJobs = {"error-table", "stability", "trade"};
 
 struct ConformArgs {
@@ -55,7 +55,8 @@ bool skipped(const ConformArgs& a, const std::string& what) {
   return std::find(a.skip.begin(), a.skip.end(), what) != a.skip.end();
 }
 
-// How conform judges each model: the plane models must equal Mesa on every pixel; exact and affine
+// How conform judges each model: the plane models, and gouraud against its Mesa twin, must equal
+// Mesa on every pixel (gouraud's error against Mesa smooth is the trade's to show); exact and affine
 // meet the conformance bar (compare's defaults); every approximation stays within its own bound.
 // A plug-in is judged as exact is, against Mesa smooth.
 CaseSettings settings_for(const std::string& model, const ConformArgs& a, const fs::path& cases_root) {
@@ -71,7 +72,7 @@ CaseSettings settings_for(const std::string& model, const ConformArgs& a, const 
   }
   s.o.render.model = model;
   s.against = default_against(model);
-  if (model.rfind("plane", 0) == 0) {
+  if (model.rfind("plane", 0) == 0 || s.against == "gouraud") {
     s.t.fail = s.t.warn = s.t.hardfail = 0;
     s.t.coverpercent = 0;
   } else if (model != "exact" && model != "affine") {

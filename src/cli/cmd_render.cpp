@@ -17,7 +17,6 @@ struct RenderArgs {
   CommonOptions o;
 };
 
-Interp parse_interp(const std::string& s) { return s == "noperspective" ? Interp::NoPerspective : Interp::Smooth; }
 
 int render_one(const RenderArgs& a, const std::string& renderer) {
   if (is_builtin_cpu(renderer)) check_model(a.o.render.model);
@@ -31,7 +30,7 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   const View view = make_view(scene, resolve_cameras(a.o.camera, scene, sources[0].name, true)[0], size,
                               parse_viewport(a.o.viewport, size), a.o.camera.aspect_policy());
   RenderOptions options = a.o.render;
-  options.interp = parse_interp(a.o.interp);
+  parse_interp(a.o.interp, options.interp);  // checked by --interp's IsMember
   // A PNG holds 8-bit colour: the renderers' 8-bit path writes exactly what it would be converted to.
   options.colour8 = std::filesystem::path(a.output).extension() == ".png";
   const std::unique_ptr<Renderer> r = make_renderer(renderer);
@@ -71,8 +70,8 @@ void register_render(CLI::App& app, Action& run) {
   set_footer(*reference, "", {"pcphong reference grazing -o mesa.png",
                               "pcphong reference grazing -o mesa.exr --backend osmesa --driver softpipe --interp noperspective"});
   add_mesa_options(*reference, mesa->o);
-  reference->add_option("--interp", mesa->o.interp, "GLSL interpolation of normal and position: smooth | noperspective")
-      ->capture_default_str()->check(CLI::IsMember({"smooth", "noperspective"}))->group("Mesa reference");
+  reference->add_option("--interp", mesa->o.interp, "Phong with normal and position interpolated smooth | noperspective, or gouraud (lit at the vertices)")
+      ->capture_default_str()->check(CLI::IsMember({"smooth", "noperspective", "gouraud"}))->group("Mesa reference");
   reference->callback([&run, mesa] { run = [mesa] { return render_one(*mesa, "mesa"); }; });
 }
 

@@ -13,7 +13,8 @@ namespace pcphong::cli {
 namespace fs = std::filesystem;
 
 std::string default_against(const std::string& model) {
-  return make_model(model)->screen_linear() ? "noperspective" : "smooth";
+  const auto m = make_model(model);
+  return m->screen_linear() ? "noperspective" : m->lights_vertices() ? "gouraud" : "smooth";
 }
 
 void write_case_images(const std::string& dir, const Image& cpu, const Image& mesa, const CaseReport& c) {
@@ -36,7 +37,7 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   const View view = make_view(scene, camera, size, parse_viewport(s.o.viewport, size), s.o.camera.aspect_policy());
   RenderOptions options = s.o.render;
   options.record_primitives = true;  // both sides say which triangle won each pixel
-  options.interp = s.against == "noperspective" ? Interp::NoPerspective : Interp::Smooth;
+  parse_interp(s.against, options.interp);  // one of interp_name's (--against)
   // The inspector shows every pixel's bound, so it is recorded whenever there is an inspector.
   options.record_bounds = s.bounds || s.inspector;
   const Image reference = mesa.render(scene, view, options);

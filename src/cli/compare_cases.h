@@ -12,14 +12,15 @@ namespace pcphong::cli {
 // How a case is run and judged.
 struct CaseSettings {
   CommonOptions o;         // size, viewport, render options (the model among them)
-  std::string against;     // smooth | noperspective
+  std::string against;     // smooth | noperspective | gouraud (Interp)
   CompareThresholds t;
   bool bounds = false;     // judge each pixel against the model's analytic bound
   std::string out;         // not empty: write <out>/<case name>/...
   bool inspector = false;  // also <out>/<case name>/pixels.js, the report's pixel inspector data
 };
 
-// Mesa `noperspective` for screen-linear models, `smooth` for the others.
+// Mesa `noperspective` for screen-linear models, `gouraud` (its twin) for gouraud, `smooth` for
+// the others.
 std::string default_against(const std::string& model);
 
 // `several`: the case name carries the camera (scene@camN).

@@ -15,8 +15,19 @@
 
 namespace pcphong {
 
-// How the Mesa side interpolates the normal and the eye position (GLSL 3.30 spec. 4.3.9).
-enum class Interp { Smooth, NoPerspective };
+// How the Mesa side shades: Phong with the normal and the eye position interpolated smooth or
+// noperspective (GLSL 3.30 spec. 4.3.9), or Gouraud (the lighting in the vertex shader, the lit
+// colour interpolated smooth: shaders/gouraud.vert).
+enum class Interp { Smooth, NoPerspective, Gouraud };
+inline const char* interp_name(Interp i) {
+  return i == Interp::Smooth ? "smooth" : i == Interp::NoPerspective ? "noperspective" : "gouraud";
+}
+// "smooth" | "noperspective" | "gouraud"; false for another name.
+inline bool parse_interp(const std::string& s, Interp& out) {
+  for (Interp i : {Interp::Smooth, Interp::NoPerspective, Interp::Gouraud})
+    if (s == interp_name(i)) return out = i, true;
+  return false;
+}
 enum class Precision { Float, Double };
 
 struct SpanStats;  // cpu/span_stats.h
@@ -30,7 +41,7 @@ struct RenderOptions {
   SpanStats* span_stats = nullptr;  // CPU: if set, receives the span ratios and the kernels used
   bool record_primitives = false;   // both: fill Image::primitive (Mesa: gl_PrimitiveID, a second target)
   bool colour8 = false;             // both: 8-bit colour (Image::rgba8), the fast path (Mesa: an RGBA8 target)
-  Interp interp = Interp::Smooth;   // Mesa: the GLSL interpolation qualifier
+  Interp interp = Interp::Smooth;   // Mesa: the shading and interpolation (Interp)
   std::string backend = "egl";      // Mesa: egl | osmesa
   std::string driver = "llvmpipe";  // Mesa: llvmpipe | softpipe
   std::vector<std::string> renderer_options;  // plug-ins: "key=value" settings (--renderer-option)

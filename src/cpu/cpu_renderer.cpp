@@ -14,6 +14,7 @@
 #include "core/lighting.h"
 #include "cpu/draw.h"
 #include "cpu/shade_wide.h"
+#include "cpu/vertex_lighting.h"
 #include "cpu/worker_pool.h"
 
 namespace pcphong {
@@ -230,7 +231,7 @@ class CpuRenderer::Pipeline {
     }
     staging_.resize(std::size_t(threads));
     const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives,
-                        list.orthographic};
+                        list.orthographic, f.model->lights_vertices(), f.model->shading_rate()};
     for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the kernel, once per draw
       s.count = s.from_triangle = 0;
       s.triangle = nullptr;
@@ -261,6 +262,8 @@ class CpuRenderer::Pipeline {
       InstanceVertices<T>& v = w.vertices[std::size_t(i - first)];
       prepare_instance<T>(f.list, i, v);
       transform_vertices<T>(f.list, 0, v.window.size(), v);
+      if constexpr (std::is_same_v<T, float>)
+        if (f.model->lights_vertices()) light_vertices(f.list, v);
     }
     const double transform_ms = ms_since(t0);
     w.transform_ms += transform_ms;
@@ -294,7 +297,8 @@ class CpuRenderer::Pipeline {
     const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
-                           f.queued ? &band_queue_ : nullptr};
+                           f.queued ? &band_queue_ : nullptr, is_float && f.model->lights_vertices(),
+                           is_float ? f.model->shading_rate() : 1};
     raster_bands(job, share, f.frame);
     w.cleared = true;
     if (!f.queued || worker == 0)  // queued, every thread holds every triangle

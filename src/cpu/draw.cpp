@@ -70,7 +70,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
-                         job.inline_tw, job.staging};
+                         job.inline_tw, job.staging, job.lit_vertices, job.rate};
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const SpanEndT<T>& a = row.a;
     const SpanEndT<T>& b = row.b;

@@ -37,6 +37,9 @@ struct InstanceVertices {
   std::vector<std::uint8_t> inside;
   // The window position snapped (snap()), where `inside` is 1; elsewhere x is kNotSnapped.
   std::vector<SnappedVertex> snapped;
+  // The varyings are the lit colours of the front and back faces, not normal and position
+  // (vertex_lighting.h): set-up lights the vertices it transforms again for clipping too.
+  bool lit = false;
 };
 
 // Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it
@@ -100,6 +103,8 @@ struct RasterJob {
   // Shared by the frame's threads, when each has every band binned: the next band not yet claimed.
   // Null: the thread draws the bands `share` owns.
   std::atomic<int>* band_queue = nullptr;
+  bool lit_vertices = false;  // gouraud: the varyings are lit colours (ShadeContext::lit_vertices)
+  int rate = 1;               // rate:N (ShadeContext::rate)
 };
 
 // Draws the bands `share` owns, or, with a band queue, those it claims from it one after another,

@@ -8,6 +8,7 @@
 #include "cpu/clip.h"
 #include "cpu/draw.h"
 #include "cpu/shade_wide.h"
+#include "cpu/vertex_lighting.h"
 
 namespace pcphong {
 
@@ -268,7 +269,12 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
         record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
       return;
     }
-    auto clip = [&](std::uint32_t i) { return transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]); };
+    auto clip = [&](std::uint32_t i) {
+      ClipVertexT<T> c = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
+      if constexpr (std::is_same_v<T, float>)  // the vertex shader's outputs, which the clipper interpolates
+        if (v.lit) light_vertex(list.items[std::size_t(v.instance)].material, list.lights, list.orthographic, c.normal, c.position);
+      return c;
+    };
     if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) return;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);

@@ -9,10 +9,19 @@
 namespace pcphong {
 namespace {
 
-// The per-pixel loop, with the varyings' source chosen once per span (`varyings(i, x, n, p)`).
-template <class T, class Varyings>
-void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb,
-                  Image& frame, Varyings varyings) {
+// The pixel's colour from its varyings: normalize, face, Phong (core/lighting.h); for gouraud the
+// varyings are the lit colours of the two faces (ShadeContext::lit_vertices).
+template <class T>
+Vec3<T> lit(const ShadeContext& ctx, Vec3<T> n, const Vec3<T>& p) {
+  if (ctx.lit_vertices) return ctx.flip_normal ? p : n;
+  n = shader_normalize(n);
+  if (ctx.flip_normal) n = -n;
+  return phong_as<T>(*ctx.material, *ctx.lights, n, p, ctx.orthographic);
+}
+
+// The per-pixel loop, with the colour's source chosen once per span (`colour(i, x)`).
+template <class T, class Colour>
+void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb, Image& frame, Colour colour_at) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   for (int i = 0; i < count; ++i) {
@@ -20,12 +29,7 @@ void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     const std::size_t at = row + std::size_t(x);
     const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
     if (!(z < frame.depth[at])) continue;
-    Vec3<T> n, p;
-    varyings(i, x, n, p);
-    n = shader_normalize(n);
-    if (ctx.flip_normal) n = -n;
-    const Vec3<T> c = phong_as<T>(*ctx.material, *ctx.lights, n, p, ctx.orthographic);
-    const glm::vec4 colour(glm::vec3(c), 1.0f);
+    const glm::vec4 colour(glm::vec3(colour_at(i, x)), 1.0f);
     if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
     else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
     frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)
@@ -33,6 +37,13 @@ void shade_pixels(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }
 }
+
+// Scratch of coarse shading (rate:N): the shading points' t_w and colours.
+template <class T>
+struct CoarseScratch {
+  std::vector<T> tw;
+  std::vector<Vec3<T>> colour;
+};
 
 }  // namespace
 
@@ -42,36 +53,56 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
   if constexpr (std::is_same_v<T, float>)  // the same computation, a vector of pixels at a time
     if (ctx.staging && ctx.staging->kernel) return ctx.staging->kernel(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
   const PlaneT<T>* planes = t.varying;
+  const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
+  auto along_span = [&](T w) { return lit(ctx, a.normal + w * dn, a.position + w * dp); };
   switch (ctx.varyings) {
-    case VaryingPlanes::None: {
-      const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
-      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int i, int, Vec3<T>& n, Vec3<T>& p) {
-        const T w = span_tw(ctx, span, a, b, tw, i);
-        n = a.normal + w * dn;
-        p = a.position + w * dp;
-      });
+    case VaryingPlanes::None:
+      if (ctx.rate > 1 && span.count >= kCoarseFrom) {
+        thread_local CoarseScratch<T> s;
+        const int rate = ctx.rate, points = coarse_points(span.count, rate);
+        s.tw.resize(std::size_t(points));
+        s.colour.resize(std::size_t(points));
+        for (int j = 0; j < points; ++j) {
+          s.tw[std::size_t(j)] = span_tw(ctx, span, a, b, tw, coarse_point(j, span.count, rate));
+          s.colour[std::size_t(j)] = along_span(s.tw[std::size_t(j)]);
+        }
+        shade_pixels(t, x0, span.count, y, bound_lsb, frame, [&](int i, int) {
+          const std::size_t j = std::size_t(i / rate);
+          if (i % rate == 0) return s.colour[j];  // a shading point: its own colour
+          if (i == span.count - 1) return s.colour[std::size_t(points - 1)];
+          const T tw0 = s.tw[j], dtw = s.tw[j + 1] - tw0;
+          const T inv = dtw != T(0) ? T(1) / dtw : T(0);
+          const T along = (span_tw(ctx, span, a, b, tw, i) - tw0) * inv;
+          return s.colour[j] + along * (s.colour[j + 1] - s.colour[j]);
+        });
+        break;
+      }
+      shade_pixels(t, x0, span.count, y, bound_lsb, frame,
+                   [&](int i, int) { return along_span(span_tw(ctx, span, a, b, tw, i)); });
       break;
-    }
     case VaryingPlanes::Perspective:  // a = plane_{a/w} * (1 / plane_{1/w}), lp_bld_interp.c
-      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int, int x, Vec3<T>& n, Vec3<T>& p) {
+      shade_pixels(t, x0, span.count, y, bound_lsb, frame, [&](int, int x) {
         const T w = T(1) / t.oow.at(x, y);
+        Vec3<T> n, p;
         for (int k = 0; k < 3; ++k) {
           n[k] = planes[k].at(x, y) * w;
           p[k] = planes[k + 3].at(x, y) * w;
         }
+        return lit(ctx, n, p);
       });
       break;
     case VaryingPlanes::Linear:
-      shade_pixels(ctx, t, x0, span.count, y, bound_lsb, frame, [&](int, int x, Vec3<T>& n, Vec3<T>& p) {
+      shade_pixels(t, x0, span.count, y, bound_lsb, frame, [&](int, int x) {
+        Vec3<T> n, p;
         for (int k = 0; k < 3; ++k) {
           n[k] = planes[k].at(x, y);
           p[k] = planes[k + 3].at(x, y);
         }
+        return lit(ctx, n, p);
       });
       break;
   }
 }
-
 void shade_flush(ShadeStaging& staging, Image& frame) {
   if (staging.kernel) shade_flush_wide(staging, frame);
 }

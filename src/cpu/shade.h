@@ -24,7 +24,28 @@ struct ShadeContext {
   InlineTw inline_tw = InlineTw::None;
   // The drawing thread's staging for the wide kernel (shade_wide.h); null runs the scalar code.
   ShadeStaging* staging = nullptr;
+  // gouraud (vertex_lighting.h): the varyings are the front and back faces' lit colours; the
+  // pixel takes its face's, unlit.
+  bool lit_vertices = false;
+  // rate:N (N > 1): on a span of at least kCoarseFrom pixels, the lighting at its shading points only,
+  // pixels coarse_point(j) (every N-th and the last), and between two of them the lit colour
+  // interpolated in t_w (models/rate.cpp).
+  int rate = 1;
 };
+
+// rate:N shades spans of at least this many pixels coarsely; shorter ones are lit at every pixel.
+// Coarse shading lights a span's points a vector at a time, alone, where per-pixel lighting packs
+// short spans' pixels into full vectors lit four at a time (shade_wide.h, ShadeStaging): below
+// this length the coarse span cost more than it saved. rate:4, one thread, 1080p, AVX-512, this
+// Zen 5, 2026-12-23, ms against exact's: from 3 pixels spheres 11.80 (8.05), Suzanne 3.36 (2.71);
+// from 16: 8.08, 2.58; from 32: 7.74 (8.02), 2.51 (2.76); from 64: 7.68, 2.54; corridor 4.6-4.8
+// (9.0-9.3) at every length.
+constexpr int kCoarseFrom = 32;
+
+// The shading points of a span of `count` pixels at rate N: pixels min(j N, count - 1) for
+// j = 0 .. coarse_points - 1.
+inline int coarse_points(int count, int rate) { return (count - 1 + rate - 1) / rate + 1; }
+inline int coarse_point(int j, int count, int rate) { return j * rate < count - 1 ? j * rate : count - 1; }
 
 // Pixel i of a span has t_v = (offset0 + i) * inv_length (tw_model.h).
 template <class T>

@@ -491,7 +491,7 @@ HWY_INLINE V SpanTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanE
 
 bool LitAlike(const ShadeContext& a, const ShadeContext& b) {
   return a.material == b.material && a.lights == b.lights && a.orthographic == b.orthographic &&
-         a.flip_normal == b.flip_normal;
+         a.flip_normal == b.flip_normal && a.lit_vertices == b.lit_vertices;
 }
 
 // A span of a pixel or two with the varyings from t_w (most spans of 'tiny' and of
@@ -634,6 +634,162 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
   }
 }
 
+// Writes colour c to the lanes of pixels [at, at + lanes) that `pass` (bits: its bits) selects, as
+// the scalar code converts it (to_rgba8, or float with alpha 1).
+HWY_INLINE void WriteColour(const V3& c, M pass, std::uint64_t bits, std::size_t at, Image& frame) {
+  const D d;
+  const DI di;
+  if (frame.format == ColourFormat::Unorm8) {
+    hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
+    return;
+  }
+  HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+  hn::Store(c.x, d, r);
+  hn::Store(c.y, d, g);
+  hn::Store(c.z, d, b);
+  for (; bits != 0; bits &= bits - 1) {
+    const int lane = __builtin_ctzll(bits);
+    frame.rgba[at + std::size_t(lane)] = glm::vec4(r[lane], g[lane], b[lane], 1.0f);
+  }
+}
+
+// rate:N's span of at least kCoarseFrom pixels (ShadeContext::rate, shade.cpp's coarse loop): the
+// shading points lit kLitTogether vectors of points at a time, then each vector of pixels takes
+// its segment's two colours by gathers and interpolates them in t_w, every step the scalar
+// step. Written at once, not staged: the staging is emptied first, so colours land in scene order.
+// t_w of each lane's pixel: eq. 4 (exact_tw of span_tv), or the span's array's, read at most at
+// pixel count - 1 (lanes past the span read that pixel).
+template <InlineTw kTw>
+HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b, const float* tw,
+                     hn::Vec<DI> pixel) {
+  const D d;
+  if constexpr (kTw == InlineTw::None) return hn::GatherIndex(d, tw, hn::Min(pixel, hn::Set(DI(), span.count - 1)));
+  const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), hn::ConvertTo(d, pixel)), hn::Set(d, span.inv_length));
+  return ExactTw(t, a.oow, b.oow);
+}
+
+template <InlineTw kTw, bool kRecords, bool kOrtho>
+HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                              const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                              Image& frame, Staging& st) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d)), rate = ctx.rate, last = span.count - 1;
+  const int points = coarse_points(span.count, rate);
+  const std::size_t room = std::size_t(points + 2 * lanes);
+  for (std::vector<float>& v : st.coarse)
+    if (v.size() < room) v.resize(room);
+  float *ptw = st.coarse[0].data(), *pc[3] = {st.coarse[1].data(), st.coarse[2].data(), st.coarse[3].data()};
+  float* pinv = st.coarse[4].data();
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const auto last_pixel = hn::Set(di, last);
+  for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
+    const int vectors = std::min(kLitTogether, (points - j0 + lanes - 1) / lanes);
+    ForVectors(vectors, [&](auto kv) {
+      constexpr int K = decltype(kv)::value;
+      V3 nrm[K], pos[K], c[K];
+      V w[K];
+      for (int k = 0; k < K; ++k) {
+        const auto j = hn::Add(hn::Iota(di, 0), hn::Set(di, j0 + k * lanes));
+        const auto pixel = hn::Min(hn::Mul(j, hn::Set(di, rate)), last_pixel);  // coarse_point
+        w[k] = PixelTw<kTw>(span, a, b, tw, pixel);
+        auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w[k], hn::Set(d, delta))); };
+        nrm[k] = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
+        pos[k] = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
+      }
+      Light<kOrtho, K>(ctx, nrm, pos, c);
+      for (int k = 0; k < K; ++k) {
+        const std::size_t o = std::size_t(j0 + k * lanes);
+        hn::StoreU(w[k], d, ptw + o);
+        hn::StoreU(c[k].x, d, pc[0] + o);
+        hn::StoreU(c[k].y, d, pc[1] + o);
+        hn::StoreU(c[k].z, d, pc[2] + o);
+      }
+    });
+  }
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (int j = 0; j + 1 < points; j += lanes) {  // shade.cpp: dtw != 0 ? 1 / dtw : 0
+    const V dtw = hn::Sub(hn::LoadU(d, ptw + j + 1), hn::LoadU(d, ptw + j));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, pinv + j);
+  }
+  // A vector of pixels from i (a multiple of the lanes, and so of N) spans the segments from i / N:
+  // lane l's are segment i / N + l / N and the next, taken from vectors loaded there by
+  // permutations (gathers cost 1.8x exact's frame on 'spheres', AVX-512, this Zen 5).
+  const int shift = rate == 2 ? 1 : rate == 4 ? 2 : 3;  // rate:N takes N = 2, 4, 8 (tw_model.cpp)
+  const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
+  const auto this_point = hn::IndicesFromVec(d, segment);
+  const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
+  const V3 final_colour{hn::Set(d, pc[0][points - 1]), hn::Set(d, pc[1][points - 1]), hn::Set(d, pc[2][points - 1])};
+  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
+  const std::size_t row = frame.index(0, y);
+  const V yv = hn::Set(d, float(y));
+  for (int i = 0; i < span.count; i += lanes) {
+    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
+    const std::size_t at = row + std::size_t(x0 + i);
+    const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
+    const V xv = hn::ConvertTo(d, hn::Add(pixel, hn::Set(di, x0)));
+    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
+    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
+    if (hn::AllFalse(d, pass)) continue;
+    const std::size_t first = std::size_t(i / rate);
+    const V along = hn::Mul(hn::Sub(PixelTw<kTw>(span, a, b, tw, pixel), hn::TableLookupLanes(hn::LoadU(d, ptw + first), this_point)),
+                            hn::TableLookupLanes(hn::LoadU(d, pinv + first), this_point));
+    const M point = hn::RebindMask(d, hn::Eq(hn::And(pixel, hn::Set(di, rate - 1)), hn::Zero(di)));
+    const M final_pixel = hn::RebindMask(d, hn::Eq(pixel, last_pixel));
+    auto channel = [&](int k, V final_value) {
+      const V points_here = hn::LoadU(d, pc[k] + first);
+      const V c0 = hn::TableLookupLanes(points_here, this_point), c1 = hn::TableLookupLanes(points_here, next_point);
+      const V between = hn::Add(c0, hn::Mul(along, hn::Sub(c1, c0)));
+      return hn::IfThenElse(point, c0, hn::IfThenElse(final_pixel, final_value, between));
+    };
+    const V3 c{channel(0, final_colour.x), channel(1, final_colour.y), channel(2, final_colour.z)};
+    hn::BlendedStore(z, pass, d, &frame.depth[at]);
+    const std::uint64_t bits = MaskBits(pass);
+    if (kRecords && (bounds || ids))
+      for (std::uint64_t k = bits; k != 0; k &= k - 1) {
+        const std::size_t p = at + std::size_t(__builtin_ctzll(k));
+        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
+        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
+      }
+    WriteColour(c, pass, bits, at, frame);
+  }
+}
+
+// gouraud's span (WideDraw::lit_vertices): the colour planes evaluated as the Perspective case of
+// ShadeVectors evaluates the varyings' (the front face's colour in varyings 0-2, the back's in
+// 3-5) and written at once: there is nothing to light, so nothing is staged.
+template <bool kRecords>
+void ShadeVertexLit(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd&, const SpanEnd&,
+                    const SpanPixels<float>& span, const float*, int x0, int y, float bound_lsb, Image& frame) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
+  const PlaneT<float>* colour = t.varying + (ctx.flip_normal ? 3 : 0);
+  const std::size_t row = frame.index(0, y);
+  const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (int i = 0; i < span.count; i += lanes) {
+    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
+    const std::size_t at = row + std::size_t(x0 + i);
+    const V xv = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i)));
+    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
+    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
+    if (hn::AllFalse(d, pass)) continue;
+    const V w = hn::Div(one, PlaneAt(t.oow, xv, yv));
+    const V3 c{hn::Mul(PlaneAt(colour[0], xv, yv), w), hn::Mul(PlaneAt(colour[1], xv, yv), w),
+               hn::Mul(PlaneAt(colour[2], xv, yv), w)};
+    hn::BlendedStore(z, pass, d, &frame.depth[at]);
+    const std::uint64_t bits = MaskBits(pass);
+    if (kRecords && (bounds || ids))
+      for (std::uint64_t b = bits; b != 0; b &= b - 1) {
+        const std::size_t p = at + std::size_t(__builtin_ctzll(b));
+        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
+        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
+      }
+    WriteColour(c, pass, bits, at, frame);
+  }
+}
+
 // The kernel for one kind of draw (shade_wide.h, WideDraw): where the varyings come from, which
 // t_w the kernel computes itself, whether bounds or ids are recorded, orthographic or perspective;
 // no branch on them per vector.
@@ -653,6 +809,26 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
+// rate:N's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide lights
+// it; a longer one is shaded coarsely, after earlier triangles' staged pixels are written.
+template <InlineTw kTw, bool kRecords, bool kOrtho>
+void ShadeSpanCoarse(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                     const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
+  Staging& st = *ctx.staging;
+  // Staged pixels of earlier triangles are written first; this triangle's are other pixels than
+  // the span's, so they may wait (ShadeVectors' rule for a vector lit where it stands).
+  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
+  ShadeCoarse<kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+}
+
+template <InlineTw kTw>
+WideShadeKernel CoarseKernelFor(const WideDraw& draw) {
+  if (draw.records)
+    return draw.orthographic ? &ShadeSpanCoarse<kTw, true, true> : &ShadeSpanCoarse<kTw, true, false>;
+  return draw.orthographic ? &ShadeSpanCoarse<kTw, false, true> : &ShadeSpanCoarse<kTw, false, false>;
+}
+
 // The instantiation of ShadeSpanWide for a kind of draw.
 template <VaryingPlanes kVaryings, InlineTw kTw>
 WideShadeKernel KernelFor(const WideDraw& draw) {
@@ -662,6 +838,9 @@ WideShadeKernel KernelFor(const WideDraw& draw) {
 }
 
 WideShadeKernel SelectKernel(const WideDraw& draw) {
+  if (draw.lit_vertices) return draw.records ? &ShadeVertexLit<true> : &ShadeVertexLit<false>;
+  if (draw.rate > 1 && draw.varyings == VaryingPlanes::None)  // t_w exact: inline, or the array with bounds
+    return draw.inline_tw == InlineTw::Exact ? CoarseKernelFor<InlineTw::Exact>(draw) : CoarseKernelFor<InlineTw::None>(draw);
   switch (draw.varyings) {
     case VaryingPlanes::Perspective: return KernelFor<VaryingPlanes::Perspective, InlineTw::None>(draw);
     case VaryingPlanes::Linear: return KernelFor<VaryingPlanes::Linear, InlineTw::None>(draw);

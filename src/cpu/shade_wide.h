@@ -58,6 +58,9 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
+  // rate:N's shading points of the span being shaded (ShadeContext::rate): t_w, the lit colour's
+  // channels, and 1 / (t_w of the next point - t_w), with room for a vector past the last point.
+  std::vector<float> coarse[5];
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
@@ -80,6 +83,8 @@ struct WideDraw {
   InlineTw inline_tw = InlineTw::None;  // with VaryingPlanes::None
   bool records = false;                 // error bounds or triangle ids are written
   bool orthographic = false;            // the view vector is (0, 0, 1), not normalize(-position)
+  bool lit_vertices = false;            // gouraud: the planes' varyings are colours, written unlit
+  int rate = 1;                         // rate:N: coarse shading along spans (ShadeContext::rate)
 };
 
 // Sets staging's kernel and flush for a draw of this kind on the chosen target, or null where

@@ -134,6 +134,7 @@ void prepare_instance(const DrawList& list, int instance_index, InstanceVertices
   out.window.resize(mesh.positions.size());
   out.inside.resize(mesh.positions.size());
   out.snapped.resize(mesh.positions.size());
+  out.lit = false;
 }
 
 template void prepare_instance(const DrawList&, int, InstanceVertices<float>&);

@@ -40,6 +40,12 @@ std::unique_ptr<TwModel> make_model(const std::string& spec) {
   if (base == "cubic") return plain(make_cubic_model);
   if (base == "newton") return plain(make_newton_model);
   if (base == "plane") return plain([] { return make_plane_model(true); });
+  if (base == "gouraud") return plain(make_gouraud_model);
+  if (base == "rate") {
+    const double n = parameter(spec, 4);
+    if (n != 2 && n != 4 && n != 8) throw UnknownModel("model '" + spec + "': N must be 2, 4 or 8");
+    return make_rate_model(int(n));
+  }
   if (base == "plane-noperspective") return plain([] { return make_plane_model(false); });
   if (base == "subdiv") {
     const double n = parameter(spec, 8);
@@ -57,12 +63,12 @@ std::unique_ptr<TwModel> make_model(const std::string& spec) {
     return make_adaptive_model(tol);
   }
   throw UnknownModel("unknown model '" + spec +
-                     "' (known: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D, adaptive[:TOL], plane, plane-noperspective)");
+                     "' (known: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D, adaptive[:TOL], plane, plane-noperspective, gouraud, rate:N)");
 }
 
 std::vector<std::string> model_names() {
-  return {"exact",  "plane", "affine",    "quadratic", "piecewise", "cubic",     "subdiv:8",
-          "subdiv:16", "newton", "minimax:2", "minimax:3", "adaptive:0.5"};
+  return {"exact",     "plane",  "affine",    "quadratic", "piecewise",    "cubic",  "subdiv:8",
+          "subdiv:16", "newton", "minimax:2", "minimax:3", "adaptive:0.5", "rate:2", "rate:4", "rate:8", "gouraud"};
 }
 
 }  // namespace pcphong

@@ -57,6 +57,12 @@ class TwModel {
   // equations (setup.h, PlaneT) as llvmpipe does, not from t_w along the span. Their fill() still
   // writes the t_w they are equivalent to, for statistics and bounds.
   virtual bool uses_planes() const { return false; }
+  // True for gouraud: the vertex stage lights the vertices (cpu/vertex_lighting.h) and the shade
+  // stage writes the interpolated colour without lighting.
+  virtual bool lights_vertices() const { return false; }
+  // N for rate:N: the shade stage lights every N-th pixel of a span and its last, and interpolates
+  // the lit colour between them (shade.h, ShadeContext::rate); 1: every pixel.
+  virtual int shading_rate() const { return 1; }
   // Whether the shade stage may compute this model's t_w itself instead of calling fill().
   virtual InlineTw inline_tw() const { return InlineTw::None; }
   // For InlineTw::Polynomial: the span's polynomial, or false after writing the span's t_w to `tw`
@@ -78,7 +84,7 @@ struct UnknownModel : std::invalid_argument {
 };
 
 // Parses a model name: exact, affine, quadratic, piecewise, cubic, subdiv:N, newton, minimax:D,
-// adaptive[:TOL], plane, plane-noperspective. Throws UnknownModel.
+// adaptive[:TOL], plane, plane-noperspective, gouraud, rate:N. Throws UnknownModel.
 std::unique_ptr<TwModel> make_model(const std::string& name);
 // The names `--models all` stands for.
 std::vector<std::string> model_names();
@@ -121,5 +127,7 @@ std::unique_ptr<TwModel> make_newton_model();
 std::unique_ptr<TwModel> make_minimax_model(int degree);
 std::unique_ptr<TwModel> make_adaptive_model(double tolerance_lsb);
 std::unique_ptr<TwModel> make_plane_model(bool perspective);
+std::unique_ptr<TwModel> make_gouraud_model();
+std::unique_ptr<TwModel> make_rate_model(int n);
 
 }  // namespace pcphong
