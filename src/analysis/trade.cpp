@@ -45,15 +45,25 @@ void set_errors(TradeRow& r, const Image& smooth, const Image& im) {
   r.max_lsb = c.max_error;
   r.percent_over_1 = c.percent(c.over_fail);
   r.psnr = c.psnr;
+  for (std::size_t k = 0; k < kRequiredLsb.size(); ++k) {
+    CompareThresholds t;
+    t.fail = kRequiredLsb[k];
+    const CompareResult w = compare_images(smooth, im, t);
+    r.percent_within[k] = 100.0 - w.percent(w.over_fail + w.coverage_mismatches);
+  }
 }
 
 // One more, untimed render of a model for its span statistics and per-pixel bounds.
-void set_statistics(TradeRow& r, Renderer& cpu, const Scene& scene, const View& view, RenderOptions o) {
+void set_statistics(TradeRow& r, Renderer& cpu, const Scene& scene, const View& view, RenderOptions o, const Image& smooth) {
   SpanStats stats;
   o.span_stats = &stats;
   o.record_bounds = true;
   const Image counted = cpu.render(scene, view, o);
   r.shaded_pixels = drawn(counted);
+  const CompareResult judged = compare_images(smooth, counted, {}, &counted.error_bound_lsb);
+  r.percent_over_bound = judged.percent(judged.over_fail);
+  const auto m = make_model(o.model);
+  r.bound_covers_shading = !m->lights_vertices() && m->shading_rate() == 1;
   std::vector<float> bounds;
   for (std::size_t p = 0; p < counted.pixel_count(); ++p)
     if (counted.covered[p]) bounds.push_back(counted.error_bound_lsb[p]);
@@ -127,12 +137,37 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
   for (std::size_t k = 0; k < rows.size(); ++k) {
     rows[k].h = h;
     if (k == 0) continue;
-    set_statistics(rows[k], cpu, scene, view, timed[k].options);
+    set_statistics(rows[k], cpu, scene, view, timed[k].options, smooth);
     set_errors(rows[k], smooth, timed[k].last);
     if (rows[k].model == "exact") exact_ms = rows[k].median_ms;
   }
   finish_rows(rows, exact_ms);
   return rows;
+}
+
+std::vector<SceneRequirement> scene_requirements(const std::vector<TradeRow>& rows) {
+  std::vector<SceneRequirement> out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && rows[i].scene == rows[i - 1].scene) continue;  // a scene's rows are together
+    for (std::size_t k = 0; k < kRequiredLsb.size(); ++k) {
+      SceneRequirement q{rows[i].scene, kRequiredLsb[k], "", 0, 0, true};
+      const TradeRow* best = nullptr;
+      for (std::size_t j = i; j < rows.size() && rows[j].scene == rows[i].scene; ++j) {
+        const TradeRow& r = rows[j];
+        const bool meets = r.model != "mesa" && r.percent_within[k] >= kRequiredPercent &&
+                           (!r.bound_covers_shading || r.percent_over_bound == 0);
+        if (meets && (!best || r.median_ms < best->median_ms)) best = &r;
+      }
+      if (best) {
+        q.model = best->model + (best->edges == "model" ? " (edges too)" : "");
+        q.speed_vs_exact = best->speed_vs_exact;
+        q.percent_within = best->percent_within[k];
+        q.bound_checked = best->bound_covers_shading;
+      }
+      out.push_back(q);
+    }
+  }
+  return out;
 }
 
 std::string machine_description() {

@@ -21,7 +21,31 @@ struct TradeRow {
   double median_bound_lsb = 0, max_bound_lsb = 0;   // per-pixel analytic bounds the model recorded
   HDistribution h;            // span ratios of this scene and view (same for every model)
   std::array<double, kKernelCount> kernel_share{};  // share of spans per computation actually used
+  // % of covered pixels within each of kRequiredLsb of Mesa smooth (a pixel either side drew alone
+  // is not within), and % beyond the model's recorded bound (compare_images' allowance).
+  std::array<double, 4> percent_within{};
+  double percent_over_bound = 0;
+  // False where the recorded bound does not cover the model's shading (gouraud, rate:N: their
+  // bounds are their t_w's): the verdict on them is the measured error alone.
+  bool bound_covers_shading = true;
 };
+
+// The tolerances a scene's requirement is stated for (LSB of 8-bit colour against Mesa smooth).
+constexpr std::array<double, 4> kRequiredLsb = {0.5, 1, 2, 4};
+// A model meets a tolerance on a scene when this % of its covered pixels are within it, and none
+// beyond its own bound (where the bound covers its shading).
+constexpr double kRequiredPercent = 99.9;
+
+// The cheapest model (least median time) that meets each tolerance on each scene, and its speed
+// against exact; model empty where none does.
+struct SceneRequirement {
+  std::string scene;
+  double lsb = 0;
+  std::string model;
+  double speed_vs_exact = 0, percent_within = 0;
+  bool bound_checked = true;
+};
+std::vector<SceneRequirement> scene_requirements(const std::vector<TradeRow>& rows);
 
 struct TradeOptions {
   std::vector<std::string> models;

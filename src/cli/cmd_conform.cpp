@@ -266,8 +266,9 @@ int run_conform(const ConformArgs& a) {
         write_text_file((dir / "trade.csv").string(), trade_csv(rows));
         write_text_file((dir / "trade.json").string(), trade_json(rows, header));
         write_text_file((dir / "trade.svg").string(), trade_svg(rows));
-        return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"},
-                    {"rows", json::parse(trade_json(rows, header))["rows"]}};
+        const json parsed = json::parse(trade_json(rows, header));
+        return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"}, {"rows", parsed["rows"]},
+                    {"requirements", parsed["requirements"]}};
       });
     }
     progress.line(name + ": " + jobs.back()["status"].get<std::string>());

@@ -26,6 +26,20 @@ std::string kernels(const TradeRow& r) {
 
 std::string label(const TradeRow& r) { return r.model + (r.edges == "model" ? " (edges too)" : ""); }
 
+// The scene's requirement (scene_requirements): the cheapest model for each tolerance.
+std::string requirement_table(const std::vector<TradeRow>& rows, const std::string& scene) {
+  std::string md = "\nWhat " + scene + " requires: the fastest model with " + fmt("%.1f", kRequiredPercent) +
+                   " % of its pixels within the tolerance of Mesa smooth, and none beyond its own bound (where its bound "
+                   "covers its shading; else the measured error alone).\n\n| tolerance | model | vs exact | % within | judged by |\n|---|---|---|---|---|\n";
+  for (const SceneRequirement& q : scene_requirements(rows)) {
+    if (q.scene != scene) continue;
+    md += "| " + fmt("%.1f", q.lsb) + " LSB | " + (q.model.empty() ? "none" : q.model) + " | " +
+          (q.model.empty() ? "-" : fmt("%.2fx", q.speed_vs_exact)) + " | " + (q.model.empty() ? "-" : fmt("%.3f", q.percent_within)) +
+          " | " + (q.model.empty() ? "-" : q.bound_checked ? "measured and bound" : "measured") + " |\n";
+  }
+  return md + "\n";
+}
+
 }  // namespace
 
 std::vector<bool> pareto_front(const std::vector<TradeRow>& rows) {
@@ -58,6 +72,7 @@ std::string trade_markdown(const std::vector<TradeRow>& rows, const std::string&
       md += "| model | ms (median) | min-max | Mpx/s | ns/px | vs exact | max LSB | % > 1 LSB | PSNR dB | bound median / max LSB | spans by computation | Pareto |\n";
       md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
+    if (r.model == "mesa" && i > 0) md += requirement_table(rows, rows[i - 1].scene);
     md += "| " + label(r) + " | " + fmt("%.2f", r.median_ms) + " | " + fmt("%.2f", r.min_ms) + "-" + fmt("%.2f", r.max_ms) +
           " | " + fmt("%.1f", r.mpixels_per_s) + " | " + fmt("%.1f", r.ns_per_pixel) + " | " +
           (r.model == "mesa" ? fmt("%.2fx", r.speed_vs_exact) : fmt("%.2fx", r.speed_vs_exact)) + " | " +
@@ -65,6 +80,7 @@ std::string trade_markdown(const std::vector<TradeRow>& rows, const std::string&
           " | " + (r.model == "mesa" ? "-" : std::isfinite(r.psnr) ? fmt("%.1f", r.psnr) : "inf") + " | " +
           (r.model == "mesa" ? "-" : fmt("%.3g", r.median_bound_lsb) + " / " + fmt("%.3g", r.max_bound_lsb)) + " | " + kernels(r) + " | " + (front[i] ? "yes" : "") + " |\n";
   }
+  if (!rows.empty()) md += requirement_table(rows, rows.back().scene);
   return md;
 }
 
@@ -99,9 +115,16 @@ std::string trade_json(const std::vector<TradeRow>& rows, const std::string& hea
                    {"psnr_db", std::isfinite(r.psnr) ? r.psnr : 999.0}, {"median_bound_lsb", r.median_bound_lsb}, {"max_bound_lsb", r.max_bound_lsb},
                    {"h", {{"median", r.h.median}, {"p90", r.h.p90}, {"p99", r.h.p99}, {"max", r.h.max},
                           {"span_share_over_3", r.h.spans_over_3}, {"pixel_share_over_3", r.h.pixels_over_3}}},
-                   {"span_share_by_computation", shares}, {"pareto", bool(front[i])}});
+                   {"span_share_by_computation", shares}, {"pareto", bool(front[i])},
+                   {"percent_within", r.percent_within}, {"percent_over_bound", r.percent_over_bound},
+                   {"bound_covers_shading", r.bound_covers_shading}});
   }
-  return nlohmann::json({{"machine", header}, {"rows", all}}).dump(1) + "\n";
+  nlohmann::json required = nlohmann::json::array();
+  for (const SceneRequirement& q : scene_requirements(rows))
+    required.push_back({{"scene", q.scene}, {"lsb", q.lsb}, {"model", q.model.empty() ? nlohmann::json() : nlohmann::json(q.model)},
+                        {"speed_vs_exact", q.speed_vs_exact}, {"percent_within", q.percent_within},
+                        {"judged_by", q.bound_checked ? "measured and bound" : "measured"}});
+  return nlohmann::json({{"machine", header}, {"rows", all}, {"requirements", required}}).dump(1) + "\n";
 }
 
 std::string trade_svg(const std::vector<TradeRow>& rows) {
