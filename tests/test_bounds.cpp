@@ -29,10 +29,9 @@ TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
       // (llvmpipe's), which differs from exact by float rounding only and equals Mesa (test_mesa.cpp).
       if (model == "affine" || model == "exact" || model == "plane") continue;
       // gouraud and rate:N record their t_w's bound, which does not cover their shading (the
-      // lighting's deviation from an interpolated colour is not bounded yet: docs/findings.md);
+      // lighting's deviation from an interpolated colour is not bounded yet: docs/design.md);
       // the trade judges them by their measured error (TradeRow::bound_covers_shading).
-      const auto m = make_model(model);
-      if (m->lights_vertices() || m->shading_rate() > 1) continue;
+      if (!make_model(model)->bound_covers_shading()) continue;
       RenderOptions o;
       o.model = model;
       o.record_bounds = true;

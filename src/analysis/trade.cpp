@@ -62,8 +62,7 @@ void set_statistics(TradeRow& r, Renderer& cpu, const Scene& scene, const View& 
   r.shaded_pixels = drawn(counted);
   const CompareResult judged = compare_images(smooth, counted, {}, &counted.error_bound_lsb);
   r.percent_over_bound = judged.percent(judged.over_fail);
-  const auto m = make_model(o.model);
-  r.bound_covers_shading = !m->lights_vertices() && m->shading_rate() == 1;
+  r.bound_covers_shading = make_model(o.model)->bound_covers_shading();
   std::vector<float> bounds;
   for (std::size_t p = 0; p < counted.pixel_count(); ++p)
     if (counted.covered[p]) bounds.push_back(counted.error_bound_lsb[p]);

@@ -91,7 +91,7 @@ void register_compare(CLI::App& app, Action& run) {
   a->o.camera.spec = "all";
   add_view_options(*cmd, a->o, false);
   cmd->add_option("--against", a->against, "Mesa's shading: smooth | noperspective | gouraud (default: noperspective for affine, gouraud for gouraud, else smooth)")
-      ->check(CLI::IsMember({"smooth", "noperspective", "gouraud"}))->group("Mesa reference");
+      ->check(CLI::IsMember(interp_names()))->group("Mesa reference");
   cmd->add_option("--fail", a->t.fail, "LSB; a pixel fails above this")->capture_default_str()->check(number(0, 255))->group("Thresholds");
   cmd->add_option("--failpercent", a->t.failpercent, "% of covered pixels allowed to fail")->capture_default_str()->check(number(0, 100))->group("Thresholds");
   cmd->add_option("--hardfail", a->t.hardfail, "LSB; any pixel above fails the case (default: off)")->check(number(0, 255))->group("Thresholds");

@@ -17,7 +17,6 @@ struct RenderArgs {
   CommonOptions o;
 };
 
-
 int render_one(const RenderArgs& a, const std::string& renderer) {
   if (is_builtin_cpu(renderer)) check_model(a.o.render.model);
   if (a.o.render.precision == Precision::Double && a.o.render.model != "exact" && a.o.render.model != "plane")
@@ -71,7 +70,7 @@ void register_render(CLI::App& app, Action& run) {
                               "pcphong reference grazing -o mesa.exr --backend osmesa --driver softpipe --interp noperspective"});
   add_mesa_options(*reference, mesa->o);
   reference->add_option("--interp", mesa->o.interp, "Phong with normal and position interpolated smooth | noperspective, or gouraud (lit at the vertices)")
-      ->capture_default_str()->check(CLI::IsMember({"smooth", "noperspective", "gouraud"}))->group("Mesa reference");
+      ->capture_default_str()->check(CLI::IsMember(interp_names()))->group("Mesa reference");
   reference->callback([&run, mesa] { run = [mesa] { return render_one(*mesa, "mesa"); }; });
 }
 

@@ -22,6 +22,8 @@ enum class Interp { Smooth, NoPerspective, Gouraud };
 inline const char* interp_name(Interp i) {
   return i == Interp::Smooth ? "smooth" : i == Interp::NoPerspective ? "noperspective" : "gouraud";
 }
+// Every interp_name, for the CLI's choices.
+inline std::vector<std::string> interp_names() { return {"smooth", "noperspective", "gouraud"}; }
 // "smooth" | "noperspective" | "gouraud"; false for another name.
 inline bool parse_interp(const std::string& s, Interp& out) {
   for (Interp i : {Interp::Smooth, Interp::NoPerspective, Interp::Gouraud})

@@ -38,12 +38,39 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bo
   }
 }
 
-// Scratch of coarse shading (rate:N): the shading points' t_w and colours.
-template <class T>
-struct CoarseScratch {
-  std::vector<T> tw;
-  std::vector<Vec3<T>> colour;
-};
+// rate:N on a span of at least kCoarseFrom pixels (models/rate.cpp): the shading points
+// (coarse_point) lit along the span as every pixel is, then each pixel's colour interpolated in
+// t_w between its segment's two points, c_k0 + s (c_k1 - c_k0) with s = (t_w - t_w,k0) *
+// inv_k0, inv = 1 / (t_w,k1 - t_w,k0) once a segment (0 where the two are equal); a point
+// takes its own colour. `colour_at(w)` lights the span at t_w = w; `tw_at(i)` is pixel i's t_w.
+template <class T, class LitAt, class TwAt>
+void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb,
+                  Image& frame, LitAt colour_at, TwAt tw_at) {
+  struct Points {
+    std::vector<T> tw, inv;
+    std::vector<Vec3<T>> colour;
+  };
+  thread_local Points s;
+  const int rate = ctx.rate, points = coarse_points(count, rate);
+  s.tw.resize(std::size_t(points));
+  s.inv.resize(std::size_t(points));
+  s.colour.resize(std::size_t(points));
+  for (std::size_t j = 0; j < std::size_t(points); ++j) {
+    s.tw[j] = tw_at(coarse_point(int(j), count, rate));
+    s.colour[j] = colour_at(s.tw[j]);
+  }
+  for (std::size_t j = 0; j + 1 < std::size_t(points); ++j) {
+    const T dtw = s.tw[j + 1] - s.tw[j];
+    s.inv[j] = dtw != T(0) ? T(1) / dtw : T(0);
+  }
+  shade_pixels(t, x0, count, y, bound_lsb, frame, [&](int i, int) {
+    const std::size_t j = std::size_t(i / rate);
+    if (i % rate == 0) return s.colour[j];                                  // a shading point
+    if (i == count - 1) return s.colour[std::size_t(points - 1)];           // the last one
+    const T along = (tw_at(i) - s.tw[j]) * s.inv[j];
+    return s.colour[j] + along * (s.colour[j + 1] - s.colour[j]);
+  });
+}
 
 }  // namespace
 
@@ -58,23 +85,8 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
   switch (ctx.varyings) {
     case VaryingPlanes::None:
       if (ctx.rate > 1 && span.count >= kCoarseFrom) {
-        thread_local CoarseScratch<T> s;
-        const int rate = ctx.rate, points = coarse_points(span.count, rate);
-        s.tw.resize(std::size_t(points));
-        s.colour.resize(std::size_t(points));
-        for (int j = 0; j < points; ++j) {
-          s.tw[std::size_t(j)] = span_tw(ctx, span, a, b, tw, coarse_point(j, span.count, rate));
-          s.colour[std::size_t(j)] = along_span(s.tw[std::size_t(j)]);
-        }
-        shade_pixels(t, x0, span.count, y, bound_lsb, frame, [&](int i, int) {
-          const std::size_t j = std::size_t(i / rate);
-          if (i % rate == 0) return s.colour[j];  // a shading point: its own colour
-          if (i == span.count - 1) return s.colour[std::size_t(points - 1)];
-          const T tw0 = s.tw[j], dtw = s.tw[j + 1] - tw0;
-          const T inv = dtw != T(0) ? T(1) / dtw : T(0);
-          const T along = (span_tw(ctx, span, a, b, tw, i) - tw0) * inv;
-          return s.colour[j] + along * (s.colour[j + 1] - s.colour[j]);
-        });
+        shade_coarse(ctx, t, x0, span.count, y, bound_lsb, frame, along_span,
+                     [&](int i) { return span_tw(ctx, span, a, b, tw, i); });
         break;
       }
       shade_pixels(t, x0, span.count, y, bound_lsb, frame,
@@ -103,6 +115,7 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
       break;
   }
 }
+
 void shade_flush(ShadeStaging& staging, Image& frame) {
   if (staging.kernel) shade_flush_wide(staging, frame);
 }

@@ -429,11 +429,12 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 
 // The screen parameter t_v of the lanes from pixel i (span_tv, SpanPixels::tv), and eq. 4 at it
 // (exact_tw, models/polynomial.h), each the scalar code's operations in its order.
-HWY_INLINE V LaneTv(float offset0, float inv_length, int i) {
+HWY_INLINE V LaneTv(float offset0, float inv_length, hn::Vec<DI> pixel) {
   const D d;
-  const DI di;
-  const V index = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, i)));
-  return hn::Mul(hn::Add(hn::Set(d, offset0), index), hn::Set(d, inv_length));
+  return hn::Mul(hn::Add(hn::Set(d, offset0), hn::ConvertTo(d, pixel)), hn::Set(d, inv_length));
+}
+HWY_INLINE V LaneTv(float offset0, float inv_length, int i) {
+  return LaneTv(offset0, inv_length, hn::Add(hn::Iota(DI(), 0), hn::Set(DI(), i)));
 }
 HWY_INLINE V ExactTw(V t, float oow_a, float oow_b) {
   const D d;
@@ -540,6 +541,65 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
   }
 }
 
+// A vector of a span's pixels from pixel i, and the depth test LESS on it (shade_pixels'):
+// masked loads and stores touch only the span's own pixels (no read or write past its end).
+struct PixelVector {
+  M inside;             // the lanes within the span
+  std::size_t at;       // the frame index of lane 0
+  hn::Vec<DI> lane_x;   // each lane's x
+  V x, z;               // x as float; depth, clamped to [0, 1]
+  M pass;               // the lanes that pass the depth test
+};
+
+HWY_INLINE PixelVector TestDepth(const SetupTriangle& t, const Image& frame, std::size_t row, int x0, int i, int count,
+                                 V y) {
+  const D d;
+  const DI di;
+  PixelVector p;
+  p.inside = hn::FirstN(d, std::size_t(std::min(int(hn::Lanes(d)), count - i)));
+  p.at = row + std::size_t(x0 + i);
+  p.lane_x = hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i));
+  p.x = hn::ConvertTo(d, p.lane_x);
+  p.z = StdClamp(PlaneAt(t.z, p.x, y), hn::Zero(d), hn::Set(d, 1.0f));
+  p.pass = hn::And(p.inside, hn::Lt(p.z, hn::MaskedLoad(p.inside, d, &frame.depth[p.at])));
+  return p;
+}
+
+// The passing lanes' depth, and, where the frame records them, their error bound and triangle id
+// (each passing lane, lowest first): what does not wait for the colour.
+template <bool kRecords>
+HWY_INLINE void WriteDepthAndRecords(const SetupTriangle& t, const PixelVector& p, float bound_lsb, Image& frame) {
+  hn::BlendedStore(p.z, p.pass, D(), &frame.depth[p.at]);
+  if constexpr (kRecords) {
+    const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
+    if (!bounds && !ids) return;
+    for (std::uint64_t bits = MaskBits(p.pass); bits != 0; bits &= bits - 1) {
+      const std::size_t at = p.at + std::size_t(__builtin_ctzll(bits));
+      if (bounds) frame.error_bound_lsb[at] = bound_lsb;
+      if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+    }
+  }
+}
+
+// Writes colour c to the passing lanes of p, as the scalar code converts it (to_rgba8, or float
+// with alpha 1).
+HWY_INLINE void WriteColour(const V3& c, const PixelVector& p, Image& frame) {
+  const D d;
+  const DI di;
+  if (frame.format == ColourFormat::Unorm8) {
+    hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, p.pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[p.at]));
+    return;
+  }
+  HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
+  hn::Store(c.x, d, r);
+  hn::Store(c.y, d, g);
+  hn::Store(c.z, d, b);
+  for (std::uint64_t bits = MaskBits(p.pass); bits != 0; bits &= bits - 1) {
+    const int lane = __builtin_ctzll(bits);
+    frame.rgba[p.at + std::size_t(lane)] = glm::vec4(r[lane], g[lane], b[lane], 1.0f);
+  }
+}
+
 // The span a vector of pixels at a time (ShadeSpanWide). Not inlined into it: a span of a pixel
 // or two, which does not come here, no longer pays for this loop's registers and stack on entry
 // (MetalRoughSpheresNoTextures at 1080p: 1.8 % fewer instructions a frame, 'tiny' 0.5 %; callgrind).
@@ -551,18 +611,13 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
-  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   for (int i = 0; i < span.count; i += lanes) {
-    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
-    const std::size_t at = row + std::size_t(x0 + i);
-    const auto lane_x = hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i));
-    const V xv = hn::ConvertTo(d, lane_x);
-    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
-    // Masked loads and stores touch only the span's own pixels (no read or write past its end).
-    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
+    const PixelVector px = TestDepth(t, frame, row, x0, i, span.count, yv);
+    const M inside = px.inside, pass = px.pass;
+    const V xv = px.x;
     if (hn::AllFalse(d, pass)) continue;
     V3 nrm{zero, zero, zero}, pos{zero, zero, zero};
     switch (kVaryings) {
@@ -587,13 +642,7 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
         break;
     }
     // What does not depend on lighting is written now; the colour when the pixel is lit.
-    hn::BlendedStore(z, pass, d, &frame.depth[at]);
-    if (kRecords && (bounds || ids))
-      for (std::uint64_t bits = MaskBits(pass); bits != 0; bits &= bits - 1) {  // each passing lane, lowest first
-        const std::size_t p = at + std::size_t(__builtin_ctzll(bits));
-        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
-        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
-      }
+    WriteDepthAndRecords<kRecords>(t, px, bound_lsb, frame);
     // A vector more than three quarters full is lit where it stands; fewer pixels wait for
     // others (more than half, before staging took a permutation on AVX2: BM_Frame one thread,
     // spheres 13.6 -> 13.0 ms, tiny 17.4 -> 17.0, Suzanne 3.85 -> 3.76, corridor the same; all
@@ -605,7 +654,7 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
     if (4 * int(hn::CountTrue(d, pass)) > 3 * lanes) {
       const bool earlier = st.count > (st.triangle == &t ? st.from_triangle : 0);
       if (earlier) ShadeFlushWide(st, frame);  // earlier triangles' colours first
-      Hold(st, nrm, pos, pass, at);
+      Hold(st, nrm, pos, pass, px.at);
       if (st.holding == kLitTogether) LightHeld<kOrtho>(st, frame);
       continue;
     }
@@ -616,7 +665,7 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
     const std::uint64_t pass_mask = MaskBits(pass);  // only the staged lanes need them as bits
     const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
     for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
-    const auto pixel = hn::Add(lane_x, hn::Set(di, std::int32_t(row)));
+    const auto pixel = hn::Add(px.lane_x, hn::Set(di, std::int32_t(row)));
     Append(di, pixel, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
     const int added = __builtin_popcountll(pass_mask);
     st.count += added;
@@ -634,124 +683,101 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
   }
 }
 
-// Writes colour c to the lanes of pixels [at, at + lanes) that `pass` (bits: its bits) selects, as
-// the scalar code converts it (to_rgba8, or float with alpha 1).
-HWY_INLINE void WriteColour(const V3& c, M pass, std::uint64_t bits, std::size_t at, Image& frame) {
+// rate:N's shading points (shade.cpp, shade_coarse) lit kLitTogether vectors at a time from their
+// varyings in `c` into its colours: templated on the projection alone, not on the span's kind of
+// t_w or records, so that the lighting is compiled once for each (it is most of this file's
+// compile time).
+template <bool kOrtho>
+HWY_NOINLINE void LightPoints(const ShadeContext& ctx, CoarsePoints& c, int points) {
   const D d;
-  const DI di;
-  if (frame.format == ColourFormat::Unorm8) {
-    hn::BlendedStore(PackRgba8(c), hn::RebindMask(di, pass), di, reinterpret_cast<std::int32_t*>(&frame.rgba8[at]));
-    return;
-  }
-  HWY_ALIGN float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes];
-  hn::Store(c.x, d, r);
-  hn::Store(c.y, d, g);
-  hn::Store(c.z, d, b);
-  for (; bits != 0; bits &= bits - 1) {
-    const int lane = __builtin_ctzll(bits);
-    frame.rgba[at + std::size_t(lane)] = glm::vec4(r[lane], g[lane], b[lane], 1.0f);
+  const int lanes = int(hn::Lanes(d));
+  for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
+    ForVectors(std::min(kLitTogether, (points - j0 + lanes - 1) / lanes), [&](auto kv) {
+      constexpr int K = decltype(kv)::value;
+      V3 nrm[K], pos[K], colour[K];
+      for (int k = 0; k < K; ++k) {
+        const std::size_t o = std::size_t(j0 + k * lanes);
+        nrm[k] = {hn::LoadU(d, &c.varying[0][o]), hn::LoadU(d, &c.varying[1][o]), hn::LoadU(d, &c.varying[2][o])};
+        pos[k] = {hn::LoadU(d, &c.varying[3][o]), hn::LoadU(d, &c.varying[4][o]), hn::LoadU(d, &c.varying[5][o])};
+      }
+      Light<kOrtho, K>(ctx, nrm, pos, colour);
+      for (int k = 0; k < K; ++k) {
+        const std::size_t o = std::size_t(j0 + k * lanes);
+        hn::StoreU(colour[k].x, d, &c.colour[0][o]);
+        hn::StoreU(colour[k].y, d, &c.colour[1][o]);
+        hn::StoreU(colour[k].z, d, &c.colour[2][o]);
+      }
+    });
   }
 }
 
-// rate:N's span of at least kCoarseFrom pixels (ShadeContext::rate, shade.cpp's coarse loop): the
-// shading points lit kLitTogether vectors of points at a time, then each vector of pixels takes
-// its segment's two colours by gathers and interpolates them in t_w, every step the scalar
-// step. Written at once, not staged: the staging is emptied first, so colours land in scene order.
-// t_w of each lane's pixel: eq. 4 (exact_tw of span_tv), or the span's array's, read at most at
-// pixel count - 1 (lanes past the span read that pixel).
+// t_w of each lane's pixel: eq. 4 at its t_v (LaneTv, ExactTw), or the span's array's, read at
+// most at pixel count - 1 (lanes past the span read that pixel).
 template <InlineTw kTw>
 HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const SpanEnd& b, const float* tw,
                      hn::Vec<DI> pixel) {
-  const D d;
-  if constexpr (kTw == InlineTw::None) return hn::GatherIndex(d, tw, hn::Min(pixel, hn::Set(DI(), span.count - 1)));
-  const V t = hn::Mul(hn::Add(hn::Set(d, span.offset0), hn::ConvertTo(d, pixel)), hn::Set(d, span.inv_length));
-  return ExactTw(t, a.oow, b.oow);
+  if constexpr (kTw == InlineTw::None) return hn::GatherIndex(D(), tw, hn::Min(pixel, hn::Set(DI(), span.count - 1)));
+  return ExactTw(LaneTv(span.offset0, span.inv_length, pixel), a.oow, b.oow);
 }
 
-template <InlineTw kTw, bool kRecords, bool kOrtho>
+// rate:N's span of at least kCoarseFrom pixels (ShadeContext::rate; shade.cpp's shade_coarse is
+// the specification): the shading points' t_w and varyings, their lighting (LightPoints), and
+// each vector of pixels' two segment colours taken by permutations of vectors loaded at its first
+// segment, interpolated in t_w; every step the scalar step. Written at once, not staged.
+template <InlineTw kTw, bool kRecords>
 HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                               const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
-                              Image& frame, Staging& st) {
+                              Image& frame, CoarsePoints& c) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d)), rate = ctx.rate, last = span.count - 1;
   const int points = coarse_points(span.count, rate);
-  const std::size_t room = std::size_t(points + 2 * lanes);
-  for (std::vector<float>& v : st.coarse)
-    if (v.size() < room) v.resize(room);
-  float *ptw = st.coarse[0].data(), *pc[3] = {st.coarse[1].data(), st.coarse[2].data(), st.coarse[3].data()};
-  float* pinv = st.coarse[4].data();
+  c.resize(std::size_t(points + 2 * lanes));
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const auto last_pixel = hn::Set(di, last);
-  for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
-    const int vectors = std::min(kLitTogether, (points - j0 + lanes - 1) / lanes);
-    ForVectors(vectors, [&](auto kv) {
-      constexpr int K = decltype(kv)::value;
-      V3 nrm[K], pos[K], c[K];
-      V w[K];
-      for (int k = 0; k < K; ++k) {
-        const auto j = hn::Add(hn::Iota(di, 0), hn::Set(di, j0 + k * lanes));
-        const auto pixel = hn::Min(hn::Mul(j, hn::Set(di, rate)), last_pixel);  // coarse_point
-        w[k] = PixelTw<kTw>(span, a, b, tw, pixel);
-        auto lerp = [&](float from, float delta) { return hn::Add(hn::Set(d, from), hn::Mul(w[k], hn::Set(d, delta))); };
-        nrm[k] = {lerp(a.normal.x, dn.x), lerp(a.normal.y, dn.y), lerp(a.normal.z, dn.z)};
-        pos[k] = {lerp(a.position.x, dp.x), lerp(a.position.y, dp.y), lerp(a.position.z, dp.z)};
-      }
-      Light<kOrtho, K>(ctx, nrm, pos, c);
-      for (int k = 0; k < K; ++k) {
-        const std::size_t o = std::size_t(j0 + k * lanes);
-        hn::StoreU(w[k], d, ptw + o);
-        hn::StoreU(c[k].x, d, pc[0] + o);
-        hn::StoreU(c[k].y, d, pc[1] + o);
-        hn::StoreU(c[k].z, d, pc[2] + o);
-      }
-    });
+  for (int j = 0; j < points; j += lanes) {
+    const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);  // coarse_point
+    const V w = PixelTw<kTw>(span, a, b, tw, pixel);
+    hn::StoreU(w, d, &c.tw[std::size_t(j)]);
+    const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
+    const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
+    for (int k = 0; k < 6; ++k)
+      hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
   }
+  if (ctx.orthographic) LightPoints<true>(ctx, c, points);
+  else LightPoints<false>(ctx, c, points);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int j = 0; j + 1 < points; j += lanes) {  // shade.cpp: dtw != 0 ? 1 / dtw : 0
-    const V dtw = hn::Sub(hn::LoadU(d, ptw + j + 1), hn::LoadU(d, ptw + j));
-    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, pinv + j);
+  for (int j = 0; j + 1 < points; j += lanes) {  // shade_coarse: dtw != 0 ? 1 / dtw : 0
+    const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
   }
   // A vector of pixels from i (a multiple of the lanes, and so of N) spans the segments from i / N:
-  // lane l's are segment i / N + l / N and the next, taken from vectors loaded there by
-  // permutations (gathers cost 1.8x exact's frame on 'spheres', AVX-512, this Zen 5).
+  // lane l's are segment i / N + l / N and the next (gathers instead cost 1.8x exact's frame on
+  // 'spheres', AVX-512, this Zen 5).
   const int shift = rate == 2 ? 1 : rate == 4 ? 2 : 3;  // rate:N takes N = 2, 4, 8 (tw_model.cpp)
   const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
   const auto this_point = hn::IndicesFromVec(d, segment);
   const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
-  const V3 final_colour{hn::Set(d, pc[0][points - 1]), hn::Set(d, pc[1][points - 1]), hn::Set(d, pc[2][points - 1])};
-  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
+  const std::size_t final_point = std::size_t(points - 1);
   const std::size_t row = frame.index(0, y);
   const V yv = hn::Set(d, float(y));
   for (int i = 0; i < span.count; i += lanes) {
-    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
-    const std::size_t at = row + std::size_t(x0 + i);
+    const PixelVector px = TestDepth(t, frame, row, x0, i, span.count, yv);
+    if (hn::AllFalse(d, px.pass)) continue;
     const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
-    const V xv = hn::ConvertTo(d, hn::Add(pixel, hn::Set(di, x0)));
-    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
-    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
-    if (hn::AllFalse(d, pass)) continue;
     const std::size_t first = std::size_t(i / rate);
-    const V along = hn::Mul(hn::Sub(PixelTw<kTw>(span, a, b, tw, pixel), hn::TableLookupLanes(hn::LoadU(d, ptw + first), this_point)),
-                            hn::TableLookupLanes(hn::LoadU(d, pinv + first), this_point));
+    const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &c.tw[first]), this_point);
+    const V along = hn::Mul(hn::Sub(PixelTw<kTw>(span, a, b, tw, pixel), tw0), hn::TableLookupLanes(hn::LoadU(d, &c.inv[first]), this_point));
     const M point = hn::RebindMask(d, hn::Eq(hn::And(pixel, hn::Set(di, rate - 1)), hn::Zero(di)));
     const M final_pixel = hn::RebindMask(d, hn::Eq(pixel, last_pixel));
-    auto channel = [&](int k, V final_value) {
-      const V points_here = hn::LoadU(d, pc[k] + first);
-      const V c0 = hn::TableLookupLanes(points_here, this_point), c1 = hn::TableLookupLanes(points_here, next_point);
+    auto channel = [&](int k) {
+      const V here = hn::LoadU(d, &c.colour[k][first]);
+      const V c0 = hn::TableLookupLanes(here, this_point), c1 = hn::TableLookupLanes(here, next_point);
       const V between = hn::Add(c0, hn::Mul(along, hn::Sub(c1, c0)));
-      return hn::IfThenElse(point, c0, hn::IfThenElse(final_pixel, final_value, between));
+      return hn::IfThenElse(point, c0, hn::IfThenElse(final_pixel, hn::Set(d, c.colour[k][final_point]), between));
     };
-    const V3 c{channel(0, final_colour.x), channel(1, final_colour.y), channel(2, final_colour.z)};
-    hn::BlendedStore(z, pass, d, &frame.depth[at]);
-    const std::uint64_t bits = MaskBits(pass);
-    if (kRecords && (bounds || ids))
-      for (std::uint64_t k = bits; k != 0; k &= k - 1) {
-        const std::size_t p = at + std::size_t(__builtin_ctzll(k));
-        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
-        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
-      }
-    WriteColour(c, pass, bits, at, frame);
+    WriteDepthAndRecords<kRecords>(t, px, bound_lsb, frame);
+    WriteColour(V3{channel(0), channel(1), channel(2)}, px, frame);
   }
 }
 
@@ -762,31 +788,17 @@ template <bool kRecords>
 void ShadeVertexLit(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd&, const SpanEnd&,
                     const SpanPixels<float>& span, const float*, int x0, int y, float bound_lsb, Image& frame) {
   const D d;
-  const DI di;
-  const int lanes = int(hn::Lanes(d));
-  const bool bounds = kRecords && !frame.error_bound_lsb.empty(), ids = kRecords && !frame.primitive.empty();
   const PlaneT<float>* colour = t.varying + (ctx.flip_normal ? 3 : 0);
   const std::size_t row = frame.index(0, y);
-  const V yv = hn::Set(d, float(y)), zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int i = 0; i < span.count; i += lanes) {
-    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, span.count - i)));
-    const std::size_t at = row + std::size_t(x0 + i);
-    const V xv = hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, x0 + i)));
-    const V z = StdClamp(PlaneAt(t.z, xv, yv), zero, one);
-    const M pass = hn::And(inside, hn::Lt(z, hn::MaskedLoad(inside, d, &frame.depth[at])));
-    if (hn::AllFalse(d, pass)) continue;
-    const V w = hn::Div(one, PlaneAt(t.oow, xv, yv));
-    const V3 c{hn::Mul(PlaneAt(colour[0], xv, yv), w), hn::Mul(PlaneAt(colour[1], xv, yv), w),
-               hn::Mul(PlaneAt(colour[2], xv, yv), w)};
-    hn::BlendedStore(z, pass, d, &frame.depth[at]);
-    const std::uint64_t bits = MaskBits(pass);
-    if (kRecords && (bounds || ids))
-      for (std::uint64_t b = bits; b != 0; b &= b - 1) {
-        const std::size_t p = at + std::size_t(__builtin_ctzll(b));
-        if (bounds) frame.error_bound_lsb[p] = bound_lsb;
-        if (ids) frame.primitive[p] = {t.primitive, std::uint32_t(t.instance)};
-      }
-    WriteColour(c, pass, bits, at, frame);
+  const V yv = hn::Set(d, float(y)), one = hn::Set(d, 1.0f);
+  for (int i = 0; i < span.count; i += int(hn::Lanes(d))) {
+    const PixelVector px = TestDepth(t, frame, row, x0, i, span.count, yv);
+    if (hn::AllFalse(d, px.pass)) continue;
+    const V w = hn::Div(one, PlaneAt(t.oow, px.x, yv));
+    const V3 c{hn::Mul(PlaneAt(colour[0], px.x, yv), w), hn::Mul(PlaneAt(colour[1], px.x, yv), w),
+               hn::Mul(PlaneAt(colour[2], px.x, yv), w)};
+    WriteDepthAndRecords<kRecords>(t, px, bound_lsb, frame);
+    WriteColour(c, px, frame);
   }
 }
 
@@ -819,7 +831,7 @@ void ShadeSpanCoarse(const ShadeContext& ctx, const SetupTriangle& t, const Span
   // Staged pixels of earlier triangles are written first; this triangle's are other pixels than
   // the span's, so they may wait (ShadeVectors' rule for a vector lit where it stands).
   if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
-  ShadeCoarse<kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+  ShadeCoarse<kTw, kRecords>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st.coarse);
 }
 
 template <InlineTw kTw>

@@ -22,6 +22,19 @@ using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t
 // Image::clear(begin, end) with the chosen target's stores (the same values).
 using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 
+// rate:N's shading points of a span (ShadeContext::rate): t_w, 1 / (the next point's t_w - t_w),
+// the varyings (normal xyz, position xyz) and the lit colour, with room past the last point for a
+// vector loaded from any point.
+struct CoarsePoints {
+  std::vector<float> tw, inv, varying[6], colour[3];
+  void resize(std::size_t n) {
+    if (tw.size() >= n) return;
+    for (std::vector<float>* v : {&tw, &inv, &varying[0], &varying[1], &varying[2], &varying[3], &varying[4],
+                                  &varying[5], &colour[0], &colour[1], &colour[2]})
+      v->resize(n);
+  }
+};
+
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
 // it that are lit alike (same material, lights and facing), are packed together before lighting
@@ -58,9 +71,7 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
-  // rate:N's shading points of the span being shaded (ShadeContext::rate): t_w, the lit colour's
-  // channels, and 1 / (t_w of the next point - t_w), with room for a vector past the last point.
-  std::vector<float> coarse[5];
+  CoarsePoints coarse;  // rate:N's, for the span being shaded
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,

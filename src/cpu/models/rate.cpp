@@ -1,4 +1,3 @@
-#include "cpu/models/error_bounds.h"
 #include "cpu/models/tw_model.h"
 
 namespace pcphong {
@@ -17,10 +16,7 @@ class Rate final : public TwModel {
   std::string name() const override { return "rate:" + std::to_string(n_); }
   int shading_rate() const override { return n_; }
   InlineTw inline_tw() const override { return InlineTw::Exact; }
-  FillResult fill(const SpanParams& s, float* tw) const override {
-    fill_exact(s, tw, 0, s.count);
-    return {Kernel::Exact, float_rounding(span_h(s))};
-  }
+  FillResult fill(const SpanParams& s, float* tw) const override { return fill_exact_fallback(s, tw); }
 
  private:
   int n_;
