@@ -60,6 +60,8 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/models/gouraud.cpp
   src/cpu/models/rate.cpp
   src/cpu/sensitivity.cpp
+  src/cpu/chord_bound.cpp
+  src/cpu/shading_plan.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
   src/cpu/shade_wide.cpp

@@ -12,6 +12,8 @@
 #include <filesystem>
 
 #include "cpu/cpu_renderer.h"
+#include <cstdlib>
+
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 
@@ -24,6 +26,8 @@ void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
   RenderOptions o;
   o.threads = threads;
   o.colour8 = true;
+  // PCPHONG_BENCH_MODEL profiles another model's frame (perf, callgrind) the same way.
+  if (const char* model = std::getenv("PCPHONG_BENCH_MODEL"); model && *model) o.model = model;
   CpuRenderer cpu;
   Image frame;
   cpu.render_into(scene, view, o, frame);  // warm-up: buffers allocated, pages faulted in

@@ -6,6 +6,7 @@ add_executable(pcphong_tests
   test_interpolate.cpp
   test_models.cpp
   test_bounds.cpp
+  test_chord_bound.cpp
   test_lighting.cpp
   test_gltf.cpp
   test_builtin.cpp

@@ -63,11 +63,13 @@ std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view) {
 // executes it (core/shader_math.h): no fused multiply-adds, dot() from the last component.
 template <class T>
 glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> n,
-                        glm::vec<3, T> p, bool orthographic) {
+                        glm::vec<3, T> p, bool orthographic, T* ndl_out, T* rdv_out) {
   using V = glm::vec<3, T>;
   const V v = orthographic ? V(0, 0, 1) : shader_normalize(-p);
   V c = V(m.ambient);
+  int index = 0;
   for (const EyeLight& light : lights) {
+    const int i = index++;
     V l = V(light.to_light);
     T att = T(1);
     if (light.type != 0) {
@@ -88,9 +90,11 @@ glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lig
       }
     }
     const T ndl = shader_dot(n, l);
+    if (ndl_out) ndl_out[i] = ndl;
     if (ndl > T(0)) {
       const V r = (T(2) * ndl) * n - l;  // reflect(-l, n)
       const T rdv = std::max(shader_dot(r, v), T(0));
+      if (rdv_out) rdv_out[i] = rdv;
       c += (att * V(light.color)) * (V(m.diffuse) * ndl + V(m.specular) * shader_pow(rdv, T(m.shininess)));
     }
   }
@@ -98,8 +102,8 @@ glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lig
 }
 
 template glm::vec<3, float> phong_as(const PhongMaterial&, const std::vector<EyeLight>&, glm::vec<3, float>,
-                                     glm::vec<3, float>, bool);
+                                     glm::vec<3, float>, bool, float*, float*);
 template glm::vec<3, double> phong_as(const PhongMaterial&, const std::vector<EyeLight>&, glm::vec<3, double>,
-                                      glm::vec<3, double>, bool);
+                                      glm::vec<3, double>, bool, double*, double*);
 
 }  // namespace pcphong

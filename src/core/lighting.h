@@ -57,10 +57,12 @@ EyeLight default_light();
 // att_i: 1/d^2 with the KHR_lights_punctual range window for point and spot lights, times the
 // spot cone falloff; 1 for directional lights.
 // Evaluated in T: float as the shader does, double for the CPU's reference path (material and
-// lights stay the float values the shader receives).
+// lights stay the float values the shader receives). Where ndl and rdv are given, light i's N.L_i
+// goes to ndl[i] and, where N.L_i > 0, max(R_i.V, 0) to rdv[i] (adaptive shading's bound,
+// cpu/chord_bound.h).
 template <class T>
 glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit,
-                        glm::vec<3, T> position_eye, bool orthographic);
+                        glm::vec<3, T> position_eye, bool orthographic, T* ndl = nullptr, T* rdv = nullptr);
 inline glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
                        glm::vec3 position_eye, bool orthographic) {
   return phong_as<float>(m, lights, normal_unit, position_eye, orthographic);

@@ -231,7 +231,8 @@ class CpuRenderer::Pipeline {
     }
     staging_.resize(std::size_t(threads));
     const WideDraw draw{varyings, inline_tw, (options.record_bounds && is_float) || options.record_primitives,
-                        list.orthographic, f.model->lights_vertices(), f.model->shading_rate()};
+                        list.orthographic, f.model->lights_vertices(), f.model->shading_rate(),
+                        f.model->chord_tolerance() > 0.0f};
     for (ShadeStaging& s : staging_) {  // nothing held over from a frame that stopped short; the kernel, once per draw
       s.count = s.from_triangle = 0;
       s.triangle = nullptr;
@@ -298,7 +299,7 @@ class CpuRenderer::Pipeline {
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
                            f.queued ? &band_queue_ : nullptr, is_float && f.model->lights_vertices(),
-                           is_float ? f.model->shading_rate() : 1};
+                           is_float ? f.model->shading_rate() : 1, is_float ? f.model->chord_tolerance() : 0.0f};
     raster_bands(job, share, f.frame);
     w.cleared = true;
     if (!f.queued || worker == 0)  // queued, every thread holds every triangle

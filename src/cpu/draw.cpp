@@ -70,7 +70,8 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
-                         job.inline_tw, job.staging, job.lit_vertices, job.rate};
+                         job.inline_tw, job.staging, job.lit_vertices, job.rate,
+                         job.chord_tolerance};
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const SpanEndT<T>& a = row.a;
     const SpanEndT<T>& b = row.b;
@@ -82,10 +83,12 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       SpanPixels<float> pixels{span.offset0, span.inv_length, span.count};
       if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
       FillResult used{};
-      if (job.inline_tw == InlineTw::None) used = job.model.fill(span, tw);
+      // adaptive:TOL's long spans take the array, whose bound their shading needs (shade.h).
+      if (job.inline_tw == InlineTw::None || (job.chord_tolerance > 0.0f && span.count >= kCoarseFrom))
+        used = job.model.fill(span, tw);
       else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, scratch.poly, tw))
         pixels.poly = &scratch.poly;
-      const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
+      const float bound = bounds || job.chord_tolerance > 0.0f ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
       shade_span_float(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);

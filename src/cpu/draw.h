@@ -105,6 +105,7 @@ struct RasterJob {
   std::atomic<int>* band_queue = nullptr;
   bool lit_vertices = false;  // gouraud: the varyings are lit colours (ShadeContext::lit_vertices)
   int rate = 1;               // rate:N (ShadeContext::rate)
+  float chord_tolerance = 0;  // adaptive:TOL (ShadeContext::chord_tolerance)
 };
 
 // Draws the bands `share` owns, or, with a band queue, those it claims from it one after another,

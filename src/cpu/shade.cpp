@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/shader_math.h"
 #include "cpu/shade_wide.h"
+#include "cpu/shading_plan.h"
 
 namespace pcphong {
 namespace {
@@ -72,6 +74,90 @@ void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
   });
 }
 
+// adaptive:TOL on a span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance): the window
+// points lit, with each light's N.L and R.V kept for the bound; the plan (shading_plan.h), within
+// the tolerance less the t_w's bound `bound_lsb`; the plan's other points lit; then each pixel's
+// colour interpolated in t_w between the points either side of it, as shade_coarse interpolates,
+// a point taking its own colour. The pixels record the t_w's bound plus the plan's.
+void shade_adaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, int x0,
+                    int count, int y, float bound_lsb, Image& frame, const std::function<float(int)>& tw_at) {
+  struct Scratch {
+    std::vector<float> tw, varying[6], ndl[kMaxLights], rdv[kMaxLights], point_tw, inv;
+    std::vector<glm::vec3> window_colour, colour;
+    ShadingPlan plan;
+  };
+  thread_local Scratch s;
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const int windows = coarse_points(count, kWindow), lights = int(ctx.lights->size());
+  s.tw.resize(std::size_t(windows));
+  s.window_colour.resize(std::size_t(windows));
+  WindowPoints points{s.tw.data()};
+  for (int k = 0; k < 6; ++k) {
+    s.varying[k].resize(std::size_t(windows));
+    points.varying[k] = s.varying[k].data();
+  }
+  for (int j = 0; j < lights; ++j) {
+    s.ndl[j].resize(std::size_t(windows));
+    s.rdv[j].resize(std::size_t(windows));
+    points.ndl[j] = s.ndl[j].data();
+    points.rdv[j] = s.rdv[j].data();
+  }
+  float ndl[kMaxLights], rdv[kMaxLights];
+  // Lit at t_w = w, as lit() lights the varyings there; with `terms`, each light's N.L and R.V kept.
+  auto light_at = [&](float w, bool terms) {
+    glm::vec3 n = shader_normalize(a.normal + w * dn);
+    if (ctx.flip_normal) n = -n;
+    return phong_as<float>(*ctx.material, *ctx.lights, n, a.position + w * dp, ctx.orthographic, terms ? ndl : nullptr,
+                           terms ? rdv : nullptr);
+  };
+  for (int k = 0; k < windows; ++k) {
+    const std::size_t at = std::size_t(k);
+    const float w = s.tw[at] = tw_at(coarse_point(k, count, kWindow));
+    const glm::vec3 normal = a.normal + w * dn, position = a.position + w * dp;
+    for (int i = 0; i < 3; ++i) {
+      s.varying[i][at] = normal[i];
+      s.varying[i + 3][at] = position[i];
+    }
+    s.window_colour[at] = light_at(w, true);
+    for (int j = 0; j < lights; ++j) {
+      s.ndl[j][at] = ndl[j];
+      s.rdv[j][at] = rdv[j];
+    }
+  }
+  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  plan_shading(chord, count, ctx.chord_tolerance - bound_lsb, points, tw_at, s.plan);
+  const std::size_t n = std::size_t(s.plan.points);
+  s.point_tw.resize(n);
+  s.colour.resize(n);
+  s.inv.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const int from = s.plan.from[q];
+    s.point_tw[q] = from >= 0 ? s.tw[std::size_t(from)] : s.plan.extra_tw[std::size_t(~from)];
+    s.colour[q] = from >= 0 ? s.window_colour[std::size_t(from)] : light_at(s.point_tw[q], false);
+  }
+  for (std::size_t q = 0; q + 1 < n; ++q) {
+    const float dtw = s.point_tw[q + 1] - s.point_tw[q];
+    s.inv[q] = dtw != 0.0f ? 1.0f / dtw : 0.0f;
+  }
+  // The pixels in order: each run lit at every pixel, and the interpolated pixels between runs.
+  std::size_t q = 0;
+  auto interpolated = [&](int i) {
+    while (q + 1 < n && s.plan.pixel[q + 1] <= i) ++q;
+    if (s.plan.pixel[q] == i) return s.colour[q];  // a shading point
+    const float along = (tw_at(i) - s.point_tw[q]) * s.inv[q];
+    return s.colour[q] + along * (s.colour[q + 1] - s.colour[q]);
+  };
+  int from = 0;
+  for (std::size_t r = 0; r <= s.plan.lit_from.size(); ++r) {
+    const int to = r < s.plan.lit_from.size() ? s.plan.lit_from[r] : count;
+    shade_pixels(t, x0 + from, to - from, y, bound_lsb + s.plan.bound_lsb, frame,
+                 [&](int i, int) { return interpolated(from + i); });
+    if (r == s.plan.lit_from.size()) break;
+    from = s.plan.lit_to[r];
+    shade_pixels(t, x0 + to, from - to, y, bound_lsb, frame, [&](int i, int) { return light_at(tw_at(to + i), false); });
+  }
+}
+
 }  // namespace
 
 template <class T>
@@ -84,6 +170,13 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
   auto along_span = [&](T w) { return lit(ctx, a.normal + w * dn, a.position + w * dp); };
   switch (ctx.varyings) {
     case VaryingPlanes::None:
+      if constexpr (std::is_same_v<T, float>) {
+        if (ctx.chord_tolerance > 0.0f && span.count >= kCoarseFrom) {
+          shade_adaptive(ctx, t, a, b, x0, span.count, y, bound_lsb, frame,
+                         [&](int i) { return span_tw(ctx, span, a, b, tw, i); });
+          break;
+        }
+      }
       if (ctx.rate > 1 && span.count >= kCoarseFrom) {
         shade_coarse(ctx, t, x0, span.count, y, bound_lsb, frame, along_span,
                      [&](int i) { return span_tw(ctx, span, a, b, tw, i); });

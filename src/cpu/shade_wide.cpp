@@ -108,17 +108,38 @@ HWY_INLINE V Pow(V x, float y) {
 // chains of divisions, square roots and pow polynomials side by side in its window; one vector's
 // lighting, hundreds of instructions long, is one chain (corridor: 97 instructions a pixel,
 // callgrind, at about 1.4 a cycle). Each lane still takes the scalar code's operations in order.
+// Where `terms` is given, each light's N.L and max(R.V, 0) of vector k are stored at
+// terms->ndl[light] + terms->at + k * lanes (and rdv only where a lane is lit), as phong_as
+// gives them (adaptive:TOL's plan, shading_plan.h).
+struct LightTerms {
+  float* const* ndl;
+  float* const* rdv;
+  float* const* distance;  // |light - position| of point lights (its square root of dist2)
+  float* position_length;  // |position|, as normalize(-p) takes it (perspective)
+  float* normal_length;    // |normal| before Normalize (Light)
+  std::size_t at;
+};
 template <bool kOrtho, int K>
 HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3 (&n)[K], const V3 (&p)[K],
-                      V3 (&c)[K]) {
+                      V3 (&c)[K], const LightTerms* terms = nullptr) {
   const D d;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   V3 v[K];
+  const std::size_t lanes = hn::Lanes(d);
   for (int k = 0; k < K; ++k) {
-    v[k] = kOrtho ? V3{zero, zero, one} : Normalize(V3{hn::Neg(p[k].x), hn::Neg(p[k].y), hn::Neg(p[k].z)});
+    if constexpr (kOrtho) {
+      v[k] = V3{zero, zero, one};
+    } else {  // Normalize, its length kept
+      const V3 to_eye{hn::Neg(p[k].x), hn::Neg(p[k].y), hn::Neg(p[k].z)};
+      const V length = hn::Sqrt(Dot(to_eye, to_eye));
+      if (terms) hn::StoreU(length, d, terms->position_length + terms->at + std::size_t(k) * lanes);
+      v[k] = Scale(to_eye, hn::Div(one, length));
+    }
     c[k] = {hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
   }
+  int index = 0;
   for (const EyeLight& light : lights) {
+    const int li = index++;
     V3 l[K];
     V att[K];
     for (int k = 0; k < K; ++k) {
@@ -129,8 +150,9 @@ HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lig
       for (int k = 0; k < K; ++k) {
         const V3 dv{hn::Sub(hn::Set(d, light.position.x), p[k].x), hn::Sub(hn::Set(d, light.position.y), p[k].y),
                     hn::Sub(hn::Set(d, light.position.z), p[k].z)};
-        const V dist2 = Dot(dv, dv);
-        l[k] = Scale(dv, hn::Div(one, hn::Sqrt(dist2)));
+        const V dist2 = Dot(dv, dv), distance = hn::Sqrt(dist2);
+        if (terms) hn::StoreU(distance, d, terms->distance[li] + terms->at + std::size_t(k) * lanes);
+        l[k] = Scale(dv, hn::Div(one, distance));
         att[k] = hn::Div(one, StdMax(dist2, hn::Set(d, 1e-8f)));
         if (light.range > 0.0f) {
           const V r = hn::Div(dist2, hn::Set(d, light.range * light.range));
@@ -155,6 +177,7 @@ HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lig
       ndl[k] = Dot(n[k], l[k]);
       lit[k] = hn::Gt(ndl[k], zero);
       any = any || !hn::AllFalse(d, lit[k]);
+      if (terms) hn::StoreU(ndl[k], d, terms->ndl[li] + terms->at + std::size_t(k) * lanes);
     }
     if (!any) continue;  // a vector none of whose lanes is lit keeps its colour below in any case
     V pw[K];
@@ -162,7 +185,9 @@ HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lig
       const V two_ndl = hn::Mul(hn::Set(d, 2.0f), ndl[k]);
       const V3 r{hn::Sub(hn::Mul(two_ndl, n[k].x), l[k].x), hn::Sub(hn::Mul(two_ndl, n[k].y), l[k].y),
                  hn::Sub(hn::Mul(two_ndl, n[k].z), l[k].z)};
-      pw[k] = Pow(StdMax(Dot(r, v[k]), zero), mat.shininess);
+      const V rdv = StdMax(Dot(r, v[k]), zero);
+      if (terms) hn::StoreU(rdv, d, terms->rdv[li] + terms->at + std::size_t(k) * lanes);
+      pw[k] = Pow(rdv, mat.shininess);
     }
     for (int k = 0; k < K; ++k) {
       auto add = [&](V& ck, float colour, float diffuse, float specular) {
@@ -221,12 +246,16 @@ using Staging = ShadeStaging;
 
 // Normalize and Phong of K vectors of pixels.
 template <bool kOrtho, int K>
-HWY_INLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K]) {
-  for (int k = 0; k < K; ++k) {
-    nrm[k] = Normalize(nrm[k]);
+HWY_INLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K],
+                      const LightTerms* terms = nullptr) {
+  const D d;
+  for (int k = 0; k < K; ++k) {  // Normalize, its length kept
+    const V length = hn::Sqrt(Dot(nrm[k], nrm[k]));
+    if (terms) hn::StoreU(length, d, terms->normal_length + terms->at + std::size_t(k) * hn::Lanes(d));
+    nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), length));
     if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
   }
-  Phong<kOrtho, K>(*ctx.material, *ctx.lights, nrm, pos, c);
+  Phong<kOrtho, K>(*ctx.material, *ctx.lights, nrm, pos, c, terms);
 }
 
 // Lights the first `n` staged pixels (n <= K vectors' lanes) and writes their colours, in the
@@ -687,8 +716,9 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
 // varyings in `c` into its colours: templated on the projection alone, not on the span's kind of
 // t_w or records, so that the lighting is compiled once for each (it is most of this file's
 // compile time).
+// With `terms`, each light's N.L and max(R.V, 0) are kept in c.ndl and c.rdv.
 template <bool kOrtho>
-HWY_NOINLINE void LightPoints(const ShadeContext& ctx, CoarsePoints& c, int points) {
+HWY_NOINLINE void LightPoints(const ShadeContext& ctx, CoarsePoints& c, int points, bool terms = false) {
   const D d;
   const int lanes = int(hn::Lanes(d));
   for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
@@ -700,7 +730,16 @@ HWY_NOINLINE void LightPoints(const ShadeContext& ctx, CoarsePoints& c, int poin
         nrm[k] = {hn::LoadU(d, &c.varying[0][o]), hn::LoadU(d, &c.varying[1][o]), hn::LoadU(d, &c.varying[2][o])};
         pos[k] = {hn::LoadU(d, &c.varying[3][o]), hn::LoadU(d, &c.varying[4][o]), hn::LoadU(d, &c.varying[5][o])};
       }
-      Light<kOrtho, K>(ctx, nrm, pos, colour);
+      float* ndl[kMaxLights];
+      float* rdv[kMaxLights];
+      float* distance[kMaxLights];
+      for (int j = 0; j < kMaxLights; ++j) {
+        ndl[j] = c.ndl[j].data();
+        rdv[j] = c.rdv[j].data();
+        distance[j] = c.light_distance[j].data();
+      }
+      const LightTerms kept{ndl, rdv, distance, c.position_length.data(), c.normal_length.data(), std::size_t(j0)};
+      Light<kOrtho, K>(ctx, nrm, pos, colour, terms ? &kept : nullptr);
       for (int k = 0; k < K; ++k) {
         const std::size_t o = std::size_t(j0 + k * lanes);
         hn::StoreU(colour[k].x, d, &c.colour[0][o]);
@@ -718,6 +757,19 @@ HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const Span
                      hn::Vec<DI> pixel) {
   if constexpr (kTw == InlineTw::None) return hn::GatherIndex(D(), tw, hn::Min(pixel, hn::Set(DI(), span.count - 1)));
   return ExactTw(LaneTv(span.offset0, span.inv_length, pixel), a.oow, b.oow);
+}
+
+template <InlineTw kTw, bool kRecords>
+HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
+                             const float* tw, int x0, int y, float bound_lsb, Image& frame, CoarsePoints& c, int rate,
+                             const std::int32_t* lit_apart = nullptr);
+
+// The lanes of p that pass, less those lit apart (lit_apart[i] != 0: adaptive's windows lit at
+// every pixel, ShadingPlan::lit_from).
+HWY_INLINE M PassingHere(const PixelVector& p, const std::int32_t* lit_apart, int i) {
+  if (!lit_apart) return p.pass;
+  const DI di;
+  return hn::AndNot(hn::RebindMask(D(), hn::Ne(hn::LoadU(di, lit_apart + i), hn::Zero(di))), p.pass);
 }
 
 // rate:N's span of at least kCoarseFrom pixels (ShadeContext::rate; shade.cpp's shade_coarse is
@@ -746,6 +798,22 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   }
   if (ctx.orthographic) LightPoints<true>(ctx, c, points);
   else LightPoints<false>(ctx, c, points);
+  CoarsePixels<kTw, kRecords>(t, a, b, span, tw, x0, y, bound_lsb, frame, c, rate);
+}
+
+// rate:N's pixels, and adaptive:TOL's where no window is split: the points of `c` lit at every
+// `rate`-th pixel and the last, and each vector of pixels' two segment colours taken by
+// permutations of vectors loaded at its first segment, interpolated in t_w; pixels lit apart are
+// left to their lighting.
+template <InlineTw kTw, bool kRecords>
+HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
+                             const float* tw, int x0, int y, float bound_lsb, Image& frame, CoarsePoints& c, int rate,
+                             const std::int32_t* lit_apart) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d)), last = span.count - 1;
+  const int points = coarse_points(span.count, rate);
+  const auto last_pixel = hn::Set(di, last);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   for (int j = 0; j + 1 < points; j += lanes) {  // shade_coarse: dtw != 0 ? 1 / dtw : 0
     const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
@@ -762,12 +830,15 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   const std::size_t row = frame.index(0, y);
   const V yv = hn::Set(d, float(y));
   for (int i = 0; i < span.count; i += lanes) {
-    const PixelVector px = TestDepth(t, frame, row, x0, i, span.count, yv);
+    PixelVector px = TestDepth(t, frame, row, x0, i, span.count, yv);
+    px.pass = PassingHere(px, lit_apart, i);
     if (hn::AllFalse(d, px.pass)) continue;
     const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
     const std::size_t first = std::size_t(i / rate);
     const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &c.tw[first]), this_point);
-    const V along = hn::Mul(hn::Sub(PixelTw<kTw>(span, a, b, tw, pixel), tw0), hn::TableLookupLanes(hn::LoadU(d, &c.inv[first]), this_point));
+    // The pixels' t_w: the array's a vector at a time where the model wrote it, else eq. 4 inline.
+    const V w = kTw == InlineTw::None ? hn::MaskedLoad(px.inside, d, tw + i) : PixelTw<kTw>(span, a, b, tw, pixel);
+    const V along = hn::Mul(hn::Sub(w, tw0), hn::TableLookupLanes(hn::LoadU(d, &c.inv[first]), this_point));
     const M point = hn::RebindMask(d, hn::Eq(hn::And(pixel, hn::Set(di, rate - 1)), hn::Zero(di)));
     const M final_pixel = hn::RebindMask(d, hn::Eq(pixel, last_pixel));
     auto channel = [&](int k) {
@@ -777,6 +848,269 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
       return hn::IfThenElse(point, c0, hn::IfThenElse(final_pixel, hn::Set(d, c.colour[k][final_point]), between));
     };
     WriteDepthAndRecords<kRecords>(t, px, bound_lsb, frame);
+    WriteColour(V3{channel(0), channel(1), channel(2)}, px, frame);
+  }
+}
+
+// The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
+// takes them from t_w.
+HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& c, int n) {
+  const D d;
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
+  const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
+  for (int j = 0; j < n; j += int(hn::Lanes(d))) {
+    const V w = hn::LoadU(d, &c.tw[std::size_t(j)]);
+    for (int k = 0; k < 6; ++k)
+      hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
+  }
+}
+
+// decide_window (shading_plan.h) for the span's first `windows` windows, all kWindow pixels long, a
+// vector of windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole
+// window, and only where some lane needs them at its longest half and quarter, every step the scalar
+// step, std::min and std::max with their comparisons, t_w at the halves
+// and quarters from the span's array, and the lengths those the lighting took (LightTerms).
+HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int windows,
+                                float tolerance_lsb, std::int32_t* strides, float* bounds) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f), shorter = hn::Set(d, kChordShorter);
+  const V inf = hn::Set(d, std::numeric_limits<float>::infinity()), eighth = hn::Set(d, 0.125f);
+  const V margin = hn::Set(d, kChordSignMargin), ks = hn::Set(d, chord.ks), tol = hn::Set(d, tolerance_lsb);
+  auto std_min = [](V a, V b) { return hn::IfThenElse(hn::Lt(b, a), b, a); };
+  auto std_max = [](V a, V b) { return hn::IfThenElse(hn::Lt(a, b), b, a); };
+  // The lower bound of a length over the window from its ends' (eq. B3).
+  auto least = [&](const std::vector<float>& length, std::size_t k, V change) {
+    return hn::Mul(hn::Mul(hn::Sub(hn::Add(hn::LoadU(d, &length[k]), hn::LoadU(d, &length[k + 1])), change), half), shorter);
+  };
+  struct Terms {
+    V m2d, l1d, m2s, l1s, jump;
+    M dark;
+  };
+  Terms terms[kMaxLights];
+  const int lights = chord.lights;
+  for (int k = 0; k < windows; k += lanes) {
+    const std::size_t k0 = std::size_t(k), k1 = k0 + 1;
+    const V tw0 = hn::LoadU(d, &c.tw[k0]), tw1 = hn::LoadU(d, &c.tw[k1]);
+    const V dw_signed = hn::Sub(tw1, tw0), dw = hn::Abs(dw_signed);
+    const V DN = hn::Mul(dw, hn::Set(d, chord.dn)), DP = hn::Mul(dw, hn::Set(d, chord.dp));
+    const V n_w = least(c.normal_length, k0, DN);
+    M bad = hn::Not(hn::Gt(n_w, zero));
+    const V an = hn::Div(DN, n_w);
+    V av = zero;
+    if (!chord.orthographic) {
+      const V p_w = least(c.position_length, k0, DP);
+      bad = hn::Or(bad, hn::Not(hn::Gt(p_w, zero)));
+      av = hn::Div(DP, p_w);
+    }
+    V specular = zero, magnitude = hn::Set(d, chord.ka);
+    for (int j = 0; j < lights; ++j) {
+      const ChordLight& cl = chord.light[j];
+      V al = zero, A = one, A1 = zero, A2 = zero;
+      if (cl.type != 0) {
+        const V d_w = least(c.light_distance[j], k0, DP);
+        const V d2 = hn::Mul(d_w, d_w);
+        bad = hn::Or(bad, hn::Not(hn::Ge(d2, hn::Set(d, 1e-8f))));
+        const V inv = hn::Div(one, d_w);
+        al = hn::Mul(DP, inv);
+        A = hn::Mul(inv, inv);
+        A1 = hn::Mul(hn::Mul(hn::Set(d, 2.0f), al), A);
+        A2 = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 10.0f), al), al), A);
+        if (cl.range_rate > 0.0f) A1 = hn::Add(A1, hn::Mul(hn::Mul(DP, hn::Set(d, cl.range_rate)), A));
+        if (cl.cone_rate > 0.0f) A1 = hn::Add(A1, hn::Mul(hn::Mul(al, hn::Set(d, cl.cone_rate)), A));
+      }
+      const V e1 = hn::Add(an, al);
+      const V b1 = hn::Add(hn::Add(hn::Mul(hn::Set(d, 4.0f), an), hn::Mul(hn::Set(d, 3.0f), al)), av);
+      const V CA = hn::Mul(hn::Set(d, cl.colour), A);
+      specular = hn::Add(specular, hn::Mul(CA, ks));
+      magnitude = hn::Add(magnitude, hn::Mul(CA, hn::Set(d, chord.kd + chord.ks)));
+      const V x0 = hn::LoadU(d, &c.ndl[j][k0]), x1 = hn::LoadU(d, &c.ndl[j][k1]);
+      Terms& t = terms[j];
+      t.dark = hn::Lt(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Neg(margin));
+      const M ends_lit = hn::And(hn::Gt(x0, zero), hn::Gt(x1, zero));
+      const V r0 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k0]));
+      const V r1 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k1]));
+      const V y_hi = hn::IfThenElse(ends_lit, std_min(one, hn::Mul(hn::Add(hn::Add(r0, r1), b1), half)), one);
+      const M lo_known = hn::And(ends_lit, hn::And(hn::Gt(r0, zero), hn::Gt(r1, zero)));
+      const V y_lo = hn::IfThenElse(lo_known, hn::Mul(hn::Sub(hn::Add(r0, r1), b1), half), hn::Set(d, -1.0f));
+      V g0 = zero, g1 = zero, g2 = zero;  // window_chord's, by squaring (chord_power)
+      if (chord.ks > 0.0f) {
+        const M has = hn::Gt(y_hi, zero);
+        const V s = hn::Set(d, chord.shininess), s2 = hn::Set(d, chord.shininess * (chord.shininess - 1.0f));
+        if (chord.power >= 0) {
+          V p = one, base = y_hi;
+          for (int m = chord.power; m > 0; m >>= 1) {
+            if (m & 1) p = hn::Mul(p, base);
+            base = hn::Mul(base, base);
+          }
+          g2 = hn::Mul(s2, p);
+          g1 = hn::Mul(s, hn::Mul(y_hi, p));
+          g0 = hn::Mul(hn::Mul(y_hi, y_hi), p);
+        } else {
+          g0 = y_hi;
+          g1 = s;
+          g2 = hn::IfThenElse(hn::Gt(y_lo, zero), hn::Div(s2, y_lo), inf);
+        }
+        g0 = hn::IfThenElseZero(has, g0);
+        g1 = hn::IfThenElseZero(has, g1);
+        g2 = hn::IfThenElseZero(has, g2);
+      }
+      const V Cd = hn::Set(d, cl.colour * chord.kd), Cs = hn::Set(d, cl.colour * chord.ks);
+      t.l1d = hn::Mul(Cd, hn::Add(A1, hn::Mul(A, e1)));
+      t.l1s = hn::Mul(Cs, hn::Add(hn::Mul(A1, g0), hn::Mul(hn::Mul(A, b1), g1)));
+      const M crossing = hn::Not(hn::Gt(hn::Mul(hn::Sub(hn::Add(x0, x1), e1), half), margin));
+      t.jump = hn::IfThenElseZero(crossing, hn::Mul(hn::Mul(Cs, A), g0));
+      const M twice = cl.smooth ? hn::Not(crossing) : hn::FirstN(d, 0);
+      const V two_A1 = hn::Mul(hn::Set(d, 2.0f), A1), three_A = hn::Mul(hn::Set(d, 3.0f), A);
+      t.m2d = hn::IfThenElse(
+          twice, hn::Mul(Cd, hn::Add(hn::Add(A2, hn::Mul(two_A1, e1)), hn::Mul(three_A, hn::Mul(e1, e1)))), inf);
+      const V b2 = hn::Mul(b1, b1);
+      const V spec2 = hn::Add(hn::Add(hn::Mul(A2, g0), hn::Mul(hn::Add(hn::Mul(two_A1, b1), hn::Mul(three_A, b2)), g1)),
+                              hn::Mul(hn::Mul(A, b2), g2));
+      t.m2s = hn::IfThenElse(hn::And(twice, hn::Lt(g2, inf)), hn::Mul(Cs, spec2), inf);
+    }
+    const V slack = hn::IfThenZeroElse(
+        bad, hn::Mul(hn::Set(d, 255.0f), hn::Add(hn::Mul(hn::Set(d, 1e-4f), specular), hn::Mul(hn::Set(d, 1e-5f), magnitude))));
+    auto bound_at = [&](V phi) {  // chord_lsb(w, phi): infinity where no bound holds
+      const V pp = hn::Mul(phi, phi);
+      V sum = zero;
+      for (int j = 0; j < lights; ++j) {
+        const Terms& t = terms[j];
+        const V diffuse = std_min(hn::Mul(hn::Mul(pp, t.m2d), eighth), hn::Mul(hn::Mul(phi, t.l1d), half));
+        const V spec = std_min(hn::Mul(hn::Mul(pp, t.m2s), eighth), hn::Mul(hn::Mul(phi, t.l1s), half));
+        sum = hn::Add(sum, hn::IfThenZeroElse(t.dark, hn::Add(hn::Add(diffuse, spec), t.jump)));
+      }
+      return hn::IfThenElse(bad, inf, hn::Add(hn::Mul(hn::Set(d, 255.0f), sum), slack));
+    };
+    // decide_window's order: whole, one t_w, halves, quarters, every pixel.
+    const V whole = bound_at(one);
+    const M whole_ok = hn::Le(whole, tol), flat = hn::Eq(dw_signed, zero);
+    V bound = hn::IfThenElse(whole_ok, whole, slack);
+    auto stride = hn::Set(di, kWindow);
+    const M open = hn::Not(hn::Or(whole_ok, flat));
+    if (!hn::AllFalse(d, open)) {
+      const auto p0 = hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, kWindow));
+      const V t2 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 2)));
+      const V t4 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 4)));
+      const V t6 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 6)));
+      const V inv_dw = hn::Div(one, dw);
+      auto share = [&](V at, V prev) {  // std::min(1.0f, std::abs(at - prev) * inv_dw)
+        const V x = hn::Mul(hn::Abs(hn::Sub(at, prev)), inv_dw);
+        return hn::IfThenElse(hn::Lt(x, one), x, one);
+      };
+      const V halves = bound_at(std_max(std_max(zero, share(t4, tw0)), share(tw1, t4)));
+      const V quarters = bound_at(
+          std_max(std_max(std_max(std_max(zero, share(t2, tw0)), share(t4, t2)), share(t6, t4)), share(tw1, t6)));
+      const M halves_ok = hn::And(open, hn::Le(halves, tol));
+      const M quarters_ok = hn::AndNot(halves_ok, hn::And(open, hn::Le(quarters, tol)));
+      const M every = hn::AndNot(hn::Or(halves_ok, quarters_ok), open);
+      stride = hn::IfThenElse(hn::RebindMask(di, halves_ok), hn::Set(di, 4), stride);
+      stride = hn::IfThenElse(hn::RebindMask(di, quarters_ok), hn::Set(di, 2), stride);
+      stride = hn::IfThenElse(hn::RebindMask(di, every), hn::Set(di, 1), stride);
+      bound = hn::IfThenElse(halves_ok, halves, hn::IfThenElse(quarters_ok, quarters, hn::IfThenZeroElse(every, bound)));
+    }
+    hn::StoreU(stride, di, strides + k0);
+    hn::StoreU(bound, d, bounds + k0);
+  }
+}
+
+// adaptive:TOL's span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance; shade.cpp's
+// shade_adaptive is the specification): the window points lit with their terms (LightPoints); the
+// whole windows decided a vector at a time (WindowStrides) and the plan (plan_shading, the scalar
+// code's own function); windows lit at every pixel shaded as a span's pixels are (ShadeVectors:
+// staged with other spans'); the plan's other points lit; and each vector of the other pixels'
+// colours interpolated between the points either side, each lane's taken by permutations of
+// vectors loaded at the vector's first segment (a vector of pixels spans at most as many segments
+// as it has lanes). t_w is the span's array's (adaptive's long spans fill it).
+template <InlineTw kTw, bool kRecords, bool kOrtho>
+HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                                const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
+                                Image& frame, Staging& st) {
+  const D d;
+  const DI di;
+  CoarsePoints& c = st.coarse;
+  AdaptivePoints& ap = st.adaptive;
+  const int lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
+  const int windows = coarse_points(count, kWindow);
+  c.resize(std::size_t(windows + 2 * lanes));
+  for (int k = 0; k < windows; ++k) c.tw[std::size_t(k)] = tw[coarse_point(k, count, kWindow)];
+  PointVaryings(a, b, c, windows);
+  LightPoints<kOrtho>(ctx, c, windows, true);
+  WindowPoints points{c.tw.data()};
+  for (int k = 0; k < 6; ++k) points.varying[k] = c.varying[k].data();
+  for (int j = 0; j < kMaxLights; ++j) {
+    points.ndl[j] = c.ndl[j].data();
+    points.rdv[j] = c.rdv[j].data();
+  }
+  ShadingPlan& plan = ap.plan;
+  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  const float tolerance = ctx.chord_tolerance - bound_lsb;
+  const int full = last / kWindow;  // the windows of kWindow pixels; a shorter last one is planned alone
+  ap.strides.resize(std::size_t(full + lanes));
+  ap.bounds.resize(std::size_t(full + lanes));
+  WindowStrides(chord, c, tw, full, tolerance, ap.strides.data(), ap.bounds.data());
+  plan_shading(chord, count, tolerance, points, [tw](int i) { return tw[i]; }, plan, ap.strides.data(), ap.bounds.data(), full);
+  const std::int32_t* lit_apart = nullptr;
+  if (!plan.lit_from.empty()) {
+    ap.lit_apart.assign(std::size_t(count + lanes), 0);
+    for (std::size_t r = 0; r < plan.lit_from.size(); ++r) {
+      const int from = plan.lit_from[r], to = plan.lit_to[r];
+      std::fill(ap.lit_apart.begin() + from, ap.lit_apart.begin() + to, -1);
+      const SpanPixels<float> run{span.offset0 + float(from), span.inv_length, to - from, nullptr};
+      ShadeVectors<VaryingPlanes::None, kTw, kRecords, kOrtho>(t, a, b, run, tw + from, x0 + from, y, bound_lsb, frame, st);
+    }
+    lit_apart = ap.lit_apart.data();
+  }
+  const float bound = bound_lsb + plan.bound_lsb;
+  const int extras = plan.extras, n = plan.points;
+  if (extras == 0)  // no window split: the points are rate 8's (kWindow)
+    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound, frame, c, kWindow, lit_apart);
+  CoarsePoints& e = ap.extra;
+  e.resize(std::size_t(extras + 2 * lanes));
+  std::copy(plan.extra_tw.begin(), plan.extra_tw.begin() + extras, e.tw.begin());
+  PointVaryings(a, b, e, extras);
+  LightPoints<kOrtho>(ctx, e, extras);
+  CoarsePoints& all = ap.all;
+  all.resize(std::size_t(n + 2 * lanes));
+  ap.pixel.resize(std::size_t(n + 2 * lanes));
+  ap.segment.resize(std::size_t(count + lanes));
+  for (int q = 0; q < n; ++q) {
+    const int from = plan.from[std::size_t(q)];
+    const CoarsePoints& src = from >= 0 ? c : e;
+    const std::size_t at = std::size_t(from >= 0 ? from : ~from);
+    all.tw[std::size_t(q)] = src.tw[at];
+    for (int k = 0; k < 3; ++k) all.colour[k][std::size_t(q)] = src.colour[k][at];
+    ap.pixel[std::size_t(q)] = plan.pixel[std::size_t(q)];
+  }
+  for (int q = 0; q + 1 < n; ++q) {
+    std::fill(ap.segment.begin() + plan.pixel[std::size_t(q)], ap.segment.begin() + plan.pixel[std::size_t(q) + 1], q);
+    const float dtw = all.tw[std::size_t(q) + 1] - all.tw[std::size_t(q)];  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
+    all.inv[std::size_t(q)] = dtw != 0.0f ? 1.0f / dtw : 0.0f;
+  }
+  std::fill(ap.segment.begin() + last, ap.segment.begin() + count + lanes, n - 1);
+  const std::size_t row = frame.index(0, y);
+  const V yv = hn::Set(d, float(y));
+  for (int i = 0; i < count; i += lanes) {
+    PixelVector px = TestDepth(t, frame, row, x0, i, count, yv);
+    px.pass = PassingHere(px, lit_apart, i);
+    if (hn::AllFalse(d, px.pass)) continue;
+    const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
+    const std::size_t first = std::size_t(ap.segment[std::size_t(i)]);
+    const auto rel = hn::Sub(hn::LoadU(di, &ap.segment[std::size_t(i)]), hn::Set(di, std::int32_t(first)));
+    const auto here = hn::IndicesFromVec(d, rel);
+    const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &all.tw[first]), here);
+    const V w = hn::MaskedLoad(px.inside, d, tw + i);
+    const V along = hn::Mul(hn::Sub(w, tw0), hn::TableLookupLanes(hn::LoadU(d, &all.inv[first]), here));
+    const M point = hn::RebindMask(
+        d, hn::Eq(pixel, hn::TableLookupLanes(hn::LoadU(di, &ap.pixel[first]), hn::IndicesFromVec(di, rel))));
+    auto channel = [&](int k) {
+      const V c0 = hn::TableLookupLanes(hn::LoadU(d, &all.colour[k][first]), here);
+      const V c1 = hn::TableLookupLanes(hn::LoadU(d, &all.colour[k][first + 1]), here);
+      return hn::IfThenElse(point, c0, hn::Add(c0, hn::Mul(along, hn::Sub(c1, c0))));
+    };
+    WriteDepthAndRecords<kRecords>(t, px, bound, frame);
     WriteColour(V3{channel(0), channel(1), channel(2)}, px, frame);
   }
 }
@@ -834,6 +1168,27 @@ void ShadeSpanCoarse(const ShadeContext& ctx, const SetupTriangle& t, const Span
   ShadeCoarse<kTw, kRecords>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st.coarse);
 }
 
+// adaptive:TOL's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide
+// lights it; a longer one is shaded as its plan says, after earlier triangles' staged pixels.
+template <InlineTw kTw, bool kRecords, bool kOrtho>
+void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                       const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
+  Staging& st = *ctx.staging;
+  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
+  if (st.triangle != &t) {  // as ShadeSpanWide: the windows lit at every pixel stage under this lighting
+    st.ctx = ctx;
+  }
+  ShadeAdaptive<kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+}
+
+template <InlineTw kTw>
+WideShadeKernel AdaptiveKernelFor(const WideDraw& draw) {
+  if (draw.records)
+    return draw.orthographic ? &ShadeSpanAdaptive<kTw, true, true> : &ShadeSpanAdaptive<kTw, true, false>;
+  return draw.orthographic ? &ShadeSpanAdaptive<kTw, false, true> : &ShadeSpanAdaptive<kTw, false, false>;
+}
+
 template <InlineTw kTw>
 WideShadeKernel CoarseKernelFor(const WideDraw& draw) {
   if (draw.records)
@@ -851,6 +1206,9 @@ WideShadeKernel KernelFor(const WideDraw& draw) {
 
 WideShadeKernel SelectKernel(const WideDraw& draw) {
   if (draw.lit_vertices) return draw.records ? &ShadeVertexLit<true> : &ShadeVertexLit<false>;
+  if (draw.adaptive_shading && draw.varyings == VaryingPlanes::None)  // adaptive:TOL: the polynomial inline, or bounds
+    return draw.inline_tw == InlineTw::Polynomial ? AdaptiveKernelFor<InlineTw::Polynomial>(draw)
+                                                  : AdaptiveKernelFor<InlineTw::None>(draw);
   if (draw.rate > 1 && draw.varyings == VaryingPlanes::None)  // t_w exact: inline, or the array with bounds
     return draw.inline_tw == InlineTw::Exact ? CoarseKernelFor<InlineTw::Exact>(draw) : CoarseKernelFor<InlineTw::None>(draw);
   switch (draw.varyings) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cpu/shade.h"
+#include "cpu/shading_plan.h"
 
 namespace pcphong {
 
@@ -22,17 +23,38 @@ using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t
 // Image::clear(begin, end) with the chosen target's stores (the same values).
 using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 
-// rate:N's shading points of a span (ShadeContext::rate): t_w, 1 / (the next point's t_w - t_w),
-// the varyings (normal xyz, position xyz) and the lit colour, with room past the last point for a
-// vector loaded from any point.
+// rate:N's shading points of a span (ShadeContext::rate), and adaptive:TOL's window points and
+// other points: t_w, 1 / (the next point's t_w - t_w), the varyings (normal xyz, position xyz),
+// the lit colour, and each light's N.L and max(R.V, 0) (for adaptive's plan), with room past the
+// last point for a vector loaded from any point.
+// For adaptive's bound also the lengths the lighting took: of the normal, of the position and of
+// each point light's vector (chord_length's).
 struct CoarsePoints {
-  std::vector<float> tw, inv, varying[6], colour[3];
+  std::vector<float> tw, inv, varying[6], colour[3], ndl[kMaxLights], rdv[kMaxLights];
+  std::vector<float> normal_length, position_length, light_distance[kMaxLights];
   void resize(std::size_t n) {
     if (tw.size() >= n) return;
     for (std::vector<float>* v : {&tw, &inv, &varying[0], &varying[1], &varying[2], &varying[3], &varying[4],
-                                  &varying[5], &colour[0], &colour[1], &colour[2]})
+                                  &varying[5], &colour[0], &colour[1], &colour[2], &normal_length, &position_length})
       v->resize(n);
+    for (int j = 0; j < kMaxLights; ++j) {
+      ndl[j].resize(n);
+      rdv[j].resize(n);
+      light_distance[j].resize(n);
+    }
   }
+};
+
+// adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, the points it lights besides the
+// window points, and all its points in order, with each pixel's segment (the point at or before
+// it) and each point's pixel.
+struct AdaptivePoints {
+  ShadingPlan plan;
+  CoarsePoints extra, all;
+  std::vector<int> strides;   // the whole windows' decisions (decide_window), a vector at a time
+  std::vector<float> bounds;
+  std::vector<std::int32_t> segment, pixel;
+  std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
 };
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
@@ -71,7 +93,8 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
-  CoarsePoints coarse;  // rate:N's, for the span being shaded
+  CoarsePoints coarse;  // rate:N's and adaptive:TOL's window points, for the span being shaded
+  AdaptivePoints adaptive;
 };
 
 // The float renderer's call for a span: the draw's wide kernel where set_wide_kernels gave it one,
@@ -96,6 +119,7 @@ struct WideDraw {
   bool orthographic = false;            // the view vector is (0, 0, 1), not normalize(-position)
   bool lit_vertices = false;            // gouraud: the planes' varyings are colours, written unlit
   int rate = 1;                         // rate:N: coarse shading along spans (ShadeContext::rate)
+  bool adaptive_shading = false;        // adaptive:TOL's (ShadeContext::chord_tolerance)
 };
 
 // Sets staging's kernel and flush for a draw of this kind on the chosen target, or null where
