@@ -72,6 +72,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
                          job.inline_tw, job.staging, job.lit_vertices, job.rate,
                          job.chord_tolerance};
+  float triangle_sens = -1.0f;  // not yet computed
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const SpanEndT<T>& a = row.a;
     const SpanEndT<T>& b = row.b;
@@ -81,7 +82,16 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       // back from it, two of its 4-byte fields came as one 8-byte load that waited on their stores
       // (perf, Duck: a third of this loop's own time).
       SpanPixels<float> pixels{span.offset0, span.inv_length, span.count};
-      if (job.sensitivity) span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
+      // A short span takes its triangle's sensitivity, computed once (sensitivity.h), and only for
+      // the bounds (adaptive reads it on long spans only); a long one its own.
+      if (job.sensitivity && (bounds || span.count >= kCoarseFrom)) {
+        if (span.count >= kCoarseFrom) {
+          span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
+        } else {
+          if (triangle_sens < 0.0f) triangle_sens = triangle_sensitivity(t.v, material, job.lights, job.ortho);
+          span.sensitivity = triangle_sens;
+        }
+      }
       FillResult used{};
       // adaptive:TOL's long spans take the array, whose bound their shading needs (shade.h).
       if (job.inline_tw == InlineTw::None || (job.chord_tolerance > 0.0f && span.count >= kCoarseFrom))

@@ -17,27 +17,33 @@ namespace {
 float max_channel(const glm::vec3& v) { return std::max({v.r, v.g, v.b}); }
 }  // namespace
 
-float colour_sensitivity(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
-                         const std::vector<EyeLight>& lights, bool orthographic) {
+namespace {
+
+// The span's or triangle's extent: lower bounds of |N|, |P| and each light's distance over it,
+// and upper bounds of |N_b - N_a| and |P_b - P_a| between any two of its points.
+struct Extent {
+  float n_min = 0, dn = 0, p_min = 0, dp = 0;
+  float d_min[kMaxLights] = {};
+};
+
+float sensitivity_of(const Extent& e, const PhongMaterial& m, const std::vector<EyeLight>& lights, bool orthographic) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr float kHalfPi = 1.5707964f;
-  const glm::vec3 origin(0.0f);
-  const float n_min = distance_to_segment(origin, a.normal, b.normal);
-  const float dp = glm::length(b.position - a.position);
-  if (!(n_min > 0.0f)) return kInf;
-  const float theta_n = kHalfPi * glm::length(b.normal - a.normal) / n_min;
+  if (!(e.n_min > 0.0f)) return kInf;
+  const float theta_n = kHalfPi * e.dn / e.n_min, dp = e.dp;
   float theta_v = 0.0f;
   if (!orthographic) {
-    const float p_min = distance_to_segment(origin, a.position, b.position);
-    if (!(p_min > 0.0f)) return kInf;
-    theta_v = kHalfPi * dp / p_min;
+    if (!(e.p_min > 0.0f)) return kInf;
+    theta_v = kHalfPi * dp / e.p_min;
   }
   const float kd = max_channel(m.diffuse), ks = max_channel(m.specular), s = m.shininess;
   double total = 0.0;
+  int index = 0;
   for (const EyeLight& l : lights) {
+    if (index == kMaxLights) break;
+    const float d = e.d_min[index++];
     float theta_l = 0.0f, att = 1.0f, datt = 0.0f;
     if (l.type != 0) {
-      const float d = distance_to_segment(l.position, a.position, b.position);
       if (!(d > 0.0f)) return kInf;
       theta_l = kHalfPi * dp / d;
       att = 1.0f / std::max(d * d, 1e-8f);
@@ -49,6 +55,49 @@ float colour_sensitivity(const SpanEnd& a, const SpanEnd& b, const PhongMaterial
     total += double(c) * (kd * (theta_n + theta_l) + ks * s * (4.0f * theta_n + 3.0f * theta_l + theta_v) + (kd + ks) * datt);
   }
   return float(255.0 * total);
+}
+
+}  // namespace
+
+float colour_sensitivity(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
+                         const std::vector<EyeLight>& lights, bool orthographic) {
+  const glm::vec3 origin(0.0f);
+  Extent e;
+  e.n_min = distance_to_segment(origin, a.normal, b.normal);
+  e.dn = glm::length(b.normal - a.normal);
+  e.dp = glm::length(b.position - a.position);
+  if (!orthographic) e.p_min = distance_to_segment(origin, a.position, b.position);
+  int index = 0;
+  for (const EyeLight& l : lights) {
+    if (index == kMaxLights) break;
+    e.d_min[index++] = l.type != 0 ? distance_to_segment(l.position, a.position, b.position) : 0.0f;
+  }
+  return sensitivity_of(e, m, lights, orthographic);
+}
+
+float triangle_sensitivity(const WindowVertex (&v)[3], const PhongMaterial& m, const std::vector<EyeLight>& lights,
+                           bool orthographic) {
+  const glm::vec3 nc = (v[0].normal + v[1].normal + v[2].normal) / 3.0f;
+  const glm::vec3 pc = (v[0].position + v[1].position + v[2].position) / 3.0f;
+  float rn = 0.0f, rp = 0.0f;
+  for (const WindowVertex& w : v) {
+    rn = std::max(rn, glm::length(w.normal - nc));
+    rp = std::max(rp, glm::length(w.position - pc));
+  }
+  // A little wider than the rounded float distances (a few ulps each).
+  rn *= 1.0001f;
+  rp *= 1.0001f;
+  Extent e;
+  e.n_min = glm::length(nc) - rn;
+  e.dn = 2.0f * rn;
+  e.dp = 2.0f * rp;
+  e.p_min = glm::length(pc) - rp;
+  int index = 0;
+  for (const EyeLight& l : lights) {
+    if (index == kMaxLights) break;
+    e.d_min[index++] = l.type != 0 ? glm::length(l.position - pc) - rp : 0.0f;
+  }
+  return sensitivity_of(e, m, lights, orthographic);
 }
 
 }  // namespace pcphong

@@ -6,6 +6,7 @@
 
 #include "core/lighting.h"
 #include "cpu/raster.h"
+#include "cpu/setup.h"
 
 namespace pcphong {
 
@@ -25,6 +26,13 @@ namespace pcphong {
 // covered: the jump of the specular term where N.L crosses 0 (Phong's own discontinuity).
 float colour_sensitivity(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
                          const std::vector<EyeLight>& lights, bool orthographic);
+
+// The same bound for every span of a triangle at once, from its vertices: a span's ends and pixels
+// lie in the triangle, so with c the vertices' centroid and r their largest distance from it,
+// |N| >= |N_c| - r_N, |N_b - N_a| <= 2 r_N, and so for positions and light distances. Looser than a
+// span's own, and a few hundred times cheaper per span on small triangles (adaptive's short spans).
+float triangle_sensitivity(const WindowVertex (&v)[3], const PhongMaterial& m, const std::vector<EyeLight>& lights,
+                           bool orthographic);
 
 // The distance from point q to the segment [a, b].
 float distance_to_segment(const glm::vec3& q, const glm::vec3& a, const glm::vec3& b);

@@ -172,8 +172,7 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
     case VaryingPlanes::None:
       if constexpr (std::is_same_v<T, float>) {
         if (ctx.chord_tolerance > 0.0f && span.count >= kCoarseFrom) {
-          shade_adaptive(ctx, t, a, b, x0, span.count, y, bound_lsb, frame,
-                         [&](int i) { return span_tw(ctx, span, a, b, tw, i); });
+          shade_adaptive(ctx, t, a, b, x0, span.count, y, bound_lsb, frame, [&](int i) { return tw[i]; });  // fill()'s
           break;
         }
       }

@@ -1024,7 +1024,7 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
 // colours interpolated between the points either side, each lane's taken by permutations of
 // vectors loaded at the vector's first segment (a vector of pixels spans at most as many segments
 // as it has lanes). t_w is the span's array's (adaptive's long spans fill it).
-template <InlineTw kTw, bool kRecords, bool kOrtho>
+template <bool kRecords, bool kOrtho>
 HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                 const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
                                 Image& frame, Staging& st) {
@@ -1059,7 +1059,8 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
       const int from = plan.lit_from[r], to = plan.lit_to[r];
       std::fill(ap.lit_apart.begin() + from, ap.lit_apart.begin() + to, -1);
       const SpanPixels<float> run{span.offset0 + float(from), span.inv_length, to - from, nullptr};
-      ShadeVectors<VaryingPlanes::None, kTw, kRecords, kOrtho>(t, a, b, run, tw + from, x0 + from, y, bound_lsb, frame, st);
+      ShadeVectors<VaryingPlanes::None, InlineTw::None, kRecords, kOrtho>(t, a, b, run, tw + from, x0 + from, y, bound_lsb,
+                                                                         frame, st);
     }
     lit_apart = ap.lit_apart.data();
   }
@@ -1179,7 +1180,7 @@ void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const Sp
   if (st.triangle != &t) {  // as ShadeSpanWide: the windows lit at every pixel stage under this lighting
     st.ctx = ctx;
   }
-  ShadeAdaptive<kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
 template <InlineTw kTw>
@@ -1206,9 +1207,8 @@ WideShadeKernel KernelFor(const WideDraw& draw) {
 
 WideShadeKernel SelectKernel(const WideDraw& draw) {
   if (draw.lit_vertices) return draw.records ? &ShadeVertexLit<true> : &ShadeVertexLit<false>;
-  if (draw.adaptive_shading && draw.varyings == VaryingPlanes::None)  // adaptive:TOL: the polynomial inline, or bounds
-    return draw.inline_tw == InlineTw::Polynomial ? AdaptiveKernelFor<InlineTw::Polynomial>(draw)
-                                                  : AdaptiveKernelFor<InlineTw::None>(draw);
+  if (draw.adaptive_shading && draw.varyings == VaryingPlanes::None)  // adaptive:TOL: short spans' t_w inline, or bounds
+    return draw.inline_tw == InlineTw::Exact ? AdaptiveKernelFor<InlineTw::Exact>(draw) : AdaptiveKernelFor<InlineTw::None>(draw);
   if (draw.rate > 1 && draw.varyings == VaryingPlanes::None)  // t_w exact: inline, or the array with bounds
     return draw.inline_tw == InlineTw::Exact ? CoarseKernelFor<InlineTw::Exact>(draw) : CoarseKernelFor<InlineTw::None>(draw);
   switch (draw.varyings) {

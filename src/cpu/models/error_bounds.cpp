@@ -24,15 +24,32 @@ double linear_error_bound(double h) {
   return (r - 1.0) / (r + 1.0) + float_rounding(h);
 }
 
+double interval_start(int k) { return std::pow(10.0, double(k) / BoundTable::kPerDecade); }
+
+namespace {
+constexpr int kLastInterval = 6 * BoundTable::kPerDecade - 1;  // log10(kMaxH) decades
+static_assert(BoundTable::kMaxH == 1e6);
+}  // namespace
+
+// The interval whose start is the largest at or below g, found from log2 g estimated by its
+// exponent and a linear mantissa (within 0.09, so within one interval) and then the intervals'
+// starts: std::log10 per span was 6 % of an adaptive frame of small triangles (perf, 'spheres').
 int bound_interval(double h) {
+  static const std::vector<double> starts = [] {
+    std::vector<double> v(kLastInterval + 2);
+    for (int k = 0; k <= kLastInterval + 1; ++k) v[std::size_t(k)] = interval_start(k);
+    return v;
+  }();
   const double g = std::max(h, 1.0 / h);
   if (!(g <= BoundTable::kMaxH)) return -1;
-  const int k = int(std::floor(std::log10(g) * BoundTable::kPerDecade));
-  const int last = int(std::log10(BoundTable::kMaxH) * BoundTable::kPerDecade) - 1;
-  return std::clamp(k, 0, last);
+  int e = 0;
+  const double m = std::frexp(g, &e);  // g = m 2^e, m in [0.5, 1)
+  const double log2g = double(e - 1) + (2.0 * m - 1.0);
+  int k = std::clamp(int(log2g * 0.30102999566398120 * BoundTable::kPerDecade), 0, kLastInterval);
+  while (k < kLastInterval && starts[std::size_t(k + 1)] <= g) ++k;
+  while (k > 0 && starts[std::size_t(k)] > g) --k;
+  return k;
 }
-
-double interval_start(int k) { return std::pow(10.0, double(k) / BoundTable::kPerDecade); }
 
 BoundTable::BoundTable(const Approximation& f) {
   const int intervals = int(std::log10(kMaxH) * kPerDecade);
