@@ -83,6 +83,12 @@ if(PCPHONG_FUZZ_ONLY)
                          -fno-sanitize-recover=undefined -g)
   target_link_options(pcphong_fuzz_loader PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF hwy::hwy)
+  # The fuzzer's renders run the wide kernel on AVX2 only, optimised at -O1: compiling it for
+  # AVX-512 too, at -O2, under ASan, was most of ./test's fuzzing build (shade_wide.cpp; the
+  # release build's tests hold every target equal to the scalar code, tests/test_wide.cpp).
+  set_source_files_properties(src/cpu/shade_wide.cpp PROPERTIES
+                              COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4|HWY_AVX3|HWY_AVX3_DL)"
+                              COMPILE_OPTIONS -O1)
   return()
 endif()
 

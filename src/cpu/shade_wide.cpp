@@ -245,9 +245,12 @@ static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded
 using Staging = ShadeStaging;
 
 // Normalize and Phong of K vectors of pixels.
+// Compiled once for each projection and K, not inlined into each kernel that lights: the
+// lighting is most of this file's code, and inlined at every site it made the sanitizer builds of
+// ./test compile this file for five minutes.
 template <bool kOrtho, int K>
-HWY_INLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K],
-                      const LightTerms* terms = nullptr) {
+HWY_NOINLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K],
+                        const LightTerms* terms = nullptr) {
   const D d;
   for (int k = 0; k < K; ++k) {  // Normalize, its length kept
     const V length = hn::Sqrt(Dot(nrm[k], nrm[k]));
