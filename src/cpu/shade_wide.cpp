@@ -871,11 +871,14 @@ HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& 
 
 // decide_window (shading_plan.h) for the span's first `windows` windows, all kWindow pixels long, a
 // vector of windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole
-// window, and only where some lane needs them at its longest half and quarter, every step the scalar
-// step, std::min and std::max with their comparisons, t_w at the halves
+// window, its longest half and its longest quarter in one pass over the lights (kept per light
+// for a second pass, the terms spilled: 1.5 ms of corridor's frame), every step the scalar step,
+// std::min and std::max with their comparisons, t_w at the halves
 // and quarters from the span's array, and the lengths those the lighting took (LightTerms).
-HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int windows,
-                                float tolerance_lsb, std::int32_t* strides, float* bounds) {
+// Returns whether every window is interpolated whole (stride kWindow), with the largest bound in
+// `largest` (plan_shading's bound_lsb of those windows).
+HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
+                                float tolerance_lsb, std::int32_t* strides, float* bounds, float& largest) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
@@ -888,16 +891,29 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
   auto least = [&](const std::vector<float>& length, std::size_t k, V change) {
     return hn::Mul(hn::Mul(hn::Sub(hn::Add(hn::LoadU(d, &length[k]), hn::LoadU(d, &length[k + 1])), change), half), shorter);
   };
-  struct Terms {
-    V m2d, l1d, m2s, l1s, jump;
-    M dark;
-  };
-  Terms terms[kMaxLights];
   const int lights = chord.lights;
+  bool all_whole = true;
+  V largest_bound = zero;
   for (int k = 0; k < windows; k += lanes) {
     const std::size_t k0 = std::size_t(k), k1 = k0 + 1;
+    const M here = hn::FirstN(d, std::size_t(windows - k));
     const V tw0 = hn::LoadU(d, &c.tw[k0]), tw1 = hn::LoadU(d, &c.tw[k1]);
     const V dw_signed = hn::Sub(tw1, tw0), dw = hn::Abs(dw_signed);
+    // The shares of the longest half and quarter (decide_window's; unused where the whole passes).
+    // Lanes past the span's windows read its last pixel: the array ends there.
+    const auto p0 = hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, kWindow));
+    const auto at = [&](int offset) { return hn::GatherIndex(d, tw, hn::Min(hn::Add(p0, hn::Set(di, offset)), hn::Set(di, last))); };
+    const V t2 = at(2), t4 = at(4), t6 = at(6);
+    const V inv_dw = hn::Div(one, dw);
+    auto share = [&](V at, V prev) {  // std::min(1.0f, std::abs(at - prev) * inv_dw)
+      const V x = hn::Mul(hn::Abs(hn::Sub(at, prev)), inv_dw);
+      return hn::IfThenElse(hn::Lt(x, one), x, one);
+    };
+    constexpr int kShares = 3;  // the whole window, its longest half, its longest quarter
+    const V phi[kShares] = {
+        one, std_max(std_max(zero, share(t4, tw0)), share(tw1, t4)),
+        std_max(std_max(std_max(std_max(zero, share(t2, tw0)), share(t4, t2)), share(t6, t4)), share(tw1, t6))};
+    V sums[kShares] = {zero, zero, zero};
     const V DN = hn::Mul(dw, hn::Set(d, chord.dn)), DP = hn::Mul(dw, hn::Set(d, chord.dp));
     const V n_w = least(c.normal_length, k0, DN);
     M bad = hn::Not(hn::Gt(n_w, zero));
@@ -908,6 +924,14 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       bad = hn::Or(bad, hn::Not(hn::Gt(p_w, zero)));
       av = hn::Div(DP, p_w);
     }
+    // Three passes over the lights, each lane's steps in window_chord's order: the rates and R.V's
+    // bounds; the powers of every light side by side (one light's squarings are a chain of
+    // dependent multiplies, a quarter of this function's time when taken a light at a time); the
+    // terms and their sums.
+    struct Rates {
+      V A, A1, A2, e1, b1, y_hi, y_lo;
+    };
+    Rates rate[kMaxLights];
     V specular = zero, magnitude = hn::Set(d, chord.ka);
     for (int j = 0; j < lights; ++j) {
       const ChordLight& cl = chord.light[j];
@@ -930,24 +954,39 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       specular = hn::Add(specular, hn::Mul(CA, ks));
       magnitude = hn::Add(magnitude, hn::Mul(CA, hn::Set(d, chord.kd + chord.ks)));
       const V x0 = hn::LoadU(d, &c.ndl[j][k0]), x1 = hn::LoadU(d, &c.ndl[j][k1]);
-      Terms& t = terms[j];
-      t.dark = hn::Lt(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Neg(margin));
       const M ends_lit = hn::And(hn::Gt(x0, zero), hn::Gt(x1, zero));
       const V r0 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k0]));
       const V r1 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k1]));
       const V y_hi = hn::IfThenElse(ends_lit, std_min(one, hn::Mul(hn::Add(hn::Add(r0, r1), b1), half)), one);
       const M lo_known = hn::And(ends_lit, hn::And(hn::Gt(r0, zero), hn::Gt(r1, zero)));
       const V y_lo = hn::IfThenElse(lo_known, hn::Mul(hn::Sub(hn::Add(r0, r1), b1), half), hn::Set(d, -1.0f));
-      V g0 = zero, g1 = zero, g2 = zero;  // window_chord's, by squaring (chord_power)
+      rate[j] = {A, A1, A2, e1, b1, y_hi, y_lo};
+    }
+    V power[kMaxLights];  // y_hi^m (chord_power), each light's chain beside the others'
+    if (chord.ks > 0.0f && chord.power >= 0) {
+      V base[kMaxLights];
+      for (int j = 0; j < lights; ++j) {
+        power[j] = one;
+        base[j] = rate[j].y_hi;
+      }
+      for (int m = chord.power; m > 0; m >>= 1)
+        for (int j = 0; j < lights; ++j) {
+          if (m & 1) power[j] = hn::Mul(power[j], base[j]);
+          base[j] = hn::Mul(base[j], base[j]);
+        }
+    }
+    for (int j = 0; j < lights; ++j) {
+      const ChordLight& cl = chord.light[j];
+      const V A = rate[j].A, A1 = rate[j].A1, A2 = rate[j].A2, e1 = rate[j].e1, b1 = rate[j].b1;
+      const V y_hi = rate[j].y_hi, y_lo = rate[j].y_lo;
+      const V x0 = hn::LoadU(d, &c.ndl[j][k0]), x1 = hn::LoadU(d, &c.ndl[j][k1]);
+      const M dark = hn::Lt(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Neg(margin));
+      V g0 = zero, g1 = zero, g2 = zero;  // window_chord's
       if (chord.ks > 0.0f) {
         const M has = hn::Gt(y_hi, zero);
         const V s = hn::Set(d, chord.shininess), s2 = hn::Set(d, chord.shininess * (chord.shininess - 1.0f));
         if (chord.power >= 0) {
-          V p = one, base = y_hi;
-          for (int m = chord.power; m > 0; m >>= 1) {
-            if (m & 1) p = hn::Mul(p, base);
-            base = hn::Mul(base, base);
-          }
+          const V p = power[j];
           g2 = hn::Mul(s2, p);
           g1 = hn::Mul(s, hn::Mul(y_hi, p));
           g0 = hn::Mul(hn::Mul(y_hi, y_hi), p);
@@ -961,62 +1000,49 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
         g2 = hn::IfThenElseZero(has, g2);
       }
       const V Cd = hn::Set(d, cl.colour * chord.kd), Cs = hn::Set(d, cl.colour * chord.ks);
-      t.l1d = hn::Mul(Cd, hn::Add(A1, hn::Mul(A, e1)));
-      t.l1s = hn::Mul(Cs, hn::Add(hn::Mul(A1, g0), hn::Mul(hn::Mul(A, b1), g1)));
+      const V l1d = hn::Mul(Cd, hn::Add(A1, hn::Mul(A, e1)));
+      const V l1s = hn::Mul(Cs, hn::Add(hn::Mul(A1, g0), hn::Mul(hn::Mul(A, b1), g1)));
       const M crossing = hn::Not(hn::Gt(hn::Mul(hn::Sub(hn::Add(x0, x1), e1), half), margin));
-      t.jump = hn::IfThenElseZero(crossing, hn::Mul(hn::Mul(Cs, A), g0));
+      const V jump = hn::IfThenElseZero(crossing, hn::Mul(hn::Mul(Cs, A), g0));
       const M twice = cl.smooth ? hn::Not(crossing) : hn::FirstN(d, 0);
       const V two_A1 = hn::Mul(hn::Set(d, 2.0f), A1), three_A = hn::Mul(hn::Set(d, 3.0f), A);
-      t.m2d = hn::IfThenElse(
+      const V m2d = hn::IfThenElse(
           twice, hn::Mul(Cd, hn::Add(hn::Add(A2, hn::Mul(two_A1, e1)), hn::Mul(three_A, hn::Mul(e1, e1)))), inf);
       const V b2 = hn::Mul(b1, b1);
       const V spec2 = hn::Add(hn::Add(hn::Mul(A2, g0), hn::Mul(hn::Add(hn::Mul(two_A1, b1), hn::Mul(three_A, b2)), g1)),
                               hn::Mul(hn::Mul(A, b2), g2));
-      t.m2s = hn::IfThenElse(hn::And(twice, hn::Lt(g2, inf)), hn::Mul(Cs, spec2), inf);
+      const V m2s = hn::IfThenElse(hn::And(twice, hn::Lt(g2, inf)), hn::Mul(Cs, spec2), inf);
+      for (int i = 0; i < kShares; ++i) {  // chord_lsb's sum at phi[i]
+        const V p = phi[i], pp = hn::Mul(phi[i], phi[i]);
+        const V diffuse = std_min(hn::Mul(hn::Mul(pp, m2d), eighth), hn::Mul(hn::Mul(p, l1d), half));
+        const V spec = std_min(hn::Mul(hn::Mul(pp, m2s), eighth), hn::Mul(hn::Mul(p, l1s), half));
+        sums[i] = hn::Add(sums[i], hn::IfThenZeroElse(dark, hn::Add(hn::Add(diffuse, spec), jump)));
+      }
     }
     const V slack = hn::IfThenZeroElse(
         bad, hn::Mul(hn::Set(d, 255.0f), hn::Add(hn::Mul(hn::Set(d, 1e-4f), specular), hn::Mul(hn::Set(d, 1e-5f), magnitude))));
-    auto bound_at = [&](V phi) {  // chord_lsb(w, phi): infinity where no bound holds
-      const V pp = hn::Mul(phi, phi);
-      V sum = zero;
-      for (int j = 0; j < lights; ++j) {
-        const Terms& t = terms[j];
-        const V diffuse = std_min(hn::Mul(hn::Mul(pp, t.m2d), eighth), hn::Mul(hn::Mul(phi, t.l1d), half));
-        const V spec = std_min(hn::Mul(hn::Mul(pp, t.m2s), eighth), hn::Mul(hn::Mul(phi, t.l1s), half));
-        sum = hn::Add(sum, hn::IfThenZeroElse(t.dark, hn::Add(hn::Add(diffuse, spec), t.jump)));
-      }
-      return hn::IfThenElse(bad, inf, hn::Add(hn::Mul(hn::Set(d, 255.0f), sum), slack));
-    };
+    V e[kShares];  // chord_lsb: infinity where no bound holds
+    for (int i = 0; i < kShares; ++i) e[i] = hn::IfThenElse(bad, inf, hn::Add(hn::Mul(hn::Set(d, 255.0f), sums[i]), slack));
     // decide_window's order: whole, one t_w, halves, quarters, every pixel.
-    const V whole = bound_at(one);
-    const M whole_ok = hn::Le(whole, tol), flat = hn::Eq(dw_signed, zero);
-    V bound = hn::IfThenElse(whole_ok, whole, slack);
-    auto stride = hn::Set(di, kWindow);
+    const M whole_ok = hn::Le(e[0], tol), flat = hn::Eq(dw_signed, zero);
     const M open = hn::Not(hn::Or(whole_ok, flat));
-    if (!hn::AllFalse(d, open)) {
-      const auto p0 = hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, kWindow));
-      const V t2 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 2)));
-      const V t4 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 4)));
-      const V t6 = hn::GatherIndex(d, tw, hn::Add(p0, hn::Set(di, 6)));
-      const V inv_dw = hn::Div(one, dw);
-      auto share = [&](V at, V prev) {  // std::min(1.0f, std::abs(at - prev) * inv_dw)
-        const V x = hn::Mul(hn::Abs(hn::Sub(at, prev)), inv_dw);
-        return hn::IfThenElse(hn::Lt(x, one), x, one);
-      };
-      const V halves = bound_at(std_max(std_max(zero, share(t4, tw0)), share(tw1, t4)));
-      const V quarters = bound_at(
-          std_max(std_max(std_max(std_max(zero, share(t2, tw0)), share(t4, t2)), share(t6, t4)), share(tw1, t6)));
-      const M halves_ok = hn::And(open, hn::Le(halves, tol));
-      const M quarters_ok = hn::AndNot(halves_ok, hn::And(open, hn::Le(quarters, tol)));
-      const M every = hn::AndNot(hn::Or(halves_ok, quarters_ok), open);
-      stride = hn::IfThenElse(hn::RebindMask(di, halves_ok), hn::Set(di, 4), stride);
-      stride = hn::IfThenElse(hn::RebindMask(di, quarters_ok), hn::Set(di, 2), stride);
-      stride = hn::IfThenElse(hn::RebindMask(di, every), hn::Set(di, 1), stride);
-      bound = hn::IfThenElse(halves_ok, halves, hn::IfThenElse(quarters_ok, quarters, hn::IfThenZeroElse(every, bound)));
-    }
+    const M halves_ok = hn::And(open, hn::Le(e[1], tol));
+    const M quarters_ok = hn::AndNot(halves_ok, hn::And(open, hn::Le(e[2], tol)));
+    const M every = hn::AndNot(hn::Or(halves_ok, quarters_ok), open);
+    auto stride = hn::Set(di, kWindow);
+    stride = hn::IfThenElse(hn::RebindMask(di, halves_ok), hn::Set(di, 4), stride);
+    stride = hn::IfThenElse(hn::RebindMask(di, quarters_ok), hn::Set(di, 2), stride);
+    stride = hn::IfThenElse(hn::RebindMask(di, every), hn::Set(di, 1), stride);
+    const V bound = hn::IfThenElse(
+        whole_ok, e[0],
+        hn::IfThenElse(flat, slack, hn::IfThenElse(halves_ok, e[1], hn::IfThenElseZero(quarters_ok, e[2]))));
     hn::StoreU(stride, di, strides + k0);
     hn::StoreU(bound, d, bounds + k0);
+    all_whole = all_whole && hn::AllFalse(d, hn::And(here, open));
+    largest_bound = std_max(largest_bound, hn::IfThenElseZero(here, bound));  // plan_shading's std::max
   }
+  largest = hn::GetLane(hn::MaxOfLanes(d, largest_bound));
+  return all_whole;
 }
 
 // adaptive:TOL's span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance; shade.cpp's
@@ -1053,8 +1079,20 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
   const int full = last / kWindow;  // the windows of kWindow pixels; a shorter last one is planned alone
   ap.strides.resize(std::size_t(full + lanes));
   ap.bounds.resize(std::size_t(full + lanes));
-  WindowStrides(chord, c, tw, full, tolerance, ap.strides.data(), ap.bounds.data());
-  plan_shading(chord, count, tolerance, points, [tw](int i) { return tw[i]; }, plan, ap.strides.data(), ap.bounds.data(), full);
+  const auto tw_at = [tw](int i) { return tw[i]; };
+  float largest = 0.0f;
+  if (WindowStrides(chord, c, tw, last, full, tolerance, ap.strides.data(), ap.bounds.data(), largest)) {
+    // Every whole window interpolated whole: where the short last one is too, plan_shading's plan
+    // would be the window points alone, and its bound the largest of theirs.
+    bool whole = true;
+    if (full < windows - 1) {
+      const WindowPlan w = decide_window(chord, points, full, full * kWindow, last, tolerance, tw_at);
+      whole = w.stride == kWindow;
+      largest = std::max(largest, w.bound_lsb);
+    }
+    if (whole) return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound_lsb + largest, frame, c, kWindow);
+  }
+  plan_shading(chord, count, tolerance, points, tw_at, plan, ap.strides.data(), ap.bounds.data(), full);
   const std::int32_t* lit_apart = nullptr;
   if (!plan.lit_from.empty()) {
     ap.lit_apart.assign(std::size_t(count + lanes), 0);
