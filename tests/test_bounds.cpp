@@ -1,7 +1,7 @@
 // The colour bounds hold: on every built-in scene, each model's float colour differs from the
 // exact model's by no more than the analytic bound the renderer recorded for that pixel
-// (cpu/sensitivity.h times the model's t_w bound). For adaptive that bound is TOL, except where
-// it took the exact division.
+// (cpu/sensitivity.h times the model's t_w bound, plus the chord bound of rate:N's and adaptive's
+// interpolated shading). For adaptive that bound is TOL, except where it took the exact division.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,9 +28,10 @@ TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
       // affine's edges differ; exact is the reference; plane is the other exact formulation
       // (llvmpipe's), which differs from exact by float rounding only and equals Mesa (test_mesa.cpp).
       if (model == "affine" || model == "exact" || model == "plane") continue;
-      // gouraud and rate:N record their t_w's bound, which does not cover their shading (the
-      // lighting's deviation from an interpolated colour is not bounded yet: docs/design.md);
-      // the trade judges them by their measured error (TradeRow::bound_covers_shading).
+      // gouraud records its t_w's bound, which does not cover its shading (its lighting's
+      // deviation from an interpolated colour is not bounded: docs/design.md); the trade judges
+      // it by its measured error (TradeRow::bound_covers_shading). rate:N and adaptive record
+      // their chord bounds (docs/shading-bound.md) and are held to them here.
       if (!make_model(model)->bound_covers_shading()) continue;
       RenderOptions o;
       o.model = model;

@@ -22,7 +22,7 @@ bool all_finite(const Image& im) {
 
 const std::vector<std::string>& stability_models() {
   static const std::vector<std::string> m = {"exact", "quadratic", "piecewise", "cubic", "subdiv:8",
-                                             "newton", "minimax:3", "adaptive:0.5", "gouraud"};
+                                             "newton", "minimax:3", "adaptive:0.5", "rate:8", "gouraud"};
   return m;
 }
 

@@ -47,7 +47,7 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bo
 // takes its own colour. `colour_at(w)` lights the span at t_w = w; `tw_at(i)` is pixel i's t_w.
 template <class T, class LitAt, class TwAt>
 void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb,
-                  Image& frame, LitAt colour_at, TwAt tw_at) {
+                  Image& frame, LitAt colour_at, TwAt tw_at, const SpanEnd* const* span_ends) {
   struct Points {
     std::vector<T> tw, inv;
     std::vector<Vec3<T>> colour;
@@ -65,6 +65,9 @@ void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     const T dtw = s.tw[j + 1] - s.tw[j];
     s.inv[j] = dtw != T(0) ? T(1) / dtw : T(0);
   }
+  if constexpr (std::is_same_v<T, float>)  // the shading's bound is recorded too
+    if (!frame.error_bound_lsb.empty() && span_ends)
+      bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(ctx, *span_ends[0], *span_ends[1], s.tw.data(), points));
   shade_pixels(t, x0, count, y, bound_lsb, frame, [&](int i, int) {
     const std::size_t j = std::size_t(i / rate);
     if (i % rate == 0) return s.colour[j];                                  // a shading point
@@ -73,6 +76,28 @@ void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
     return s.colour[j] + along * (s.colour[j + 1] - s.colour[j]);
   });
 }
+
+}  // namespace
+
+float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points) {
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  float ndl[2][kMaxLights], rdv[2][kMaxLights], largest = 0.0f;
+  WindowEnd end[2];
+  for (int k = 0; k < points; ++k) {
+    const float w = point_tw[k];
+    WindowEnd& e = end[k & 1];
+    e = {a.normal + w * dn, a.position + w * dp, ndl[k & 1], rdv[k & 1]};
+    glm::vec3 n = shader_normalize(e.normal);
+    if (ctx.flip_normal) n = -n;
+    phong_as<float>(*ctx.material, *ctx.lights, n, e.position, ctx.orthographic, ndl[k & 1], rdv[k & 1]);
+    if (k > 0)
+      largest = std::max(largest, chord_lsb(window_chord(chord, w - point_tw[k - 1], end[(k - 1) & 1], e), 1.0f));
+  }
+  return largest;
+}
+
+namespace {
 
 // adaptive:TOL on a span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance): the window
 // points lit, with each light's N.L and R.V kept for the bound; the plan (shading_plan.h), within
@@ -150,7 +175,7 @@ void shade_adaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   int from = 0;
   for (std::size_t r = 0; r <= s.plan.lit_from.size(); ++r) {
     const int to = r < s.plan.lit_from.size() ? s.plan.lit_from[r] : count;
-    shade_pixels(t, x0 + from, to - from, y, bound_lsb + s.plan.bound_lsb, frame,
+    shade_pixels(t, x0 + from, to - from, y, std::min(255.0f, bound_lsb + s.plan.bound_lsb), frame,
                  [&](int i, int) { return interpolated(from + i); });
     if (r == s.plan.lit_from.size()) break;
     from = s.plan.lit_to[r];
@@ -177,8 +202,13 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
         }
       }
       if (ctx.rate > 1 && span.count >= kCoarseFrom) {
+        const SpanEnd* ends[2] = {nullptr, nullptr};
+        if constexpr (std::is_same_v<T, float>) {
+          ends[0] = &a;
+          ends[1] = &b;
+        }
         shade_coarse(ctx, t, x0, span.count, y, bound_lsb, frame, along_span,
-                     [&](int i) { return span_tw(ctx, span, a, b, tw, i); });
+                     [&](int i) { return span_tw(ctx, span, a, b, tw, i); }, ends[0] ? ends : nullptr);
         break;
       }
       shade_pixels(t, x0, span.count, y, bound_lsb, frame,

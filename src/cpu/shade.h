@@ -84,6 +84,12 @@ template <class T>
 void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                 const SpanPixels<T>& span, const T* tw, int x0, int y, float bound_lsb, Image& frame);
 
+// rate:N's shading bound for a span whose `points` shading points have t_w point_tw[0..points):
+// the largest chord bound (chord_bound.h) of its segments, each taken as a window whole, the
+// points lit again with their lights' terms (only where the frame records bounds). The scalar
+// code and the wide kernel both record it, so both record the same.
+float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points);
+
 // After the last span of a band of rows (float): pixels the wide kernel held back in `staging` to
 // fill a vector are lit and written (shade_wide.h).
 void shade_flush(ShadeStaging& staging, Image& frame);

@@ -801,6 +801,8 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   }
   if (ctx.orthographic) LightPoints<true>(ctx, c, points);
   else LightPoints<false>(ctx, c, points);
+  if (kRecords && !frame.error_bound_lsb.empty())  // the shading's bound, as the scalar code records it
+    bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(ctx, a, b, c.tw.data(), points));
   CoarsePixels<kTw, kRecords>(t, a, b, span, tw, x0, y, bound_lsb, frame, c, rate);
 }
 
@@ -1090,7 +1092,9 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
       whole = w.stride == kWindow;
       largest = std::max(largest, w.bound_lsb);
     }
-    if (whole) return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound_lsb + largest, frame, c, kWindow);
+    if (whole)
+      return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, bound_lsb + largest), frame, c,
+                                                    kWindow);
   }
   plan_shading(chord, count, tolerance, points, tw_at, plan, ap.strides.data(), ap.bounds.data(), full);
   const std::int32_t* lit_apart = nullptr;
@@ -1105,7 +1109,7 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
     }
     lit_apart = ap.lit_apart.data();
   }
-  const float bound = bound_lsb + plan.bound_lsb;
+  const float bound = std::min(255.0f, bound_lsb + plan.bound_lsb);  // as draw.cpp caps the t_w's
   const int extras = plan.extras, n = plan.points;
   if (extras == 0)  // no window split: the points are rate 8's (kWindow)
     return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound, frame, c, kWindow, lit_apart);

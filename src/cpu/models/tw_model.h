@@ -66,10 +66,10 @@ class TwModel {
   // TOL for adaptive:TOL: the shade stage chooses each long span's shading points within TOL LSB
   // less the span's t_w bound (shade.h, ShadeContext::chord_tolerance); 0: every pixel lit.
   virtual float chord_tolerance() const { return 0.0f; }
-  // Whether the bound fill() returns covers the model's whole error: not for the shading models
-  // (gouraud, rate:N), whose bound is their t_w's while their lighting's deviation from an
-  // interpolated colour is not bounded. adaptive:TOL's is: its shading is planned within a bound.
-  bool bound_covers_shading() const { return !lights_vertices() && shading_rate() == 1; }
+  // Whether the recorded bound covers the model's whole error: not for gouraud, whose bound is its
+  // t_w's while its lighting's deviation from an interpolated colour is not bounded. rate:N's and
+  // adaptive's shading is bounded by the shade stage (cpu/chord_bound.h).
+  bool bound_covers_shading() const { return !lights_vertices(); }
   // Whether the shade stage may compute this model's t_w itself instead of calling fill().
   virtual InlineTw inline_tw() const { return InlineTw::None; }
   // For InlineTw::Polynomial: the span's polynomial, or false after writing the span's t_w to `tw`
