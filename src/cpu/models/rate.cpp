@@ -10,6 +10,8 @@ namespace {
 //   c_i = c_k0 + s_i (c_k1 - c_k0),  s_i = (t_w,i - t_w,k0) / (t_w,k1 - t_w,k0),
 // k0 = N floor(i / N), k1 = min(k0 + N, count - 1) (shade.h, ShadeContext::rate). One lighting in
 // N pixels on long spans; a span shorter than kCoarseFrom (32) pixels is lit at every pixel.
+// Where bounds are recorded, the span's segments' chord bound is added to its t_w's (shade.h,
+// coarse_shading_bound; docs/shading-bound.md).
 class Rate final : public TwModel {
  public:
   explicit Rate(int n) : n_(n) {}
