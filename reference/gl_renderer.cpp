@@ -101,7 +101,11 @@ class MesaRenderer final : public Renderer {
       auto replace = [&](const std::string& from, const std::string& to) {
         for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
       };
-      replace("\nLIGHTING\n", "\n" + std::string(kPhongLighting) + "\n");  // the line, not the word in comments
+      // The line, not the word in comments. Built by appends: GCC 12 warns falsely (-Wrestrict) on
+      // "\n" + std::string(...).
+      std::string lighting = "\n";
+      lighting.append(kPhongLighting).append("\n");
+      replace("\nLIGHTING\n", lighting);
       replace("INTERP", qualifier);
       if (primitives) s.insert(s.find('\n', s.find("#version")) + 1, "#define PRIMITIVE_ID\n");
       return s;
