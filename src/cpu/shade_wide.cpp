@@ -762,6 +762,20 @@ HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const Span
   return ExactTw(LaneTv(span.offset0, span.inv_length, pixel), a.oow, b.oow);
 }
 
+// The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
+// takes them from t_w.
+HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& c, int n) {
+  const D d;
+  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
+  const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
+  const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
+  for (int j = 0; j < n; j += int(hn::Lanes(d))) {
+    const V w = hn::LoadU(d, &c.tw[std::size_t(j)]);
+    for (int k = 0; k < 6; ++k)
+      hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
+  }
+}
+
 template <InlineTw kTw, bool kRecords>
 HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
                              const float* tw, int x0, int y, float bound_lsb, Image& frame, CoarsePoints& c, int rate,
@@ -788,17 +802,12 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   const int lanes = int(hn::Lanes(d)), rate = ctx.rate, last = span.count - 1;
   const int points = coarse_points(span.count, rate);
   c.resize(std::size_t(points + 2 * lanes));
-  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const auto last_pixel = hn::Set(di, last);
   for (int j = 0; j < points; j += lanes) {
     const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);  // coarse_point
-    const V w = PixelTw<kTw>(span, a, b, tw, pixel);
-    hn::StoreU(w, d, &c.tw[std::size_t(j)]);
-    const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
-    const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
-    for (int k = 0; k < 6; ++k)
-      hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
+    hn::StoreU(PixelTw<kTw>(span, a, b, tw, pixel), d, &c.tw[std::size_t(j)]);
   }
+  PointVaryings(a, b, c, points);
   if (ctx.orthographic) LightPoints<true>(ctx, c, points);
   else LightPoints<false>(ctx, c, points);
   if (kRecords && !frame.error_bound_lsb.empty())  // the shading's bound, as the scalar code records it
@@ -857,19 +866,6 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
   }
 }
 
-// The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
-// takes them from t_w.
-HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& c, int n) {
-  const D d;
-  const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
-  const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
-  const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
-  for (int j = 0; j < n; j += int(hn::Lanes(d))) {
-    const V w = hn::LoadU(d, &c.tw[std::size_t(j)]);
-    for (int k = 0; k < 6; ++k)
-      hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
-  }
-}
 
 // decide_window (shading_plan.h) for the span's first `windows` windows, all kWindow pixels long, a
 // vector of windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole
