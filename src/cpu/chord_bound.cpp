@@ -75,12 +75,18 @@ WindowChord window_chord(const ChordSpan& span, float dw, const WindowEnd& end0,
     magnitude = magnitude + CA * (kd + ks);
     w.m2_diffuse[j] = w.l1_diffuse[j] = w.m2_specular[j] = w.l1_specular[j] = w.jump[j] = 0.0f;
     const float x0 = end0.ndl[j], x1 = end1.ndl[j];
-    if (((x0 + x1) + e1) * 0.5f < -kChordSignMargin) continue;  // eq. B8: unlit on the whole window
+    // eq. B8: x and y on the window from their ends, by the Lipschitz bound or by the second-order
+    // one (|x''| <= 3 e1^2, |y''| <= 3 b1^2: within (3 e1^2) / 8 of the chord), the tighter.
+    const float curve_x = ((3.0f * e1) * e1) * 0.125f, curve_y = ((3.0f * b1) * b1) * 0.125f;
+    const float x_hi = std::min(((x0 + x1) + e1) * 0.5f, std::max(x0, x1) + curve_x);
+    const float x_lo = std::max(((x0 + x1) - e1) * 0.5f, std::min(x0, x1) - curve_x);
+    if (x_hi < -kChordSignMargin) continue;  // unlit on the whole window
     // eq. B8: y = R.V on the window, from its ends where the lighting lit both.
     const bool ends_lit = x0 > 0.0f && x1 > 0.0f;
     const float r0 = ends_lit ? end0.rdv[j] : 0.0f, r1 = ends_lit ? end1.rdv[j] : 0.0f;
-    const float y_hi = ends_lit ? std::min(1.0f, ((r0 + r1) + b1) * 0.5f) : 1.0f;
-    const float y_lo = ends_lit && r0 > 0.0f && r1 > 0.0f ? ((r0 + r1) - b1) * 0.5f : -1.0f;
+    const float y_hi = ends_lit ? std::min(std::min(1.0f, ((r0 + r1) + b1) * 0.5f), std::max(r0, r1) + curve_y) : 1.0f;
+    const float y_lo = ends_lit && r0 > 0.0f && r1 > 0.0f ? std::max(((r0 + r1) - b1) * 0.5f, std::min(r0, r1) - curve_y)
+                                                          : -1.0f;
     float g0 = 0.0f, g1 = 0.0f, g2 = 0.0f;  // bounds of y^s, s y^(s-1), s (s-1) y^(s-2) on the window (eq. B7)
     if (ks > 0.0f && y_hi > 0.0f) {
       if (span.power >= 0) {
@@ -99,7 +105,7 @@ WindowChord window_chord(const ChordSpan& span, float dw, const WindowEnd& end0,
     w.l1_specular[j] = Cs * ((A1 * g0) + ((A * b1) * g1));
     // Where N.L may change sign, the diffuse term has a kink and the gate may switch the specular
     // term: first order only, with the jump (eq. B2).
-    const bool crossing = !(((x0 + x1) - e1) * 0.5f > kChordSignMargin);
+    const bool crossing = !(x_lo > kChordSignMargin);
     w.jump[j] = crossing ? (Cs * A) * g0 : 0.0f;
     const bool twice = !crossing && c.smooth;
     w.m2_diffuse[j] = twice ? Cd * ((A2 + ((2.0f * A1) * e1)) + ((3.0f * A) * (e1 * e1))) : kInf;  // eq. B5

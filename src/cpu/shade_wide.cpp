@@ -955,9 +955,12 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       const M ends_lit = hn::And(hn::Gt(x0, zero), hn::Gt(x1, zero));
       const V r0 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k0]));
       const V r1 = hn::IfThenElseZero(ends_lit, hn::LoadU(d, &c.rdv[j][k1]));
-      const V y_hi = hn::IfThenElse(ends_lit, std_min(one, hn::Mul(hn::Add(hn::Add(r0, r1), b1), half)), one);
+      const V curve_y = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 3.0f), b1), b1), eighth);
+      const V y_hi = hn::IfThenElse(
+          ends_lit, std_min(std_min(one, hn::Mul(hn::Add(hn::Add(r0, r1), b1), half)), hn::Add(std_max(r0, r1), curve_y)), one);
       const M lo_known = hn::And(ends_lit, hn::And(hn::Gt(r0, zero), hn::Gt(r1, zero)));
-      const V y_lo = hn::IfThenElse(lo_known, hn::Mul(hn::Sub(hn::Add(r0, r1), b1), half), hn::Set(d, -1.0f));
+      const V y_lo = hn::IfThenElse(
+          lo_known, std_max(hn::Mul(hn::Sub(hn::Add(r0, r1), b1), half), hn::Sub(std_min(r0, r1), curve_y)), hn::Set(d, -1.0f));
       rate[j] = {A, A1, A2, e1, b1, y_hi, y_lo};
     }
     V power[kMaxLights];  // y_hi^m (chord_power), each light's chain beside the others'
@@ -978,7 +981,10 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       const V A = rate[j].A, A1 = rate[j].A1, A2 = rate[j].A2, e1 = rate[j].e1, b1 = rate[j].b1;
       const V y_hi = rate[j].y_hi, y_lo = rate[j].y_lo;
       const V x0 = hn::LoadU(d, &c.ndl[j][k0]), x1 = hn::LoadU(d, &c.ndl[j][k1]);
-      const M dark = hn::Lt(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Neg(margin));
+      const V curve_x = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 3.0f), e1), e1), eighth);
+      const V x_hi = std_min(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Add(std_max(x0, x1), curve_x));
+      const V x_lo = std_max(hn::Mul(hn::Sub(hn::Add(x0, x1), e1), half), hn::Sub(std_min(x0, x1), curve_x));
+      const M dark = hn::Lt(x_hi, hn::Neg(margin));
       V g0 = zero, g1 = zero, g2 = zero;  // window_chord's
       if (chord.ks > 0.0f) {
         const M has = hn::Gt(y_hi, zero);
@@ -1000,7 +1006,7 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       const V Cd = hn::Set(d, cl.colour * chord.kd), Cs = hn::Set(d, cl.colour * chord.ks);
       const V l1d = hn::Mul(Cd, hn::Add(A1, hn::Mul(A, e1)));
       const V l1s = hn::Mul(Cs, hn::Add(hn::Mul(A1, g0), hn::Mul(hn::Mul(A, b1), g1)));
-      const M crossing = hn::Not(hn::Gt(hn::Mul(hn::Sub(hn::Add(x0, x1), e1), half), margin));
+      const M crossing = hn::Not(hn::Gt(x_lo, margin));
       const V jump = hn::IfThenElseZero(crossing, hn::Mul(hn::Mul(Cs, A), g0));
       const M twice = cl.smooth ? hn::Not(crossing) : hn::FirstN(d, 0);
       const V two_A1 = hn::Mul(hn::Set(d, 2.0f), A1), three_A = hn::Mul(hn::Set(d, 3.0f), A);
