@@ -1203,17 +1203,25 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
+// Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
+// pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
+// so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
+// stages after (adaptive's windows lit at every pixel) are lit under this triangle's lighting, as
+// ShadeSpanWide sets it.
+HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangle& t, Image& frame) {
+  Staging& st = *ctx.staging;
+  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
+  if (st.triangle != &t) st.ctx = ctx;
+  return st;
+}
+
 // rate:N's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide lights
 // it; a longer one is shaded coarsely, after earlier triangles' staged pixels are written.
 template <InlineTw kTw, bool kRecords, bool kOrtho>
 void ShadeSpanCoarse(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                      const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
-  Staging& st = *ctx.staging;
-  // Staged pixels of earlier triangles are written first; this triangle's are other pixels than
-  // the span's, so they may wait (ShadeVectors' rule for a vector lit where it stands).
-  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
-  ShadeCoarse<kTw, kRecords>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st.coarse);
+  ShadeCoarse<kTw, kRecords>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, BeforeCoarseSpan(ctx, t, frame).coarse);
 }
 
 // adaptive:TOL's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide
@@ -1222,12 +1230,7 @@ template <InlineTw kTw, bool kRecords, bool kOrtho>
 void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                        const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
-  Staging& st = *ctx.staging;
-  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
-  if (st.triangle != &t) {  // as ShadeSpanWide: the windows lit at every pixel stage under this lighting
-    st.ctx = ctx;
-  }
-  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, BeforeCoarseSpan(ctx, t, frame));
 }
 
 template <InlineTw kTw>
