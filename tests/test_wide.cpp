@@ -249,7 +249,10 @@ TEST(Wide, VertexLoopEqualsTheScalarFunctionsOnEveryTarget) {
       WindowVertex want;
       to_window(clip, list.view.viewport, want);
       const Vec4<float>& c = clip.clip;
-      const bool want_inside = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w);
+      // In the view volume, finite, and snapped within 32 bits (a tiny w_clip's 1 / w overflows).
+      const bool fits = std::abs(std::rint(snap_units(want.x))) < float(1 << 30) &&
+                        std::abs(std::rint(snap_units(want.y))) < float(1 << 30);
+      const bool want_inside = outcode(c) == 0 && std::isfinite(c.x + c.y + c.z + c.w) && fits;
       ASSERT_EQ(std::memcmp(&want, &v.window[i], sizeof want), 0) << target << " vertex " << i;
       ASSERT_EQ(v.inside[i], want_inside) << target << " vertex " << i;
       if (!want_inside) continue;

@@ -25,8 +25,8 @@ struct TradeRow {
   // is not within), and % beyond the model's recorded bound (compare_images' allowance).
   std::array<double, 4> percent_within{};
   double percent_over_bound = 0;
-  // False where the recorded bound does not cover the model's shading (gouraud, rate:N: their
-  // bounds are their t_w's): the verdict on them is the measured error alone.
+  // False where the recorded bound does not cover the model's shading (gouraud: its bound is its
+  // t_w's): the verdict on it is the measured error alone.
   bool bound_covers_shading = true;
 };
 

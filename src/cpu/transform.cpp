@@ -41,8 +41,13 @@ template <class T>
     WindowVertexT<T> w;
     to_window(clip, vp, w);
     const Vec4<T>& c = clip.clip;
-    // & on purpose, not &&: both sides are computed for every lane, without a branch.
-    const bool inside = int(outcode(c) == 0) & int(std::isfinite(c.x + c.y + c.z + c.w));
+    const T sx = std::rint(snap_units(w.x)), sy = std::rint(snap_units(w.y));
+    // & on purpose, not &&: every side is computed for every lane, without a branch. A vertex in
+    // the view volume whose window position does not fit 32 bits (w_clip so small that 1 / w
+    // overflows: the fuzzer found x * oow = -inf) goes the clipper's way, as one outside does.
+    const T limit = T(1 << 30);
+    const bool inside = int(outcode(c) == 0) & int(std::isfinite(c.x + c.y + c.z + c.w)) &
+                        int(std::abs(sx) < limit) & int(std::abs(sy) < limit);
     b.x[i] = w.x;
     b.y[i] = w.y;
     b.z[i] = w.z;
@@ -57,7 +62,6 @@ template <class T>
     // one outside is not converted (its value may not fit) but marked, x = kNotSnapped (set-up's
     // wide filter reads only these). Rounded for every lane and then chosen, as a vector computes
     // it (a rounding under the condition was not vectorised).
-    const T sx = std::rint(snap_units(w.x)), sy = std::rint(snap_units(w.y));
     b.snapped_x[i] = std::int32_t(inside ? sx : T(kNotSnapped));
     b.snapped_y[i] = std::int32_t(inside ? sy : T(0));
   }
