@@ -26,7 +26,6 @@ SpanParams span(int length, double h) {
   s.inv_length = 1.0f / float(length);
   s.oow_a = 1.0f;
   s.oow_b = float(1.0 / h);
-  s.sensitivity = 2000.0f;  // adaptive: a moderately lit span
   return s;
 }
 

@@ -38,7 +38,7 @@ TEST(ChordBound, NeverExceededOnRandomSegments) {
   std::mt19937 g(2026);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   const float exponents[] = {1.0f, 1.5f, 2.0f, 5.0f, 32.0f, 128.0f};
-  int checked = 0, tight = 0, bounded = 0;
+  int checked = 0, tight = 0, bounded = 0, saturated = 0;
   double worst_ratio = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const bool ortho = trial % 7 == 0;
@@ -78,6 +78,7 @@ TEST(ChordBound, NeverExceededOnRandomSegments) {
     const WindowChord window = window_chord(span, w1 - w0, end(w0, e0), end(w1, e1));
     if (!window.bounded) continue;
     ++bounded;
+    saturated += window.saturated;
     const Lit q0 = light_at(a, b, s0, m, lights, ortho), q1 = light_at(a, b, s1, m, lights, ortho);
     struct Segment {
       float from, to;
@@ -93,7 +94,9 @@ TEST(ChordBound, NeverExceededOnRandomSegments) {
         const float t = i / 32.0f, w = s.from + t * (s.to - s.from);
         const glm::vec3 c = light_at(a, b, w, m, lights, ortho).colour;
         const glm::vec3 chord = s.c0->colour + t * (s.c1->colour - s.c0->colour);
-        for (int k = 0; k < 3; ++k) worst = std::max(worst, 255.0f * std::abs(c[k] - chord[k]));
+        // As the frame writes them: clamped to [0, 1] (image.h, to_unorm8; eq. B10).
+        for (int k = 0; k < 3; ++k)
+          worst = std::max(worst, 255.0f * std::abs(std::clamp(c[k], 0.0f, 1.0f) - std::clamp(chord[k], 0.0f, 1.0f)));
       }
       ++checked;
       ASSERT_LE(worst, s.bound) << "trial " << trial << " s " << m.shininess << " window " << w0 << ".." << w1;
@@ -101,10 +104,13 @@ TEST(ChordBound, NeverExceededOnRandomSegments) {
       if (s.bound > 0.01f) worst_ratio = std::max(worst_ratio, double(worst / s.bound));
     }
   }
-  std::printf("chord bound: %d segments checked (%d spans bounded), %d with a bound under 1 LSB, worst error/bound %.3f\n",
-              checked, bounded, tight, worst_ratio);
+  std::printf(
+      "chord bound: %d segments checked (%d spans bounded, %d saturated), %d with a bound under 1 LSB, worst error/bound "
+      "%.3f\n",
+      checked, bounded, saturated, tight, worst_ratio);
   EXPECT_GT(checked, 10000);
-  EXPECT_GT(tight, 1000);  // the bound is useful, not only safe
+  EXPECT_GT(tight, 1000);     // the bound is useful, not only safe
+  EXPECT_GT(saturated, 100);  // eq. B10 is exercised
 }
 
 }  // namespace

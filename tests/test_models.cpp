@@ -127,7 +127,6 @@ TEST(Models, EveryModelStaysInRangeAndWithinItsBound) {
       s.inv_length = float(1.0 / length);
       s.offset0 = float(off(rng));
       s.count = std::max(1, int(std::floor(length - s.offset0)) + 1);
-      s.sensitivity = float(std::pow(10.0, lg(rng) + 2));
       std::vector<float> tw(std::size_t(s.count));
       const FillResult r = model->fill(s, tw.data());
       for (int i = 0; i < s.count; ++i) {

@@ -38,7 +38,6 @@ ErrorRow measure_model(const std::string& name, double h, int pixels) {
   s.inv_length = 1.0f / float(pixels - 1);
   s.oow_a = 1.0f;
   s.oow_b = float(1.0 / h);
-  s.sensitivity = 1e30f;  // adaptive: as sensitive as can be, so it shows its most accurate choice
   std::vector<float> tw(static_cast<std::size_t>(pixels));
   const FillResult used = model->fill(s, tw.data());
   const double hh = double(s.oow_a) / double(s.oow_b);  // h as the float span sees it

@@ -19,6 +19,8 @@ ChordSpan chord_span(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
   out.kd = max_channel(m.diffuse);
   out.ks = max_channel(m.specular);
   out.ka = max_channel(m.ambient);
+  out.kd3 = m.diffuse;
+  out.ka3 = m.ambient;
   out.shininess = m.shininess;
   out.power = m.shininess >= 2.0f ? int(std::floor(m.shininess)) - 2 : -1;
   out.dn = glm::length(b.normal - a.normal);
@@ -30,6 +32,7 @@ ChordSpan chord_span(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
     c.type = l.type;
     c.position = l.position;
     c.colour = max_channel(l.color);
+    c.colour3 = l.color;
     if (l.type != 0 && l.range > 0.0f) c.range_rate = 8.0f / l.range;
     if (l.type == 2) c.cone_rate = 2.0f / std::max(l.cos_inner - l.cos_outer, 1e-4f);
     c.smooth = c.range_rate == 0.0f && c.cone_rate == 0.0f;
@@ -54,6 +57,7 @@ WindowChord window_chord(const ChordSpan& span, float dw, const WindowEnd& end0,
   }
   const float kd = span.kd, ks = span.ks, s = span.shininess;
   float specular = 0.0f, magnitude = span.ka;
+  glm::vec3 lowest = span.ka3;  // eq. B10: each channel's lower bound on the window
   for (int j = 0; j < span.lights; ++j) {
     const ChordLight& c = span.light[j];
     float al = 0.0f, A = 1.0f, A1 = 0.0f, A2 = 0.0f;  // eq. B3: |l'|, the attenuation and its rates
@@ -80,6 +84,16 @@ WindowChord window_chord(const ChordSpan& span, float dw, const WindowEnd& end0,
     const float curve_x = ((3.0f * e1) * e1) * 0.125f, curve_y = ((3.0f * b1) * b1) * 0.125f;
     const float x_hi = std::min(((x0 + x1) + e1) * 0.5f, std::max(x0, x1) + curve_x);
     const float x_lo = std::max(((x0 + x1) - e1) * 0.5f, std::min(x0, x1) - curve_x);
+    // eq. B10: the attenuation is at least its value at the window's farthest point from the
+    // light, one of its ends (a distance is convex along a line); ranges and cones are left out.
+    float A_lo = c.type == 0 ? 1.0f : 0.0f;
+    if (c.type != 0 && c.smooth) {
+      const float far =
+          std::max(chord_length(c.position - end0.position), chord_length(c.position - end1.position)) * kChordLonger;
+      A_lo = 1.0f / std::max(far * far, 1e-8f);
+    }
+    const float diffuse_lo = std::max(x_lo, 0.0f);
+    for (int ch = 0; ch < 3; ++ch) lowest[ch] = lowest[ch] + (A_lo * c.colour3[ch]) * (span.kd3[ch] * diffuse_lo);
     if (x_hi < -kChordSignMargin) continue;  // unlit on the whole window
     // eq. B8: y = R.V on the window, from its ends where the lighting lit both.
     const bool ends_lit = x0 > 0.0f && x1 > 0.0f;
@@ -118,12 +132,14 @@ WindowChord window_chord(const ChordSpan& span, float dw, const WindowEnd& end0,
   // float varyings' rounding amplified s times in the specular term, and a few float roundings of
   // every term at each of them and in the interpolation.
   w.slack_lsb = 255.0f * ((1e-4f * specular) + (1e-5f * magnitude));
+  w.saturated = lowest.r >= kChordSaturated && lowest.g >= kChordSaturated && lowest.b >= kChordSaturated;
   w.bounded = true;
   return w;
 }
 
 float chord_lsb(const WindowChord& w, float phi) {
   if (!w.bounded) return kInf;
+  if (w.saturated) return w.slack_lsb;
   float sum = 0.0f;
   for (int j = 0; j < w.lights; ++j)
     sum = sum + ((std::min(((phi * phi) * w.m2_diffuse[j]) * 0.125f, (phi * w.l1_diffuse[j]) * 0.5f) +  // eqs. B1, B2

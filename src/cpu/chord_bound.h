@@ -22,9 +22,13 @@ namespace pcphong {
 // N.L is trusted to keep its sign over a window only beyond this margin: the lighting's float N.L
 // is within about 1e-7 of the real number's.
 constexpr float kChordSignMargin = 1e-5f;
-// Lower bounds of a distance over a window are taken this much smaller: the float ends' lengths
-// are rounded by a few ulps.
+// Lower bounds of a distance over a window are taken this much smaller, and upper bounds this much
+// larger: the float ends' lengths are rounded by a few ulps.
 constexpr float kChordShorter = 1.0f - 1e-5f;
+constexpr float kChordLonger = 1.0f + 1e-5f;
+// A channel whose lit value is at least this all over a window is written as 1 there, lit or
+// interpolated (eq. B10): 1 with a margin far above the lit colour's float error (about 1e-6).
+constexpr float kChordSaturated = 1.0f + 1e-4f;
 
 // y^m for a whole m >= 0 by squaring, lowest bit first: the wide kernel's order of products.
 inline float chord_power(float y, int m) {
@@ -42,6 +46,7 @@ struct ChordLight {
   int type = 0;               // as EyeLight::type
   glm::vec3 position{0.0f};   // point and spot
   float colour = 0;           // largest channel of colour * intensity
+  glm::vec3 colour3{0.0f};    // colour * intensity (eq. B10)
   float range_rate = 0;       // 8 / range with a range window, else 0 (eq. B3)
   float cone_rate = 0;        // 2 / (cos_inner - cos_outer) for a spot, else 0 (eq. B3)
   bool smooth = true;         // no range window and no cone: twice differentiable
@@ -50,6 +55,7 @@ struct ChordSpan {
   int lights = 0;
   ChordLight light[kMaxLights];
   float kd = 0, ks = 0, ka = 0, shininess = 1;
+  glm::vec3 kd3{0.0f}, ka3{0.0f};  // eq. B10
   // eq. B7: for s >= 2, y^s <= y^(m + 2), s y^(s-1) <= s y^(m + 1), s (s-1) y^(s-2) <= s (s-1) y^m
   // with m = floor(s) - 2 (y <= 1); for 1 <= s < 2, m = -1 (docs/shading-bound.md).
   int power = -1;
@@ -75,6 +81,9 @@ struct WindowChord {
   float m2_diffuse[kMaxLights], l1_diffuse[kMaxLights], m2_specular[kMaxLights], l1_specular[kMaxLights],
       jump[kMaxLights];
   float slack_lsb = 0;  // float rounding and llvmpipe pow's error (eq. B9)
+  // Every channel is at least kChordSaturated all over the window (eq. B10): the colour written
+  // is 1 there whether lit or interpolated, and the bound is the slack alone.
+  bool saturated = false;
 };
 // dw: the window's t_w length. Every step is in the order the wide kernel takes it
 // (shade_wide.cpp, WholeWindows, computes chord_lsb(window_chord(...), 1) for a vector of

@@ -82,9 +82,9 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       // back from it, two of its 4-byte fields came as one 8-byte load that waited on their stores
       // (perf, Duck: a third of this loop's own time).
       SpanPixels<float> pixels{span.offset0, span.inv_length, span.count};
-      // A short span takes its triangle's sensitivity, computed once (sensitivity.h), and only for
-      // the bounds (adaptive reads it on long spans only); a long one its own.
-      if (job.sensitivity && (bounds || span.count >= kCoarseFrom)) {
+      // For the bounds: a short span takes its triangle's sensitivity, computed once
+      // (sensitivity.h); a long one its own.
+      if (job.sensitivity) {
         if (span.count >= kCoarseFrom) {
           span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
         } else {
@@ -93,12 +93,10 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
         }
       }
       FillResult used{};
-      // adaptive:TOL's long spans take the array, whose bound their shading needs (shade.h).
-      if (job.inline_tw == InlineTw::None || (job.chord_tolerance > 0.0f && span.count >= kCoarseFrom))
-        used = job.model.fill(span, tw);
+      if (job.inline_tw == InlineTw::None) used = job.model.fill(span, tw);
       else if (job.inline_tw == InlineTw::Polynomial && job.model.span_polynomial(span, scratch.poly, tw))
         pixels.poly = &scratch.poly;
-      const float bound = bounds || job.chord_tolerance > 0.0f ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
+      const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
       shade_span_float(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
       if (job.stats) {
         const double h = span_h(span);

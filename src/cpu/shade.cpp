@@ -99,66 +99,112 @@ float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const Span
 
 namespace {
 
-// adaptive:TOL on a span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance): the window
-// points lit, with each light's N.L and R.V kept for the bound; the plan (shading_plan.h), within
-// the tolerance less the t_w's bound `bound_lsb`; the plan's other points lit; then each pixel's
-// colour interpolated in t_w between the points either side of it, as shade_coarse interpolates,
-// a point taking its own colour. The pixels record the t_w's bound plus the plan's.
+// Points lit with each light's N.L and R.V kept, for the chord bound (shading_plan.h).
+struct LitPoints {
+  std::vector<float> tw, varying[6], ndl[kMaxLights], rdv[kMaxLights];
+  void resize(std::size_t n) {
+    for (std::vector<float>* v : {&tw, &varying[0], &varying[1], &varying[2], &varying[3], &varying[4], &varying[5]})
+      v->resize(n);
+    for (int j = 0; j < kMaxLights; ++j) {
+      ndl[j].resize(n);
+      rdv[j].resize(n);
+    }
+  }
+  WindowPoints view() const {
+    WindowPoints p{tw.data()};
+    for (int k = 0; k < 6; ++k) p.varying[k] = varying[k].data();
+    for (int j = 0; j < kMaxLights; ++j) {
+      p.ndl[j] = ndl[j].data();
+      p.rdv[j] = rdv[j].data();
+    }
+    return p;
+  }
+};
+
+// adaptive:TOL on a span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance): the top
+// points lit with their terms and the top windows decided; the refined windows' points lit with
+// their terms and those windows decided; the plan (shading_plan.h) and its points lit; then each
+// pixel's colour interpolated in t_w between the points either side of it, as shade_coarse
+// interpolates, a point taking its own colour. The tolerance is the shading's: the exact t_w's
+// rounding (`bound_lsb`) is recorded on top of the plan's bound.
 void shade_adaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, int x0,
                     int count, int y, float bound_lsb, Image& frame, const std::function<float(int)>& tw_at) {
   struct Scratch {
-    std::vector<float> tw, varying[6], ndl[kMaxLights], rdv[kMaxLights], point_tw, inv;
-    std::vector<glm::vec3> window_colour, colour;
+    LitPoints top, refined;
+    std::vector<WindowPlan> top_plan, sub_plan;
+    RefinedPoints refined_at;
+    std::vector<float> point_tw, inv;
+    std::vector<glm::vec3> colour;
     ShadingPlan plan;
+    SpanCoverage coverage;
   };
   thread_local Scratch s;
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
-  const int windows = coarse_points(count, kWindow), lights = int(ctx.lights->size());
-  s.tw.resize(std::size_t(windows));
-  s.window_colour.resize(std::size_t(windows));
-  WindowPoints points{s.tw.data()};
-  for (int k = 0; k < 6; ++k) {
-    s.varying[k].resize(std::size_t(windows));
-    points.varying[k] = s.varying[k].data();
-  }
-  for (int j = 0; j < lights; ++j) {
-    s.ndl[j].resize(std::size_t(windows));
-    s.rdv[j].resize(std::size_t(windows));
-    points.ndl[j] = s.ndl[j].data();
-    points.rdv[j] = s.rdv[j].data();
-  }
-  float ndl[kMaxLights], rdv[kMaxLights];
-  // Lit at t_w = w, as lit() lights the varyings there; with `terms`, each light's N.L and R.V kept.
-  auto light_at = [&](float w, bool terms) {
-    glm::vec3 n = shader_normalize(a.normal + w * dn);
-    if (ctx.flip_normal) n = -n;
-    return phong_as<float>(*ctx.material, *ctx.lights, n, a.position + w * dp, ctx.orthographic, terms ? ndl : nullptr,
-                           terms ? rdv : nullptr);
-  };
-  for (int k = 0; k < windows; ++k) {
-    const std::size_t at = std::size_t(k);
-    const float w = s.tw[at] = tw_at(coarse_point(k, count, kWindow));
+  const int last = count - 1, lights = int(ctx.lights->size());
+  s.coverage.reset(count);
+  bool shows = false;
+  for (int i = 0; i < count; ++i)  // as shade_pixels tests it
+    if (float(std::clamp(t.z.at(x0 + i, y), 0.0f, 1.0f)) < frame.depth[frame.index(x0 + i, y)]) {
+      s.coverage.set(i);
+      shows = true;
+    }
+  if (!shows) return;  // nothing to draw
+  const float tolerance = ctx.chord_tolerance;
+  // Lit at t_w = w, as lit() lights the varyings there; with `into`, its terms kept there at `at`.
+  auto light_at = [&](float w, LitPoints* into = nullptr, std::size_t at = 0) {
     const glm::vec3 normal = a.normal + w * dn, position = a.position + w * dp;
-    for (int i = 0; i < 3; ++i) {
-      s.varying[i][at] = normal[i];
-      s.varying[i + 3][at] = position[i];
+    glm::vec3 n = shader_normalize(normal);
+    if (ctx.flip_normal) n = -n;
+    float ndl[kMaxLights], rdv[kMaxLights];
+    const glm::vec3 c = phong_as<float>(*ctx.material, *ctx.lights, n, position, ctx.orthographic, into ? ndl : nullptr,
+                                        into ? rdv : nullptr);
+    if (into) {
+      into->tw[at] = w;
+      for (int i = 0; i < 3; ++i) {
+        into->varying[i][at] = normal[i];
+        into->varying[i + 3][at] = position[i];
+      }
+      for (int j = 0; j < lights; ++j) {
+        into->ndl[j][at] = ndl[j];
+        into->rdv[j][at] = rdv[j];
+      }
     }
-    s.window_colour[at] = light_at(w, true);
-    for (int j = 0; j < lights; ++j) {
-      s.ndl[j][at] = ndl[j];
-      s.rdv[j][at] = rdv[j];
+    return c;
+  };
+  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  const int top_points = coarse_points(count, kTop), windows = top_points - 1;
+  s.top.resize(std::size_t(top_points));
+  for (int k = 0; k < top_points; ++k) light_at(tw_at(coarse_point(k, count, kTop)), &s.top, std::size_t(k));
+  s.top_plan.resize(std::size_t(windows));
+  const WindowPoints top = s.top.view();
+  for (int k = 0; k < windows; ++k) {
+    const int p0 = k * kTop, p1 = std::min(p0 + kTop, last);
+    s.top_plan[std::size_t(k)] = s.coverage.shows(p0, p1) ? decide_window(chord, top, k, kTop, p0, p1, tolerance, tw_at)
+                                                          : WindowPlan{kTop, 0.0f};
+  }
+  refined_points(count, s.top_plan.data(), s.refined_at);
+  const RefinedPoints& r = s.refined_at;
+  s.refined.resize(std::size_t(r.count));
+  s.sub_plan.resize(std::size_t(r.count));
+  for (int i = 0; i < r.count; ++i) light_at(tw_at(r.pixel[std::size_t(i)]), &s.refined, std::size_t(i));
+  const WindowPoints refined = s.refined.view();
+  for (int k = 0; k < windows; ++k) {
+    if (s.top_plan[std::size_t(k)].stride > 0) continue;
+    for (int i = r.first[std::size_t(k)]; r.pixel[std::size_t(i)] < std::min(k * kTop + kTop, last); ++i) {
+      const int p0 = r.pixel[std::size_t(i)], p1 = r.pixel[std::size_t(i) + 1];
+      s.sub_plan[std::size_t(i)] = s.coverage.shows(p0, p1)
+                                       ? decide_window(chord, refined, i, kWindow, p0, p1, tolerance, tw_at)
+                                       : WindowPlan{kWindow, 0.0f};
     }
   }
-  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
-  plan_shading(chord, count, ctx.chord_tolerance - bound_lsb, points, tw_at, s.plan);
+  plan_shading(count, s.top_plan.data(), r, s.sub_plan.data(), tw_at, s.plan);
   const std::size_t n = std::size_t(s.plan.points);
   s.point_tw.resize(n);
   s.colour.resize(n);
   s.inv.resize(n);
   for (std::size_t q = 0; q < n; ++q) {
-    const int from = s.plan.from[q];
-    s.point_tw[q] = from >= 0 ? s.tw[std::size_t(from)] : s.plan.extra_tw[std::size_t(~from)];
-    s.colour[q] = from >= 0 ? s.window_colour[std::size_t(from)] : light_at(s.point_tw[q], false);
+    s.point_tw[q] = tw_at(s.plan.pixel[q]);
+    s.colour[q] = light_at(s.point_tw[q]);
   }
   for (std::size_t q = 0; q + 1 < n; ++q) {
     const float dtw = s.point_tw[q + 1] - s.point_tw[q];
@@ -173,13 +219,13 @@ void shade_adaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     return s.colour[q] + along * (s.colour[q + 1] - s.colour[q]);
   };
   int from = 0;
-  for (std::size_t r = 0; r <= s.plan.lit_from.size(); ++r) {
-    const int to = r < s.plan.lit_from.size() ? s.plan.lit_from[r] : count;
+  for (std::size_t run = 0; run <= s.plan.lit_from.size(); ++run) {
+    const int to = run < s.plan.lit_from.size() ? s.plan.lit_from[run] : count;
     shade_pixels(t, x0 + from, to - from, y, std::min(255.0f, bound_lsb + s.plan.bound_lsb), frame,
                  [&](int i, int) { return interpolated(from + i); });
-    if (r == s.plan.lit_from.size()) break;
-    from = s.plan.lit_to[r];
-    shade_pixels(t, x0 + to, from - to, y, bound_lsb, frame, [&](int i, int) { return light_at(tw_at(to + i), false); });
+    if (run == s.plan.lit_from.size()) break;
+    from = s.plan.lit_to[run];
+    shade_pixels(t, x0 + to, from - to, y, bound_lsb, frame, [&](int i, int) { return light_at(tw_at(to + i)); });
   }
 }
 
@@ -197,7 +243,8 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
     case VaryingPlanes::None:
       if constexpr (std::is_same_v<T, float>) {
         if (ctx.chord_tolerance > 0.0f && span.count >= kCoarseFrom) {
-          shade_adaptive(ctx, t, a, b, x0, span.count, y, bound_lsb, frame, [&](int i) { return tw[i]; });  // fill()'s
+          shade_adaptive(ctx, t, a, b, x0, span.count, y, bound_lsb, frame,
+                         [&](int i) { return span_tw(ctx, span, a, b, tw, i); });
           break;
         }
       }

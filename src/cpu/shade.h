@@ -31,8 +31,8 @@ struct ShadeContext {
   // pixels coarse_point(j) (every N-th and the last), and between two of them the lit colour
   // interpolated in t_w (models/rate.cpp).
   int rate = 1;
-  // adaptive:TOL (float only): the span's colour error within this many LSB, its t_w's bound
-  // included: on a span of at least kCoarseFrom pixels, the lighting at the points
+  // adaptive:TOL (float only): the span's shading error within this many LSB (its t_w is exact,
+  // whose rounding is recorded on top): on a span of at least kCoarseFrom pixels, the lighting at the points
   // plan_shading chooses (shading_plan.h), the lit colour interpolated in t_w between them as
   // rate:N interpolates it; 0: every pixel lit.
   float chord_tolerance = 0.0f;

@@ -836,7 +836,7 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
   // A vector of pixels from i (a multiple of the lanes, and so of N) spans the segments from i / N:
   // lane l's are segment i / N + l / N and the next (gathers instead cost 1.8x exact's frame on
   // 'spheres', AVX-512, this Zen 5).
-  const int shift = rate == 2 ? 1 : rate == 4 ? 2 : 3;  // rate:N takes N = 2, 4, 8 (tw_model.cpp)
+  const int shift = __builtin_ctz(unsigned(rate));  // N a power of two: rate:2, 4, 8, adaptive's kTop
   const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
   const auto this_point = hn::IndicesFromVec(d, segment);
   const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
@@ -867,16 +867,16 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
 }
 
 
-// decide_window (shading_plan.h) for the span's first `windows` windows, all kWindow pixels long, a
-// vector of windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole
-// window, its longest half and its longest quarter in one pass over the lights (kept per light
-// for a second pass, the terms spilled: 1.5 ms of corridor's frame), every step the scalar step,
-// std::min and std::max with their comparisons, t_w at the halves
-// and quarters from the span's array, and the lengths those the lighting took (LightTerms).
-// Returns whether every window is interpolated whole (stride kWindow), with the largest bound in
-// `largest` (plan_shading's bound_lsb of those windows).
-HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
-                                float tolerance_lsb, std::int32_t* strides, float* bounds, float& largest) {
+// decide_window (shading_plan.h) for the windows k = 0 .. windows - 1 between the points k and
+// k + 1 of `c`, each `window` pixels long from pixel start[k] (null: k window), a vector of
+// windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole window, its
+// longest half and its longest quarter in one pass over the lights (kept per light for a second
+// pass, the terms spilled: 1.5 ms of corridor's frame), every step the scalar step, std::min and
+// std::max with their comparisons, t_w at the halves and quarters from the span's array, and the
+// lengths those the lighting took (LightTerms). Writes each window's stride and bound.
+HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
+                                int window, const std::int32_t* start, float tolerance_lsb, std::int32_t* strides,
+                                float* bounds) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
@@ -890,18 +890,19 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
     return hn::Mul(hn::Mul(hn::Sub(hn::Add(hn::LoadU(d, &length[k]), hn::LoadU(d, &length[k + 1])), change), half), shorter);
   };
   const int lights = chord.lights;
-  bool all_whole = true;
-  V largest_bound = zero;
   for (int k = 0; k < windows; k += lanes) {
     const std::size_t k0 = std::size_t(k), k1 = k0 + 1;
-    const M here = hn::FirstN(d, std::size_t(windows - k));
     const V tw0 = hn::LoadU(d, &c.tw[k0]), tw1 = hn::LoadU(d, &c.tw[k1]);
     const V dw_signed = hn::Sub(tw1, tw0), dw = hn::Abs(dw_signed);
     // The shares of the longest half and quarter (decide_window's; unused where the whole passes).
     // Lanes past the span's windows read its last pixel: the array ends there.
-    const auto p0 = hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, kWindow));
+    const auto p0 = start ? hn::LoadU(di, start + k) : hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, window));
     const auto at = [&](int offset) { return hn::GatherIndex(d, tw, hn::Min(hn::Add(p0, hn::Set(di, offset)), hn::Set(di, last))); };
-    const V t2 = at(2), t4 = at(4), t6 = at(6);
+    const V t2 = at(window / 4), t4 = at(window / 2), t6 = at(3 * window / 4);
+    // decide_window's `p0 + stride >= p1`: a short last window has no point at that stride.
+    const auto p1 = start ? hn::LoadU(di, start + k + 1) : hn::Min(hn::Add(p0, hn::Set(di, window)), hn::Set(di, last));
+    const M has_half = hn::RebindMask(d, hn::Lt(hn::Add(p0, hn::Set(di, window / 2)), p1));
+    const M has_quarter = hn::RebindMask(d, hn::Lt(hn::Add(p0, hn::Set(di, window / 4)), p1));
     const V inv_dw = hn::Div(one, dw);
     auto share = [&](V at, V prev) {  // std::min(1.0f, std::abs(at - prev) * inv_dw)
       const V x = hn::Mul(hn::Abs(hn::Sub(at, prev)), inv_dw);
@@ -976,6 +977,8 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
           base[j] = hn::Mul(base[j], base[j]);
         }
     }
+    V lowest[3];  // eq. B10: each channel's lower bound on the window
+    for (int ch = 0; ch < 3; ++ch) lowest[ch] = hn::Set(d, chord.ka3[ch]);
     for (int j = 0; j < lights; ++j) {
       const ChordLight& cl = chord.light[j];
       const V A = rate[j].A, A1 = rate[j].A1, A2 = rate[j].A2, e1 = rate[j].e1, b1 = rate[j].b1;
@@ -984,6 +987,16 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
       const V curve_x = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, 3.0f), e1), e1), eighth);
       const V x_hi = std_min(hn::Mul(hn::Add(hn::Add(x0, x1), e1), half), hn::Add(std_max(x0, x1), curve_x));
       const V x_lo = std_max(hn::Mul(hn::Sub(hn::Add(x0, x1), e1), half), hn::Sub(std_min(x0, x1), curve_x));
+      V A_lo = cl.type == 0 ? one : zero;  // window_chord's
+      if (cl.type != 0 && cl.smooth) {
+        const V far = hn::Mul(std_max(hn::LoadU(d, &c.light_distance[j][k0]), hn::LoadU(d, &c.light_distance[j][k1])),
+                              hn::Set(d, kChordLonger));
+        A_lo = hn::Div(one, std_max(hn::Mul(far, far), hn::Set(d, 1e-8f)));
+      }
+      const V diffuse_lo = std_max(x_lo, zero);
+      for (int ch = 0; ch < 3; ++ch)
+        lowest[ch] = hn::Add(lowest[ch], hn::Mul(hn::Mul(A_lo, hn::Set(d, cl.colour3[ch])),
+                                                 hn::Mul(hn::Set(d, chord.kd3[ch]), diffuse_lo)));
       const M dark = hn::Lt(x_hi, hn::Neg(margin));
       V g0 = zero, g1 = zero, g2 = zero;  // window_chord's
       if (chord.ks > 0.0f) {
@@ -1025,38 +1038,70 @@ HWY_NOINLINE bool WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
     }
     const V slack = hn::IfThenZeroElse(
         bad, hn::Mul(hn::Set(d, 255.0f), hn::Add(hn::Mul(hn::Set(d, 1e-4f), specular), hn::Mul(hn::Set(d, 1e-5f), magnitude))));
-    V e[kShares];  // chord_lsb: infinity where no bound holds
-    for (int i = 0; i < kShares; ++i) e[i] = hn::IfThenElse(bad, inf, hn::Add(hn::Mul(hn::Set(d, 255.0f), sums[i]), slack));
+    const V saturated_at = hn::Set(d, kChordSaturated);
+    const M saturated = hn::And(hn::And(hn::Ge(lowest[0], saturated_at), hn::Ge(lowest[1], saturated_at)),
+                                hn::Ge(lowest[2], saturated_at));
+    V e[kShares];  // chord_lsb: infinity where no bound holds, the slack alone where saturated
+    for (int i = 0; i < kShares; ++i)
+      e[i] = hn::IfThenElse(bad, inf, hn::IfThenElse(saturated, slack, hn::Add(hn::Mul(hn::Set(d, 255.0f), sums[i]), slack)));
     // decide_window's order: whole, one t_w, halves, quarters, every pixel.
     const M whole_ok = hn::Le(e[0], tol), flat = hn::Eq(dw_signed, zero);
     const M open = hn::Not(hn::Or(whole_ok, flat));
-    const M halves_ok = hn::And(open, hn::Le(e[1], tol));
-    const M quarters_ok = hn::AndNot(halves_ok, hn::And(open, hn::Le(e[2], tol)));
+    const M halves_ok = hn::And(hn::And(open, has_half), hn::Le(e[1], tol));
+    const M quarters_ok = hn::AndNot(halves_ok, hn::And(hn::And(open, has_quarter), hn::Le(e[2], tol)));
     const M every = hn::AndNot(hn::Or(halves_ok, quarters_ok), open);
-    auto stride = hn::Set(di, kWindow);
-    stride = hn::IfThenElse(hn::RebindMask(di, halves_ok), hn::Set(di, 4), stride);
-    stride = hn::IfThenElse(hn::RebindMask(di, quarters_ok), hn::Set(di, 2), stride);
-    stride = hn::IfThenElse(hn::RebindMask(di, every), hn::Set(di, 1), stride);
+    auto stride = hn::Set(di, window);
+    stride = hn::IfThenElse(hn::RebindMask(di, halves_ok), hn::Set(di, window / 2), stride);
+    stride = hn::IfThenElse(hn::RebindMask(di, quarters_ok), hn::Set(di, window / 4), stride);
+    stride = hn::IfThenZeroElse(hn::RebindMask(di, every), stride);
     const V bound = hn::IfThenElse(
         whole_ok, e[0],
         hn::IfThenElse(flat, slack, hn::IfThenElse(halves_ok, e[1], hn::IfThenElseZero(quarters_ok, e[2]))));
     hn::StoreU(stride, di, strides + k0);
     hn::StoreU(bound, d, bounds + k0);
-    all_whole = all_whole && hn::AllFalse(d, hn::And(here, open));
-    largest_bound = std_max(largest_bound, hn::IfThenElseZero(here, bound));  // plan_shading's std::max
   }
-  largest = hn::GetLane(hn::MaxOfLanes(d, largest_bound));
-  return all_whole;
+}
+
+// The points of `c` at pixels pixel[0 .. n) of a span: their t_w from the span's array, their
+// varyings, and their lighting with its terms.
+template <bool kOrtho>
+HWY_INLINE void LightAtPixels(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* tw,
+                              const int* pixel, int n, CoarsePoints& c) {
+  c.resize(std::size_t(n + 2 * int(hn::Lanes(D()))));
+  for (int q = 0; q < n; ++q) c.tw[std::size_t(q)] = tw[pixel[q]];
+  PointVaryings(a, b, c, n);
+  LightPoints<kOrtho>(ctx, c, n, true);
+}
+
+// The `windows` pairs k, k + 1 of `c` decided as decide_window decides them (WindowStrides), each
+// `window` pixels long from pixel start[k] (null: k window) or shorter where it ends at the span's
+// last pixel: there the halves' and quarters' t_w past it are its last one's (the gathers'
+// clamp), and a half or quarter past it has share 0, so that the longest is decide_window's.
+// A window that shows no pixel (SpanCoverage) is whole with bound 0, as decide_window is not asked.
+HWY_INLINE void DecideWindows(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
+                              int window, const std::int32_t* start, float tolerance, AdaptivePoints& ap,
+                              std::vector<WindowPlan>& out) {
+  const int lanes = int(hn::Lanes(D()));
+  ap.strides.resize(std::size_t(windows + lanes));
+  ap.bounds.resize(std::size_t(windows + lanes));
+  WindowStrides(chord, c, tw, last, windows, window, start, tolerance, ap.strides.data(), ap.bounds.data());
+  out.resize(std::size_t(windows));
+  for (int k = 0; k < windows; ++k) {
+    const int p0 = start ? start[k] : k * window, p1 = start ? start[k + 1] : std::min(p0 + window, last);
+    out[std::size_t(k)] = ap.coverage.shows(p0, p1) ? WindowPlan{ap.strides[std::size_t(k)], ap.bounds[std::size_t(k)]}
+                                                    : WindowPlan{window, 0.0f};
+  }
 }
 
 // adaptive:TOL's span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance; shade.cpp's
-// shade_adaptive is the specification): the window points lit with their terms (LightPoints); the
-// whole windows decided a vector at a time (WindowStrides) and the plan (plan_shading, the scalar
-// code's own function); windows lit at every pixel shaded as a span's pixels are (ShadeVectors:
-// staged with other spans'); the plan's other points lit; and each vector of the other pixels'
-// colours interpolated between the points either side, each lane's taken by permutations of
-// vectors loaded at the vector's first segment (a vector of pixels spans at most as many segments
-// as it has lanes). t_w is the span's array's (adaptive's long spans fill it).
+// shade_adaptive is the specification): the top points lit with their terms (LightPoints) and the
+// top windows decided (DecideWindows); where every one is whole, the span is rate:kTop's; else the
+// refined windows' points lit with their terms and those windows decided, and the plan
+// (plan_shading, the scalar code's own function); windows lit at every pixel shaded as a span's
+// pixels are (ShadeVectors: staged with other spans'); the plan's other points lit; and each
+// vector of the other pixels' colours interpolated between the points either side, each lane's
+// taken by permutations of vectors loaded at the vector's first segment (a vector of pixels spans
+// at most as many segments as it has lanes). t_w is the span's array's.
 template <bool kRecords, bool kOrtho>
 HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                                 const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
@@ -1066,55 +1111,66 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
   CoarsePoints& c = st.coarse;
   AdaptivePoints& ap = st.adaptive;
   const int lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
-  const int windows = coarse_points(count, kWindow);
-  c.resize(std::size_t(windows + 2 * lanes));
-  for (int k = 0; k < windows; ++k) c.tw[std::size_t(k)] = tw[coarse_point(k, count, kWindow)];
-  PointVaryings(a, b, c, windows);
-  LightPoints<kOrtho>(ctx, c, windows, true);
-  WindowPoints points{c.tw.data()};
-  for (int k = 0; k < 6; ++k) points.varying[k] = c.varying[k].data();
-  for (int j = 0; j < kMaxLights; ++j) {
-    points.ndl[j] = c.ndl[j].data();
-    points.rdv[j] = c.rdv[j].data();
+  const int top_points = coarse_points(count, kTop), windows = top_points - 1;
+  {  // the pixels that pass the depth test: none, nothing to draw
+    const std::size_t row = frame.index(0, y);
+    const V yv = hn::Set(d, float(y));
+    ap.coverage.bits.resize(std::size_t(count + 63) / 64);
+    std::uint64_t shows = 0, word = 0;
+    for (int i = 0; i < count; i += lanes) {  // 64 is a multiple of the lanes
+      word |= MaskBits(TestDepth(t, frame, row, x0, i, count, yv).pass) << (i & 63);
+      if (((i + lanes) & 63) == 0 || i + lanes >= count) {
+        ap.coverage.bits[std::size_t(i) >> 6] = word;
+        shows |= word;
+        word = 0;
+      }
+    }
+    if (!shows) return;
+  }
+  c.resize(std::size_t(top_points + 2 * lanes));
+  for (int k = 0; k < top_points; ++k) c.tw[std::size_t(k)] = tw[coarse_point(k, count, kTop)];
+  PointVaryings(a, b, c, top_points);
+  LightPoints<kOrtho>(ctx, c, top_points, true);
+  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  const float tolerance = ctx.chord_tolerance;
+  const auto tw_at = [tw](int i) { return tw[i]; };
+  DecideWindows(chord, c, tw, last, windows, kTop, nullptr, tolerance, ap, ap.top_plan);
+  bool whole = true;
+  float largest = 0.0f;  // plan_shading's bound where every top window is whole
+  for (const WindowPlan& w : ap.top_plan) {
+    whole = whole && w.stride == kTop;
+    largest = std::max(largest, w.bound_lsb);
+  }
+  if (whole)
+    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, bound_lsb + largest), frame,
+                                                  c, kTop);
+  RefinedPoints& r = ap.refined_at;
+  refined_points(count, ap.top_plan.data(), r);
+  CoarsePoints& cr = ap.refined;
+  if (r.count > 0) {
+    r.pixel.resize(std::size_t(r.count + lanes), last);  // the vectors of windows' starts read past the last
+    LightAtPixels<kOrtho>(ctx, a, b, tw, r.pixel.data(), r.count, cr);
+    static_assert(sizeof(int) == sizeof(std::int32_t));  // the pairs that join two refined windows are never read
+    if (r.refined > 1)
+      DecideWindows(chord, cr, tw, last, r.refined - 1, kWindow, reinterpret_cast<const std::int32_t*>(r.pixel.data()),
+                    tolerance, ap, ap.sub_plan);
   }
   ShadingPlan& plan = ap.plan;
-  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
-  const float tolerance = ctx.chord_tolerance - bound_lsb;
-  const int full = last / kWindow;  // the windows of kWindow pixels; a shorter last one is planned alone
-  ap.strides.resize(std::size_t(full + lanes));
-  ap.bounds.resize(std::size_t(full + lanes));
-  const auto tw_at = [tw](int i) { return tw[i]; };
-  float largest = 0.0f;
-  if (WindowStrides(chord, c, tw, last, full, tolerance, ap.strides.data(), ap.bounds.data(), largest)) {
-    // Every whole window interpolated whole: where the short last one is too, plan_shading's plan
-    // would be the window points alone, and its bound the largest of theirs.
-    bool whole = true;
-    if (full < windows - 1) {
-      const WindowPlan w = decide_window(chord, points, full, full * kWindow, last, tolerance, tw_at);
-      whole = w.stride == kWindow;
-      largest = std::max(largest, w.bound_lsb);
-    }
-    if (whole)
-      return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, bound_lsb + largest), frame, c,
-                                                    kWindow);
-  }
-  plan_shading(chord, count, tolerance, points, tw_at, plan, ap.strides.data(), ap.bounds.data(), full);
+  plan_shading(count, ap.top_plan.data(), r, ap.sub_plan.data(), tw_at, plan);
   const std::int32_t* lit_apart = nullptr;
   if (!plan.lit_from.empty()) {
     ap.lit_apart.assign(std::size_t(count + lanes), 0);
-    for (std::size_t r = 0; r < plan.lit_from.size(); ++r) {
-      const int from = plan.lit_from[r], to = plan.lit_to[r];
+    for (std::size_t run = 0; run < plan.lit_from.size(); ++run) {
+      const int from = plan.lit_from[run], to = plan.lit_to[run];
       std::fill(ap.lit_apart.begin() + from, ap.lit_apart.begin() + to, -1);
-      const SpanPixels<float> run{span.offset0 + float(from), span.inv_length, to - from, nullptr};
-      ShadeVectors<VaryingPlanes::None, InlineTw::None, kRecords, kOrtho>(t, a, b, run, tw + from, x0 + from, y, bound_lsb,
-                                                                         frame, st);
+      const SpanPixels<float> pixels{span.offset0 + float(from), span.inv_length, to - from, nullptr};
+      ShadeVectors<VaryingPlanes::None, InlineTw::None, kRecords, kOrtho>(t, a, b, pixels, tw + from, x0 + from, y,
+                                                                         bound_lsb, frame, st);
     }
     lit_apart = ap.lit_apart.data();
   }
   const float bound = std::min(255.0f, bound_lsb + plan.bound_lsb);  // as draw.cpp caps the t_w's
   const int extras = plan.extras, n = plan.points;
-  if (extras == 0)  // no window split: the points are rate 8's (kWindow)
-    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound, frame, c, kWindow, lit_apart);
   CoarsePoints& e = ap.extra;
   e.resize(std::size_t(extras + 2 * lanes));
   std::copy(plan.extra_tw.begin(), plan.extra_tw.begin() + extras, e.tw.begin());
@@ -1126,16 +1182,19 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
   ap.segment.resize(std::size_t(count + lanes));
   for (int q = 0; q < n; ++q) {
     const int from = plan.from[std::size_t(q)];
-    const CoarsePoints& src = from >= 0 ? c : e;
-    const std::size_t at = std::size_t(from >= 0 ? from : ~from);
+    const PointFrom kind = point_kind(from);
+    const CoarsePoints& src = kind == PointFrom::Top ? c : kind == PointFrom::Refined ? cr : e;
+    const std::size_t at = std::size_t(point_index(from));
     all.tw[std::size_t(q)] = src.tw[at];
     for (int k = 0; k < 3; ++k) all.colour[k][std::size_t(q)] = src.colour[k][at];
     ap.pixel[std::size_t(q)] = plan.pixel[std::size_t(q)];
   }
-  for (int q = 0; q + 1 < n; ++q) {
+  for (int q = 0; q + 1 < n; ++q)
     std::fill(ap.segment.begin() + plan.pixel[std::size_t(q)], ap.segment.begin() + plan.pixel[std::size_t(q) + 1], q);
-    const float dtw = all.tw[std::size_t(q) + 1] - all.tw[std::size_t(q)];  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
-    all.inv[std::size_t(q)] = dtw != 0.0f ? 1.0f / dtw : 0.0f;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (int q = 0; q + 1 < n; q += lanes) {  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
+    const V dtw = hn::Sub(hn::LoadU(d, &all.tw[std::size_t(q) + 1]), hn::LoadU(d, &all.tw[std::size_t(q)]));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &all.inv[std::size_t(q)]);
   }
   std::fill(ap.segment.begin() + last, ap.segment.begin() + count + lanes, n - 1);
   const std::size_t row = frame.index(0, y);
@@ -1230,7 +1289,17 @@ template <InlineTw kTw, bool kRecords, bool kOrtho>
 void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                        const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
   if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
-  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, BeforeCoarseSpan(ctx, t, frame));
+  Staging& st = BeforeCoarseSpan(ctx, t, frame);
+  if constexpr (kTw == InlineTw::Exact) {  // eq. 4 a vector at a time into the span's array, as span_tw computes it
+    const D d;
+    const int lanes = int(hn::Lanes(d));
+    std::vector<float>& own = st.adaptive.tw;
+    if (own.size() < std::size_t(span.count + lanes)) own.resize(std::size_t(span.count + lanes));
+    for (int i = 0; i < span.count; i += lanes)
+      hn::StoreU(ExactTw(LaneTv(span.offset0, span.inv_length, i), a.oow, b.oow), d, &own[std::size_t(i)]);
+    tw = own.data();
+  }
+  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
 template <InlineTw kTw>

@@ -45,16 +45,20 @@ struct CoarsePoints {
   }
 };
 
-// adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, the points it lights besides the
-// window points, and all its points in order, with each pixel's segment (the point at or before
-// it) and each point's pixel.
+// adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, its refined windows' points (lit
+// with their terms) and the points it lights besides, all its points in order, with each pixel's
+// segment (the point at or before it) and each point's pixel.
 struct AdaptivePoints {
   ShadingPlan plan;
-  CoarsePoints extra, all;
-  std::vector<int> strides;   // the whole windows' decisions (decide_window), a vector at a time
+  RefinedPoints refined_at;
+  CoarsePoints refined, extra, all;
+  std::vector<std::int32_t> strides;  // the windows' decisions (decide_window), a vector at a time
   std::vector<float> bounds;
+  std::vector<WindowPlan> top_plan, sub_plan;
   std::vector<std::int32_t> segment, pixel;
   std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
+  std::vector<float> tw;                // the span's t_w where the draw computes it inline (eq. 4)
+  SpanCoverage coverage;
 };
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span

@@ -51,8 +51,6 @@ class TwModel {
   // True for the classic screen-space model: edges and clipping are then screen-linear too, as
   // GLSL noperspective is.
   virtual bool screen_linear() const { return false; }
-  // True when fill() reads SpanParams::sensitivity.
-  virtual bool needs_sensitivity() const { return false; }
   // True for the plane models: the shade stage takes the varyings from the triangle's plane
   // equations (setup.h, PlaneT) as llvmpipe does, not from t_w along the span. Their fill() still
   // writes the t_w they are equivalent to, for statistics and bounds.
@@ -64,7 +62,7 @@ class TwModel {
   // the lit colour between them (shade.h, ShadeContext::rate); 1: every pixel.
   virtual int shading_rate() const { return 1; }
   // TOL for adaptive:TOL: the shade stage chooses each long span's shading points within TOL LSB
-  // less the span's t_w bound (shade.h, ShadeContext::chord_tolerance); 0: every pixel lit.
+  // (shade.h, ShadeContext::chord_tolerance); 0: every pixel lit.
   virtual float chord_tolerance() const { return 0.0f; }
   // Whether the recorded bound covers the model's whole error: not for gouraud, whose bound is its
   // t_w's while its lighting's deviation from an interpolated colour is not bounded. rate:N's and
