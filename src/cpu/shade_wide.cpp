@@ -417,6 +417,7 @@ void ShadeFlushWide(Staging& st, Image& frame) {
 // non-temporal stores (ClearStreamWide) ordered before what follows, once a band rather than at
 // every flush within it.
 void FlushBandWide(Staging& st, Image& frame) {
+  if (st.adaptive.shade_queue) st.adaptive.shade_queue(st, frame);  // adaptive:TOL's queued spans
   ShadeFlushWide(st, frame);
   hwy::FlushStream();
 }
@@ -764,12 +765,14 @@ HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const Span
 
 // The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
 // takes them from t_w.
-HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& c, int n) {
+// With `base`: points [base, base + n) (a vector's lanes past them are written too, so spans' points
+// are set in the order they lie in `c`).
+HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& c, int n, int base = 0) {
   const D d;
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const float from[6] = {a.normal.x, a.normal.y, a.normal.z, a.position.x, a.position.y, a.position.z};
   const float delta[6] = {dn.x, dn.y, dn.z, dp.x, dp.y, dp.z};
-  for (int j = 0; j < n; j += int(hn::Lanes(d))) {
+  for (int j = base; j < base + n; j += int(hn::Lanes(d))) {
     const V w = hn::LoadU(d, &c.tw[std::size_t(j)]);
     for (int k = 0; k < 6; ++k)
       hn::StoreU(hn::Add(hn::Set(d, from[k]), hn::Mul(w, hn::Set(d, delta[k]))), d, &c.varying[k][std::size_t(j)]);
@@ -779,7 +782,7 @@ HWY_INLINE void PointVaryings(const SpanEnd& a, const SpanEnd& b, CoarsePoints& 
 template <InlineTw kTw, bool kRecords>
 HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
                              const float* tw, int x0, int y, float bound_lsb, Image& frame, CoarsePoints& c, int rate,
-                             const std::int32_t* lit_apart = nullptr);
+                             const std::int32_t* lit_apart = nullptr, int base = 0);
 
 // The lanes of p that pass, less those lit apart (lit_apart[i] != 0: adaptive's windows lit at
 // every pixel, ShadingPlan::lit_from).
@@ -815,21 +818,21 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   CoarsePixels<kTw, kRecords>(t, a, b, span, tw, x0, y, bound_lsb, frame, c, rate);
 }
 
-// rate:N's pixels, and adaptive:TOL's where no window is split: the points of `c` lit at every
-// `rate`-th pixel and the last, and each vector of pixels' two segment colours taken by
+// rate:N's pixels, and adaptive:TOL's where no window is split: the points of `c` (from `base`) lit
+// at every `rate`-th pixel and the last, and each vector of pixels' two segment colours taken by
 // permutations of vectors loaded at its first segment, interpolated in t_w; pixels lit apart are
 // left to their lighting.
 template <InlineTw kTw, bool kRecords>
 HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b, const SpanPixels<float>& span,
                              const float* tw, int x0, int y, float bound_lsb, Image& frame, CoarsePoints& c, int rate,
-                             const std::int32_t* lit_apart) {
+                             const std::int32_t* lit_apart, int base) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d)), last = span.count - 1;
   const int points = coarse_points(span.count, rate);
   const auto last_pixel = hn::Set(di, last);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int j = 0; j + 1 < points; j += lanes) {  // shade_coarse: dtw != 0 ? 1 / dtw : 0
+  for (int j = base; j + 1 < base + points; j += lanes) {  // shade_coarse: dtw != 0 ? 1 / dtw : 0
     const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
     hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
   }
@@ -840,7 +843,7 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
   const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
   const auto this_point = hn::IndicesFromVec(d, segment);
   const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
-  const std::size_t final_point = std::size_t(points - 1);
+  const std::size_t final_point = std::size_t(base + points - 1);
   const std::size_t row = frame.index(0, y);
   const V yv = hn::Set(d, float(y));
   for (int i = 0; i < span.count; i += lanes) {
@@ -848,7 +851,7 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
     px.pass = PassingHere(px, lit_apart, i);
     if (hn::AllFalse(d, px.pass)) continue;
     const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
-    const std::size_t first = std::size_t(i / rate);
+    const std::size_t first = std::size_t(base + i / rate);
     const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &c.tw[first]), this_point);
     // The pixels' t_w: the array's a vector at a time where the model wrote it, else eq. 4 inline.
     const V w = kTw == InlineTw::None ? hn::MaskedLoad(px.inside, d, tw + i) : PixelTw<kTw>(span, a, b, tw, pixel);
@@ -868,14 +871,15 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
 
 
 // decide_window (shading_plan.h) for the windows k = 0 .. windows - 1 between the points k and
-// k + 1 of `c`, each `window` pixels long from pixel start[k] (null: k window), a vector of
-// windows at a time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole window, its
+// k + 1 of `c`, each `window` pixels long (or shorter, ending at its span's last pixel) as `lane`
+// gives them, in pixels of `tw`, of spans' ends as `lane` gives them too, a vector of windows at a
+// time: window_chord and chord_lsb (cpu/chord_bound.cpp) at the whole window, its
 // longest half and its longest quarter in one pass over the lights (kept per light for a second
 // pass, the terms spilled: 1.5 ms of corridor's frame), every step the scalar step, std::min and
 // std::max with their comparisons, t_w at the halves and quarters from the span's array, and the
 // lengths those the lighting took (LightTerms). Writes each window's stride and bound.
-HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
-                                int window, const std::int32_t* start, float tolerance_lsb, std::int32_t* strides,
+HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int windows,
+                                const WindowLanes& lane, int window, float tolerance_lsb, std::int32_t* strides,
                                 float* bounds) {
   const D d;
   const DI di;
@@ -896,11 +900,10 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
     const V dw_signed = hn::Sub(tw1, tw0), dw = hn::Abs(dw_signed);
     // The shares of the longest half and quarter (decide_window's; unused where the whole passes).
     // Lanes past the span's windows read its last pixel: the array ends there.
-    const auto p0 = start ? hn::LoadU(di, start + k) : hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, k)), hn::Set(di, window));
-    const auto at = [&](int offset) { return hn::GatherIndex(d, tw, hn::Min(hn::Add(p0, hn::Set(di, offset)), hn::Set(di, last))); };
+    const auto p0 = hn::LoadU(di, lane.start + k), p1 = hn::LoadU(di, lane.stop + k), last = hn::LoadU(di, lane.last + k);
+    const auto at = [&](int offset) { return hn::GatherIndex(d, tw, hn::Min(hn::Add(p0, hn::Set(di, offset)), last)); };
     const V t2 = at(window / 4), t4 = at(window / 2), t6 = at(3 * window / 4);
     // decide_window's `p0 + stride >= p1`: a short last window has no point at that stride.
-    const auto p1 = start ? hn::LoadU(di, start + k + 1) : hn::Min(hn::Add(p0, hn::Set(di, window)), hn::Set(di, last));
     const M has_half = hn::RebindMask(d, hn::Lt(hn::Add(p0, hn::Set(di, window / 2)), p1));
     const M has_quarter = hn::RebindMask(d, hn::Lt(hn::Add(p0, hn::Set(di, window / 4)), p1));
     const V inv_dw = hn::Div(one, dw);
@@ -913,7 +916,7 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
         one, std_max(std_max(zero, share(t4, tw0)), share(tw1, t4)),
         std_max(std_max(std_max(std_max(zero, share(t2, tw0)), share(t4, t2)), share(t6, t4)), share(tw1, t6))};
     V sums[kShares] = {zero, zero, zero};
-    const V DN = hn::Mul(dw, hn::Set(d, chord.dn)), DP = hn::Mul(dw, hn::Set(d, chord.dp));
+    const V DN = hn::Mul(dw, hn::LoadU(d, lane.dn + k)), DP = hn::Mul(dw, hn::LoadU(d, lane.dp + k));
     const V n_w = least(c.normal_length, k0, DN);
     M bad = hn::Not(hn::Gt(n_w, zero));
     const V an = hn::Div(DN, n_w);
@@ -1073,90 +1076,178 @@ HWY_INLINE void LightAtPixels(const ShadeContext& ctx, const SpanEnd& a, const S
   LightPoints<kOrtho>(ctx, c, n, true);
 }
 
-// The `windows` pairs k, k + 1 of `c` decided as decide_window decides them (WindowStrides), each
-// `window` pixels long from pixel start[k] (null: k window) or shorter where it ends at the span's
-// last pixel: there the halves' and quarters' t_w past it are its last one's (the gathers'
-// clamp), and a half or quarter past it has share 0, so that the longest is decide_window's.
-// A window that shows no pixel (SpanCoverage) is whole with bound 0, as decide_window is not asked.
-HWY_INLINE void DecideWindows(const ChordSpan& chord, const CoarsePoints& c, const float* tw, int last, int windows,
-                              int window, const std::int32_t* start, float tolerance, AdaptivePoints& ap,
-                              std::vector<WindowPlan>& out) {
-  const int lanes = int(hn::Lanes(D()));
-  ap.strides.resize(std::size_t(windows + lanes));
-  ap.bounds.resize(std::size_t(windows + lanes));
-  WindowStrides(chord, c, tw, last, windows, window, start, tolerance, ap.strides.data(), ap.bounds.data());
-  out.resize(std::size_t(windows));
-  for (int k = 0; k < windows; ++k) {
-    const int p0 = start ? start[k] : k * window, p1 = start ? start[k + 1] : std::min(p0 + window, last);
-    out[std::size_t(k)] = ap.coverage.shows(p0, p1) ? WindowPlan{ap.strides[std::size_t(k)], ap.bounds[std::size_t(k)]}
-                                                    : WindowPlan{window, 0.0f};
-  }
+// Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
+// pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
+// so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
+// stages after (adaptive's windows lit at every pixel) are lit under this triangle's lighting, as
+// ShadeSpanWide sets it.
+HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangle& t, Image& frame) {
+  Staging& st = *ctx.staging;
+  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
+  if (st.triangle != &t) st.ctx = ctx;
+  return st;
 }
 
-// adaptive:TOL's span of at least kCoarseFrom pixels (ShadeContext::chord_tolerance; shade.cpp's
-// shade_adaptive is the specification): the top points lit with their terms (LightPoints) and the
-// top windows decided (DecideWindows); where every one is whole, the span is rate:kTop's; else the
-// refined windows' points lit with their terms and those windows decided, and the plan
-// (plan_shading, the scalar code's own function); windows lit at every pixel shaded as a span's
-// pixels are (ShadeVectors: staged with other spans'); the plan's other points lit; and each
-// vector of the other pixels' colours interpolated between the points either side, each lane's
-// taken by permutations of vectors loaded at the vector's first segment (a vector of pixels spans
-// at most as many segments as it has lanes). t_w is the span's array's.
+// Window k of the WindowStrides lanes: pixels p0 to p1 of a span whose pixel 0 is at `tw` in the t_w
+// array the lanes read.
+HWY_INLINE void SetLane(AdaptivePoints& ap, std::size_t k, int tw, int p0, int p1, int last, const ChordSpan& chord) {
+  ap.lane_start[k] = tw + p0;
+  ap.lane_stop[k] = tw + p1;
+  ap.lane_last[k] = tw + last;
+  ap.lane_dn[k] = chord.dn;
+  ap.lane_dp[k] = chord.dp;
+}
+
+// Which of the span's pixels pass the depth test (SpanCoverage), a vector at a time as the pixel
+// loops test them; false where none does.
+HWY_INLINE bool Coverage(const SetupTriangle& t, const Image& frame, const QueuedSpan& q, SpanCoverage& out) {
+  const D d;
+  const int lanes = int(hn::Lanes(d)), count = q.span.count;
+  const std::size_t row = frame.index(0, q.y);
+  const V yv = hn::Set(d, float(q.y));
+  out.bits.resize(std::size_t(count + 63) / 64);
+  std::uint64_t shows = 0, word = 0;
+  for (int i = 0; i < count; i += lanes) {  // 64 is a multiple of the lanes
+    word |= MaskBits(TestDepth(t, frame, row, q.x0, i, count, yv).pass) << (i & 63);
+    if (((i + lanes) & 63) == 0 || i + lanes >= count) {
+      out.bits[std::size_t(i) >> 6] = word;
+      shows |= word;
+      word = 0;
+    }
+  }
+  return shows != 0;
+}
+
 template <bool kRecords, bool kOrtho>
-HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                                const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
-                                Image& frame, Staging& st) {
+void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const QueuedSpan& q, const ChordSpan& chord,
+                   const SpanCoverage& coverage, Staging& st, Image& frame);
+
+// adaptive:TOL's queue of one triangle's long spans (ShadeSpanAdaptive; shade.cpp's shade_adaptive
+// is the specification for each): the pixels each shows (Coverage; a span that shows none is not
+// planned), the top points of them all lit together with their terms (LightPoints) and their top
+// windows decided together (WindowStrides, the lanes that join two spans left unread), then each
+// span shaded as its plan says (ShadeAdaptive). Lit a span at a time, a span's few top points and
+// windows left most of a vector's lanes idle.
+template <bool kRecords, bool kOrtho>
+void ShadeQueue(Staging& st, Image& frame) {
+  AdaptivePoints& ap = st.adaptive;
+  ap.shade_queue = nullptr;
+  const std::size_t queued = ap.queue.size();
+  if (queued == 0) return;
+  const ShadeContext ctx = ap.queued_ctx;
+  const SetupTriangle& t = *static_cast<const SetupTriangle*>(ap.queued_triangle);
+  BeforeCoarseSpan(ctx, t, frame);
+  const int lanes = int(hn::Lanes(D()));
+  CoarsePoints& c = st.coarse;
+  if (ap.coverage.size() < queued) ap.coverage.resize(queued);
+  if (ap.chords.size() < queued) ap.chords.resize(queued);
+  int total = 0;
+  for (std::size_t i = 0; i < queued; ++i) {
+    QueuedSpan& q = ap.queue[i];
+    q.top = Coverage(t, frame, q, ap.coverage[i]) ? total : -1;
+    if (q.top >= 0) total += coarse_points(q.span.count, kTop);
+  }
+  if (total > 0) {
+    c.resize(std::size_t(total + 2 * lanes));
+    const float* tw = ap.queued_tw.data();
+    const WindowLanes lane = ap.lanes(std::size_t(total + lanes));
+    for (std::size_t i = 0; i < queued; ++i) {
+      const QueuedSpan& q = ap.queue[i];
+      if (q.top < 0) continue;
+      const int count = q.span.count, last = count - 1, points = coarse_points(count, kTop);
+      ap.chords[i] = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
+      for (int k = 0; k < points; ++k) {
+        c.tw[std::size_t(q.top + k)] = tw[q.tw + coarse_point(k, count, kTop)];
+        const int p0 = k + 1 < points ? k * kTop : last;  // the lane that joins two spans: a safe read
+        SetLane(ap, std::size_t(q.top + k), q.tw, p0, std::min(p0 + kTop, last), last, ap.chords[i]);
+      }
+      PointVaryings(q.a, q.b, c, points, q.top);
+    }
+    for (int k = total; k < total + lanes; ++k)  // past the last window: its reads again
+      SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(total - 1)], 0, 0, 0, ap.chords[0]);
+    LightPoints<kOrtho>(ctx, c, total, true);
+    ap.strides.resize(std::size_t(total + lanes));
+    ap.bounds.resize(std::size_t(total + lanes));
+    std::size_t first = 0;
+    while (ap.queue[first].top < 0) ++first;
+    WindowStrides(ap.chords[first], c, tw, total - 1, lane, kTop, ctx.chord_tolerance, ap.strides.data(),
+                  ap.bounds.data());
+    ap.top_plans.resize(std::size_t(total));
+    for (std::size_t i = 0; i < queued; ++i) {
+      const QueuedSpan& q = ap.queue[i];
+      if (q.top < 0) continue;
+      const int last = q.span.count - 1, windows = coarse_points(q.span.count, kTop) - 1;
+      for (int k = 0; k < windows; ++k) {  // a window that shows no pixel: whole, bound 0 (shading_plan.h)
+        const std::size_t at = std::size_t(q.top + k);
+        ap.top_plans[at] = ap.coverage[i].shows(k * kTop, std::min(k * kTop + kTop, last))
+                               ? WindowPlan{ap.strides[at], ap.bounds[at]}
+                               : WindowPlan{kTop, 0.0f};
+      }
+    }
+    for (std::size_t i = 0; i < queued; ++i)
+      if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, ap.queue[i], ap.chords[i], ap.coverage[i], st, frame);
+  }
+  ap.queue.clear();
+  ap.queued_tw.clear();
+  ap.queued_triangle = nullptr;
+}
+
+// One queued span of adaptive:TOL after its top windows' decisions (ShadeQueue): where every one
+// is whole, the span is rate:kTop's; else the refined windows' points lit with their terms and
+// those windows decided (WindowStrides), and the plan (plan_shading, the scalar code's own
+// function); windows lit at every pixel shaded as a span's pixels are (ShadeVectors: staged with
+// other spans'); the plan's other points lit; and each vector of the other pixels' colours
+// interpolated between the points either side, each lane's taken by permutations of vectors loaded
+// at the vector's first segment (a vector of pixels spans at most as many segments as it has
+// lanes). t_w is the queue's copy of the span's.
+template <bool kRecords, bool kOrtho>
+void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const QueuedSpan& q, const ChordSpan& chord,
+                   const SpanCoverage& coverage, Staging& st, Image& frame) {
   const D d;
   const DI di;
   CoarsePoints& c = st.coarse;
   AdaptivePoints& ap = st.adaptive;
+  const SpanEnd &a = q.a, &b = q.b;
+  const SpanPixels<float>& span = q.span;
+  const float* tw = ap.queued_tw.data() + q.tw;
+  const int x0 = q.x0, y = q.y;
+  const float bound_lsb = q.bound_lsb, tolerance = ctx.chord_tolerance;
   const int lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
-  const int top_points = coarse_points(count, kTop), windows = top_points - 1;
-  {  // the pixels that pass the depth test: none, nothing to draw
-    const std::size_t row = frame.index(0, y);
-    const V yv = hn::Set(d, float(y));
-    ap.coverage.bits.resize(std::size_t(count + 63) / 64);
-    std::uint64_t shows = 0, word = 0;
-    for (int i = 0; i < count; i += lanes) {  // 64 is a multiple of the lanes
-      word |= MaskBits(TestDepth(t, frame, row, x0, i, count, yv).pass) << (i & 63);
-      if (((i + lanes) & 63) == 0 || i + lanes >= count) {
-        ap.coverage.bits[std::size_t(i) >> 6] = word;
-        shows |= word;
-        word = 0;
-      }
-    }
-    if (!shows) return;
-  }
-  c.resize(std::size_t(top_points + 2 * lanes));
-  for (int k = 0; k < top_points; ++k) c.tw[std::size_t(k)] = tw[coarse_point(k, count, kTop)];
-  PointVaryings(a, b, c, top_points);
-  LightPoints<kOrtho>(ctx, c, top_points, true);
-  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
-  const float tolerance = ctx.chord_tolerance;
+  const int windows = coarse_points(count, kTop) - 1;
+  const WindowPlan* top = ap.top_plans.data() + q.top;
   const auto tw_at = [tw](int i) { return tw[i]; };
-  DecideWindows(chord, c, tw, last, windows, kTop, nullptr, tolerance, ap, ap.top_plan);
   bool whole = true;
   float largest = 0.0f;  // plan_shading's bound where every top window is whole
-  for (const WindowPlan& w : ap.top_plan) {
-    whole = whole && w.stride == kTop;
-    largest = std::max(largest, w.bound_lsb);
+  for (int k = 0; k < windows; ++k) {
+    whole = whole && top[k].stride == kTop;
+    largest = std::max(largest, top[k].bound_lsb);
   }
   if (whole)
     return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, bound_lsb + largest), frame,
-                                                  c, kTop);
+                                                  c, kTop, nullptr, q.top);
   RefinedPoints& r = ap.refined_at;
-  refined_points(count, ap.top_plan.data(), r);
+  refined_points(count, top, r);
   CoarsePoints& cr = ap.refined;
-  if (r.count > 0) {
-    r.pixel.resize(std::size_t(r.count + lanes), last);  // the vectors of windows' starts read past the last
-    LightAtPixels<kOrtho>(ctx, a, b, tw, r.pixel.data(), r.count, cr);
-    static_assert(sizeof(int) == sizeof(std::int32_t));  // the pairs that join two refined windows are never read
-    if (r.refined > 1)
-      DecideWindows(chord, cr, tw, last, r.refined - 1, kWindow, reinterpret_cast<const std::int32_t*>(r.pixel.data()),
-                    tolerance, ap, ap.sub_plan);
+  if (r.count > 0) LightAtPixels<kOrtho>(ctx, a, b, tw, r.pixel.data(), r.count, cr);
+  if (r.refined > 1) {  // the refined windows, pairs side by side; those that join two are never read
+    const int pairs = r.refined - 1;
+    const WindowLanes lane = ap.lanes(std::size_t(pairs + lanes));
+    for (int i = 0; i < pairs + lanes; ++i) {
+      const int p0 = r.pixel[std::size_t(std::min(i, pairs - 1))], p1 = r.pixel[std::size_t(std::min(i, pairs - 1) + 1)];
+      SetLane(ap, std::size_t(i), 0, p0, p1, last, chord);
+    }
+    ap.strides.resize(std::size_t(pairs + lanes));
+    ap.bounds.resize(std::size_t(pairs + lanes));
+    WindowStrides(chord, cr, tw, pairs, lane, kWindow, tolerance, ap.strides.data(), ap.bounds.data());
+    ap.sub_plan.resize(std::size_t(pairs));
+    for (int i = 0; i < pairs; ++i) {
+      const std::size_t at = std::size_t(i);
+      ap.sub_plan[at] = coverage.shows(r.pixel[at], r.pixel[at + 1]) ? WindowPlan{ap.strides[at], ap.bounds[at]}
+                                                                     : WindowPlan{kWindow, 0.0f};
+    }
   }
   ShadingPlan& plan = ap.plan;
-  plan_shading(count, ap.top_plan.data(), r, ap.sub_plan.data(), tw_at, plan);
+  plan_shading(count, top, r, ap.sub_plan.data(), tw_at, plan);
   const std::int32_t* lit_apart = nullptr;
   if (!plan.lit_from.empty()) {
     ap.lit_apart.assign(std::size_t(count + lanes), 0);
@@ -1180,21 +1271,21 @@ HWY_NOINLINE void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t,
   all.resize(std::size_t(n + 2 * lanes));
   ap.pixel.resize(std::size_t(n + 2 * lanes));
   ap.segment.resize(std::size_t(count + lanes));
-  for (int q = 0; q < n; ++q) {
-    const int from = plan.from[std::size_t(q)];
+  for (int j = 0; j < n; ++j) {
+    const int from = plan.from[std::size_t(j)];
     const PointFrom kind = point_kind(from);
     const CoarsePoints& src = kind == PointFrom::Top ? c : kind == PointFrom::Refined ? cr : e;
-    const std::size_t at = std::size_t(point_index(from));
-    all.tw[std::size_t(q)] = src.tw[at];
-    for (int k = 0; k < 3; ++k) all.colour[k][std::size_t(q)] = src.colour[k][at];
-    ap.pixel[std::size_t(q)] = plan.pixel[std::size_t(q)];
+    const std::size_t at = std::size_t(point_index(from) + (kind == PointFrom::Top ? q.top : 0));
+    all.tw[std::size_t(j)] = src.tw[at];
+    for (int k = 0; k < 3; ++k) all.colour[k][std::size_t(j)] = src.colour[k][at];
+    ap.pixel[std::size_t(j)] = plan.pixel[std::size_t(j)];
   }
-  for (int q = 0; q + 1 < n; ++q)
-    std::fill(ap.segment.begin() + plan.pixel[std::size_t(q)], ap.segment.begin() + plan.pixel[std::size_t(q) + 1], q);
+  for (int j = 0; j + 1 < n; ++j)
+    std::fill(ap.segment.begin() + plan.pixel[std::size_t(j)], ap.segment.begin() + plan.pixel[std::size_t(j) + 1], j);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int q = 0; q + 1 < n; q += lanes) {  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
-    const V dtw = hn::Sub(hn::LoadU(d, &all.tw[std::size_t(q) + 1]), hn::LoadU(d, &all.tw[std::size_t(q)]));
-    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &all.inv[std::size_t(q)]);
+  for (int j = 0; j + 1 < n; j += lanes) {  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
+    const V dtw = hn::Sub(hn::LoadU(d, &all.tw[std::size_t(j) + 1]), hn::LoadU(d, &all.tw[std::size_t(j)]));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &all.inv[std::size_t(j)]);
   }
   std::fill(ap.segment.begin() + last, ap.segment.begin() + count + lanes, n - 1);
   const std::size_t row = frame.index(0, y);
@@ -1262,18 +1353,6 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
-// Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
-// pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
-// so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
-// stages after (adaptive's windows lit at every pixel) are lit under this triangle's lighting, as
-// ShadeSpanWide sets it.
-HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangle& t, Image& frame) {
-  Staging& st = *ctx.staging;
-  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
-  if (st.triangle != &t) st.ctx = ctx;
-  return st;
-}
-
 // rate:N's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide lights
 // it; a longer one is shaded coarsely, after earlier triangles' staged pixels are written.
 template <InlineTw kTw, bool kRecords, bool kOrtho>
@@ -1284,22 +1363,36 @@ void ShadeSpanCoarse(const ShadeContext& ctx, const SetupTriangle& t, const Span
 }
 
 // adaptive:TOL's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide
-// lights it; a longer one is shaded as its plan says, after earlier triangles' staged pixels.
+// lights it; a longer one is queued with the triangle's other long spans (ShadeQueue), and the
+// queue is shaded before a span of another triangle, when it is full, and at the end of the band
+// (FlushBandWide). Its t_w is copied into the queue, or computed there by eq. 4 a vector at a time
+// as span_tw computes it.
+constexpr std::size_t kQueuedSpans = 64;
+
 template <InlineTw kTw, bool kRecords, bool kOrtho>
 void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                        const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb, Image& frame) {
+  Staging& st = *ctx.staging;
+  AdaptivePoints& ap = st.adaptive;
+  if (ap.shade_queue && ap.queued_triangle != &t) ap.shade_queue(st, frame);
   if (span.count < kCoarseFrom) return ShadeSpanWide<VaryingPlanes::None, kTw, kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame);
-  Staging& st = BeforeCoarseSpan(ctx, t, frame);
-  if constexpr (kTw == InlineTw::Exact) {  // eq. 4 a vector at a time into the span's array, as span_tw computes it
-    const D d;
-    const int lanes = int(hn::Lanes(d));
-    std::vector<float>& own = st.adaptive.tw;
-    if (own.size() < std::size_t(span.count + lanes)) own.resize(std::size_t(span.count + lanes));
-    for (int i = 0; i < span.count; i += lanes)
-      hn::StoreU(ExactTw(LaneTv(span.offset0, span.inv_length, i), a.oow, b.oow), d, &own[std::size_t(i)]);
-    tw = own.data();
+  if (!ap.shade_queue) {
+    ap.queued_triangle = &t;
+    ap.queued_ctx = ctx;
+    ap.shade_queue = &ShadeQueue<kRecords, kOrtho>;
   }
-  ShadeAdaptive<kRecords, kOrtho>(ctx, t, a, b, span, tw, x0, y, bound_lsb, frame, st);
+  const D d;
+  const int lanes = int(hn::Lanes(d)), at = int(ap.queued_tw.size());
+  ap.queued_tw.resize(std::size_t(at + span.count + lanes));
+  if constexpr (kTw == InlineTw::Exact) {
+    for (int i = 0; i < span.count; i += lanes)
+      hn::StoreU(ExactTw(LaneTv(span.offset0, span.inv_length, i), a.oow, b.oow), d, &ap.queued_tw[std::size_t(at + i)]);
+  } else {
+    std::copy(tw, tw + span.count, ap.queued_tw.begin() + at);
+  }
+  ap.queued_tw.resize(std::size_t(at + span.count));
+  ap.queue.push_back(QueuedSpan{a, b, SpanPixels<float>{span.offset0, span.inv_length, span.count, nullptr}, x0, y, bound_lsb, at, 0});
+  if (ap.queue.size() >= kQueuedSpans) ap.shade_queue(st, frame);
 }
 
 template <InlineTw kTw>

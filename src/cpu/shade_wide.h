@@ -45,6 +45,24 @@ struct CoarsePoints {
   }
 };
 
+// The windows of a vector of WindowStrides (shade_wide.cpp), each lane's: its first and last pixel
+// in the t_w array it reads, its span's last pixel there, and its span's |dN| and |dP|
+// (ChordSpan::dn, dp).
+struct WindowLanes {
+  const std::int32_t *start, *stop, *last;
+  const float *dn, *dp;
+};
+
+// A long span of adaptive:TOL waiting with others of its triangle to be shaded (ShadeSpanAdaptive):
+// its ends, pixels and place, and where its t_w, top points and coverage are kept.
+struct QueuedSpan {
+  SpanEnd a, b;
+  SpanPixels<float> span;
+  int x0 = 0, y = 0;
+  float bound_lsb = 0;
+  int tw = 0, top = 0;  // offsets into AdaptivePoints::queued_tw and ShadeStaging::coarse
+};
+
 // adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, its refined windows' points (lit
 // with their terms) and the points it lights besides, all its points in order, with each pixel's
 // segment (the point at or before it) and each point's pixel.
@@ -54,11 +72,26 @@ struct AdaptivePoints {
   CoarsePoints refined, extra, all;
   std::vector<std::int32_t> strides;  // the windows' decisions (decide_window), a vector at a time
   std::vector<float> bounds;
-  std::vector<WindowPlan> top_plan, sub_plan;
+  std::vector<WindowPlan> top_plans, sub_plan;  // the queue's top windows', a span's refined ones
+  std::vector<ChordSpan> chords;                 // the queued spans' 
   std::vector<std::int32_t> segment, pixel;
   std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
-  std::vector<float> tw;                // the span's t_w where the draw computes it inline (eq. 4)
-  SpanCoverage coverage;
+  // The queue of one triangle's long spans, their t_w one after another, and the triangle, its
+  // lighting and the kernel that shades them (null: nothing queued).
+  std::vector<QueuedSpan> queue;
+  std::vector<float> queued_tw;
+  std::vector<SpanCoverage> coverage;
+  const void* queued_triangle = nullptr;
+  ShadeContext queued_ctx;
+  void (*shade_queue)(ShadeStaging&, Image&) = nullptr;
+  std::vector<std::int32_t> lane_start, lane_stop, lane_last;  // WindowLanes' arrays
+  std::vector<float> lane_dn, lane_dp;
+  WindowLanes lanes(std::size_t n) {
+    for (std::vector<std::int32_t>* v : {&lane_start, &lane_stop, &lane_last}) v->resize(n);
+    lane_dn.resize(n);
+    lane_dp.resize(n);
+    return {lane_start.data(), lane_stop.data(), lane_last.data(), lane_dn.data(), lane_dp.data()};
+  }
 };
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
