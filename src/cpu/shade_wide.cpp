@@ -1119,15 +1119,17 @@ HWY_INLINE bool Coverage(const SetupTriangle& t, const Image& frame, const Queue
 }
 
 template <bool kRecords, bool kOrtho>
-void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const QueuedSpan& q, const ChordSpan& chord,
-                   const SpanCoverage& coverage, Staging& st, Image& frame);
+void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, std::size_t i, Staging& st, Image& frame);
 
 // adaptive:TOL's queue of one triangle's long spans (ShadeSpanAdaptive; shade.cpp's shade_adaptive
-// is the specification for each): the pixels each shows (Coverage; a span that shows none is not
-// planned), the top points of them all lit together with their terms (LightPoints) and their top
-// windows decided together (WindowStrides, the lanes that join two spans left unread), then each
-// span shaded as its plan says (ShadeAdaptive). Lit a span at a time, a span's few top points and
-// windows left most of a vector's lanes idle.
+// is the specification for each), in rounds that each take all the queue's spans a vector at a
+// time (a span's few points and windows alone left most of a vector's lanes idle):
+// - the pixels each shows (Coverage: a span that shows none is not planned);
+// - the top points lit with their terms (LightPoints) and the top windows decided (WindowStrides);
+// - the refined windows' points lit with their terms and those windows decided;
+// - each span's plan (plan_shading, the scalar code's own function) and its other points lit;
+// - then each span's pixels (ShadeAdaptive).
+// The lanes that join two spans, or two refined windows, are decided but never read.
 template <bool kRecords, bool kOrtho>
 void ShadeQueue(Staging& st, Image& frame) {
   AdaptivePoints& ap = st.adaptive;
@@ -1138,24 +1140,41 @@ void ShadeQueue(Staging& st, Image& frame) {
   const SetupTriangle& t = *static_cast<const SetupTriangle*>(ap.queued_triangle);
   BeforeCoarseSpan(ctx, t, frame);
   const int lanes = int(hn::Lanes(D()));
-  CoarsePoints& c = st.coarse;
-  if (ap.coverage.size() < queued) ap.coverage.resize(queued);
+  const float tolerance = ctx.chord_tolerance;
+  CoarsePoints &c = st.coarse, &cr = ap.refined, &e = ap.extra;
+  for (auto* v : {&ap.coverage}) if (v->size() < queued) v->resize(queued);
   if (ap.chords.size() < queued) ap.chords.resize(queued);
+  if (ap.refined_at.size() < queued) ap.refined_at.resize(queued);
+  if (ap.plans.size() < queued) ap.plans.resize(queued);
   int total = 0;
+  std::size_t first = queued;
   for (std::size_t i = 0; i < queued; ++i) {
     QueuedSpan& q = ap.queue[i];
     q.top = Coverage(t, frame, q, ap.coverage[i]) ? total : -1;
-    if (q.top >= 0) total += coarse_points(q.span.count, kTop);
+    if (q.top < 0) continue;
+    total += coarse_points(q.span.count, kTop);
+    ap.chords[i] = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
+    first = std::min(first, i);
   }
-  if (total > 0) {
+  const float* tw = ap.queued_tw.data();
+  auto decide = [&](const CoarsePoints& points, int pairs, int window) {
+    for (int k = pairs; k < pairs + lanes; ++k)  // past the last pair: its reads again
+      SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(pairs - 1)], 0, 0, 0, ap.chords[first]);
+    ap.strides.resize(std::size_t(pairs + lanes));
+    ap.bounds.resize(std::size_t(pairs + lanes));
+    WindowStrides(ap.chords[first], points, tw, pairs, {ap.lane_start.data(), ap.lane_stop.data(), ap.lane_last.data(),
+                  ap.lane_dn.data(), ap.lane_dp.data()}, window, tolerance, ap.strides.data(), ap.bounds.data());
+  };
+  auto plan_of = [&](const SpanCoverage& coverage, int at, int p0, int p1, int window) {
+    return coverage.shows(p0, p1) ? WindowPlan{ap.strides[std::size_t(at)], ap.bounds[std::size_t(at)]} : WindowPlan{window, 0.0f};
+  };
+  if (total > 0) {  // the top points and windows
     c.resize(std::size_t(total + 2 * lanes));
-    const float* tw = ap.queued_tw.data();
-    const WindowLanes lane = ap.lanes(std::size_t(total + lanes));
+    ap.lanes(std::size_t(total + lanes));
     for (std::size_t i = 0; i < queued; ++i) {
       const QueuedSpan& q = ap.queue[i];
       if (q.top < 0) continue;
       const int count = q.span.count, last = count - 1, points = coarse_points(count, kTop);
-      ap.chords[i] = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
       for (int k = 0; k < points; ++k) {
         c.tw[std::size_t(q.top + k)] = tw[q.tw + coarse_point(k, count, kTop)];
         const int p0 = k + 1 < points ? k * kTop : last;  // the lane that joins two spans: a safe read
@@ -1163,91 +1182,98 @@ void ShadeQueue(Staging& st, Image& frame) {
       }
       PointVaryings(q.a, q.b, c, points, q.top);
     }
-    for (int k = total; k < total + lanes; ++k)  // past the last window: its reads again
-      SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(total - 1)], 0, 0, 0, ap.chords[0]);
     LightPoints<kOrtho>(ctx, c, total, true);
-    ap.strides.resize(std::size_t(total + lanes));
-    ap.bounds.resize(std::size_t(total + lanes));
-    std::size_t first = 0;
-    while (ap.queue[first].top < 0) ++first;
-    WindowStrides(ap.chords[first], c, tw, total - 1, lane, kTop, ctx.chord_tolerance, ap.strides.data(),
-                  ap.bounds.data());
+    decide(c, total - 1, kTop);
     ap.top_plans.resize(std::size_t(total));
     for (std::size_t i = 0; i < queued; ++i) {
       const QueuedSpan& q = ap.queue[i];
       if (q.top < 0) continue;
       const int last = q.span.count - 1, windows = coarse_points(q.span.count, kTop) - 1;
-      for (int k = 0; k < windows; ++k) {  // a window that shows no pixel: whole, bound 0 (shading_plan.h)
-        const std::size_t at = std::size_t(q.top + k);
-        ap.top_plans[at] = ap.coverage[i].shows(k * kTop, std::min(k * kTop + kTop, last))
-                               ? WindowPlan{ap.strides[at], ap.bounds[at]}
-                               : WindowPlan{kTop, 0.0f};
-      }
+      for (int k = 0; k < windows; ++k)  // a window that shows no pixel: whole, bound 0 (shading_plan.h)
+        ap.top_plans[std::size_t(q.top + k)] = plan_of(ap.coverage[i], q.top + k, k * kTop, std::min(k * kTop + kTop, last), kTop);
     }
-    for (std::size_t i = 0; i < queued; ++i)
-      if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, ap.queue[i], ap.chords[i], ap.coverage[i], st, frame);
   }
+  int refined = 0;  // the refined points, every span's from q.refined
+  for (std::size_t i = 0; i < queued; ++i) {
+    QueuedSpan& q = ap.queue[i];
+    if (q.top < 0) continue;
+    refined_points(q.span.count, ap.top_plans.data() + q.top, ap.refined_at[i]);
+    q.refined = refined;
+    refined += ap.refined_at[i].count;
+  }
+  if (refined > 0) {
+    cr.resize(std::size_t(refined + 2 * lanes));
+    ap.lanes(std::size_t(refined + lanes));
+    for (std::size_t i = 0; i < queued; ++i) {
+      const QueuedSpan& q = ap.queue[i];
+      const RefinedPoints& r = ap.refined_at[i];
+      if (q.top < 0 || r.count == 0) continue;
+      const int last = q.span.count - 1;
+      for (int k = 0; k < r.count; ++k) {
+        const std::size_t at = std::size_t(q.refined + k);
+        cr.tw[at] = tw[q.tw + r.pixel[std::size_t(k)]];
+        const int p0 = r.pixel[std::size_t(k)], p1 = k + 1 < r.count ? r.pixel[std::size_t(k) + 1] : p0;
+        SetLane(ap, at, q.tw, p0, std::max(p0, p1), last, ap.chords[i]);
+      }
+      PointVaryings(q.a, q.b, cr, r.count, q.refined);
+    }
+    LightPoints<kOrtho>(ctx, cr, refined, true);
+    if (refined > 1) decide(cr, refined - 1, kWindow);
+  }
+  ap.sub_plans.resize(std::size_t(refined));
+  int extras = 0;
+  for (std::size_t i = 0; i < queued; ++i) {
+    QueuedSpan& q = ap.queue[i];
+    if (q.top < 0) continue;
+    const RefinedPoints& r = ap.refined_at[i];
+    for (int k = 0; k + 1 < r.refined; ++k) {
+      const std::size_t at = std::size_t(q.refined + k);
+      ap.sub_plans[at] = plan_of(ap.coverage[i], int(at), r.pixel[std::size_t(k)], r.pixel[std::size_t(k) + 1], kWindow);
+    }
+    const float* span_tw = tw + q.tw;
+    plan_shading(q.span.count, ap.top_plans.data() + q.top, r, ap.sub_plans.data() + q.refined,
+                 [span_tw](int p) { return span_tw[p]; }, ap.plans[i]);
+    q.extra = extras;
+    extras += ap.plans[i].extras;
+  }
+  if (extras > 0) {
+    e.resize(std::size_t(extras + 2 * lanes));
+    for (std::size_t i = 0; i < queued; ++i) {
+      const QueuedSpan& q = ap.queue[i];
+      if (q.top < 0 || ap.plans[i].extras == 0) continue;
+      std::copy(ap.plans[i].extra_tw.begin(), ap.plans[i].extra_tw.begin() + ap.plans[i].extras,
+                e.tw.begin() + q.extra);
+      PointVaryings(q.a, q.b, e, ap.plans[i].extras, q.extra);
+    }
+    LightPoints<kOrtho>(ctx, e, extras);
+  }
+  for (std::size_t i = 0; i < queued; ++i)
+    if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, i, st, frame);
   ap.queue.clear();
   ap.queued_tw.clear();
   ap.queued_triangle = nullptr;
 }
 
-// One queued span of adaptive:TOL after its top windows' decisions (ShadeQueue): where every one
-// is whole, the span is rate:kTop's; else the refined windows' points lit with their terms and
-// those windows decided (WindowStrides), and the plan (plan_shading, the scalar code's own
-// function); windows lit at every pixel shaded as a span's pixels are (ShadeVectors: staged with
-// other spans'); the plan's other points lit; and each vector of the other pixels' colours
+// One queued span's pixels after ShadeQueue's rounds: where its plan has no point but its top
+// ones, rate:kTop's (CoarsePixels); else its windows lit at every pixel shaded as a span's pixels
+// are (ShadeVectors: staged with other spans'), and each vector of the other pixels' colours
 // interpolated between the points either side, each lane's taken by permutations of vectors loaded
 // at the vector's first segment (a vector of pixels spans at most as many segments as it has
 // lanes). t_w is the queue's copy of the span's.
 template <bool kRecords, bool kOrtho>
-void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const QueuedSpan& q, const ChordSpan& chord,
-                   const SpanCoverage& coverage, Staging& st, Image& frame) {
+void ShadeAdaptive(const ShadeContext&, const SetupTriangle& t, std::size_t i, Staging& st, Image& frame) {
   const D d;
   const DI di;
-  CoarsePoints& c = st.coarse;
   AdaptivePoints& ap = st.adaptive;
+  const QueuedSpan& q = ap.queue[i];
+  const ShadingPlan& plan = ap.plans[i];
   const SpanEnd &a = q.a, &b = q.b;
   const SpanPixels<float>& span = q.span;
   const float* tw = ap.queued_tw.data() + q.tw;
-  const int x0 = q.x0, y = q.y;
-  const float bound_lsb = q.bound_lsb, tolerance = ctx.chord_tolerance;
-  const int lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
-  const int windows = coarse_points(count, kTop) - 1;
-  const WindowPlan* top = ap.top_plans.data() + q.top;
-  const auto tw_at = [tw](int i) { return tw[i]; };
-  bool whole = true;
-  float largest = 0.0f;  // plan_shading's bound where every top window is whole
-  for (int k = 0; k < windows; ++k) {
-    whole = whole && top[k].stride == kTop;
-    largest = std::max(largest, top[k].bound_lsb);
-  }
-  if (whole)
-    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, bound_lsb + largest), frame,
-                                                  c, kTop, nullptr, q.top);
-  RefinedPoints& r = ap.refined_at;
-  refined_points(count, top, r);
-  CoarsePoints& cr = ap.refined;
-  if (r.count > 0) LightAtPixels<kOrtho>(ctx, a, b, tw, r.pixel.data(), r.count, cr);
-  if (r.refined > 1) {  // the refined windows, pairs side by side; those that join two are never read
-    const int pairs = r.refined - 1;
-    const WindowLanes lane = ap.lanes(std::size_t(pairs + lanes));
-    for (int i = 0; i < pairs + lanes; ++i) {
-      const int p0 = r.pixel[std::size_t(std::min(i, pairs - 1))], p1 = r.pixel[std::size_t(std::min(i, pairs - 1) + 1)];
-      SetLane(ap, std::size_t(i), 0, p0, p1, last, chord);
-    }
-    ap.strides.resize(std::size_t(pairs + lanes));
-    ap.bounds.resize(std::size_t(pairs + lanes));
-    WindowStrides(chord, cr, tw, pairs, lane, kWindow, tolerance, ap.strides.data(), ap.bounds.data());
-    ap.sub_plan.resize(std::size_t(pairs));
-    for (int i = 0; i < pairs; ++i) {
-      const std::size_t at = std::size_t(i);
-      ap.sub_plan[at] = coverage.shows(r.pixel[at], r.pixel[at + 1]) ? WindowPlan{ap.strides[at], ap.bounds[at]}
-                                                                     : WindowPlan{kWindow, 0.0f};
-    }
-  }
-  ShadingPlan& plan = ap.plan;
-  plan_shading(count, top, r, ap.sub_plan.data(), tw_at, plan);
+  const int x0 = q.x0, y = q.y, lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
+  const float bound = std::min(255.0f, q.bound_lsb + plan.bound_lsb);  // as draw.cpp caps the t_w's
+  if (plan.points == coarse_points(count, kTop) && plan.lit_from.empty())  // the top points alone
+    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound, frame, st.coarse, kTop, nullptr, q.top);
   const std::int32_t* lit_apart = nullptr;
   if (!plan.lit_from.empty()) {
     ap.lit_apart.assign(std::size_t(count + lanes), 0);
@@ -1256,17 +1282,11 @@ void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const Queued
       std::fill(ap.lit_apart.begin() + from, ap.lit_apart.begin() + to, -1);
       const SpanPixels<float> pixels{span.offset0 + float(from), span.inv_length, to - from, nullptr};
       ShadeVectors<VaryingPlanes::None, InlineTw::None, kRecords, kOrtho>(t, a, b, pixels, tw + from, x0 + from, y,
-                                                                         bound_lsb, frame, st);
+                                                                         q.bound_lsb, frame, st);
     }
     lit_apart = ap.lit_apart.data();
   }
-  const float bound = std::min(255.0f, bound_lsb + plan.bound_lsb);  // as draw.cpp caps the t_w's
-  const int extras = plan.extras, n = plan.points;
-  CoarsePoints& e = ap.extra;
-  e.resize(std::size_t(extras + 2 * lanes));
-  std::copy(plan.extra_tw.begin(), plan.extra_tw.begin() + extras, e.tw.begin());
-  PointVaryings(a, b, e, extras);
-  LightPoints<kOrtho>(ctx, e, extras);
+  const int n = plan.points;
   CoarsePoints& all = ap.all;
   all.resize(std::size_t(n + 2 * lanes));
   ap.pixel.resize(std::size_t(n + 2 * lanes));
@@ -1274,8 +1294,9 @@ void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const Queued
   for (int j = 0; j < n; ++j) {
     const int from = plan.from[std::size_t(j)];
     const PointFrom kind = point_kind(from);
-    const CoarsePoints& src = kind == PointFrom::Top ? c : kind == PointFrom::Refined ? cr : e;
-    const std::size_t at = std::size_t(point_index(from) + (kind == PointFrom::Top ? q.top : 0));
+    const CoarsePoints& src = kind == PointFrom::Top ? st.coarse : kind == PointFrom::Refined ? ap.refined : ap.extra;
+    const int base = kind == PointFrom::Top ? q.top : kind == PointFrom::Refined ? q.refined : q.extra;
+    const std::size_t at = std::size_t(base + point_index(from));
     all.tw[std::size_t(j)] = src.tw[at];
     for (int k = 0; k < 3; ++k) all.colour[k][std::size_t(j)] = src.colour[k][at];
     ap.pixel[std::size_t(j)] = plan.pixel[std::size_t(j)];
@@ -1290,16 +1311,16 @@ void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const Queued
   std::fill(ap.segment.begin() + last, ap.segment.begin() + count + lanes, n - 1);
   const std::size_t row = frame.index(0, y);
   const V yv = hn::Set(d, float(y));
-  for (int i = 0; i < count; i += lanes) {
-    PixelVector px = TestDepth(t, frame, row, x0, i, count, yv);
-    px.pass = PassingHere(px, lit_apart, i);
+  for (int i0 = 0; i0 < count; i0 += lanes) {
+    PixelVector px = TestDepth(t, frame, row, x0, i0, count, yv);
+    px.pass = PassingHere(px, lit_apart, i0);
     if (hn::AllFalse(d, px.pass)) continue;
-    const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
-    const std::size_t first = std::size_t(ap.segment[std::size_t(i)]);
-    const auto rel = hn::Sub(hn::LoadU(di, &ap.segment[std::size_t(i)]), hn::Set(di, std::int32_t(first)));
+    const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i0));
+    const std::size_t first = std::size_t(ap.segment[std::size_t(i0)]);
+    const auto rel = hn::Sub(hn::LoadU(di, &ap.segment[std::size_t(i0)]), hn::Set(di, std::int32_t(first)));
     const auto here = hn::IndicesFromVec(d, rel);
     const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &all.tw[first]), here);
-    const V w = hn::MaskedLoad(px.inside, d, tw + i);
+    const V w = hn::MaskedLoad(px.inside, d, tw + i0);
     const V along = hn::Mul(hn::Sub(w, tw0), hn::TableLookupLanes(hn::LoadU(d, &all.inv[first]), here));
     const M point = hn::RebindMask(
         d, hn::Eq(pixel, hn::TableLookupLanes(hn::LoadU(di, &ap.pixel[first]), hn::IndicesFromVec(di, rel))));

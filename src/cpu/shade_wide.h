@@ -60,19 +60,21 @@ struct QueuedSpan {
   SpanPixels<float> span;
   int x0 = 0, y = 0;
   float bound_lsb = 0;
-  int tw = 0, top = 0;  // offsets into AdaptivePoints::queued_tw and ShadeStaging::coarse
+  // Offsets into AdaptivePoints::queued_tw, ShadeStaging::coarse (-1: the span shows no pixel),
+  // AdaptivePoints::refined and AdaptivePoints::extra.
+  int tw = 0, top = 0, refined = 0, extra = 0;
 };
 
 // adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, its refined windows' points (lit
 // with their terms) and the points it lights besides, all its points in order, with each pixel's
 // segment (the point at or before it) and each point's pixel.
 struct AdaptivePoints {
-  ShadingPlan plan;
-  RefinedPoints refined_at;
+  std::vector<ShadingPlan> plans;           // the queued spans'
+  std::vector<RefinedPoints> refined_at;    // the queued spans'
   CoarsePoints refined, extra, all;
   std::vector<std::int32_t> strides;  // the windows' decisions (decide_window), a vector at a time
   std::vector<float> bounds;
-  std::vector<WindowPlan> top_plans, sub_plan;  // the queue's top windows', a span's refined ones
+  std::vector<WindowPlan> top_plans, sub_plans;  // the queue's top and refined windows', as its points
   std::vector<ChordSpan> chords;                 // the queued spans' 
   std::vector<std::int32_t> segment, pixel;
   std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
