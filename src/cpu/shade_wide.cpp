@@ -1197,7 +1197,18 @@ void ShadeQueue(Staging& st, Image& frame) {
   for (std::size_t i = 0; i < queued; ++i) {
     QueuedSpan& q = ap.queue[i];
     if (q.top < 0) continue;
-    refined_points(q.span.count, ap.top_plans.data() + q.top, ap.refined_at[i]);
+    // Every top window whole: plan_shading's plan would be the top points alone, and its bound the
+    // largest of theirs.
+    const WindowPlan* top = ap.top_plans.data() + q.top;
+    q.whole = true;
+    q.whole_bound = 0.0f;
+    for (int k = 0, windows = coarse_points(q.span.count, kTop) - 1; k < windows; ++k) {
+      q.whole = q.whole && top[k].stride == kTop;
+      q.whole_bound = std::max(q.whole_bound, top[k].bound_lsb);
+    }
+    q.refined = refined;
+    if (q.whole) continue;
+    refined_points(q.span.count, top, ap.refined_at[i]);
     q.refined = refined;
     refined += ap.refined_at[i].count;
   }
@@ -1207,7 +1218,7 @@ void ShadeQueue(Staging& st, Image& frame) {
     for (std::size_t i = 0; i < queued; ++i) {
       const QueuedSpan& q = ap.queue[i];
       const RefinedPoints& r = ap.refined_at[i];
-      if (q.top < 0 || r.count == 0) continue;
+      if (q.top < 0 || q.whole || r.count == 0) continue;
       const int last = q.span.count - 1;
       for (int k = 0; k < r.count; ++k) {
         const std::size_t at = std::size_t(q.refined + k);
@@ -1224,7 +1235,8 @@ void ShadeQueue(Staging& st, Image& frame) {
   int extras = 0;
   for (std::size_t i = 0; i < queued; ++i) {
     QueuedSpan& q = ap.queue[i];
-    if (q.top < 0) continue;
+    q.extra = extras;
+    if (q.top < 0 || q.whole) continue;
     const RefinedPoints& r = ap.refined_at[i];
     for (int k = 0; k + 1 < r.refined; ++k) {
       const std::size_t at = std::size_t(q.refined + k);
@@ -1233,14 +1245,13 @@ void ShadeQueue(Staging& st, Image& frame) {
     const float* span_tw = tw + q.tw;
     plan_shading(q.span.count, ap.top_plans.data() + q.top, r, ap.sub_plans.data() + q.refined,
                  [span_tw](int p) { return span_tw[p]; }, ap.plans[i]);
-    q.extra = extras;
     extras += ap.plans[i].extras;
   }
   if (extras > 0) {
     e.resize(std::size_t(extras + 2 * lanes));
     for (std::size_t i = 0; i < queued; ++i) {
       const QueuedSpan& q = ap.queue[i];
-      if (q.top < 0 || ap.plans[i].extras == 0) continue;
+      if (q.top < 0 || q.whole || ap.plans[i].extras == 0) continue;
       std::copy(ap.plans[i].extra_tw.begin(), ap.plans[i].extra_tw.begin() + ap.plans[i].extras,
                 e.tw.begin() + q.extra);
       PointVaryings(q.a, q.b, e, ap.plans[i].extras, q.extra);
@@ -1250,7 +1261,7 @@ void ShadeQueue(Staging& st, Image& frame) {
   for (std::size_t i = 0; i < queued; ++i)
     if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, i, st, frame);
   ap.queue.clear();
-  ap.queued_tw.clear();
+  ap.queued_tw_count = 0;
   ap.queued_triangle = nullptr;
 }
 
@@ -1271,12 +1282,13 @@ void ShadeAdaptive(const ShadeContext&, const SetupTriangle& t, std::size_t i, S
   const SpanPixels<float>& span = q.span;
   const float* tw = ap.queued_tw.data() + q.tw;
   const int x0 = q.x0, y = q.y, lanes = int(hn::Lanes(d)), count = span.count, last = count - 1;
+  if (q.whole)  // the top points alone
+    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, std::min(255.0f, q.bound_lsb + q.whole_bound),
+                                                  frame, st.coarse, kTop, nullptr, q.top);
   const float bound = std::min(255.0f, q.bound_lsb + plan.bound_lsb);  // as draw.cpp caps the t_w's
-  if (plan.points == coarse_points(count, kTop) && plan.lit_from.empty())  // the top points alone
-    return CoarsePixels<InlineTw::None, kRecords>(t, a, b, span, tw, x0, y, bound, frame, st.coarse, kTop, nullptr, q.top);
   const std::int32_t* lit_apart = nullptr;
   if (!plan.lit_from.empty()) {
-    ap.lit_apart.assign(std::size_t(count + lanes), 0);
+    if (ap.lit_apart.size() < std::size_t(count + lanes)) ap.lit_apart.resize(std::size_t(count + lanes), 0);  // zeros between spans
     for (std::size_t run = 0; run < plan.lit_from.size(); ++run) {
       const int from = plan.lit_from[run], to = plan.lit_to[run];
       std::fill(ap.lit_apart.begin() + from, ap.lit_apart.begin() + to, -1);
@@ -1332,6 +1344,8 @@ void ShadeAdaptive(const ShadeContext&, const SetupTriangle& t, std::size_t i, S
     WriteDepthAndRecords<kRecords>(t, px, bound, frame);
     WriteColour(V3{channel(0), channel(1), channel(2)}, px, frame);
   }
+  for (std::size_t run = 0; run < plan.lit_from.size(); ++run)  // zeros again for the next span
+    std::fill(ap.lit_apart.begin() + plan.lit_from[run], ap.lit_apart.begin() + plan.lit_to[run], 0);
 }
 
 // gouraud's span (WideDraw::lit_vertices): the colour planes evaluated as the Perspective case of
@@ -1403,15 +1417,16 @@ void ShadeSpanAdaptive(const ShadeContext& ctx, const SetupTriangle& t, const Sp
     ap.shade_queue = &ShadeQueue<kRecords, kOrtho>;
   }
   const D d;
-  const int lanes = int(hn::Lanes(d)), at = int(ap.queued_tw.size());
-  ap.queued_tw.resize(std::size_t(at + span.count + lanes));
+  const int lanes = int(hn::Lanes(d)), at = ap.queued_tw_count;
+  // Grown, never shrunk: a resize would zero what the span writes next.
+  if (ap.queued_tw.size() < std::size_t(at + span.count + lanes)) ap.queued_tw.resize(std::size_t(2 * (at + span.count + lanes)));
   if constexpr (kTw == InlineTw::Exact) {
     for (int i = 0; i < span.count; i += lanes)
       hn::StoreU(ExactTw(LaneTv(span.offset0, span.inv_length, i), a.oow, b.oow), d, &ap.queued_tw[std::size_t(at + i)]);
   } else {
     std::copy(tw, tw + span.count, ap.queued_tw.begin() + at);
   }
-  ap.queued_tw.resize(std::size_t(at + span.count));
+  ap.queued_tw_count = at + span.count;
   ap.queue.push_back(QueuedSpan{a, b, SpanPixels<float>{span.offset0, span.inv_length, span.count, nullptr}, x0, y, bound_lsb, at, 0});
   if (ap.queue.size() >= kQueuedSpans) ap.shade_queue(st, frame);
 }

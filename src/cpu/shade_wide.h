@@ -63,6 +63,8 @@ struct QueuedSpan {
   // Offsets into AdaptivePoints::queued_tw, ShadeStaging::coarse (-1: the span shows no pixel),
   // AdaptivePoints::refined and AdaptivePoints::extra.
   int tw = 0, top = 0, refined = 0, extra = 0;
+  bool whole = false;      // every top window interpolated whole
+  float whole_bound = 0;   // then the largest of their bounds
 };
 
 // adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, its refined windows' points (lit
@@ -81,7 +83,8 @@ struct AdaptivePoints {
   // The queue of one triangle's long spans, their t_w one after another, and the triangle, its
   // lighting and the kernel that shades them (null: nothing queued).
   std::vector<QueuedSpan> queue;
-  std::vector<float> queued_tw;
+  std::vector<float> queued_tw;  // the first queued_tw_count hold the queue's
+  int queued_tw_count = 0;
   std::vector<SpanCoverage> coverage;
   const void* queued_triangle = nullptr;
   ShadeContext queued_ctx;
