@@ -1065,17 +1065,6 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
   }
 }
 
-// The points of `c` at pixels pixel[0 .. n) of a span: their t_w from the span's array, their
-// varyings, and their lighting with its terms.
-template <bool kOrtho>
-HWY_INLINE void LightAtPixels(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* tw,
-                              const int* pixel, int n, CoarsePoints& c) {
-  c.resize(std::size_t(n + 2 * int(hn::Lanes(D()))));
-  for (int q = 0; q < n; ++q) c.tw[std::size_t(q)] = tw[pixel[q]];
-  PointVaryings(a, b, c, n);
-  LightPoints<kOrtho>(ctx, c, n, true);
-}
-
 // Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
 // pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
 // so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
@@ -1130,136 +1119,172 @@ void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, std::size_t 
 // - each span's plan (plan_shading, the scalar code's own function) and its other points lit;
 // - then each span's pixels (ShadeAdaptive).
 // The lanes that join two spans, or two refined windows, are decided but never read.
+// WindowStrides over the queue's `pairs` windows as its lanes give them; the lanes past the last
+// read its window again.
+HWY_INLINE void DecideQueued(AdaptivePoints& ap, const CoarsePoints& points, int pairs, int window, float tolerance,
+                             const ChordSpan& chord) {
+  const int lanes = int(hn::Lanes(D()));
+  for (int k = pairs; k < pairs + lanes; ++k) SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(pairs - 1)], 0, 0, 0, chord);
+  ap.strides.resize(std::size_t(pairs + lanes));
+  ap.bounds.resize(std::size_t(pairs + lanes));
+  const WindowLanes lane{ap.lane_start.data(), ap.lane_stop.data(), ap.lane_last.data(), ap.lane_dn.data(), ap.lane_dp.data()};
+  WindowStrides(chord, points, ap.queued_tw.data(), pairs, lane, window, tolerance, ap.strides.data(), ap.bounds.data());
+}
+
+// Window `at`'s plan from its decision, or whole with bound 0 where it shows no pixel (shading_plan.h).
+HWY_INLINE WindowPlan QueuedPlan(const AdaptivePoints& ap, const SpanCoverage& coverage, int at, int p0, int p1, int window) {
+  return coverage.shows(p0, p1) ? WindowPlan{ap.strides[std::size_t(at)], ap.bounds[std::size_t(at)]} : WindowPlan{window, 0.0f};
+}
+
+// ShadeQueue's first round: the `total` top points of the spans that show a pixel, lit with their
+// terms, and their top windows decided; a span whose every top window is whole is marked so.
+template <bool kOrtho>
+HWY_INLINE void TopRound(const ShadeContext& ctx, Staging& st, int total, const ChordSpan& chord) {
+  AdaptivePoints& ap = st.adaptive;
+  CoarsePoints& c = st.coarse;
+  const float* tw = ap.queued_tw.data();
+  c.resize(std::size_t(total + 2 * int(hn::Lanes(D()))));
+  ap.lanes(std::size_t(total + int(hn::Lanes(D()))));
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    const QueuedSpan& q = ap.queue[i];
+    if (q.top < 0) continue;
+    const int count = q.span.count, last = count - 1, points = coarse_points(count, kTop);
+    for (int k = 0; k < points; ++k) {
+      c.tw[std::size_t(q.top + k)] = tw[q.tw + coarse_point(k, count, kTop)];
+      const int p0 = k + 1 < points ? k * kTop : last;  // the lane that joins two spans: a safe read
+      SetLane(ap, std::size_t(q.top + k), q.tw, p0, std::min(p0 + kTop, last), last, ap.chords[i]);
+    }
+    PointVaryings(q.a, q.b, c, points, q.top);
+  }
+  LightPoints<kOrtho>(ctx, c, total, true);
+  DecideQueued(ap, c, total - 1, kTop, ctx.chord_tolerance, chord);
+  ap.top_plans.resize(std::size_t(total));
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    QueuedSpan& q = ap.queue[i];
+    if (q.top < 0) continue;
+    const int last = q.span.count - 1, windows = coarse_points(q.span.count, kTop) - 1;
+    // Every top window whole: plan_shading's plan would be the top points alone, and its bound
+    // the largest of theirs.
+    q.whole = true;
+    q.whole_bound = 0.0f;
+    for (int k = 0; k < windows; ++k) {
+      const WindowPlan w = QueuedPlan(ap, ap.coverage[i], q.top + k, k * kTop, std::min(k * kTop + kTop, last), kTop);
+      ap.top_plans[std::size_t(q.top + k)] = w;
+      q.whole = q.whole && w.stride == kTop;
+      q.whole_bound = std::max(q.whole_bound, w.bound_lsb);
+    }
+  }
+}
+
+// ShadeQueue's second round: the refined windows' points (refined_points) of the spans not whole,
+// lit with their terms, and those windows decided.
+template <bool kOrtho>
+HWY_INLINE void RefinedRound(const ShadeContext& ctx, Staging& st, const ChordSpan& chord) {
+  AdaptivePoints& ap = st.adaptive;
+  CoarsePoints& cr = ap.refined;
+  const float* tw = ap.queued_tw.data();
+  int refined = 0;  // every span's from q.refined
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    QueuedSpan& q = ap.queue[i];
+    q.refined = refined;
+    if (q.top < 0 || q.whole) continue;
+    refined_points(q.span.count, ap.top_plans.data() + q.top, ap.refined_at[i]);
+    refined += ap.refined_at[i].count;
+  }
+  ap.sub_plans.resize(std::size_t(refined));
+  if (refined == 0) return;
+  cr.resize(std::size_t(refined + 2 * int(hn::Lanes(D()))));
+  ap.lanes(std::size_t(refined + int(hn::Lanes(D()))));
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    const QueuedSpan& q = ap.queue[i];
+    const RefinedPoints& r = ap.refined_at[i];
+    if (q.top < 0 || q.whole || r.count == 0) continue;
+    const int last = q.span.count - 1;
+    for (int k = 0; k < r.count; ++k) {
+      const std::size_t at = std::size_t(q.refined + k);
+      cr.tw[at] = tw[q.tw + r.pixel[std::size_t(k)]];
+      const int p0 = r.pixel[std::size_t(k)], p1 = k + 1 < r.count ? r.pixel[std::size_t(k) + 1] : p0;
+      SetLane(ap, at, q.tw, p0, std::max(p0, p1), last, ap.chords[i]);
+    }
+    PointVaryings(q.a, q.b, cr, r.count, q.refined);
+  }
+  LightPoints<kOrtho>(ctx, cr, refined, true);
+  DecideQueued(ap, cr, refined - 1, kWindow, ctx.chord_tolerance, chord);  // a refined window has two points or more
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    const QueuedSpan& q = ap.queue[i];
+    if (q.top < 0 || q.whole) continue;
+    const RefinedPoints& r = ap.refined_at[i];
+    for (int k = 0; k + 1 < r.refined; ++k) {
+      const int at = q.refined + k;
+      ap.sub_plans[std::size_t(at)] = QueuedPlan(ap, ap.coverage[i], at, r.pixel[std::size_t(k)], r.pixel[std::size_t(k) + 1], kWindow);
+    }
+  }
+}
+
+// ShadeQueue's third round: each span's plan (plan_shading, the scalar code's own function) and
+// the points it adds, lit.
+template <bool kOrtho>
+HWY_INLINE void PlanRound(const ShadeContext& ctx, Staging& st) {
+  AdaptivePoints& ap = st.adaptive;
+  CoarsePoints& e = ap.extra;
+  int extras = 0;
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    QueuedSpan& q = ap.queue[i];
+    q.extra = extras;
+    if (q.top < 0 || q.whole) continue;
+    const float* span_tw = ap.queued_tw.data() + q.tw;
+    plan_shading(q.span.count, ap.top_plans.data() + q.top, ap.refined_at[i], ap.sub_plans.data() + q.refined,
+                 [span_tw](int p) { return span_tw[p]; }, ap.plans[i]);
+    extras += ap.plans[i].extras;
+  }
+  if (extras == 0) return;
+  e.resize(std::size_t(extras + 2 * int(hn::Lanes(D()))));
+  for (std::size_t i = 0; i < ap.queue.size(); ++i) {
+    const QueuedSpan& q = ap.queue[i];
+    const ShadingPlan& plan = ap.plans[i];
+    if (q.top < 0 || q.whole || plan.extras == 0) continue;
+    std::copy(plan.extra_tw.begin(), plan.extra_tw.begin() + plan.extras, e.tw.begin() + q.extra);
+    PointVaryings(q.a, q.b, e, plan.extras, q.extra);
+  }
+  LightPoints<kOrtho>(ctx, e, extras);
+}
+
+// adaptive:TOL's queue of one triangle's long spans (ShadeSpanAdaptive; shade.cpp's shade_adaptive
+// is the specification for each), in rounds that each take all the queue's spans a vector at a
+// time (a span's few points and windows alone left most of a vector's lanes idle): the pixels
+// each shows (Coverage: a span that shows none is not planned); the top points and windows
+// (TopRound); the refined ones (RefinedRound); the plans (PlanRound); then each span's pixels
+// (ShadeAdaptive). The lanes that join two spans, or two refined windows, are decided but never
+// read.
 template <bool kRecords, bool kOrtho>
 void ShadeQueue(Staging& st, Image& frame) {
   AdaptivePoints& ap = st.adaptive;
   ap.shade_queue = nullptr;
   const std::size_t queued = ap.queue.size();
-  if (queued == 0) return;
   const ShadeContext ctx = ap.queued_ctx;
   const SetupTriangle& t = *static_cast<const SetupTriangle*>(ap.queued_triangle);
   BeforeCoarseSpan(ctx, t, frame);
-  const int lanes = int(hn::Lanes(D()));
-  const float tolerance = ctx.chord_tolerance;
-  CoarsePoints &c = st.coarse, &cr = ap.refined, &e = ap.extra;
-  for (auto* v : {&ap.coverage}) if (v->size() < queued) v->resize(queued);
+  if (ap.coverage.size() < queued) ap.coverage.resize(queued);
   if (ap.chords.size() < queued) ap.chords.resize(queued);
   if (ap.refined_at.size() < queued) ap.refined_at.resize(queued);
   if (ap.plans.size() < queued) ap.plans.resize(queued);
-  int total = 0;
-  std::size_t first = queued;
+  int total = 0;  // the top points of the spans that show a pixel
+  const ChordSpan* chord = nullptr;  // the triangle's: WindowStrides reads each span's dn and dp from its lanes
   for (std::size_t i = 0; i < queued; ++i) {
     QueuedSpan& q = ap.queue[i];
     q.top = Coverage(t, frame, q, ap.coverage[i]) ? total : -1;
     if (q.top < 0) continue;
     total += coarse_points(q.span.count, kTop);
     ap.chords[i] = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
-    first = std::min(first, i);
+    if (!chord) chord = &ap.chords[i];
   }
-  const float* tw = ap.queued_tw.data();
-  auto decide = [&](const CoarsePoints& points, int pairs, int window) {
-    for (int k = pairs; k < pairs + lanes; ++k)  // past the last pair: its reads again
-      SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(pairs - 1)], 0, 0, 0, ap.chords[first]);
-    ap.strides.resize(std::size_t(pairs + lanes));
-    ap.bounds.resize(std::size_t(pairs + lanes));
-    WindowStrides(ap.chords[first], points, tw, pairs, {ap.lane_start.data(), ap.lane_stop.data(), ap.lane_last.data(),
-                  ap.lane_dn.data(), ap.lane_dp.data()}, window, tolerance, ap.strides.data(), ap.bounds.data());
-  };
-  auto plan_of = [&](const SpanCoverage& coverage, int at, int p0, int p1, int window) {
-    return coverage.shows(p0, p1) ? WindowPlan{ap.strides[std::size_t(at)], ap.bounds[std::size_t(at)]} : WindowPlan{window, 0.0f};
-  };
-  if (total > 0) {  // the top points and windows
-    c.resize(std::size_t(total + 2 * lanes));
-    ap.lanes(std::size_t(total + lanes));
-    for (std::size_t i = 0; i < queued; ++i) {
-      const QueuedSpan& q = ap.queue[i];
-      if (q.top < 0) continue;
-      const int count = q.span.count, last = count - 1, points = coarse_points(count, kTop);
-      for (int k = 0; k < points; ++k) {
-        c.tw[std::size_t(q.top + k)] = tw[q.tw + coarse_point(k, count, kTop)];
-        const int p0 = k + 1 < points ? k * kTop : last;  // the lane that joins two spans: a safe read
-        SetLane(ap, std::size_t(q.top + k), q.tw, p0, std::min(p0 + kTop, last), last, ap.chords[i]);
-      }
-      PointVaryings(q.a, q.b, c, points, q.top);
-    }
-    LightPoints<kOrtho>(ctx, c, total, true);
-    decide(c, total - 1, kTop);
-    ap.top_plans.resize(std::size_t(total));
-    for (std::size_t i = 0; i < queued; ++i) {
-      const QueuedSpan& q = ap.queue[i];
-      if (q.top < 0) continue;
-      const int last = q.span.count - 1, windows = coarse_points(q.span.count, kTop) - 1;
-      for (int k = 0; k < windows; ++k)  // a window that shows no pixel: whole, bound 0 (shading_plan.h)
-        ap.top_plans[std::size_t(q.top + k)] = plan_of(ap.coverage[i], q.top + k, k * kTop, std::min(k * kTop + kTop, last), kTop);
-    }
+  if (total > 0) {
+    TopRound<kOrtho>(ctx, st, total, *chord);
+    RefinedRound<kOrtho>(ctx, st, *chord);
+    PlanRound<kOrtho>(ctx, st);
+    for (std::size_t i = 0; i < queued; ++i)
+      if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, i, st, frame);
   }
-  int refined = 0;  // the refined points, every span's from q.refined
-  for (std::size_t i = 0; i < queued; ++i) {
-    QueuedSpan& q = ap.queue[i];
-    if (q.top < 0) continue;
-    // Every top window whole: plan_shading's plan would be the top points alone, and its bound the
-    // largest of theirs.
-    const WindowPlan* top = ap.top_plans.data() + q.top;
-    q.whole = true;
-    q.whole_bound = 0.0f;
-    for (int k = 0, windows = coarse_points(q.span.count, kTop) - 1; k < windows; ++k) {
-      q.whole = q.whole && top[k].stride == kTop;
-      q.whole_bound = std::max(q.whole_bound, top[k].bound_lsb);
-    }
-    q.refined = refined;
-    if (q.whole) continue;
-    refined_points(q.span.count, top, ap.refined_at[i]);
-    q.refined = refined;
-    refined += ap.refined_at[i].count;
-  }
-  if (refined > 0) {
-    cr.resize(std::size_t(refined + 2 * lanes));
-    ap.lanes(std::size_t(refined + lanes));
-    for (std::size_t i = 0; i < queued; ++i) {
-      const QueuedSpan& q = ap.queue[i];
-      const RefinedPoints& r = ap.refined_at[i];
-      if (q.top < 0 || q.whole || r.count == 0) continue;
-      const int last = q.span.count - 1;
-      for (int k = 0; k < r.count; ++k) {
-        const std::size_t at = std::size_t(q.refined + k);
-        cr.tw[at] = tw[q.tw + r.pixel[std::size_t(k)]];
-        const int p0 = r.pixel[std::size_t(k)], p1 = k + 1 < r.count ? r.pixel[std::size_t(k) + 1] : p0;
-        SetLane(ap, at, q.tw, p0, std::max(p0, p1), last, ap.chords[i]);
-      }
-      PointVaryings(q.a, q.b, cr, r.count, q.refined);
-    }
-    LightPoints<kOrtho>(ctx, cr, refined, true);
-    if (refined > 1) decide(cr, refined - 1, kWindow);
-  }
-  ap.sub_plans.resize(std::size_t(refined));
-  int extras = 0;
-  for (std::size_t i = 0; i < queued; ++i) {
-    QueuedSpan& q = ap.queue[i];
-    q.extra = extras;
-    if (q.top < 0 || q.whole) continue;
-    const RefinedPoints& r = ap.refined_at[i];
-    for (int k = 0; k + 1 < r.refined; ++k) {
-      const std::size_t at = std::size_t(q.refined + k);
-      ap.sub_plans[at] = plan_of(ap.coverage[i], int(at), r.pixel[std::size_t(k)], r.pixel[std::size_t(k) + 1], kWindow);
-    }
-    const float* span_tw = tw + q.tw;
-    plan_shading(q.span.count, ap.top_plans.data() + q.top, r, ap.sub_plans.data() + q.refined,
-                 [span_tw](int p) { return span_tw[p]; }, ap.plans[i]);
-    extras += ap.plans[i].extras;
-  }
-  if (extras > 0) {
-    e.resize(std::size_t(extras + 2 * lanes));
-    for (std::size_t i = 0; i < queued; ++i) {
-      const QueuedSpan& q = ap.queue[i];
-      if (q.top < 0 || q.whole || ap.plans[i].extras == 0) continue;
-      std::copy(ap.plans[i].extra_tw.begin(), ap.plans[i].extra_tw.begin() + ap.plans[i].extras,
-                e.tw.begin() + q.extra);
-      PointVaryings(q.a, q.b, e, ap.plans[i].extras, q.extra);
-    }
-    LightPoints<kOrtho>(ctx, e, extras);
-  }
-  for (std::size_t i = 0; i < queued; ++i)
-    if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, i, st, frame);
   ap.queue.clear();
   ap.queued_tw_count = 0;
   ap.queued_triangle = nullptr;

@@ -67,28 +67,30 @@ struct QueuedSpan {
   float whole_bound = 0;   // then the largest of their bounds
 };
 
-// adaptive:TOL's span (ShadeContext::chord_tolerance): its plan, its refined windows' points (lit
-// with their terms) and the points it lights besides, all its points in order, with each pixel's
-// segment (the point at or before it) and each point's pixel.
+// adaptive:TOL's queue (ShadeContext::chord_tolerance; shade_wide.cpp, ShadeQueue): one
+// triangle's long spans, their t_w one after another, the triangle, its lighting and the kernel
+// that shades them (null: nothing queued); and what the queue's rounds keep for all its spans at
+// once: the pixels each shows, its chord span, its top and refined windows' decisions, its refined
+// points and its plan's other points (lit), and its plan. A span's pixels are then interpolated
+// from all its points in order (`all`), with each pixel's segment (the point at or before it) and
+// each point's pixel.
 struct AdaptivePoints {
-  std::vector<ShadingPlan> plans;           // the queued spans'
-  std::vector<RefinedPoints> refined_at;    // the queued spans'
-  CoarsePoints refined, extra, all;
-  std::vector<std::int32_t> strides;  // the windows' decisions (decide_window), a vector at a time
-  std::vector<float> bounds;
-  std::vector<WindowPlan> top_plans, sub_plans;  // the queue's top and refined windows', as its points
-  std::vector<ChordSpan> chords;                 // the queued spans' 
-  std::vector<std::int32_t> segment, pixel;
-  std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
-  // The queue of one triangle's long spans, their t_w one after another, and the triangle, its
-  // lighting and the kernel that shades them (null: nothing queued).
   std::vector<QueuedSpan> queue;
   std::vector<float> queued_tw;  // the first queued_tw_count hold the queue's
   int queued_tw_count = 0;
-  std::vector<SpanCoverage> coverage;
   const void* queued_triangle = nullptr;
   ShadeContext queued_ctx;
   void (*shade_queue)(ShadeStaging&, Image&) = nullptr;
+  // Per queued span.
+  std::vector<SpanCoverage> coverage;
+  std::vector<ChordSpan> chords;
+  std::vector<RefinedPoints> refined_at;
+  std::vector<ShadingPlan> plans;
+  // Per point or window of the queue, from QueuedSpan's offsets.
+  CoarsePoints refined, extra;
+  std::vector<WindowPlan> top_plans, sub_plans;
+  std::vector<std::int32_t> strides;  // WindowStrides' decisions, a vector of windows at a time
+  std::vector<float> bounds;
   std::vector<std::int32_t> lane_start, lane_stop, lane_last;  // WindowLanes' arrays
   std::vector<float> lane_dn, lane_dp;
   WindowLanes lanes(std::size_t n) {
@@ -97,6 +99,10 @@ struct AdaptivePoints {
     lane_dp.resize(n);
     return {lane_start.data(), lane_stop.data(), lane_last.data(), lane_dn.data(), lane_dp.data()};
   }
+  // The span being written.
+  CoarsePoints all;
+  std::vector<std::int32_t> segment, pixel;
+  std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
 };
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
