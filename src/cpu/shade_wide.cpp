@@ -803,6 +803,13 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d)), rate = ctx.rate, last = span.count - 1;
+  {  // a span that shows no pixel past the depth test writes nothing: its points are not lit
+    const std::size_t row = frame.index(0, y);
+    const V yv = hn::Set(d, float(y));
+    bool shows = false;
+    for (int i = 0; i < span.count && !shows; i += lanes) shows = !hn::AllFalse(d, TestDepth(t, frame, row, x0, i, span.count, yv).pass);
+    if (!shows) return;
+  }
   const int points = coarse_points(span.count, rate);
   c.resize(std::size_t(points + 2 * lanes));
   const auto last_pixel = hn::Set(di, last);
