@@ -99,6 +99,19 @@ float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const Span
 
 namespace {
 
+// Which of the span's pixels pass the depth test, as shade_pixels tests them (SpanCoverage); false
+// where none does.
+bool span_coverage(const SetupTriangle& t, int x0, int count, int y, const Image& frame, SpanCoverage& out) {
+  out.reset(count);
+  bool shows = false;
+  for (int i = 0; i < count; ++i)
+    if (float(std::clamp(t.z.at(x0 + i, y), 0.0f, 1.0f)) < frame.depth[frame.index(x0 + i, y)]) {
+      out.set(i);
+      shows = true;
+    }
+  return shows;
+}
+
 // Points lit with each light's N.L and R.V kept, for the chord bound (shading_plan.h).
 struct LitPoints {
   std::vector<float> tw, varying[6], ndl[kMaxLights], rdv[kMaxLights];
@@ -141,14 +154,7 @@ void shade_adaptive(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   thread_local Scratch s;
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
   const int last = count - 1, lights = int(ctx.lights->size());
-  s.coverage.reset(count);
-  bool shows = false;
-  for (int i = 0; i < count; ++i)  // as shade_pixels tests it
-    if (float(std::clamp(t.z.at(x0 + i, y), 0.0f, 1.0f)) < frame.depth[frame.index(x0 + i, y)]) {
-      s.coverage.set(i);
-      shows = true;
-    }
-  if (!shows) return;  // nothing to draw
+  if (!span_coverage(t, x0, count, y, frame, s.coverage)) return;  // nothing to draw
   const float tolerance = ctx.chord_tolerance;
   // Lit at t_w = w, as lit() lights the varyings there; with `into`, its terms kept there at `at`.
   auto light_at = [&](float w, LitPoints* into = nullptr, std::size_t at = 0) {
