@@ -7,6 +7,7 @@ add_executable(pcphong_tests
   test_models.cpp
   test_bounds.cpp
   test_chord_bound.cpp
+  test_shading_plan.cpp
   test_lighting.cpp
   test_gltf.cpp
   test_builtin.cpp
