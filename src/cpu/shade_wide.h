@@ -23,8 +23,8 @@ using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t
 // Image::clear(begin, end) with the chosen target's stores (the same values).
 using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 
-// rate:N's shading points of a span (ShadeContext::rate), and adaptive:TOL's window points and
-// other points: t_w, 1 / (the next point's t_w - t_w), the varyings (normal xyz, position xyz),
+// rate:N's shading points of a span (ShadeContext::rate), and adaptive:TOL's top, refined and
+// extra points of a queue of spans: t_w, 1 / (the next point's t_w - t_w), the varyings (normal xyz, position xyz),
 // the lit colour, and each light's N.L and max(R.V, 0) (for adaptive's plan), with room past the
 // last point for a vector loaded from any point.
 // For adaptive's bound also the lengths the lighting took: of the normal, of the position and of
@@ -141,7 +141,7 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
-  CoarsePoints coarse;  // rate:N's and adaptive:TOL's window points, for the span being shaded
+  CoarsePoints coarse;  // rate:N's points for the span being shaded; adaptive:TOL's top points for its queue
   AdaptivePoints adaptive;
 };
 

@@ -345,7 +345,9 @@ HWY_INLINE void RefinedRound(const ShadeContext& ctx, Staging& st, const ChordSp
     PointVaryings(q.a, q.b, cr, r.count, q.refined);
   }
   LightPoints<kOrtho>(ctx, cr, refined, true);
-  DecideQueued(ap, cr, refined - 1, kWindow, ctx.chord_tolerance, chord);  // a refined window has two points or more
+  // Pairs of refined windows' points; a span's halved or quartered top windows add their inner
+  // points alone, so the queue may hold a single point and no pair.
+  if (refined > 1) DecideQueued(ap, cr, refined - 1, kWindow, ctx.chord_tolerance, chord);
   for (std::size_t i = 0; i < ap.queue.size(); ++i) {
     const QueuedSpan& q = ap.queue[i];
     if (q.top < 0 || q.whole) continue;
