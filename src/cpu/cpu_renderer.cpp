@@ -294,8 +294,7 @@ class CpuRenderer::Pipeline {
     const RowShare share = row_share(f, worker);
     bin_triangles<T>(w.records, f.box, share, w.bins);
     const bool is_float = std::is_same_v<T, float>;
-    const bool sensitivity = is_float && f.options.record_bounds;  // for the bounds alone
-    const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings, sensitivity,
+    const RasterJob<T> job{w.bins, f.list.items, f.list.lights, f.list.orthographic, *f.model, f.edges, f.varyings,
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
                            f.queued ? &band_queue_ : nullptr, is_float && f.model->lights_vertices(),

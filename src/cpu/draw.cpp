@@ -84,7 +84,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
       SpanPixels<float> pixels{span.offset0, span.inv_length, span.count};
       // For the bounds: a short span takes its triangle's sensitivity, computed once
       // (sensitivity.h); a long one its own.
-      if (job.sensitivity) {
+      if (bounds) {
         if (span.count >= kCoarseFrom) {
           span.sensitivity = colour_sensitivity(a, b, material, job.lights, job.ortho);
         } else {

@@ -92,7 +92,6 @@ struct RasterJob {
   const TwModel& model;  // float only; the double path is the exact formula
   EdgeMode edges;
   VaryingPlanes varyings;  // None: varyings from t_w along the span; else from the triangle's planes
-  bool sensitivity;  // computed per span for the bounds (float only)
   // The model's t_w computed by the shade stage itself (TwModel::inline_tw), chosen once per draw:
   // None with bounds or span statistics (they read the model's fill()) and for the double path.
   InlineTw inline_tw;

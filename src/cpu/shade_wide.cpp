@@ -877,6 +877,18 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
 }
 
 
+// Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
+// pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
+// so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
+// stages after (adaptive's windows lit at every pixel) are lit under this triangle's lighting, as
+// ShadeSpanWide sets it.
+HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangle& t, Image& frame) {
+  Staging& st = *ctx.staging;
+  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
+  if (st.triangle != &t) st.ctx = ctx;
+  return st;
+}
+
 // adaptive:TOL's kernels, a part of this file kept apart.
 #include "cpu/shade_wide_adaptive-inl.h"  // NOLINT(build/include)
 

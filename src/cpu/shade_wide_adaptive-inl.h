@@ -3,7 +3,7 @@
 // A textual part of shade_wide.cpp, which includes it inside its Highway target namespace once
 // for each target (foreach_target), so it has no include guard and includes nothing itself:
 // shade_wide.cpp stays the one file that includes Highway, and this part uses its helpers
-// (TestDepth, LightPoints, PointVaryings, CoarsePixels, ShadeVectors).
+// (TestDepth, LightPoints, PointVaryings, CoarsePixels, ShadeVectors, BeforeCoarseSpan).
 // NOLINT(build/header_guard)
 
 // decide_window (shading_plan.h) for the windows k = 0 .. windows - 1 between the points k and
@@ -201,18 +201,6 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
   }
 }
 
-// Before a long span of rate:N or adaptive:TOL, whose pixels are written where they stand: staged
-// pixels of earlier triangles are written first (this triangle's are other pixels than the span's,
-// so they may wait: ShadeVectors' rule for a vector lit where it stands), and pixels the span
-// stages after (adaptive's windows lit at every pixel) are lit under this triangle's lighting, as
-// ShadeSpanWide sets it.
-HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangle& t, Image& frame) {
-  Staging& st = *ctx.staging;
-  if (st.holding > 0 || st.count > (st.triangle == &t ? st.from_triangle : 0)) ShadeFlushWide(st, frame);
-  if (st.triangle != &t) st.ctx = ctx;
-  return st;
-}
-
 // Window k of the WindowStrides lanes: pixels p0 to p1 of a span whose pixel 0 is at `tw` in the t_w
 // array the lanes read.
 HWY_INLINE void SetLane(AdaptivePoints& ap, std::size_t k, int tw, int p0, int p1, int last, const ChordSpan& chord) {
@@ -244,17 +232,8 @@ HWY_INLINE bool Coverage(const SetupTriangle& t, const Image& frame, const Queue
 }
 
 template <bool kRecords, bool kOrtho>
-void ShadeAdaptive(const ShadeContext& ctx, const SetupTriangle& t, std::size_t i, Staging& st, Image& frame);
+void ShadeAdaptive(const SetupTriangle& t, std::size_t i, Staging& st, Image& frame);
 
-// adaptive:TOL's queue of one triangle's long spans (ShadeSpanAdaptive; shade.cpp's shade_adaptive
-// is the specification for each), in rounds that each take all the queue's spans a vector at a
-// time (a span's few points and windows alone left most of a vector's lanes idle):
-// - the pixels each shows (Coverage: a span that shows none is not planned);
-// - the top points lit with their terms (LightPoints) and the top windows decided (WindowStrides);
-// - the refined windows' points lit with their terms and those windows decided;
-// - each span's plan (plan_shading, the scalar code's own function) and its other points lit;
-// - then each span's pixels (ShadeAdaptive).
-// The lanes that join two spans, or two refined windows, are decided but never read.
 // WindowStrides over the queue's `pairs` windows as its lanes give them; the lanes past the last
 // read its window again.
 HWY_INLINE void DecideQueued(AdaptivePoints& ap, const CoarsePoints& points, int pairs, int window, float tolerance,
@@ -421,7 +400,7 @@ void ShadeQueue(Staging& st, Image& frame) {
     RefinedRound<kOrtho>(ctx, st, *chord);
     PlanRound<kOrtho>(ctx, st);
     for (std::size_t i = 0; i < queued; ++i)
-      if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(ctx, t, i, st, frame);
+      if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(t, i, st, frame);
   }
   ap.queue.clear();
   ap.queued_tw_count = 0;
@@ -435,7 +414,7 @@ void ShadeQueue(Staging& st, Image& frame) {
 // at the vector's first segment (a vector of pixels spans at most as many segments as it has
 // lanes). t_w is the queue's copy of the span's.
 template <bool kRecords, bool kOrtho>
-void ShadeAdaptive(const ShadeContext&, const SetupTriangle& t, std::size_t i, Staging& st, Image& frame) {
+void ShadeAdaptive(const SetupTriangle& t, std::size_t i, Staging& st, Image& frame) {
   const D d;
   const DI di;
   AdaptivePoints& ap = st.adaptive;
