@@ -23,8 +23,9 @@ ChordSpan chord_span(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m,
   out.ka3 = m.ambient;
   out.shininess = m.shininess;
   out.power = m.shininess >= 2.0f ? int(std::floor(m.shininess)) - 2 : -1;
-  out.dn = glm::length(b.normal - a.normal);
-  out.dp = glm::length(b.position - a.position);
+  const SpanChanges changes = span_changes(a, b);
+  out.dn = changes.dn;
+  out.dp = changes.dp;
   out.orthographic = orthographic;
   for (const EyeLight& l : lights) {
     if (out.lights == kMaxLights) break;

@@ -64,6 +64,13 @@ struct ChordSpan {
 };
 ChordSpan chord_span(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m, const std::vector<EyeLight>& lights,
                      bool orthographic);
+// ChordSpan::dn and dp alone: what differs between the spans of one triangle.
+struct SpanChanges {
+  float dn = 0, dp = 0;
+};
+inline SpanChanges span_changes(const SpanEnd& a, const SpanEnd& b) {
+  return {glm::length(b.normal - a.normal), glm::length(b.position - a.position)};
+}
 
 // One end of a window: its (unnormalized) normal and position, and each light's N.L and
 // max(R.V, 0) there as the lighting computed them (core/lighting.h; rdv read only where N.L > 0).

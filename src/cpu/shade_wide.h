@@ -63,15 +63,16 @@ struct QueuedSpan {
   // Offsets into AdaptivePoints::queued_tw, ShadeStaging::coarse (-1: the span shows no pixel),
   // AdaptivePoints::refined and AdaptivePoints::extra.
   int tw = 0, top = 0, refined = 0, extra = 0;
+  SpanChanges changes{};   // its |dN| and |dP| (ChordSpan::dn, dp), in its windows' lanes
   bool whole = false;      // every top window interpolated whole
   float whole_bound = 0;   // then the largest of their bounds
 };
 
 // adaptive:TOL's queue (ShadeContext::chord_tolerance; shade_wide.cpp, ShadeQueue): one
 // triangle's long spans, their t_w one after another, the triangle, its lighting and the kernel
-// that shades them (null: nothing queued); and what the queue's rounds keep for all its spans at
-// once: the pixels each shows, its chord span, its top and refined windows' decisions, its refined
-// points and its plan's other points (lit), and its plan. A span's pixels are then interpolated
+// that shades them (null: nothing queued), and its chord span; and what the queue's rounds keep
+// for all its spans at once: the pixels each shows, its top and refined windows' decisions, its
+// refined points and its plan's other points (lit), and its plan. A span's pixels are then interpolated
 // from all its points in order (`all`), with each pixel's segment (the point at or before it) and
 // each point's pixel.
 struct AdaptivePoints {
@@ -81,9 +82,9 @@ struct AdaptivePoints {
   const void* queued_triangle = nullptr;
   ShadeContext queued_ctx;
   void (*shade_queue)(ShadeStaging&, Image&) = nullptr;
+  ChordSpan chord;  // the triangle's lighting as the chord bound takes it (its spans' dn, dp: QueuedSpan)
   // Per queued span.
   std::vector<SpanCoverage> coverage;
-  std::vector<ChordSpan> chords;
   std::vector<RefinedPoints> refined_at;
   std::vector<ShadingPlan> plans;
   // Per point or window of the queue, from QueuedSpan's offsets.

@@ -203,12 +203,12 @@ HWY_NOINLINE void WindowStrides(const ChordSpan& chord, const CoarsePoints& c, c
 
 // Window k of the WindowStrides lanes: pixels p0 to p1 of a span whose pixel 0 is at `tw` in the t_w
 // array the lanes read.
-HWY_INLINE void SetLane(AdaptivePoints& ap, std::size_t k, int tw, int p0, int p1, int last, const ChordSpan& chord) {
+HWY_INLINE void SetLane(AdaptivePoints& ap, std::size_t k, int tw, int p0, int p1, int last, SpanChanges changes) {
   ap.lane_start[k] = tw + p0;
   ap.lane_stop[k] = tw + p1;
   ap.lane_last[k] = tw + last;
-  ap.lane_dn[k] = chord.dn;
-  ap.lane_dp[k] = chord.dp;
+  ap.lane_dn[k] = changes.dn;
+  ap.lane_dp[k] = changes.dp;
 }
 
 // Which of the span's pixels pass the depth test (SpanCoverage), a vector at a time as the pixel
@@ -239,7 +239,7 @@ void ShadeAdaptive(const SetupTriangle& t, std::size_t i, Staging& st, Image& fr
 HWY_INLINE void DecideQueued(AdaptivePoints& ap, const CoarsePoints& points, int pairs, int window, float tolerance,
                              const ChordSpan& chord) {
   const int lanes = int(hn::Lanes(D()));
-  for (int k = pairs; k < pairs + lanes; ++k) SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(pairs - 1)], 0, 0, 0, chord);
+  for (int k = pairs; k < pairs + lanes; ++k) SetLane(ap, std::size_t(k), ap.lane_start[std::size_t(pairs - 1)], 0, 0, 0, {chord.dn, chord.dp});
   ap.strides.resize(std::size_t(pairs + lanes));
   ap.bounds.resize(std::size_t(pairs + lanes));
   const WindowLanes lane{ap.lane_start.data(), ap.lane_stop.data(), ap.lane_last.data(), ap.lane_dn.data(), ap.lane_dp.data()};
@@ -267,7 +267,7 @@ HWY_INLINE void TopRound(const ShadeContext& ctx, Staging& st, int total, const 
     for (int k = 0; k < points; ++k) {
       c.tw[std::size_t(q.top + k)] = tw[q.tw + coarse_point(k, count, kTop)];
       const int p0 = k + 1 < points ? k * kTop : last;  // the lane that joins two spans: a safe read
-      SetLane(ap, std::size_t(q.top + k), q.tw, p0, std::min(p0 + kTop, last), last, ap.chords[i]);
+      SetLane(ap, std::size_t(q.top + k), q.tw, p0, std::min(p0 + kTop, last), last, q.changes);
     }
     PointVaryings(q.a, q.b, c, points, q.top);
   }
@@ -319,7 +319,7 @@ HWY_INLINE void RefinedRound(const ShadeContext& ctx, Staging& st, const ChordSp
       const std::size_t at = std::size_t(q.refined + k);
       cr.tw[at] = tw[q.tw + r.pixel[std::size_t(k)]];
       const int p0 = r.pixel[std::size_t(k)], p1 = k + 1 < r.count ? r.pixel[std::size_t(k) + 1] : p0;
-      SetLane(ap, at, q.tw, p0, std::max(p0, p1), last, ap.chords[i]);
+      SetLane(ap, at, q.tw, p0, std::max(p0, p1), last, q.changes);
     }
     PointVaryings(q.a, q.b, cr, r.count, q.refined);
   }
@@ -382,22 +382,22 @@ void ShadeQueue(Staging& st, Image& frame) {
   const SetupTriangle& t = *static_cast<const SetupTriangle*>(ap.queued_triangle);
   BeforeCoarseSpan(ctx, t, frame);
   if (ap.coverage.size() < queued) ap.coverage.resize(queued);
-  if (ap.chords.size() < queued) ap.chords.resize(queued);
   if (ap.refined_at.size() < queued) ap.refined_at.resize(queued);
   if (ap.plans.size() < queued) ap.plans.resize(queued);
   int total = 0;  // the top points of the spans that show a pixel
-  const ChordSpan* chord = nullptr;  // the triangle's: WindowStrides reads each span's dn and dp from its lanes
+  bool chord_known = false;  // the triangle's (ChordSpan): each span's own dn and dp go in its lanes
   for (std::size_t i = 0; i < queued; ++i) {
     QueuedSpan& q = ap.queue[i];
     q.top = Coverage(t, frame, q, ap.coverage[i]) ? total : -1;
     if (q.top < 0) continue;
     total += coarse_points(q.span.count, kTop);
-    ap.chords[i] = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
-    if (!chord) chord = &ap.chords[i];
+    q.changes = span_changes(q.a, q.b);
+    if (!chord_known) ap.chord = chord_span(q.a, q.b, *ctx.material, *ctx.lights, ctx.orthographic);
+    chord_known = true;
   }
   if (total > 0) {
-    TopRound<kOrtho>(ctx, st, total, *chord);
-    RefinedRound<kOrtho>(ctx, st, *chord);
+    TopRound<kOrtho>(ctx, st, total, ap.chord);
+    RefinedRound<kOrtho>(ctx, st, ap.chord);
     PlanRound<kOrtho>(ctx, st);
     for (std::size_t i = 0; i < queued; ++i)
       if (ap.queue[i].top >= 0) ShadeAdaptive<kRecords, kOrtho>(t, i, st, frame);
