@@ -156,6 +156,8 @@ add_library(pcphong_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
   src/report/html_report.cpp
   src/cli/renderer_registry.cpp
+  src/cli/isolated_renderer.cpp
+  src/core/scene_wire.cpp
   src/core/plugin_renderer.cpp
   src/analysis/error_table.cpp
   src/analysis/trade.cpp
@@ -196,6 +198,7 @@ add_executable(pcphong
   src/cli/cmd_stability.cpp
   src/cli/cmd_conform.cpp
   src/cli/conform_results.cpp
+  src/cli/run_status.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_scaling.cpp
 )

@@ -36,7 +36,7 @@ int run_compare(const CompareArgs& a) {
   const std::string against = !a.against.empty() ? a.against : builtin ? default_against(a.o.render.model) : "smooth";
   const CaseSettings settings{a.o, against, a.t, a.bounds, a.out};
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
-  const std::unique_ptr<Renderer> cpu = make_renderer(a.o.renderer), mesa = make_renderer("mesa");
+  const std::unique_ptr<Renderer> cpu = open_renderer(a.o.renderer, a.o.isolation), mesa = open_renderer("mesa", a.o.isolation);
   std::vector<CaseReport> cases;
   int exit_code = kExitPass, unreadable = 0;
   for (const SceneSource& src : sources) {

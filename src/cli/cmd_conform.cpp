@@ -19,7 +19,9 @@
 #include "cli/common.h"
 #include "cli/compare_cases.h"
 #include "cli/conform_results.h"
+#include "cli/isolated_renderer.h"
 #include "cli/renderer_registry.h"
+#include "cli/run_status.h"
 #include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "io/image_io.h"
@@ -49,6 +51,9 @@ struct ConformArgs {
   int repeat = 3;
   std::string renderer = "cpu";
   std::vector<std::string> renderer_options;
+  IsolationFlags isolation;
+  std::string expectations, flakes, skips;  // baselines (cli/run_status.h)
+  int retry_unexpected = 0;
 };
 
 bool skipped(const ConformArgs& a, const std::string& what) {
@@ -89,8 +94,9 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-// On a terminal one live line (case k of n, what runs, elapsed, estimate); otherwise (CI logs) one
-// line per case.
+// On a terminal one live line (case k of n, what runs, the unexpected results so far, elapsed,
+// estimate), and each unexpected result as a line of its own as it happens; otherwise (CI logs)
+// one line per case.
 class Progress {
  public:
   explicit Progress(std::size_t total) : total_(total), tty_(isatty(fileno(stdout))) {}
@@ -99,12 +105,15 @@ class Progress {
     if (!tty_) return;
     const double elapsed = seconds();
     const double left = done_ > 1 ? elapsed / double(done_ - 1) * double(total_ - done_ + 1) : 0.0;
-    std::printf("\r\033[K[%zu/%zu] %s  %.0f s elapsed%s", done_, total_, what.c_str(), elapsed,
+    std::printf("\r\033[K[%zu/%zu] %s%s  %.0f s elapsed%s", done_, total_, what.c_str(),
+                unexpected_ ? ("  " + std::to_string(unexpected_) + " unexpected").c_str() : "", elapsed,
                 done_ > 1 ? (", about " + std::to_string(int(left)) + " s left").c_str() : "");
     std::fflush(stdout);
   }
-  void line(const std::string& text) {
+  void line(const std::string& text, bool unexpected = false) {
+    unexpected_ += unexpected;
     if (!tty_) std::printf("[%zu/%zu] %s\n", done_, total_, text.c_str());
+    else if (unexpected) std::printf("\r\033[K%s\n", text.c_str());
     std::fflush(stdout);
   }
   void finish() {
@@ -113,7 +122,7 @@ class Progress {
 
  private:
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  std::size_t total_, done_ = 0;
+  std::size_t total_, done_ = 0, unexpected_ = 0;
   bool tty_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
@@ -137,6 +146,74 @@ CaseReport error_case(const std::string& scene, const std::string& model, const 
   return c;
 }
 
+// A case with its runner status: the first try's (raw), what the baselines make of it, and the
+// statuses and lines of its retries.
+struct ConformCase {
+  CaseReport report;
+  Status raw = Status::Pass, status = Status::Pass;
+  json tries = json::array();
+};
+
+Status raw_status(const CaseReport& c) {
+  if (!c.failure.empty()) return *parse_status(c.failure);
+  const std::string s = case_status(c);
+  return s == "pass" ? Status::Pass : s == "warning" ? Status::Warn : s == "failure" ? Status::Fail : Status::Error;
+}
+
+// The case's name before it runs (compare_case names it so).
+std::string planned_name(const PlannedCase& p, const std::string& scene_name) {
+  return p.several ? scene_name + "@" + camera_label(p.camera) : scene_name;
+}
+
+// One try of a planned case: its images in `cases_root`; a renderer's failure is the case's status.
+CaseReport try_case(const PlannedCase& p, const Scene& scene, const std::string& scene_name, const ConformArgs& a,
+                    const fs::path& cases_root, Renderer& cpu, Renderer& mesa) {
+  CaseReport c;
+  const CaseSettings settings = settings_for(p.model, a, cases_root);
+  auto failed = [&](const std::string& message) {
+    c = error_case(scene_name, p.model, message, p.index);
+    c.name = planned_name(p, scene_name);
+    c.camera = camera_label(p.camera);
+    c.against = settings.against;
+  };
+  try {
+    c = compare_case(scene, scene_name, p.camera, p.several, settings, cpu, mesa);
+  } catch (const WorkerFailure& e) {
+    failed(e.what());
+    c.failure = status_name(e.kind);
+  } catch (const std::exception& e) {
+    failed(e.what());
+  }
+  c.index = p.index;
+  return c;
+}
+
+// Runs a case, judges it by the baseline, and retries an unexpected status in fresh workers: a
+// status that changes between tries is a flake (deqp-runner, wptrunner --retry-unexpected).
+ConformCase run_case(const PlannedCase& p, const Scene& scene, const std::string& scene_name, const ConformArgs& a,
+                     const Baseline& baseline, const fs::path& cases_root, Renderer& cpu, Renderer& mesa) {
+  ConformCase k;
+  const std::string name = planned_name(p, scene_name);
+  if (baseline.skipped(name, p.model)) {
+    k.report = error_case(scene_name, p.model, "skipped (--skips)", p.index);
+    k.report.name = name;
+    k.raw = k.status = Status::Skip;
+    return k;
+  }
+  k.report = try_case(p, scene, scene_name, a, cases_root, cpu, mesa);
+  k.raw = raw_status(k.report);
+  k.status = baseline.judge(k.raw, name, p.model);
+  for (int t = 1; t <= a.retry_unexpected && !is_success(k.status); ++t) {
+    restart_worker(cpu);
+    restart_worker(mesa);
+    const CaseReport again = try_case(p, scene, scene_name, a, cases_root / "retries" / std::to_string(t), cpu, mesa);
+    const Status s = raw_status(again);
+    k.tries.push_back({{"status", status_name(s)}, {"line", case_line(again)}});
+    if (s != k.raw) k.status = Status::Flake;
+  }
+  return k;
+}
+
 // A job that throws is an error row of its own; the run goes on.
 json run_job(const std::function<json()>& job) {
   try {
@@ -154,7 +231,7 @@ int run_conform(const ConformArgs& a) {
   const bool builtin = is_builtin_cpu(a.renderer);
   // The renderer held against Mesa through the plug-in ABI (the built-in one too); the jobs use
   // the built-in renderer's C++ face for its span statistics.
-  const std::unique_ptr<Renderer> cpu = make_renderer(a.renderer), mesa = make_renderer("mesa");
+  const std::unique_ptr<Renderer> cpu = open_renderer(a.renderer, a.isolation), mesa = open_renderer("mesa", a.isolation);
   const std::unique_ptr<Renderer> cpu_direct = builtin ? make_cpu_renderer() : nullptr;
   Renderer& job_renderer = builtin ? *cpu_direct : *cpu;
   const std::vector<std::string> models = builtin ? split_list(a.models) : std::vector<std::string>{cpu->name()};
@@ -167,9 +244,15 @@ int run_conform(const ConformArgs& a) {
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes.empty() ? std::vector<std::string>{"builtin"} : a.scenes);
   const fs::path out = a.out, partial = out / "report.partial";
 
+  Baseline baseline;
+  if (!a.expectations.empty()) baseline.read_expectations(a.expectations);
+  if (!a.flakes.empty()) baseline.read_flakes(a.flakes);
+  if (!a.skips.empty()) baseline.read_skips(a.skips);
+
   // The full, deterministic case list; this shard takes every N-th case.
   std::vector<std::optional<Scene>> scenes;
   std::vector<CaseReport> cases;
+  std::vector<ConformCase> conformed;
   std::vector<PlannedCase> plan;
   int index = 0;
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -202,16 +285,10 @@ int run_conform(const ConformArgs& a) {
   for (const PlannedCase& p : plan) {
     const std::string& scene_name = sources[p.scene].name;
     progress.begin(scene_name + " " + p.model);
-    CaseReport c;
-    try {
-      c = compare_case(*scenes[p.scene], scene_name, p.camera, p.several, settings_for(p.model, a, partial / "cases"),
-                       *cpu, *mesa);
-    } catch (const std::exception& e) {
-      c = error_case(scene_name, p.model, e.what(), p.index);
-    }
-    c.index = p.index;
-    cases.push_back(c);
-    progress.line(case_line(c));
+    ConformCase k = run_case(p, *scenes[p.scene], scene_name, a, baseline, partial / "cases", *cpu, *mesa);
+    progress.line(case_line(k.report) + (k.status != k.raw || k.status != Status::Pass ? std::string(" [") + status_name(k.status) + "]" : ""),
+                  !is_success(k.status));
+    conformed.push_back(std::move(k));
   }
 
   json jobs = json::object();
@@ -276,7 +353,23 @@ int run_conform(const ConformArgs& a) {
   progress.finish();
 
   json case_list = json::array();
-  for (const CaseReport& c : cases) case_list.push_back(report_case(c));
+  std::vector<CaseOutcome> outcomes;
+  for (const CaseReport& c : cases) {  // scenes that could not be read
+    json j = report_case(c);
+    j["status"] = "error";
+    case_list.push_back(j);
+    outcomes.push_back({c.name, c.model, Status::Error, Status::Error});
+  }
+  for (ConformCase& k : conformed) {
+    json j = report_case(k.report);
+    j["status"] = status_name(k.status);
+    j["first_status"] = status_name(k.raw);
+    if (!k.tries.empty()) j["tries"] = k.tries;
+    case_list.push_back(j);
+    outcomes.push_back({k.report.name, k.report.model, k.raw, k.status});
+    cases.push_back(k.report);
+  }
+  write_text_file((out / "failures.csv").string(), failures_csv(outcomes));
   return finish(out, partial, case_list, jobs, provenance(cases), shard);
 }
 
@@ -335,7 +428,17 @@ void register_conform(CLI::App& app, Action& run) {
       ->capture_default_str();
   cmd->add_option("--skip", a->skip, "Parts to leave out: conformance, error-table, stability, trade")->delimiter(',');
   cmd->add_option("--repeat", a->repeat, "Timed renders per model in the trade")->capture_default_str()->check(whole_number(1, 1000));
-  add_renderer_options(*cmd, a->renderer, a->renderer_options);
+  add_renderer_options(*cmd, a->renderer, a->renderer_options, a->isolation);
+  cmd->add_option("--expectations", a->expectations,
+                  "CSV of known results, 'case,model,status' with # comments (a run writes DIR/failures.csv)")
+      ->check(CLI::ExistingFile)->group("Baselines");
+  cmd->add_option("--flakes", a->flakes, "Regexes (one a line) over 'case,model': a failure there is known-flake")
+      ->check(CLI::ExistingFile)->group("Baselines");
+  cmd->add_option("--skips", a->skips, "Regexes (one a line) over 'case,model': cases not run (skip)")
+      ->check(CLI::ExistingFile)->group("Baselines");
+  cmd->add_option("--retry-unexpected", a->retry_unexpected,
+                  "Re-run each case with an unexpected status up to N times in fresh workers; a status that changes is flake")
+      ->capture_default_str()->check(whole_number(0, 100))->group("Baselines");
   cmd->callback([&run, a] { run = [a] { return run_conform(*a); }; });
 
   auto m = std::make_shared<MergeArgs>();

@@ -32,7 +32,7 @@ int render_one(const RenderArgs& a, const std::string& renderer) {
   parse_interp(a.o.interp, options.interp);  // checked by --interp's IsMember
   // A PNG holds 8-bit colour: the renderers' 8-bit path writes exactly what it would be converted to.
   options.colour8 = std::filesystem::path(a.output).extension() == ".png";
-  const std::unique_ptr<Renderer> r = make_renderer(renderer);
+  const std::unique_ptr<Renderer> r = open_renderer(renderer, a.o.isolation);
   Image image = r->render(scene, view, options);
   image.metadata["scene"] = sources[0].name;
   write_image(a.output, image);

@@ -32,6 +32,7 @@ struct TradeArgs {
   int threads = 1;
   std::string renderer = "cpu";
   std::vector<std::string> renderer_options;
+  IsolationFlags isolation;
 };
 
 std::vector<std::string> parse_models(const std::string& list) {
@@ -58,8 +59,8 @@ int run_trade(const TradeArgs& a) {
   // llvmpipe reads its thread count when the context is made: the same count as the CPU renderer.
   setenv("LP_NUM_THREADS", std::to_string(a.threads).c_str(), 1);
   // The built-in renderer's C++ face gives the span statistics of its rows; a plug-in, one row.
-  const std::unique_ptr<Renderer> cpu = is_builtin_cpu(a.renderer) ? make_cpu_renderer() : make_renderer(a.renderer),
-                                  mesa = make_renderer("mesa");
+  const std::unique_ptr<Renderer> cpu = is_builtin_cpu(a.renderer) ? make_cpu_renderer() : open_renderer(a.renderer, a.isolation),
+                                  mesa = open_renderer("mesa", a.isolation);
   std::vector<TradeRow> rows;
   for (const SceneSource& src : sources) {
     const Scene scene = load_scene(src);
@@ -99,7 +100,7 @@ void register_trade(CLI::App& app, Action& run) {
   cmd->add_option("--edges", a->edges, "exact: span ends always exact; both: also each approximation on the edges")
       ->capture_default_str()->check(CLI::IsMember({"exact", "both"}));
   cmd->add_option("--out", a->out, "Directory for trade.md, trade.csv, trade.json, trade.svg")->capture_default_str();
-  add_renderer_options(*cmd, a->renderer, a->renderer_options);
+  add_renderer_options(*cmd, a->renderer, a->renderer_options, a->isolation);
   cmd->callback([&run, a] { run = [a] { return run_trade(*a); }; });
 }
 

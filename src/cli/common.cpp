@@ -1,5 +1,9 @@
 #include "cli/common.h"
 
+#include "cli/isolated_renderer.h"
+#include "cli/renderer_registry.h"
+#include "core/plugin_renderer.h"
+
 #include <sstream>
 
 #include <algorithm>
@@ -174,7 +178,8 @@ void add_cpu_options(CLI::App& cmd, CommonOptions& o) {
       ->capture_default_str()->check(whole_number(0, 256))->group("CPU renderer");
 }
 
-void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options) {
+void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options,
+                          IsolationFlags& isolation) {
   cmd.add_option("--renderer", renderer,
                  "The renderer held against Mesa: cpu (built in) | PATH.so (a plug-in built against "
                  "include/pcphong/renderer_plugin.h)")
@@ -182,6 +187,23 @@ void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std:
   cmd.add_option("--renderer-option", options, "KEY=VALUE passed to the renderer (repeatable)")
       ->check([](const std::string& v) { return v.find('=') == std::string::npos ? "'" + v + "' is not KEY=VALUE" : ""; })
       ->group("Renderer");
+  CLI::Option* isolate = cmd.add_flag("--isolate", isolation.isolate,
+                                      "Draw the built-in renderers (cpu, mesa) in worker processes too, as plug-ins are drawn")
+                             ->group("Renderer");
+  cmd.add_flag("--no-isolate", isolation.no_isolate, "Draw every renderer in pcphong's own process (to debug a plug-in under gdb)")
+      ->excludes(isolate)->group("Renderer");
+  cmd.add_option("--timeout", isolation.timeout_seconds,
+                 "Seconds a render in a worker may take before the worker is killed (status timeout)")
+      ->capture_default_str()->check(number(0.001, 1e6))->group("Renderer");
+  cmd.add_option("--memory-limit", isolation.memory_limit_bytes,
+                 "A worker's address space, e.g. 2G or 512M (status resource when a render exceeds it); none by default")
+      ->transform(CLI::AsSizeValue(false))->group("Renderer");
+}
+
+std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags) {
+  const bool isolate = !flags.no_isolate && (flags.isolate || names_plugin_file(name));
+  if (!isolate) return make_renderer(name);
+  return make_isolated_renderer(name, {true, flags.timeout_seconds, flags.memory_limit_bytes});
 }
 
 std::string render_label(const Renderer& renderer, const RenderOptions& options) {

@@ -1,5 +1,7 @@
 // What the subcommands share: exit codes, scene arguments, and the options every render takes.
 #pragma once
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +22,10 @@ enum ExitCode : int {
   kExitSizeMismatch = 3,
   kExitFileError = 4,   // unreadable or malformed scene, unwritable output, no GL context
   kExitUsage = 5,       // unknown flag, bad value
+  kExitCrash = 6,       // a renderer's worker died (cli/isolated_renderer.h)
+  kExitTimeout = 7,     // it did not answer within --timeout
+  kExitResource = 8,    // it ran out of memory (--memory-limit)
+  kExitUnexpectedPass = 9,  // conform: a case the expectations say fails passed (the baseline is stale)
 };
 
 // A bad command line; what() names the flag. Exit code 5.
@@ -63,6 +69,14 @@ std::vector<int> resolve_cameras(const CameraChoice& c, const Scene& scene, cons
 // The case-name suffix of a camera: "default" or "camN".
 std::string camera_label(int camera);
 
+// --isolate, --no-isolate, --timeout and --memory-limit: where a renderer draws (cli/isolated_renderer.h).
+struct IsolationFlags {
+  bool isolate = false;     // the built-in renderers in workers too
+  bool no_isolate = false;  // every renderer in pcphong's process (a plug-in under gdb)
+  double timeout_seconds = 60;
+  std::uint64_t memory_limit_bytes = 0;
+};
+
 // Options shared by render, reference, compare and trade.
 struct CommonOptions {
   std::string size = "640x480";
@@ -73,17 +87,22 @@ struct CommonOptions {
   bool approximate_edges = false;
   std::string precision = "float";
   std::string renderer = "cpu";  // the renderer held against Mesa (--renderer)
+  IsolationFlags isolation;
 };
 void add_cpu_options(CLI::App& cmd, CommonOptions& o);
 void add_mesa_options(CLI::App& cmd, CommonOptions& o);
 // --size, --viewport, --camera and --camera-aspect (one_view: see add_camera_options).
 void add_view_options(CLI::App& cmd, CommonOptions& o, bool one_view);
 // --renderer NAME|PATH.so (the renderer held against Mesa: the built-in "cpu", or a plug-in) and
-// --renderer-option KEY=VALUE (repeatable; a plug-in's own settings).
-void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options);
+// --renderer-option KEY=VALUE (repeatable; a plug-in's own settings), and the IsolationFlags.
+void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std::string>& options,
+                          IsolationFlags& isolation);
 inline void add_renderer_options(CLI::App& cmd, CommonOptions& o) {
-  add_renderer_options(cmd, o.renderer, o.render.renderer_options);
+  add_renderer_options(cmd, o.renderer, o.render.renderer_options, o.isolation);
 }
+// make_renderer(name), in a worker process where the flags ask for one: a plug-in by default, the
+// built-in renderers (cpu, mesa) with --isolate, none with --no-isolate.
+std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags);
 // Whether --renderer names pcphong's own CPU renderer, whose --model, --precision and edges apply.
 inline bool is_builtin_cpu(const std::string& renderer) { return renderer == "cpu"; }
 // The label of a render by `renderer`: its model for the built-in one, else the renderer's name.

@@ -4,10 +4,12 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <map>
 
 #include "analysis/trade.h"
+#include "cli/run_status.h"
 #include "cli/common.h"
 #include "io/image_io.h"
 #include "report/html_report.h"
@@ -19,33 +21,52 @@ using nlohmann::json;
 
 namespace {
 
-// The verdict over cases and jobs: an error anywhere wins, then failure, warning, pass.
+// A case's runner status (cli/run_status.h); results written before statuses had only a verdict.
+Status case_status_of(const json& c) {
+  if (c.contains("status"))
+    if (const auto s = parse_status(c["status"].get<std::string>())) return *s;
+  const std::string v = c.value("verdict", "error");
+  return v == "pass" ? Status::Pass : v == "warning" ? Status::Warn : v == "failure" ? Status::Fail : Status::Error;
+}
+
+// The verdict over cases and jobs: the most severe status (a job's failure is a fail, its error an
+// error), its exit code, and a line that counts every status present.
 struct Overall {
-  std::string verdict, line;
+  std::string verdict, status, line;
   int exit_code = kExitPass;
 };
 
 Overall overall(const json& cases, const json& jobs) {
-  std::map<std::string, int> n;
+  std::map<Status, int> n;
   std::vector<std::string> errors;
+  Status worst = Status::Pass;
+  auto note = [&](Status s) {
+    ++n[s];
+    if (severity(s) > severity(worst)) worst = s;
+  };
   for (const json& c : cases) {
-    ++n[c["verdict"].get<std::string>()];
-    if (c["verdict"] == "error") errors.push_back(c["scene"].get<std::string>() + ": " + c["error"].get<std::string>());
+    note(case_status_of(c));
+    if (case_status_of(c) == Status::Error) errors.push_back(c["scene"].get<std::string>() + ": " + c["error"].get<std::string>());
   }
   for (const auto& [name, j] : jobs.items()) {
     const std::string s = j["status"];
-    if (s.rfind("error", 0) == 0) errors.push_back(name + ": " + s);
-    if (s == "failure") ++n["failure"];
+    if (s.rfind("error", 0) == 0) errors.push_back(name + ": " + s), worst = severity(worst) > severity(Status::Error) ? worst : Status::Error;
+    if (s == "failure" && severity(Status::Fail) > severity(worst)) worst = Status::Fail;
   }
   Overall o;
-  o.verdict = !errors.empty() ? "error" : n["failure"] ? "failure" : n["warning"] ? "warning" : "pass";
-  o.exit_code = !errors.empty() ? kExitFileError : n["failure"] ? kExitFailure : n["warning"] ? kExitWarning : kExitPass;
-  std::string v = o.verdict;
-  for (char& ch : v) ch = char(std::toupper(ch));
-  o.line = v + ": " + std::to_string(cases.size()) + " cases, " + std::to_string(n["pass"]) + " passed, " +
-           std::to_string(n["warning"]) + " warnings, " + std::to_string(n["failure"]) + " failures, " +
-           std::to_string(errors.size()) + " errors";
-  for (const std::string& e : errors) o.line += "; " + e;
+  o.status = is_success(worst) ? "pass" : status_name(worst);
+  o.exit_code = exit_code(worst);
+  // The report's verdict classes: pass, warning, failure, error.
+  o.verdict = o.exit_code == kExitPass ? "pass" : worst == Status::Warn ? "warning"
+              : worst == Status::Fail || worst == Status::UnexpectedPass ? "failure" : "error";
+  std::string v = o.status;
+  for (char& ch : v) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+  o.line = v + ": " + std::to_string(cases.size()) + " cases";
+  for (Status s : all_statuses())
+    if (n[s] || s == Status::Pass) o.line += ", " + std::to_string(n[s]) + " " + status_name(s);
+  // The first errors by name (a scene that cannot be read, a job that threw); the cases are listed below.
+  for (std::size_t i = 0; i < errors.size() && i < 3; ++i) o.line += "; " + errors[i];
+  if (errors.size() > 3) o.line += "; and " + std::to_string(errors.size() - 3) + " more errors";
   return o;
 }
 
@@ -60,6 +81,55 @@ json selftest_pixel(const json& cases) {
   const json& w = (*best)["worst_pixel"];
   return {{"index", (*best)["index"]}, {"x", w["x"]}, {"y", w["y"]}, {"mesa", w["mesa"]}, {"cpu", w["cpu"]},
           {"err", (*best)["max_error_lsb"].get<int>()}};
+}
+
+// The summary: one row per model with a column for each status the run met, one per job, then the
+// first 25 cases of an unexpected status with their folders.
+void print_summary(const json& cases, const json& jobs) {
+  struct Row {
+    std::map<Status, int> n;
+    int cases = 0;
+    double min_identical = 100, max_lsb = 0;
+  };
+  std::map<std::string, Row> rows;
+  std::vector<std::string> order;
+  std::vector<Status> columns;
+  for (const json& c : cases) {
+    const std::string m = c["model"];
+    if (!rows.count(m)) order.push_back(m);
+    Row& r = rows[m];
+    const Status s = case_status_of(c);
+    ++r.cases, ++r.n[s];
+    if (std::find(columns.begin(), columns.end(), s) == columns.end()) columns.push_back(s);
+    if (c["verdict"] != "error") {
+      r.min_identical = std::min(r.min_identical, c["identical_percent"].get<double>());
+      r.max_lsb = std::max(r.max_lsb, c["max_error_lsb"].get<double>());
+    }
+  }
+  std::sort(columns.begin(), columns.end());
+  std::printf("%-14s %6s", "model", "cases");
+  for (Status s : columns) std::printf(" %*s", std::max(6, int(std::strlen(status_name(s)))), status_name(s));
+  std::printf(" %12s %8s\n", "identical %", "max LSB");
+  for (const std::string& m : order) {
+    const Row& r = rows[m];
+    std::printf("%-14s %6d", m.c_str(), r.cases);
+    for (Status s : columns) {
+      const auto it = r.n.find(s);
+      std::printf(" %*d", std::max(6, int(std::strlen(status_name(s)))), it == r.n.end() ? 0 : it->second);
+    }
+    std::printf(" %12.3f %8.0f\n", r.min_identical, r.max_lsb);
+  }
+  for (const auto& [name, j] : jobs.items()) std::printf("%-14s %s\n", name.c_str(), j["status"].get<std::string>().c_str());
+  int listed = 0, unexpected = 0;
+  for (const json& c : cases)
+    if (!is_success(case_status_of(c)) && case_status_of(c) != Status::Pass) ++unexpected;
+  for (const json& c : cases) {
+    const Status s = case_status_of(c);
+    if (is_success(s) || s == Status::Pass || listed == 25) continue;
+    if (listed++ == 0) std::printf("unexpected (%d%s):\n", unexpected, unexpected > 25 ? ", the first 25" : "");
+    std::printf("  %-15s %s,%s  %s\n", status_name(s), c.value("case", "").c_str(), c.value("model", "").c_str(),
+                c.value("dir", "").c_str());
+  }
 }
 
 }  // namespace
@@ -95,34 +165,14 @@ int finish(const fs::path& out, const fs::path& partial, json cases, const json&
   std::sort(cases.begin(), cases.end(), [](const json& a, const json& b) { return a["index"] < b["index"]; });
   const Overall o = overall(cases, jobs);
   json results = {{"provenance", prov}, {"shard", {{"k", shard.k}, {"n", shard.n}}}, {"cases", cases}, {"jobs", jobs},
-                  {"verdict", o.verdict}, {"verdict_line", o.line}, {"selftest", selftest_pixel(cases)}};
+                  {"verdict", o.verdict}, {"status", o.status}, {"exit_code", o.exit_code}, {"verdict_line", o.line},
+                  {"selftest", selftest_pixel(cases)}};
   write_text_file((out / "results.json").string(), results.dump(1) + "\n");
   write_text_file((out / "junit.xml").string(), junit_xml(cases));
   write_html_report(partial.string(), results);
   publish_directory(partial.string(), (out / "report").string());
 
-  // The summary: one row per model, one per job, the verdict.
-  std::map<std::string, std::array<double, 7>> rows;  // cases pass warn fail error min-identical max-lsb
-  std::vector<std::string> order;
-  for (const json& c : cases) {
-    const std::string m = c["model"];
-    if (!rows.count(m)) { rows[m] = {0, 0, 0, 0, 0, 100, 0}; order.push_back(m); }
-    auto& r = rows[m];
-    const std::string v = c["verdict"];
-    r[0] += 1;
-    r[v == "pass" ? 1 : v == "warning" ? 2 : v == "failure" ? 3 : 4] += 1;
-    if (v != "error") {
-      r[5] = std::min(r[5], c["identical_percent"].get<double>());
-      r[6] = std::max(r[6], c["max_error_lsb"].get<double>());
-    }
-  }
-  std::printf("%-14s %6s %6s %6s %6s %6s %12s %8s\n", "model", "cases", "pass", "warn", "fail", "error", "identical %",
-              "max LSB");
-  for (const std::string& m : order) {
-    const auto& r = rows[m];
-    std::printf("%-14s %6.0f %6.0f %6.0f %6.0f %6.0f %12.3f %8.0f\n", m.c_str(), r[0], r[1], r[2], r[3], r[4], r[5], r[6]);
-  }
-  for (const auto& [name, j] : jobs.items()) std::printf("%-14s %s\n", name.c_str(), j["status"].get<std::string>().c_str());
+  print_summary(cases, jobs);
   std::printf("conform: %s\nreport: %s\n", o.line.c_str(), (out / "report" / "index.html").string().c_str());
   return o.exit_code;
 }

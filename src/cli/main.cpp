@@ -5,18 +5,22 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/isolated_renderer.h"
 #include "compare/compare.h"
 #include "core/renderer.h"
 
 namespace {
 
 constexpr const char* kExitCodes =
-    "Exit codes: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 file, scene or GL error, 5 usage error.";
+    "Exit codes: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 file, scene or GL error, 5 usage error, "
+    "6 a renderer's worker crashed, 7 it timed out, 8 it ran out of memory, 9 an expected failure passed (conform).";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace pcphong::cli;
+  // An isolated renderer's worker (cli/isolated_renderer.h): not a command for users.
+  if (argc > 1 && std::string(argv[1]) == kWorkerCommand) return run_worker(argc, argv);
   CLI::App app{"pcphong: perspective-correct Phong shading (Romanyuk, Kryshchuk, Blahodyr 2012), "
                "a CPU rasterizer checked pixel by pixel against Mesa OpenGL."};
   app.name("pcphong");  // the name help and the man page show, whatever path ran it
@@ -60,6 +64,10 @@ int main(int argc, char** argv) {
     return run();
   } catch (const UsageError& e) {
     return fail(e.what(), kExitUsage);
+  } catch (const WorkerFailure& e) {
+    return fail(e.what(), e.kind == WorkerFailureKind::Crash     ? kExitCrash
+                          : e.kind == WorkerFailureKind::Timeout ? kExitTimeout
+                                                                 : kExitResource);
   } catch (const pcphong::SizeMismatch& e) {
     return fail(e.what(), kExitSizeMismatch);
   } catch (const std::bad_alloc&) {

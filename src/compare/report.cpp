@@ -1,5 +1,6 @@
 #include "compare/report.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -46,7 +47,8 @@ nlohmann::json case_json(const CaseReport& c) {
   const CompareThresholds& t = c.thresholds;
   if (!c.error.empty())
     return {{"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
-            {"index", c.index}, {"verdict", "error"}, {"error", c.error}, {"line", case_line(c)}};
+            {"index", c.index}, {"verdict", "error"}, {"error", c.error}, {"line", case_line(c)},
+            {"failure", c.failure.empty() ? nullptr : nlohmann::json(c.failure)}};
   return {{"index", c.index},
       {"scene", c.scene}, {"camera", c.camera}, {"case", c.name}, {"model", c.model}, {"against", c.against},
       {"backend", c.backend}, {"driver", c.driver}, {"gl_renderer", c.gl_renderer}, {"mesa_version", c.mesa_version},
@@ -81,7 +83,11 @@ nlohmann::json summary_json(const std::vector<CaseReport>& cases) {
 }
 
 std::string case_line(const CaseReport& c) {
-  if (!c.error.empty()) return c.name + ": " + c.model + " vs " + c.against + ": ERROR: " + c.error;
+  if (!c.error.empty()) {
+    std::string what = c.failure.empty() ? "error" : c.failure;
+    for (char& ch : what) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+    return c.name + ": " + c.model + " vs " + c.against + ": " + what + ": " + c.error;
+  }
   const CompareResult& r = c.result;
   const CompareThresholds& t = c.thresholds;
   char buf[512];
@@ -98,24 +104,43 @@ std::string case_line(const CaseReport& c) {
 
 std::string junit_xml(const std::vector<CaseReport>& cases) { return junit_xml(summary_json(cases)["cases"]); }
 
+namespace {
+
+// A case's JUnit outcome: "pass", "skipped", "failure" or "error", and the word its message gives.
+std::pair<std::string, std::string> junit_outcome(const nlohmann::json& c) {
+  const std::string v = c.value("verdict", "error");
+  if (!c.contains("status")) return {v == "pass" ? "pass" : v == "error" ? "error" : "failure", v};
+  const std::string s = c["status"];
+  if (s == "skip") return {"skipped", s};
+  if (s == "warn" || s == "fail" || s == "unexpected-pass") return {"failure", s};
+  if (s == "crash" || s == "timeout" || s == "resource" || s == "error") return {"error", s};
+  return {"pass", s};
+}
+
+}  // namespace
+
 std::string junit_xml(const nlohmann::json& cases) {
-  int failures = 0, errors = 0;
+  int failures = 0, errors = 0, skipped = 0;
   for (const nlohmann::json& c : cases) {
-    const std::string v = c.value("verdict", "error");
-    errors += v == "error";
-    failures += v == "warning" || v == "failure";
+    const std::string o = junit_outcome(c).first;
+    errors += o == "error";
+    failures += o == "failure";
+    skipped += o == "skipped";
   }
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   x += "<testsuite name=\"pcphong compare\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
-       std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\">\n";
+       std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\"" +
+       (skipped ? " skipped=\"" + std::to_string(skipped) + "\"" : std::string()) + ">\n";
   for (const nlohmann::json& c : cases) {
-    const std::string v = c.value("verdict", "error");
+    const auto [outcome, v] = junit_outcome(c);
     const double seconds = c.value("case_seconds", 0.0);
     x += "  <testcase classname=\"pcphong." + xml_escape(c.value("model", "") + "_vs_" + c.value("against", "")) +
          "\" name=\"" + xml_escape(c.value("case", "")) + "\" time=\"" + format("%.3f", seconds) + "\">\n";
-    if (v == "error")
-      x += "    <error message=\"" + xml_escape(c.value("error", "")) + "\"/>\n";
-    else if (v != "pass") {
+    if (outcome == "skipped")
+      x += "    <skipped/>\n";
+    else if (outcome == "error")
+      x += "    <error message=\"" + xml_escape((v == "error" ? "" : v + ": ") + c.value("error", "")) + "\"/>\n";
+    else if (outcome == "failure") {
       nlohmann::json figures = c;  // the case's duration is the testcase's time attribute already
       figures.erase("case_seconds");
       x += "    <failure message=\"" + xml_escape(v) + "\">" + xml_escape(c.value("line", "")) + "\n" +

@@ -20,6 +20,7 @@ struct CaseReport {
   double case_seconds = 0;
   bool bounds = false;  // judged against the model's per-pixel analytic bound
   std::string error;    // not empty: the case could not run (unreadable scene, GL error); no verdict
+  std::string failure;  // with error: crash | timeout | resource when the renderer's worker died, hung or ran out of memory
   int index = 0;        // its place in the full case list (conform, shards and merge)
 };
 
@@ -28,6 +29,8 @@ std::string case_status(const CaseReport& c);
 nlohmann::json case_json(const CaseReport& c);
 nlohmann::json summary_json(const std::vector<CaseReport>& cases);
 // One <testcase> per case; a warning or failure is a <failure> with the figures that caused it, an
+// error an <error>. Where a case has a runner "status" (conform), it decides: a success is a pass
+// (skip a <skipped/>), warn, fail and unexpected-pass a <failure>, crash, timeout, resource and
 // error an <error>.
 std::string junit_xml(const std::vector<CaseReport>& cases);
 // The same from the "cases" array of summary_json (conform's merge of shards).

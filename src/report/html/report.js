@@ -21,6 +21,7 @@ function el(tag, attrs, ...children) {
 const COLUMNS = [
   ["#", (c) => c.index, false], ["scene", (c) => c.scene, true], ["camera", (c) => c.camera, true],
   ["model", (c) => c.model, true], ["against", (c) => c.against, true], ["verdict", (c) => c.verdict, true],
+  ["status", (c) => c.status || "", true],
   ["identical %", (c) => c.identical_percent, false], ["max LSB", (c) => c.max_error_lsb, false],
   ["% > fail", (c) => c.percent_over_fail, false], ["coverage", (c) => c.coverage_mismatches, false],
   ["shading", (c) => c.differing_pixels && c.differing_pixels.shading, false],
@@ -38,10 +39,22 @@ function cell(c, [name, get]) {
   }
   let v = get(c);
   if (name === "verdict") return el("td", {class: "verdict " + v}, v);
+  if (name === "status") {
+    const td = el("td", {class: "verdict " + statusClass(v)}, v);
+    if (c.tries) td.title = c.tries.map((t, i) => "try " + (i + 2) + ": " + t.status).join("\n");
+    return td;
+  }
   if (typeof v === "number") v = name.includes("%") ? pct(v, 3) : String(v);
   const td = el("td", {class: typeof get(c) === "number" ? "" : "text"}, v === undefined ? "" : v);
   if (name === "scene" && c.error) td.title = c.error;
   return td;
+}
+
+// A runner status (src/cli/run_status.h) in the verdicts' colours: successes green, warn yellow,
+// fail and unexpected-pass red, a renderer that crashed, hung, ran out of memory or erred purple.
+function statusClass(s) {
+  return s === "warn" ? "warning" : s === "fail" || s === "unexpected-pass" ? "failure"
+    : ["crash", "timeout", "resource", "error"].includes(s) ? "error" : s ? "pass" : "";
 }
 
 function renderOverview() {
@@ -53,7 +66,7 @@ function renderOverview() {
   })));
   const words = $("filter").value.toLowerCase().split(/\s+/).filter(Boolean), verdict = $("verdict-filter").value;
   const get = COLUMNS[sortColumn][1] || ((c) => c.index);
-  const rows = D.cases.filter((c) => (!verdict || c.verdict === verdict) &&
+  const rows = D.cases.filter((c) => (!verdict || c.verdict === verdict || c.status === verdict) &&
       words.every((w) => [c.scene, c.camera, c.model, c.against, c.case].join(" ").toLowerCase().includes(w)))
     .sort((a, b) => { const x = get(a), y = get(b); const o = x < y ? -1 : x > y ? 1 : 0; return sortDown ? -o : o; });
   body.replaceChildren(...rows.map((c) => {

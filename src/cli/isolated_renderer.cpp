@@ -1,0 +1,438 @@
+#include "cli/isolated_renderer.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/renderer_registry.h"
+#include "core/scene_wire.h"
+
+extern char** environ;
+
+namespace pcphong::cli {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// The worker's descriptors: the request socket and the frame file.
+constexpr int kChannelFd = 3, kFrameFd = 4;
+// Lines of the worker's output kept for a failure's message.
+constexpr std::size_t kTailLines = 4;
+
+enum class Message : std::uint32_t { Ready = 1, Render = 2, Frame = 3, Error = 4, OutOfMemory = 5 };
+struct Header {
+  std::uint32_t kind = 0, reserved = 0;
+  std::uint64_t size = 0;
+};
+
+// ---- the socket -------------------------------------------------------------------------------
+
+bool send_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = send(fd, p, n, MSG_NOSIGNAL);  // a dead peer is EPIPE, not SIGPIPE
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k, n -= std::size_t(k);
+  }
+  return true;
+}
+
+bool send_message(int fd, Message kind, const std::vector<std::uint8_t>& payload) {
+  const Header h{std::uint32_t(kind), 0, payload.size()};
+  return send_all(fd, &h, sizeof h) && send_all(fd, payload.data(), payload.size());
+}
+
+bool send_text(int fd, Message kind, const std::string& text) {
+  return send_message(fd, kind, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+enum class Read { Ok, Closed, Timeout };
+
+// Reads n bytes, waiting until `deadline` if there is one.
+Read read_all(int fd, void* data, std::size_t n, std::optional<Clock::time_point> deadline) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    if (deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+      if (left <= 0) return Read::Timeout;
+      pollfd pfd{fd, POLLIN, 0};
+      const int r = poll(&pfd, 1, int(std::min<long long>(left, 1 << 30)));
+      if (r < 0 && errno == EINTR) continue;
+      if (r == 0) return Read::Timeout;
+    }
+    const ssize_t k = recv(fd, p, n, 0);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return Read::Closed;
+    p += k, n -= std::size_t(k);
+  }
+  return Read::Ok;
+}
+
+Read read_message(int fd, Header& h, std::vector<std::uint8_t>& payload, std::optional<Clock::time_point> deadline) {
+  if (Read r = read_all(fd, &h, sizeof h, deadline); r != Read::Ok) return r;
+  if (h.size > (std::uint64_t(1) << 36)) return Read::Closed;  // not a message of ours
+  payload.resize(h.size);
+  return read_all(fd, payload.data(), payload.size(), deadline);
+}
+
+// ---- the frame file ---------------------------------------------------------------------------
+
+// A shared mapping of the frame file, grown as frames grow.
+class Mapping {
+ public:
+  ~Mapping() { unmap(); }
+  void reset() { unmap(); }
+  // The worker sizes the file; the parent maps what the worker wrote.
+  std::uint8_t* at_least(int fd, std::size_t n, bool grow_file) {
+    if (n <= size_ && base_) return base_;
+    unmap();
+    if (grow_file && ftruncate(fd, off_t(n)) != 0) throw std::bad_alloc();
+    void* p = mmap(nullptr, std::max<std::size_t>(n, 1), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    base_ = static_cast<std::uint8_t*>(p), size_ = n;
+    return base_;
+  }
+
+ private:
+  void unmap() {
+    if (base_) munmap(base_, std::max<std::size_t>(size_, 1));
+    base_ = nullptr, size_ = 0;
+  }
+  std::uint8_t* base_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+template <class T>
+std::size_t byte_size(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
+
+// The image's arrays, in the order they lie in the frame file.
+template <class F>
+void for_each_array(Image& image, F&& f) {
+  f("rgba", image.rgba), f("rgba8", image.rgba8), f("depth", image.depth), f("covered", image.covered);
+  f("bounds", image.error_bound_lsb), f("primitive", image.primitive);
+}
+
+// Worker side: the arrays into the file, their sizes and the rest of the image into the reply.
+std::vector<std::uint8_t> put_frame(Image& image, Mapping& map) {
+  json sizes = json::object();
+  std::size_t total = 0;
+  for_each_array(image, [&](const char* name, const auto& v) { sizes[name] = byte_size(v), total += byte_size(v); });
+  std::uint8_t* base = map.at_least(kFrameFd, total, true);
+  std::size_t at = 0;
+  for_each_array(image, [&](const char*, const auto& v) {
+    if (!v.empty()) std::memcpy(base + at, v.data(), byte_size(v));
+    at += byte_size(v);
+  });
+  const json reply = {{"width", image.width}, {"height", image.height},
+                      {"unorm8", image.format == ColourFormat::Unorm8}, {"metadata", image.metadata}, {"sizes", sizes}};
+  return json::to_cbor(reply);
+}
+
+// Parent side: the reply and the file into `image`, reusing its storage.
+void take_frame(const std::vector<std::uint8_t>& payload, int fd, Mapping& map, Image& image) {
+  const json reply = json::from_cbor(payload);
+  std::size_t total = 0;
+  for (const auto& [name, n] : reply.at("sizes").items()) total += n.get<std::size_t>();
+  const std::uint8_t* base = map.at_least(fd, total, false);
+  image.width = reply.at("width"), image.height = reply.at("height");
+  image.format = reply.at("unorm8").get<bool>() ? ColourFormat::Unorm8 : ColourFormat::Float;
+  image.metadata = reply.at("metadata").get<std::map<std::string, std::string>>();
+  std::size_t at = 0;
+  for_each_array(image, [&](const char* name, auto& v) {
+    const std::size_t n = reply.at("sizes").at(name);
+    v.resize(n / sizeof(v[0]));
+    if (n) std::memcpy(v.data(), base + at, n);
+    at += n;
+  });
+}
+
+// ---- the worker's process ---------------------------------------------------------------------
+
+int cloexec_above(int fd) {
+  const int high = fcntl(fd, F_DUPFD_CLOEXEC, 10);
+  close(fd);
+  if (high < 0) throw RenderError(std::string("worker: cannot duplicate a descriptor: ") + std::strerror(errno));
+  return high;
+}
+
+std::string signal_text(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  return abbrev ? std::string("SIG") + abbrev + " (" + strsignal(sig) + ")" : "signal " + std::to_string(sig);
+}
+
+class IsolatedRenderer final : public Renderer {
+ public:
+  IsolatedRenderer(std::string renderer, const Isolation& isolation) : renderer_(std::move(renderer)), iso_(isolation) {
+    start();
+  }
+  ~IsolatedRenderer() override { stop(); }
+  IsolatedRenderer(const IsolatedRenderer&) = delete;
+  IsolatedRenderer& operator=(const IsolatedRenderer&) = delete;
+
+  std::string name() const override { return name_; }
+
+  void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override {
+    if (options.span_stats)
+      throw RenderError(renderer_ + ": span statistics are the in-process CPU renderer's own (--no-isolate)");
+    if (pid_ < 0) start();
+    std::vector<std::uint8_t> scene_bytes = json::to_cbor(scene_to_json(scene));
+    json request = {{"view", view_to_json(view)}, {"options", options_to_json(options)}};
+    // The scene crosses once while it stays the same (conform draws each one for every model).
+    const bool same = scene_bytes == sent_scene_;
+    request["scene"] = same ? json(nullptr) : json::binary(scene_bytes);
+    if (!send_message(channel_, Message::Render, json::to_cbor(request))) died("while sending the scene");
+    if (!same) sent_scene_ = std::move(scene_bytes);
+    Header h;
+    std::vector<std::uint8_t> payload;
+    const Read r = read_message(channel_, h, payload, deadline());
+    forward_output();
+    if (r == Read::Timeout) timed_out("no frame");
+    if (r == Read::Closed) died("while rendering");
+    if (Message(h.kind) == Message::Error) throw RenderError(std::string(payload.begin(), payload.end()));
+    if (Message(h.kind) == Message::OutOfMemory) {
+      const std::string what(payload.begin(), payload.end());
+      stop();
+      throw WorkerFailure(WorkerFailureKind::Resource, renderer_ + ": out of memory" + limit_text() + ": " + what);
+    }
+    take_frame(payload, frame_, frame_map_, frame);
+  }
+
+  // Closes the socket (the worker ends on EOF), then kills what is left of its process group.
+  void stop() {
+    if (pid_ < 0) return;
+    close(channel_);
+    channel_ = -1;
+    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i) usleep(10000);
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    close_files();
+  }
+
+ private:
+  std::optional<Clock::time_point> deadline() const {
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(iso_.timeout_seconds));
+  }
+
+  std::string limit_text() const {
+    return iso_.memory_limit_bytes ? " under --memory-limit " + std::to_string(iso_.memory_limit_bytes >> 20) + " MiB" : "";
+  }
+
+  void start() {
+    int pair[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0)
+      throw RenderError(renderer_ + ": cannot create the worker's socket: " + std::strerror(errno));
+    channel_ = cloexec_above(pair[0]);
+    const int child_channel = cloexec_above(pair[1]);
+    frame_ = cloexec_above(memfd_create("pcphong-frame", MFD_CLOEXEC));
+    log_ = cloexec_above(memfd_create("pcphong-worker-output", MFD_CLOEXEC));
+    // The worker appends, so that truncating the log between renders restarts it at 0.
+    const int log_append = cloexec_above(open(("/proc/self/fd/" + std::to_string(log_)).c_str(), O_WRONLY | O_APPEND));
+
+    char exe[4096];
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0) throw RenderError(renderer_ + ": cannot find pcphong's executable for the worker");
+    exe[n] = 0;
+    const std::string limit = std::to_string(iso_.memory_limit_bytes);
+    std::vector<std::string> args = {exe, kWorkerCommand, renderer_, limit};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&files, log_append, 1);
+    posix_spawn_file_actions_adddup2(&files, log_append, 2);
+    posix_spawn_file_actions_adddup2(&files, child_channel, kChannelFd);
+    posix_spawn_file_actions_adddup2(&files, frame_, kFrameFd);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    // Its own process group: a timeout kills whatever the renderer started, and the terminal's
+    // Ctrl-C reaches pcphong, which ends its workers.
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
+    const int err = posix_spawn(&pid_, exe, &files, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    posix_spawnattr_destroy(&attr);
+    close(child_channel);
+    close(log_append);
+    if (err != 0) {
+      pid_ = -1;
+      close_files();
+      throw RenderError(renderer_ + ": cannot start a worker: " + std::strerror(err));
+    }
+    sent_scene_.clear();
+    Header h;
+    std::vector<std::uint8_t> payload;
+    const Read r = read_message(channel_, h, payload, deadline());
+    forward_output();
+    if (r == Read::Timeout) timed_out("not loaded");
+    if (r == Read::Closed) died("while loading");
+    if (Message(h.kind) != Message::Ready) {
+      stop();
+      throw RenderError(std::string(payload.begin(), payload.end()));
+    }
+    name_.assign(payload.begin(), payload.end());
+  }
+
+  void close_files() {
+    for (int* fd : {&channel_, &frame_, &log_})
+      if (*fd >= 0) close(*fd), *fd = -1;
+    pid_ = -1;
+    sent_scene_.clear();
+    frame_map_.reset();
+  }
+
+  [[noreturn]] void timed_out(const char* what) {
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    forward_output();
+    const std::string message = renderer_ + ": " + what + " within --timeout " + seconds_text() + " s; worker killed" + tail_text();
+    close_files();
+    throw WorkerFailure(WorkerFailureKind::Timeout, message);
+  }
+
+  // The worker closed its socket: it died or exited. Its peak resident memory tells a render that
+  // ran into --memory-limit (and crashed on a failed allocation) from another crash.
+  [[noreturn]] void died(const char* when) {
+    kill(-pid_, SIGKILL);  // whatever is left of its group
+    int status = 0;
+    rusage usage{};
+    wait4(pid_, &status, 0, &usage);
+    forward_output();
+    const std::string how = WIFSIGNALED(status) ? "died of " + signal_text(WTERMSIG(status))
+                                                : "exited with status " + std::to_string(WEXITSTATUS(status));
+    const bool near_limit = iso_.memory_limit_bytes &&
+                            std::uint64_t(usage.ru_maxrss) * 1024 >= iso_.memory_limit_bytes / 2;
+    const std::string message = renderer_ + ": the worker " + how + " " + when +
+                                (near_limit ? " at " + std::to_string(usage.ru_maxrss >> 10) + " MiB resident" + limit_text() : "") +
+                                tail_text();
+    close_files();
+    throw WorkerFailure(near_limit ? WorkerFailureKind::Resource : WorkerFailureKind::Crash, message);
+  }
+
+  std::string seconds_text() const {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", iso_.timeout_seconds);
+    return b;
+  }
+
+  std::string tail_text() const {
+    std::string t;
+    for (const std::string& line : tail_) t += (t.empty() ? "" : " | ") + line;
+    return t.empty() ? "" : "; its last output: " + t;
+  }
+
+  // The worker's output since the last render, to pcphong's stderr as if it ran in-process; its
+  // last lines are kept for a failure's message.
+  void forward_output() {
+    if (log_ < 0) return;
+    std::string text;
+    char buffer[65536];
+    for (off_t at = 0;;) {
+      const ssize_t k = pread(log_, buffer, sizeof buffer, at);
+      if (k <= 0) break;
+      text.append(buffer, std::size_t(k)), at += k;
+    }
+    if (ftruncate(log_, 0) != 0) return;
+    if (text.empty()) return;
+    if (write(2, text.data(), text.size()) < 0) {}
+    tail_.clear();
+    std::size_t end = text.size();
+    while (end > 0 && tail_.size() < kTailLines) {
+      while (end > 0 && text[end - 1] == '\n') --end;
+      const std::size_t begin = text.rfind('\n', end ? end - 1 : 0);
+      const std::size_t from = begin == std::string::npos ? 0 : begin + 1;
+      if (end > from) tail_.insert(tail_.begin(), text.substr(from, std::min<std::size_t>(end - from, 200)));
+      if (from == 0) break;
+      end = from - 1;
+    }
+  }
+
+  std::string renderer_, name_;
+  Isolation iso_;
+  pid_t pid_ = -1;
+  int channel_ = -1, frame_ = -1, log_ = -1;
+  Mapping frame_map_;
+  std::vector<std::uint8_t> sent_scene_;
+  std::vector<std::string> tail_;
+};
+
+// The worker's loop: one request, one reply, until pcphong closes the socket.
+int serve(Renderer& renderer) {
+  Mapping map;
+  Scene scene;
+  Image frame;
+  Header h;
+  std::vector<std::uint8_t> payload;
+  while (read_message(kChannelFd, h, payload, std::nullopt) == Read::Ok) {
+    if (Message(h.kind) != Message::Render) return 1;
+    try {
+      const json request = json::from_cbor(payload);
+      if (!request.at("scene").is_null()) scene = scene_from_json(json::from_cbor(request.at("scene").get_binary()));
+      renderer.render_into(scene, view_from_json(request.at("view")), options_from_json(request.at("options")), frame);
+      if (!send_message(kChannelFd, Message::Frame, put_frame(frame, map))) return 1;
+    } catch (const std::bad_alloc&) {
+      frame = Image();
+      if (!send_text(kChannelFd, Message::OutOfMemory, "an allocation failed")) return 1;
+    } catch (const std::exception& e) {
+      if (!send_text(kChannelFd, Message::Error, e.what())) return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+const char* status_name(WorkerFailureKind kind) {
+  return kind == WorkerFailureKind::Crash ? "crash" : kind == WorkerFailureKind::Timeout ? "timeout" : "resource";
+}
+
+std::unique_ptr<Renderer> make_isolated_renderer(const std::string& renderer, const Isolation& isolation) {
+  return std::make_unique<IsolatedRenderer>(renderer, isolation);
+}
+
+void restart_worker(Renderer& renderer) {
+  if (auto* isolated = dynamic_cast<IsolatedRenderer*>(&renderer)) isolated->stop();
+}
+
+int run_worker(int argc, char** argv) {
+  if (argc != 4) return 5;
+  // pcphong gone, the worker goes too, even in the middle of a render.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() == 1) return 1;
+  if (const std::uint64_t limit = std::strtoull(argv[3], nullptr, 10); limit > 0) {
+    const rlimit r{rlim_t(limit), rlim_t(limit)};
+    setrlimit(RLIMIT_AS, &r);
+  }
+  std::unique_ptr<Renderer> renderer;
+  try {
+    renderer = make_renderer(argv[2]);
+  } catch (const std::exception& e) {
+    send_text(kChannelFd, Message::Error, e.what());
+    return 0;
+  }
+  if (!send_text(kChannelFd, Message::Ready, renderer->name())) return 1;
+  return serve(*renderer);
+}
+
+}  // namespace pcphong::cli

@@ -1,0 +1,96 @@
+// Renderers that misbehave as renderers still being written do, one per MISBEHAVE_* definition
+// (tests/CMakeLists.txt), for the tests of isolation and of the runner's statuses
+// (tests/isolation_test.sh). Each is pcphong's CPU renderer (exact) behind the plug-in ABI, so that
+// every render it does not spoil passes against Mesa; the spoiled ones are the third render in a
+// process (segv_third, hang, hog), every render (wrong_size), or every second one (flaky).
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "cpu/cpu_plugin.h"
+#include "pcphong/renderer_plugin.h"
+
+namespace {
+
+const pcphong_renderer_plugin& cpu() { return *pcphong::cpu_renderer_plugin(); }
+
+struct Instance {
+  void* cpu = nullptr;
+  std::vector<unsigned char> colour;  // flaky: the spoiled copy of the frame's colour
+};
+
+int calls = 0;  // renders in this process: a fresh worker counts from 1 again
+char* volatile held[1 << 16];  // hog: what it allocated, so that the allocations are not optimised away
+
+int create(void** instance, char* error, std::size_t size) {
+  auto* i = new Instance;
+  *instance = i;
+  return cpu().create(&i->cpu, error, size);
+}
+
+void destroy(void* instance) {
+  auto* i = static_cast<Instance*>(instance);
+  cpu().destroy(i->cpu);
+  delete i;
+}
+
+[[maybe_unused]] void misbehave_on_third_call() {
+  if (calls != 3) return;
+#if defined(MISBEHAVE_SEGV_THIRD)
+  std::fprintf(stderr, "segv_third: writing through a null pointer\n");
+  *static_cast<volatile int*>(nullptr) = 1;
+#elif defined(MISBEHAVE_HANG)
+  std::fprintf(stderr, "hang: sleeping forever\n");
+  for (;;) pause();
+#elif defined(MISBEHAVE_HOG)
+  // Allocates and touches 64 MiB blocks until an allocation fails, then writes through its null
+  // pointer, as a renderer that does not check malloc does.
+  std::fprintf(stderr, "hog: allocating without bound\n");
+  for (std::size_t k = 0;; k = (k + 1) % (1 << 16)) {
+    char* block = static_cast<char*>(std::malloc(std::size_t(64) << 20));
+    std::memset(block, 1, std::size_t(64) << 20);
+    held[k] = block;
+  }
+#endif
+}
+
+int render(void* instance, const pcphong_scene* scene, const pcphong_request* request, pcphong_frame* frame,
+           char* error, std::size_t size) {
+  auto* i = static_cast<Instance*>(instance);
+  ++calls;
+  misbehave_on_third_call();
+  const int status = cpu().render(i->cpu, scene, request, frame, error, size);
+  if (status != 0) return status;
+#if defined(MISBEHAVE_WRONG_SIZE)
+  frame->width /= 2;
+#elif defined(MISBEHAVE_FLAKY)
+  if (calls % 2 == 0) {  // every second render: covered pixels 8 LSB brighter in red
+    const std::size_t n = std::size_t(frame->width) * frame->height;
+    const bool unorm8 = frame->colour_format == PCPHONG_COLOUR_UNORM8;
+    const std::size_t bytes = n * (unorm8 ? 4 : 4 * sizeof(float));
+    i->colour.assign(static_cast<const unsigned char*>(frame->colour), static_cast<const unsigned char*>(frame->colour) + bytes);
+    for (std::size_t p = 0; p < n; ++p) {
+      if (unorm8) {
+        unsigned char* px = &i->colour[4 * p];
+        if (px[3] > 0) px[0] = static_cast<unsigned char>(px[0] > 247 ? px[0] - 8 : px[0] + 8);
+      } else {
+        float* px = reinterpret_cast<float*>(i->colour.data()) + 4 * p;
+        if (px[3] > 0) px[0] += px[0] > 0.9f ? -8.0f / 255 : 8.0f / 255;
+      }
+    }
+    frame->colour = i->colour.data();
+  }
+#endif
+  return 0;
+}
+
+const pcphong_renderer_plugin plugin{PCPHONG_PLUGIN_ABI_VERSION, "misbehaving",
+                                     "pcphong's exact CPU renderer, spoiled on purpose (tests)", create, render, destroy};
+
+}  // namespace
+
+extern "C" PCPHONG_PLUGIN_EXPORT const pcphong_renderer_plugin* pcphong_renderer_plugin_entry(void) { return &plugin; }
