@@ -199,6 +199,8 @@ add_executable(pcphong
   src/cli/cmd_conform.cpp
   src/cli/conform_results.cpp
   src/cli/run_status.cpp
+  src/cli/journal.cpp
+  src/cli/cmd_diff_runs.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_scaling.cpp
 )

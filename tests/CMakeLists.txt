@@ -34,8 +34,9 @@ foreach(kind ${PCPHONG_BAD_PLUGINS})
   add_dependencies(pcphong_tests bad_${kind})
 endforeach()
 # Renderers that misbehave on purpose (plugins/misbehaving_plugin.cpp): pcphong's exact CPU renderer,
-# crashing, hanging or leaking on its third render, with a frame of the wrong size, or flaky.
-foreach(kind segv_third hang hog wrong_size flaky)
+# crashing, hanging or leaking on its third render, with a frame of the wrong size, flaky, or wrong
+# on the scene its option spoil=SCENE names.
+foreach(kind segv_third hang hog wrong_size flaky spoil)
   add_library(misbehaving_${kind} MODULE plugins/misbehaving_plugin.cpp)
   target_link_libraries(misbehaving_${kind} PRIVATE pcphong_cpu)
   target_link_options(misbehaving_${kind} PRIVATE -Wl,--exclude-libs,ALL)
@@ -177,7 +178,11 @@ set_tests_properties(report.browser PROPERTIES LABELS report TIMEOUT 300)
 add_test(NAME plugin.cli COMMAND ${PROJECT_SOURCE_DIR}/tests/plugin_cli_test.sh $<TARGET_FILE:pcphong>
                                  ${CMAKE_CURRENT_BINARY_DIR}/plugins ${CMAKE_BINARY_DIR}/plugins)
 add_test(NAME plugin.install COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(plugin.cli plugin.install PROPERTIES LABELS plugin TIMEOUT 300)
+# Isolation and the runner (tests/isolation_test.sh): misbehaving plug-ins in workers, baselines,
+# retries, resume after SIGKILL and SIGINT, diff-runs.
+add_test(NAME plugin.isolation COMMAND ${PROJECT_SOURCE_DIR}/tests/isolation_test.sh $<TARGET_FILE:pcphong>
+                                       ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+set_tests_properties(plugin.cli plugin.install plugin.isolation PROPERTIES LABELS plugin TIMEOUT 300)
 
 # The newcomer test (tests/readme_test.py): README.md at most 300 lines, every link of README.md,
 # CHANGELOG.md and docs/ resolves, and every command of the README's sh blocks runs as shown.

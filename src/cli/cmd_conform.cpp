@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +22,7 @@
 #include "cli/compare_cases.h"
 #include "cli/conform_results.h"
 #include "cli/isolated_renderer.h"
+#include "cli/journal.h"
 #include "cli/renderer_registry.h"
 #include "cli/run_status.h"
 #include "cpu/cpu_renderer.h"
@@ -54,6 +57,7 @@ struct ConformArgs {
   IsolationFlags isolation;
   std::string expectations, flakes, skips;  // baselines (cli/run_status.h)
   int retry_unexpected = 0;
+  std::string resume;  // --resume DIR
 };
 
 bool skipped(const ConformArgs& a, const std::string& what) {
@@ -99,7 +103,8 @@ Shard parse_shard(const std::string& text) {
 // one line per case.
 class Progress {
  public:
-  explicit Progress(std::size_t total) : total_(total), tty_(isatty(fileno(stdout))) {}
+  // `already`: the cases and jobs a resumed run found done.
+  Progress(std::size_t total, std::size_t already) : total_(total), done_(already), tty_(isatty(fileno(stdout))) {}
   void begin(const std::string& what) {
     ++done_;
     if (!tty_) return;
@@ -122,7 +127,7 @@ class Progress {
 
  private:
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  std::size_t total_, done_ = 0, unexpected_ = 0;
+  std::size_t total_, done_, unexpected_ = 0;
   bool tty_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
@@ -223,7 +228,130 @@ json run_job(const std::function<json()>& job) {
   }
 }
 
-int run_conform(const ConformArgs& a) {
+// The run's shared state, for the jobs.
+struct JobContext {
+  const ConformArgs& a;
+  const std::vector<SceneSource>& sources;
+  const std::vector<std::optional<Scene>>& scenes;
+  const std::vector<std::string>& models;
+  bool builtin;
+  Renderer& job_renderer;
+  Renderer& mesa;
+  const fs::path& partial;
+};
+
+// One of kJobs: its key in results.json's "jobs" and its result.
+std::pair<std::string, json> run_named_job(const std::string& name, const JobContext& x) {
+  const ConformArgs& a = x.a;
+  const auto& sources = x.sources;
+  const auto& scenes = x.scenes;
+  const auto& models = x.models;
+  const bool builtin = x.builtin;
+  Renderer& job_renderer = x.job_renderer;
+  Renderer& mesa_ref = x.mesa;
+  Renderer* mesa = &mesa_ref;
+  const fs::path& partial = x.partial;
+  if (name == "error-table") {
+    return {"error table", run_job([&] {
+      const std::string md = error_table_markdown({0.5, 1.5, 2, 3, 4, 5, 10, 30, 100},
+                                                  split_list("affine,quadratic,piecewise,cubic,minimax:2,minimax:3,minimax:4,subdiv:8,newton"), 257);
+      write_text_file((partial / "error-table.md").string(), md);
+      return json{{"status", "done"}, {"md", md}};
+    })};
+  } else if (name == "stability") {
+    return {"stability", run_job([&] {
+      std::string md = stability_markdown_header();
+      json all = json::array();
+      bool pass = true;
+      for (const StabilityCase& c : stability_cases()) {
+        const StabilityResult r = run_stability_case(c, job_renderer, *mesa);
+        md += stability_markdown_row(r);
+        all.push_back(stability_json(c, r));
+        pass = pass && r.pass;
+      }
+      fs::create_directories(partial / "stability");
+      write_text_file((partial / "stability" / "stability.md").string(), md);
+      write_text_file((partial / "stability" / "stability.json").string(), all.dump(1) + "\n");
+      return json{{"status", pass ? "pass" : "failure"}, {"md", md}};
+    })};
+  } else {
+    return {"trade", run_job([&] {
+      TradeOptions opt;
+      opt.models = models;
+      if (builtin && std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end())
+        opt.models.insert(opt.models.begin(), "exact");
+      opt.renderer_options = a.renderer_options;
+      opt.size = parse_size(a.size);
+      opt.repeat = a.repeat;
+      opt.both_edge_modes = false;
+      std::vector<TradeRow> rows;
+      for (std::size_t i = 0; i < sources.size(); ++i) {
+        if (!scenes[i]) continue;
+        const View view = make_view(*scenes[i], scenes[i]->cameras.empty() ? kDefaultCamera : 0, opt.size);
+        const std::vector<TradeRow> r = measure_trade(*scenes[i], sources[i].name, view, opt, job_renderer, *mesa);
+        rows.insert(rows.end(), r.begin(), r.end());
+      }
+      const std::string header = "Measured on " + machine_description() + "; " + std::to_string(opt.repeat) +
+                                 " timed repeats after one warm-up, one thread for the CPU and for llvmpipe.";
+      const fs::path dir = partial / "trade";
+      fs::create_directories(dir);
+      const std::string md = trade_markdown(rows, header);
+      write_text_file((dir / "trade.md").string(), md);
+      write_text_file((dir / "trade.csv").string(), trade_csv(rows));
+      write_text_file((dir / "trade.json").string(), trade_json(rows, header));
+      write_text_file((dir / "trade.svg").string(), trade_svg(rows));
+      const json parsed = json::parse(trade_json(rows, header));
+      return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"}, {"rows", parsed["rows"]},
+                  {"requirements", parsed["requirements"]}};
+    })};
+  }
+}
+
+// SIGINT: the case under way finishes, then conform writes what it has (a second Ctrl-C kills).
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+
+json args_json(const ConformArgs& a) {
+  return {{"scenes", a.scenes}, {"out", a.out}, {"models", a.models}, {"size", a.size},
+          {"camera", a.camera.spec}, {"camera_aspect", a.camera.aspect}, {"shard", a.shard}, {"skip", a.skip},
+          {"repeat", a.repeat}, {"renderer", a.renderer}, {"renderer_options", a.renderer_options},
+          {"isolate", a.isolation.isolate}, {"no_isolate", a.isolation.no_isolate},
+          {"timeout", a.isolation.timeout_seconds}, {"memory_limit", a.isolation.memory_limit_bytes},
+          {"expectations", a.expectations}, {"flakes", a.flakes}, {"skips", a.skips},
+          {"retry_unexpected", a.retry_unexpected}};
+}
+
+ConformArgs args_from(const json& j) {
+  ConformArgs a;
+  a.scenes = j.at("scenes").get<std::vector<std::string>>();
+  a.out = j.at("out"), a.models = j.at("models"), a.size = j.at("size");
+  a.camera.spec = j.at("camera"), a.camera.aspect = j.at("camera_aspect");
+  a.shard = j.at("shard"), a.skip = j.at("skip").get<std::vector<std::string>>(), a.repeat = j.at("repeat");
+  a.renderer = j.at("renderer"), a.renderer_options = j.at("renderer_options").get<std::vector<std::string>>();
+  a.isolation.isolate = j.at("isolate"), a.isolation.no_isolate = j.at("no_isolate");
+  a.isolation.timeout_seconds = j.at("timeout"), a.isolation.memory_limit_bytes = j.at("memory_limit");
+  a.expectations = j.at("expectations"), a.flakes = j.at("flakes"), a.skips = j.at("skips");
+  a.retry_unexpected = j.at("retry_unexpected");
+  return a;
+}
+
+// A finished case as results.json holds it: its report, its runner status, its tries.
+json case_record(const ConformCase& k) {
+  json j = report_case(k.report);
+  j["status"] = status_name(k.status);
+  j["first_status"] = status_name(k.raw);
+  if (!k.tries.empty()) j["tries"] = k.tries;
+  return j;
+}
+
+// The planned cases' identity, which a resumed run must find unchanged.
+json plan_json(const std::vector<PlannedCase>& plan, const std::vector<SceneSource>& sources) {
+  json j = json::array();
+  for (const PlannedCase& p : plan) j.push_back({p.index, planned_name(p, sources[p.scene].name), p.model});
+  return j;
+}
+
+int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
   const Shard shard = parse_shard(a.shard);
   // One llvmpipe thread throughout: the trade needs it (same thread count as the CPU renderer),
   // and Mesa's output does not depend on it (MESA.md).
@@ -242,7 +370,7 @@ int run_conform(const ConformArgs& a) {
     if (s != "conformance" && std::find(kJobs.begin(), kJobs.end(), s) == kJobs.end())
       throw UsageError("--skip: unknown part '" + s + "' (conformance, error-table, stability, trade)");
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes.empty() ? std::vector<std::string>{"builtin"} : a.scenes);
-  const fs::path out = a.out, partial = out / "report.partial";
+  const fs::path out = a.out, partial = out / "report.partial", journal_path = out / "journal.jsonl";
 
   Baseline baseline;
   if (!a.expectations.empty()) baseline.read_expectations(a.expectations);
@@ -251,8 +379,7 @@ int run_conform(const ConformArgs& a) {
 
   // The full, deterministic case list; this shard takes every N-th case.
   std::vector<std::optional<Scene>> scenes;
-  std::vector<CaseReport> cases;
-  std::vector<ConformCase> conformed;
+  std::vector<CaseReport> unreadable;
   std::vector<PlannedCase> plan;
   int index = 0;
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -261,7 +388,7 @@ int run_conform(const ConformArgs& a) {
     } catch (const std::exception& e) {
       scenes.emplace_back();
       std::cerr << "pcphong: " << e.what() << "\n";
-      if (shard.owns(index)) cases.push_back(error_case(sources[i].name, "-", e.what(), index));
+      if (shard.owns(index)) unreadable.push_back(error_case(sources[i].name, "-", e.what(), index));
       ++index;
       continue;
     }
@@ -279,98 +406,98 @@ int run_conform(const ConformArgs& a) {
       if (!skipped(a, j) && (builtin || j == "trade")) jobs_here.push_back(j);
 
   // Nothing is written before the command line has been checked against every scene (--camera).
-  fs::remove_all(partial);
-  fs::create_directories(partial / "cases");
-  Progress progress(plan.size() + jobs_here.size());
+  // A resumed run keeps the journal's finished cases, their images and its provenance.
+  std::map<int, json> done;
+  json jobs = json::object(), prov;
+  Journal journal;
+  if (resumed_header) {
+    if ((*resumed_header)["plan"] != plan_json(plan, sources))
+      throw UsageError(journal_path.string() + ": the scenes or models no longer give the cases this run planned");
+    std::vector<json> entries;
+    json header;
+    journal = Journal::resume(journal_path, header, entries);
+    for (const json& e : entries) {
+      if (e.contains("case")) done[e["case"]["index"].get<int>()] = e["case"];
+      if (e.contains("job")) jobs[e["job"].get<std::string>()] = e["result"];
+    }
+    prov = header["provenance"];
+    if (!fs::exists(partial) && fs::exists(out / "report")) fs::rename(out / "report", partial);
+    fs::create_directories(partial / "cases");
+    std::printf("conform: resuming %s: %zu of %zu cases and %zu of %zu jobs done\n", out.string().c_str(), done.size(),
+                plan.size(), jobs.size(), jobs_here.size());
+  } else {
+    fs::remove_all(partial);
+    fs::create_directories(partial / "cases");
+    prov = provenance();
+    journal = Journal::begin(journal_path, {{"conform_journal", 1}, {"args", args_json(a)},
+                                            {"cwd", fs::current_path().string()}, {"plan", plan_json(plan, sources)},
+                                            {"provenance", prov}});
+  }
+
+  struct sigaction action {}, previous {};
+  action.sa_handler = on_interrupt;
+  action.sa_flags = SA_RESETHAND;  // the second Ctrl-C is the default: it kills
+  sigaction(SIGINT, &action, &previous);
+  g_interrupted = 0;
+  Progress progress(plan.size() + jobs_here.size(), done.size() + jobs.size());
+  std::size_t ran = done.size();
   for (const PlannedCase& p : plan) {
+    if (done.count(p.index) || g_interrupted) continue;
     const std::string& scene_name = sources[p.scene].name;
     progress.begin(scene_name + " " + p.model);
     ConformCase k = run_case(p, *scenes[p.scene], scene_name, a, baseline, partial / "cases", *cpu, *mesa);
-    progress.line(case_line(k.report) + (k.status != k.raw || k.status != Status::Pass ? std::string(" [") + status_name(k.status) + "]" : ""),
+    progress.line(case_line(k.report) + (k.status != Status::Pass ? std::string(" [") + status_name(k.status) + "]" : ""),
                   !is_success(k.status));
-    conformed.push_back(std::move(k));
+    done[p.index] = case_record(k);
+    journal.append({{"case", done[p.index]}});
+    ++ran;
   }
-
-  json jobs = json::object();
+  const JobContext context{a, sources, scenes, models, builtin, job_renderer, *mesa, partial};
   for (const std::string& name : jobs_here) {
+    if (g_interrupted) break;
+    const std::string key = name == "error-table" ? "error table" : name;
+    if (jobs.contains(key)) continue;
     progress.begin(name);
-    if (name == "error-table") {
-      jobs["error table"] = run_job([&] {
-        const std::string md = error_table_markdown({0.5, 1.5, 2, 3, 4, 5, 10, 30, 100},
-                                                    split_list("affine,quadratic,piecewise,cubic,minimax:2,minimax:3,minimax:4,subdiv:8,newton"), 257);
-        write_text_file((partial / "error-table.md").string(), md);
-        return json{{"status", "done"}, {"md", md}};
-      });
-    } else if (name == "stability") {
-      jobs["stability"] = run_job([&] {
-        std::string md = stability_markdown_header();
-        json all = json::array();
-        bool pass = true;
-        for (const StabilityCase& c : stability_cases()) {
-          const StabilityResult r = run_stability_case(c, job_renderer, *mesa);
-          md += stability_markdown_row(r);
-          all.push_back(stability_json(c, r));
-          pass = pass && r.pass;
-        }
-        fs::create_directories(partial / "stability");
-        write_text_file((partial / "stability" / "stability.md").string(), md);
-        write_text_file((partial / "stability" / "stability.json").string(), all.dump(1) + "\n");
-        return json{{"status", pass ? "pass" : "failure"}, {"md", md}};
-      });
-    } else {
-      jobs["trade"] = run_job([&] {
-        TradeOptions opt;
-        opt.models = models;
-        if (builtin && std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end())
-          opt.models.insert(opt.models.begin(), "exact");
-        opt.renderer_options = a.renderer_options;
-        opt.size = parse_size(a.size);
-        opt.repeat = a.repeat;
-        opt.both_edge_modes = false;
-        std::vector<TradeRow> rows;
-        for (std::size_t i = 0; i < sources.size(); ++i) {
-          if (!scenes[i]) continue;
-          const View view = make_view(*scenes[i], scenes[i]->cameras.empty() ? kDefaultCamera : 0, opt.size);
-          const std::vector<TradeRow> r = measure_trade(*scenes[i], sources[i].name, view, opt, job_renderer, *mesa);
-          rows.insert(rows.end(), r.begin(), r.end());
-        }
-        const std::string header = "Measured on " + machine_description() + "; " + std::to_string(opt.repeat) +
-                                   " timed repeats after one warm-up, one thread for the CPU and for llvmpipe.";
-        const fs::path dir = partial / "trade";
-        fs::create_directories(dir);
-        const std::string md = trade_markdown(rows, header);
-        write_text_file((dir / "trade.md").string(), md);
-        write_text_file((dir / "trade.csv").string(), trade_csv(rows));
-        write_text_file((dir / "trade.json").string(), trade_json(rows, header));
-        write_text_file((dir / "trade.svg").string(), trade_svg(rows));
-        const json parsed = json::parse(trade_json(rows, header));
-        return json{{"status", "done"}, {"md", md}, {"svg", "trade/trade.svg"}, {"rows", parsed["rows"]},
-                    {"requirements", parsed["requirements"]}};
-      });
-    }
-    progress.line(name + ": " + jobs.back()["status"].get<std::string>());
+    jobs[key] = run_named_job(name, context).second;
+    journal.append({{"job", key}, {"result", jobs[key]}});
+    progress.line(name + ": " + jobs[key]["status"].get<std::string>());
   }
   progress.finish();
+  sigaction(SIGINT, &previous, nullptr);
 
   json case_list = json::array();
   std::vector<CaseOutcome> outcomes;
-  for (const CaseReport& c : cases) {  // scenes that could not be read
+  for (const CaseReport& c : unreadable) {
     json j = report_case(c);
     j["status"] = "error";
     case_list.push_back(j);
     outcomes.push_back({c.name, c.model, Status::Error, Status::Error});
   }
-  for (ConformCase& k : conformed) {
-    json j = report_case(k.report);
-    j["status"] = status_name(k.status);
-    j["first_status"] = status_name(k.raw);
-    if (!k.tries.empty()) j["tries"] = k.tries;
+  for (const auto& [i, j] : done) {
     case_list.push_back(j);
-    outcomes.push_back({k.report.name, k.report.model, k.raw, k.status});
-    cases.push_back(k.report);
+    outcomes.push_back({j["case"], j["model"], *parse_status(j["first_status"]), *parse_status(j["status"])});
   }
+  add_gl_provenance(prov, case_list);
   write_text_file((out / "failures.csv").string(), failures_csv(outcomes));
-  return finish(out, partial, case_list, jobs, provenance(cases), shard);
+  const int code = finish(out, partial, case_list, jobs, prov, shard, {g_interrupted != 0, ran, plan.size()});
+  if (g_interrupted) {
+    std::printf("conform: to run the rest: pcphong conform --resume %s\n", out.string().c_str());
+    return kExitInterrupted;
+  }
+  return code;
+}
+
+// `conform --resume DIR`: the run's settings from its journal, in the folder it was started from.
+int resume_conform(const std::string& dir) {
+  const fs::path out = fs::absolute(dir), journal_path = out / "journal.jsonl";
+  std::vector<json> entries;
+  json header;
+  { Journal::resume(journal_path, header, entries); }  // checks the journal before anything runs
+  ConformArgs a = args_from(header.at("args"));
+  // Relative scene and baseline paths mean what they meant when the run began.
+  fs::current_path(header.at("cwd").get<std::string>());
+  a.out = out.string();
+  return run_conform(a, &header);
 }
 
 struct MergeArgs {
@@ -415,7 +542,9 @@ void register_conform(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand(
       "conform", "The main job: every model against live Mesa, the error table, the trade and the stability sweep; "
                  "a summary, one verdict and an HTML report (DIR/report/index.html)");
-  set_footer(*cmd, "Exit codes: 0 pass, 1 warning, 2 failure, 4 a scene, file or GL error (the rest still runs), 5 usage error.",
+  set_footer(*cmd, "Exit codes: the most severe status's: 0 pass (and skip, expected-fail, known-flake, flake), 1 warn, 2 fail, "
+             "4 error (a scene, file or GL error; the rest still runs), 5 usage error, 6 crash, 7 timeout, 8 resource, "
+             "9 unexpected-pass, 130 interrupted (Ctrl-C: what ran is written; --resume DIR runs the rest).",
              {"pcphong conform builtin --out out/conform   # then open out/conform/report/index.html",
               "pcphong conform my_scene.glb --models plane,exact,newton --skip trade,stability",
               "pcphong conform builtin --shard 2/4 --out shard-2   # then: pcphong merge shard-* --out all"});
@@ -439,7 +568,23 @@ void register_conform(CLI::App& app, Action& run) {
   cmd->add_option("--retry-unexpected", a->retry_unexpected,
                   "Re-run each case with an unexpected status up to N times in fresh workers; a status that changes is flake")
       ->capture_default_str()->check(whole_number(0, 100))->group("Baselines");
-  cmd->callback([&run, a] { run = [a] { return run_conform(*a); }; });
+  cmd->add_option("--resume", a->resume,
+                  "Finish the run in DIR (stopped by Ctrl-C, a kill or a power cut) with the settings it began with")
+      ->check(CLI::ExistingDirectory);
+  cmd->callback([&run, a, cmd] {
+    if (!a->resume.empty()) {
+      std::string other;
+      for (const CLI::Option* o : cmd->get_options())
+        if (o->get_name() != "--resume" && o->count() > 0 && other.empty()) other = o->get_name();
+      run = [a, other] {
+        if (!other.empty())
+          throw UsageError(other + ": --resume takes the run's settings from DIR/journal.jsonl; give it alone");
+        return resume_conform(a->resume);
+      };
+      return;
+    }
+    run = [a] { return run_conform(*a); };
+  });
 
   auto m = std::make_shared<MergeArgs>();
   CLI::App* merge = app.add_subcommand("merge", "Join the results and reports of conform --shard K/N runs into one");

@@ -18,5 +18,6 @@ void register_stability(CLI::App& app, Action& run);  // stability
 void register_conform(CLI::App& app, Action& run);    // conform, merge
 void register_bench(CLI::App& app, Action& run);      // bench
 void register_scaling(CLI::App& app, Action& run);    // scaling
+void register_diff_runs(CLI::App& app, Action& run);  // diff-runs
 
 }  // namespace pcphong::cli

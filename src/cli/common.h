@@ -26,6 +26,7 @@ enum ExitCode : int {
   kExitTimeout = 7,     // it did not answer within --timeout
   kExitResource = 8,    // it ran out of memory (--memory-limit)
   kExitUnexpectedPass = 9,  // conform: a case the expectations say fails passed (the baseline is stale)
+  kExitInterrupted = 130,   // conform: Ctrl-C; what ran is written (128 + SIGINT, as a shell reports it)
 };
 
 // A bad command line; what() names the flag. Exit code 5.

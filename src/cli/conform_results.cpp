@@ -21,14 +21,6 @@ using nlohmann::json;
 
 namespace {
 
-// A case's runner status (cli/run_status.h); results written before statuses had only a verdict.
-Status case_status_of(const json& c) {
-  if (c.contains("status"))
-    if (const auto s = parse_status(c["status"].get<std::string>())) return *s;
-  const std::string v = c.value("verdict", "error");
-  return v == "pass" ? Status::Pass : v == "warning" ? Status::Warn : v == "failure" ? Status::Fail : Status::Error;
-}
-
 // The verdict over cases and jobs: the most severe status (a job's failure is a fail, its error an
 // error), its exit code, and a line that counts every status present.
 struct Overall {
@@ -140,19 +132,22 @@ std::string folder_name(std::string model) {
 }
 
 
-json provenance(const std::vector<CaseReport>& cases) {
+json provenance() {
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   json p = {{"machine", machine_description()}, {"date", date}, {"pcphong", PCPHONG_VERSION},
             {"git revision", PCPHONG_GIT_REVISION}, {"command line", command_line()}};
-  for (const CaseReport& c : cases)
-    if (c.error.empty()) {
-      p["GL renderer"] = c.gl_renderer;
-      p["Mesa version"] = c.mesa_version;
-      break;
-    }
   return p;
+}
+
+void add_gl_provenance(json& p, const json& cases) {
+  for (const json& c : cases)
+    if (c.contains("gl_renderer")) {
+      p["GL renderer"] = c["gl_renderer"];
+      p["Mesa version"] = c["mesa_version"];
+      return;
+    }
 }
 
 json report_case(const CaseReport& c) {
@@ -161,12 +156,16 @@ json report_case(const CaseReport& c) {
   return j;
 }
 
-int finish(const fs::path& out, const fs::path& partial, json cases, const json& jobs, const json& prov, Shard shard) {
+int finish(const fs::path& out, const fs::path& partial, json cases, const json& jobs, const json& prov, Shard shard,
+           Interruption stop) {
   std::sort(cases.begin(), cases.end(), [](const json& a, const json& b) { return a["index"] < b["index"]; });
-  const Overall o = overall(cases, jobs);
+  Overall o = overall(cases, jobs);
+  if (stop.interrupted)
+    o.line = "INTERRUPTED after " + std::to_string(stop.done) + " of " + std::to_string(stop.planned) + " cases; " + o.line;
   json results = {{"provenance", prov}, {"shard", {{"k", shard.k}, {"n", shard.n}}}, {"cases", cases}, {"jobs", jobs},
                   {"verdict", o.verdict}, {"status", o.status}, {"exit_code", o.exit_code}, {"verdict_line", o.line},
                   {"selftest", selftest_pixel(cases)}};
+  if (stop.interrupted) results["interrupted"] = {{"done", stop.done}, {"planned", stop.planned}};
   write_text_file((out / "results.json").string(), results.dump(1) + "\n");
   write_text_file((out / "junit.xml").string(), junit_xml(cases));
   write_html_report(partial.string(), results);

@@ -20,15 +20,22 @@ struct Shard {
   bool owns(int index) const { return index % n == k - 1; }
 };
 
-// Machine, date, version, git revision, command line, and the GL renderer the cases met.
-nlohmann::json provenance(const std::vector<CaseReport>& cases);
+// Machine, date, version, git revision and command line.
+nlohmann::json provenance();
+// Adds the GL renderer and Mesa version the first case that ran met.
+void add_gl_provenance(nlohmann::json& provenance, const nlohmann::json& cases);
 
 // The case JSON the report reads: case_json plus its folder.
 nlohmann::json report_case(const CaseReport& c);
 
 // Writes DIR/results.json and DIR/junit.xml, builds the report in `partial` and publishes it as
 // DIR/report, prints the summary; returns the exit code of the verdict.
+// `interrupted`: the run was stopped (Ctrl-C) with `done` of `planned` cases run; results.json says so.
+struct Interruption {
+  bool interrupted = false;
+  std::size_t done = 0, planned = 0;
+};
 int finish(const std::filesystem::path& out, const std::filesystem::path& partial, nlohmann::json cases,
-           const nlohmann::json& jobs, const nlohmann::json& provenance, Shard shard);
+           const nlohmann::json& jobs, const nlohmann::json& provenance, Shard shard, Interruption stop = {});
 
 }  // namespace pcphong::cli

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   register_conform(app, run);
   register_bench(app, run);
   register_scaling(app, run);
+  register_diff_runs(app, run);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);

@@ -88,6 +88,13 @@ bool is_success(Status s) { return info(s).exit_code == kExitPass; }
 int exit_code(Status s) { return info(s).exit_code; }
 int severity(Status s) { return info(s).severity; }
 
+Status case_status_of(const nlohmann::json& c) {
+  if (c.contains("status"))
+    if (const auto s = parse_status(c["status"].get<std::string>())) return *s;
+  const std::string v = c.value("verdict", "error");
+  return v == "pass" ? Status::Pass : v == "warning" ? Status::Warn : v == "failure" ? Status::Fail : Status::Error;
+}
+
 void Baseline::read_expectations(const std::string& path) {
   for (const auto& [n, line] : content_lines(path)) {
     const std::string where = path + ":" + std::to_string(n) + ": ";

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace pcphong::cli {
 
 enum class Status { Pass, Warn, Fail, Crash, Timeout, Resource, Error, Skip, ExpectedFail, KnownFlake, Flake, UnexpectedPass };
@@ -25,6 +27,9 @@ bool is_success(Status s);
 int exit_code(Status s);
 // Higher is more severe: the run's exit code is its most severe status's.
 int severity(Status s);
+
+// A case of results.json's status; results written before statuses had only a verdict.
+Status case_status_of(const nlohmann::json& c);
 
 // --expectations (CSV "case,model,status" with # comments), --flakes and --skips (one regex a line,
 // searched in "case,model").

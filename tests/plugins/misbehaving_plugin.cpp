@@ -2,13 +2,15 @@
 // (tests/CMakeLists.txt), for the tests of isolation and of the runner's statuses
 // (tests/isolation_test.sh). Each is pcphong's CPU renderer (exact) behind the plug-in ABI, so that
 // every render it does not spoil passes against Mesa; the spoiled ones are the third render in a
-// process (segv_third, hang, hog), every render (wrong_size), or every second one (flaky).
+// process (segv_third, hang, hog), every render (wrong_size), every second one (flaky), or the
+// renders of the scene named by the option spoil=SCENE (spoil).
 #include <sys/mman.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "cpu/cpu_plugin.h"
@@ -58,33 +60,46 @@ void destroy(void* instance) {
 #endif
 }
 
+// Covered pixels 8 LSB off in red: a copy of the frame's colour, lent in its place.
+void spoil(Instance* i, pcphong_frame* frame) {
+  const std::size_t n = std::size_t(frame->width) * frame->height;
+  const bool unorm8 = frame->colour_format == PCPHONG_COLOUR_UNORM8;
+  const std::size_t bytes = n * (unorm8 ? 4 : 4 * sizeof(float));
+  i->colour.assign(static_cast<const unsigned char*>(frame->colour), static_cast<const unsigned char*>(frame->colour) + bytes);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (unorm8) {
+      unsigned char* px = &i->colour[4 * p];
+      if (px[3] > 0) px[0] = static_cast<unsigned char>(px[0] > 247 ? px[0] - 8 : px[0] + 8);
+    } else {
+      float* px = reinterpret_cast<float*>(i->colour.data()) + 4 * p;
+      if (px[3] > 0) px[0] += px[0] > 0.9f ? -8.0f / 255 : 8.0f / 255;
+    }
+  }
+  frame->colour = i->colour.data();
+}
+
 int render(void* instance, const pcphong_scene* scene, const pcphong_request* request, pcphong_frame* frame,
            char* error, std::size_t size) {
   auto* i = static_cast<Instance*>(instance);
   ++calls;
   misbehave_on_third_call();
-  const int status = cpu().render(i->cpu, scene, request, frame, error, size);
+  // spoil=SCENE is this plug-in's; the other options are the CPU renderer's.
+  std::string spoiled_scene;
+  std::vector<const char*> options;
+  for (const char* const* kv = request->options; kv && *kv; ++kv)
+    if (std::strncmp(*kv, "spoil=", 6) == 0) spoiled_scene = *kv + 6;
+    else options.push_back(*kv);
+  options.push_back(nullptr);
+  pcphong_request own = *request;
+  own.options = options.data();
+  const int status = cpu().render(i->cpu, scene, &own, frame, error, size);
   if (status != 0) return status;
 #if defined(MISBEHAVE_WRONG_SIZE)
   frame->width /= 2;
 #elif defined(MISBEHAVE_FLAKY)
-  if (calls % 2 == 0) {  // every second render: covered pixels 8 LSB brighter in red
-    const std::size_t n = std::size_t(frame->width) * frame->height;
-    const bool unorm8 = frame->colour_format == PCPHONG_COLOUR_UNORM8;
-    const std::size_t bytes = n * (unorm8 ? 4 : 4 * sizeof(float));
-    i->colour.assign(static_cast<const unsigned char*>(frame->colour), static_cast<const unsigned char*>(frame->colour) + bytes);
-    for (std::size_t p = 0; p < n; ++p) {
-      if (unorm8) {
-        unsigned char* px = &i->colour[4 * p];
-        if (px[3] > 0) px[0] = static_cast<unsigned char>(px[0] > 247 ? px[0] - 8 : px[0] + 8);
-      } else {
-        float* px = reinterpret_cast<float*>(i->colour.data()) + 4 * p;
-        if (px[3] > 0) px[0] += px[0] > 0.9f ? -8.0f / 255 : 8.0f / 255;
-      }
-    }
-    frame->colour = i->colour.data();
-  }
+  if (calls % 2 == 0) spoil(i, frame);
 #endif
+  if (!spoiled_scene.empty() && spoiled_scene == scene->name) spoil(i, frame);
   return 0;
 }
 
