@@ -157,6 +157,8 @@ add_library(pcphong_core STATIC
   src/report/html_report.cpp
   src/cli/renderer_registry.cpp
   src/cli/isolated_renderer.cpp
+  src/cli/run_status.cpp
+  src/cli/journal.cpp
   src/core/scene_wire.cpp
   src/core/plugin_renderer.cpp
   src/analysis/error_table.cpp
@@ -198,8 +200,6 @@ add_executable(pcphong
   src/cli/cmd_stability.cpp
   src/cli/cmd_conform.cpp
   src/cli/conform_results.cpp
-  src/cli/run_status.cpp
-  src/cli/journal.cpp
   src/cli/cmd_diff_runs.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_scaling.cpp

@@ -19,6 +19,7 @@ add_executable(pcphong_tests
   test_worker_pool.cpp
   test_cli.cpp
   test_plugin.cpp
+  test_runner.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
 

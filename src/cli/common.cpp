@@ -203,7 +203,7 @@ void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std:
 std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags) {
   const bool isolate = !flags.no_isolate && (flags.isolate || names_plugin_file(name));
   if (!isolate) return make_renderer(name);
-  return make_isolated_renderer(name, {true, flags.timeout_seconds, flags.memory_limit_bytes});
+  return make_isolated_renderer(name, {true, flags.timeout_seconds, flags.memory_limit_bytes, {}});
 }
 
 std::string render_label(const Renderer& renderer, const RenderOptions& options) {

@@ -248,9 +248,13 @@ class IsolatedRenderer final : public Renderer {
     const int log_append = cloexec_above(open(("/proc/self/fd/" + std::to_string(log_)).c_str(), O_WRONLY | O_APPEND));
 
     char exe[4096];
-    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n <= 0) throw RenderError(renderer_ + ": cannot find pcphong's executable for the worker");
-    exe[n] = 0;
+    if (!iso_.worker_executable.empty()) {
+      std::snprintf(exe, sizeof exe, "%s", iso_.worker_executable.c_str());
+    } else {
+      const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+      if (n <= 0) throw RenderError(renderer_ + ": cannot find pcphong's executable for the worker");
+      exe[n] = 0;
+    }
     const std::string limit = std::to_string(iso_.memory_limit_bytes);
     std::vector<std::string> args = {exe, kWorkerCommand, renderer_, limit};
     std::vector<char*> argv;

@@ -17,6 +17,7 @@ struct Isolation {
   bool isolate = false;                  // draw in a worker process
   double timeout_seconds = 60;           // a render (or the worker's start) that takes longer is killed
   std::uint64_t memory_limit_bytes = 0;  // the worker's address space (RLIMIT_AS); 0 = no limit
+  std::string worker_executable;         // a pcphong executable; empty: this one (/proc/self/exe)
 };
 
 // How a worker failed: the case statuses crash, timeout and resource.
