@@ -24,10 +24,12 @@ statuses() { python3 -c 'import json,sys; print(" ".join("%d:%s" % (c["index"], 
 
 # The third render of each worker misbehaves: cases 2, 5, 8 and 11 (from 0) have the status, the
 # others pass with their images in place, and the run's exit code is the status's.
-for spec in segv_third:crash:6 hang:timeout:7 hog:resource:8; do
-  IFS=: read -r kind status code <<< "$spec"
+# The hog touches its 512 MiB in about 1.3 s here (a page fault is about 10 us on this VM): its
+# timeout leaves it room under load; the hang's is short, since it is waited out four times.
+for spec in segv_third:crash:6:60 hang:timeout:7:2 hog:resource:8:60; do
+  IFS=: read -r kind status code timeout <<< "$spec"
   expect "$code" "$pcphong" conform builtin --renderer "$plugins/misbehaving_$kind.so" "${small[@]}" \
-    --timeout 2 --memory-limit 1G --out "$tmp/$kind"
+    --timeout "$timeout" --memory-limit 512M --out "$tmp/$kind"
   want=""
   for i in $(seq 0 11); do
     if [ $((i % 3)) -eq 2 ]; then want+="$i:$status "; else want+="$i:pass "; fi
@@ -40,7 +42,7 @@ done
 grep -q "SIGSEGV" "$tmp/segv_third/results.json" || fail "the crash does not name its signal"
 grep -q "segv_third: writing through a null pointer" "$tmp/segv_third/results.json" || fail "the crash lacks the worker's last output"
 grep -q "within --timeout 2 s" "$tmp/hang/results.json" || fail "the timeout does not say so"
-grep -q "under --memory-limit 1024 MiB" "$tmp/hog/results.json" || fail "the resource status does not name the limit"
+grep -q "under --memory-limit 512 MiB" "$tmp/hog/results.json" || fail "the resource status does not name the limit"
 
 expect 4 "$pcphong" conform builtin --renderer "$plugins/misbehaving_wrong_size.so" "${small[@]}" --out "$tmp/wrong_size"
 [ "$(statuses "$tmp/wrong_size" | tr ' ' '\n' | grep -c ':error$')" -eq 12 ] || fail "wrong_size: not 12 errors"

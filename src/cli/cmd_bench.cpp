@@ -63,7 +63,7 @@ int run_bench(const BenchArgs& a) {
   const std::vector<std::string> models = builtin ? split_list(a.models) : std::vector<std::string>{""};
   if (builtin)
     for (const std::string& m : models) check_model(m);
-  open_renderer(a.renderer, a.isolation);  // a plug-in that cannot be loaded fails before any timing
+  open_renderer(a.renderer, a.isolation, true);  // a plug-in that cannot be loaded fails before any timing
   json rows = json::array();
   std::printf("| scene | camera | threads | model | ms (median) | min-max | ratio | x 1 thread | Mpx/s | set-up ms | "
               "raster+shade ms | peak MB | SIMD | llvmpipe ms (LP_NUM_THREADS) |\n"
@@ -79,13 +79,13 @@ int run_bench(const BenchArgs& a) {
         // is the median of a frame's time over the llvmpipe frame drawn beside it.
         int lp = 0;
         const auto mesa = make_llvmpipe_fastest(scene, view, threads, a.repeat, lp);
-        const auto cpu = open_renderer(a.renderer, a.isolation);
+        const auto cpu = open_renderer(a.renderer, a.isolation, true);
         // Above one thread each model is drawn on one thread as well, in the same rounds, so that
         // the threads' speed-up is, like the ratio, the median of a frame's time over the frame
         // drawn beside it: rows timed a minute apart can meet this VM at paces a third apart
         // (README, Findings), which a speed-up taken across rows mixed in.
         const bool one_thread_twin = threads > 1;
-        const auto cpu_one = one_thread_twin ? open_renderer(a.renderer, a.isolation) : nullptr;
+        const auto cpu_one = one_thread_twin ? open_renderer(a.renderer, a.isolation, true) : nullptr;
         std::vector<TimedRenderer> timed{{mesa.get(), llvmpipe_fastest_options(), {}, {}}};
         std::vector<std::string> labels;
         for (const std::string& name : models) {

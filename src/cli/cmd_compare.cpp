@@ -38,6 +38,7 @@ int run_compare(const CompareArgs& a) {
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes);
   const std::unique_ptr<Renderer> cpu = open_renderer(a.o.renderer, a.o.isolation), mesa = open_renderer("mesa", a.o.isolation);
   std::vector<CaseReport> cases;
+  CaseFrames frames;
   int exit_code = kExitPass, unreadable = 0;
   for (const SceneSource& src : sources) {
     Scene scene;
@@ -52,7 +53,7 @@ int run_compare(const CompareArgs& a) {
     print_warnings(scene);
     const std::vector<int> cams = resolve_cameras(a.o.camera, scene, src.name);
     for (int cam : cams) {
-      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings, *cpu, *mesa));
+      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings, *cpu, *mesa, &frames));
       std::printf("%s\n", case_line(cases.back()).c_str());
       std::fflush(stdout);
     }

@@ -182,7 +182,8 @@ CaseReport try_case(const PlannedCase& p, const Scene& scene, const std::string&
     c.against = settings.against;
   };
   try {
-    c = compare_case(scene, scene_name, p.camera, p.several, settings, cpu, mesa);
+    static CaseFrames frames;  // one run at a time; reused from case to case
+    c = compare_case(scene, scene_name, p.camera, p.several, settings, cpu, mesa, &frames);
   } catch (const WorkerFailure& e) {
     failed(e.what());
     c.failure = status_name(e.kind);

@@ -59,8 +59,8 @@ int run_trade(const TradeArgs& a) {
   // llvmpipe reads its thread count when the context is made: the same count as the CPU renderer.
   setenv("LP_NUM_THREADS", std::to_string(a.threads).c_str(), 1);
   // The built-in renderer's C++ face gives the span statistics of its rows; a plug-in, one row.
-  const std::unique_ptr<Renderer> cpu = is_builtin_cpu(a.renderer) ? make_cpu_renderer() : open_renderer(a.renderer, a.isolation),
-                                  mesa = open_renderer("mesa", a.isolation);
+  const std::unique_ptr<Renderer> cpu = is_builtin_cpu(a.renderer) ? make_cpu_renderer() : open_renderer(a.renderer, a.isolation, true),
+                                  mesa = open_renderer("mesa", a.isolation, true);
   std::vector<TradeRow> rows;
   for (const SceneSource& src : sources) {
     const Scene scene = load_scene(src);

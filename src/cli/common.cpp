@@ -200,8 +200,8 @@ void add_renderer_options(CLI::App& cmd, std::string& renderer, std::vector<std:
       ->transform(CLI::AsSizeValue(false))->group("Renderer");
 }
 
-std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags) {
-  const bool isolate = !flags.no_isolate && (flags.isolate || names_plugin_file(name));
+std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags, bool timing) {
+  const bool isolate = !flags.no_isolate && (flags.isolate || (names_plugin_file(name) && !timing));
   if (!isolate) return make_renderer(name);
   return make_isolated_renderer(name, {true, flags.timeout_seconds, flags.memory_limit_bytes, {}});
 }

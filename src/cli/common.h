@@ -102,8 +102,10 @@ inline void add_renderer_options(CLI::App& cmd, CommonOptions& o) {
   add_renderer_options(cmd, o.renderer, o.render.renderer_options, o.isolation);
 }
 // make_renderer(name), in a worker process where the flags ask for one: a plug-in by default, the
-// built-in renderers (cpu, mesa) with --isolate, none with --no-isolate.
-std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags);
+// built-in renderers (cpu, mesa) with --isolate, none with --no-isolate. `timing`: the commands
+// that time frames (bench, trade) draw in-process unless --isolate: a worker's idle caller and
+// its thread wake-ups moved a 1 ms frame by up to 2x (docs/runner.md).
+std::unique_ptr<Renderer> open_renderer(const std::string& name, const IsolationFlags& flags, bool timing = false);
 // Whether --renderer names pcphong's own CPU renderer, whose --model, --precision and edges apply.
 inline bool is_builtin_cpu(const std::string& renderer) { return renderer == "cpu"; }
 // The label of a render by `renderer`: its model for the built-in one, else the renderer's name.

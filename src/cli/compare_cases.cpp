@@ -31,7 +31,9 @@ void write_case_images(const std::string& dir, const Image& cpu, const Image& me
 }
 
 CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
-                        const CaseSettings& s, Renderer& cpu, Renderer& mesa) {
+                        const CaseSettings& s, Renderer& cpu, Renderer& mesa, CaseFrames* frames) {
+  CaseFrames own;
+  if (!frames) frames = &own;
   const auto started = std::chrono::steady_clock::now();
   const ViewportSize size = parse_size(s.o.size);
   const View view = make_view(scene, camera, size, parse_viewport(s.o.viewport, size), s.o.camera.aspect_policy());
@@ -40,9 +42,11 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   parse_interp(s.against, options.interp);  // one of interp_name's (--against)
   // The inspector shows every pixel's bound, so it is recorded whenever there is an inspector.
   options.record_bounds = s.bounds || s.inspector;
-  const Image reference = mesa.render(scene, view, options);
+  mesa.render_into(scene, view, options, frames->reference);
+  const Image& reference = frames->reference;
   options.colour8 = true;  // the comparison reads 8-bit colour; the CPU's fast path writes it
-  const Image candidate = cpu.render(scene, view, options);
+  cpu.render_into(scene, view, options, frames->candidate);
+  const Image& candidate = frames->candidate;
   if (s.bounds && candidate.error_bound_lsb.empty())
     throw RenderError(cpu.name() + ": records no per-pixel error bounds, which --bounds judges by");
   CaseReport c;

@@ -23,9 +23,17 @@ struct CaseSettings {
 // the others.
 std::string default_against(const std::string& model);
 
-// `several`: the case name carries the camera (scene@camN).
+// The two frames of a case, kept from case to case so that their storage is reused
+// (Renderer::render_into): fresh frames cost a page fault a 4 KiB page, about 10 us on this VM,
+// 15 ms a case at 640x480 (docs/runner.md).
+struct CaseFrames {
+  Image reference, candidate;
+};
+
+// `several`: the case name carries the camera (scene@camN). `frames`: where to draw (nullptr: new
+// frames).
 CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,
-                        const CaseSettings& s, Renderer& cpu, Renderer& mesa);
+                        const CaseSettings& s, Renderer& cpu, Renderer& mesa, CaseFrames* frames = nullptr);
 
 // cpu.png, mesa.png, diff_xN.png, heat.png, coverage.png and result.json in `dir`.
 void write_case_images(const std::string& dir, const Image& cpu, const Image& mesa, const CaseReport& c);

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstring>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -167,6 +168,29 @@ void take_frame(const std::vector<std::uint8_t>& payload, int fd, Mapping& map, 
 
 // ---- the worker's process ---------------------------------------------------------------------
 
+// A hash of everything scene_to_json encodes, read in place: equal scenes have equal fingerprints,
+// and a scene that changed (another scene at the same address, an edited light) a new one.
+template <class T>
+std::size_t hash_bytes(const std::vector<T>& v) {
+  return std::hash<std::string_view>{}(std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)));
+}
+
+std::uint64_t scene_fingerprint(const Scene& s) {
+  std::uint64_t h = std::hash<std::string>{}(s.name);
+  auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull + (h >> 29); };
+  for (const Mesh& m : s.meshes) {
+    mix(hash_bytes(m.positions)), mix(hash_bytes(m.normals)), mix(hash_bytes(m.indices));
+    mix(std::uint64_t(m.material)), mix(std::hash<std::string>{}(m.name));
+  }
+  // The small parts, through their encoding.
+  Scene rest;
+  rest.instances = s.instances, rest.materials = s.materials, rest.lights = s.lights, rest.cameras = s.cameras;
+  rest.warnings = s.warnings;
+  mix(std::hash<std::string>{}(scene_to_json(rest).dump()));
+  mix(s.meshes.size());
+  return h;
+}
+
 int cloexec_above(int fd) {
   const int high = fcntl(fd, F_DUPFD_CLOEXEC, 10);
   close(fd);
@@ -194,13 +218,15 @@ class IsolatedRenderer final : public Renderer {
     if (options.span_stats)
       throw RenderError(renderer_ + ": span statistics are the in-process CPU renderer's own (--no-isolate)");
     if (pid_ < 0) start();
-    std::vector<std::uint8_t> scene_bytes = json::to_cbor(scene_to_json(scene));
     json request = {{"view", view_to_json(view)}, {"options", options_to_json(options)}};
-    // The scene crosses once while it stays the same (conform draws each one for every model).
-    const bool same = scene_bytes == sent_scene_;
-    request["scene"] = same ? json(nullptr) : json::binary(scene_bytes);
+    // The scene crosses once while it stays the same (conform draws each one for every model, bench
+    // frame after frame): encoding it for every render cost a copy of its arrays, and on this VM
+    // their fresh pages' faults, each time.
+    const std::uint64_t fingerprint = scene_fingerprint(scene);
+    const bool same = sent_scene_ && fingerprint == fingerprint_;
+    request["scene"] = same ? json(nullptr) : json::binary(json::to_cbor(scene_to_json(scene)));
     if (!send_message(channel_, Message::Render, json::to_cbor(request))) died("while sending the scene");
-    if (!same) sent_scene_ = std::move(scene_bytes);
+    sent_scene_ = true, fingerprint_ = fingerprint;
     Header h;
     std::vector<std::uint8_t> payload;
     const Read r = read_message(channel_, h, payload, deadline());
@@ -284,7 +310,7 @@ class IsolatedRenderer final : public Renderer {
       close_files();
       throw RenderError(renderer_ + ": cannot start a worker: " + std::strerror(err));
     }
-    sent_scene_.clear();
+    sent_scene_ = false;
     Header h;
     std::vector<std::uint8_t> payload;
     const Read r = read_message(channel_, h, payload, deadline());
@@ -302,7 +328,7 @@ class IsolatedRenderer final : public Renderer {
     for (int* fd : {&channel_, &frame_, &log_})
       if (*fd >= 0) close(*fd), *fd = -1;
     pid_ = -1;
-    sent_scene_.clear();
+    sent_scene_ = false;
     frame_map_.reset();
   }
 
@@ -377,7 +403,8 @@ class IsolatedRenderer final : public Renderer {
   pid_t pid_ = -1;
   int channel_ = -1, frame_ = -1, log_ = -1;
   Mapping frame_map_;
-  std::vector<std::uint8_t> sent_scene_;
+  bool sent_scene_ = false;  // the worker holds the scene of `fingerprint_`
+  std::uint64_t fingerprint_ = 0;
   std::vector<std::string> tail_;
 };
 

@@ -1,6 +1,8 @@
 // pcphong: perspective-correct Phong shading after Romanyuk, Kryshchuk and Blahodyr (2012),
 // checked pixel by pixel against Mesa. main() parses, runs the chosen subcommand, and is the only
 // place that chooses exit codes.
+#include <malloc.h>
+
 #include <iostream>
 
 #include "cli/commands.h"
@@ -19,6 +21,12 @@ constexpr const char* kExitCodes =
 
 int main(int argc, char** argv) {
   using namespace pcphong::cli;
+  // A page fault costs about 10 us on this VM. glibc maps each allocation above its threshold
+  // (128 KiB until a larger block is freed) afresh and trims the heap's top above 128 KiB, so
+  // zlib's state for each PNG (about 270 KiB) faulted in anew: 2 s of an isolated conform's 17
+  // (docs/runner.md). Kept in the heap and not trimmed, freed blocks are reused.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   // An isolated renderer's worker (cli/isolated_renderer.h): not a command for users.
   if (argc > 1 && std::string(argv[1]) == kWorkerCommand) return run_worker(argc, argv);
   CLI::App app{"pcphong: perspective-correct Phong shading (Romanyuk, Kryshchuk, Blahodyr 2012), "
