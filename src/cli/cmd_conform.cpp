@@ -547,7 +547,7 @@ void register_conform(CLI::App& app, Action& run) {
              "4 error (a scene, file or GL error; the rest still runs), 5 usage error, 6 crash, 7 timeout, 8 resource, "
              "9 unexpected-pass, 130 interrupted (Ctrl-C: what ran is written; --resume DIR runs the rest).",
              {"pcphong conform builtin --out out/conform   # then open out/conform/report/index.html",
-              "pcphong conform my_scene.glb --models plane,exact,newton --skip trade,stability",
+              "pcphong conform builtin --renderer ./mine.so --expectations failures.csv --out today   # then: --resume today",
               "pcphong conform builtin --shard 2/4 --out shard-2   # then: pcphong merge shard-* --out all"});
   cmd->add_option("SCENE", a->scenes, "Built-in names, 'builtin' (the default), .gltf/.glb files or directories");
   cmd->add_option("--out", a->out, "Directory for results.json, junit.xml and report/")->capture_default_str();
