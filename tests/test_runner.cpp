@@ -94,25 +94,28 @@ void expect_same_image(const Image& a, const Image& b, const std::string& what) 
 
 Isolation isolated() { return {true, 60, 0, PCPHONG_BINARY}; }
 
-TEST(Isolation, AnIsolatedRendererDrawsWhatTheInProcessOneDraws) {
-  const auto cpu = make_renderer("cpu"), cpu_iso = make_isolated_renderer("cpu", isolated());
-  const auto mesa = make_renderer("mesa"), mesa_iso = make_isolated_renderer("mesa", isolated());
-  EXPECT_EQ(cpu_iso->name(), "cpu");
-  EXPECT_EQ(mesa_iso->name(), "mesa");
-  Image frame;  // reused, as conform reuses its frames
+// Every built-in scene in both colour formats, bounds and triangle ids included, into one reused
+// frame, as conform reuses its frames.
+void expect_isolated_draws_the_same(const std::string& renderer) {
+  const auto direct = make_renderer(renderer), isolated_renderer = make_isolated_renderer(renderer, isolated());
+  EXPECT_EQ(isolated_renderer->name(), renderer);
+  Image frame;
   for (const BuiltinScene& s : builtin_scenes()) {
     const Scene scene = s.make();
     const View view = make_view(scene, 0, {160, 120});
     for (bool colour8 : {false, true}) {
       RenderOptions o;
       o.model = "adaptive:1", o.colour8 = colour8, o.record_bounds = o.record_primitives = true;
-      cpu_iso->render_into(scene, view, o, frame);
-      expect_same_image(cpu->render(scene, view, o), frame, s.name + " cpu");
-      mesa_iso->render_into(scene, view, o, frame);
-      expect_same_image(mesa->render(scene, view, o), frame, s.name + " mesa");
+      isolated_renderer->render_into(scene, view, o, frame);
+      expect_same_image(direct->render(scene, view, o), frame, s.name + " " + renderer);
     }
   }
 }
+
+TEST(Isolation, AnIsolatedCpuRendererDrawsWhatTheInProcessOneDraws) { expect_isolated_draws_the_same("cpu"); }
+
+// In the Mesa suite: a GL context in this process (./test runs the Mesa* tests without leak checks).
+TEST(MesaIsolation, AnIsolatedMesaDrawsWhatTheInProcessOneDraws) { expect_isolated_draws_the_same("mesa"); }
 
 TEST(Isolation, ARendererThatCannotLoadIsItsOwnError) {
   try {
