@@ -83,6 +83,7 @@ TEST_F(MesaConform, ShardsMergedEqualOneRun) {
   EXPECT_EQ(std::regex_replace(slurp(dir_ / "merged" / "junit.xml"), time, ""),
             std::regex_replace(slurp(dir_ / "all" / "junit.xml"), time, ""));
   EXPECT_EQ(report_data(dir_ / "merged" / "report"), report_data(dir_ / "all" / "report"));
+  EXPECT_EQ(slurp(dir_ / "merged" / "failures.csv"), slurp(dir_ / "all" / "failures.csv"));
   // Every file of the report is there and the same: images pixel for pixel (their metadata holds
   // frame times), result.json but for timings, the inspector data, tables and page byte for byte.
   std::size_t files = 0;
@@ -114,6 +115,8 @@ TEST_F(MesaConform, AnUnreadableSceneIsAnErrorRowAndTheRestRuns) {
   const json r = json::parse(slurp(out / "results.json"));
   ASSERT_EQ(r["cases"].size(), 3u);  // the error row, spheres from its default camera and its scene camera
   EXPECT_EQ(r["cases"][0]["verdict"], "error");
+  EXPECT_EQ(r["cases"][0]["status"], "error");
+  EXPECT_NE(slurp(out / "failures.csv").find("\nbroken,-,error\n"), std::string::npos) << slurp(out / "failures.csv");
   EXPECT_NE(r["cases"][0]["error"].get<std::string>().find("broken.gltf"), std::string::npos);
   EXPECT_EQ(r["cases"][1]["verdict"], "pass");
   EXPECT_EQ(r["verdict"], "error");

@@ -139,7 +139,9 @@ TEST(Isolation, ACrashIsAWorkerFailureAndTheNextRenderRunsInAFreshWorker) {
     FAIL() << "the third render returned";
   } catch (const WorkerFailure& e) {
     EXPECT_EQ(e.kind, WorkerFailureKind::Crash);
-    EXPECT_NE(std::string(e.what()).find("SIGSEGV"), std::string::npos) << e.what();
+    // "died of SIGSEGV", or under AddressSanitizer (./test's sanitizer build), whose handler
+    // reports the SEGV and exits 1, "exited with status 1 ... AddressSanitizer: SEGV".
+    EXPECT_NE(std::string(e.what()).find("SEGV"), std::string::npos) << e.what();
   }
   EXPECT_EQ(r->render(scene, view, {}).width, 64);  // a fresh worker: its first render
 }

@@ -352,6 +352,18 @@ json plan_json(const std::vector<PlannedCase>& plan, const std::vector<SceneSour
   return j;
 }
 
+// DIR/failures.csv from results.json's cases, in the cases' order.
+void write_failures_csv(const fs::path& out, json cases) {
+  std::sort(cases.begin(), cases.end(), [](const json& a, const json& b) { return a["index"] < b["index"]; });
+  std::vector<CaseOutcome> outcomes;
+  for (const json& c : cases) {
+    const Status s = case_status_of(c);
+    const auto first = c.contains("first_status") ? parse_status(c["first_status"].get<std::string>()) : std::nullopt;
+    outcomes.push_back({c.value("case", ""), c.value("model", ""), first.value_or(s), s});
+  }
+  write_text_file((out / "failures.csv").string(), failures_csv(outcomes));
+}
+
 int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
   const Shard shard = parse_shard(a.shard);
   // One llvmpipe thread throughout: the trade needs it (same thread count as the CPU renderer),
@@ -467,19 +479,14 @@ int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
   sigaction(SIGINT, &previous, nullptr);
 
   json case_list = json::array();
-  std::vector<CaseOutcome> outcomes;
   for (const CaseReport& c : unreadable) {
     json j = report_case(c);
     j["status"] = "error";
     case_list.push_back(j);
-    outcomes.push_back({c.name, c.model, Status::Error, Status::Error});
   }
-  for (const auto& [i, j] : done) {
-    case_list.push_back(j);
-    outcomes.push_back({j["case"], j["model"], *parse_status(j["first_status"]), *parse_status(j["status"])});
-  }
+  for (const auto& [i, j] : done) case_list.push_back(j);
   add_gl_provenance(prov, case_list);
-  write_text_file((out / "failures.csv").string(), failures_csv(outcomes));
+  write_failures_csv(out, case_list);
   const int code = finish(out, partial, case_list, jobs, prov, shard, {g_interrupted != 0, ran, plan.size()});
   if (g_interrupted) {
     std::printf("conform: to run the rest: pcphong conform --resume %s\n", out.string().c_str());
@@ -533,6 +540,7 @@ int run_merge(const MergeArgs& a) {
   }
   if (int(shards_seen.size()) != n) throw UsageError("merge: " + std::to_string(shards_seen.size()) + " of " + std::to_string(n) + " shards given");
   for (const char* f : {"index.html", "report.js", "report.css", "data.js"}) fs::remove(partial / f);
+  write_failures_csv(out, cases);  // as one unsharded run writes it
   return finish(out, partial, cases, jobs, prov, Shard{1, 1});
 }
 

@@ -233,7 +233,10 @@ class IsolatedRenderer final : public Renderer {
     forward_output();
     if (r == Read::Timeout) timed_out("no frame");
     if (r == Read::Closed) died("while rendering");
-    if (Message(h.kind) == Message::Error) throw RenderError(std::string(payload.begin(), payload.end()));
+    if (Message(h.kind) == Message::Error) {
+      sent_scene_ = false;  // the worker may not hold the scene (its message failed to decode): resent next time
+      throw RenderError(std::string(payload.begin(), payload.end()));
+    }
     if (Message(h.kind) == Message::OutOfMemory) {
       const std::string what(payload.begin(), payload.end());
       stop();
@@ -242,14 +245,20 @@ class IsolatedRenderer final : public Renderer {
     take_frame(payload, frame_, frame_map_, frame);
   }
 
-  // Closes the socket (the worker ends on EOF), then kills what is left of its process group.
+  // Closes the socket (the worker ends on EOF, within half a second), else kills its process group.
   void stop() {
     if (pid_ < 0) return;
     close(channel_);
     channel_ = -1;
-    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i) usleep(10000);
-    kill(-pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
+    bool reaped = false;
+    for (int i = 0; i < 50 && !reaped; ++i) {
+      reaped = waitpid(pid_, nullptr, WNOHANG) == pid_;
+      if (!reaped) usleep(10000);
+    }
+    if (!reaped) {
+      kill(-pid_, SIGKILL);  // before the reap, while its group's id is still its own
+      waitpid(pid_, nullptr, 0);
+    }
     close_files();
   }
 
