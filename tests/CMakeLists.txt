@@ -34,19 +34,15 @@ foreach(kind ${PCPHONG_BAD_PLUGINS})
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
   add_dependencies(pcphong_tests bad_${kind})
 endforeach()
-# Renderers that misbehave on purpose (plugins/misbehaving_plugin.cpp): pcphong's exact CPU renderer,
-# crashing, hanging or leaking on its third render, with a frame of the wrong size, flaky, or wrong
-# on the scene its option spoil=SCENE names.
-foreach(kind segv_third hang hog wrong_size flaky spoil)
-  add_library(misbehaving_${kind} MODULE plugins/misbehaving_plugin.cpp)
-  target_link_libraries(misbehaving_${kind} PRIVATE pcphong_cpu)
-  target_link_options(misbehaving_${kind} PRIVATE -Wl,--exclude-libs,ALL)
-  string(TOUPPER ${kind} define)
-  target_compile_definitions(misbehaving_${kind} PRIVATE MISBEHAVE_${define})
-  set_target_properties(misbehaving_${kind} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
-                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
-  add_dependencies(pcphong_tests misbehaving_${kind})
-endforeach()
+# A renderer that misbehaves on purpose (plugins/misbehaving_plugin.cpp): pcphong's exact CPU
+# renderer, crashing, hanging or leaking on its third render, with a frame of the wrong size,
+# flaky, or wrong on one scene, as its options misbehave= and spoil= say.
+add_library(misbehaving MODULE plugins/misbehaving_plugin.cpp)
+target_link_libraries(misbehaving PRIVATE pcphong_cpu)
+target_link_options(misbehaving PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(misbehaving PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+add_dependencies(pcphong_tests misbehaving)
 add_dependencies(pcphong_tests affine_plugin flat_colour)
 # Tests and benchmarks read third-party scenes from ../shared/scenes; they skip, saying so,
 # when it is absent.

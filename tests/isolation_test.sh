@@ -28,7 +28,7 @@ statuses() { python3 -c 'import json,sys; print(" ".join("%d:%s" % (c["index"], 
 # timeout leaves it room under load; the hang's is short, since it is waited out four times.
 for spec in segv_third:crash:6:60 hang:timeout:7:2 hog:resource:8:60; do
   IFS=: read -r kind status code timeout <<< "$spec"
-  expect "$code" "$pcphong" conform builtin --renderer "$plugins/misbehaving_$kind.so" "${small[@]}" \
+  expect "$code" "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=$kind "${small[@]}" \
     --timeout "$timeout" --memory-limit 512M --out "$tmp/$kind"
   want=""
   for i in $(seq 0 11); do
@@ -44,40 +44,40 @@ grep -q "segv_third: writing through a null pointer" "$tmp/segv_third/results.js
 grep -q "within --timeout 2 s" "$tmp/hang/results.json" || fail "the timeout does not say so"
 grep -q "under --memory-limit 512 MiB" "$tmp/hog/results.json" || fail "the resource status does not name the limit"
 
-expect 4 "$pcphong" conform builtin --renderer "$plugins/misbehaving_wrong_size.so" "${small[@]}" --out "$tmp/wrong_size"
+expect 4 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=wrong_size "${small[@]}" --out "$tmp/wrong_size"
 [ "$(statuses "$tmp/wrong_size" | tr ' ' '\n' | grep -c ':error$')" -eq 12 ] || fail "wrong_size: not 12 errors"
 grep -q "bad frame: 32x48 for a 64x48 view" "$tmp/wrong_size/results.json" || fail "wrong_size: the error is not named"
 
 # Baselines: the failures.csv a run writes makes the same run green; a changed expectation makes
 # it red for that case; a stale one is unexpected-pass; a duplicate line is a usage error.
-expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving_segv_third.so" "${small[@]}" \
+expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/segv_third/failures.csv" --out "$tmp/expected"
 [ "$(statuses "$tmp/expected" | tr ' ' '\n' | grep -c ':expected-fail$')" -eq 4 ] || fail "expectations: not 4 expected-fail"
 sed 's/^horizon@default,misbehaving,crash$/horizon@default,misbehaving,fail/' "$tmp/segv_third/failures.csv" > "$tmp/changed.csv"
-expect 6 "$pcphong" conform builtin --renderer "$plugins/misbehaving_segv_third.so" "${small[@]}" \
+expect 6 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/changed.csv" --out "$tmp/changed"
 grep -q "^  crash  *horizon@default,misbehaving" "$tmp/out" || fail "changed expectation: horizon@default is not the unexpected crash"
 { cat "$tmp/segv_third/failures.csv"; echo "corridor@default,misbehaving,fail"; } > "$tmp/stale.csv"
-expect 9 "$pcphong" conform builtin --renderer "$plugins/misbehaving_segv_third.so" "${small[@]}" \
+expect 9 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/stale.csv" --out "$tmp/stale"
 statuses "$tmp/stale" | grep -q "0:unexpected-pass" || fail "stale expectation: not unexpected-pass"
 { cat "$tmp/segv_third/failures.csv"; tail -1 "$tmp/segv_third/failures.csv"; } > "$tmp/duplicate.csv"
-expect 5 "$pcphong" conform builtin --renderer "$plugins/misbehaving_segv_third.so" "${small[@]}" \
+expect 5 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/duplicate.csv" --out "$tmp/duplicate"
 grep -q "is given twice" "$tmp/err" || fail "a duplicate expectation is not named: $(cat "$tmp/err")"
 printf '^corridor@\n# a comment\ntiny@cam0,misbehaving$\n' > "$tmp/skips.txt"
-expect 6 "$pcphong" conform builtin --renderer "$plugins/misbehaving_segv_third.so" "${small[@]}" --skips "$tmp/skips.txt" --out "$tmp/skipped"
+expect 6 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" --skips "$tmp/skips.txt" --out "$tmp/skipped"
 [ "$(statuses "$tmp/skipped" | tr ' ' '\n' | grep -c ':skip$')" -eq 3 ] || fail "skips: not 3 skipped: $(statuses "$tmp/skipped")"
 
 # Flakes: the flaky renderer fails every second render in a worker; retried in a fresh one it passes.
-expect 2 "$pcphong" conform builtin --renderer "$plugins/misbehaving_flaky.so" "${small[@]}" --out "$tmp/flaky"
+expect 2 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=flaky "${small[@]}" --out "$tmp/flaky"
 statuses "$tmp/flaky" | grep -q "1:fail" || fail "flaky without retries: case 1 is not fail"
-expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving_flaky.so" "${small[@]}" --retry-unexpected 2 --out "$tmp/flaky2"
+expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=flaky "${small[@]}" --retry-unexpected 2 --out "$tmp/flaky2"
 statuses "$tmp/flaky2" | grep -q "1:flake" || fail "flaky with --retry-unexpected 2: case 1 is not flake: $(statuses "$tmp/flaky2")"
 python3 -c 'import json,sys; c=json.load(open(sys.argv[1]))["cases"][1]; assert c["first_status"]=="fail" and c["tries"][0]["status"]=="pass", c' \
   "$tmp/flaky2/results.json" || fail "the flake's tries are not kept"
 echo 'misbehaving$' > "$tmp/flakes.txt"
-expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving_flaky.so" "${small[@]}" --flakes "$tmp/flakes.txt" --out "$tmp/known"
+expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=flaky "${small[@]}" --flakes "$tmp/flakes.txt" --out "$tmp/known"
 statuses "$tmp/known" | grep -q "1:known-flake" || fail "--flakes: case 1 is not known-flake"
 
 # Resume: killed at three points, then resumed, the results equal an uninterrupted run's, timings
@@ -124,7 +124,7 @@ grep -q "give it alone" "$tmp/err" || fail "--resume with other options is not r
 
 # diff-runs: a run that spoils horizon against one that spoils corridor: one regression, one fix.
 for s in horizon corridor; do
-  expect 2 "$pcphong" conform corridor horizon --camera default --renderer "$plugins/misbehaving_spoil.so" \
+  expect 2 "$pcphong" conform corridor horizon --camera default --renderer "$plugins/misbehaving.so" \
     --renderer-option spoil=$s "${small[@]}" --out "$tmp/spoil-$s"
 done
 expect 2 "$pcphong" diff-runs "$tmp/spoil-horizon" "$tmp/spoil-corridor"
@@ -138,5 +138,5 @@ expect 0 "$pcphong" diff-runs "$tmp/spoil-corridor" "$tmp/spoil-corridor"
 
 # The built-in renderers isolated too, and a plug-in in-process with --no-isolate.
 expect 0 "$pcphong" conform corridor --camera default --models exact --isolate "${small[@]}" --out "$tmp/isolated"
-expect 0 "$pcphong" conform corridor --camera default --renderer "$plugins/misbehaving_spoil.so" --no-isolate "${small[@]}" --out "$tmp/inprocess"
+expect 0 "$pcphong" conform corridor --camera default --renderer "$plugins/misbehaving.so" --no-isolate "${small[@]}" --out "$tmp/inprocess"
 exit $failed

@@ -129,13 +129,15 @@ TEST(Isolation, ARendererThatCannotLoadIsItsOwnError) {
 }
 
 TEST(Isolation, ACrashIsAWorkerFailureAndTheNextRenderRunsInAFreshWorker) {
-  const auto r = make_isolated_renderer(PCPHONG_TEST_PLUGINS "/misbehaving_segv_third.so", isolated());
+  const auto r = make_isolated_renderer(PCPHONG_TEST_PLUGINS "/misbehaving.so", isolated());
   const Scene scene = find_builtin_scene("tiny")->make();
   const View view = make_view(scene, 0, {64, 48});
-  r->render(scene, view, {});
-  r->render(scene, view, {});
+  RenderOptions o;
+  o.renderer_options = {"misbehave=segv_third"};
+  r->render(scene, view, o);
+  r->render(scene, view, o);
   try {
-    r->render(scene, view, {});
+    r->render(scene, view, o);
     FAIL() << "the third render returned";
   } catch (const WorkerFailure& e) {
     EXPECT_EQ(e.kind, WorkerFailureKind::Crash);
@@ -143,7 +145,7 @@ TEST(Isolation, ACrashIsAWorkerFailureAndTheNextRenderRunsInAFreshWorker) {
     // reports the SEGV and exits 1, "exited with status 1 ... AddressSanitizer: SEGV".
     EXPECT_NE(std::string(e.what()).find("SEGV"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(r->render(scene, view, {}).width, 64);  // a fresh worker: its first render
+  EXPECT_EQ(r->render(scene, view, o).width, 64);  // a fresh worker: its first render
 }
 
 TEST(RunStatus, TheBaselineJudgesAsDeqpRunnerDoes) {

@@ -1,9 +1,9 @@
-// Renderers that misbehave as renderers still being written do, one per MISBEHAVE_* definition
-// (tests/CMakeLists.txt), for the tests of isolation and of the runner's statuses
-// (tests/isolation_test.sh). Each is pcphong's CPU renderer (exact) behind the plug-in ABI, so that
-// every render it does not spoil passes against Mesa; the spoiled ones are the third render in a
-// process (segv_third, hang, hog), every render (wrong_size), every second one (flaky), or the
-// renders of the scene named by the option spoil=SCENE (spoil).
+// A renderer that misbehaves as renderers still being written do, for the tests of isolation and
+// of the runner's statuses (tests/isolation_test.sh, tests/test_runner.cpp). It is pcphong's CPU
+// renderer (exact) behind the plug-in ABI, so that every render it does not spoil passes against
+// Mesa. Its option misbehave= chooses how: segv_third, hang and hog spoil the third render in a
+// process, wrong_size every render, flaky every second one; spoil=SCENE spoils the renders of the
+// scene of that name. One library for all, so that the builds link it once.
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -40,24 +40,24 @@ void destroy(void* instance) {
   delete i;
 }
 
-[[maybe_unused]] void misbehave_on_third_call() {
+void misbehave_on_third_call(const std::string& how) {
   if (calls != 3) return;
-#if defined(MISBEHAVE_SEGV_THIRD)
-  std::fprintf(stderr, "segv_third: writing through a null pointer\n");
-  *static_cast<volatile int*>(nullptr) = 1;
-#elif defined(MISBEHAVE_HANG)
-  std::fprintf(stderr, "hang: sleeping forever\n");
-  for (;;) pause();
-#elif defined(MISBEHAVE_HOG)
-  // Allocates and touches 64 MiB blocks until an allocation fails, then writes through its null
-  // pointer, as a renderer that does not check malloc does.
-  std::fprintf(stderr, "hog: allocating without bound\n");
-  for (std::size_t k = 0;; k = (k + 1) % (1 << 16)) {
-    char* block = static_cast<char*>(std::malloc(std::size_t(64) << 20));
-    std::memset(block, 1, std::size_t(64) << 20);
-    held[k] = block;
+  if (how == "segv_third") {
+    std::fprintf(stderr, "segv_third: writing through a null pointer\n");
+    *static_cast<volatile int*>(nullptr) = 1;
+  } else if (how == "hang") {
+    std::fprintf(stderr, "hang: sleeping forever\n");
+    for (;;) pause();
+  } else if (how == "hog") {
+    // Allocates and touches 64 MiB blocks until an allocation fails, then writes through its null
+    // pointer, as a renderer that does not check malloc does.
+    std::fprintf(stderr, "hog: allocating without bound\n");
+    for (std::size_t k = 0;; k = (k + 1) % (1 << 16)) {
+      char* block = static_cast<char*>(std::malloc(std::size_t(64) << 20));
+      std::memset(block, 1, std::size_t(64) << 20);
+      held[k] = block;
+    }
   }
-#endif
 }
 
 // Covered pixels 8 LSB off in red: a copy of the frame's colour, lent in its place.
@@ -82,23 +82,21 @@ int render(void* instance, const pcphong_scene* scene, const pcphong_request* re
            char* error, std::size_t size) {
   auto* i = static_cast<Instance*>(instance);
   ++calls;
-  misbehave_on_third_call();
-  // spoil=SCENE is this plug-in's; the other options are the CPU renderer's.
-  std::string spoiled_scene;
+  // misbehave= and spoil= are this plug-in's; the other options are the CPU renderer's.
+  std::string how, spoiled_scene;
   std::vector<const char*> options;
   for (const char* const* kv = request->options; kv && *kv; ++kv)
     if (std::strncmp(*kv, "spoil=", 6) == 0) spoiled_scene = *kv + 6;
+    else if (std::strncmp(*kv, "misbehave=", 10) == 0) how = *kv + 10;
     else options.push_back(*kv);
   options.push_back(nullptr);
+  misbehave_on_third_call(how);
   pcphong_request own = *request;
   own.options = options.data();
   const int status = cpu().render(i->cpu, scene, &own, frame, error, size);
   if (status != 0) return status;
-#if defined(MISBEHAVE_WRONG_SIZE)
-  frame->width /= 2;
-#elif defined(MISBEHAVE_FLAKY)
-  if (calls % 2 == 0) spoil(i, frame);
-#endif
+  if (how == "wrong_size") frame->width /= 2;
+  if (how == "flaky" && calls % 2 == 0) spoil(i, frame);
   if (!spoiled_scene.empty() && spoiled_scene == scene->name) spoil(i, frame);
   return 0;
 }
