@@ -83,12 +83,14 @@ if(PCPHONG_FUZZ_ONLY)
                          -fno-sanitize-recover=undefined -g)
   target_link_options(pcphong_fuzz_loader PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF hwy::hwy)
-  # The fuzzer's renders run the wide kernel on AVX2 only, optimised at -O1: compiling it for
-  # AVX-512 too, at -O2, under ASan, was most of ./test's fuzzing build (shade_wide.cpp; the
-  # release build's tests hold every target equal to the scalar code, tests/test_wide.cpp).
+  # The fuzzer's renders run the wide kernel on AVX2 only, optimised at -O1 and not instrumented
+  # by ASan and UBSan: under them it took 146 s to compile (uninstrumented 19 s), the critical
+  # path of ./test's fuzzing build. The fuzzer's subject is the loader and scene building; the
+  # kernel's memory safety is the sanitizer build's (its Wide tests run under ASan and UBSan), its
+  # equality to the scalar code on every target the release build's (tests/test_wide.cpp).
   set_source_files_properties(src/cpu/shade_wide.cpp PROPERTIES
                               COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_SSE4|HWY_AVX3|HWY_AVX3_DL)"
-                              COMPILE_OPTIONS -O1)
+                              COMPILE_OPTIONS "-O1;-fno-sanitize=address,undefined")
   return()
 endif()
 
