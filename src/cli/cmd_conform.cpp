@@ -160,9 +160,7 @@ struct ConformCase {
 };
 
 Status raw_status(const CaseReport& c) {
-  if (!c.failure.empty()) return *parse_status(c.failure);
-  const std::string s = case_status(c);
-  return s == "pass" ? Status::Pass : s == "warning" ? Status::Warn : s == "failure" ? Status::Fail : Status::Error;
+  return !c.failure.empty() ? *parse_status(c.failure) : status_of_verdict(case_status(c));
 }
 
 // The case's name before it runs (compare_case names it so).
@@ -244,13 +242,6 @@ struct JobContext {
 // One of kJobs: its key in results.json's "jobs" and its result.
 std::pair<std::string, json> run_named_job(const std::string& name, const JobContext& x) {
   const ConformArgs& a = x.a;
-  const auto& sources = x.sources;
-  const auto& scenes = x.scenes;
-  const auto& models = x.models;
-  const bool builtin = x.builtin;
-  Renderer& job_renderer = x.job_renderer;
-  Renderer& mesa_ref = x.mesa;
-  Renderer* mesa = &mesa_ref;
   const fs::path& partial = x.partial;
   if (name == "error-table") {
     return {"error table", run_job([&] {
@@ -265,7 +256,7 @@ std::pair<std::string, json> run_named_job(const std::string& name, const JobCon
       json all = json::array();
       bool pass = true;
       for (const StabilityCase& c : stability_cases()) {
-        const StabilityResult r = run_stability_case(c, job_renderer, *mesa);
+        const StabilityResult r = run_stability_case(c, x.job_renderer, x.mesa);
         md += stability_markdown_row(r);
         all.push_back(stability_json(c, r));
         pass = pass && r.pass;
@@ -278,18 +269,19 @@ std::pair<std::string, json> run_named_job(const std::string& name, const JobCon
   } else {
     return {"trade", run_job([&] {
       TradeOptions opt;
-      opt.models = models;
-      if (builtin && std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end())
+      opt.models = x.models;
+      if (x.builtin && std::find(opt.models.begin(), opt.models.end(), "exact") == opt.models.end())
         opt.models.insert(opt.models.begin(), "exact");
       opt.renderer_options = a.renderer_options;
       opt.size = parse_size(a.size);
       opt.repeat = a.repeat;
       opt.both_edge_modes = false;
       std::vector<TradeRow> rows;
-      for (std::size_t i = 0; i < sources.size(); ++i) {
-        if (!scenes[i]) continue;
-        const View view = make_view(*scenes[i], scenes[i]->cameras.empty() ? kDefaultCamera : 0, opt.size);
-        const std::vector<TradeRow> r = measure_trade(*scenes[i], sources[i].name, view, opt, job_renderer, *mesa);
+      for (std::size_t i = 0; i < x.sources.size(); ++i) {
+        const std::optional<Scene>& scene = x.scenes[i];
+        if (!scene) continue;
+        const View view = make_view(*scene, scene->cameras.empty() ? kDefaultCamera : 0, opt.size);
+        const std::vector<TradeRow> r = measure_trade(*scene, x.sources[i].name, view, opt, x.job_renderer, x.mesa);
         rows.insert(rows.end(), r.begin(), r.end());
       }
       const std::string header = "Measured on " + machine_description() + "; " + std::to_string(opt.repeat) +

@@ -227,17 +227,13 @@ class IsolatedRenderer final : public Renderer {
     request["scene"] = same ? json(nullptr) : json::binary(json::to_cbor(scene_to_json(scene)));
     if (!send_message(channel_, Message::Render, json::to_cbor(request))) died("while sending the scene");
     sent_scene_ = true, fingerprint_ = fingerprint;
-    Header h;
     std::vector<std::uint8_t> payload;
-    const Read r = read_message(channel_, h, payload, deadline());
-    forward_output();
-    if (r == Read::Timeout) timed_out("no frame");
-    if (r == Read::Closed) died("while rendering");
-    if (Message(h.kind) == Message::Error) {
+    const Message reply = await_reply(payload, "no frame", "while rendering");
+    if (reply == Message::Error) {
       sent_scene_ = false;  // the worker may not hold the scene (its message failed to decode): resent next time
       throw RenderError(std::string(payload.begin(), payload.end()));
     }
-    if (Message(h.kind) == Message::OutOfMemory) {
+    if (reply == Message::OutOfMemory) {
       const std::string what(payload.begin(), payload.end());
       stop();
       throw WorkerFailure(WorkerFailureKind::Resource, renderer_ + ": out of memory" + limit_text() + ": " + what);
@@ -320,17 +316,23 @@ class IsolatedRenderer final : public Renderer {
       throw RenderError(renderer_ + ": cannot start a worker: " + std::strerror(err));
     }
     sent_scene_ = false;
-    Header h;
     std::vector<std::uint8_t> payload;
-    const Read r = read_message(channel_, h, payload, deadline());
-    forward_output();
-    if (r == Read::Timeout) timed_out("not loaded");
-    if (r == Read::Closed) died("while loading");
-    if (Message(h.kind) != Message::Ready) {
+    if (await_reply(payload, "not loaded", "while loading") != Message::Ready) {
       stop();
       throw RenderError(std::string(payload.begin(), payload.end()));
     }
     name_.assign(payload.begin(), payload.end());
+  }
+
+  // The worker's reply within --timeout, its output passed on; a timeout or a dead worker is the
+  // WorkerFailure they make (`late`: what did not come; `when`: what it was doing).
+  Message await_reply(std::vector<std::uint8_t>& payload, const char* late, const char* when) {
+    Header h;
+    const Read r = read_message(channel_, h, payload, deadline());
+    forward_output();
+    if (r == Read::Timeout) timed_out(late);
+    if (r == Read::Closed) died(when);
+    return Message(h.kind);
   }
 
   void close_files() {

@@ -88,11 +88,14 @@ bool is_success(Status s) { return info(s).exit_code == kExitPass; }
 int exit_code(Status s) { return info(s).exit_code; }
 int severity(Status s) { return info(s).severity; }
 
+Status status_of_verdict(const std::string& v) {
+  return v == "pass" ? Status::Pass : v == "warning" ? Status::Warn : v == "failure" ? Status::Fail : Status::Error;
+}
+
 Status case_status_of(const nlohmann::json& c) {
   if (c.contains("status"))
     if (const auto s = parse_status(c["status"].get<std::string>())) return *s;
-  const std::string v = c.value("verdict", "error");
-  return v == "pass" ? Status::Pass : v == "warning" ? Status::Warn : v == "failure" ? Status::Fail : Status::Error;
+  return status_of_verdict(c.value("verdict", "error"));
 }
 
 void Baseline::read_expectations(const std::string& path) {

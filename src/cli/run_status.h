@@ -28,6 +28,8 @@ int exit_code(Status s);
 // Higher is more severe: the run's exit code is its most severe status's.
 int severity(Status s);
 
+// What the images' verdict (compare's pass, warning, failure, or error) is as a status.
+Status status_of_verdict(const std::string& verdict);
 // A case of results.json's status; results written before statuses had only a verdict.
 Status case_status_of(const nlohmann::json& c);
 
