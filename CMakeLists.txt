@@ -38,6 +38,7 @@ set(PCPHONG_PURE_SOURCES
   src/scene/gltf_io.cpp
   src/scene/gltf_export.cpp
   src/scene/builtin_scenes.cpp
+  src/scene/mipmap.cpp
   src/scene/scene_stats.cpp
   src/cpu/clip.cpp
   src/cpu/setup.cpp
@@ -64,6 +65,8 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/shading_plan.cpp
   src/cpu/span_stats.cpp
   src/cpu/shade.cpp
+  src/cpu/texture_sample.cpp
+  src/cpu/shade_inputs.cpp
   src/cpu/shade_wide.cpp
   src/cpu/draw_list.cpp
   src/cpu/draw.cpp

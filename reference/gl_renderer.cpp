@@ -1,5 +1,6 @@
 // The Mesa reference renderer: the same Scene drawn by OpenGL 3.3 core on llvmpipe or softpipe,
 // offscreen through EGL surfaceless or OSMesa, into an RGBA32F + DEPTH_COMPONENT32F FBO.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <string>
@@ -45,8 +46,7 @@ class MesaRenderer final : public Renderer {
     if (options.backend != "egl" && options.backend != "osmesa")
       throw RenderError("unknown backend '" + options.backend + "' (egl or osmesa)");
     ensure_context(options);
-    const GLuint program = program_for(options.interp, options.record_primitives && options.driver == "llvmpipe");
-    draw(scene, view, options, program, frame);
+    draw(scene, view, options, frame);
   }
 
   ~MesaRenderer() override { release(); }
@@ -91,10 +91,12 @@ class MesaRenderer final : public Renderer {
 
   // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp) and LIGHTING the
   // lighting shared by both programs (shaders/phong_lighting.glsl); Interp::Gouraud is the program
-  // that lights the vertices (shaders/gouraud.*). `primitives` defines PRIMITIVE_ID, the fragment
-  // shader's second output.
-  GLuint program_for(Interp interp, bool primitives) {
-    GLuint& p = programs_[int(interp) + (primitives ? 3 : 0)];
+  // that lights the vertices (shaders/gouraud.*), which takes no material inputs. `primitives`
+  // defines PRIMITIVE_ID, the fragment shader's second output; `inputs` MATERIAL_INPUTS, the base
+  // colour per pixel (core/lighting.h, MaterialInputs).
+  GLuint program_for(Interp interp, bool primitives, bool inputs) {
+    inputs = inputs && interp != Interp::Gouraud;
+    GLuint& p = programs_[int(interp) + (primitives ? 3 : 0) + (inputs ? 6 : 0)];
     if (p) return p;
     const std::string qualifier = interp == Interp::NoPerspective ? "noperspective" : "smooth";
     auto substitute = [&](std::string s) {
@@ -108,6 +110,7 @@ class MesaRenderer final : public Renderer {
       replace("\nLIGHTING\n", lighting);
       replace("INTERP", qualifier);
       if (primitives) s.insert(s.find('\n', s.find("#version")) + 1, "#define PRIMITIVE_ID\n");
+      if (inputs) s.insert(s.find('\n', s.find("#version")) + 1, "#define MATERIAL_INPUTS\n");
       return s;
     };
     const bool gouraud = interp == Interp::Gouraud;
@@ -144,7 +147,7 @@ class MesaRenderer final : public Renderer {
   }
 
   struct MeshBuffers {
-    GLuint vao = 0, vbo[3] = {0, 0, 0};
+    GLuint vao = 0, vbo[5] = {0, 0, 0, 0, 0};  // positions, normals, indices, texcoords, colours
     GLsizei count = 0;
   };
 
@@ -155,7 +158,7 @@ class MesaRenderer final : public Renderer {
       MeshBuffers& b = out[i];
       gl_.GenVertexArrays(1, &b.vao);
       gl_.BindVertexArray(b.vao);
-      gl_.GenBuffers(3, b.vbo);
+      gl_.GenBuffers(5, b.vbo);
       gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[0]);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.positions.size() * 12), m.positions.data(), GL_STATIC_DRAW);
       gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -164,12 +167,83 @@ class MesaRenderer final : public Renderer {
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.normals.size() * 12), m.normals.data(), GL_STATIC_DRAW);
       gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
       gl_.EnableVertexAttribArray(1);
+      upload_inputs(scene, m, b);
       gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.vbo[2]);
       gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
       b.count = GLsizei(m.indices.size());
     }
     gl_.BindVertexArray(0);
     return out;
+  }
+
+  // Attributes 2 and 3 of a mesh drawn with material inputs: its material's texture coordinates
+  // (zeros where the mesh has none: a texture read at (0, 0)) and its colours (the constant white
+  // of the current attribute value where it has none).
+  void upload_inputs(const Scene& scene, const Mesh& m, MeshBuffers& b) {
+    if (!uses_material_inputs(scene, m)) return;
+    const int set = material_inputs(scene, m.material).texcoord;
+    std::vector<glm::vec2> uv = m.texcoords[set];
+    uv.resize(m.positions.size(), glm::vec2(0.0f));
+    gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[3]);
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * 8), uv.data(), GL_STATIC_DRAW);
+    gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_.EnableVertexAttribArray(2);
+    if (m.colors.size() == m.positions.size()) {
+      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[4]);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.colors.size() * 16), m.colors.data(), GL_STATIC_DRAW);
+      gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_.EnableVertexAttribArray(3);
+    } else {
+      gl_.DisableVertexAttribArray(3);
+    }
+  }
+
+  // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8: a base colour
+  // texture is sRGB (glTF 2.0 spec. 3.9.2). Null: the 1x1 white texture of a draw without one.
+  GLuint upload_texture(const TextureImage* image) {
+    static const TextureImage white{"white", {MipLevel{1, 1, {255, 255, 255, 255}}}};
+    if (!image) image = &white;
+    GLuint t = 0;
+    gl_.GenTextures(1, &t);
+    gl_.BindTexture(GL_TEXTURE_2D, t);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (std::size_t l = 0; l < image->levels.size(); ++l) {
+      const MipLevel& level = image->levels[l];
+      gl_.TexImage2D(GL_TEXTURE_2D, GLint(l), GL_SRGB8_ALPHA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     level.rgba.data());
+    }
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(image->levels.size()) - 1);
+    return t;
+  }
+
+  static GLint gl_wrap(Wrap w) {
+    return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::ClampToEdge ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT;
+  }
+  static GLint gl_min_filter(const Sampler& s) {
+    const bool linear = s.min == Filter::Linear;
+    switch (s.mip) {
+      case MipFilter::None: return linear ? GL_LINEAR : GL_NEAREST;
+      case MipFilter::Nearest: return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+      case MipFilter::Linear: return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    }
+    return GL_LINEAR;
+  }
+
+  // The draw's material inputs as uniforms, its texture bound to unit 0 with its sampler state.
+  void set_inputs(GLuint program, const MaterialInputs& in, GLuint texture) {
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_2D, texture);
+    const Sampler s = in.image ? in.sampler : Sampler{};
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(s.wrap_s));
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(s.wrap_t));
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, gl_min_filter(s));
+    gl_.Uniform1i(loc(program, "u_base_color_texture"), 0);
+    gl_.Uniform4fv(loc(program, "u_base_color_factor"), 1, glm::value_ptr(in.factor));
+    gl_.Uniform1f(loc(program, "u_metallic"), in.metallic);
+    gl_.Uniform1f(loc(program, "u_one_minus_metallic"), in.one_minus_metallic);
+    gl_.Uniform3fv(loc(program, "u_dielectric_specular"), 1, glm::value_ptr(in.dielectric_specular));
   }
 
   struct Target {
@@ -207,15 +281,47 @@ class MesaRenderer final : public Renderer {
     return t;
   }
 
-  void draw_instances(const Scene& scene, const View& view, GLuint program, const std::vector<MeshBuffers>& buffers) {
+  // A texture per image, and the white one last: image_texture's index for a draw's inputs.
+  static std::size_t texture_slot(const Scene& scene, const MaterialInputs& in) {
+    return in.image ? std::size_t(in.image - scene.images.data()) : scene.images.size();
+  }
+
+  // The textures the draws read, uploaded before the frame is timed, as the meshes are.
+  std::vector<GLuint> upload_textures(const Scene& scene, const RenderOptions& options) {
+    std::vector<GLuint> image_texture(scene.images.size() + 1, 0);
+    if (options.interp == Interp::Gouraud) return image_texture;
+    for (const Instance& inst : scene.instances) {
+      const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
+      if (!uses_material_inputs(scene, mesh)) continue;
+      const MaterialInputs in = material_inputs(scene, mesh.material);
+      GLuint& t = image_texture[texture_slot(scene, in)];
+      if (!t) t = upload_texture(in.image);
+    }
+    return image_texture;
+  }
+
+  // Each instance with its mesh's program (with or without material inputs); a program's lights
+  // and projection are set the first time it is used.
+  void draw_instances(const Scene& scene, const View& view, const RenderOptions& options,
+                      const std::vector<MeshBuffers>& buffers, const std::vector<GLuint>& image_texture) {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
-    gl_.Uniform1i(loc(program, "u_orthographic"), ortho ? 1 : 0);
-    set_lights(program, eye_lights(scene, view.view));
+    const bool primitives = options.record_primitives && options.driver == "llvmpipe";
+    const std::vector<EyeLight> lights = eye_lights(scene, view.view);
+    std::vector<GLuint> prepared;
     for (std::size_t i = 0; i < scene.instances.size(); ++i) {
       const Instance& inst = scene.instances[i];
+      const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
+      const bool inputs = uses_material_inputs(scene, mesh) && options.interp != Interp::Gouraud;
+      const GLuint program = program_for(options.interp, primitives, inputs);
+      gl_.UseProgram(program);
+      if (std::find(prepared.begin(), prepared.end(), program) == prepared.end()) {
+        gl_.Uniform1i(loc(program, "u_orthographic"), ortho ? 1 : 0);
+        set_lights(program, lights);
+        prepared.push_back(program);
+      }
       const DrawMatrices d = draw_matrices(view, inst);
       gl_.Uniform1ui(loc(program, "u_instance"), GLuint(i));
-      const PhongMaterial m = phong_material(scene, scene.meshes[inst.mesh].material);
+      const PhongMaterial m = phong_material(scene, mesh.material);
       gl_.UniformMatrix4fv(loc(program, "u_model_view"), 1, GL_FALSE, glm::value_ptr(d.model_view));
       gl_.UniformMatrix4fv(loc(program, "u_mvp"), 1, GL_FALSE, glm::value_ptr(d.mvp));
       gl_.UniformMatrix3fv(loc(program, "u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(d.normal_matrix));
@@ -224,6 +330,11 @@ class MesaRenderer final : public Renderer {
       gl_.Uniform3fv(loc(program, "u_specular"), 1, glm::value_ptr(m.specular));
       gl_.Uniform1f(loc(program, "u_shininess"), m.shininess);
       gl_.Uniform1i(loc(program, "u_double_sided"), m.double_sided ? 1 : 0);
+      if (inputs) {
+        const MaterialInputs in = material_inputs(scene, mesh.material);
+        set_inputs(program, in, image_texture[texture_slot(scene, in)]);
+        if (mesh.colors.size() != mesh.positions.size()) gl_.VertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
+      }
       if (m.double_sided) gl_.Disable(GL_CULL_FACE);
       else gl_.Enable(GL_CULL_FACE);
       gl_.FrontFace(d.mirrored ? GL_CW : GL_CCW);
@@ -232,7 +343,7 @@ class MesaRenderer final : public Renderer {
     }
   }
 
-  void draw(const Scene& scene, const View& view, const RenderOptions& options, GLuint program, Image& image) {
+  void draw(const Scene& scene, const View& view, const RenderOptions& options, Image& image) {
     const int w = view.size.width, h = view.size.height;
     // softpipe draws nothing from a shader that reads gl_PrimitiveID (seen with Mesa 22.3.6): its
     // pixels carry no triangle ids.
@@ -245,13 +356,13 @@ class MesaRenderer final : public Renderer {
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LESS);
     gl_.CullFace(GL_BACK);
-    gl_.UseProgram(program);
+    const std::vector<GLuint> textures = upload_textures(scene, options);
 
     const auto start = std::chrono::steady_clock::now();
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const GLuint no_primitive[4] = {PrimitiveId::kNone, PrimitiveId::kNone, 0, 0};
     if (primitives) gl_.ClearBufferuiv(GL_COLOR, 1, no_primitive);
-    draw_instances(scene, view, program, buffers);
+    draw_instances(scene, view, options, buffers, textures);
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -274,7 +385,7 @@ class MesaRenderer final : public Renderer {
     const GLenum error = gl_.GetError();
 
     for (const MeshBuffers& b : buffers) {
-      gl_.DeleteBuffers(3, b.vbo);
+      gl_.DeleteBuffers(5, b.vbo);
       gl_.DeleteVertexArrays(1, &b.vao);
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -282,6 +393,8 @@ class MesaRenderer final : public Renderer {
     gl_.DeleteTextures(1, &target.color);
     if (target.primitive) gl_.DeleteTextures(1, &target.primitive);
     gl_.DeleteRenderbuffers(1, &target.depth);
+    for (GLuint t : textures)
+      if (t) gl_.DeleteTextures(1, &t);
     if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
 
     image.metadata = {{"renderer", "mesa"}, {"backend", options.backend}, {"driver", options.driver},
@@ -293,7 +406,9 @@ class MesaRenderer final : public Renderer {
   std::unique_ptr<GlContext> context_;
   GlFunctions gl_;
   std::string backend_, driver_, renderer_string_, version_string_;
-  GLuint programs_[6] = {};  // smooth, noperspective, gouraud; then the same with PRIMITIVE_ID
+  // smooth, noperspective, gouraud; then the same with PRIMITIVE_ID; then all six with
+  // MATERIAL_INPUTS (the gouraud ones unused).
+  GLuint programs_[12] = {};
 };
 
 }  // namespace

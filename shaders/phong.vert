@@ -10,10 +10,22 @@ uniform mat3 u_normal_matrix;
 
 INTERP out vec3 v_normal;    // eye space, not normalized
 INTERP out vec3 v_position;  // eye space
+#ifdef MATERIAL_INPUTS
+// The material's texture coordinates (TEXCOORD_n, transform applied by the loader) and COLOR_0
+// (a constant white where the mesh has none): passed through, interpolated like the normal.
+layout(location = 2) in vec2 a_texcoord;
+layout(location = 3) in vec4 a_color;
+INTERP out vec2 v_texcoord;
+INTERP out vec4 v_color;
+#endif
 
 void main() {
   vec4 p = vec4(a_position, 1.0);
   v_position = (u_model_view * p).xyz;
   v_normal = u_normal_matrix * a_normal;
   gl_Position = u_mvp * p;
+#ifdef MATERIAL_INPUTS
+  v_texcoord = a_texcoord;
+  v_color = a_color;
+#endif
 }

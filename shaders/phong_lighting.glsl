@@ -7,6 +7,13 @@ uniform vec3 u_diffuse;
 uniform vec3 u_specular;
 uniform float u_shininess;
 uniform bool u_orthographic;
+// The material's coefficients: these uniforms, or per pixel where phong.frag defines them from
+// its material inputs.
+#ifndef MATERIAL_AMBIENT
+#define MATERIAL_AMBIENT u_ambient
+#define MATERIAL_DIFFUSE u_diffuse
+#define MATERIAL_SPECULAR u_specular
+#endif
 
 uniform int u_light_count;
 uniform int u_light_type[MAX_LIGHTS];        // 0 directional, 1 point, 2 spot
@@ -21,7 +28,7 @@ uniform float u_light_cos_inner[MAX_LIGHTS];
 // n: unit normal (eye space); p: eye-space position.
 vec3 phong_lighting(vec3 n, vec3 p) {
   vec3 v = u_orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-p);
-  vec3 c = u_ambient;
+  vec3 c = MATERIAL_AMBIENT;
   for (int i = 0; i < u_light_count; ++i) {
     vec3 l = u_light_to_light[i];
     float att = 1.0;
@@ -46,7 +53,7 @@ vec3 phong_lighting(vec3 n, vec3 p) {
     if (ndl > 0.0) {
       vec3 r = 2.0 * ndl * n - l;
       float rdv = max(dot(r, v), 0.0);
-      c += (att * u_light_color[i]) * (u_diffuse * ndl + u_specular * pow(rdv, u_shininess));
+      c += (att * u_light_color[i]) * (MATERIAL_DIFFUSE * ndl + MATERIAL_SPECULAR * pow(rdv, u_shininess));
     }
   }
   return c;

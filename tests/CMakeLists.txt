@@ -24,7 +24,7 @@ add_executable(pcphong_tests
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
 
 # Plug-ins that each break one rule of the ABI (plugins/bad_plugin.c), and one that breaks none.
-set(PCPHONG_BAD_PLUGINS good alpha_coverage abi no_entry create render size nan depth coverage name)
+set(PCPHONG_BAD_PLUGINS good version1 alpha_coverage abi no_entry create render size nan depth coverage name)
 foreach(kind ${PCPHONG_BAD_PLUGINS})
   add_library(bad_${kind} MODULE plugins/bad_plugin.c)
   target_link_libraries(bad_${kind} PRIVATE pcphong::plugin)
@@ -80,6 +80,11 @@ foreach(size 640x480 1920x1080)
   add_test(NAME identical.builtin.gouraud.${size}
            COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
+  # The same baseline with material inputs: the sRGB trilinear checkerboard (llvmpipe's sampler
+  # modelled step for step, cpu/texture_sample.cpp) and the vertex colours, every pixel.
+  add_test(NAME identical.textured.plane.${size}
+           COMMAND pcphong compare checker vertex-colours --model plane --size ${size} ${PCPHONG_IDENTICAL})
+  set_tests_properties(identical.textured.plane.${size} PROPERTIES LABELS conformance)
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}
            COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)

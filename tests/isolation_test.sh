@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The harness survives what it tests (docs/runner.md): plug-ins that crash, hang, leak, return a
-# frame of the wrong size or flake, run by conform over the twelve built-in cases in workers; the
+# frame of the wrong size or flake, run by conform over the built-in cases in workers; the
 # baselines, retries, resume after SIGKILL and SIGINT, and diff-runs.
 # Usage: isolation_test.sh PCPHONG PLUGIN_DIR
 set -uo pipefail
@@ -10,6 +10,9 @@ trap 'rm -rf "$tmp"' EXIT
 failed=0
 fail() { echo "FAIL: $*"; failed=1; }
 small=(--size 64x48 --skip trade,stability,error-table)
+# The cases of `conform builtin`: each scene of the set at its default view and its camera.
+cases=$(( 2 * $("$pcphong" scenes list | grep -vc "not in 'builtin'") ))
+misbehaving=$(( cases / 3 ))  # every third render: cases 2, 5, 8, ...
 
 # expect CODE COMMAND...: runs it and checks the exit code (stdout in $tmp/out, stderr in $tmp/err).
 expect() {
@@ -22,7 +25,7 @@ expect() {
 # statuses DIR: "index:status" of each case in DIR/results.json, in order.
 statuses() { python3 -c 'import json,sys; print(" ".join("%d:%s" % (c["index"], c["status"]) for c in json.load(open(sys.argv[1]))["cases"]))' "$1/results.json"; }
 
-# The third render of each worker misbehaves: cases 2, 5, 8 and 11 (from 0) have the status, the
+# The third render of each worker misbehaves: cases 2, 5, 8, ... (from 0) have the status, the
 # others pass with their images in place, and the run's exit code is the status's.
 # The hog touches its 512 MiB in about 1.3 s here (a page fault is about 10 us on this VM): its
 # timeout leaves it room under load; the hang's is short, since it is waited out four times.
@@ -31,12 +34,12 @@ for spec in segv_third:crash:6:60 hang:timeout:7:2 hog:resource:8:60; do
   expect "$code" "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=$kind "${small[@]}" \
     --timeout "$timeout" --memory-limit 512M --out "$tmp/$kind"
   want=""
-  for i in $(seq 0 11); do
+  for i in $(seq 0 $((cases - 1))); do
     if [ $((i % 3)) -eq 2 ]; then want+="$i:$status "; else want+="$i:pass "; fi
   done
   [ "$(statuses "$tmp/$kind")" = "${want% }" ] || fail "$kind: statuses $(statuses "$tmp/$kind"), not ${want% }"
   n=$(find "$tmp/$kind/report/cases" -name cpu.png | wc -l)
-  [ "$n" -eq 8 ] || fail "$kind: $n cases with images, not the 8 that passed"
+  [ "$n" -eq $((cases - misbehaving)) ] || fail "$kind: $n cases with images, not the $((cases - misbehaving)) that passed"
   [ -s "$tmp/$kind/junit.xml" ] || fail "$kind: no junit.xml"
 done
 grep -q "SIGSEGV" "$tmp/segv_third/results.json" || fail "the crash does not name its signal"
@@ -45,14 +48,14 @@ grep -q "within --timeout 2 s" "$tmp/hang/results.json" || fail "the timeout doe
 grep -q "under --memory-limit 512 MiB" "$tmp/hog/results.json" || fail "the resource status does not name the limit"
 
 expect 4 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=wrong_size "${small[@]}" --out "$tmp/wrong_size"
-[ "$(statuses "$tmp/wrong_size" | tr ' ' '\n' | grep -c ':error$')" -eq 12 ] || fail "wrong_size: not 12 errors"
+[ "$(statuses "$tmp/wrong_size" | tr ' ' '\n' | grep -c ':error$')" -eq "$cases" ] || fail "wrong_size: not $cases errors"
 grep -q "bad frame: 32x48 for a 64x48 view" "$tmp/wrong_size/results.json" || fail "wrong_size: the error is not named"
 
 # Baselines: the failures.csv a run writes makes the same run green; a changed expectation makes
 # it red for that case; a stale one is unexpected-pass; a duplicate line is a usage error.
 expect 0 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/segv_third/failures.csv" --out "$tmp/expected"
-[ "$(statuses "$tmp/expected" | tr ' ' '\n' | grep -c ':expected-fail$')" -eq 4 ] || fail "expectations: not 4 expected-fail"
+[ "$(statuses "$tmp/expected" | tr ' ' '\n' | grep -c ':expected-fail$')" -eq "$misbehaving" ] || fail "expectations: not $misbehaving expected-fail"
 sed 's/^horizon@default,misbehaving,crash$/horizon@default,misbehaving,fail/' "$tmp/segv_third/failures.csv" > "$tmp/changed.csv"
 expect 6 "$pcphong" conform builtin --renderer "$plugins/misbehaving.so" --renderer-option misbehave=segv_third "${small[@]}" \
   --expectations "$tmp/changed.csv" --out "$tmp/changed"

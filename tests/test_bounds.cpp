@@ -105,7 +105,9 @@ TEST(Determinism, BitIdenticalAcrossRunsAndThreadCounts) {
 TEST(Determinism, QueuedFrameOfMoreRecordsThanTrianglesIsDrawnWhole) {
   Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
   Mesh& m = scene.meshes[0];
-  m = Mesh{"wide", {}, {}, {}, 0};
+  m = Mesh{};
+  m.name = "wide";
+  m.material = 0;
   for (int k = 0; k < 1500; ++k) {
     const float y = -1.0f + 2.0f * float(k) / 1500.0f, z = 0.001f * float(k % 7);
     const std::uint32_t base = std::uint32_t(m.positions.size());

@@ -144,7 +144,7 @@ void expect_rejected(const std::string& file, const std::string& cause) {
 }
 
 TEST(Plugin, EachBrokenRuleIsOneLineNamingTheFileAndTheCause) {
-  expect_rejected("bad_abi.so", "plug-in ABI version 2, this pcphong takes 1");
+  expect_rejected("bad_abi.so", "plug-in ABI version 3, this pcphong takes 1 or 2");
   expect_rejected("bad_no_entry.so", "no pcphong_renderer_plugin_entry symbol");
   expect_rejected("bad_create.so", "create failed: no licence for this renderer");
   expect_rejected("bad_render.so", "render failed: the GPU model ran out of registers");

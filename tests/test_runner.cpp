@@ -124,7 +124,7 @@ TEST(Isolation, ARendererThatCannotLoadIsItsOwnError) {
   } catch (const WorkerFailure&) {
     FAIL() << "a load error reported as a worker failure";
   } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("plug-in ABI version 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plug-in ABI version 3"), std::string::npos) << e.what();
   }
 }
 

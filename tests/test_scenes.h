@@ -40,7 +40,11 @@ inline Scene sliver_scene() {
   m.material = 0;
   s.meshes.push_back(m);
   s.instances.push_back({});
-  s.materials.push_back({"sliver", glm::vec3(0.8f, 0.7f, 0.6f), 0.3f, 0.3f, true});
+  Material& material = s.materials.emplace_back();
+  material.name = "sliver";
+  material.base_color = glm::vec3(0.8f, 0.7f, 0.6f);
+  material.metallic = material.roughness = 0.3f;
+  material.double_sided = true;
   Camera cam;
   cam.yfov = 0.9;
   cam.znear = 0.5;

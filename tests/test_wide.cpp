@@ -131,7 +131,9 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeBeyondTheSpanEnds) {
 Scene overlapping_stacks() {
   Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
   Mesh& m = scene.meshes[0];
-  m = Mesh{"stacks", {}, {}, {}, 0};
+  m = Mesh{};
+  m.name = "stacks";
+  m.material = 0;
   std::mt19937 random(7);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), size(0.01f, 0.12f);
   for (int stack = 0; stack < 400; ++stack) {

@@ -1,4 +1,4 @@
-/* pcphong renderer plug-in ABI, version 1.
+/* pcphong renderer plug-in ABI, version 2 (version 1 plug-ins still load).
  *
  * A renderer plug-in is a shared library that pcphong loads with dlopen (`--renderer PATH.so`) and
  * holds against Mesa pixel by pixel, exactly as it holds its own CPU renderer (which is registered
@@ -7,7 +7,13 @@
  *     const pcphong_renderer_plugin* pcphong_renderer_plugin_entry(void);
  *
  * returning a descriptor that lives as long as the library. pcphong reads `abi_version` first and
- * refuses a descriptor whose version is not PCPHONG_PLUGIN_ABI_VERSION.
+ * refuses a descriptor whose version is neither 1 nor PCPHONG_PLUGIN_ABI_VERSION.
+ *
+ * Version 2 adds, at the end of pcphong_scene, the material inputs of textured and vertex-coloured
+ * draws: per mesh its texture coordinates and colours, per material its base colour factor and
+ * texture, and the textures with every mip level and their sampler state. Version 1's structs are
+ * unchanged; a version-1 plug-in is given the same scene and never reads the new fields, and a
+ * scene that has material inputs is refused for it with one line (it would draw them grey).
  *
  * The scene arrives loaded and resolved for one view, as the reference's shaders receive it:
  * meshes in object space, per instance the float matrices of the vertex shader, materials as Phong
@@ -32,7 +38,7 @@
 extern "C" {
 #endif
 
-#define PCPHONG_PLUGIN_ABI_VERSION 1u
+#define PCPHONG_PLUGIN_ABI_VERSION 2u
 
 #if defined(_WIN32)
 #define PCPHONG_PLUGIN_EXPORT __declspec(dllexport)
@@ -95,6 +101,46 @@ typedef struct pcphong_view {
   int32_t orthographic;       /* 1: the eye vector is +Z, not -position */
 } pcphong_view;
 
+/* Version 2. A mesh's material inputs, parallel to pcphong_scene.meshes: NULL where absent. */
+typedef struct pcphong_mesh_inputs {
+  const float* texcoords[2];  /* TEXCOORD_0, TEXCOORD_1: 2 floats per vertex (glTF uv: origin top left) */
+  const float* colors;        /* COLOR_0: 4 floats per vertex, linear RGBA in [0, 1]; NULL = white */
+} pcphong_mesh_inputs;
+
+enum { PCPHONG_WRAP_REPEAT = 0, PCPHONG_WRAP_CLAMP_TO_EDGE = 1, PCPHONG_WRAP_MIRRORED_REPEAT = 2 };
+enum { PCPHONG_FILTER_NEAREST = 0, PCPHONG_FILTER_LINEAR = 1 };
+enum { PCPHONG_MIP_NONE = 0, PCPHONG_MIP_NEAREST = 1, PCPHONG_MIP_LINEAR = 2 };
+
+typedef struct pcphong_mip_level {
+  uint32_t width, height;
+  const uint8_t* rgba;        /* width * height * 4 bytes, rows as the image stores them (top first: t = 0) */
+} pcphong_mip_level;
+
+/* Version 2. A texture: every level of the mip chain pcphong built (and uploads to GL), and its
+ * sampler state. A base colour texture is sampled as sRGB (GL_SRGB8_ALPHA8). */
+typedef struct pcphong_texture {
+  const pcphong_mip_level* levels;  /* level 0 first, down to 1x1 */
+  uint32_t level_count;
+  uint32_t wrap_s, wrap_t;          /* PCPHONG_WRAP_* */
+  uint32_t mag_filter, min_filter;  /* PCPHONG_FILTER_* */
+  uint32_t mip_filter;              /* PCPHONG_MIP_* */
+} pcphong_texture;
+
+/* Version 2. A material's inputs, parallel to pcphong_scene.materials. A draw whose material has
+ * `has_texture` set or whose mesh has colours takes its base colour per pixel, factor * texel *
+ * COLOR_0 (texel 1 without a texture, colour 1 without colours), and its Phong coefficients from
+ * it per pixel (src/core/lighting.h, phong_at): ambient 0.05 base, diffuse base *
+ * one_minus_metallic, specular dielectric_specular + base * metallic; pcphong_material's ambient,
+ * diffuse and specular are then unused (its shininess and double_sided still hold). */
+typedef struct pcphong_material_inputs {
+  int32_t has_texture;
+  float base_color_factor[4];
+  float metallic, one_minus_metallic;
+  float dielectric_specular[3];
+  int32_t base_color_texture;       /* index into pcphong_scene.textures, or -1 (white) */
+  uint32_t texcoord;                /* 0 or 1: the mesh's texcoords the texture reads */
+} pcphong_material_inputs;
+
 typedef struct pcphong_scene {
   const pcphong_mesh* meshes;
   uint32_t mesh_count;
@@ -106,6 +152,11 @@ typedef struct pcphong_scene {
   uint32_t light_count;
   pcphong_view view;
   const char* name;                   /* for messages */
+  /* Version 2. */
+  const pcphong_mesh_inputs* mesh_inputs;          /* mesh_count entries */
+  const pcphong_material_inputs* material_inputs;  /* material_count entries */
+  const pcphong_texture* textures;
+  uint32_t texture_count;
 } pcphong_scene;
 
 enum {
@@ -143,7 +194,7 @@ typedef struct pcphong_frame {
 /* Every call returns 0 on success; on failure, non-zero with a one-line message written to `error`
  * (at most error_size bytes, NUL-terminated). */
 typedef struct pcphong_renderer_plugin {
-  uint32_t abi_version;       /* PCPHONG_PLUGIN_ABI_VERSION; read before anything else */
+  uint32_t abi_version;       /* PCPHONG_PLUGIN_ABI_VERSION (or 1); read before anything else */
   const char* name;           /* short, no spaces: names the renderer in reports */
   const char* description;    /* one line */
   int (*create)(void** instance, char* error, size_t error_size);

@@ -26,7 +26,13 @@ Camera eye_camera(double znear, double zfar, double yfov_deg = 60.0) {
 Scene base(const std::string& name, Camera camera) {
   Scene s;
   s.name = name;
-  s.materials = {Material{"m", {0.8f, 0.7f, 0.6f}, 0.3f, 0.35f, true}};
+  Material m;
+  m.name = "m";
+  m.base_color = {0.8f, 0.7f, 0.6f};
+  m.metallic = 0.3f;
+  m.roughness = 0.35f;
+  m.double_sided = true;
+  s.materials = {m};
   s.cameras = {camera};
   Light sun;
   sun.type = Light::Type::Directional;

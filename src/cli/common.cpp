@@ -33,7 +33,8 @@ std::vector<SceneSource> resolve_scenes(const std::vector<std::string>& args) {
   std::vector<SceneSource> out;
   for (const std::string& a : args) {
     if (a == "builtin") {
-      for (const BuiltinScene& b : builtin_scenes()) out.push_back({b.name, ""});
+      for (const BuiltinScene& b : builtin_scenes())
+        if (b.in_builtin_set) out.push_back({b.name, ""});
     } else if (find_builtin_scene(a)) {
       out.push_back({a, ""});
     } else if (fs::is_directory(a)) {

@@ -181,10 +181,14 @@ std::uint64_t scene_fingerprint(const Scene& s) {
   for (const Mesh& m : s.meshes) {
     mix(hash_bytes(m.positions)), mix(hash_bytes(m.normals)), mix(hash_bytes(m.indices));
     mix(std::uint64_t(m.material)), mix(std::hash<std::string>{}(m.name));
+    mix(hash_bytes(m.texcoords[0])), mix(hash_bytes(m.texcoords[1])), mix(hash_bytes(m.colors));
   }
+  for (const TextureImage& image : s.images)
+    for (const MipLevel& l : image.levels) mix(hash_bytes(l.rgba)), mix(std::uint64_t(l.width) << 32 | std::uint64_t(l.height));
   // The small parts, through their encoding.
   Scene rest;
   rest.instances = s.instances, rest.materials = s.materials, rest.lights = s.lights, rest.cameras = s.cameras;
+  rest.textures = s.textures;
   rest.warnings = s.warnings;
   mix(std::hash<std::string>{}(scene_to_json(rest).dump()));
   mix(s.meshes.size());

@@ -28,6 +28,46 @@ PhongMaterial phong_material(const Scene& scene, int material_index) {
   return phong_material(scene.materials[material_index]);
 }
 
+bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
+  if (!mesh.colors.empty()) return true;
+  if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
+  return scene.materials[std::size_t(mesh.material)].base_color_texture.texture >= 0;
+}
+
+MaterialInputs material_inputs(const Scene& scene, int material_index) {
+  const Material m = material_index >= 0 && material_index < int(scene.materials.size())
+                         ? scene.materials[std::size_t(material_index)]
+                         : Material{};
+  const PhongMaterial phong = phong_material(m);
+  MaterialInputs in;
+  in.factor = glm::vec4(glm::clamp(m.base_color, 0.0f, 1.0f), std::clamp(m.base_alpha, 0.0f, 1.0f));
+  in.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+  in.one_minus_metallic = 1.0f - in.metallic;
+  in.dielectric_specular = glm::vec3(0.04f) * in.one_minus_metallic;
+  in.shininess = phong.shininess;
+  in.double_sided = m.double_sided;
+  const int t = m.base_color_texture.texture;
+  if (t >= 0 && t < int(scene.textures.size())) {
+    const Texture& texture = scene.textures[std::size_t(t)];
+    if (texture.image >= 0 && texture.image < int(scene.images.size())) {
+      in.image = &scene.images[std::size_t(texture.image)];
+      in.sampler = texture.sampler;
+    }
+  }
+  in.texcoord = std::clamp(m.base_color_texture.texcoord, 0, 1);
+  return in;
+}
+
+PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base) {
+  PhongMaterial p;
+  p.ambient = 0.05f * base;
+  p.diffuse = base * m.one_minus_metallic;
+  p.specular = m.dielectric_specular + base * m.metallic;
+  p.shininess = m.shininess;
+  p.double_sided = m.double_sided;
+  return p;
+}
+
 EyeLight default_light() {
   EyeLight l;
   l.type = 0;

@@ -29,6 +29,31 @@ struct PhongMaterial {
 PhongMaterial phong_material(const Material& m);
 PhongMaterial phong_material(const Scene& scene, int material_index);
 
+// A material whose base colour varies per pixel: baseColorFactor * baseColorTexture * COLOR_0
+// (glTF 2.0 spec. 3.9.2), the same mapping applied to it per pixel (phong_at). What the fragment
+// shader's MATERIAL_INPUTS receives as uniforms (shaders/phong.frag).
+struct MaterialInputs {
+  glm::vec4 factor{1.0f};              // clamped to [0, 1]
+  float metallic = 1.0f;               // clamped to [0, 1]
+  float one_minus_metallic = 0.0f;     // 1 - metallic, rounded once
+  glm::vec3 dielectric_specular{0.0f}; // 0.04 (1 - metallic), rounded once
+  float shininess = 1.0f;
+  bool double_sided = false;
+  const TextureImage* image = nullptr; // the base colour texture's, or none (white)
+  Sampler sampler;
+  int texcoord = 0;
+};
+
+// Whether a mesh is drawn with per-pixel material inputs: its material has a base colour texture
+// or the mesh has vertex colours. Draws without them keep the per-material coefficients.
+bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
+MaterialInputs material_inputs(const Scene& scene, int material_index);
+
+// The coefficients at a pixel whose base colour is `base` (factor * texel * colour):
+//   k_a = 0.05 base, k_d = base (1 - metallic), k_s = 0.04 (1 - metallic) + base metallic
+// (glm::mix's operations, with the constant parts rounded once, as the shader's uniforms are).
+PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base);
+
 constexpr int kMaxLights = 8;
 
 // A light in eye space, with its intensity folded into its colour, exactly as the shader's

@@ -33,6 +33,50 @@ pcphong_material plugin_material(const PhongMaterial& m) {
   return out;
 }
 
+pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, int texture) {
+  pcphong_material_inputs out{};
+  out.has_texture = in.image ? 1 : 0;
+  std::memcpy(out.base_color_factor, glm::value_ptr(in.factor), sizeof out.base_color_factor);
+  out.metallic = in.metallic;
+  out.one_minus_metallic = in.one_minus_metallic;
+  copy3(in.dielectric_specular, out.dielectric_specular);
+  out.base_color_texture = in.image ? texture : -1;
+  out.texcoord = std::uint32_t(in.texcoord);
+  return out;
+}
+
+template <class T>
+const float* floats_or_null(const std::vector<T>& v, std::size_t vertices) {
+  return v.size() == vertices && !v.empty() ? &v.front()[0] : nullptr;
+}
+
+// Version 2's parts of the scene: material inputs, textures and their levels.
+void add_inputs(const Scene& scene, PluginScene& out) {
+  out.mesh_inputs.clear();
+  for (const Mesh& m : scene.meshes)
+    out.mesh_inputs.push_back({{floats_or_null(m.texcoords[0], m.positions.size()), floats_or_null(m.texcoords[1], m.positions.size())},
+                               floats_or_null(m.colors, m.positions.size())});
+  out.material_inputs.clear();
+  for (int i = 0; i <= int(scene.materials.size()); ++i) {  // the last: the default material
+    const int index = i < int(scene.materials.size()) ? i : -1;
+    const int texture = index >= 0 ? scene.materials[std::size_t(i)].base_color_texture.texture : -1;
+    out.material_inputs.push_back(plugin_material_inputs(material_inputs(scene, index), texture));
+  }
+  out.levels.resize(scene.textures.size());
+  out.textures.clear();
+  for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+    const Texture& texture = scene.textures[t];
+    std::vector<pcphong_mip_level>& levels = out.levels[t];
+    levels.clear();
+    if (texture.image >= 0 && texture.image < int(scene.images.size()))
+      for (const MipLevel& l : scene.images[std::size_t(texture.image)].levels)
+        levels.push_back({std::uint32_t(l.width), std::uint32_t(l.height), l.rgba.data()});
+    const Sampler& s = texture.sampler;
+    out.textures.push_back({levels.data(), std::uint32_t(levels.size()), std::uint32_t(s.wrap_s), std::uint32_t(s.wrap_t),
+                            std::uint32_t(s.mag), std::uint32_t(s.min), std::uint32_t(s.mip)});
+  }
+}
+
 pcphong_light plugin_light(const EyeLight& l) {
   pcphong_light out{};
   out.type = l.type;
@@ -146,10 +190,12 @@ void make_plugin_scene(const Scene& scene, const View& view, PluginScene& out) {
   }
   out.lights.clear();
   for (const EyeLight& l : eye_lights(scene, view.view)) out.lights.push_back(plugin_light(l));
+  add_inputs(scene, out);
   out.scene = {out.meshes.data(),    std::uint32_t(out.meshes.size()),    out.instances.data(),
                std::uint32_t(out.instances.size()), out.materials.data(), std::uint32_t(out.materials.size()),
                out.lights.data(),    std::uint32_t(out.lights.size()),    plugin_view(view),
-               scene.name.c_str()};
+               scene.name.c_str(), out.mesh_inputs.data(), out.material_inputs.data(), out.textures.data(),
+               std::uint32_t(out.textures.size())};
 }
 
 View view_of(const pcphong_view& v) {

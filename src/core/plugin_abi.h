@@ -19,6 +19,10 @@ struct PluginScene {
   std::vector<pcphong_instance> instances;
   std::vector<pcphong_material> materials;  // one per scene material, then the default material
   std::vector<pcphong_light> lights;
+  std::vector<pcphong_mesh_inputs> mesh_inputs;          // version 2
+  std::vector<pcphong_material_inputs> material_inputs;  // parallel to materials
+  std::vector<pcphong_texture> textures;
+  std::vector<std::vector<pcphong_mip_level>> levels;    // per texture; the texels stay the Scene's
   pcphong_scene scene{};
   PluginScene() = default;
   PluginScene(const PluginScene&) = delete;  // `scene` points into the vectors above

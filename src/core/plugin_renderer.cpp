@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/lighting.h"
 #include "core/plugin_abi.h"
 
 namespace pcphong {
@@ -30,6 +31,11 @@ class PluginRenderer final : public Renderer {
   void render_into(const Scene& scene, const View& view, const RenderOptions& options, Image& frame) override {
     if (options.span_stats)
       throw RenderError(label_ + ": span statistics are the C++ CPU renderer's own (make_cpu_renderer), not the plug-in ABI's");
+    if (plugin_.abi_version < 2)
+      for (const Mesh& mesh : scene.meshes)
+        if (uses_material_inputs(scene, mesh))
+          throw RenderError(label_ + ": an ABI version-1 plug-in cannot draw the textures and vertex colours of '" +
+                            scene.name + "' (mesh '" + mesh.name + "'; they need version 2)");
     make_plugin_scene(scene, view, scene_);
     const std::vector<std::string> settings = settings_(options);
     std::vector<const char*> keys;
@@ -75,8 +81,8 @@ class PluginRenderer final : public Renderer {
 std::unique_ptr<Renderer> make_plugin_renderer(const pcphong_renderer_plugin* plugin, const std::string& label,
                                                PluginSettings settings, std::shared_ptr<void> library) {
   if (!plugin) throw RenderError(label + ": " PCPHONG_PLUGIN_ENTRY_SYMBOL "() returned no descriptor");
-  if (plugin->abi_version != PCPHONG_PLUGIN_ABI_VERSION)
-    throw RenderError(label + ": plug-in ABI version " + std::to_string(plugin->abi_version) + ", this pcphong takes " +
+  if (plugin->abi_version != 1 && plugin->abi_version != PCPHONG_PLUGIN_ABI_VERSION)
+    throw RenderError(label + ": plug-in ABI version " + std::to_string(plugin->abi_version) + ", this pcphong takes 1 or " +
                       std::to_string(PCPHONG_PLUGIN_ABI_VERSION));
   if (!plugin->name || !plugin->create || !plugin->render || !plugin->destroy)
     throw RenderError(label + ": the descriptor lacks its name, create, render or destroy");

@@ -16,12 +16,22 @@ struct Mesh {
   std::vector<glm::vec3> normals;  // one per position, unit length (flat ones when the file had none)
   std::vector<std::uint32_t> indices;  // three per triangle
   int material = -1;                   // index into Scene::materials; -1 = the default material
+  // Optional, one per position where not empty: glTF TEXCOORD_0 and TEXCOORD_1 (KHR_texture_transform
+  // already applied, in double, by the loader), and COLOR_0 as linear RGBA in [0, 1].
+  std::vector<glm::vec2> texcoords[2];
+  std::vector<glm::vec4> colors;
 };
 
 // A mesh placed in the world. A negative determinant mirrors it and flips its winding.
 struct Instance {
   int mesh = 0;
   glm::dmat4 world{1.0};
+};
+
+// A texture a material reads: Scene::textures[texture], at the mesh's TEXCOORD_<texcoord>.
+struct TextureRef {
+  int texture = -1;  // -1: none
+  int texcoord = 0;  // 0 or 1
 };
 
 // glTF metallic-roughness factors; lighting.h maps them to Phong coefficients.
@@ -31,6 +41,38 @@ struct Material {
   float metallic = 1.0f;   // glTF defaults
   float roughness = 1.0f;
   bool double_sided = false;
+  float base_alpha = 1.0f;         // baseColorFactor's alpha (drawn opaque: alpha modes are to come)
+  TextureRef base_color_texture;  // sRGB (glTF 2.0 spec. 3.9.2)
+};
+
+// Sampler state, as glTF and GL name it (GL 4.6 core spec. 8.14).
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class Filter { Nearest, Linear };
+enum class MipFilter { None, Nearest, Linear };  // GL_*_MIPMAP_*; None: the base level only
+struct Sampler {
+  Wrap wrap_s = Wrap::Repeat, wrap_t = Wrap::Repeat;  // glTF defaults
+  Filter mag = Filter::Linear, min = Filter::Linear;
+  MipFilter mip = MipFilter::Linear;
+};
+
+// An RGBA8 image with the mip chain pcphong builds for it (scene/mipmap.h), down to 1x1, which
+// every renderer samples as it is: the Mesa reference uploads each level instead of calling
+// glGenerateMipmap, so both sides read the same texels (MESA-TEXTURES.md, section 6). Rows are
+// stored as the file stores them, top first: GL takes the first row as t = 0, which is where
+// glTF's uv (origin top left) puts it.
+struct MipLevel {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4
+};
+struct TextureImage {
+  std::string name;  // the file or "image N", for messages
+  std::vector<MipLevel> levels;
+};
+
+// glTF texture: an image and how it is sampled.
+struct Texture {
+  int image = 0;
+  Sampler sampler;
 };
 
 // KHR_lights_punctual, in world space.
@@ -69,6 +111,8 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Instance> instances;
   std::vector<Material> materials;
+  std::vector<TextureImage> images;
+  std::vector<Texture> textures;
   std::vector<Light> lights;   // empty: renderers use default_lights()
   std::vector<Camera> cameras; // empty: renderers frame the bounding box (view.h)
   std::vector<std::string> warnings;  // one line each, shown once by the CLI

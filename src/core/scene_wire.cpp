@@ -77,30 +77,64 @@ json scene_to_json(const Scene& s) {
        cameras = json::array();
   for (const Mesh& m : s.meshes)
     meshes.push_back({{"name", m.name}, {"positions", bytes(m.positions)}, {"normals", bytes(m.normals)},
-                      {"indices", bytes(m.indices)}, {"material", m.material}});
+                      {"indices", bytes(m.indices)}, {"material", m.material}, {"texcoords0", bytes(m.texcoords[0])},
+                      {"texcoords1", bytes(m.texcoords[1])}, {"colors", bytes(m.colors)}});
+  json images = json::array(), textures = json::array();
+  for (const TextureImage& image : s.images) {
+    json levels = json::array();
+    for (const MipLevel& l : image.levels) levels.push_back({{"width", l.width}, {"height", l.height}, {"rgba", bytes(l.rgba)}});
+    images.push_back({{"name", image.name}, {"levels", levels}});
+  }
+  for (const Texture& t : s.textures)
+    textures.push_back({{"image", t.image}, {"wrap_s", int(t.sampler.wrap_s)}, {"wrap_t", int(t.sampler.wrap_t)},
+                        {"mag", int(t.sampler.mag)}, {"min", int(t.sampler.min)}, {"mip", int(t.sampler.mip)}});
   for (const Instance& i : s.instances) instances.push_back({{"mesh", i.mesh}, {"world", matrix(i.world)}});
   for (const Material& m : s.materials)
     materials.push_back({{"name", m.name}, {"base_color", vec(m.base_color)}, {"metallic", m.metallic},
-                         {"roughness", m.roughness}, {"double_sided", m.double_sided}});
+                         {"roughness", m.roughness}, {"double_sided", m.double_sided}, {"base_alpha", m.base_alpha},
+                         {"base_texture", m.base_color_texture.texture}, {"base_texcoord", m.base_color_texture.texcoord}});
   for (const Light& l : s.lights)
     lights.push_back({{"type", int(l.type)}, {"color", vec(l.color)}, {"intensity", l.intensity},
                       {"position", vec(l.position)}, {"direction", vec(l.direction)}, {"range", l.range},
                       {"inner_cone", l.inner_cone}, {"outer_cone", l.outer_cone}});
   for (const Camera& c : s.cameras) cameras.push_back(camera_json(c));
   return {{"name", s.name}, {"meshes", meshes}, {"instances", instances}, {"materials", materials},
-          {"lights", lights}, {"cameras", cameras}, {"warnings", s.warnings}};
+          {"images", images}, {"textures", textures}, {"lights", lights}, {"cameras", cameras}, {"warnings", s.warnings}};
 }
 
 Scene scene_from_json(const json& j) try {
   Scene s;
   s.name = j.at("name");
-  for (const json& m : j.at("meshes"))
-    s.meshes.push_back({m.at("name"), from_bytes<glm::vec3>(m.at("positions")), from_bytes<glm::vec3>(m.at("normals")),
-                        from_bytes<std::uint32_t>(m.at("indices")), m.at("material")});
+  for (const json& j_mesh : j.at("meshes")) {
+    Mesh& m = s.meshes.emplace_back();
+    m.name = j_mesh.at("name");
+    m.positions = from_bytes<glm::vec3>(j_mesh.at("positions"));
+    m.normals = from_bytes<glm::vec3>(j_mesh.at("normals"));
+    m.indices = from_bytes<std::uint32_t>(j_mesh.at("indices"));
+    m.material = j_mesh.at("material");
+    m.texcoords[0] = from_bytes<glm::vec2>(j_mesh.at("texcoords0"));
+    m.texcoords[1] = from_bytes<glm::vec2>(j_mesh.at("texcoords1"));
+    m.colors = from_bytes<glm::vec4>(j_mesh.at("colors"));
+  }
+  for (const json& j_image : j.at("images")) {
+    TextureImage& image = s.images.emplace_back();
+    image.name = j_image.at("name");
+    for (const json& l : j_image.at("levels"))
+      image.levels.push_back({l.at("width"), l.at("height"), from_bytes<std::uint8_t>(l.at("rgba"))});
+  }
+  for (const json& t : j.at("textures"))
+    s.textures.push_back({t.at("image"), Sampler{Wrap(t.at("wrap_s").get<int>()), Wrap(t.at("wrap_t").get<int>()),
+                                                 Filter(t.at("mag").get<int>()), Filter(t.at("min").get<int>()),
+                                                 MipFilter(t.at("mip").get<int>())}});
   for (const json& i : j.at("instances")) s.instances.push_back({i.at("mesh"), matrix_from<glm::dmat4>(i.at("world"))});
-  for (const json& m : j.at("materials"))
-    s.materials.push_back({m.at("name"), vec_from<glm::vec3>(m.at("base_color")), m.at("metallic"), m.at("roughness"),
-                           m.at("double_sided")});
+  for (const json& j_material : j.at("materials")) {
+    Material& m = s.materials.emplace_back();
+    m.name = j_material.at("name");
+    m.base_color = vec_from<glm::vec3>(j_material.at("base_color"));
+    m.metallic = j_material.at("metallic"), m.roughness = j_material.at("roughness");
+    m.double_sided = j_material.at("double_sided"), m.base_alpha = j_material.at("base_alpha");
+    m.base_color_texture = {j_material.at("base_texture"), j_material.at("base_texcoord")};
+  }
   for (const json& l : j.at("lights")) {
     Light L;
     L.type = Light::Type(l.at("type").get<int>());

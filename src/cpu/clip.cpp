@@ -46,9 +46,14 @@ ClipVertexT<T> intersect(const ClipVertexT<T>& from, const ClipVertexT<T>& to, T
     const T nan = std::numeric_limits<T>::quiet_NaN();
     v.normal = Vec3<T>(nan);
     v.position = Vec3<T>(nan);
+    // The material inputs too are NaN in llvmpipe, and so is the base colour; with the NaN normal
+    // the pixel is ambient only, NaN, which an 8-bit target stores as 0. Zeros give that 0 (base 0,
+    // ambient 0) and keep a float frame finite, as the ABI asks of every frame.
+    for (T& x : v.inputs.v) x = T(0);
   } else {
     v.normal = lerp(from.normal, to.normal, ta);
     v.position = lerp(from.position, to.position, ta);
+    for (int k = 0; k < kInputVaryings; ++k) v.inputs.v[k] = from.inputs.v[k] + ta * (to.inputs.v[k] - from.inputs.v[k]);
   }
   return v;
 }

@@ -24,6 +24,33 @@ static_assert(sizeof(PrimitiveId) == 2 * sizeof(std::uint32_t), "primitive ids a
 
 glm::vec3 vec3_of(const float (&v)[3]) { return {v[0], v[1], v[2]}; }
 
+// Version 2: the draw's material inputs (renderer_plugin.h, pcphong_material_inputs), its arrays
+// and texels lent on.
+void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& item) {
+  if (!s.mesh_inputs || !s.material_inputs) return;
+  const pcphong_mesh_inputs& mesh = s.mesh_inputs[inst.mesh];
+  const pcphong_material_inputs& in = s.material_inputs[inst.material];
+  const bool textured = in.has_texture && in.base_color_texture >= 0 && std::uint32_t(in.base_color_texture) < s.texture_count;
+  if (!textured && !mesh.colors) return;
+  const std::uint32_t n = s.meshes[inst.mesh].vertex_count;
+  MaterialInputs& m = item.material_inputs;
+  item.inputs = true;
+  m.factor = glm::make_vec4(in.base_color_factor);
+  m.metallic = in.metallic;
+  m.one_minus_metallic = in.one_minus_metallic;
+  m.dielectric_specular = vec3_of(in.dielectric_specular);
+  m.shininess = item.material.shininess;
+  m.double_sided = item.material.double_sided;
+  m.texcoord = in.texcoord == 1 ? 1 : 0;
+  if (const float* uv = mesh.texcoords[m.texcoord]) item.mesh.texcoords = {reinterpret_cast<const glm::vec2*>(uv), n};
+  if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};
+  if (!textured) return;
+  const pcphong_texture& t = s.textures[in.base_color_texture];
+  m.sampler = {Wrap(t.wrap_s), Wrap(t.wrap_t), Filter(t.mag_filter), Filter(t.min_filter), MipFilter(t.mip_filter)};
+  for (std::uint32_t l = 0; l < t.level_count; ++l)
+    item.texture.levels.push_back({int(t.levels[l].width), int(t.levels[l].height), t.levels[l].rgba});
+}
+
 // The C scene as the pipeline's DrawList: mesh arrays are lent on, not copied.
 DrawList draw_list_of(const pcphong_scene& s) {
   DrawList list;
@@ -38,8 +65,13 @@ DrawList draw_list_of(const pcphong_scene& s) {
     const pcphong_material& mat = s.materials[inst.material];
     const PhongMaterial material{vec3_of(mat.ambient), vec3_of(mat.diffuse), vec3_of(mat.specular), mat.shininess,
                                  mat.double_sided != 0};
-    list.items.push_back({{{positions, m.vertex_count}, {normals, m.vertex_count}, {m.indices, m.index_count}},
-                          glm::make_mat4(inst.world), material});
+    DrawItem& item = list.items.emplace_back();
+    item.mesh.positions = {positions, m.vertex_count};
+    item.mesh.normals = {normals, m.vertex_count};
+    item.mesh.indices = {m.indices, m.index_count};
+    item.world = glm::make_mat4(inst.world);
+    item.material = material;
+    add_inputs(s, inst, item);
   }
   for (std::uint32_t i = 0; i < s.light_count; ++i) {
     const pcphong_light& l = s.lights[i];

@@ -57,6 +57,7 @@ class CpuRenderer::Pipeline {
   struct alignas(64) Worker {
     std::vector<InstanceVertices<T>> vertices;  // of the instances it transformed together
     std::vector<SetupTriangleT<T>> records;
+    std::vector<TriangleInputsT<T>> inputs;  // of the records whose draws have material inputs
     BandBins<T> bins;
     bool cleared = false;     // its bands are cleared (by its first draw, each just before it is drawn)
     std::size_t counted = 0;  // triangles drawn that it counts (RowShare::counts)
@@ -274,7 +275,7 @@ class CpuRenderer::Pipeline {
       for (std::size_t from = 0, n = triangle_count(f.list, i); from < n; from += kSetupPiece) {
         const auto t1 = std::chrono::steady_clock::now();
         setup_triangles<T>(f.list, w.vertices[std::size_t(i - first)], from, std::min(n, from + kSetupPiece), f.clip_mode,
-                           f.varyings, share, w.records);
+                           f.varyings, share, w.records, &w.inputs);
         w.setup_ms += ms_since(t1);
         // A queued frame is drawn once, at its end: its bands are claimed once, and clipping can
         // make more records than triangles (a fan each: at most 14 a triangle, so a queued frame
@@ -298,12 +299,14 @@ class CpuRenderer::Pipeline {
                            f.inline_tw, f.stats.empty() ? nullptr : &f.stats[std::size_t(worker)], f.box,
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
                            f.queued ? &band_queue_ : nullptr, is_float && f.model->lights_vertices(),
-                           is_float ? f.model->shading_rate() : 1, is_float ? f.model->chord_tolerance() : 0.0f};
+                           is_float ? f.model->shading_rate() : 1, is_float ? f.model->chord_tolerance() : 0.0f,
+                           f.model->lights_vertices() ? nullptr : w.inputs.data()};
     raster_bands(job, share, f.frame);
     w.cleared = true;
     if (!f.queued || worker == 0)  // queued, every thread holds every triangle
       for (const SetupTriangleT<T>& t : w.records) w.counted += share.counts(t.row0);
     w.records.clear();
+    w.inputs.clear();
     w.raster_ms += ms_since(t0);
   }
 

@@ -7,6 +7,7 @@
 
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
+#include "cpu/shade_inputs.h"
 #include "cpu/shade_wide.h"
 
 namespace pcphong {
@@ -59,6 +60,37 @@ struct BandScratch {
   SpanPolynomial poly;  // the span's, when the shade stage evaluates the model's polynomial
 };
 
+// A triangle of a draw with material inputs (shade_inputs.h): its rows' input span ends, the
+// model's t_w from fill() (or none, from planes), each pixel shaded by the scalar code. Pixels of
+// earlier triangles that the wide kernel holds back are written first, so that colours still land
+// in scene order (ShadeStaging). Their bound is not derived yet: with bounds, each records 255
+// (no claim; docs/textures.md).
+template <class T>
+void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, const RowSpan<T>* spans, int n,
+                            BandScratch<T>& scratch, Image& frame) {
+  if (job.staging) shade_flush(*job.staging, frame);
+  const DrawItem& item = job.items[std::size_t(t.instance)];
+  ShadeContext ctx{&item.material, &job.lights, job.ortho, item.material.double_sided && !t.front_facing, job.varyings};
+  const EdgeWalkT<T> walk = make_edge_walk(t);
+  InputSpan<T> in{&item.material_inputs, item.texture.levels.empty() ? nullptr : &item.texture, &job.inputs[t.inputs], {}, {},
+                  job.edges != EdgeMode::ScreenLinear};
+  const float bound = frame.error_bound_lsb.empty() ? 0.0f : 255.0f;
+  T* tw = scratch.tw.data();
+  for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
+    const int count = row.px.x1 - row.px.x0;
+    if (job.varyings == VaryingPlanes::None) {
+      input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, in.a, in.b);
+      if constexpr (std::is_same_v<T, float>) {
+        job.model.fill(span_params(row.a, row.b, row.px.x0, row.px.x1), tw);
+      } else {
+        const double length = row.b.x - row.a.x;
+        exact_tw_double(row.a, row.b, SpanPixels<double>{(row.px.x0 + 0.5) - row.a.x, length > 0 ? 1.0 / length : 0.0, count}, tw);
+      }
+    }
+    shade_inputs_span(ctx, t, row.a, row.b, in, tw, row.px.x0, count, row.y, bound, frame);
+  }
+}
+
 // One triangle's rows in [y_lo, y_hi): span ends, t_w, shading.
 template <class T>
 void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, BandScratch<T>& scratch,
@@ -67,6 +99,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   RowSpan<T>* spans = scratch.spans.data();
   const int n = row_spans(job, t, y_lo, y_hi, spans);
   if (n == 0) return;
+  if (job.inputs && job.items[std::size_t(t.instance)].inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,

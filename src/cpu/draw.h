@@ -52,10 +52,12 @@ void transform_vertices(const DrawList& list, std::size_t begin, std::size_t end
 // Clips and sets up the instance's triangles [begin, end) (stages 2 and 3) that touch `share`'s
 // rows, appending the survivors in the order llvmpipe draws them, each with the plane equations
 // `varyings` asks for.
+// A draw with material inputs (DrawItem::inputs) appends each record's TriangleInputsT to
+// `inputs`, its index in the record.
 template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
                      ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
-                     std::vector<SetupTriangleT<T>>& out);
+                     std::vector<SetupTriangleT<T>>& out, std::vector<TriangleInputsT<T>>* inputs = nullptr);
 
 // The rectangle of pixels a frame's draws may touch: the viewport within the frame.
 struct PixelBox {
@@ -105,6 +107,8 @@ struct RasterJob {
   bool lit_vertices = false;  // gouraud: the varyings are lit colours (ShadeContext::lit_vertices)
   int rate = 1;               // rate:N (ShadeContext::rate)
   float chord_tolerance = 0;  // adaptive:TOL (ShadeContext::chord_tolerance)
+  // The records' material inputs (SetupTriangleT::inputs), for the draws that have them.
+  const TriangleInputsT<T>* inputs = nullptr;
 };
 
 // Draws the bands `share` owns, or, with a band queue, those it claims from it one after another,

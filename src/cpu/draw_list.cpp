@@ -10,7 +10,18 @@ DrawList draw_list(const Scene& scene, const View& view) {
   list.items.reserve(scene.instances.size());
   for (const Instance& inst : scene.instances) {
     const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
-    list.items.push_back({{mesh.positions, mesh.normals, mesh.indices}, inst.world, phong_material(scene, mesh.material)});
+    DrawItem& item = list.items.emplace_back();
+    item.mesh = {mesh.positions, mesh.normals, mesh.indices, {}, {}};
+    item.world = inst.world;
+    item.material = phong_material(scene, mesh.material);
+    if (uses_material_inputs(scene, mesh)) {
+      item.inputs = true;
+      item.material_inputs = material_inputs(scene, mesh.material);
+      if (item.material_inputs.image) item.texture = texture_view(*item.material_inputs.image);
+      const auto& uv = mesh.texcoords[std::size_t(item.material_inputs.texcoord)];
+      if (uv.size() == mesh.positions.size()) item.mesh.texcoords = uv;
+      if (mesh.colors.size() == mesh.positions.size()) item.mesh.colors = mesh.colors;
+    }
   }
   return list;
 }

@@ -12,6 +12,8 @@
 #include "core/lighting.h"
 #include "core/scene.h"
 #include "core/view.h"
+#include "cpu/texture_sample.h"
+#include "cpu/transform.h"
 
 namespace pcphong {
 
@@ -19,13 +21,28 @@ struct MeshArrays {
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;       // one per position
   std::span<const std::uint32_t> indices;   // three per triangle
+  // With material inputs: the texture coordinates the material reads and the colours, one per
+  // position, or empty ((0, 0) and white).
+  std::span<const glm::vec2> texcoords;
+  std::span<const glm::vec4> colors;
 };
 
 struct DrawItem {
   MeshArrays mesh;
   glm::dmat4 world{1.0};
   PhongMaterial material;
+  bool inputs = false;          // drawn with per-pixel material inputs (uses_material_inputs)
+  MaterialInputs material_inputs;
+  TextureView texture;          // its base colour texture's levels; none: white
 };
+
+// Vertex i's material-input varyings: texture coordinates and colour, or their defaults.
+template <class T>
+InputVaryingsT<T> input_varyings(const MeshArrays& mesh, std::uint32_t i) {
+  const glm::vec2 uv = i < mesh.texcoords.size() ? mesh.texcoords[i] : glm::vec2(0.0f);
+  const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
+  return {{T(uv.x), T(uv.y), T(c.r), T(c.g), T(c.b), T(c.a)}};
+}
 
 struct DrawList {
   View view;                    // the framebuffer, viewport and matrices (draw_matrices_as)

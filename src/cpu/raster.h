@@ -109,6 +109,12 @@ template <class T>
 void span_ends_scalar(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwModel& model, SpanEndT<T>& a,
                       SpanEndT<T>& b);
 
+// The material inputs (setup.h, TriangleInputsT) at the ends of the span span_ends finds at yc:
+// along the same edges with the same s and s_w as its other varyings, the left end in `a`.
+template <class T>
+void input_span_ends(const EdgeWalkT<T>& walk, const SetupTriangleT<T>& t, const TriangleInputsT<T>& inputs, T yc,
+                     EdgeMode mode, const TwModel& model, InputVaryingsT<T>& a, InputVaryingsT<T>& b);
+
 // The model's view of the pixels [x0, x1) of a span between a and b. Inline: returned through
 // memory from a call, its fields were read back before the division's result had been stored
 // (half of raster_band's own time on Duck, perf).

@@ -227,6 +227,29 @@ template <class T>
 }  // namespace
 
 template <class T>
+void setup_inputs(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                  const InputVaryingsT<T>& ia, const InputVaryingsT<T>& ib, const InputVaryingsT<T>& ic, bool ccw,
+                  VaryingPlanes varyings, TriangleInputsT<T>& out) {
+  out.at[0] = ia;
+  out.at[1] = ccw ? ib : ic;
+  out.at[2] = ccw ? ic : ib;
+  // The planes in llvmpipe's vertex order, as setup_snapped orders the others.
+  const WindowVertexT<T>* order[3] = {&a, &b, &c};
+  const InputVaryingsT<T>* values[3] = {&ia, &ib, &ic};
+  if (ccw) {
+    std::swap(order[0], order[1]);
+    std::swap(values[0], values[1]);
+  }
+  const PlaneBasis<T> basis = plane_basis(*order[0], *order[1], *order[2]);
+  const bool perspective = varyings != VaryingPlanes::Linear;
+  for (int k = 0; k < kInputVaryings; ++k) {
+    T v[3];
+    for (int i = 0; i < 3; ++i) v[i] = perspective ? values[i]->v[k] * order[i]->oow : values[i]->v[k];
+    out.plane[k] = plane(basis, v[0], v[1], v[2]);
+  }
+}
+
+template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   SnappedTriangle snapped;
@@ -238,7 +261,7 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
 template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
                      ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
-                     std::vector<SetupTriangleT<T>>& out) {
+                     std::vector<SetupTriangleT<T>>& out, std::vector<TriangleInputsT<T>>* inputs) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
@@ -246,22 +269,40 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   // `out`: a record of 312 bytes is written only for those (back faces and triangles that cover no
   // pixel centre never get one: MetalRoughSpheresNoTextures at 1080p writes 442,694 records for its
   // 1,040,409 triangles).
+  const bool with_inputs = inputs && list.items[std::size_t(v.instance)].inputs;
+  // The inputs' planes are those of the interpolation the model stands for: screen-linear for a
+  // screen-linear one (affine, plane-noperspective: GLSL noperspective), else over w.
+  const VaryingPlanes input_planes = clip_mode == ClipAttributes::NoPerspective ? VaryingPlanes::Linear : VaryingPlanes::Perspective;
+  // The material inputs of the triangle being recorded (with_inputs).
+  const InputVaryingsT<T>* input_at[3] = {nullptr, nullptr, nullptr};
   auto record = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
                     const SnappedTriangle& snapped, std::uint32_t tri) {
     SetupTriangleT<T>& t = out.emplace_back();
     setup_snapped(a, b, c, snapped, t, varyings);
     t.instance = v.instance;
     t.primitive = tri;
+    if (with_inputs) {
+      t.inputs = std::uint32_t(inputs->size());
+      setup_inputs(a, b, c, *input_at[0], *input_at[1], *input_at[2], snapped.ccw, input_planes, inputs->emplace_back());
+    }
   };
   auto emit = [&](const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, std::uint32_t tri) {
     SnappedTriangle snapped;
     if (snap_triangle(a, b, c, mirrored, v.cull, share, snapped)) record(a, b, c, snapped, tri);
   };
+  InputVaryingsT<T> corner[3];
   ClipPolygonT<T> poly;
   const bool shared = share.stride > 1;
   auto triangle = [&](std::size_t tri, bool filtered) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
+    if (with_inputs) {
+      const std::uint32_t at[3] = {i0, i1, i2};
+      for (int j = 0; j < 3; ++j) {
+        corner[j] = input_varyings<T>(mesh, at[j]);
+        input_at[j] = &corner[j];
+      }
+    }
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
       if (shared && in_another_band(v.snapped[i0].y, v.snapped[i1].y, v.snapped[i2].y, share)) return;
       SnappedTriangle snapped;
@@ -271,6 +312,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     }
     auto clip = [&](std::uint32_t i) {
       ClipVertexT<T> c = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
+      if (with_inputs) c.inputs = input_varyings<T>(mesh, i);
       if constexpr (std::is_same_v<T, float>)  // the vertex shader's outputs, which the clipper interpolates
         if (v.lit) light_vertex(list.items[std::size_t(v.instance)].material, list.lights, list.orthographic, c.normal, c.position);
       return c;
@@ -279,7 +321,11 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
     // The clipper emits its fan with the provoking (last) vertex last: (p[j-1], p[j], p[0]).
-    for (int j = 2; j < poly.count; ++j) emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
+    for (int j = 2; j < poly.count; ++j) {
+      input_at[0] = &poly.v[std::size_t(j - 1)].inputs, input_at[1] = &poly.v[std::size_t(j)].inputs;
+      input_at[2] = &poly.v[0].inputs;
+      emit(fan[j - 1], fan[j], fan[0], std::uint32_t(tri));
+    }
   };
   // The wide filter drops, eight at a time and without a branch each, most of the triangles that
   // set-up drops (MetalRoughSpheresNoTextures at 1080p: 597,698 of its 1,040,409), and the others
@@ -298,9 +344,11 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
 }
 
 template void setup_triangles(const DrawList&, const InstanceVertices<float>&, std::size_t, std::size_t, ClipAttributes,
-                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<float>>&);
+                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<float>>&,
+                              std::vector<TriangleInputsT<float>>*);
 template void setup_triangles(const DrawList&, const InstanceVertices<double>&, std::size_t, std::size_t, ClipAttributes,
-                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<double>>&);
+                              VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<double>>&,
+                              std::vector<TriangleInputsT<double>>*);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,

@@ -128,8 +128,19 @@ struct SetupTriangleT {
   bool front_facing = true;
   int instance = 0;            // which draw it came from (material and lights)
   std::uint32_t primitive = 0; // its triangle in the mesh: GLSL gl_PrimitiveID of that draw
+  std::uint32_t inputs = 0;    // its TriangleInputsT, where its draw has material inputs
 };
 using SetupTriangle = SetupTriangleT<float>;
+
+// A triangle's material-input varyings (transform.h, InputVaryingsT), beside its record: their
+// values at the record's three vertices, and their planes, over w as llvmpipe sets a smooth
+// varying up, or linear for a screen-linear model (GLSL noperspective), which the texture LOD
+// reads whatever the model (docs/textures.md).
+template <class T>
+struct TriangleInputsT {
+  InputVaryingsT<T> at[3];
+  PlaneT<T> plane[kInputVaryings];
+};
 
 enum class CullMode { Back, None };
 
@@ -186,6 +197,13 @@ std::vector<std::uint8_t> band_owners(std::int64_t bands, const std::vector<doub
 template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings = VaryingPlanes::None);
+
+// The material inputs of triangle (a, b, c), whose varyings are (ia, ib, ic), as set-up ordered
+// its record (`ccw`: the snapped triangle was counter-clockwise as given).
+template <class T>
+void setup_inputs(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c,
+                  const InputVaryingsT<T>& ia, const InputVaryingsT<T>& ib, const InputVaryingsT<T>& ic, bool ccw,
+                  VaryingPlanes varyings, TriangleInputsT<T>& out);
 
 // Set-up's wide filter (setup_wide.cpp), for scenes of many small triangles. It makes the tests
 // that drop a triangle whatever the thread's share (zero snapped area, a back face under

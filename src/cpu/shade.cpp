@@ -21,25 +21,6 @@ Vec3<T> lit(const ShadeContext& ctx, Vec3<T> n, const Vec3<T>& p) {
   return phong_as<T>(*ctx.material, *ctx.lights, n, p, ctx.orthographic);
 }
 
-// The per-pixel loop, with the colour's source chosen once per span (`colour(i, x)`).
-template <class T, class Colour>
-void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb, Image& frame, Colour colour_at) {
-  const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
-  const std::size_t row = frame.index(0, y);
-  for (int i = 0; i < count; ++i) {
-    const int x = x0 + i;
-    const std::size_t at = row + std::size_t(x);
-    const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
-    if (!(z < frame.depth[at])) continue;
-    const glm::vec4 colour(glm::vec3(colour_at(i, x)), 1.0f);
-    if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
-    else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
-    frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)
-    if (bounds) frame.error_bound_lsb[at] = bound_lsb;
-    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
-  }
-}
-
 // rate:N on a span of at least kCoarseFrom pixels (models/rate.cpp): the shading points
 // (coarse_point) lit along the span as every pixel is, then each pixel's colour interpolated in
 // t_w between its segment's two points, c_k0 + s (c_k1 - c_k0) with s = (t_w - t_w,k0) *

@@ -2,6 +2,7 @@
 // and screen-linear t_w, computed here per pixel: InlineTw): varyings from t_w (or from the
 // triangle's planes), normalize, Phong (core/lighting.h), depth test LESS, write.
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "core/image.h"
@@ -51,6 +52,26 @@ constexpr int kCoarseFrom = 32;
 // j = 0 .. coarse_points - 1.
 inline int coarse_points(int count, int rate) { return (count - 1 + rate - 1) / rate + 1; }
 inline int coarse_point(int j, int count, int rate) { return j * rate < count - 1 ? j * rate : count - 1; }
+
+// The per-pixel loop, with the colour's source chosen once per span (`colour_at(i, x)`): depth
+// test LESS against the triangle's depth plane, then colour, depth, bound and id written.
+template <class T, class Colour>
+void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb, Image& frame, Colour colour_at) {
+  const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
+  const std::size_t row = frame.index(0, y);
+  for (int i = 0; i < count; ++i) {
+    const int x = x0 + i;
+    const std::size_t at = row + std::size_t(x);
+    const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
+    if (!(z < frame.depth[at])) continue;
+    const glm::vec4 colour(glm::vec3(colour_at(i, x)), 1.0f);
+    if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
+    else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
+    frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)
+    if (bounds) frame.error_bound_lsb[at] = bound_lsb;
+    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+  }
+}
 
 // Pixel i of a span has t_v = (offset0 + i) * inv_length (tw_model.h).
 template <class T>

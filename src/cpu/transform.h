@@ -13,13 +13,24 @@ using Vec3 = glm::vec<3, T, glm::defaultp>;
 template <class T>
 using Vec4 = glm::vec<4, T, glm::defaultp>;
 
-// A vertex after the vertex shader: clip position plus the two varyings of phong.vert.
+// The varyings of a draw with material inputs (core/lighting.h, MaterialInputs): texture
+// coordinates s, t and colour r, g, b, a (phong.vert's v_texcoord, v_color). They are kept beside
+// the set-up records, not in them, so that a draw without them carries nothing more.
+constexpr int kInputVaryings = 6;
+template <class T>
+struct InputVaryingsT {
+  T v[kInputVaryings];
+};
+
+// A vertex after the vertex shader: clip position plus the two varyings of phong.vert, and the
+// material inputs' where the draw has them (the clipper interpolates them like the others).
 template <class T>
 struct ClipVertexT {
   Vec4<T> clip{T(0)};
   Vec3<T> normal{T(0)};    // eye space, not normalized (v_normal)
   Vec3<T> position{T(0)};  // eye space (v_position)
   bool made_by_clipper = false;  // the viewport transform differs for these (setup.cpp)
+  InputVaryingsT<T> inputs{};
 };
 using ClipVertex = ClipVertexT<float>;
 

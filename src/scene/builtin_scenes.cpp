@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scene/mipmap.h"
+
 namespace pcphong {
 namespace {
 
@@ -77,7 +79,20 @@ Light sun(glm::dvec3 direction, float intensity) {
 }
 
 Material material(const std::string& name, glm::vec3 base, float metallic, float roughness, bool two_sided = false) {
-  return Material{name, base, metallic, roughness, two_sided};
+  Material m;
+  m.name = name;
+  m.base_color = base;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  m.double_sided = two_sided;
+  return m;
+}
+
+Mesh empty_mesh(const std::string& name, int material) {
+  Mesh m;
+  m.name = name;
+  m.material = material;
+  return m;
 }
 
 // Walls of large panels down a 120-unit tunnel: spans with far ends 30x deeper than near ones.
@@ -89,7 +104,7 @@ Scene corridor() {
   auto wavy = [](glm::dvec3 inward, glm::dvec3 across) {
     return [=](const glm::dvec3& p) { return inward + 0.45 * std::sin(0.9 * p.z) * across; };
   };
-  Mesh walls{"walls", {}, {}, {}, 0}, floor{"floor", {}, {}, {}, 1};
+  Mesh walls = empty_mesh("walls", 0), floor = empty_mesh("floor", 1);
   add_grid(walls, {-w, 0, 0}, {0, 0, -len}, {0, h, 0}, 12, 1, wavy({1, 0, 0}, {0, 1, 0}));
   add_grid(walls, {w, 0, -len}, {0, 0, len}, {0, h, 0}, 12, 1, wavy({-1, 0, 0}, {0, 1, 0}));
   add_grid(walls, {-w, h, 0}, {0, 0, -len}, {2 * w, 0, 0}, 12, 1, wavy({0, -1, 0}, {1, 0, 0}));
@@ -107,7 +122,7 @@ Scene horizon() {
   Scene s;
   s.name = "horizon";
   s.materials = {material("ground", {0.35f, 0.55f, 0.3f}, 0.1f, 0.3f)};
-  Mesh ground{"ground", {}, {}, {}, 0};
+  Mesh ground = empty_mesh("ground", 0);
   add_grid(ground, {-400, 0, 10}, {800, 0, 0}, {0, 0, -2010}, 8, 40,
            [](const glm::dvec3& p) { return glm::dvec3(0.4 * std::sin(0.07 * p.x + 0.013 * p.z), 1.0, 0.4 * std::cos(0.031 * p.z)); });
   s.meshes = {ground};
@@ -144,7 +159,7 @@ Scene grazing() {
   Scene s;
   s.name = "grazing";
   s.materials = {material("plate", {0.8f, 0.8f, 0.85f}, 0.5f, 0.3f, true)};
-  Mesh quad{"wall", {}, {}, {}, 0};
+  Mesh quad = empty_mesh("wall", 0);
   quad.positions = {{1.5f, -1, 2}, {1.5f, -1, -200}, {1.5f, 4, -200}, {1.5f, 4, 2}};
   quad.normals = {glm::normalize(glm::vec3(-1, -0.8f, 0.5f)), glm::normalize(glm::vec3(-1, -0.6f, -0.6f)),
                   glm::normalize(glm::vec3(-1, 0.6f, -0.6f)), glm::normalize(glm::vec3(-1, 0.8f, 0.5f))};
@@ -162,14 +177,14 @@ Scene nearplane() {
   Scene s;
   s.name = "nearplane";
   s.materials = {material("box", {0.85f, 0.45f, 0.3f}, 0.0f, 0.35f, true), material("floor", {0.5f, 0.5f, 0.55f}, 0.2f, 0.4f)};
-  Mesh box{"box", {}, {}, {}, 0};
+  Mesh box = empty_mesh("box", 0);
   const glm::dvec3 c[8] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
   for (const glm::dvec3& p : c) {
     box.positions.push_back(glm::vec3(p));
     box.normals.push_back(glm::vec3(glm::normalize(p)));
   }
   box.indices = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
-  Mesh floor{"floor", {}, {}, {}, 1};
+  Mesh floor = empty_mesh("floor", 1);
   add_grid(floor, {-20, 0, 20}, {40, 0, 0}, {0, 0, -40}, 2, 2,
            [](const glm::dvec3& p) { return glm::dvec3(0.3 * std::sin(0.3 * p.x), 1.0, 0.3 * std::sin(0.25 * p.z)); });
   s.meshes = {box, floor};
@@ -193,6 +208,63 @@ Scene tiny() {
                  {0, glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-2.0, 0.8, -6.0)), glm::dvec3(0.25))}};
   s.cameras = {look_camera({0, 0, 4.5}, {0, 0, 0}, 40.0, 0.5, 30.0)};
   s.lights = {point_light({3, 4, 5}, {1, 1, 1}, 50.0f)};
+  return s;
+}
+
+// A checkerboard image: `checks` x `checks` squares of two colours, each square shaded a little
+// across, so that neighbouring texels differ and the filtering shows.
+TextureImage checkerboard(int size, int checks, glm::u8vec3 a, glm::u8vec3 b) {
+  std::vector<std::uint8_t> rgba(std::size_t(size) * std::size_t(size) * 4);
+  const int square = size / checks;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const glm::u8vec3 c = ((x / square + y / square) & 1) ? b : a;
+      const int shade = (x % square + y % square) * 24 / square;  // 0 .. 46
+      std::uint8_t* p = &rgba[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 4];
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(std::max(0, int(c[k]) - shade));
+      p[3] = 255;
+    }
+  return mip_chain("checkerboard", size, size, std::move(rgba));
+}
+
+// A mip-mapped checkerboard floor running to the horizon, the classic of texture mapping: near the
+// camera a texel covers many pixels (magnified), towards the horizon many texels fall in a pixel
+// and every mip level is read; affine texture mapping bends its lines.
+Scene checker() {
+  Scene s;
+  s.name = "checker";
+  Material floor = material("checkerboard", {1.0f, 1.0f, 1.0f}, 0.0f, 0.5f);
+  floor.base_color_texture = {0, 0};
+  s.materials = {floor};
+  s.images = {checkerboard(128, 8, {230, 220, 200}, {40, 70, 150})};
+  s.textures = {Texture{0, Sampler{}}};  // REPEAT, LINEAR_MIPMAP_LINEAR, LINEAR: glTF's usual
+  Mesh ground = empty_mesh("ground", 0);
+  add_grid(ground, {-60, 0, 8}, {120, 0, 0}, {0, 0, -1208}, 6, 40, [](const glm::dvec3&) { return glm::dvec3(0, 1, 0); });
+  for (const glm::vec3& p : ground.positions) ground.texcoords[0].push_back({p.x / 4.0f, -p.z / 4.0f});
+  s.meshes = {ground};
+  s.instances = {{0, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0, 2.0, 0}, {3, 0.6, -40}, 55.0, 0.1, 0.0)};
+  s.lights = {sun({-0.3, -0.8, -0.5}, 1.0f), point_light({2, 3, -6}, {1.0f, 0.9f, 0.7f}, 20.0f)};
+  return s;
+}
+
+// Spheres whose colour comes from their vertices (glTF COLOR_0), untextured: the colour is
+// interpolated across each triangle like the normal and multiplies the material's base colour.
+Scene vertex_colours() {
+  Scene s;
+  s.name = "vertex-colours";
+  s.materials = {material("painted", {1.0f, 1.0f, 1.0f}, 0.1f, 0.4f), material("tinted", {0.9f, 0.8f, 0.6f}, 0.6f, 0.3f)};
+  for (int m = 0; m < 2; ++m) {
+    Mesh sphere = uv_sphere(48, 24, m);
+    for (const glm::vec3& p : sphere.positions)
+      sphere.colors.push_back(m == 0 ? glm::vec4(0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.5f - 0.5f * p.z, 1.0f)
+                                     : glm::vec4(0.5f + 0.5f * std::sin(6.0f * p.y), 0.3f, 0.5f + 0.5f * std::cos(5.0f * p.x), 1.0f));
+    s.meshes.push_back(sphere);
+  }
+  s.instances = {{0, glm::translate(glm::dmat4(1.0), glm::dvec3(-1.2, 0, 0))},
+                 {1, glm::translate(glm::dmat4(1.0), glm::dvec3(1.2, 0, -1.5))}};
+  s.cameras = {look_camera({0, 1.0, 4.5}, {0, 0, -0.5}, 50.0, 0.5, 30.0)};
+  s.lights = {point_light({-3, 4, 4}, {1, 1, 1}, 50.0f), sun({0.5, -0.4, -0.7}, 0.4f)};
   return s;
 }
 
@@ -220,6 +292,9 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"grazing", "one wall quad at a grazing angle: spans with h in the hundreds", grazing},
       {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
       {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
+      {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear; by name, not in 'builtin' yet)", checker,
+       false},
+      {"vertex-colours", "two spheres coloured by their vertices (COLOR_0)", vertex_colours},
   };
   return all;
 }

@@ -13,6 +13,9 @@ struct BuiltinScene {
   std::string name;
   std::string description;
   std::function<Scene()> make;
+  // Part of `builtin`, the set every gate and conform run draws; false: drawn by name only, until
+  // the harness classifies and bounds what it adds (the textured scenes: docs/textures.md).
+  bool in_builtin_set = true;
 };
 
 const std::vector<BuiltinScene>& builtin_scenes();

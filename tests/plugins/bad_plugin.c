@@ -68,6 +68,8 @@ static int render(void *instance, const pcphong_scene *s, const pcphong_request 
 static const pcphong_renderer_plugin plugin = {
 #ifdef BAD_ABI
     PCPHONG_PLUGIN_ABI_VERSION + 1,
+#elif defined(BAD_VERSION1) /* breaks no rule: an ABI version-1 plug-in, which still loads */
+    1u,
 #else
     PCPHONG_PLUGIN_ABI_VERSION,
 #endif

@@ -1,0 +1,81 @@
+#include "cpu/shade_inputs.h"
+
+#include "core/shader_math.h"
+#include "cpu/texture_sample.h"
+
+namespace pcphong {
+namespace {
+
+// Varying k of the material inputs at pixel (x, y) from the triangle's plane, as llvmpipe
+// interpolates it: plane * (1 / plane_{1/w}) for a smooth varying (lp_bld_interp.c), the plane
+// itself for a noperspective one.
+template <class T>
+T input_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, int k, int x, int y, bool perspective) {
+  const T a = in.plane[k].at(x, y);
+  return perspective ? a * (T(1) / t.oow.at(x, y)) : a;
+}
+
+// The implicit LOD of the 2x2 quad whose top-left pixel is (qx, qy): its texture coordinates at
+// TL, TR and BL from the planes, as llvmpipe's helper pixels evaluate them on the current
+// triangle's plane whether or not they are covered (MESA-TEXTURES.md, section 2).
+template <class T>
+QuadLod lod_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, const TextureView& texture,
+               const Sampler& sampler, int qx, int qy, bool perspective) {
+  QuadCoords q;
+  const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
+  for (int i = 0; i < 3; ++i) {
+    q.s[i] = float(input_at(t, in, 0, xs[i], ys[i], perspective));
+    q.t[i] = float(input_at(t, in, 1, xs[i], ys[i], perspective));
+  }
+  return quad_lod(texture, sampler, q);
+}
+
+}  // namespace
+
+template <class T>
+void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
+                       const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame) {
+  const MaterialInputs& m = *in.inputs;
+  const bool planes = ctx.varyings != VaryingPlanes::None;
+  const bool perspective = in.perspective;
+  const bool switches = in.texture && m.sampler.min != m.sampler.mag;  // the 4x2 block's other quad matters
+  const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
+  shade_pixels(t, x0, count, y, bound_lsb, frame, [&](int i, int x) {
+    Vec3<T> n, p;
+    T v[kInputVaryings];
+    if (planes) {
+      const T w = perspective ? T(1) / t.oow.at(x, y) : T(1);
+      for (int k = 0; k < 3; ++k) {
+        n[k] = perspective ? t.varying[k].at(x, y) * w : t.varying[k].at(x, y);
+        p[k] = perspective ? t.varying[k + 3].at(x, y) * w : t.varying[k + 3].at(x, y);
+      }
+      for (int k = 0; k < kInputVaryings; ++k) v[k] = input_at(t, *in.triangle, k, x, y, perspective);
+    } else {
+      const T w = tw[i];
+      n = a.normal + w * dn;
+      p = a.position + w * dp;
+      for (int k = 0; k < kInputVaryings; ++k) v[k] = in.a.v[k] + w * (in.b.v[k] - in.a.v[k]);
+    }
+    glm::vec4 texel(1.0f);
+    if (in.texture) {
+      const int qx = x & ~1, qy = y & ~1;
+      const QuadLod lod = lod_at(t, *in.triangle, *in.texture, m.sampler, qx, qy, perspective);
+      const QuadLod partner = switches ? lod_at(t, *in.triangle, *in.texture, m.sampler, qx ^ 2, qy, perspective) : lod;
+      texel = sample_texture(*in.texture, m.sampler, true, float(v[0]), float(v[1]), lod, partner);
+    }
+    const glm::vec4 colour{float(v[2]), float(v[3]), float(v[4]), float(v[5])};
+    const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
+    const PhongMaterial material = phong_at(m, glm::vec3(base));
+    n = shader_normalize(n);
+    if (ctx.flip_normal) n = -n;
+    return phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
+  });
+}
+
+template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,
+                                const SpanEndT<float>&, const InputSpan<float>&, const float*, int, int, int, float, Image&);
+template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<double>&, const SpanEndT<double>&,
+                                const SpanEndT<double>&, const InputSpan<double>&, const double*, int, int, int, float,
+                                Image&);
+
+}  // namespace pcphong

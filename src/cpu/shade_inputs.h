@@ -1,0 +1,28 @@
+// Stage 6, shade, for a draw with material inputs (core/lighting.h, MaterialInputs): per pixel
+// the texture coordinates and colour, by the model's t_w along the span as the normal is (or from
+// the triangle's planes for plane and plane-noperspective), the base colour factor * texel *
+// colour, the Phong coefficients from it (phong_at), then lit as shade.cpp lights. The texture's
+// LOD comes from the triangle's planes whatever the model (docs/textures.md). Scalar code only:
+// an untextured draw keeps the wide kernel and pays nothing for this path.
+#pragma once
+#include "cpu/shade.h"
+
+namespace pcphong {
+
+struct TextureView;
+
+template <class T>
+struct InputSpan {
+  const MaterialInputs* inputs;
+  const TextureView* texture;  // null: none (white)
+  const TriangleInputsT<T>* triangle;
+  InputVaryingsT<T> a, b;  // at the span's ends (input_span_ends)
+  bool perspective;        // the planes are over w (TriangleInputsT), not screen-linear
+};
+
+// Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes).
+template <class T>
+void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
+                       const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame);
+
+}  // namespace pcphong

@@ -1,0 +1,55 @@
+// Stage 6, shade: a texture read, texture(sampler2D, uv) in a GLSL 3.30 fragment shader, as
+// Mesa 22.3's llvmpipe answers it bit for bit (../shared/guides/MESA-TEXTURES.md, whose section
+// numbers the comments cite): the LOD of each 2x2 quad from its top-left pixel's neighbours, the
+// 8-bit fixed-point path for linear RGBA8 with REPEAT or CLAMP_TO_EDGE, the float path for sRGB
+// and MIRRORED_REPEAT.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.h"
+
+namespace pcphong {
+
+// A texture's levels as the sampler reads them, lent from a TextureImage or from a plug-in scene's
+// pcphong_texture (the texels are not copied).
+struct TextureLevelView {
+  int width = 0, height = 0;
+  const std::uint8_t* rgba = nullptr;
+};
+struct TextureView {
+  std::vector<TextureLevelView> levels;
+};
+TextureView texture_view(const TextureImage& image);
+
+// A quad's texture coordinates at its top-left, top-right and bottom-left pixels (section 2:
+// llvmpipe's TL is the pixel of even x and even y in GL window coordinates of an FBO; TR is
+// x + 1, BL is y + 1), from which its implicit LOD is found.
+struct QuadCoords {
+  float s[3], t[3];  // TL, TR, BL
+};
+
+// One quad's LOD decision (section 3): whether it is minified, its levels and the fraction
+// between them (0 unless the mip filter is LINEAR).
+struct QuadLod {
+  bool minified = false;
+  int level0 = 0, level1 = 0;
+  float fraction = 0.0f;
+};
+
+// The quad's LOD for this image and sampler; `needed` is false when llvmpipe computes none
+// (min == mag and no mip filter): the base level, magnified.
+QuadLod quad_lod(const TextureView& image, const Sampler& sampler, const QuadCoords& quad);
+
+// texture() at (s, t) for a pixel of quad `lod`; `partner` is the other quad of its 4x2 block
+// (x = 0 mod 4, y = 0 mod 2: one 8-wide vector), which the float path's choice between min and
+// mag filters looks at (section 3, "SoA"). `srgb`: the image is GL_SRGB8_ALPHA8, else GL_RGBA8.
+glm::vec4 sample_texture(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t,
+                         const QuadLod& lod, const QuadLod& partner);
+
+// The 256 values llvmpipe's sRGB decode gives (section 5; MESA-SRGB-DECODE.txt).
+const float* srgb_decode_table();
+
+}  // namespace pcphong
