@@ -113,6 +113,7 @@ else()
   message(STATUS "OSMesa not found: the reference renders through EGL only")
 endif()
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)  # textures (src/io/jpeg_file.cpp)
 # OpenEXR through pkg-config rather than its CMake package: Debian's Imath CMake package lists a
 # Python module that only python3-imath installs, and CMake warns about it on every configure.
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
@@ -179,6 +180,8 @@ add_library(pcphong_core STATIC
   src/compare/report.cpp
   src/io/image_io.cpp
   src/io/png_file.cpp
+  src/io/jpeg_file.cpp
+  src/io/texture_files.cpp
   src/io/exr_file.cpp
   reference/gl_renderer.cpp
   reference/gl_functions.cpp
@@ -187,7 +190,7 @@ add_library(pcphong_core STATIC
 )
 target_link_libraries(pcphong_core
   PUBLIC pcphong_cpu
-  PRIVATE TinyGLTF::TinyGLTF PNG::PNG PkgConfig::OPENEXR PkgConfig::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
+  PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG PkgConfig::OPENEXR PkgConfig::EGL ZLIB::ZLIB hwy::hwy ${CMAKE_DL_LIBS})
 if(OSMESA_FOUND)
   target_include_directories(pcphong_core PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_compile_definitions(pcphong_core PRIVATE PCPHONG_HAVE_OSMESA=1)

@@ -201,7 +201,7 @@ class MesaRenderer final : public Renderer {
   // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8: a base colour
   // texture is sRGB (glTF 2.0 spec. 3.9.2). Null: the 1x1 white texture of a draw without one.
   GLuint upload_texture(const TextureImage* image) {
-    static const TextureImage white{"white", {MipLevel{1, 1, {255, 255, 255, 255}}}};
+    static const TextureImage white{"white", {MipLevel{1, 1, {255, 255, 255, 255}}}, {}};
     if (!image) image = &white;
     GLuint t = 0;
     gl_.GenTextures(1, &t);

@@ -16,7 +16,7 @@ fail() {
 
 PACKAGES=(
   cmake ninja-build gcc g++ pkg-config help2man
-  libglm-dev libtinygltf-dev libpng-dev libopenexr-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhwy-dev
+  libglm-dev libtinygltf-dev libpng-dev libjpeg-dev libopenexr-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhwy-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   googletest libgtest-dev libbenchmark-dev
   clang libclang-rt-dev

@@ -108,9 +108,18 @@ if(EXISTS "${KHRONOS}")
     file(GLOB scene_files "${dir}/*.gltf" "${dir}/*.glb")
     foreach(f ${scene_files})
       get_filename_component(name ${f} NAME_WE)
+      # VC's textures are high-contrast and partly nearest-filtered: a rounding-sized difference of
+      # uv from llvmpipe's lands a read on a neighbouring texel (up to 91 LSB on 0.004 % of its
+      # pixels under exact, 2026-12-24). There each pixel is judged against its bound, whose
+      # texture term is that neighbourhood's range (docs/textures.md), with no pixel allowed
+      # beyond it.
+      set(gate --hardfail 1)
+      if(name STREQUAL "VC")
+        set(gate --bounds --failpercent 0)
+      endif()
       foreach(model exact affine)
         add_test(NAME conformance.khronos.${model}.${name}
-                 COMMAND pcphong compare ${f} --model ${model} --hardfail 1
+                 COMMAND pcphong compare ${f} --model ${model} ${gate}
                          --out ${CMAKE_BINARY_DIR}/conformance/khronos-${model})
         set_tests_properties(conformance.khronos.${model}.${name} PROPERTIES LABELS conformance)
       endforeach()

@@ -16,6 +16,7 @@
 
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
+#include "io/texture_files.h"
 #include "scene/gltf_io.h"
 
 namespace pcphong::cli {
@@ -55,7 +56,9 @@ std::vector<SceneSource> resolve_scenes(const std::vector<std::string>& args) {
 
 Scene load_scene(const SceneSource& s) {
   if (s.path.empty()) return find_builtin_scene(s.name)->make();
-  return load_gltf(s.path);
+  Scene scene = load_gltf(s.path);
+  decode_scene_images(scene, s.path);
+  return scene;
 }
 
 ViewportSize parse_size(const std::string& text) {

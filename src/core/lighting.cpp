@@ -49,7 +49,7 @@ MaterialInputs material_inputs(const Scene& scene, int material_index) {
   const int t = m.base_color_texture.texture;
   if (t >= 0 && t < int(scene.textures.size())) {
     const Texture& texture = scene.textures[std::size_t(t)];
-    if (texture.image >= 0 && texture.image < int(scene.images.size())) {
+    if (texture.image >= 0 && texture.image < int(scene.images.size()) && !scene.images[std::size_t(texture.image)].levels.empty()) {
       in.image = &scene.images[std::size_t(texture.image)];
       in.sampler = texture.sampler;
     }

@@ -67,6 +67,9 @@ struct MipLevel {
 struct TextureImage {
   std::string name;  // the file or "image N", for messages
   std::vector<MipLevel> levels;
+  // The file's bytes (PNG or JPEG) until decode_scene_images (io/texture_files.h) turns them into
+  // levels; an image without levels is not sampled.
+  std::vector<std::uint8_t> encoded;
 };
 
 // glTF texture: an image and how it is sampled.

@@ -63,8 +63,8 @@ struct BandScratch {
 // A triangle of a draw with material inputs (shade_inputs.h): its rows' input span ends, the
 // model's t_w from fill() (or none, from planes), each pixel shaded by the scalar code. Pixels of
 // earlier triangles that the wide kernel holds back are written first, so that colours still land
-// in scene order (ShadeStaging). Their bound is not derived yet: with bounds, each records 255
-// (no claim; docs/textures.md).
+// in scene order (ShadeStaging). The bound: the lighting's from t_w, as raster_triangle's (the
+// material's factors bound the base colour), plus the inputs' terms (shade_inputs.h).
 template <class T>
 void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, const RowSpan<T>* spans, int n,
                             BandScratch<T>& scratch, Image& frame) {
@@ -74,14 +74,19 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   const EdgeWalkT<T> walk = make_edge_walk(t);
   InputSpan<T> in{&item.material_inputs, item.texture.levels.empty() ? nullptr : &item.texture, &job.inputs[t.inputs], {}, {},
                   job.edges != EdgeMode::ScreenLinear};
-  const float bound = frame.error_bound_lsb.empty() ? 0.0f : 255.0f;
+  const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
+    float bound = 0.0f;
     if (job.varyings == VaryingPlanes::None) {
       input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, in.a, in.b);
       if constexpr (std::is_same_v<T, float>) {
-        job.model.fill(span_params(row.a, row.b, row.px.x0, row.px.x1), tw);
+        SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
+        if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, item.material, job.lights, job.ortho);
+        const FillResult used = job.model.fill(span, tw);
+        in.tw_error = float(used.tw_error_bound);
+        if (bounds) bound = float(std::min(255.0, used.tw_error_bound * span.sensitivity));
       } else {
         const double length = row.b.x - row.a.x;
         exact_tw_double(row.a, row.b, SpanPixels<double>{(row.px.x0 + 0.5) - row.a.x, length > 0 ? 1.0 / length : 0.0, count}, tw);

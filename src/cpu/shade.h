@@ -3,6 +3,7 @@
 // triangle's planes), normalize, Phong (core/lighting.h), depth test LESS, write.
 #pragma once
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "core/image.h"
@@ -55,8 +56,9 @@ inline int coarse_point(int j, int count, int rate) { return j * rate < count - 
 
 // The per-pixel loop, with the colour's source chosen once per span (`colour_at(i, x)`): depth
 // test LESS against the triangle's depth plane, then colour, depth, bound and id written.
-template <class T, class Colour>
-void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bound_lsb, Image& frame, Colour colour_at) {
+// `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour.
+template <class T, class Colour, class Bound = float>
+void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   for (int i = 0; i < count; ++i) {
@@ -68,7 +70,10 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, float bo
     if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
     else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
     frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)
-    if (bounds) frame.error_bound_lsb[at] = bound_lsb;
+    if (bounds) {
+      if constexpr (std::is_invocable_v<Bound, int>) frame.error_bound_lsb[at] = bound_lsb(i);
+      else frame.error_bound_lsb[at] = bound_lsb;
+    }
     if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }
 }

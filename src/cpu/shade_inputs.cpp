@@ -1,5 +1,8 @@
 #include "cpu/shade_inputs.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/shader_math.h"
 #include "cpu/texture_sample.h"
 
@@ -40,7 +43,12 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const bool perspective = in.perspective;
   const bool switches = in.texture && m.sampler.min != m.sampler.mag;  // the 4x2 block's other quad matters
   const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
-  shade_pixels(t, x0, count, y, bound_lsb, frame, [&](int i, int x) {
+  const bool bounds = !frame.error_bound_lsb.empty();
+  float colour_change = 0.0f;  // the largest change of a colour channel along the span
+  for (int k = 2; k < kInputVaryings && bounds; ++k) colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
+  float pixel_bound = bound_lsb;
+  auto bound_at = [&](int) { return pixel_bound; };
+  shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) {
     Vec3<T> n, p;
     T v[kInputVaryings];
     if (planes) {
@@ -56,18 +64,29 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       p = a.position + w * dp;
       for (int k = 0; k < kInputVaryings; ++k) v[k] = in.a.v[k] + w * (in.b.v[k] - in.a.v[k]);
     }
-    glm::vec4 texel(1.0f);
+    glm::vec4 texel(1.0f), spread(0.0f);
     if (in.texture) {
       const int qx = x & ~1, qy = y & ~1;
       const QuadLod lod = lod_at(t, *in.triangle, *in.texture, m.sampler, qx, qy, perspective);
       const QuadLod partner = switches ? lod_at(t, *in.triangle, *in.texture, m.sampler, qx ^ 2, qy, perspective) : lod;
       texel = sample_texture(*in.texture, m.sampler, true, float(v[0]), float(v[1]), lod, partner);
+      if (bounds)
+        spread = texel_spread(*in.texture, m.sampler, true, float(v[0]), float(v[1]), in.tw_error * float(in.b.v[0] - in.a.v[0]),
+                              in.tw_error * float(in.b.v[1] - in.a.v[1]), lod);
     }
     const glm::vec4 colour{float(v[2]), float(v[3]), float(v[4]), float(v[5])};
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
     const PhongMaterial material = phong_at(m, glm::vec3(base));
     n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;
+    if (bounds) {
+      const glm::vec3 gain = glm::vec3(phong_as<T>(phong_at(m, glm::vec3(1.0f)), *ctx.lights, n, p, ctx.orthographic) -
+                                       phong_as<T>(phong_at(m, glm::vec3(0.0f)), *ctx.lights, n, p, ctx.orthographic));
+      float term = 0.0f;
+      for (int c = 0; c < 3; ++c)
+        term = std::max(term, std::abs(gain[c]) * m.factor[c] * (colour[c] * spread[c] + texel[c] * in.tw_error * colour_change));
+      pixel_bound = std::min(255.0f, bound_lsb + 255.0f * term);
+    }
     return phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
   });
 }

@@ -310,6 +310,28 @@ QuadLod quad_lod(const TextureView& image, const Sampler& smp, const QuadCoords&
   return out;
 }
 
+glm::vec4 texel_spread(const TextureView& image, const Sampler& smp, bool srgb, float s, float t, float ds, float dt,
+                       const QuadLod& lod) {
+  constexpr int kFarthest = 8;
+  const int w0 = image.levels[0].width, h0 = image.levels[0].height;
+  glm::vec4 lo(1.0f), hi(0.0f);
+  for (const int level : {lod.level0, lod.level1}) {
+    const TextureLevelView& l = image.levels[std::size_t(std::clamp(level, 0, int(image.levels.size()) - 1))];
+    const int w = level_size(w0, level), h = level_size(h0, level);
+    const float far_x = std::ceil(std::abs(ds) * float(w)), far_y = std::ceil(std::abs(dt) * float(h));
+    if (!(far_x < float(kFarthest) && far_y < float(kFarthest))) return glm::vec4(1.0f);
+    const int rx = 1 + int(far_x), ry = 1 + int(far_y);
+    const int x = nearest_soa(s, w, power_of_two(w0), smp.wrap_s), y = nearest_soa(t, h, power_of_two(h0), smp.wrap_t);
+    for (int dy = -ry; dy <= ry; ++dy)
+      for (int dx = -rx; dx <= rx; ++dx) {
+        const glm::vec4 c = decode(l, ((x + dx) % w + w) % w, ((y + dy) % h + h) % h, srgb);
+        lo = glm::min(lo, c);
+        hi = glm::max(hi, c);
+      }
+  }
+  return hi - lo;
+}
+
 glm::vec4 sample_texture(const TextureView& image, const Sampler& smp, bool srgb, float s, float t, const QuadLod& lod,
                          const QuadLod& partner) {
   const int w = image.levels[0].width, h = image.levels[0].height;

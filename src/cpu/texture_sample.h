@@ -49,6 +49,15 @@ QuadLod quad_lod(const TextureView& image, const Sampler& sampler, const QuadCoo
 glm::vec4 sample_texture(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t,
                          const QuadLod& lod, const QuadLod& partner);
 
+// How far the value read at (s, t) can move when the coordinates move by up to (ds, dt), per
+// channel: the range (max - min) of the decoded texels within 1 + that distance in texels of the
+// texel nearest (s, t), at each level the read uses (the LOD stays: every model takes it from the
+// planes). A rounding-sized difference in (s, t) can land the read on a neighbouring texel or
+// weight, a t_w error as far as it moves the coordinates: the texture term of the error bound
+// (docs/textures.md). Beyond 8 texels, the whole range (1).
+glm::vec4 texel_spread(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t, float ds, float dt,
+                       const QuadLod& lod);
+
 // The 256 values llvmpipe's sRGB decode gives (section 5; MESA-SRGB-DECODE.txt).
 const float* srgb_decode_table();
 

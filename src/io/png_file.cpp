@@ -82,4 +82,30 @@ std::string read_png_file(const std::string& path, int& width, int& height, std:
   return {};
 }
 
+std::string png_size(const std::uint8_t* bytes, std::size_t size, int& width, int& height) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes, size)) return image.message;
+  width = int(image.width);
+  height = int(image.height);
+  png_image_free(&image);
+  return {};
+}
+
+std::string decode_png(const std::uint8_t* bytes, std::size_t size, int& width, int& height, std::vector<std::uint8_t>& rgba) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes, size)) return image.message;
+  image.format = PNG_FORMAT_RGBA;
+  width = int(image.width);
+  height = int(image.height);
+  rgba.assign(PNG_IMAGE_SIZE(image), 0);
+  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
+    const std::string message = image.message;
+    png_image_free(&image);
+    return message;
+  }
+  return {};
+}
+
 }  // namespace pcphong

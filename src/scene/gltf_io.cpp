@@ -104,6 +104,34 @@ struct Loader {
     return out;
   }
 
+  // A float, or normalized unsigned byte or short, accessor of `min_n`..4 components (glTF 2.0
+  // spec. 3.7.2.1: TEXCOORD_n and COLOR_0), as floats, 4 a vertex (missing components 1).
+  std::vector<glm::vec4> read_normalized(int index, int min_n, int max_n, const std::string& what) const {
+    const tinygltf::Accessor& a = accessor(index, what);
+    const int n = a.type == TINYGLTF_TYPE_VEC2 ? 2 : a.type == TINYGLTF_TYPE_VEC3 ? 3 : a.type == TINYGLTF_TYPE_VEC4 ? 4 : 0;
+    const int type = a.componentType;
+    const bool known = type == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                       (a.normalized && (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT));
+    if (n < min_n || n > max_n || !known)
+      fail(what + ": accessor " + std::to_string(index) + " is not a float or normalized unsigned VEC" +
+           std::to_string(min_n) + (max_n > min_n ? "-" + std::to_string(max_n) : ""));
+    if (a.sparse.isSparse) fail(what + ": sparse accessors are supported for positions and normals only");
+    const std::size_t csize = component_size(type);
+    const View v = accessor_view(a, csize * std::size_t(n), what);
+    std::vector<glm::vec4> out(std::size_t(a.count), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (std::size_t i = 0; i < out.size() && v.base; ++i)
+      for (int k = 0; k < n; ++k) {
+        const unsigned char* p = v.base + i * v.stride + std::size_t(k) * csize;
+        float f;
+        if (type == TINYGLTF_COMPONENT_TYPE_FLOAT) std::memcpy(&f, p, 4);
+        else if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) f = float(*p) / 255.0f;
+        else { std::uint16_t u; std::memcpy(&u, p, 2); f = float(u) / 65535.0f; }
+        if (!std::isfinite(f)) fail(what + " holds NaN or Inf");
+        out[i][k] = f;
+      }
+    return out;
+  }
+
   void apply_sparse(const tinygltf::Accessor& a, std::vector<glm::vec3>& out, const std::string& what) const {
     const int type = a.sparse.indices.componentType;
     const std::size_t isize = component_size(type);
@@ -165,6 +193,17 @@ struct Loader {
     std::vector<glm::vec3> pos;
     pos.reserve(m.indices.size());
     m.normals.clear();
+    // The per-vertex inputs follow their vertices into the triangles' own copies.
+    auto expand = [&](auto& attribute) {
+      if (attribute.empty()) return;
+      std::remove_reference_t<decltype(attribute)> out;
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) out.push_back(attribute[m.indices[t + std::size_t(k)]]);
+      attribute = std::move(out);
+    };
+    expand(m.texcoords[0]);
+    expand(m.texcoords[1]);
+    expand(m.colors);
     for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
       const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
       glm::vec3 n = glm::cross(b - a, c - a);
@@ -199,9 +238,20 @@ struct Loader {
     if (nrm != p.attributes.end()) {
       m.normals = read_vec3(nrm->second, what + " NORMAL");
       if (m.normals.size() != m.positions.size()) fail(what + ": NORMAL and POSITION counts differ");
-    } else {
-      make_flat_normals(m);
     }
+    for (int set = 0; set < 2; ++set) {
+      auto uv = p.attributes.find("TEXCOORD_" + std::to_string(set));
+      if (uv == p.attributes.end()) continue;
+      const std::string name = what + " TEXCOORD_" + std::to_string(set);
+      for (const glm::vec4& t : read_normalized(uv->second, 2, 2, name)) m.texcoords[set].push_back({t.x, t.y});
+      if (m.texcoords[set].size() != m.positions.size()) fail(name + " and POSITION counts differ");
+    }
+    auto colour = p.attributes.find("COLOR_0");
+    if (colour != p.attributes.end()) {
+      for (const glm::vec4& c : read_normalized(colour->second, 3, 4, what + " COLOR_0")) m.colors.push_back(glm::clamp(c, 0.0f, 1.0f));
+      if (m.colors.size() != m.positions.size()) fail(what + ": COLOR_0 and POSITION counts differ");
+    }
+    if (nrm == p.attributes.end()) make_flat_normals(m);
     return m;
   }
 
@@ -233,13 +283,135 @@ struct Loader {
       m.name = gm.name;
       const auto& pbr = gm.pbrMetallicRoughness;
       if (pbr.baseColorFactor.size() >= 3) m.base_color = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+      if (pbr.baseColorFactor.size() == 4) m.base_alpha = float(pbr.baseColorFactor[3]);
       m.metallic = float(pbr.metallicFactor);
       m.roughness = float(pbr.roughnessFactor);
       m.double_sided = gm.doubleSided;
-      if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0)
-        warn("textures are ignored (Phong shading uses the material factors only)");
+      const std::string what = "material " + std::to_string(scene.materials.size());
+      if (pbr.baseColorTexture.index >= 0) {
+        if (pbr.baseColorTexture.index >= int(model.textures.size()))
+          fail(what + ": baseColorTexture " + std::to_string(pbr.baseColorTexture.index) + " does not exist");
+        if (pbr.baseColorTexture.texCoord < 0 || pbr.baseColorTexture.texCoord > 1)
+          fail(what + ": baseColorTexture reads TEXCOORD_" + std::to_string(pbr.baseColorTexture.texCoord) + " (0 or 1 are drawn)");
+        m.base_color_texture = {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord};
+        transforms.push_back(texture_transform(pbr.baseColorTexture.extensions, m.base_color_texture.texcoord, what));
+      } else {
+        transforms.push_back({});
+      }
+      if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0 ||
+          gm.emissiveTexture.index >= 0)
+        warn("metallic-roughness, normal, occlusion and emissive textures are not drawn yet (the factors are)");
+      if (gm.alphaMode == "MASK" || gm.alphaMode == "BLEND") warn("alphaMode " + gm.alphaMode + " is drawn opaque (not yet supported)");
       scene.materials.push_back(m);
     }
+  }
+
+  // KHR_texture_transform on a texture reference: uv' = T R S uv (its specification's matrix,
+  // in double), and the texCoord set it overrides.
+  struct TextureTransform {
+    bool present = false;
+    glm::dmat3 matrix{1.0};
+    int texcoord = 0;
+  };
+  std::vector<TextureTransform> transforms;  // per material: its base colour texture's
+
+  TextureTransform texture_transform(const tinygltf::ExtensionMap& ext, int texcoord, const std::string& what) const {
+    TextureTransform t;
+    t.texcoord = texcoord;
+    auto it = ext.find("KHR_texture_transform");
+    if (it == ext.end()) return t;
+    const tinygltf::Value& v = it->second;
+    auto number = [&](const tinygltf::Value& x) {
+      if (!x.IsNumber() || !std::isfinite(x.GetNumberAsDouble())) fail(what + ": KHR_texture_transform holds a value that is not a finite number");
+      return x.GetNumberAsDouble();
+    };
+    auto pair = [&](const char* key, glm::dvec2 fallback) {
+      if (!v.Has(key)) return fallback;
+      const tinygltf::Value& a = v.Get(key);
+      if (!a.IsArray() || a.ArrayLen() != 2) fail(what + ": KHR_texture_transform " + key + " is not two numbers");
+      return glm::dvec2(number(a.Get(0)), number(a.Get(1)));
+    };
+    const glm::dvec2 offset = pair("offset", {0, 0}), scale = pair("scale", {1, 1});
+    const double rotation = v.Has("rotation") ? number(v.Get("rotation")) : 0.0;
+    if (v.Has("texCoord")) {
+      t.texcoord = int(number(v.Get("texCoord")));
+      if (t.texcoord < 0 || t.texcoord > 1) fail(what + ": KHR_texture_transform texCoord " + std::to_string(t.texcoord) + " (0 or 1 are drawn)");
+    }
+    // Column-major, as the ratified extension writes them in GLSL: translation * rotation * scale.
+    const glm::dmat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+    const glm::dmat3 rotate(std::cos(rotation), std::sin(rotation), 0, -std::sin(rotation), std::cos(rotation), 0, 0, 0, 1);
+    const glm::dmat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    t.present = true;
+    t.matrix = translation * rotate * scaling;
+    return t;
+  }
+
+  // Each mesh whose material's base colour texture has a transform gets its coordinates
+  // transformed, once, in double, into the set the texture reads.
+  void apply_texture_transforms() {
+    for (Mesh& m : scene.meshes) {
+      if (m.material < 0 || m.material >= int(transforms.size()) || !transforms[std::size_t(m.material)].present) continue;
+      const TextureTransform& t = transforms[std::size_t(m.material)];
+      const std::vector<glm::vec2> from = m.texcoords[t.texcoord];
+      std::vector<glm::vec2>& to = m.texcoords[scene.materials[std::size_t(m.material)].base_color_texture.texcoord];
+      to.clear();
+      for (const glm::vec2& uv : from) to.push_back(glm::vec2(t.matrix * glm::dvec3(uv.x, uv.y, 1.0)));
+    }
+  }
+
+  // Images keep their file's bytes (decoded by io/texture_files.h); textures their sampler.
+  void load_textures() {
+    for (std::size_t i = 0; i < model.images.size(); ++i) {
+      const tinygltf::Image& gi = model.images[i];
+      TextureImage image;
+      const bool data_uri = gi.uri.rfind("data:", 0) == 0;
+      image.name = !gi.uri.empty() && !data_uri ? gi.uri : !gi.name.empty() ? gi.name : "image " + std::to_string(i);
+      image.encoded.assign(gi.image.begin(), gi.image.end());
+      scene.images.push_back(std::move(image));
+    }
+    for (std::size_t i = 0; i < model.textures.size(); ++i) {
+      const tinygltf::Texture& gt = model.textures[i];
+      Texture t;
+      t.image = gt.source;
+      if (gt.source < 0 || gt.source >= int(model.images.size())) {
+        warn("texture " + std::to_string(i) + " has no PNG or JPEG source (drawn white)");
+        t.image = -1;
+      }
+      if (gt.sampler >= int(model.samplers.size())) fail("texture " + std::to_string(i) + ": sampler " + std::to_string(gt.sampler) + " does not exist");
+      if (gt.sampler >= 0) t.sampler = sampler(model.samplers[std::size_t(gt.sampler)], "sampler " + std::to_string(gt.sampler));
+      scene.textures.push_back(t);
+    }
+  }
+
+  // glTF 2.0 spec. 5.26 (the GL enums); an absent filter is the usual trilinear (LINEAR,
+  // LINEAR_MIPMAP_LINEAR), which the specification leaves to the implementation.
+  Sampler sampler(const tinygltf::Sampler& gs, const std::string& what) const {
+    Sampler s;
+    auto wrap = [&](int v, const char* axis) {
+      switch (v) {
+        case 10497: return Wrap::Repeat;
+        case 33071: return Wrap::ClampToEdge;
+        case 33648: return Wrap::MirroredRepeat;
+      }
+      fail(what + ": unknown " + axis + " " + std::to_string(v));
+    };
+    s.wrap_s = wrap(gs.wrapS, "wrapS");
+    s.wrap_t = wrap(gs.wrapT, "wrapT");
+    switch (gs.magFilter) {
+      case -1: case 9729: s.mag = Filter::Linear; break;
+      case 9728: s.mag = Filter::Nearest; break;
+      default: fail(what + ": unknown magFilter " + std::to_string(gs.magFilter));
+    }
+    switch (gs.minFilter) {
+      case -1: case 9987: s.min = Filter::Linear, s.mip = MipFilter::Linear; break;
+      case 9728: s.min = Filter::Nearest, s.mip = MipFilter::None; break;
+      case 9729: s.min = Filter::Linear, s.mip = MipFilter::None; break;
+      case 9984: s.min = Filter::Nearest, s.mip = MipFilter::Nearest; break;
+      case 9985: s.min = Filter::Linear, s.mip = MipFilter::Nearest; break;
+      case 9986: s.min = Filter::Nearest, s.mip = MipFilter::Linear; break;
+      default: fail(what + ": unknown minFilter " + std::to_string(gs.minFilter));
+    }
+    return s;
   }
 
   glm::dmat4 local_matrix(const tinygltf::Node& n, int index) const {
@@ -322,8 +494,10 @@ struct Loader {
                                                     "KHR_texture_transform"};
     for (const std::string& e : model.extensionsRequired)
       if (!supported.count(e)) fail("required extension " + e + " is not supported");
+    load_textures();
     load_materials();
     load_meshes();
+    apply_texture_transforms();
     std::vector<char> on_path(model.nodes.size(), 0);
     if (model.scenes.empty()) {
       warn("the file has no scene; nothing is drawn");
@@ -335,8 +509,11 @@ struct Loader {
   }
 };
 
-// Textures are ignored, so images are neither decoded nor required to decode.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// An image's bytes are kept as they are (from a file, a data URI or a GLB buffer view), for
+// io/texture_files.h to decode; tinygltf's own decoder is not used.
+bool keep_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                int size, void*) {
+  image->image.assign(bytes, bytes + std::max(size, 0));
   return true;
 }
 
@@ -370,7 +547,7 @@ Scene load_gltf(const std::string& path) {
   const bool binary = ext == ".glb" || ext == ".GLB";
   if (binary) check_glb(path);
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(skip_image, nullptr);
+  gltf.SetImageLoader(keep_image, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;
@@ -382,7 +559,7 @@ Scene load_gltf(const std::string& path) {
   if (!ok) throw SceneError(path + ": " + one_line(err.empty() ? "tinygltf could not parse the file" : err));
   Scene scene;
   scene.name = fs::path(path).stem().string();
-  Loader loader{path, model, scene, {}, {}, 0};
+  Loader loader{path, model, scene, {}, {}, 0, {}};
   loader.load();
   return scene;
 }
