@@ -78,14 +78,18 @@ set(PCPHONG_PURE_SOURCES
 
 if(PCPHONG_FUZZ_ONLY)
   # libFuzzer target for the loader and scene building (README, "Fuzzing").
-  add_executable(pcphong_fuzz_loader fuzz/fuzz_loader.cpp ${PCPHONG_PURE_SOURCES})
+  find_package(PNG REQUIRED)
+  find_package(JPEG REQUIRED)
+  add_executable(pcphong_fuzz_loader fuzz/fuzz_loader.cpp ${PCPHONG_PURE_SOURCES} src/io/texture_files.cpp
+                 src/io/png_file.cpp src/io/jpeg_file.cpp)
   target_compile_features(pcphong_fuzz_loader PRIVATE cxx_std_20)
   target_include_directories(pcphong_fuzz_loader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(pcphong_fuzz_loader PRIVATE PCPHONG_VERSION="${PROJECT_VERSION}")
   target_compile_options(pcphong_fuzz_loader PRIVATE ${PCPHONG_FP_FLAGS} -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=undefined -g)
   target_link_options(pcphong_fuzz_loader PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF hwy::hwy)
+  target_link_libraries(pcphong_fuzz_loader PRIVATE glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF hwy::hwy
+                        PNG::PNG JPEG::JPEG)
   # The fuzzer's renders run the wide kernel on AVX2 only, optimised at -O1 and not instrumented
   # by ASan and UBSan: under them it took 146 s to compile (uninstrumented 19 s), the critical
   # path of ./test's fuzzing build. The fuzzer's subject is the loader and scene building; the

@@ -1,5 +1,5 @@
-// libFuzzer target: the glTF/GLB loader and scene building, then a tiny CPU render of whatever
-// loads. Any crash, sanitizer report, hang, or exception other than SceneError is a finding.
+// libFuzzer target: the glTF/GLB loader and scene building, its images' decoding (PNG, JPEG), then
+// a tiny CPU render of whatever loads. Any crash, sanitizer report, hang, or exception other than SceneError is a finding.
 // Build and run: README, "Fuzzing".
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 
 #include "core/renderer.h"
 #include "cpu/cpu_renderer.h"
+#include "io/texture_files.h"
 #include "scene/gltf_io.h"
 
 namespace {
@@ -30,7 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     f.write(reinterpret_cast<const char*>(data), std::streamsize(size));
   }
   try {
-    const pcphong::Scene scene = pcphong::load_gltf(path);
+    pcphong::Scene scene = pcphong::load_gltf(path);
+    pcphong::decode_scene_images(scene, path);
     std::size_t triangles = 0;
     for (const pcphong::Instance& i : scene.instances) triangles += scene.meshes[std::size_t(i.mesh)].indices.size() / 3;
     if (triangles > 0 && triangles < 20000) {

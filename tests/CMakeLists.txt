@@ -10,6 +10,7 @@ add_executable(pcphong_tests
   test_shading_plan.cpp
   test_lighting.cpp
   test_gltf.cpp
+  test_textures.cpp
   test_builtin.cpp
   test_compare.cpp
   test_mesa.cpp

@@ -254,6 +254,36 @@ TEST_F(BadInput, GlbJsonChunkLengthPastTheEnd) {
 TEST_F(BadInput, GlbTruncatedHeader) { expect_file_error(write_bytes("short.glb", "glTF\x02"), "truncated"); }
 TEST_F(BadInput, NoSuchFile) { expect_file_error((dir_ / "absent.gltf").string(), "no such file"); }
 
+// A base colour texture whose image is bad: the scene file, the image and the cause, exit 4.
+json with_image(json j, const std::string& uri) {
+  j["meshes"][0]["primitives"][0]["material"] = 0;
+  json material;
+  material["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 0;
+  j["materials"] = json::array({material});
+  j["textures"] = {{{"source", 0}}};
+  j["images"] = {{{"uri", uri}}};
+  return j;
+}
+TEST_F(BadInput, MissingImage) { expect_file_error(write_gltf(with_image(base_, "gone.png"), bin_), "gone.png"); }
+TEST_F(BadInput, CorruptImage) {
+  write_bytes("bad.png", std::string("\x89PNG\r\n\x1a\n", 8) + std::string(30, 'x'));
+  expect_file_error(write_gltf(with_image(base_, "bad.png"), bin_), "image 0 ('bad.png')");
+}
+TEST_F(BadInput, EmptyImage) {
+  write_bytes("empty.png", "");
+  expect_file_error(write_gltf(with_image(base_, "empty.png"), bin_), "empty");
+}
+TEST_F(BadInput, ImageOfAnUnknownFormat) {
+  expect_file_error(write_gltf(with_image(base_, "data:image/png;base64,R0lGODlhAQABAAAAACw="), bin_), "not a PNG or JPEG file");
+}
+TEST_F(BadInput, UnknownSamplerValue) {
+  json j = with_image(base_, "x.png");
+  j["textures"][0]["sampler"] = 0;
+  j["samplers"] = {{{"magFilter", 1}}};
+  write_bytes("x.png", "");
+  expect_file_error(write_gltf(j, bin_), "unknown magFilter 1");
+}
+
 // ---- Bad command lines: exit code 5 and one line naming the flag.
 
 class BadCommandLine : public ::testing::Test {

@@ -81,6 +81,23 @@ TEST(Plugin, AGoodPluginFillsTheImageAndReportsItsFrameTime) {
   EXPECT_EQ(im.metadata.at("renderer"), "grey-square");
 }
 
+// ABI version 2 added the material inputs at the end of the scene: a version-1 plug-in still loads
+// and draws a scene without them, and one with them is refused in one line naming the scene.
+TEST(Plugin, AVersion1PluginDrawsUntexturedScenesAndRefusesTexturedOnes) {
+  const auto r = make_renderer(PCPHONG_TEST_PLUGINS "/bad_version1.so");
+  const Scene plain = find_builtin_scene("spheres")->make();
+  EXPECT_EQ(r->render(plain, make_view(plain, 0, {64, 48}), {}).width, 64);
+  const Scene coloured = find_builtin_scene("vertex-colours")->make();
+  try {
+    r->render(coloured, make_view(coloured, 0, {64, 48}), {});
+    FAIL() << "a version-1 plug-in drew vertex colours";
+  } catch (const RenderError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("ABI version-1 plug-in cannot draw the textures and vertex colours of 'vertex-colours'"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
 // A frame lent without a coverage array is covered where its alpha is above 0, as pcphong reads
 // Mesa's framebuffer (and as the built-in renderer lends its frame).
 TEST(Plugin, AFrameWithoutCoverageIsCoveredWhereItsAlphaIsAboveZero) {

@@ -359,6 +359,18 @@ struct Loader {
     }
   }
 
+  // The bytes of buffer view `index`, after checking that it fits its buffer.
+  std::vector<std::uint8_t> buffer_view_bytes(int index, const std::string& what) const {
+    if (index >= int(model.bufferViews.size())) fail(what + ": bufferView " + std::to_string(index) + " does not exist");
+    const tinygltf::BufferView& bv = model.bufferViews[std::size_t(index)];
+    if (bv.buffer < 0 || bv.buffer >= int(model.buffers.size())) fail(what + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+    const std::vector<unsigned char>& data = model.buffers[std::size_t(bv.buffer)].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      fail(what + ": bufferView " + std::to_string(index) + " runs past the end of buffer " + std::to_string(bv.buffer) + " (" +
+           std::to_string(data.size()) + " bytes)");
+    return {data.begin() + std::ptrdiff_t(bv.byteOffset), data.begin() + std::ptrdiff_t(bv.byteOffset + bv.byteLength)};
+  }
+
   // Images keep their file's bytes (decoded by io/texture_files.h); textures their sampler.
   void load_textures() {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
@@ -366,7 +378,8 @@ struct Loader {
       TextureImage image;
       const bool data_uri = gi.uri.rfind("data:", 0) == 0;
       image.name = !gi.uri.empty() && !data_uri ? gi.uri : !gi.name.empty() ? gi.name : "image " + std::to_string(i);
-      image.encoded.assign(gi.image.begin(), gi.image.end());
+      if (gi.bufferView >= 0) image.encoded = buffer_view_bytes(gi.bufferView, "image " + std::to_string(i));
+      else image.encoded.assign(gi.image.begin(), gi.image.end());
       scene.images.push_back(std::move(image));
     }
     for (std::size_t i = 0; i < model.textures.size(); ++i) {
@@ -509,11 +522,13 @@ struct Loader {
   }
 };
 
-// An image's bytes are kept as they are (from a file, a data URI or a GLB buffer view), for
-// io/texture_files.h to decode; tinygltf's own decoder is not used.
+// An image's bytes are kept as they are (from a file or a data URI), for io/texture_files.h to
+// decode; tinygltf's own decoder is not used. For an image in a buffer view, tinygltf 2.8 passes
+// a pointer into the buffer without checking that the view fits it (the fuzzer read past a buffer
+// here): those bytes are not touched, and Loader::load_textures reads the view after checking it.
 bool keep_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
                 int size, void*) {
-  image->image.assign(bytes, bytes + std::max(size, 0));
+  if (image->bufferView < 0) image->image.assign(bytes, bytes + std::max(size, 0));
   return true;
 }
 
