@@ -1,6 +1,7 @@
 #include "cpu/shade_inputs.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "core/shader_math.h"
@@ -47,6 +48,10 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = 2; k < kInputVaryings && bounds; ++k) colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
   float pixel_bound = bound_lsb;
+  // The LOD of the quad the last pixel was in: the next pixel of a span is in the same quad every
+  // other pixel (quads are two pixels wide).
+  int last_qx = INT32_MIN, last_qy = INT32_MIN;
+  QuadLod lod, partner;
   auto bound_at = [&](int) { return pixel_bound; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) {
     Vec3<T> n, p;
@@ -67,8 +72,11 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     glm::vec4 texel(1.0f), spread(0.0f);
     if (in.texture) {
       const int qx = x & ~1, qy = y & ~1;
-      const QuadLod lod = lod_at(t, *in.triangle, *in.texture, m.sampler, qx, qy, perspective);
-      const QuadLod partner = switches ? lod_at(t, *in.triangle, *in.texture, m.sampler, qx ^ 2, qy, perspective) : lod;
+      if (qx != last_qx || qy != last_qy) {
+        lod = lod_at(t, *in.triangle, *in.texture, m.sampler, qx, qy, perspective);
+        partner = switches ? lod_at(t, *in.triangle, *in.texture, m.sampler, qx ^ 2, qy, perspective) : lod;
+        last_qx = qx, last_qy = qy;
+      }
       texel = sample_texture(*in.texture, m.sampler, true, float(v[0]), float(v[1]), lod, partner);
       if (bounds)
         spread = texel_spread(*in.texture, m.sampler, true, float(v[0]), float(v[1]), in.tw_error * float(in.b.v[0] - in.a.v[0]),

@@ -19,24 +19,26 @@ const float kInv255 = std::bit_cast<float>(0x3B808081u);
 // The largest float below 1 (the NPOT repeat's clamp of fract(s)).
 const float kBelowOne = std::bit_cast<float>(0x3F7FFFFFu);
 
+// The helpers are always inlined into the entry points below, so that each of those entry points
+// builds (FMA or not) compiles them as its own.
 // cvtps2dq: rounded to nearest even; NaN or out of range gives INT_MIN.
-int round_to_int(float x) {
+[[gnu::always_inline]] inline int round_to_int(float x) {
   if (!(x >= -2147483648.0f && x < 2147483648.0f)) return INT_MIN;
   return int(std::nearbyint(x));
 }
 // cvttps2dq: truncated; NaN or out of range gives INT_MIN.
-int trunc_to_int(float x) {
+[[gnu::always_inline]] inline int trunc_to_int(float x) {
   if (!(x >= -2147483648.0f && x < 2147483648.0f)) return INT_MIN;
   return int(x);
 }
-int floor_to_int(float x) { return trunc_to_int(std::floor(x)); }
+[[gnu::always_inline]] inline int floor_to_int(float x) { return trunc_to_int(std::floor(x)); }
 // Integer subtraction as the vector instruction wraps it.
-int wrapping_sub(int a, int b) { return int(std::uint32_t(a) - std::uint32_t(b)); }
+[[gnu::always_inline]] inline int wrapping_sub(int a, int b) { return int(std::uint32_t(a) - std::uint32_t(b)); }
 
-bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
+[[gnu::always_inline]] inline bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
 // The size of `level` along an axis whose base size is `base` (section 4: max(1, base >> level)).
-int level_size(int base, int level) { return std::max(1, base >> level); }
+[[gnu::always_inline]] inline int level_size(int base, int level) { return std::max(1, base >> level); }
 
 // One axis's texel pair and weight.
 struct Tap {
@@ -46,7 +48,7 @@ struct Tap {
 };
 
 // Section 4, "Nearest" (8-bit path).
-int nearest_aos(float s, int w, bool pot, Wrap wrap) {
+[[gnu::always_inline]] inline int nearest_aos(float s, int w, bool pot, Wrap wrap) {
   if (wrap == Wrap::Repeat) {
     if (pot) return floor_to_int(s * float(w)) & (w - 1);
     return trunc_to_int(std::min(s - std::floor(s), kBelowOne) * float(w));
@@ -55,7 +57,7 @@ int nearest_aos(float s, int w, bool pot, Wrap wrap) {
 }
 
 // Section 4, "Bilinear: 8-bit sub-texel weights".
-Tap linear_aos(float s, int w, bool pot, Wrap wrap) {
+[[gnu::always_inline]] inline Tap linear_aos(float s, int w, bool pot, Wrap wrap) {
   Tap tap;
   if (wrap == Wrap::Repeat && !pot) {
     const int ui = wrapping_sub(round_to_int(((s - std::floor(s)) * float(w)) * 256.0f), 128);
@@ -81,14 +83,14 @@ Tap linear_aos(float s, int w, bool pot, Wrap wrap) {
 }
 
 // The mirrored coordinate of section 5: |2 (s/2 - nearbyint(s/2))|, NaN -> 0 (ties to even).
-float mirror(float s) {
+[[gnu::always_inline]] inline float mirror(float s) {
   const float m = 0.5f * s;
   const float r = std::fabs(2.0f * (m - std::nearbyint(m)));
   return std::isnan(r) ? 0.0f : r;
 }
 
 // Section 5, "Nearest wrap" (float path).
-int nearest_soa(float s, int w, bool pot, Wrap wrap) {
+[[gnu::always_inline]] inline int nearest_soa(float s, int w, bool pot, Wrap wrap) {
   const float wf = float(w);
   switch (wrap) {
     case Wrap::Repeat:
@@ -101,7 +103,7 @@ int nearest_soa(float s, int w, bool pot, Wrap wrap) {
 }
 
 // Section 5, "Linear wrap".
-Tap linear_soa(float s, int w, bool pot, Wrap wrap) {
+[[gnu::always_inline]] inline Tap linear_soa(float s, int w, bool pot, Wrap wrap) {
   const float wf = float(w);
   Tap tap;
   switch (wrap) {
@@ -144,7 +146,7 @@ using Texel8 = std::array<int, 4>;
 // A texel of `level`. A NaN or huge coordinate can leave a wrap's index outside the level (its
 // INT_MIN conversions, which llvmpipe's own fetch would take elsewhere: not modelled,
 // MESA-TEXTURES.md section 8, item 7); the index is clamped so that nothing outside is read.
-Texel8 fetch8(const TextureLevelView& level, int x, int y) {
+[[gnu::always_inline]] inline Texel8 fetch8(const TextureLevelView& level, int x, int y) {
   x = std::clamp(x, 0, level.width - 1);
   y = std::clamp(y, 0, level.height - 1);
   const std::uint8_t* p = &level.rgba[(std::size_t(y) * std::size_t(level.width) + std::size_t(x)) * 4];
@@ -152,7 +154,7 @@ Texel8 fetch8(const TextureLevelView& level, int x, int y) {
 }
 
 // lerp8(w, a, b) = a + ((w (b - a) + 128) >> 8), arithmetic shift (section 4, "Lerp").
-Texel8 lerp8(int w, const Texel8& a, const Texel8& b) {
+[[gnu::always_inline]] inline Texel8 lerp8(int w, const Texel8& a, const Texel8& b) {
   Texel8 c;
   for (int k = 0; k < 4; ++k) c[k] = a[k] + ((w * (b[k] - a[k]) + 128) >> 8);
   return c;
@@ -163,7 +165,7 @@ struct Axes {
   bool pot_w, pot_h;
 };
 
-Texel8 filter_aos(const TextureView& image, const Axes& ax, const Sampler& smp, Filter filter, int level, float s, float t) {
+[[gnu::always_inline]] inline Texel8 filter_aos(const TextureView& image, const Axes& ax, const Sampler& smp, Filter filter, int level, float s, float t) {
   const TextureLevelView& l = image.levels[std::size_t(level)];
   const int w = level_size(ax.base_w, level), h = level_size(ax.base_h, level);
   if (filter == Filter::Nearest)
@@ -174,7 +176,7 @@ Texel8 filter_aos(const TextureView& image, const Axes& ax, const Sampler& smp, 
   return lerp8(y.weight8, r0, r1);
 }
 
-glm::vec4 decode(const TextureLevelView& level, int x, int y, bool srgb) {
+[[gnu::always_inline]] inline glm::vec4 decode(const TextureLevelView& level, int x, int y, bool srgb) {
   const Texel8 v = fetch8(level, x, y);
   const float* lut = srgb_decode_table();
   glm::vec4 c;
@@ -183,7 +185,7 @@ glm::vec4 decode(const TextureLevelView& level, int x, int y, bool srgb) {
 }
 
 // fma(w, b - a, a) per channel (llvm.fmuladd, fused on this CPU: section 5, "Filtering").
-glm::vec4 lerpf(float w, const glm::vec4& a, const glm::vec4& b) {
+[[gnu::always_inline]] inline glm::vec4 lerpf(float w, const glm::vec4& a, const glm::vec4& b) {
   glm::vec4 c;
   for (int k = 0; k < 4; ++k) c[k] = std::fma(w, b[k] - a[k], a[k]);
   return c;
@@ -191,7 +193,7 @@ glm::vec4 lerpf(float w, const glm::vec4& a, const glm::vec4& b) {
 
 // The float path's filter at one level. `emulate_nearest`: the linear path run for a pixel that
 // wants nearest, its weights forced to (w > 0.5 ? 1 : 0) (section 3, "SoA").
-glm::vec4 filter_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, Filter filter,
+[[gnu::always_inline]] inline glm::vec4 filter_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, Filter filter,
                      bool emulate_nearest, int level, float s, float t) {
   const TextureLevelView& l = image.levels[std::size_t(level)];
   const int w = level_size(ax.base_w, level), h = level_size(ax.base_h, level);
@@ -207,24 +209,25 @@ glm::vec4 filter_soa(const TextureView& image, const Axes& ax, const Sampler& sm
   return lerpf(y.weight, r0, r1);
 }
 
-MipFilter effective_mip(const TextureView& image, const Sampler& smp) {
+[[gnu::always_inline]] inline MipFilter effective_mip(const TextureView& image, const Sampler& smp) {
   return image.levels.size() <= 1 ? MipFilter::None : smp.mip;  // one level: NONE (section 3)
 }
 
 // The levels a minified quad reads under mip filter `mip` (NONE: the base level).
-QuadLod minified_levels(const QuadLod& lod, MipFilter mip) {
+[[gnu::always_inline]] inline QuadLod minified_levels(const QuadLod& lod, MipFilter mip) {
   QuadLod l = lod;
   if (mip == MipFilter::None) l.level0 = l.level1 = 0;
   if (mip != MipFilter::Linear) l.fraction = 0.0f;
   return l;
 }
 
-glm::vec4 sample_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, float s, float t,
+[[gnu::always_inline]] inline glm::vec4 sample_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, float s, float t,
                      const QuadLod& lod, const QuadLod& partner) {
   const MipFilter mip = effective_mip(image, smp);
   auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) {
     const glm::vec4 c0 = filter_soa(image, ax, smp, srgb, filter, emulate, l.level0, s, t);
-    if (!mip_lerp) return c0;
+    // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
+    if (!mip_lerp || l.level1 == l.level0) return c0;
     const glm::vec4 c1 = filter_soa(image, ax, smp, srgb, filter, emulate, l.level1, s, t);
     return lerpf(std::max(l.fraction, 0.0f), c0, c1);
   };
@@ -242,7 +245,7 @@ glm::vec4 sample_soa(const TextureView& image, const Axes& ax, const Sampler& sm
   return at_levels(Filter::Nearest, false, minified_levels(lod, mip), mip == MipFilter::Linear);
 }
 
-glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& smp, float s, float t, const QuadLod& lod) {
+[[gnu::always_inline]] inline glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& smp, float s, float t, const QuadLod& lod) {
   const MipFilter mip = effective_mip(image, smp);
   Texel8 c;
   if (smp.min != smp.mag && !lod.minified) {
@@ -250,7 +253,7 @@ glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& sm
   } else {
     const QuadLod l = minified_levels(lod, mip);
     c = filter_aos(image, ax, smp, smp.min, l.level0, s, t);
-    if (mip == MipFilter::Linear) {
+    if (mip == MipFilter::Linear && l.level1 != l.level0) {  // else lerp8(f8, c, c) = c
       const int f8 = trunc_to_int(l.fraction * 256.0f);  // fptosi, 0..255
       c = lerp8(f8, c, filter_aos(image, ax, smp, smp.min, l.level1, s, t));
     }
@@ -281,7 +284,11 @@ const float* srgb_decode_table() {
   return table.data();
 }
 
-QuadLod quad_lod(const TextureView& image, const Sampler& smp, const QuadCoords& q) {
+// Each entry point is built twice, with FMA and without (as llvmpipe_pow is, core/shader_math.cpp):
+// std::fma is one instruction in the first, a libm call in the baseline build (a fifth of a
+// textured pixel's sampling, perf, checker), and both round once, so both give the same bits.
+__attribute__((target_clones("fma", "default"))) QuadLod quad_lod(const TextureView& image, const Sampler& smp,
+                                                                  const QuadCoords& q) {
   QuadLod out;
   const MipFilter mip = effective_mip(image, smp);
   if (smp.min == smp.mag && mip == MipFilter::None) return out;  // no LOD at all
@@ -310,8 +317,9 @@ QuadLod quad_lod(const TextureView& image, const Sampler& smp, const QuadCoords&
   return out;
 }
 
-glm::vec4 texel_spread(const TextureView& image, const Sampler& smp, bool srgb, float s, float t, float ds, float dt,
-                       const QuadLod& lod) {
+__attribute__((target_clones("fma", "default"))) glm::vec4 texel_spread(const TextureView& image, const Sampler& smp,
+                                                                        bool srgb, float s, float t, float ds, float dt,
+                                                                        const QuadLod& lod) {
   constexpr int kFarthest = 8;
   const int w0 = image.levels[0].width, h0 = image.levels[0].height;
   glm::vec4 lo(1.0f), hi(0.0f);
@@ -332,8 +340,9 @@ glm::vec4 texel_spread(const TextureView& image, const Sampler& smp, bool srgb, 
   return hi - lo;
 }
 
-glm::vec4 sample_texture(const TextureView& image, const Sampler& smp, bool srgb, float s, float t, const QuadLod& lod,
-                         const QuadLod& partner) {
+__attribute__((target_clones("fma", "default"))) glm::vec4 sample_texture(const TextureView& image, const Sampler& smp,
+                                                                          bool srgb, float s, float t, const QuadLod& lod,
+                                                                          const QuadLod& partner) {
   const int w = image.levels[0].width, h = image.levels[0].height;
   const Axes ax{w, h, power_of_two(w), power_of_two(h)};
   auto simple = [](Wrap wrap) { return wrap != Wrap::MirroredRepeat; };  // lp_is_simple_wrap_mode
