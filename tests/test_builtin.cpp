@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "io/texture_files.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 
@@ -23,8 +24,9 @@ TEST(Builtin, GlbExportReadsBackIdentically) {
   for (const BuiltinScene& b : builtin_scenes()) {
     const Scene a = b.make();
     const std::string path = (dir / (b.name + ".glb")).string();
-    save_glb(a, path);
-    const Scene r = load_gltf(path);
+    save_glb(a, path, png_of);
+    Scene r = load_gltf(path);
+    decode_scene_images(r, path);
     ASSERT_EQ(a.meshes.size(), r.meshes.size()) << b.name;
     for (std::size_t i = 0; i < a.meshes.size(); ++i) EXPECT_EQ(a.meshes[i].positions, r.meshes[i].positions) << b.name;
     EXPECT_EQ(a.lights.size(), r.lights.size());
@@ -38,14 +40,31 @@ TEST(Builtin, ExportReadsBackIdentically) {
   for (const BuiltinScene& b : builtin_scenes()) {
     const Scene a = b.make();
     const std::string path = (dir / (b.name + ".gltf")).string();
-    save_gltf(a, path);
-    const Scene r = load_gltf(path);
+    save_gltf(a, path, png_of);
+    Scene r = load_gltf(path);
+    decode_scene_images(r, path);
     ASSERT_EQ(a.meshes.size(), r.meshes.size()) << b.name;
     for (std::size_t i = 0; i < a.meshes.size(); ++i) {
       EXPECT_EQ(a.meshes[i].positions, r.meshes[i].positions) << b.name;
       EXPECT_EQ(a.meshes[i].normals, r.meshes[i].normals) << b.name;
       EXPECT_EQ(a.meshes[i].indices, r.meshes[i].indices) << b.name;
       EXPECT_EQ(a.meshes[i].material, r.meshes[i].material) << b.name;
+      EXPECT_EQ(a.meshes[i].texcoords[0], r.meshes[i].texcoords[0]) << b.name;
+      EXPECT_EQ(a.meshes[i].texcoords[1], r.meshes[i].texcoords[1]) << b.name;
+      EXPECT_EQ(a.meshes[i].colors, r.meshes[i].colors) << b.name;
+    }
+    // Images as PNG, their mip chains built again by the same rule; textures with their samplers.
+    ASSERT_EQ(a.images.size(), r.images.size()) << b.name;
+    for (std::size_t i = 0; i < a.images.size(); ++i) {
+      ASSERT_EQ(a.images[i].levels.size(), r.images[i].levels.size()) << b.name;
+      for (std::size_t l = 0; l < a.images[i].levels.size(); ++l)
+        EXPECT_EQ(a.images[i].levels[l].rgba, r.images[i].levels[l].rgba) << b.name << " level " << l;
+    }
+    ASSERT_EQ(a.textures.size(), r.textures.size()) << b.name;
+    for (std::size_t i = 0; i < a.textures.size(); ++i) {
+      EXPECT_EQ(a.textures[i].image, r.textures[i].image) << b.name;
+      const Sampler &x = a.textures[i].sampler, &y = r.textures[i].sampler;
+      EXPECT_TRUE(x.wrap_s == y.wrap_s && x.wrap_t == y.wrap_t && x.mag == y.mag && x.min == y.min && x.mip == y.mip) << b.name;
     }
     ASSERT_EQ(a.instances.size(), r.instances.size());
     for (std::size_t i = 0; i < a.instances.size(); ++i) {
@@ -58,6 +77,9 @@ TEST(Builtin, ExportReadsBackIdentically) {
       EXPECT_EQ(a.materials[i].metallic, r.materials[i].metallic);
       EXPECT_EQ(a.materials[i].roughness, r.materials[i].roughness);
       EXPECT_EQ(a.materials[i].double_sided, r.materials[i].double_sided);
+      EXPECT_EQ(a.materials[i].base_alpha, r.materials[i].base_alpha);
+      EXPECT_EQ(a.materials[i].base_color_texture.texture, r.materials[i].base_color_texture.texture);
+      EXPECT_EQ(a.materials[i].base_color_texture.texcoord, r.materials[i].base_color_texture.texcoord);
     }
     ASSERT_EQ(a.cameras.size(), r.cameras.size());
     for (std::size_t i = 0; i < a.cameras.size(); ++i) {

@@ -81,7 +81,9 @@ TEST(Textures, NanCoordinatesReadInsideTheTexture) {
       const float nan = std::nanf("");
       const QuadLod lod = quad_lod(view, s, QuadCoords{{nan, nan, nan}, {nan, nan, nan}});
       const glm::vec4 c = sample_texture(view, s, srgb, nan, 1e30f, lod, lod);
-      if (!srgb && wrap != Wrap::MirroredRepeat) EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.a));
+      if (!srgb && wrap != Wrap::MirroredRepeat) {
+        EXPECT_TRUE(std::isfinite(c.r) && std::isfinite(c.a));
+      }
     }
 }
 

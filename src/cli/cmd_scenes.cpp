@@ -9,6 +9,7 @@
 #include "core/renderer.h"
 #include "cpu/cpu_renderer.h"
 #include "cpu/span_stats.h"
+#include "io/texture_files.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 #include "scene/scene_stats.h"
@@ -28,8 +29,8 @@ int export_scenes(const std::string& dir, const std::string& format) {
   if (ec) throw SceneError(dir + ": cannot create the directory (" + ec.message() + ")");
   for (const BuiltinScene& b : builtin_scenes()) {
     const std::string path = (std::filesystem::path(dir) / (b.name + "." + format)).string();
-    if (format == "glb") save_glb(b.make(), path);
-    else save_gltf(b.make(), path);
+    if (format == "glb") save_glb(b.make(), path, png_of);
+    else save_gltf(b.make(), path, png_of);
     std::printf("%s\n", path.c_str());
   }
   return kExitPass;

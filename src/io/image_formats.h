@@ -22,6 +22,8 @@ std::string read_png_file(const std::string& path, int& width, int& height, std:
 // The size of an encoded PNG or JPEG from its header, without decoding it (empty string on
 // success, else the reason), and its decoding to 8-bit RGBA, rows top down (grey, palette, 16-bit
 // and no alpha converted as libpng and libjpeg convert them; alpha 255 where there is none).
+// 8-bit RGBA (rows top down) as PNG bytes in memory.
+std::string encode_png(int width, int height, const std::uint8_t* rgba, std::vector<std::uint8_t>& png);
 std::string png_size(const std::uint8_t* bytes, std::size_t size, int& width, int& height);
 std::string decode_png(const std::uint8_t* bytes, std::size_t size, int& width, int& height, std::vector<std::uint8_t>& rgba);
 std::string jpeg_size(const std::uint8_t* bytes, std::size_t size, int& width, int& height);

@@ -82,6 +82,20 @@ std::string read_png_file(const std::string& path, int& width, int& height, std:
   return {};
 }
 
+std::string encode_png(int width, int height, const std::uint8_t* rgba, std::vector<std::uint8_t>& png) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = png_uint_32(width);
+  image.height = png_uint_32(height);
+  image.format = PNG_FORMAT_RGBA;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&image, nullptr, &size, 0, rgba, 0, nullptr)) return image.message;
+  png.resize(size);
+  if (!png_image_write_to_memory(&image, png.data(), &size, 0, rgba, 0, nullptr)) return image.message;
+  png.resize(size);
+  return {};
+}
+
 std::string png_size(const std::uint8_t* bytes, std::size_t size, int& width, int& height) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;

@@ -49,4 +49,11 @@ void decode_scene_images(Scene& scene, const std::string& path) {
   }
 }
 
+std::vector<std::uint8_t> png_of(const MipLevel& level) {
+  std::vector<std::uint8_t> png;
+  const std::string error = encode_png(level.width, level.height, level.rgba.data(), png);
+  if (!error.empty()) throw SceneError("PNG encoding: " + error);
+  return png;
+}
+
 }  // namespace pcphong

@@ -18,4 +18,7 @@ constexpr long long kMaxTexturePixels = 1LL << 26;
 // drawn); `path` is the scene file's.
 void decode_scene_images(Scene& scene, const std::string& path);
 
+// A level as PNG bytes (for save_gltf and save_glb, scene/gltf_io.h).
+std::vector<std::uint8_t> png_of(const MipLevel& level);
+
 }  // namespace pcphong

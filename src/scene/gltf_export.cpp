@@ -40,6 +40,12 @@ struct BinWriter {
     accessors.push_back(a);
     return int(accessors.size()) - 1;
   }
+  template <class V>
+  int floats(const std::vector<V>& v, const char* type) {
+    accessors.push_back({{"bufferView", add(v.data(), v.size() * sizeof(V), 34962)}, {"componentType", 5126},
+                         {"count", v.size()}, {"type", type}});
+    return int(accessors.size()) - 1;
+  }
   int indices(const std::vector<std::uint32_t>& v) {
     accessors.push_back({{"bufferView", add(v.data(), v.size() * 4, 34963)}, {"componentType", 5125},
                          {"count", v.size()}, {"type", "SCALAR"}});
@@ -86,17 +92,58 @@ json camera_json(const Camera& c) {
 
 namespace {
 
+// glTF 2.0 spec. 5.26: the sampler's GL enums.
+json sampler_json(const Sampler& s) {
+  auto wrap = [](Wrap w) { return w == Wrap::Repeat ? 10497 : w == Wrap::ClampToEdge ? 33071 : 33648; };
+  const bool linear = s.min == Filter::Linear;
+  const int min = s.mip == MipFilter::None      ? (linear ? 9729 : 9728)
+                  : s.mip == MipFilter::Nearest ? (linear ? 9985 : 9984)
+                                                : (linear ? 9987 : 9986);
+  return {{"wrapS", wrap(s.wrap_s)}, {"wrapT", wrap(s.wrap_t)}, {"magFilter", s.mag == Filter::Linear ? 9729 : 9728},
+          {"minFilter", min}};
+}
+
+// Images, textures and samplers (one sampler a texture), each image as PNG in the buffer.
+void add_textures(const Scene& scene, const std::string& path, const ImageEncoder& encode, BinWriter& bin, json& doc) {
+  json images = json::array(), textures = json::array(), samplers = json::array();
+  for (std::size_t i = 0; i < scene.images.size(); ++i) {
+    const TextureImage& image = scene.images[i];
+    std::vector<std::uint8_t> bytes = image.encoded;
+    if (bytes.empty()) {
+      if (!encode || image.levels.empty()) throw SceneError(path + ": image " + std::to_string(i) + " ('" + image.name + "') cannot be encoded");
+      bytes = encode(image.levels[0]);
+    }
+    images.push_back({{"name", image.name}, {"mimeType", "image/png"}, {"bufferView", bin.add(bytes.data(), bytes.size(), 0)}});
+    bin.views.back().erase("target");  // an image's view has no vertex or index target
+  }
+  for (const Texture& t : scene.textures) {
+    json texture = {{"sampler", samplers.size()}};
+    if (t.image >= 0) texture["source"] = t.image;
+    textures.push_back(texture);
+    samplers.push_back(sampler_json(t.sampler));
+  }
+  if (!images.empty()) doc["images"] = images;
+  if (!textures.empty()) doc["textures"] = textures, doc["samplers"] = samplers;
+}
+
 // The glTF document and its binary buffer; `bin_uri` empty for a GLB's embedded buffer.
-std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, const std::string& bin_uri) {
+std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, const std::string& bin_uri,
+                                                           const std::string& path, const ImageEncoder& encode) {
   BinWriter bin;
   json meshes = json::array(), materials = json::array(), nodes = json::array(), roots = json::array();
-  for (const Material& m : scene.materials)
-    materials.push_back({{"name", m.name}, {"doubleSided", m.double_sided},
-                         {"pbrMetallicRoughness", {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, 1.0}},
-                                                   {"metallicFactor", m.metallic}, {"roughnessFactor", m.roughness}}}});
+  for (const Material& m : scene.materials) {
+    json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_alpha}},
+                {"metallicFactor", m.metallic}, {"roughnessFactor", m.roughness}};
+    if (m.base_color_texture.texture >= 0)
+      pbr["baseColorTexture"] = {{"index", m.base_color_texture.texture}, {"texCoord", m.base_color_texture.texcoord}};
+    materials.push_back({{"name", m.name}, {"doubleSided", m.double_sided}, {"pbrMetallicRoughness", pbr}});
+  }
   for (const Mesh& m : scene.meshes) {
     json prim = {{"attributes", {{"POSITION", bin.vec3(m.positions, true)}, {"NORMAL", bin.vec3(m.normals, false)}}},
                  {"indices", bin.indices(m.indices)}, {"mode", 4}};
+    for (int set = 0; set < 2; ++set)
+      if (!m.texcoords[set].empty()) prim["attributes"]["TEXCOORD_" + std::to_string(set)] = bin.floats(m.texcoords[set], "VEC2");
+    if (!m.colors.empty()) prim["attributes"]["COLOR_0"] = bin.floats(m.colors, "VEC4");
     if (m.material >= 0) prim["material"] = m.material;
     meshes.push_back({{"name", m.name}, {"primitives", {prim}}});
   }
@@ -111,10 +158,12 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
     add_node({{"matrix", matrix(light_frame(l))}, {"extensions", {{"KHR_lights_punctual", {{"light", lights.size()}}}}}});
     lights.push_back(light_json(l));
   }
-  json doc = {{"asset", {{"version", "2.0"}, {"generator", "pcphong " PCPHONG_VERSION}}},
+  json doc;
+  add_textures(scene, path, encode, bin, doc);
+  doc.update({{"asset", {{"version", "2.0"}, {"generator", "pcphong " PCPHONG_VERSION}}},
               {"scene", 0}, {"scenes", {{{"name", scene.name}, {"nodes", roots}}}}, {"nodes", nodes},
               {"meshes", meshes}, {"accessors", bin.accessors}, {"bufferViews", bin.views},
-              {"buffers", {{{"byteLength", bin.bytes.size()}}}}};
+              {"buffers", {{{"byteLength", bin.bytes.size()}}}}});
   if (!bin_uri.empty()) doc["buffers"][0]["uri"] = bin_uri;
   if (!materials.empty()) doc["materials"] = materials;
   if (!cameras.empty()) doc["cameras"] = cameras;
@@ -129,11 +178,11 @@ void put_u32(std::string& out, std::uint32_t v) { out.append(reinterpret_cast<co
 
 }  // namespace
 
-void save_gltf(const Scene& scene, const std::string& path) {
+void save_gltf(const Scene& scene, const std::string& path, const ImageEncoder& encode) {
   namespace fs = std::filesystem;
   const fs::path gltf_path(path);
   const std::string bin_name = gltf_path.stem().string() + ".bin";
-  const auto [doc, bytes] = build_document(scene, bin_name);
+  const auto [doc, bytes] = build_document(scene, bin_name, path, encode);
   std::ofstream b(gltf_path.parent_path() / bin_name, std::ios::binary);
   b.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   std::ofstream j(gltf_path);
@@ -141,8 +190,8 @@ void save_gltf(const Scene& scene, const std::string& path) {
   if (!b || !j) throw SceneError(path + ": cannot write the file");
 }
 
-void save_glb(const Scene& scene, const std::string& path) {
-  auto [doc, bytes] = build_document(scene, "");
+void save_glb(const Scene& scene, const std::string& path, const ImageEncoder& encode) {
+  auto [doc, bytes] = build_document(scene, "", path, encode);
   std::string js = doc.dump();
   while (js.size() % 4) js += ' ';
   while (bytes.size() % 4) bytes.push_back(0);

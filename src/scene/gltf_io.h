@@ -1,7 +1,10 @@
 // glTF 2.0 in and out. The only file that includes tiny_gltf.h is gltf_io.cpp.
 #pragma once
+#include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/scene.h"
 
@@ -18,10 +21,16 @@ struct SceneError : std::runtime_error {
 // Every size in the file is checked against its buffer before it is used. Throws SceneError.
 Scene load_gltf(const std::string& path);
 
-// Writes the scene as FILE.gltf plus FILE.bin beside it; load_gltf reads it back identically.
-// Throws SceneError when a file cannot be written.
-void save_gltf(const Scene& scene, const std::string& path);
+// An image's level 0 as PNG bytes (io/texture_files.h, png_of), for the writers below; an image
+// that still holds its file's bytes is written as they are.
+using ImageEncoder = std::function<std::vector<std::uint8_t>(const MipLevel&)>;
+
+// Writes the scene as FILE.gltf plus FILE.bin beside it; load_gltf (then decode_scene_images)
+// reads it back identically: images go into the .bin as PNG, and their mip chains are built again
+// by the same rule. Throws SceneError when a file cannot be written, or an image needs `encode`
+// and none is given.
+void save_gltf(const Scene& scene, const std::string& path, const ImageEncoder& encode = {});
 // The same as one self-contained .glb (JSON chunk, then the BIN chunk).
-void save_glb(const Scene& scene, const std::string& path);
+void save_glb(const Scene& scene, const std::string& path, const ImageEncoder& encode = {});
 
 }  // namespace pcphong
