@@ -244,6 +244,7 @@ class MesaRenderer final : public Renderer {
     gl_.Uniform1f(loc(program, "u_metallic"), in.metallic);
     gl_.Uniform1f(loc(program, "u_one_minus_metallic"), in.one_minus_metallic);
     gl_.Uniform3fv(loc(program, "u_dielectric_specular"), 1, glm::value_ptr(in.dielectric_specular));
+    gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
   }
 
   struct Target {

@@ -15,6 +15,7 @@ uniform vec4 u_base_color_factor;
 uniform float u_metallic;                // clamped to [0, 1]
 uniform float u_one_minus_metallic;      // 1 - metallic, rounded on the CPU
 uniform vec3 u_dielectric_specular;      // 0.04 (1 - metallic), rounded on the CPU
+uniform float u_alpha_cutoff;            // alphaMode MASK's cutoff, -1 for none (glTF 2.0 spec. 3.9.4)
 vec3 g_ambient, g_diffuse, g_specular;
 #define MATERIAL_AMBIENT g_ambient
 #define MATERIAL_DIFFUSE g_diffuse
@@ -37,6 +38,7 @@ layout(location = 1) out uvec2 o_primitive;
 void main() {
 #ifdef MATERIAL_INPUTS
   vec4 base = (u_base_color_factor * texture(u_base_color_texture, v_texcoord)) * v_color;
+  if (base.a < u_alpha_cutoff) discard;
   g_ambient = 0.05 * base.rgb;
   g_diffuse = base.rgb * u_one_minus_metallic;
   g_specular = u_dielectric_specular + base.rgb * u_metallic;

@@ -82,9 +82,10 @@ foreach(size 640x480 1920x1080)
            COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
   # The same baseline with material inputs: the sRGB trilinear checkerboard (llvmpipe's sampler
-  # modelled step for step, cpu/texture_sample.cpp) and the vertex colours, every pixel.
+  # modelled step for step, cpu/texture_sample.cpp), the vertex colours and alphaMode MASK's
+  # discards, every pixel.
   add_test(NAME identical.textured.plane.${size}
-           COMMAND pcphong compare checker vertex-colours --model plane --size ${size} ${PCPHONG_IDENTICAL})
+           COMMAND pcphong compare checker vertex-colours alpha-mask --model plane --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.textured.plane.${size} PROPERTIES LABELS conformance)
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}

@@ -128,6 +128,8 @@ json textured_quad(std::vector<unsigned char>& bin) {
   texture_info["extensions"]["KHR_texture_transform"]["offset"] = {0.5, 0.25};
   json material;
   material["pbrMetallicRoughness"]["baseColorTexture"] = texture_info;
+  material["alphaMode"] = "MASK";
+  material["alphaCutoff"] = 0.25;
   j["materials"] = json::array({material});
   j["textures"] = {{{"source", 0}, {"sampler", 0}}};
   j["samplers"] = {{{"wrapS", 33071}, {"wrapT", 33648}, {"magFilter", 9728}, {"minFilter", 9985}}};
@@ -172,6 +174,8 @@ TEST(Textures, TheLoaderReadsTexturesCoordinatesColoursAndSamplers) {
   EXPECT_EQ(smp.min, Filter::Linear);
   EXPECT_EQ(smp.mip, MipFilter::Nearest);
   ASSERT_EQ(s.materials[0].base_color_texture.texture, 0);
+  EXPECT_EQ(s.materials[0].alpha_mode, Material::AlphaMode::Mask);
+  EXPECT_EQ(s.materials[0].alpha_cutoff, 0.25f);
   const Mesh& m = s.meshes[0];
   ASSERT_EQ(m.texcoords[0].size(), 6u);  // no NORMAL: flat, a vertex per corner of (0 1 2) (0 2 3)
   // uv (1, 1) from bytes 255, then the transform's offset (0.5, 0.25).

@@ -127,7 +127,7 @@ typedef struct pcphong_texture {
 } pcphong_texture;
 
 /* Version 2. A material's inputs, parallel to pcphong_scene.materials. A draw whose material has
- * `has_texture` set or whose mesh has colours takes its base colour per pixel, factor * texel *
+ * `has_texture` set or an alpha cutoff, or whose mesh has colours, takes its base colour per pixel, factor * texel *
  * COLOR_0 (texel 1 without a texture, colour 1 without colours), and its Phong coefficients from
  * it per pixel (src/core/lighting.h, phong_at): ambient 0.05 base, diffuse base *
  * one_minus_metallic, specular dielectric_specular + base * metallic; pcphong_material's ambient,
@@ -139,6 +139,8 @@ typedef struct pcphong_material_inputs {
   float dielectric_specular[3];
   int32_t base_color_texture;       /* index into pcphong_scene.textures, or -1 (white) */
   uint32_t texcoord;                /* 0 or 1: the mesh's texcoords the texture reads */
+  float alpha_cutoff;               /* alphaMode MASK: a pixel whose base alpha is below it is
+                                       discarded (no colour, no depth); -1: none is */
 } pcphong_material_inputs;
 
 typedef struct pcphong_scene {

@@ -31,7 +31,8 @@ PhongMaterial phong_material(const Scene& scene, int material_index) {
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
   if (!mesh.colors.empty()) return true;
   if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
-  return scene.materials[std::size_t(mesh.material)].base_color_texture.texture >= 0;
+  const Material& m = scene.materials[std::size_t(mesh.material)];
+  return m.base_color_texture.texture >= 0 || m.alpha_mode == Material::AlphaMode::Mask;
 }
 
 MaterialInputs material_inputs(const Scene& scene, int material_index) {
@@ -55,6 +56,7 @@ MaterialInputs material_inputs(const Scene& scene, int material_index) {
     }
   }
   in.texcoord = std::clamp(m.base_color_texture.texcoord, 0, 1);
+  if (m.alpha_mode == Material::AlphaMode::Mask) in.alpha_cutoff = m.alpha_cutoff;
   return in;
 }
 

@@ -42,10 +42,12 @@ struct MaterialInputs {
   const TextureImage* image = nullptr; // the base colour texture's, or none (white)
   Sampler sampler;
   int texcoord = 0;
+  // A pixel whose base colour alpha is below this is discarded (alphaMode MASK); -1: none is.
+  float alpha_cutoff = -1.0f;
 };
 
 // Whether a mesh is drawn with per-pixel material inputs: its material has a base colour texture
-// or the mesh has vertex colours. Draws without them keep the per-material coefficients.
+// or alphaMode MASK, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
 MaterialInputs material_inputs(const Scene& scene, int material_index);
 

@@ -42,6 +42,7 @@ pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, int tex
   copy3(in.dielectric_specular, out.dielectric_specular);
   out.base_color_texture = in.image ? texture : -1;
   out.texcoord = std::uint32_t(in.texcoord);
+  out.alpha_cutoff = in.alpha_cutoff;
   return out;
 }
 

@@ -41,8 +41,13 @@ struct Material {
   float metallic = 1.0f;   // glTF defaults
   float roughness = 1.0f;
   bool double_sided = false;
-  float base_alpha = 1.0f;         // baseColorFactor's alpha (drawn opaque: alpha modes are to come)
+  float base_alpha = 1.0f;         // baseColorFactor's alpha
   TextureRef base_color_texture;  // sRGB (glTF 2.0 spec. 3.9.2)
+  // glTF 2.0 spec. 3.9.4: MASK discards a pixel whose alpha (base colour's) is below the cutoff,
+  // and draws the others opaque; BLEND is drawn opaque (not yet blended).
+  enum class AlphaMode { Opaque, Mask, Blend };
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;
 };
 
 // Sampler state, as glTF and GL name it (GL 4.6 core spec. 8.14).

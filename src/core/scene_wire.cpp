@@ -92,7 +92,8 @@ json scene_to_json(const Scene& s) {
   for (const Material& m : s.materials)
     materials.push_back({{"name", m.name}, {"base_color", vec(m.base_color)}, {"metallic", m.metallic},
                          {"roughness", m.roughness}, {"double_sided", m.double_sided}, {"base_alpha", m.base_alpha},
-                         {"base_texture", m.base_color_texture.texture}, {"base_texcoord", m.base_color_texture.texcoord}});
+                         {"base_texture", m.base_color_texture.texture}, {"base_texcoord", m.base_color_texture.texcoord},
+                         {"alpha_mode", int(m.alpha_mode)}, {"alpha_cutoff", m.alpha_cutoff}});
   for (const Light& l : s.lights)
     lights.push_back({{"type", int(l.type)}, {"color", vec(l.color)}, {"intensity", l.intensity},
                       {"position", vec(l.position)}, {"direction", vec(l.direction)}, {"range", l.range},
@@ -134,6 +135,8 @@ Scene scene_from_json(const json& j) try {
     m.metallic = j_material.at("metallic"), m.roughness = j_material.at("roughness");
     m.double_sided = j_material.at("double_sided"), m.base_alpha = j_material.at("base_alpha");
     m.base_color_texture = {j_material.at("base_texture"), j_material.at("base_texcoord")};
+    m.alpha_mode = Material::AlphaMode(j_material.at("alpha_mode").get<int>());
+    m.alpha_cutoff = j_material.at("alpha_cutoff");
   }
   for (const json& l : j.at("lights")) {
     Light L;

@@ -31,7 +31,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   const pcphong_mesh_inputs& mesh = s.mesh_inputs[inst.mesh];
   const pcphong_material_inputs& in = s.material_inputs[inst.material];
   const bool textured = in.has_texture && in.base_color_texture >= 0 && std::uint32_t(in.base_color_texture) < s.texture_count;
-  if (!textured && !mesh.colors) return;
+  if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f)) return;
   const std::uint32_t n = s.meshes[inst.mesh].vertex_count;
   MaterialInputs& m = item.material_inputs;
   item.inputs = true;
@@ -42,6 +42,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   m.shininess = item.material.shininess;
   m.double_sided = item.material.double_sided;
   m.texcoord = in.texcoord == 1 ? 1 : 0;
+  m.alpha_cutoff = in.alpha_cutoff;
   if (const float* uv = mesh.texcoords[m.texcoord]) item.mesh.texcoords = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};
   if (!textured) return;

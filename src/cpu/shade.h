@@ -3,6 +3,7 @@
 // triangle's planes), normalize, Phong (core/lighting.h), depth test LESS, write.
 #pragma once
 #include <algorithm>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -56,7 +57,14 @@ inline int coarse_point(int j, int count, int rate) { return j * rate < count - 
 
 // The per-pixel loop, with the colour's source chosen once per span (`colour_at(i, x)`): depth
 // test LESS against the triangle's depth plane, then colour, depth, bound and id written.
-// `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour.
+template <class>
+constexpr bool is_optional = false;
+template <class U>
+constexpr bool is_optional<std::optional<U>> = true;
+
+// `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour. A
+// `colour_at` that returns std::optional may discard the pixel (GLSL discard): nothing of it is
+// written, depth included.
 template <class T, class Colour, class Bound = float>
 void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
@@ -66,7 +74,14 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bo
     const std::size_t at = row + std::size_t(x);
     const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
     if (!(z < frame.depth[at])) continue;
-    const glm::vec4 colour(glm::vec3(colour_at(i, x)), 1.0f);
+    glm::vec4 colour;
+    if constexpr (is_optional<decltype(colour_at(i, x))>) {
+      const auto lit = colour_at(i, x);
+      if (!lit) continue;
+      colour = glm::vec4(glm::vec3(*lit), 1.0f);
+    } else {
+      colour = glm::vec4(glm::vec3(colour_at(i, x)), 1.0f);
+    }
     if (frame.format == ColourFormat::Float) frame.rgba[at] = colour;
     else frame.rgba8[at] = to_rgba8(colour);  // as an RGBA8 target converts it (image.h)
     frame.depth[at] = z;  // coverage is the alpha just written (Image::covered)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 #include "core/shader_math.h"
 #include "cpu/texture_sample.h"
@@ -53,7 +54,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   int last_qx = INT32_MIN, last_qy = INT32_MIN;
   QuadLod lod, partner;
   auto bound_at = [&](int) { return pixel_bound; };
-  shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) {
+  shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec3<T>> {
     Vec3<T> n, p;
     T v[kInputVaryings];
     if (planes) {
@@ -84,6 +85,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     }
     const glm::vec4 colour{float(v[2]), float(v[3]), float(v[4]), float(v[5])};
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
+    if (base.a < m.alpha_cutoff) return std::nullopt;    // alphaMode MASK: discarded
     const PhongMaterial material = phong_at(m, glm::vec3(base));
     n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;

@@ -248,6 +248,38 @@ Scene checker() {
   return s;
 }
 
+// A perforated screen (glTF alphaMode MASK) before a sphere: a texture whose alpha falls from 1 to
+// 0 over a few texels into round holes, so that filtered alpha crosses the cutoff inside texels,
+// seen in perspective so that the holes shrink into the mip levels.
+Scene alpha_mask() {
+  Scene s;
+  s.name = "alpha-mask";
+  constexpr int kSize = 64;
+  std::vector<std::uint8_t> rgba(std::size_t(kSize) * kSize * 4);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double dx = (x % 32) - 15.5, dy = (y % 32) - 15.5, r = std::sqrt(dx * dx + dy * dy);
+      std::uint8_t* p = &rgba[(std::size_t(y) * kSize + std::size_t(x)) * 4];
+      p[0] = std::uint8_t(180 + x), p[1] = std::uint8_t(120 + y), p[2] = 60;
+      p[3] = std::uint8_t(std::clamp((r - 9.0) / 4.0, 0.0, 1.0) * 255.0 + 0.5);
+    }
+  s.images = {mip_chain("perforated", kSize, kSize, std::move(rgba))};
+  s.textures = {Texture{0, Sampler{}}};
+  Material screen = material("perforated", {0.9f, 0.9f, 0.9f}, 0.3f, 0.4f, true);
+  screen.base_color_texture = {0, 0};
+  screen.alpha_mode = Material::AlphaMode::Mask;
+  screen.alpha_cutoff = 0.5f;
+  s.materials = {screen, material("behind", {0.3f, 0.5f, 0.9f}, 0.0f, 0.3f)};
+  Mesh panel = empty_mesh("screen", 0);
+  add_grid(panel, {-3, -1.5, 0}, {6, 0, -6}, {0, 3, 0}, 4, 2, [](const glm::dvec3&) { return glm::dvec3(0.7, 0, 0.7); });
+  for (const glm::vec3& p : panel.positions) panel.texcoords[0].push_back({(p.x + 3.0f) * 0.75f, (1.5f - p.y) * 0.75f});
+  s.meshes = {panel, uv_sphere(40, 20, 1)};
+  s.instances = {{0, glm::dmat4(1.0)}, {1, glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, 0, -4.5))}};
+  s.cameras = {look_camera({-2.5, 0.6, 3.5}, {0.5, 0, -3}, 55.0, 0.3, 40.0)};
+  s.lights = {point_light({-3, 3, 4}, {1, 1, 1}, 40.0f), sun({0.4, -0.5, -0.7}, 0.5f)};
+  return s;
+}
+
 // Spheres whose colour comes from their vertices (glTF COLOR_0), untextured: the colour is
 // interpolated across each triangle like the normal and multiplies the material's base colour.
 Scene vertex_colours() {
@@ -295,6 +327,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear; by name, not in 'builtin' yet)", checker,
        false},
       {"vertex-colours", "two spheres coloured by their vertices (COLOR_0)", vertex_colours},
+      {"alpha-mask", "a perforated screen (alphaMode MASK, mip-mapped) before a sphere (by name, not in 'builtin' yet)",
+       alpha_mask, false},
   };
   return all;
 }

@@ -136,7 +136,10 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
                 {"metallicFactor", m.metallic}, {"roughnessFactor", m.roughness}};
     if (m.base_color_texture.texture >= 0)
       pbr["baseColorTexture"] = {{"index", m.base_color_texture.texture}, {"texCoord", m.base_color_texture.texcoord}};
-    materials.push_back({{"name", m.name}, {"doubleSided", m.double_sided}, {"pbrMetallicRoughness", pbr}});
+    json material = {{"name", m.name}, {"doubleSided", m.double_sided}, {"pbrMetallicRoughness", pbr}};
+    if (m.alpha_mode == Material::AlphaMode::Mask) material["alphaMode"] = "MASK", material["alphaCutoff"] = m.alpha_cutoff;
+    if (m.alpha_mode == Material::AlphaMode::Blend) material["alphaMode"] = "BLEND";
+    materials.push_back(material);
   }
   for (const Mesh& m : scene.meshes) {
     json prim = {{"attributes", {{"POSITION", bin.vec3(m.positions, true)}, {"NORMAL", bin.vec3(m.normals, false)}}},

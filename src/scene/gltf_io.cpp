@@ -301,7 +301,14 @@ struct Loader {
       if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0 ||
           gm.emissiveTexture.index >= 0)
         warn("metallic-roughness, normal, occlusion and emissive textures are not drawn yet (the factors are)");
-      if (gm.alphaMode == "MASK" || gm.alphaMode == "BLEND") warn("alphaMode " + gm.alphaMode + " is drawn opaque (not yet supported)");
+      if (gm.alphaMode == "MASK") {
+        m.alpha_mode = Material::AlphaMode::Mask;
+        m.alpha_cutoff = float(gm.alphaCutoff);
+        if (!std::isfinite(m.alpha_cutoff)) fail(what + ": alphaCutoff is not a finite number");
+      } else if (gm.alphaMode == "BLEND") {
+        m.alpha_mode = Material::AlphaMode::Blend;
+        warn("alphaMode BLEND is drawn opaque (not yet blended)");
+      }
       scene.materials.push_back(m);
     }
   }
