@@ -86,7 +86,11 @@ foreach(size 640x480 1920x1080)
   # discards, every pixel.
   add_test(NAME identical.textured.plane.${size}
            COMMAND pcphong compare checker vertex-colours alpha-mask --model plane --size ${size} ${PCPHONG_IDENTICAL})
-  set_tests_properties(identical.textured.plane.${size} PROPERTIES LABELS conformance)
+  add_test(NAME identical.textured.plane-noperspective.${size}
+           COMMAND pcphong compare checker vertex-colours alpha-mask --model plane-noperspective --against noperspective
+                   --size ${size} ${PCPHONG_IDENTICAL})
+  set_tests_properties(identical.textured.plane.${size} identical.textured.plane-noperspective.${size}
+                       PROPERTIES LABELS conformance)
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}
            COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)

@@ -46,10 +46,12 @@ ClipVertexT<T> intersect(const ClipVertexT<T>& from, const ClipVertexT<T>& to, T
     const T nan = std::numeric_limits<T>::quiet_NaN();
     v.normal = Vec3<T>(nan);
     v.position = Vec3<T>(nan);
-    // The material inputs too are NaN in llvmpipe, and so is the base colour; with the NaN normal
-    // the pixel is ambient only, NaN, which an 8-bit target stores as 0. Zeros give that 0 (base 0,
-    // ambient 0) and keep a float frame finite, as the ABI asks of every frame.
-    for (T& x : v.inputs.v) x = T(0);
+    // The material inputs too: NaN here and in every vertex later made from this one, so the
+    // base colour of those triangles' pixels is NaN, and so is their colour (shade_inputs.cpp
+    // writes it as the 0 an 8-bit target stores). Zeros here matched no more than this vertex:
+    // the vertices made from it later lerped them back to colours (checker, plane-noperspective:
+    // 13 % of pixels up to 9 LSB off llvmpipe).
+    for (T& x : v.inputs.v) x = nan;
   } else {
     v.normal = lerp(from.normal, to.normal, ta);
     v.position = lerp(from.position, to.position, ta);

@@ -97,7 +97,13 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
         term = std::max(term, std::abs(gain[c]) * m.factor[c] * (colour[c] * spread[c] + texel[c] * in.tw_error * colour_change));
       pixel_bound = std::min(255.0f, bound_lsb + 255.0f * term);
     }
-    return phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
+    Vec3<T> c = phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
+    // A NaN colour (the inputs of a triangle the noperspective clipper made NaN, clip.cpp) is
+    // written as the 0 that llvmpipe's NaN becomes in an 8-bit target, so that a float frame
+    // stays finite as the ABI asks of every frame.
+    for (int k = 0; k < 3; ++k)
+      if (std::isnan(c[k])) c[k] = T(0);
+    return c;
   });
 }
 
