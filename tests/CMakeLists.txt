@@ -81,13 +81,13 @@ foreach(size 640x480 1920x1080)
   add_test(NAME identical.builtin.gouraud.${size}
            COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
-  # The same baseline with material inputs: the sRGB trilinear checkerboard (llvmpipe's sampler
-  # modelled step for step, cpu/texture_sample.cpp), the vertex colours and alphaMode MASK's
-  # discards, every pixel.
+  # The same baseline on alphaMode MASK's discards (alpha-mask is drawn by name, not in builtin,
+  # whose checker and vertex-colours hold the textures and colours: cpu/texture_sample.cpp is
+  # llvmpipe's sampler step for step), every pixel.
   add_test(NAME identical.textured.plane.${size}
-           COMMAND pcphong compare checker vertex-colours alpha-mask --model plane --size ${size} ${PCPHONG_IDENTICAL})
+           COMMAND pcphong compare alpha-mask --model plane --size ${size} ${PCPHONG_IDENTICAL})
   add_test(NAME identical.textured.plane-noperspective.${size}
-           COMMAND pcphong compare checker vertex-colours alpha-mask --model plane-noperspective --against noperspective
+           COMMAND pcphong compare alpha-mask --model plane-noperspective --against noperspective
                    --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.textured.plane.${size} identical.textured.plane-noperspective.${size}
                        PROPERTIES LABELS conformance)

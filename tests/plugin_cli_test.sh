@@ -33,9 +33,10 @@ grep -q "no such plug-in file" "$tmp/err" || fail "a missing plug-in file is not
 
 expect 2 "$pcphong" compare spheres --renderer "$examples/flat_colour.so" --size 160x120
 grep -q "flat-colour vs smooth" "$tmp/out" || fail "compare does not name the plug-in: $(cat "$tmp/out")"
-# The affine plug-in's verdicts are the built-in affine's, line for line.
-"$pcphong" compare builtin --model affine --size 160x120 > "$tmp/builtin-affine.txt"
-"$pcphong" compare builtin --renderer "$examples/affine.so" --against noperspective --size 160x120 > "$tmp/plugin-affine.txt"
+# The affine plug-in's verdicts are the built-in affine's, line for line, both judged against the
+# bound it records (as the built-in affine is on the textured scenes anyway).
+"$pcphong" compare builtin --model affine --bounds --size 160x120 > "$tmp/builtin-affine.txt"
+"$pcphong" compare builtin --renderer "$examples/affine.so" --against noperspective --bounds --size 160x120 > "$tmp/plugin-affine.txt"
 diff "$tmp/builtin-affine.txt" "$tmp/plugin-affine.txt" || fail "the affine plug-in's compare differs from the built-in affine's"
 expect 0 "$pcphong" render corridor --renderer "$examples/affine.so" -o "$tmp/affine.png"
 grep -q "corridor: affine affine in" "$tmp/out" || fail "render does not name the plug-in: $(cat "$tmp/out")"

@@ -53,7 +53,8 @@ int run_compare(const CompareArgs& a) {
     print_warnings(scene);
     const std::vector<int> cams = resolve_cameras(a.o.camera, scene, src.name);
     for (int cam : cams) {
-      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings, *cpu, *mesa, &frames));
+      cases.push_back(compare_case(scene, src.name, cam, cams.size() > 1, settings_for_scene(settings, scene, builtin), *cpu,
+                                   *mesa, &frames));
       std::printf("%s\n", case_line(cases.back()).c_str());
       std::fflush(stdout);
     }

@@ -23,7 +23,6 @@
 #include "cli/conform_results.h"
 #include "cli/isolated_renderer.h"
 #include "cli/journal.h"
-#include "core/lighting.h"
 #include "cli/renderer_registry.h"
 #include "cli/run_status.h"
 #include "cpu/cpu_renderer.h"
@@ -68,12 +67,6 @@ bool skipped(const ConformArgs& a, const std::string& what) {
 // How conform judges each model: the plane models, and gouraud against its Mesa twin, must equal
 // Mesa on every pixel (gouraud's error against Mesa smooth is the trade's to show); exact and affine
 // meet the conformance bar (compare's defaults); every approximation stays within its own bound.
-bool has_material_inputs(const Scene& scene) {
-  for (const Instance& i : scene.instances)
-    if (uses_material_inputs(scene, scene.meshes[std::size_t(i.mesh)])) return true;
-  return false;
-}
-
 // A plug-in is judged as exact is, against Mesa smooth.
 CaseSettings settings_for(const std::string& model, const ConformArgs& a, const fs::path& cases_root) {
   CaseSettings s;
@@ -179,12 +172,7 @@ std::string planned_name(const PlannedCase& p, const std::string& scene_name) {
 CaseReport try_case(const PlannedCase& p, const Scene& scene, const std::string& scene_name, const ConformArgs& a,
                     const fs::path& cases_root, Renderer& cpu, Renderer& mesa) {
   CaseReport c;
-  CaseSettings settings = settings_for(p.model, a, cases_root);
-  // exact and affine on a scene with material inputs are judged against their bound, as the
-  // approximations are: its texture term allows a read on a neighbouring texel, which float
-  // rounding of uv can cause whatever the model (docs/textures.md).
-  if (is_builtin_cpu(a.renderer) && (p.model == "exact" || p.model == "affine") && has_material_inputs(scene))
-    settings.bounds = true;
+  const CaseSettings settings = settings_for_scene(settings_for(p.model, a, cases_root), scene, is_builtin_cpu(a.renderer));
   auto failed = [&](const std::string& message) {
     c = error_case(scene_name, p.model, message, p.index);
     c.name = planned_name(p, scene_name);

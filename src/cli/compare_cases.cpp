@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/lighting.h"
 #include "cpu/models/tw_model.h"
 #include "io/image_io.h"
 #include "report/inspector_data.h"
@@ -28,6 +29,17 @@ void write_case_images(const std::string& dir, const Image& cpu, const Image& me
   write_rgba8((fs::path(dir) / "heat.png").string(), c.result.width, c.result.height, d.heat);
   write_rgba8((fs::path(dir) / "coverage.png").string(), c.result.width, c.result.height, d.coverage);
   write_text_file((fs::path(dir) / "result.json").string(), case_json(c).dump(1) + "\n");
+}
+
+CaseSettings settings_for_scene(CaseSettings s, const Scene& scene, bool builtin_cpu) {
+  const std::string& model = s.o.render.model;
+  if (!builtin_cpu || (model != "exact" && model != "affine")) return s;
+  for (const Instance& i : scene.instances)
+    if (uses_material_inputs(scene, scene.meshes[std::size_t(i.mesh)])) {
+      s.bounds = true;
+      break;
+    }
+  return s;
 }
 
 CaseReport compare_case(const Scene& scene, const std::string& scene_name, int camera, bool several,

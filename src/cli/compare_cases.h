@@ -19,6 +19,12 @@ struct CaseSettings {
   bool inspector = false;  // also <out>/<case name>/pixels.js, the report's pixel inspector data
 };
 
+// The settings for a case of `scene`: as given, except that exact and affine (of the built-in
+// renderer) on a scene with material inputs are judged against their bound, as the
+// approximations are: its texture term allows a read on a neighbouring texel, which float
+// rounding of uv can cause whatever the model (docs/textures.md).
+CaseSettings settings_for_scene(CaseSettings s, const Scene& scene, bool builtin_cpu);
+
 // Mesa `noperspective` for screen-linear models, `gouraud` (its twin) for gouraud, `smooth` for
 // the others.
 std::string default_against(const std::string& model);

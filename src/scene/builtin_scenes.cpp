@@ -324,11 +324,10 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"grazing", "one wall quad at a grazing angle: spans with h in the hundreds", grazing},
       {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
       {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
-      {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear; by name, not in 'builtin' yet)", checker,
-       false},
+      {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear)", checker},
       {"vertex-colours", "two spheres coloured by their vertices (COLOR_0)", vertex_colours},
-      {"alpha-mask", "a perforated screen (alphaMode MASK, mip-mapped) before a sphere (by name, not in 'builtin' yet)",
-       alpha_mask, false},
+      {"alpha-mask", "a perforated screen (alphaMode MASK) before a sphere (by name, not in 'builtin')", alpha_mask,
+       false},
   };
   return all;
 }
