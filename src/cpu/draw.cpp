@@ -22,6 +22,15 @@ void exact_tw_double(const SpanEndT<double>& a, const SpanEndT<double>& b, const
   }
 }
 
+// A span's ratio h and its model's kernel, for `trade` and `info` (span_stats.h).
+void record_span(SpanStats& stats, const SpanParams& span, const FillResult& used) {
+  const double h = span_h(span);
+  stats.h.push_back(float(h >= 1.0 ? h : 1.0 / h));
+  stats.pixels.push_back(span.count);
+  ++stats.kernel_spans[std::size_t(used.kernel)];
+  stats.kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
+}
+
 // A covered row of a triangle, with its span's ends.
 template <class T>
 struct RowSpan {
@@ -87,6 +96,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
         const FillResult used = job.model.fill(span, tw);
         in.tw_error = float(used.tw_error_bound);
         if (bounds) bound = float(std::min(255.0, used.tw_error_bound * span.sensitivity));
+        if (job.stats) record_span(*job.stats, span, used);
       } else {
         const double length = row.b.x - row.a.x;
         exact_tw_double(row.a, row.b, SpanPixels<double>{(row.px.x0 + 0.5) - row.a.x, length > 0 ? 1.0 / length : 0.0, count}, tw);
@@ -136,13 +146,7 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
         pixels.poly = &scratch.poly;
       const float bound = bounds ? float(std::min(255.0, used.tw_error_bound * span.sensitivity)) : 0.0f;
       shade_span_float(ctx, t, a, b, pixels, tw, row.px.x0, row.y, bound, frame);
-      if (job.stats) {
-        const double h = span_h(span);
-        job.stats->h.push_back(float(h >= 1.0 ? h : 1.0 / h));
-        job.stats->pixels.push_back(span.count);
-        ++job.stats->kernel_spans[std::size_t(used.kernel)];
-        job.stats->kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
-      }
+      if (job.stats) record_span(*job.stats, span, used);
     } else {
       const double length = b.x - a.x;
       const SpanPixels<double> span{(row.px.x0 + 0.5) - a.x, length > 0 ? 1.0 / length : 0.0, row.px.x1 - row.px.x0};

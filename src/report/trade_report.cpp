@@ -65,6 +65,7 @@ std::string trade_markdown(const std::vector<TradeRow>& rows, const std::string&
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const TradeRow& r = rows[i];
     if (r.scene != scene) {
+      if (!scene.empty()) md += requirement_table(rows, scene);  // the previous scene's, under its own table
       scene = r.scene;
       md += "\n### " + scene + "\n\nSpan ratio h: median " + fmt("%.3g", r.h.median) + ", p90 " + fmt("%.3g", r.h.p90) +
             ", p99 " + fmt("%.3g", r.h.p99) + ", max " + fmt("%.3g", r.h.max) + "; h > 3 on " +
@@ -72,7 +73,6 @@ std::string trade_markdown(const std::vector<TradeRow>& rows, const std::string&
       md += "| model | ms (median) | min-max | Mpx/s | ns/px | vs exact | max LSB | % > 1 LSB | PSNR dB | bound median / max LSB | spans by computation | Pareto |\n";
       md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
-    if (r.model == "mesa" && i > 0) md += requirement_table(rows, rows[i - 1].scene);
     md += "| " + label(r) + " | " + fmt("%.2f", r.median_ms) + " | " + fmt("%.2f", r.min_ms) + "-" + fmt("%.2f", r.max_ms) +
           " | " + fmt("%.1f", r.mpixels_per_s) + " | " + fmt("%.1f", r.ns_per_pixel) + " | " +
           (r.model == "mesa" ? fmt("%.2fx", r.speed_vs_exact) : fmt("%.2fx", r.speed_vs_exact)) + " | " +

@@ -51,13 +51,14 @@ Mesh uv_sphere(int slices, int stacks, int material) {
   return m;
 }
 
-Camera look_camera(glm::dvec3 eye, glm::dvec3 target, double yfov_deg, double znear, double zfar) {
+Camera look_camera(glm::dvec3 eye, glm::dvec3 target, double yfov_deg, double znear, double zfar,
+                   glm::dvec3 up = glm::dvec3(0, 1, 0)) {
   Camera c;
   c.name = "main";
   c.yfov = yfov_deg * kPi / 180.0;
   c.znear = znear;
   c.zfar = zfar;
-  c.world = glm::inverse(glm::lookAt(eye, target, glm::dvec3(0, 1, 0)));
+  c.world = glm::inverse(glm::lookAt(eye, target, up));
   return c;
 }
 
@@ -229,7 +230,9 @@ TextureImage checkerboard(int size, int checks, glm::u8vec3 a, glm::u8vec3 b) {
 
 // A mip-mapped checkerboard floor running to the horizon, the classic of texture mapping: near the
 // camera a texel covers many pixels (magnified), towards the horizon many texels fall in a pixel
-// and every mip level is read; affine texture mapping bends its lines.
+// and every mip level is read; affine texture mapping bends its lines. The camera is rolled by 15
+// degrees: level, every row of the floor would lie at one depth (h = 1, every model exact along
+// it), rolled, its rows run from near to far.
 Scene checker() {
   Scene s;
   s.name = "checker";
@@ -243,7 +246,8 @@ Scene checker() {
   for (const glm::vec3& p : ground.positions) ground.texcoords[0].push_back({p.x / 4.0f, -p.z / 4.0f});
   s.meshes = {ground};
   s.instances = {{0, glm::dmat4(1.0)}};
-  s.cameras = {look_camera({0, 2.0, 0}, {3, 0.6, -40}, 55.0, 0.1, 0.0)};
+  const double roll = 15.0 * kPi / 180.0;
+  s.cameras = {look_camera({0, 2.0, 0}, {3, 0.6, -40}, 55.0, 0.1, 0.0, {std::sin(roll), std::cos(roll), 0})};
   s.lights = {sun({-0.3, -0.8, -0.5}, 1.0f), point_light({2, 3, -6}, {1.0f, 0.9f, 0.7f}, 20.0f)};
   return s;
 }
