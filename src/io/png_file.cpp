@@ -66,10 +66,11 @@ std::string write_png_file(const std::string& path, int width, int height, const
   return {};
 }
 
-std::string read_png_file(const std::string& path, int& width, int& height, std::vector<std::uint8_t>& rgba) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) return image.message;
+namespace {
+
+// The second half of a simplified-API read begun on `image` (from a file or from memory): the
+// pixels as 8-bit RGBA, top-down.
+std::string finish_rgba_read(png_image& image, int& width, int& height, std::vector<std::uint8_t>& rgba) {
   image.format = PNG_FORMAT_RGBA;
   width = int(image.width);
   height = int(image.height);
@@ -80,6 +81,15 @@ std::string read_png_file(const std::string& path, int& width, int& height, std:
     return message;
   }
   return {};
+}
+
+}  // namespace
+
+std::string read_png_file(const std::string& path, int& width, int& height, std::vector<std::uint8_t>& rgba) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return image.message;
+  return finish_rgba_read(image, width, height, rgba);
 }
 
 std::string encode_png(int width, int height, const std::uint8_t* rgba, std::vector<std::uint8_t>& png) {
@@ -110,16 +120,7 @@ std::string decode_png(const std::uint8_t* bytes, std::size_t size, int& width, 
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, bytes, size)) return image.message;
-  image.format = PNG_FORMAT_RGBA;
-  width = int(image.width);
-  height = int(image.height);
-  rgba.assign(PNG_IMAGE_SIZE(image), 0);
-  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
-    const std::string message = image.message;
-    png_image_free(&image);
-    return message;
-  }
-  return {};
+  return finish_rgba_read(image, width, height, rgba);
 }
 
 }  // namespace pcphong
