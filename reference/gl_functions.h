@@ -38,7 +38,9 @@ namespace pcphong {
   X(PFNGLDRAWBUFFERSPROC, DrawBuffers) X(PFNGLREADBUFFERPROC, ReadBuffer)                          \
   X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv) X(PFNGLUNIFORM1UIPROC, Uniform1ui) X(PFNGLDRAWARRAYSPROC, DrawArrays) \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture) X(PFNGLUNIFORM4FVPROC, Uniform4fv)                      \
-  X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f) X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray)
+  X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f) X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray) \
+  X(PFNGLGENSAMPLERSPROC, GenSamplers) X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                  \
+  X(PFNGLBINDSAMPLERPROC, BindSampler) X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)
 
 struct GlFunctions {
 #define PCPHONG_GL_MEMBER(type, name) type name = nullptr;

@@ -146,19 +146,37 @@ class MesaRenderer final : public Renderer {
     }
   }
 
+  struct DrawInputs {
+    bool used = false;
+    MaterialInputs in;
+  };
+
+  // The GL textures of a frame: one per image and colour space (sRGB or linear), the 1x1 white
+  // ones last, and a sampler object per texture unit.
+  struct TextureSet {
+    const TextureImage* images = nullptr;
+    std::vector<GLuint> textures;
+    std::vector<GLuint> samplers;
+    std::size_t index(const TextureImage* image, bool srgb) const {
+      const std::size_t n = textures.size() / 2 - 1;  // the scene's images
+      return 2 * (image ? std::size_t(image - images) : n) + (srgb ? 1 : 0);
+    }
+    GLuint at(const TextureImage* image, bool srgb) const { return textures[index(image, srgb)]; }
+  };
+
   struct MeshBuffers {
-    GLuint vao = 0, vbo[5] = {0, 0, 0, 0, 0};  // positions, normals, indices, texcoords, colours
+    GLuint vao = 0, vbo[6] = {};  // positions, normals, indices, texcoords 0, colours, texcoords 1
     GLsizei count = 0;
   };
 
-  std::vector<MeshBuffers> upload(const Scene& scene) {
+  std::vector<MeshBuffers> upload(const Scene& scene, const std::vector<DrawInputs>& inputs) {
     std::vector<MeshBuffers> out(scene.meshes.size());
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
       const Mesh& m = scene.meshes[i];
       MeshBuffers& b = out[i];
       gl_.GenVertexArrays(1, &b.vao);
       gl_.BindVertexArray(b.vao);
-      gl_.GenBuffers(5, b.vbo);
+      gl_.GenBuffers(6, b.vbo);
       gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[0]);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.positions.size() * 12), m.positions.data(), GL_STATIC_DRAW);
       gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -167,7 +185,7 @@ class MesaRenderer final : public Renderer {
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.normals.size() * 12), m.normals.data(), GL_STATIC_DRAW);
       gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
       gl_.EnableVertexAttribArray(1);
-      upload_inputs(scene, m, b);
+      if (inputs[i].used) upload_inputs(m, b);
       gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.vbo[2]);
       gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(), GL_STATIC_DRAW);
       b.count = GLsizei(m.indices.size());
@@ -176,18 +194,19 @@ class MesaRenderer final : public Renderer {
     return out;
   }
 
-  // Attributes 2 and 3 of a mesh drawn with material inputs: its material's texture coordinates
-  // (zeros where the mesh has none: a texture read at (0, 0)) and its colours (the constant white
-  // of the current attribute value where it has none).
-  void upload_inputs(const Scene& scene, const Mesh& m, MeshBuffers& b) {
-    if (!uses_material_inputs(scene, m)) return;
-    const int set = material_inputs(scene, m.material).texcoord;
-    std::vector<glm::vec2> uv = m.texcoords[set];
-    uv.resize(m.positions.size(), glm::vec2(0.0f));
-    gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[3]);
-    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * 8), uv.data(), GL_STATIC_DRAW);
-    gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    gl_.EnableVertexAttribArray(2);
+  // Attributes 2, 3 and 4 of a mesh drawn with material inputs: its two sets of texture
+  // coordinates (zeros where the mesh has none: a texture read at (0, 0)) and its colours (the
+  // constant white of the current attribute value where it has none).
+  void upload_inputs(const Mesh& m, MeshBuffers& b) {
+    const GLuint uv_location[2] = {2, 4}, uv_buffer[2] = {b.vbo[3], b.vbo[5]};
+    for (int set = 0; set < 2; ++set) {
+      std::vector<glm::vec2> uv = m.texcoords[set];
+      uv.resize(m.positions.size(), glm::vec2(0.0f));
+      gl_.BindBuffer(GL_ARRAY_BUFFER, uv_buffer[set]);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * 8), uv.data(), GL_STATIC_DRAW);
+      gl_.VertexAttribPointer(uv_location[set], 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_.EnableVertexAttribArray(uv_location[set]);
+    }
     if (m.colors.size() == m.positions.size()) {
       gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[4]);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.colors.size() * 16), m.colors.data(), GL_STATIC_DRAW);
@@ -198,9 +217,10 @@ class MesaRenderer final : public Renderer {
     }
   }
 
-  // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8: a base colour
-  // texture is sRGB (glTF 2.0 spec. 3.9.2). Null: the 1x1 white texture of a draw without one.
-  GLuint upload_texture(const TextureImage* image) {
+  // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8 for the base colour
+  // and emissive slots and GL_RGBA8 for the others (glTF 2.0 spec. 3.9). Null: the 1x1 white
+  // texture of a slot not read.
+  GLuint upload_texture(const TextureImage* image, bool srgb) {
     static const TextureImage white{"white", {MipLevel{1, 1, {255, 255, 255, 255}}}, {}};
     if (!image) image = &white;
     GLuint t = 0;
@@ -209,7 +229,7 @@ class MesaRenderer final : public Renderer {
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (std::size_t l = 0; l < image->levels.size(); ++l) {
       const MipLevel& level = image->levels[l];
-      gl_.TexImage2D(GL_TEXTURE_2D, GLint(l), GL_SRGB8_ALPHA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+      gl_.TexImage2D(GL_TEXTURE_2D, GLint(l), srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      level.rgba.data());
     }
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
@@ -230,20 +250,36 @@ class MesaRenderer final : public Renderer {
     return GL_LINEAR;
   }
 
-  // The draw's material inputs as uniforms, its texture bound to unit 0 with its sampler state.
-  void set_inputs(GLuint program, const MaterialInputs& in, GLuint texture) {
-    gl_.ActiveTexture(GL_TEXTURE0);
-    gl_.BindTexture(GL_TEXTURE_2D, texture);
-    const Sampler s = in.image ? in.sampler : Sampler{};
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(s.wrap_s));
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(s.wrap_t));
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, gl_min_filter(s));
-    gl_.Uniform1i(loc(program, "u_base_color_texture"), 0);
+  // The draw's material inputs as uniforms, texture slot k bound to unit k with a sampler object
+  // of its own (two slots may read one image through different samplers).
+  void set_inputs(GLuint program, const MaterialInputs& in, const TextureSet& textures) {
+    static const char* const names[kTextureSlots] = {"u_base_color_texture", "u_mr_texture", "u_occlusion_texture",
+                                                     "u_emissive_texture"};
+    GLint texcoord[kTextureSlots];
+    for (int slot = 0; slot < kTextureSlots; ++slot) {
+      const InputTexture& t = in.textures[slot];
+      gl_.ActiveTexture(GLenum(GL_TEXTURE0 + slot));
+      gl_.BindTexture(GL_TEXTURE_2D, textures.at(t.image, slot_is_srgb(slot)));
+      const Sampler s = t.image ? t.sampler : Sampler{};
+      const GLuint sampler = textures.samplers[std::size_t(slot)];
+      gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, gl_wrap(s.wrap_s));
+      gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, gl_wrap(s.wrap_t));
+      gl_.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+      gl_.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, gl_min_filter(s));
+      gl_.BindSampler(GLuint(slot), sampler);
+      gl_.Uniform1i(loc(program, names[slot]), slot);
+      texcoord[slot] = t.texcoord;
+    }
+    gl_.Uniform1iv(loc(program, "u_texcoord"), kTextureSlots, texcoord);
+    gl_.Uniform1i(loc(program, "u_has_mr"), in.textures[kMetallicRoughness].image ? 1 : 0);
+    gl_.Uniform1i(loc(program, "u_has_occlusion"), in.textures[kOcclusion].image ? 1 : 0);
     gl_.Uniform4fv(loc(program, "u_base_color_factor"), 1, glm::value_ptr(in.factor));
     gl_.Uniform1f(loc(program, "u_metallic"), in.metallic);
     gl_.Uniform1f(loc(program, "u_one_minus_metallic"), in.one_minus_metallic);
     gl_.Uniform3fv(loc(program, "u_dielectric_specular"), 1, glm::value_ptr(in.dielectric_specular));
+    gl_.Uniform1f(loc(program, "u_roughness"), in.roughness);
+    gl_.Uniform1f(loc(program, "u_occlusion_strength"), in.occlusion_strength);
+    gl_.Uniform3fv(loc(program, "u_emissive"), 1, glm::value_ptr(in.emissive));
     gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
   }
 
@@ -282,29 +318,45 @@ class MesaRenderer final : public Renderer {
     return t;
   }
 
-  // A texture per image, and the white one last: image_texture's index for a draw's inputs.
-  static std::size_t texture_slot(const Scene& scene, const MaterialInputs& in) {
-    return in.image ? std::size_t(in.image - scene.images.data()) : scene.images.size();
+  // The textures the draws read, uploaded before the frame is timed, as the meshes are.
+  TextureSet upload_textures(const Scene& scene, const std::vector<DrawInputs>& inputs) {
+    TextureSet set;
+    set.images = scene.images.data();
+    set.textures.assign(2 * (scene.images.size() + 1), 0);
+    for (const DrawInputs& d : inputs)
+      for (int slot = 0; slot < kTextureSlots && d.used; ++slot) {
+        const bool srgb = slot_is_srgb(slot);
+        const TextureImage* image = d.in.textures[slot].image;
+        GLuint& t = set.textures[set.index(image, srgb)];
+        if (!t) t = upload_texture(image, srgb);
+      }
+    set.samplers.resize(kTextureSlots);
+    gl_.GenSamplers(kTextureSlots, set.samplers.data());
+    return set;
   }
 
-  // The textures the draws read, uploaded before the frame is timed, as the meshes are.
-  std::vector<GLuint> upload_textures(const Scene& scene, const RenderOptions& options) {
-    std::vector<GLuint> image_texture(scene.images.size() + 1, 0);
-    if (options.interp == Interp::Gouraud) return image_texture;
-    for (const Instance& inst : scene.instances) {
-      const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
-      if (!uses_material_inputs(scene, mesh)) continue;
-      const MaterialInputs in = material_inputs(scene, mesh.material);
-      GLuint& t = image_texture[texture_slot(scene, in)];
-      if (!t) t = upload_texture(in.image);
-    }
-    return image_texture;
+  void delete_textures(const TextureSet& set) {
+    for (GLuint t : set.textures)
+      if (t) gl_.DeleteTextures(1, &t);
+    gl_.DeleteSamplers(GLsizei(set.samplers.size()), set.samplers.data());
+    for (int slot = 0; slot < kTextureSlots; ++slot) gl_.BindSampler(GLuint(slot), 0);
+  }
+
+  // Each mesh's material inputs, found once a frame: whether it is drawn with them (never by the
+  // gouraud program, which lights the vertices) and their values.
+  static std::vector<DrawInputs> draw_inputs(const Scene& scene, const RenderOptions& options) {
+    std::vector<DrawInputs> out(scene.meshes.size());
+    if (options.interp == Interp::Gouraud) return out;
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i)
+      if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) out[i].in = material_inputs(scene, scene.meshes[i].material);
+    return out;
   }
 
   // Each instance with its mesh's program (with or without material inputs); a program's lights
   // and projection are set the first time it is used.
   void draw_instances(const Scene& scene, const View& view, const RenderOptions& options,
-                      const std::vector<MeshBuffers>& buffers, const std::vector<GLuint>& image_texture) {
+                      const std::vector<MeshBuffers>& buffers, const std::vector<DrawInputs>& inputs,
+                      const TextureSet& textures) {
     const bool ortho = view.resolved.projection == Camera::Projection::Orthographic;
     const bool primitives = options.record_primitives && options.driver == "llvmpipe";
     const std::vector<EyeLight> lights = eye_lights(scene, view.view);
@@ -312,8 +364,8 @@ class MesaRenderer final : public Renderer {
     for (std::size_t i = 0; i < scene.instances.size(); ++i) {
       const Instance& inst = scene.instances[i];
       const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
-      const bool inputs = uses_material_inputs(scene, mesh) && options.interp != Interp::Gouraud;
-      const GLuint program = program_for(options.interp, primitives, inputs);
+      const DrawInputs& mesh_inputs = inputs[std::size_t(inst.mesh)];
+      const GLuint program = program_for(options.interp, primitives, mesh_inputs.used);
       gl_.UseProgram(program);
       if (std::find(prepared.begin(), prepared.end(), program) == prepared.end()) {
         gl_.Uniform1i(loc(program, "u_orthographic"), ortho ? 1 : 0);
@@ -331,9 +383,8 @@ class MesaRenderer final : public Renderer {
       gl_.Uniform3fv(loc(program, "u_specular"), 1, glm::value_ptr(m.specular));
       gl_.Uniform1f(loc(program, "u_shininess"), m.shininess);
       gl_.Uniform1i(loc(program, "u_double_sided"), m.double_sided ? 1 : 0);
-      if (inputs) {
-        const MaterialInputs in = material_inputs(scene, mesh.material);
-        set_inputs(program, in, image_texture[texture_slot(scene, in)]);
+      if (mesh_inputs.used) {
+        set_inputs(program, mesh_inputs.in, textures);
         if (mesh.colors.size() != mesh.positions.size()) gl_.VertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
       }
       if (m.double_sided) gl_.Disable(GL_CULL_FACE);
@@ -350,20 +401,21 @@ class MesaRenderer final : public Renderer {
     // pixels carry no triangle ids.
     const bool primitives = options.record_primitives && options.driver == "llvmpipe";
     const Target target = make_target(w, h, primitives, options.colour8);
-    const std::vector<MeshBuffers> buffers = upload(scene);
+    const std::vector<DrawInputs> inputs = draw_inputs(scene, options);
+    const std::vector<MeshBuffers> buffers = upload(scene, inputs);
     gl_.Viewport(view.viewport.x, view.viewport.y, view.viewport.width, view.viewport.height);
     gl_.ClearColor(0, 0, 0, 0);  // alpha 0 marks pixels no fragment reached (the shader writes 1)
     gl_.ClearDepth(1.0);
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LESS);
     gl_.CullFace(GL_BACK);
-    const std::vector<GLuint> textures = upload_textures(scene, options);
+    const TextureSet textures = upload_textures(scene, inputs);
 
     const auto start = std::chrono::steady_clock::now();
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const GLuint no_primitive[4] = {PrimitiveId::kNone, PrimitiveId::kNone, 0, 0};
     if (primitives) gl_.ClearBufferuiv(GL_COLOR, 1, no_primitive);
-    draw_instances(scene, view, options, buffers, textures);
+    draw_instances(scene, view, options, buffers, inputs, textures);
     gl_.Finish();
     const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -386,7 +438,7 @@ class MesaRenderer final : public Renderer {
     const GLenum error = gl_.GetError();
 
     for (const MeshBuffers& b : buffers) {
-      gl_.DeleteBuffers(5, b.vbo);
+      gl_.DeleteBuffers(6, b.vbo);
       gl_.DeleteVertexArrays(1, &b.vao);
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -394,8 +446,7 @@ class MesaRenderer final : public Renderer {
     gl_.DeleteTextures(1, &target.color);
     if (target.primitive) gl_.DeleteTextures(1, &target.primitive);
     gl_.DeleteRenderbuffers(1, &target.depth);
-    for (GLuint t : textures)
-      if (t) gl_.DeleteTextures(1, &t);
+    delete_textures(textures);
     if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
 
     image.metadata = {{"renderer", "mesa"}, {"backend", options.backend}, {"driver", options.driver},

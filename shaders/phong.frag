@@ -4,22 +4,36 @@
 INTERP in vec3 v_normal;
 INTERP in vec3 v_position;
 #ifdef MATERIAL_INPUTS
-// The base colour per pixel: factor * texture * vertex colour (glTF 2.0 spec. 3.9.2), and the
-// Phong coefficients from it by lighting.h's mapping, operation for operation as
-// cpu/shade_textured.cpp computes them. A draw without a texture binds a 1x1 white one (1.0
-// exactly), without vertex colours a constant white attribute.
-INTERP in vec2 v_texcoord;
+// The coefficients per pixel from the material's inputs, by lighting.h's mapping (phong_at),
+// operation for operation as cpu/shade_inputs.cpp computes them: the base colour factor * texture
+// * vertex colour (glTF 2.0 spec. 3.9.2), metallic and roughness from their texture, the ambient
+// term scaled by the occlusion texture, the emission added to it. A texture not read is a 1x1
+// white one (1.0 exactly); a mesh without vertex colours has a constant white attribute.
+INTERP in vec2 v_texcoord0;
+INTERP in vec2 v_texcoord1;
 INTERP in vec4 v_color;
 uniform sampler2D u_base_color_texture;  // GL_SRGB8_ALPHA8
+uniform sampler2D u_mr_texture;          // GL_RGBA8: roughness G, metallic B
+uniform sampler2D u_occlusion_texture;   // GL_RGBA8: R
+uniform sampler2D u_emissive_texture;    // GL_SRGB8_ALPHA8
+uniform int u_texcoord[4];               // the set each of the four reads, 0 or 1
+uniform bool u_has_mr;                   // a metallic-roughness texture is read
+uniform bool u_has_occlusion;            // an occlusion texture is read
 uniform vec4 u_base_color_factor;
 uniform float u_metallic;                // clamped to [0, 1]
 uniform float u_one_minus_metallic;      // 1 - metallic, rounded on the CPU
 uniform vec3 u_dielectric_specular;      // 0.04 (1 - metallic), rounded on the CPU
+uniform float u_roughness;               // clamped to [0, 1]
+uniform float u_occlusion_strength;
+uniform vec3 u_emissive;
 uniform float u_alpha_cutoff;            // alphaMode MASK's cutoff, -1 for none (glTF 2.0 spec. 3.9.4)
 vec3 g_ambient, g_diffuse, g_specular;
+float g_shininess;
 #define MATERIAL_AMBIENT g_ambient
 #define MATERIAL_DIFFUSE g_diffuse
 #define MATERIAL_SPECULAR g_specular
+#define MATERIAL_SHININESS g_shininess
+vec2 texcoord(int slot) { return u_texcoord[slot] == 1 ? v_texcoord1 : v_texcoord0; }
 #endif
 
 uniform bool u_double_sided;
@@ -37,11 +51,26 @@ layout(location = 1) out uvec2 o_primitive;
 
 void main() {
 #ifdef MATERIAL_INPUTS
-  vec4 base = (u_base_color_factor * texture(u_base_color_texture, v_texcoord)) * v_color;
+  vec4 base = (u_base_color_factor * texture(u_base_color_texture, texcoord(0))) * v_color;
   if (base.a < u_alpha_cutoff) discard;
+  float metallic = u_metallic, one_minus_metallic = u_one_minus_metallic;
+  vec3 dielectric = u_dielectric_specular;
+  g_shininess = u_shininess;
+  if (u_has_mr) {
+    vec4 mr = texture(u_mr_texture, texcoord(1));
+    metallic = u_metallic * mr.b;
+    one_minus_metallic = 1.0 - metallic;
+    dielectric = vec3(0.04) * one_minus_metallic;
+    float roughness = u_roughness * mr.g;
+    float alpha = roughness * roughness;
+    g_shininess = clamp(2.0 / (alpha * alpha) - 2.0, 1.0, 128.0);
+  }
   g_ambient = 0.05 * base.rgb;
-  g_diffuse = base.rgb * u_one_minus_metallic;
-  g_specular = u_dielectric_specular + base.rgb * u_metallic;
+  if (u_has_occlusion)
+    g_ambient = g_ambient * (1.0 + u_occlusion_strength * (texture(u_occlusion_texture, texcoord(2)).r - 1.0));
+  g_ambient = g_ambient + u_emissive * texture(u_emissive_texture, texcoord(3)).rgb;
+  g_diffuse = base.rgb * one_minus_metallic;
+  g_specular = dielectric + base.rgb * metallic;
 #endif
   vec3 n = normalize(v_normal);
   // glTF 2.0 spec. 3.9.2: back faces of double-sided materials use the reversed normal.

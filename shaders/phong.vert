@@ -11,11 +11,14 @@ uniform mat3 u_normal_matrix;
 INTERP out vec3 v_normal;    // eye space, not normalized
 INTERP out vec3 v_position;  // eye space
 #ifdef MATERIAL_INPUTS
-// The material's texture coordinates (TEXCOORD_n, transform applied by the loader) and COLOR_0
-// (a constant white where the mesh has none): passed through, interpolated like the normal.
-layout(location = 2) in vec2 a_texcoord;
+// The two sets of texture coordinates the material's textures read (transforms applied by the
+// loader; zeros where the mesh has none) and COLOR_0 (a constant white where the mesh has none):
+// passed through, interpolated like the normal.
+layout(location = 2) in vec2 a_texcoord0;
 layout(location = 3) in vec4 a_color;
-INTERP out vec2 v_texcoord;
+layout(location = 4) in vec2 a_texcoord1;
+INTERP out vec2 v_texcoord0;
+INTERP out vec2 v_texcoord1;
 INTERP out vec4 v_color;
 #endif
 
@@ -25,7 +28,8 @@ void main() {
   v_normal = u_normal_matrix * a_normal;
   gl_Position = u_mvp * p;
 #ifdef MATERIAL_INPUTS
-  v_texcoord = a_texcoord;
+  v_texcoord0 = a_texcoord0;
+  v_texcoord1 = a_texcoord1;
   v_color = a_color;
 #endif
 }

@@ -13,6 +13,7 @@ uniform bool u_orthographic;
 #define MATERIAL_AMBIENT u_ambient
 #define MATERIAL_DIFFUSE u_diffuse
 #define MATERIAL_SPECULAR u_specular
+#define MATERIAL_SHININESS u_shininess
 #endif
 
 uniform int u_light_count;
@@ -53,7 +54,7 @@ vec3 phong_lighting(vec3 n, vec3 p) {
     if (ndl > 0.0) {
       vec3 r = 2.0 * ndl * n - l;
       float rdv = max(dot(r, v), 0.0);
-      c += (att * u_light_color[i]) * (MATERIAL_DIFFUSE * ndl + MATERIAL_SPECULAR * pow(rdv, u_shininess));
+      c += (att * u_light_color[i]) * (MATERIAL_DIFFUSE * ndl + MATERIAL_SPECULAR * pow(rdv, MATERIAL_SHININESS));
     }
   }
   return c;

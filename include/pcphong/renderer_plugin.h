@@ -117,7 +117,8 @@ typedef struct pcphong_mip_level {
 } pcphong_mip_level;
 
 /* Version 2. A texture: every level of the mip chain pcphong built (and uploads to GL), and its
- * sampler state. A base colour texture is sampled as sRGB (GL_SRGB8_ALPHA8). */
+ * sampler state. Base colour and emissive textures are sampled as sRGB (GL_SRGB8_ALPHA8),
+ * metallic-roughness and occlusion ones as linear (GL_RGBA8): the slot decides, not the texture. */
 typedef struct pcphong_texture {
   const pcphong_mip_level* levels;  /* level 0 first, down to 1x1 */
   uint32_t level_count;
@@ -126,19 +127,30 @@ typedef struct pcphong_texture {
   uint32_t mip_filter;              /* PCPHONG_MIP_* */
 } pcphong_texture;
 
-/* Version 2. A material's inputs, parallel to pcphong_scene.materials. A draw whose material has
- * `has_texture` set or an alpha cutoff, or whose mesh has colours, takes its base colour per pixel, factor * texel *
- * COLOR_0 (texel 1 without a texture, colour 1 without colours), and its Phong coefficients from
- * it per pixel (src/core/lighting.h, phong_at): ambient 0.05 base, diffuse base *
- * one_minus_metallic, specular dielectric_specular + base * metallic; pcphong_material's ambient,
- * diffuse and specular are then unused (its shininess and double_sided still hold). */
+/* Version 2. A texture a material reads, at the mesh's texcoords[texcoord]. */
+typedef struct pcphong_texture_ref {
+  int32_t texture;                  /* index into pcphong_scene.textures, or -1: not read (texel 1) */
+  uint32_t texcoord;                /* 0 or 1 */
+} pcphong_texture_ref;
+
+/* Version 2. A material's inputs, parallel to pcphong_scene.materials. A draw whose material reads
+ * a texture or has an alpha cutoff, or whose mesh has colours, takes its coefficients per pixel
+ * (src/core/lighting.h, phong_at), each texel 1 where its texture is not read:
+ *   base = base_color_factor * base colour texel * COLOR_0 (colour 1 without colours)
+ *   with a metallic-roughness texture: m = metallic * texel.b, s = clamp(2 / a^2 - 2, 1, 128) with
+ *     a = (roughness * texel.g)^2, 1 - m and 0.04 (1 - m) rounded per pixel; without one, metallic,
+ *     one_minus_metallic, dielectric_specular and pcphong_material's shininess as given
+ *   ambient 0.05 base, times 1 + occlusion_strength (occlusion texel.r - 1) with an occlusion
+ *     texture, plus emissive * emissive texel; diffuse base (1 - m); specular 0.04 (1 - m) + base m.
+ * pcphong_material's ambient, diffuse and specular are then unused (its double_sided holds). */
 typedef struct pcphong_material_inputs {
-  int32_t has_texture;
   float base_color_factor[4];
   float metallic, one_minus_metallic;
   float dielectric_specular[3];
-  int32_t base_color_texture;       /* index into pcphong_scene.textures, or -1 (white) */
-  uint32_t texcoord;                /* 0 or 1: the mesh's texcoords the texture reads */
+  float roughness;
+  float occlusion_strength;
+  float emissive[3];                /* emissiveFactor * KHR_materials_emissive_strength */
+  pcphong_texture_ref base_color, metallic_roughness, occlusion, emissive_texture;
   float alpha_cutoff;               /* alphaMode MASK: a pixel whose base alpha is below it is
                                        discarded (no colour, no depth); -1: none is */
 } pcphong_material_inputs;

@@ -15,7 +15,9 @@ PhongMaterial phong_material(const Material& m) {
   const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
   p.diffuse = base * (1.0f - metallic);
   p.specular = glm::mix(glm::vec3(0.04f), base, metallic);
-  p.ambient = 0.05f * base;
+  // The emission is constant over the material: added to the ambient term once, here, and the
+  // shader receives the sum as its u_ambient.
+  p.ambient = 0.05f * base + m.emissive;
   const double alpha = double(roughness) * roughness;
   const double s = alpha > 0.0 ? 2.0 / (alpha * alpha) - 2.0 : 128.0;
   p.shininess = float(std::clamp(s, 1.0, 128.0));
@@ -32,8 +34,24 @@ bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
   if (!mesh.colors.empty()) return true;
   if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
   const Material& m = scene.materials[std::size_t(mesh.material)];
-  return m.base_color_texture.texture >= 0 || m.alpha_mode == Material::AlphaMode::Mask;
+  return m.base_color_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
+         m.occlusion_texture.texture >= 0 || m.emissive_texture.texture >= 0 || m.alpha_mode == Material::AlphaMode::Mask;
 }
+
+namespace {
+// A texture reference's image and sampler, or none where the image is missing or not decoded.
+InputTexture input_texture(const Scene& scene, const TextureRef& ref) {
+  InputTexture out;
+  out.texcoord = std::clamp(ref.texcoord, 0, 1);
+  if (ref.texture < 0 || ref.texture >= int(scene.textures.size())) return out;
+  const Texture& texture = scene.textures[std::size_t(ref.texture)];
+  if (texture.image < 0 || texture.image >= int(scene.images.size()) || scene.images[std::size_t(texture.image)].levels.empty())
+    return out;
+  out.image = &scene.images[std::size_t(texture.image)];
+  out.sampler = texture.sampler;
+  return out;
+}
+}  // namespace
 
 MaterialInputs material_inputs(const Scene& scene, int material_index) {
   const Material m = material_index >= 0 && material_index < int(scene.materials.size())
@@ -46,27 +64,52 @@ MaterialInputs material_inputs(const Scene& scene, int material_index) {
   in.one_minus_metallic = 1.0f - in.metallic;
   in.dielectric_specular = glm::vec3(0.04f) * in.one_minus_metallic;
   in.shininess = phong.shininess;
+  in.roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+  in.occlusion_strength = m.occlusion_strength;
+  in.emissive = m.emissive;
   in.double_sided = m.double_sided;
-  const int t = m.base_color_texture.texture;
-  if (t >= 0 && t < int(scene.textures.size())) {
-    const Texture& texture = scene.textures[std::size_t(t)];
-    if (texture.image >= 0 && texture.image < int(scene.images.size()) && !scene.images[std::size_t(texture.image)].levels.empty()) {
-      in.image = &scene.images[std::size_t(texture.image)];
-      in.sampler = texture.sampler;
-    }
-  }
-  in.texcoord = std::clamp(m.base_color_texture.texcoord, 0, 1);
+  in.textures[kBaseColour] = input_texture(scene, m.base_color_texture);
+  in.textures[kMetallicRoughness] = input_texture(scene, m.metallic_roughness_texture);
+  in.textures[kOcclusion] = input_texture(scene, m.occlusion_texture);
+  in.textures[kEmissive] = input_texture(scene, m.emissive_texture);
   if (m.alpha_mode == Material::AlphaMode::Mask) in.alpha_cutoff = m.alpha_cutoff;
   return in;
 }
 
-PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base) {
+float shininess_of_roughness(float r) {
+  const float alpha = r * r;
+  return std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 128.0f);
+}
+
+PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base, const MaterialTexels& texels) {
   PhongMaterial p;
-  p.ambient = 0.05f * base;
-  p.diffuse = base * m.one_minus_metallic;
-  p.specular = m.dielectric_specular + base * m.metallic;
+  float metallic = m.metallic, one_minus_metallic = m.one_minus_metallic;
+  glm::vec3 dielectric = m.dielectric_specular;
   p.shininess = m.shininess;
+  if (m.textures[kMetallicRoughness].image) {
+    const glm::vec4& mr = texels.at[kMetallicRoughness];
+    metallic = m.metallic * mr.b;
+    one_minus_metallic = 1.0f - metallic;
+    dielectric = glm::vec3(0.04f) * one_minus_metallic;
+    p.shininess = shininess_of_roughness(m.roughness * mr.g);
+  }
+  p.ambient = 0.05f * base;
+  if (m.textures[kOcclusion].image)
+    p.ambient = p.ambient * (1.0f + m.occlusion_strength * (texels.at[kOcclusion].r - 1.0f));
+  p.ambient = p.ambient + m.emissive * glm::vec3(texels.at[kEmissive]);
+  p.diffuse = base * one_minus_metallic;
+  p.specular = dielectric + base * metallic;
   p.double_sided = m.double_sided;
+  return p;
+}
+
+PhongMaterial largest_coefficients(const MaterialInputs& m, const PhongMaterial& material) {
+  if (!m.textures[kMetallicRoughness].image) return material;
+  PhongMaterial p = material;
+  const glm::vec3 base(m.factor);
+  p.diffuse = base;  // metallic 0
+  p.specular = glm::max(glm::vec3(0.04f), base);  // 0.04 (1 - m) + base m lies between them
+  p.shininess = 128.0f;
   return p;
 }
 

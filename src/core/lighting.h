@@ -29,32 +29,63 @@ struct PhongMaterial {
 PhongMaterial phong_material(const Material& m);
 PhongMaterial phong_material(const Scene& scene, int material_index);
 
-// A material whose base colour varies per pixel: baseColorFactor * baseColorTexture * COLOR_0
-// (glTF 2.0 spec. 3.9.2), the same mapping applied to it per pixel (phong_at). What the fragment
-// shader's MATERIAL_INPUTS receives as uniforms (shaders/phong.frag).
+// The textures a material reads, each sampled per pixel (glTF 2.0 spec. 3.9): base colour and
+// emissive are sRGB (GL_SRGB8_ALPHA8), metallic-roughness and occlusion linear (GL_RGBA8).
+enum TextureSlot { kBaseColour, kMetallicRoughness, kOcclusion, kEmissive, kTextureSlots };
+constexpr bool slot_is_srgb(int slot) { return slot == kBaseColour || slot == kEmissive; }
+
+struct InputTexture {
+  const TextureImage* image = nullptr;  // none: not read (its texel is 1)
+  Sampler sampler;
+  int texcoord = 0;                     // the mesh's texcoords it reads, 0 or 1
+};
+
+// A material whose coefficients vary per pixel: its base colour baseColorFactor * baseColorTexture
+// * COLOR_0 (glTF 2.0 spec. 3.9.2), its metallic and roughness from their texture, its ambient
+// term from the occlusion texture and its emission from the emissive one, the same mapping applied
+// per pixel (phong_at). What the fragment shader's MATERIAL_INPUTS receives as uniforms
+// (shaders/phong.frag).
 struct MaterialInputs {
   glm::vec4 factor{1.0f};              // clamped to [0, 1]
   float metallic = 1.0f;               // clamped to [0, 1]
   float one_minus_metallic = 0.0f;     // 1 - metallic, rounded once
   glm::vec3 dielectric_specular{0.0f}; // 0.04 (1 - metallic), rounded once
   float shininess = 1.0f;
+  float roughness = 1.0f;              // clamped to [0, 1]; read with a metallic-roughness texture
+  float occlusion_strength = 1.0f;
+  glm::vec3 emissive{0.0f};            // emissiveFactor * emissive strength
   bool double_sided = false;
-  const TextureImage* image = nullptr; // the base colour texture's, or none (white)
-  Sampler sampler;
-  int texcoord = 0;
+  InputTexture textures[kTextureSlots];
   // A pixel whose base colour alpha is below this is discarded (alphaMode MASK); -1: none is.
   float alpha_cutoff = -1.0f;
 };
 
-// Whether a mesh is drawn with per-pixel material inputs: its material has a base colour texture
-// or alphaMode MASK, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
+// Whether a mesh is drawn with per-pixel material inputs: its material has a texture or alphaMode
+// MASK, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
 MaterialInputs material_inputs(const Scene& scene, int material_index);
 
-// The coefficients at a pixel whose base colour is `base` (factor * texel * colour):
-//   k_a = 0.05 base, k_d = base (1 - metallic), k_s = 0.04 (1 - metallic) + base metallic
-// (glm::mix's operations, with the constant parts rounded once, as the shader's uniforms are).
-PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base);
+// A pixel's texels, one per slot (1 where the material has no such texture).
+struct MaterialTexels {
+  glm::vec4 at[kTextureSlots] = {glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f)};
+};
+
+// The coefficients at a pixel whose base colour is `base` (factor * texel * colour), in float,
+// operation for operation as phong.frag computes them:
+//   metallic m = metallic factor * texel.b, roughness r = roughness factor * texel.g
+//     (or the material's, rounded once, without a metallic-roughness texture)
+//   k_a = 0.05 base * (1 + occlusion strength * (occlusion.r - 1)) + emissive * emissive texel
+//   k_d = base (1 - m), k_s = 0.04 (1 - m) + base m, s = clamp(2 / (r^2)^2 - 2, 1, 128)
+// Without an occlusion texture the ambient is not scaled.
+PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base, const MaterialTexels& texels = {});
+
+// The largest coefficients phong_at can give a material over every texel, colour and pixel, for
+// the lighting's error bound (cpu/sensitivity.h grows with each of them): base at most its factor,
+// metallic anywhere in [0, factor], the exponent up to 128 with a metallic-roughness texture.
+PhongMaterial largest_coefficients(const MaterialInputs& m, const PhongMaterial& material);
+
+// The exponent of roughness r, in float as phong.frag computes it per pixel.
+float shininess_of_roughness(float r);
 
 constexpr int kMaxLights = 8;
 

@@ -33,15 +33,23 @@ pcphong_material plugin_material(const PhongMaterial& m) {
   return out;
 }
 
-pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, int texture) {
+pcphong_texture_ref plugin_texture_ref(const InputTexture& t, int texture) {
+  return {t.image ? texture : -1, std::uint32_t(t.texcoord)};
+}
+
+pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, const Material& m) {
   pcphong_material_inputs out{};
-  out.has_texture = in.image ? 1 : 0;
   std::memcpy(out.base_color_factor, glm::value_ptr(in.factor), sizeof out.base_color_factor);
   out.metallic = in.metallic;
   out.one_minus_metallic = in.one_minus_metallic;
   copy3(in.dielectric_specular, out.dielectric_specular);
-  out.base_color_texture = in.image ? texture : -1;
-  out.texcoord = std::uint32_t(in.texcoord);
+  out.roughness = in.roughness;
+  out.occlusion_strength = in.occlusion_strength;
+  copy3(in.emissive, out.emissive);
+  out.base_color = plugin_texture_ref(in.textures[kBaseColour], m.base_color_texture.texture);
+  out.metallic_roughness = plugin_texture_ref(in.textures[kMetallicRoughness], m.metallic_roughness_texture.texture);
+  out.occlusion = plugin_texture_ref(in.textures[kOcclusion], m.occlusion_texture.texture);
+  out.emissive_texture = plugin_texture_ref(in.textures[kEmissive], m.emissive_texture.texture);
   out.alpha_cutoff = in.alpha_cutoff;
   return out;
 }
@@ -60,8 +68,8 @@ void add_inputs(const Scene& scene, PluginScene& out) {
   out.material_inputs.clear();
   for (int i = 0; i <= int(scene.materials.size()); ++i) {  // the last: the default material
     const int index = i < int(scene.materials.size()) ? i : -1;
-    const int texture = index >= 0 ? scene.materials[std::size_t(i)].base_color_texture.texture : -1;
-    out.material_inputs.push_back(plugin_material_inputs(material_inputs(scene, index), texture));
+    const Material m = index >= 0 ? scene.materials[std::size_t(i)] : Material{};
+    out.material_inputs.push_back(plugin_material_inputs(material_inputs(scene, index), m));
   }
   out.levels.resize(scene.textures.size());
   out.textures.clear();

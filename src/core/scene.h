@@ -43,6 +43,14 @@ struct Material {
   bool double_sided = false;
   float base_alpha = 1.0f;         // baseColorFactor's alpha
   TextureRef base_color_texture;  // sRGB (glTF 2.0 spec. 3.9.2)
+  // Linear; roughness in G, metallic in B, each times its factor (glTF 2.0 spec. 3.9.2).
+  TextureRef metallic_roughness_texture;
+  // Linear, R: the ambient term is scaled by 1 + strength (R - 1) (glTF 2.0 spec. 3.9.3).
+  TextureRef occlusion_texture;
+  float occlusion_strength = 1.0f;
+  // emissiveFactor times KHR_materials_emissive_strength, and its sRGB texture (spec. 3.9.3).
+  glm::vec3 emissive{0.0f};
+  TextureRef emissive_texture;
   // glTF 2.0 spec. 3.9.4: MASK discards a pixel whose alpha (base colour's) is below the cutoff,
   // and draws the others opaque; BLEND is drawn opaque (not yet blended).
   enum class AlphaMode { Opaque, Mask, Blend };

@@ -54,6 +54,9 @@ V vec_from(const json& a) {
   return v;
 }
 
+json ref(const TextureRef& r) { return json::array({r.texture, r.texcoord}); }
+TextureRef ref_from(const json& a) { return {a.at(0).get<int>(), a.at(1).get<int>()}; }
+
 json camera_json(const Camera& c) {
   return {{"name", c.name}, {"ortho", c.projection == Camera::Projection::Orthographic},
           {"yfov", c.yfov}, {"aspect", c.aspect}, {"znear", c.znear}, {"zfar", c.zfar}, {"xmag", c.xmag},
@@ -92,7 +95,9 @@ json scene_to_json(const Scene& s) {
   for (const Material& m : s.materials)
     materials.push_back({{"name", m.name}, {"base_color", vec(m.base_color)}, {"metallic", m.metallic},
                          {"roughness", m.roughness}, {"double_sided", m.double_sided}, {"base_alpha", m.base_alpha},
-                         {"base_texture", m.base_color_texture.texture}, {"base_texcoord", m.base_color_texture.texcoord},
+                         {"base_texture", ref(m.base_color_texture)}, {"mr_texture", ref(m.metallic_roughness_texture)},
+                         {"occlusion_texture", ref(m.occlusion_texture)}, {"occlusion_strength", m.occlusion_strength},
+                         {"emissive", vec(m.emissive)}, {"emissive_texture", ref(m.emissive_texture)},
                          {"alpha_mode", int(m.alpha_mode)}, {"alpha_cutoff", m.alpha_cutoff}});
   for (const Light& l : s.lights)
     lights.push_back({{"type", int(l.type)}, {"color", vec(l.color)}, {"intensity", l.intensity},
@@ -134,7 +139,12 @@ Scene scene_from_json(const json& j) try {
     m.base_color = vec_from<glm::vec3>(j_material.at("base_color"));
     m.metallic = j_material.at("metallic"), m.roughness = j_material.at("roughness");
     m.double_sided = j_material.at("double_sided"), m.base_alpha = j_material.at("base_alpha");
-    m.base_color_texture = {j_material.at("base_texture"), j_material.at("base_texcoord")};
+    m.base_color_texture = ref_from(j_material.at("base_texture"));
+    m.metallic_roughness_texture = ref_from(j_material.at("mr_texture"));
+    m.occlusion_texture = ref_from(j_material.at("occlusion_texture"));
+    m.occlusion_strength = j_material.at("occlusion_strength");
+    m.emissive = vec_from<glm::vec3>(j_material.at("emissive"));
+    m.emissive_texture = ref_from(j_material.at("emissive_texture"));
     m.alpha_mode = Material::AlphaMode(j_material.at("alpha_mode").get<int>());
     m.alpha_cutoff = j_material.at("alpha_cutoff");
   }

@@ -24,32 +24,49 @@ static_assert(sizeof(PrimitiveId) == 2 * sizeof(std::uint32_t), "primitive ids a
 
 glm::vec3 vec3_of(const float (&v)[3]) { return {v[0], v[1], v[2]}; }
 
+// What a lent texture slot's image pointer points at: the pipeline reads the texels through the
+// draw's TextureView, and MaterialInputs only asks whether a slot is read.
+const TextureImage kLentImage{"lent", {}, {}};
+
+// A texture slot of a draw: its sampler and levels, lent on, where the reference names a texture.
+void add_texture(const pcphong_scene& s, const pcphong_texture_ref& ref, InputTexture& slot, TextureView& view) {
+  slot.texcoord = ref.texcoord == 1 ? 1 : 0;
+  if (ref.texture < 0 || std::uint32_t(ref.texture) >= s.texture_count) return;
+  const pcphong_texture& t = s.textures[ref.texture];
+  if (t.level_count == 0) return;
+  slot.sampler = {Wrap(t.wrap_s), Wrap(t.wrap_t), Filter(t.mag_filter), Filter(t.min_filter), MipFilter(t.mip_filter)};
+  for (std::uint32_t l = 0; l < t.level_count; ++l)
+    view.levels.push_back({int(t.levels[l].width), int(t.levels[l].height), t.levels[l].rgba});
+  slot.image = &kLentImage;  // read through `view`; the pointer only says the slot is read
+}
+
 // Version 2: the draw's material inputs (renderer_plugin.h, pcphong_material_inputs), its arrays
 // and texels lent on.
 void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& item) {
   if (!s.mesh_inputs || !s.material_inputs) return;
   const pcphong_mesh_inputs& mesh = s.mesh_inputs[inst.mesh];
   const pcphong_material_inputs& in = s.material_inputs[inst.material];
-  const bool textured = in.has_texture && in.base_color_texture >= 0 && std::uint32_t(in.base_color_texture) < s.texture_count;
+  MaterialInputs& m = item.material_inputs;
+  const pcphong_texture_ref* refs[kTextureSlots] = {&in.base_color, &in.metallic_roughness, &in.occlusion, &in.emissive_texture};
+  for (int slot = 0; slot < kTextureSlots; ++slot) add_texture(s, *refs[slot], m.textures[slot], item.textures[slot]);
+  bool textured = false;
+  for (const InputTexture& t : m.textures) textured = textured || t.image;
   if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f)) return;
   const std::uint32_t n = s.meshes[inst.mesh].vertex_count;
-  MaterialInputs& m = item.material_inputs;
   item.inputs = true;
   m.factor = glm::make_vec4(in.base_color_factor);
   m.metallic = in.metallic;
   m.one_minus_metallic = in.one_minus_metallic;
   m.dielectric_specular = vec3_of(in.dielectric_specular);
   m.shininess = item.material.shininess;
+  m.roughness = in.roughness;
+  m.occlusion_strength = in.occlusion_strength;
+  m.emissive = vec3_of(in.emissive);
   m.double_sided = item.material.double_sided;
-  m.texcoord = in.texcoord == 1 ? 1 : 0;
   m.alpha_cutoff = in.alpha_cutoff;
-  if (const float* uv = mesh.texcoords[m.texcoord]) item.mesh.texcoords = {reinterpret_cast<const glm::vec2*>(uv), n};
+  for (int set = 0; set < 2; ++set)
+    if (const float* uv = mesh.texcoords[set]) item.mesh.texcoords[set] = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};
-  if (!textured) return;
-  const pcphong_texture& t = s.textures[in.base_color_texture];
-  m.sampler = {Wrap(t.wrap_s), Wrap(t.wrap_t), Filter(t.mag_filter), Filter(t.min_filter), MipFilter(t.mip_filter)};
-  for (std::uint32_t l = 0; l < t.level_count; ++l)
-    item.texture.levels.push_back({int(t.levels[l].width), int(t.levels[l].height), t.levels[l].rgba});
 }
 
 // The C scene as the pipeline's DrawList: mesh arrays are lent on, not copied.

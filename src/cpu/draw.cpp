@@ -72,8 +72,9 @@ struct BandScratch {
 // A triangle of a draw with material inputs (shade_inputs.h): its rows' input span ends, the
 // model's t_w from fill() (or none, from planes), each pixel shaded by the scalar code. Pixels of
 // earlier triangles that the wide kernel holds back are written first, so that colours still land
-// in scene order (ShadeStaging). The bound: the lighting's from t_w, as raster_triangle's (the
-// material's factors bound the base colour), plus the inputs' terms (shade_inputs.h).
+// in scene order (ShadeStaging). The bound: the lighting's from t_w, as raster_triangle's, for
+// the largest coefficients the inputs can give (largest_coefficients), plus the inputs' terms
+// (shade_inputs.h).
 template <class T>
 void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, const RowSpan<T>* spans, int n,
                             BandScratch<T>& scratch, Image& frame) {
@@ -81,8 +82,9 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   const DrawItem& item = job.items[std::size_t(t.instance)];
   ShadeContext ctx{&item.material, &job.lights, job.ortho, item.material.double_sided && !t.front_facing, job.varyings};
   const EdgeWalkT<T> walk = make_edge_walk(t);
-  InputSpan<T> in{&item.material_inputs, item.texture.levels.empty() ? nullptr : &item.texture, &job.inputs[t.inputs], {}, {},
-                  job.edges != EdgeMode::ScreenLinear};
+  InputSpan<T> in{&item.material_inputs, item.textures, &job.inputs[t.inputs], {}, {}, job.edges != EdgeMode::ScreenLinear};
+  // The lighting's bound holds for every coefficient the pixels can take.
+  const PhongMaterial largest = largest_coefficients(item.material_inputs, item.material);
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
@@ -92,7 +94,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
       input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, in.a, in.b);
       if constexpr (std::is_same_v<T, float>) {
         SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
-        if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, item.material, job.lights, job.ortho);
+        if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, largest, job.lights, job.ortho);
         const FillResult used = job.model.fill(span, tw);
         in.tw_error = float(used.tw_error_bound);
         if (bounds) bound = float(std::min(255.0, used.tw_error_bound * span.sensitivity));

@@ -11,15 +11,18 @@ DrawList draw_list(const Scene& scene, const View& view) {
   for (const Instance& inst : scene.instances) {
     const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
     DrawItem& item = list.items.emplace_back();
-    item.mesh = {mesh.positions, mesh.normals, mesh.indices, {}, {}};
+    item.mesh.positions = mesh.positions;
+    item.mesh.normals = mesh.normals;
+    item.mesh.indices = mesh.indices;
     item.world = inst.world;
     item.material = phong_material(scene, mesh.material);
     if (uses_material_inputs(scene, mesh)) {
       item.inputs = true;
       item.material_inputs = material_inputs(scene, mesh.material);
-      if (item.material_inputs.image) item.texture = texture_view(*item.material_inputs.image);
-      const auto& uv = mesh.texcoords[std::size_t(item.material_inputs.texcoord)];
-      if (uv.size() == mesh.positions.size()) item.mesh.texcoords = uv;
+      for (int slot = 0; slot < kTextureSlots; ++slot)
+        if (const TextureImage* image = item.material_inputs.textures[slot].image) item.textures[slot] = texture_view(*image);
+      for (int set = 0; set < 2; ++set)
+        if (mesh.texcoords[set].size() == mesh.positions.size()) item.mesh.texcoords[set] = mesh.texcoords[set];
       if (mesh.colors.size() == mesh.positions.size()) item.mesh.colors = mesh.colors;
     }
   }

@@ -21,9 +21,9 @@ struct MeshArrays {
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;       // one per position
   std::span<const std::uint32_t> indices;   // three per triangle
-  // With material inputs: the texture coordinates the material reads and the colours, one per
-  // position, or empty ((0, 0) and white).
-  std::span<const glm::vec2> texcoords;
+  // With material inputs: the two sets of texture coordinates the material's textures read and
+  // the colours, one per position, or empty ((0, 0) and white).
+  std::span<const glm::vec2> texcoords[2];
   std::span<const glm::vec4> colors;
 };
 
@@ -33,15 +33,16 @@ struct DrawItem {
   PhongMaterial material;
   bool inputs = false;          // drawn with per-pixel material inputs (uses_material_inputs)
   MaterialInputs material_inputs;
-  TextureView texture;          // its base colour texture's levels; none: white
+  TextureView textures[kTextureSlots];  // each slot's levels (MaterialInputs::textures); none: not read
 };
 
 // Vertex i's material-input varyings: texture coordinates and colour, or their defaults.
 template <class T>
 InputVaryingsT<T> input_varyings(const MeshArrays& mesh, std::uint32_t i) {
-  const glm::vec2 uv = i < mesh.texcoords.size() ? mesh.texcoords[i] : glm::vec2(0.0f);
+  const glm::vec2 uv0 = i < mesh.texcoords[0].size() ? mesh.texcoords[0][i] : glm::vec2(0.0f);
+  const glm::vec2 uv1 = i < mesh.texcoords[1].size() ? mesh.texcoords[1][i] : glm::vec2(0.0f);
   const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
-  return {{T(uv.x), T(uv.y), T(c.r), T(c.g), T(c.b), T(c.a)}};
+  return {{T(uv0.x), T(uv0.y), T(uv1.x), T(uv1.y), T(c.r), T(c.g), T(c.b), T(c.a)}};
 }
 
 struct DrawList {

@@ -20,19 +20,70 @@ T input_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, int k, int 
   return perspective ? a * (T(1) / t.oow.at(x, y)) : a;
 }
 
-// The implicit LOD of the 2x2 quad whose top-left pixel is (qx, qy): its texture coordinates at
-// TL, TR and BL from the planes, as llvmpipe's helper pixels evaluate them on the current
-// triangle's plane whether or not they are covered (MESA-TEXTURES.md, section 2).
+// The implicit LOD of the 2x2 quad whose top-left pixel is (qx, qy) for a texture read at
+// coordinates `set`: its coordinates at TL, TR and BL from the planes, as llvmpipe's helper pixels
+// evaluate them on the current triangle's plane whether or not they are covered
+// (MESA-TEXTURES.md, section 2).
 template <class T>
 QuadLod lod_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, const TextureView& texture,
-               const Sampler& sampler, int qx, int qy, bool perspective) {
+               const Sampler& sampler, int set, int qx, int qy, bool perspective) {
   QuadCoords q;
   const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
+  const int k = kTexcoordVarying[set];
   for (int i = 0; i < 3; ++i) {
-    q.s[i] = float(input_at(t, in, 0, xs[i], ys[i], perspective));
-    q.t[i] = float(input_at(t, in, 1, xs[i], ys[i], perspective));
+    q.s[i] = float(input_at(t, in, k, xs[i], ys[i], perspective));
+    q.t[i] = float(input_at(t, in, k + 1, xs[i], ys[i], perspective));
   }
   return quad_lod(texture, sampler, q);
+}
+
+// One texture slot's LODs, found once per quad: a span's next pixel is in the same quad every
+// other pixel (quads are two pixels wide).
+struct SlotLod {
+  int qx = INT32_MIN, qy = INT32_MIN;
+  QuadLod lod, partner;  // the 4x2 block's other quad, which the min/mag switch looks at
+};
+
+// How far a pixel's colour can move when its inputs move by their spreads (docs/textures.md, "The
+// bound"). With the diffuse and specular light sums L_d and L_s(s) (per channel, the lighting with
+// k_d = 1 or k_s = 1 alone), the lit colour is
+//   c = 0.05 base o + e + L_d base (1 - m) + L_s(s) (0.04 (1 - m) + base m),
+// affine in base, m, o and e and monotone in s (x^s falls as s grows for x in [0, 1]). Each
+// product's change is bounded by |x||dy| + |y||dx| + |dx||dy|, and L_s's by its values at the
+// exponents of roughness r -/+ dr. The normal and position are the pixel's own: the lighting's
+// part (from t_w) is the span's bound, added to this.
+struct InputSpreads {
+  glm::vec3 base{0.0f}, emissive{0.0f};
+  float metallic = 0, roughness = 0, occlusion = 0;
+};
+
+template <class T>
+float inputs_term(const ShadeContext& ctx, const PhongMaterial& at, const glm::vec3& base,
+                  float metallic, float roughness, float occlusion, const InputSpreads& d, const Vec3<T>& n,
+                  const Vec3<T>& p) {
+  auto light = [&](float kd, float ks, float s) {
+    PhongMaterial only;
+    only.diffuse = glm::vec3(kd), only.specular = glm::vec3(ks), only.shininess = s;
+    return glm::vec3(phong_as<T>(only, *ctx.lights, n, p, ctx.orthographic));
+  };
+  const glm::vec3 ld = light(1.0f, 0.0f, at.shininess), ls = light(0.0f, 1.0f, at.shininess);
+  glm::vec3 ls_max = ls, dls(0.0f);
+  if (d.roughness > 0.0f) {
+    const glm::vec3 ls_wide = light(0.0f, 1.0f, shininess_of_roughness(std::min(roughness + d.roughness, 1.0f)));
+    const glm::vec3 ls_narrow = light(0.0f, 1.0f, shininess_of_roughness(std::max(roughness - d.roughness, 0.0f)));
+    ls_max = glm::max(ls_max, ls_wide);
+    dls = glm::max(glm::abs(ls_wide - ls), glm::abs(ls - ls_narrow));
+  }
+  const float dm = d.metallic, o = std::abs(occlusion), dod = d.occlusion;
+  float term = 0.0f;
+  for (int c = 0; c < 3; ++c) {
+    const float b = base[c], db = d.base[c];
+    const float ambient = 0.05f * (db * (o + dod) + b * dod) + d.emissive[c];
+    const float diffuse = ld[c] * (db * (1.0f - metallic + dm) + b * dm);
+    const float specular = ls_max[c] * (0.04f * dm + db * (metallic + dm) + b * dm) + dls[c] * at.specular[c];
+    term = std::max(term, std::abs(ambient) + std::abs(diffuse) + std::abs(specular));
+  }
+  return term;
 }
 
 }  // namespace
@@ -43,16 +94,15 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const MaterialInputs& m = *in.inputs;
   const bool planes = ctx.varyings != VaryingPlanes::None;
   const bool perspective = in.perspective;
-  const bool switches = in.texture && m.sampler.min != m.sampler.mag;  // the 4x2 block's other quad matters
   const Vec3<T> dn = b.normal - a.normal, dp = b.position - a.position;
   const bool bounds = !frame.error_bound_lsb.empty();
+  bool read[kTextureSlots];
+  for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
-  for (int k = 2; k < kInputVaryings && bounds; ++k) colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
+  for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
+    colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
   float pixel_bound = bound_lsb;
-  // The LOD of the quad the last pixel was in: the next pixel of a span is in the same quad every
-  // other pixel (quads are two pixels wide).
-  int last_qx = INT32_MIN, last_qy = INT32_MIN;
-  QuadLod lod, partner;
+  SlotLod lods[kTextureSlots];
   auto bound_at = [&](int) { return pixel_bound; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec3<T>> {
     Vec3<T> n, p;
@@ -70,31 +120,51 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       p = a.position + w * dp;
       for (int k = 0; k < kInputVaryings; ++k) v[k] = in.a.v[k] + w * (in.b.v[k] - in.a.v[k]);
     }
-    glm::vec4 texel(1.0f), spread(0.0f);
-    if (in.texture) {
+    MaterialTexels texels;
+    glm::vec4 spread[kTextureSlots] = {};
+    for (int slot = 0; slot < kTextureSlots; ++slot) {
+      if (!read[slot]) continue;
+      const InputTexture& tex = m.textures[slot];
+      const TextureView& view = in.textures[slot];
+      SlotLod& q = lods[slot];
       const int qx = x & ~1, qy = y & ~1;
-      if (qx != last_qx || qy != last_qy) {
-        lod = lod_at(t, *in.triangle, *in.texture, m.sampler, qx, qy, perspective);
-        partner = switches ? lod_at(t, *in.triangle, *in.texture, m.sampler, qx ^ 2, qy, perspective) : lod;
-        last_qx = qx, last_qy = qy;
+      if (qx != q.qx || qy != q.qy) {
+        q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, perspective);
+        const bool switches = tex.sampler.min != tex.sampler.mag;
+        q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, perspective) : q.lod;
+        q.qx = qx, q.qy = qy;
       }
-      texel = sample_texture(*in.texture, m.sampler, true, float(v[0]), float(v[1]), lod, partner);
+      const int k = kTexcoordVarying[tex.texcoord];
+      const float s = float(v[k]), tt = float(v[k + 1]);
+      texels.at[slot] = sample_texture(view, tex.sampler, slot_is_srgb(slot), s, tt, q.lod, q.partner);
       if (bounds)
-        spread = texel_spread(*in.texture, m.sampler, true, float(v[0]), float(v[1]), in.tw_error * float(in.b.v[0] - in.a.v[0]),
-                              in.tw_error * float(in.b.v[1] - in.a.v[1]), lod);
+        spread[slot] = texel_spread(view, tex.sampler, slot_is_srgb(slot), s, tt, in.tw_error * float(in.b.v[k] - in.a.v[k]),
+                                    in.tw_error * float(in.b.v[k + 1] - in.a.v[k + 1]), q.lod);
     }
-    const glm::vec4 colour{float(v[2]), float(v[3]), float(v[4]), float(v[5])};
+    const glm::vec4 colour{float(v[kColourVarying]), float(v[kColourVarying + 1]), float(v[kColourVarying + 2]),
+                           float(v[kColourVarying + 3])};
+    const glm::vec4 texel = texels.at[kBaseColour];
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
     if (base.a < m.alpha_cutoff) return std::nullopt;    // alphaMode MASK: discarded
-    const PhongMaterial material = phong_at(m, glm::vec3(base));
+    const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
     n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;
     if (bounds) {
-      const glm::vec3 gain = glm::vec3(phong_as<T>(phong_at(m, glm::vec3(1.0f)), *ctx.lights, n, p, ctx.orthographic) -
-                                       phong_as<T>(phong_at(m, glm::vec3(0.0f)), *ctx.lights, n, p, ctx.orthographic));
-      float term = 0.0f;
-      for (int c = 0; c < 3; ++c)
-        term = std::max(term, std::abs(gain[c]) * m.factor[c] * (colour[c] * spread[c] + texel[c] * in.tw_error * colour_change));
+      InputSpreads d;
+      const float dc = in.tw_error * colour_change;
+      d.base = glm::vec3(m.factor) * (glm::vec3(colour) * glm::vec3(spread[kBaseColour]) +
+                                      (glm::vec3(texel) + glm::vec3(spread[kBaseColour])) * dc);
+      const glm::vec4 mr = texels.at[kMetallicRoughness];
+      const bool has_mr = read[kMetallicRoughness];
+      const float metallic = has_mr ? m.metallic * mr.b : m.metallic, roughness = m.roughness * mr.g;
+      if (has_mr) d.metallic = m.metallic * spread[kMetallicRoughness].b, d.roughness = m.roughness * spread[kMetallicRoughness].g;
+      float occlusion = 1.0f;
+      if (read[kOcclusion]) {
+        occlusion = 1.0f + m.occlusion_strength * (texels.at[kOcclusion].r - 1.0f);
+        d.occlusion = std::abs(m.occlusion_strength) * spread[kOcclusion].r;
+      }
+      d.emissive = glm::abs(m.emissive) * glm::vec3(spread[kEmissive]);
+      const float term = inputs_term<T>(ctx, material, glm::vec3(base), metallic, roughness, occlusion, d, n, p);
       pixel_bound = std::min(255.0f, bound_lsb + 255.0f * term);
     }
     Vec3<T> c = phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);

@@ -14,7 +14,7 @@ struct TextureView;
 template <class T>
 struct InputSpan {
   const MaterialInputs* inputs;
-  const TextureView* texture;  // null: none (white)
+  const TextureView* textures;  // kTextureSlots of them; one without levels is not read
   const TriangleInputsT<T>* triangle;
   InputVaryingsT<T> a, b;  // at the span's ends (input_span_ends)
   bool perspective;        // the planes are over w (TriangleInputsT), not screen-linear
@@ -23,9 +23,9 @@ struct InputSpan {
 
 // Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Where the
 // frame records bounds, a pixel's is `bound_lsb` (the lighting's, from t_w) plus its material
-// inputs' terms: the texture's (texel_spread: the read may land on a neighbouring texel or weight)
-// and the colour's (tw_error times its change along the span), each through the lighting's gain
-// on the base colour, c(1) - c(0) (the colour is affine in the base colour).
+// inputs' terms: each texture's (texel_spread: the read may land on a neighbouring texel or weight)
+// and the colour's (tw_error times its change along the span), carried through the coefficients
+// to the lit colour (docs/textures.md, "The bound").
 template <class T>
 void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                        const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame);

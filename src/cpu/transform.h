@@ -13,10 +13,13 @@ using Vec3 = glm::vec<3, T, glm::defaultp>;
 template <class T>
 using Vec4 = glm::vec<4, T, glm::defaultp>;
 
-// The varyings of a draw with material inputs (core/lighting.h, MaterialInputs): texture
-// coordinates s, t and colour r, g, b, a (phong.vert's v_texcoord, v_color). They are kept beside
-// the set-up records, not in them, so that a draw without them carries nothing more.
-constexpr int kInputVaryings = 6;
+// The varyings of a draw with material inputs (core/lighting.h, MaterialInputs): two sets of
+// texture coordinates s, t and the colour r, g, b, a (phong.vert's v_texcoord0, v_texcoord1,
+// v_color), at these indices. They are kept beside the set-up records, not in them, so that a
+// draw without them carries nothing more.
+constexpr int kInputVaryings = 8;
+constexpr int kTexcoordVarying[2] = {0, 2};  // s of set 0 and of set 1; t follows
+constexpr int kColourVarying = 4;
 template <class T>
 struct InputVaryingsT {
   T v[kInputVaryings];

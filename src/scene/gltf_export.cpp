@@ -1,6 +1,7 @@
 // Writes a Scene as glTF 2.0 (JSON + one .bin) with nlohmann-json, so that tinygltf stays in one
 // file (gltf_io.cpp). Every value is written so that load_gltf reads the same Scene back:
 // matrices as node matrices, lights on nodes whose -Z column is exactly the light's direction.
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -131,12 +132,25 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
                                                            const std::string& path, const ImageEncoder& encode) {
   BinWriter bin;
   json meshes = json::array(), materials = json::array(), nodes = json::array(), roots = json::array();
+  bool emissive_strength_used = false;
   for (const Material& m : scene.materials) {
     json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_alpha}},
                 {"metallicFactor", m.metallic}, {"roughnessFactor", m.roughness}};
-    if (m.base_color_texture.texture >= 0)
-      pbr["baseColorTexture"] = {{"index", m.base_color_texture.texture}, {"texCoord", m.base_color_texture.texcoord}};
+    auto ref = [](const TextureRef& r) { return json{{"index", r.texture}, {"texCoord", r.texcoord}}; };
+    if (m.base_color_texture.texture >= 0) pbr["baseColorTexture"] = ref(m.base_color_texture);
+    if (m.metallic_roughness_texture.texture >= 0) pbr["metallicRoughnessTexture"] = ref(m.metallic_roughness_texture);
     json material = {{"name", m.name}, {"doubleSided", m.double_sided}, {"pbrMetallicRoughness", pbr}};
+    if (m.occlusion_texture.texture >= 0)
+      material["occlusionTexture"] = ref(m.occlusion_texture), material["occlusionTexture"]["strength"] = m.occlusion_strength;
+    if (m.emissive_texture.texture >= 0) material["emissiveTexture"] = ref(m.emissive_texture);
+    // emissiveFactor is at most 1 (glTF 2.0 spec. 5.19): a brighter emission is its largest
+    // channel as KHR_materials_emissive_strength.
+    const double strength = std::max({1.0, double(m.emissive.r), double(m.emissive.g), double(m.emissive.b)});
+    if (m.emissive != glm::vec3(0.0f)) material["emissiveFactor"] = {m.emissive.r / strength, m.emissive.g / strength, m.emissive.b / strength};
+    if (strength > 1.0) {
+      material["extensions"]["KHR_materials_emissive_strength"] = {{"emissiveStrength", strength}};
+      emissive_strength_used = true;
+    }
     if (m.alpha_mode == Material::AlphaMode::Mask) material["alphaMode"] = "MASK", material["alphaCutoff"] = m.alpha_cutoff;
     if (m.alpha_mode == Material::AlphaMode::Blend) material["alphaMode"] = "BLEND";
     materials.push_back(material);
@@ -174,6 +188,7 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
     doc["extensionsUsed"] = {"KHR_lights_punctual"};
     doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
   }
+  if (emissive_strength_used) doc["extensionsUsed"].push_back("KHR_materials_emissive_strength");
   return {doc, bin.bytes};
 }
 

@@ -288,19 +288,16 @@ struct Loader {
       m.roughness = float(pbr.roughnessFactor);
       m.double_sided = gm.doubleSided;
       const std::string what = "material " + std::to_string(scene.materials.size());
-      if (pbr.baseColorTexture.index >= 0) {
-        if (pbr.baseColorTexture.index >= int(model.textures.size()))
-          fail(what + ": baseColorTexture " + std::to_string(pbr.baseColorTexture.index) + " does not exist");
-        if (pbr.baseColorTexture.texCoord < 0 || pbr.baseColorTexture.texCoord > 1)
-          fail(what + ": baseColorTexture reads TEXCOORD_" + std::to_string(pbr.baseColorTexture.texCoord) + " (0 or 1 are drawn)");
-        m.base_color_texture = {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord};
-        transforms.push_back(texture_transform(pbr.baseColorTexture.extensions, m.base_color_texture.texcoord, what));
-      } else {
-        transforms.push_back({});
-      }
-      if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0 ||
-          gm.emissiveTexture.index >= 0)
-        warn("metallic-roughness, normal, occlusion and emissive textures are not drawn yet (the factors are)");
+      std::vector<UvSlot>& slots = uv_slots.emplace_back();
+      m.base_color_texture = texture_ref(pbr.baseColorTexture, what + ": baseColorTexture", slots);
+      m.metallic_roughness_texture = texture_ref(pbr.metallicRoughnessTexture, what + ": metallicRoughnessTexture", slots);
+      m.occlusion_texture = texture_ref(gm.occlusionTexture, what + ": occlusionTexture", slots);
+      m.occlusion_strength = finite(gm.occlusionTexture.strength, what + ": occlusionTexture strength");
+      m.emissive_texture = texture_ref(gm.emissiveTexture, what + ": emissiveTexture", slots);
+      if (gm.emissiveFactor.size() == 3)
+        m.emissive = glm::vec3(glm::dvec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]) *
+                               emissive_strength(gm.extensions, what));
+      if (gm.normalTexture.index >= 0) warn("normal textures are not drawn yet (the interpolated normals are)");
       if (gm.alphaMode == "MASK") {
         m.alpha_mode = Material::AlphaMode::Mask;
         m.alpha_cutoff = float(gm.alphaCutoff);
@@ -320,7 +317,51 @@ struct Loader {
     glm::dmat3 matrix{1.0};
     int texcoord = 0;
   };
-  std::vector<TextureTransform> transforms;  // per material: its base colour texture's
+  // The coordinates a material's textures read, at most two sets a draw: the file's set `source`,
+  // transformed or not. Each texture reference names the slot it reads (TextureRef::texcoord).
+  struct UvSlot {
+    int source = 0;
+    bool transformed = false;
+    glm::dmat3 matrix{1.0};
+    bool operator==(const UvSlot& o) const {
+      return source == o.source && transformed == o.transformed && (!transformed || matrix == o.matrix);
+    }
+  };
+  std::vector<std::vector<UvSlot>> uv_slots;  // per material
+
+  double finite(double x, const std::string& what) const {
+    if (!std::isfinite(x)) fail(what + " is not a finite number");
+    return x;
+  }
+
+  // KHR_materials_emissive_strength's factor, 1 without it.
+  double emissive_strength(const tinygltf::ExtensionMap& ext, const std::string& what) const {
+    auto it = ext.find("KHR_materials_emissive_strength");
+    if (it == ext.end() || !it->second.Has("emissiveStrength")) return 1.0;
+    const tinygltf::Value& v = it->second.Get("emissiveStrength");
+    if (!v.IsNumber()) fail(what + ": emissiveStrength is not a number");
+    return finite(v.GetNumberAsDouble(), what + ": emissiveStrength");
+  }
+
+  // A material's texture reference, checked, with the uv slot it reads. A third distinct set of
+  // coordinates in one material is drawn with the first's (a warning says so).
+  template <class Info>
+  TextureRef texture_ref(const Info& info, const std::string& what, std::vector<UvSlot>& slots) {
+    if (info.index < 0) return {};
+    if (info.index >= int(model.textures.size())) fail(what + " " + std::to_string(info.index) + " does not exist");
+    if (info.texCoord < 0 || info.texCoord > 1)
+      fail(what + " reads TEXCOORD_" + std::to_string(info.texCoord) + " (0 or 1 are drawn)");
+    const TextureTransform t = texture_transform(info.extensions, info.texCoord, what);
+    const UvSlot want{t.texcoord, t.present, t.matrix};
+    auto it = std::find(slots.begin(), slots.end(), want);
+    if (it != slots.end()) return {info.index, int(it - slots.begin())};
+    if (slots.size() == 2) {
+      warn(what + ": a material's textures read more than two sets of coordinates; the others read the first");
+      return {info.index, 0};
+    }
+    slots.push_back(want);
+    return {info.index, int(slots.size()) - 1};
+  }
 
   TextureTransform texture_transform(const tinygltf::ExtensionMap& ext, int texcoord, const std::string& what) const {
     TextureTransform t;
@@ -353,16 +394,22 @@ struct Loader {
     return t;
   }
 
-  // Each mesh whose material's base colour texture has a transform gets its coordinates
-  // transformed, once, in double, into the set the texture reads.
+  // Each mesh gets the coordinates its material's textures read, in their slots (UvSlot):
+  // transformed once, in double, where a texture has a transform.
   void apply_texture_transforms() {
     for (Mesh& m : scene.meshes) {
-      if (m.material < 0 || m.material >= int(transforms.size()) || !transforms[std::size_t(m.material)].present) continue;
-      const TextureTransform& t = transforms[std::size_t(m.material)];
-      const std::vector<glm::vec2> from = m.texcoords[t.texcoord];
-      std::vector<glm::vec2>& to = m.texcoords[scene.materials[std::size_t(m.material)].base_color_texture.texcoord];
-      to.clear();
-      for (const glm::vec2& uv : from) to.push_back(glm::vec2(t.matrix * glm::dvec3(uv.x, uv.y, 1.0)));
+      if (m.material < 0 || m.material >= int(uv_slots.size())) continue;
+      const std::vector<UvSlot>& slots = uv_slots[std::size_t(m.material)];
+      bool as_read = true;
+      for (std::size_t k = 0; k < slots.size(); ++k) as_read = as_read && slots[k] == UvSlot{int(k)};
+      if (as_read) continue;
+      const std::vector<glm::vec2> file[2] = {m.texcoords[0], m.texcoords[1]};
+      for (std::size_t k = 0; k < 2; ++k) {
+        m.texcoords[k].clear();
+        if (k >= slots.size()) continue;
+        for (const glm::vec2& uv : file[slots[k].source])
+          m.texcoords[k].push_back(slots[k].transformed ? glm::vec2(slots[k].matrix * glm::dvec3(uv.x, uv.y, 1.0)) : uv);
+      }
     }
   }
 
