@@ -67,7 +67,7 @@ void main() {
   }
   g_ambient = 0.05 * base.rgb;
   if (u_has_occlusion)
-    g_ambient = g_ambient * (1.0 + u_occlusion_strength * (texture(u_occlusion_texture, texcoord(2)).r - 1.0));
+    g_ambient = g_ambient * ((1.0 - u_occlusion_strength) + texture(u_occlusion_texture, texcoord(2)).r * u_occlusion_strength);
   g_ambient = g_ambient + u_emissive * texture(u_emissive_texture, texcoord(3)).rgb;
   g_diffuse = base.rgb * one_minus_metallic;
   g_specular = dielectric + base.rgb * metallic;

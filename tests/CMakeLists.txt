@@ -81,21 +81,31 @@ foreach(size 640x480 1920x1080)
   add_test(NAME identical.builtin.gouraud.${size}
            COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
-  # The same baseline on alphaMode MASK's discards (alpha-mask is drawn by name, not in builtin,
-  # whose checker and vertex-colours hold the textures and colours: cpu/texture_sample.cpp is
-  # llvmpipe's sampler step for step), every pixel.
-  add_test(NAME identical.textured.plane.${size}
-           COMMAND pcphong compare alpha-mask --model plane --size ${size} ${PCPHONG_IDENTICAL})
-  add_test(NAME identical.textured.plane-noperspective.${size}
-           COMMAND pcphong compare alpha-mask --model plane-noperspective --against noperspective
-                   --size ${size} ${PCPHONG_IDENTICAL})
-  set_tests_properties(identical.textured.plane.${size} identical.textured.plane-noperspective.${size}
-                       PROPERTIES LABELS conformance)
+  # The same baseline on the textured scenes drawn by name, not in builtin (whose checker and
+  # vertex-colours hold the base colour textures and colours): alphaMode MASK's discards, and the
+  # metallic-roughness, occlusion (second coordinates) and emissive textures of textured-corridor,
+  # every pixel (cpu/texture_sample.cpp is llvmpipe's sampler step for step).
+  foreach(scene alpha-mask textured-corridor)
+    add_test(NAME identical.textured.${scene}.plane.${size}
+             COMMAND pcphong compare ${scene} --model plane --size ${size} ${PCPHONG_IDENTICAL})
+    add_test(NAME identical.textured.${scene}.plane-noperspective.${size}
+             COMMAND pcphong compare ${scene} --model plane-noperspective --against noperspective
+                     --size ${size} ${PCPHONG_IDENTICAL})
+    set_tests_properties(identical.textured.${scene}.plane.${size} identical.textured.${scene}.plane-noperspective.${size}
+                         PROPERTIES LABELS conformance)
+  endforeach()
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}
            COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)
   set_tests_properties(identical.builtin.plane.${size} identical.builtin.plane-noperspective.${size}
                        conformance.builtin.exact.hardfail1.${size} PROPERTIES LABELS conformance)
+endforeach()
+# exact and affine on textured-corridor: no pixel beyond its bound, whose texture terms take in
+# every texture the pixel reads (docs/textures.md, "The bound").
+foreach(model exact affine)
+  add_test(NAME conformance.textured.${model}.textured-corridor
+           COMMAND pcphong compare textured-corridor --model ${model} --bounds --failpercent 0)
+  set_tests_properties(conformance.textured.${model}.textured-corridor PROPERTIES LABELS conformance)
 endforeach()
 # The identity gate bites: exact, 1 LSB off on a few pixels of spheres, fails it (exit code 2).
 string(REPLACE ";" " " identical_flags "${PCPHONG_IDENTICAL}")

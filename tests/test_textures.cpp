@@ -185,6 +185,46 @@ TEST(Textures, TheLoaderReadsTexturesCoordinatesColoursAndSamplers) {
   EXPECT_EQ(m.colors[1], glm::vec4(0, 1, 0, 1));  // VEC3 gets alpha 1
 }
 
+// The other three textures, emissive strength and occlusion strength, and the coordinates each
+// reads: a transformed set takes a slot of its own beside the untransformed one; a third distinct
+// set reads slot 0, with a warning.
+TEST(Textures, TheLoaderReadsTheMaterialMapsEachAtItsCoordinates) {
+  TempDir t;
+  std::vector<unsigned char> bin;
+  json j = textured_quad(bin);
+  write_rgba8((t.path / "image.png").string(), 1, 1, {255, 255, 255, 255});
+  json& material = j["materials"][0];
+  material["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};  // set 0, as read
+  material["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}};
+  material["occlusionTexture"] = {{"index", 0}, {"strength", 0.75}};
+  json emissive = {{"index", 0}};
+  emissive["extensions"]["KHR_texture_transform"]["scale"] = {2.0, 2.0};
+  material["emissiveTexture"] = emissive;  // set 0, transformed: slot 1
+  material["emissiveFactor"] = {1.0, 0.5, 0.25};
+  material["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 4.0;
+  Scene s = load_with_images(write_doc(t.path, j, bin));
+  const Material& m = s.materials[0];
+  EXPECT_EQ(m.metallic_roughness_texture.texture, 0);
+  EXPECT_EQ(m.occlusion_texture.texture, 0);
+  EXPECT_EQ(m.occlusion_strength, 0.75f);
+  EXPECT_EQ(m.emissive, glm::vec3(4.0f, 2.0f, 1.0f));
+  EXPECT_EQ(m.base_color_texture.texcoord, 0);
+  EXPECT_EQ(m.emissive_texture.texcoord, 1);
+  const Mesh& mesh = s.meshes[0];
+  ASSERT_EQ(mesh.texcoords[1].size(), mesh.texcoords[0].size());
+  EXPECT_FLOAT_EQ(mesh.texcoords[0][2].x, 1.0f);  // uv (1, 1) as read
+  EXPECT_FLOAT_EQ(mesh.texcoords[1][2].x, 2.0f);  // and scaled
+  EXPECT_TRUE(s.warnings.empty());
+  // A third: occlusion's with an offset takes slot 1 first (references are read in the
+  // specification's order), and emissive's falls back to slot 0.
+  material["occlusionTexture"]["extensions"]["KHR_texture_transform"]["offset"] = {0.5, 0.0};
+  s = load_with_images(write_doc(t.path, j, bin));
+  EXPECT_EQ(s.materials[0].occlusion_texture.texcoord, 1);
+  EXPECT_EQ(s.materials[0].emissive_texture.texcoord, 0);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("more than two sets of coordinates"), std::string::npos) << s.warnings[0];
+}
+
 TEST(Textures, AKhronosJpegDecodes) {
   const fs::path vc = fs::path(PCPHONG_SHARED_SCENES) / "khronos" / "VC" / "VC.gltf";
   if (!fs::exists(vc)) GTEST_SKIP() << "SKIPPED: " << vc << " is absent (its images are the JPEGs this reads)";

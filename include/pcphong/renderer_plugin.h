@@ -140,8 +140,9 @@ typedef struct pcphong_texture_ref {
  *   with a metallic-roughness texture: m = metallic * texel.b, s = clamp(2 / a^2 - 2, 1, 128) with
  *     a = (roughness * texel.g)^2, 1 - m and 0.04 (1 - m) rounded per pixel; without one, metallic,
  *     one_minus_metallic, dielectric_specular and pcphong_material's shininess as given
- *   ambient 0.05 base, times 1 + occlusion_strength (occlusion texel.r - 1) with an occlusion
- *     texture, plus emissive * emissive texel; diffuse base (1 - m); specular 0.04 (1 - m) + base m.
+ *   ambient 0.05 base, times (1 - occlusion_strength) + occlusion texel.r * occlusion_strength with
+ *     an occlusion texture, plus emissive * emissive texel; diffuse base (1 - m); specular
+ *     0.04 (1 - m) + base m.
  * pcphong_material's ambient, diffuse and specular are then unused (its double_sided holds). */
 typedef struct pcphong_material_inputs {
   float base_color_factor[4];

@@ -94,8 +94,11 @@ PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base, const Mat
     p.shininess = shininess_of_roughness(m.roughness * mr.g);
   }
   p.ambient = 0.05f * base;
+  // glTF's 1 + strength (occlusion - 1), in the form llvmpipe computes it: NIR's algebraic pass
+  // turns a + c (b - a) into flrp(a, b, c), lowered as a (1 - c) + b c (measured: every pixel of
+  // textured-corridor's ambient equal only in this form).
   if (m.textures[kOcclusion].image)
-    p.ambient = p.ambient * (1.0f + m.occlusion_strength * (texels.at[kOcclusion].r - 1.0f));
+    p.ambient = p.ambient * ((1.0f - m.occlusion_strength) + texels.at[kOcclusion].r * m.occlusion_strength);
   p.ambient = p.ambient + m.emissive * glm::vec3(texels.at[kEmissive]);
   p.diffuse = base * one_minus_metallic;
   p.specular = dielectric + base * metallic;

@@ -74,7 +74,8 @@ struct MaterialTexels {
 // operation for operation as phong.frag computes them:
 //   metallic m = metallic factor * texel.b, roughness r = roughness factor * texel.g
 //     (or the material's, rounded once, without a metallic-roughness texture)
-//   k_a = 0.05 base * (1 + occlusion strength * (occlusion.r - 1)) + emissive * emissive texel
+//   k_a = 0.05 base * ((1 - occlusion strength) + occlusion.r * occlusion strength)
+//         + emissive * emissive texel
 //   k_d = base (1 - m), k_s = 0.04 (1 - m) + base m, s = clamp(2 / (r^2)^2 - 2, 1, 128)
 // Without an occlusion texture the ambient is not scaled.
 PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base, const MaterialTexels& texels = {});

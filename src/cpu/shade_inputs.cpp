@@ -160,7 +160,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       if (has_mr) d.metallic = m.metallic * spread[kMetallicRoughness].b, d.roughness = m.roughness * spread[kMetallicRoughness].g;
       float occlusion = 1.0f;
       if (read[kOcclusion]) {
-        occlusion = 1.0f + m.occlusion_strength * (texels.at[kOcclusion].r - 1.0f);
+        occlusion = (1.0f - m.occlusion_strength) + texels.at[kOcclusion].r * m.occlusion_strength;
         d.occlusion = std::abs(m.occlusion_strength) * spread[kOcclusion].r;
       }
       d.emissive = glm::abs(m.emissive) * glm::vec3(spread[kEmissive]);

@@ -284,6 +284,101 @@ Scene alpha_mask() {
   return s;
 }
 
+// An RGBA8 image of `size` x `size` texels, texel (x, y) from `texel`, with its mip chain.
+template <class Texel>
+TextureImage procedural_image(const std::string& name, int width, int height, const Texel& texel) {
+  std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const glm::u8vec4 c = texel(x, y);
+      std::uint8_t* p = &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
+      p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a;
+    }
+  return mip_chain(name, width, height, std::move(rgba));
+}
+
+// A small integer hash, for texel noise that every platform computes alike.
+std::uint32_t texel_hash(std::uint32_t x, std::uint32_t y) {
+  std::uint32_t h = x * 0x27d4eb2du ^ (y + 0x9e3779b9u) * 0x165667b1u;
+  h ^= h >> 15, h *= 0x2c1b3c6du, h ^= h >> 12;
+  return h;
+}
+
+// A tunnel whose every surface reads the material textures glTF has (spec. 3.9): brick walls
+// (sRGB base colour) whose roughness and metal change from brick to brick (a metallic-roughness
+// texture), darkened into the corners by an occlusion texture read at the second set of
+// coordinates (as a baked lightmap is), and a ceiling of lamp strips (an emissive texture, mirrored
+// repeat, nearest magnification). Seen down its length, each wall's rows run from near to far.
+Scene textured_corridor() {
+  Scene s;
+  s.name = "textured-corridor";
+  s.images = {
+      procedural_image("bricks", 128, 128, [](int x, int y) {
+        const int row = y / 16, bx = (x + (row & 1) * 16) / 32;
+        const bool mortar = y % 16 < 2 || (x + (row & 1) * 16) % 32 < 2;
+        const int n = int(texel_hash(std::uint32_t(bx), std::uint32_t(row)) % 60) + int(texel_hash(std::uint32_t(x), std::uint32_t(y)) % 20);
+        return mortar ? glm::u8vec4(200, 195, 185, 255) : glm::u8vec4(150 + n, 70 + n / 2, 50 + n / 3, 255);
+      }),
+      procedural_image("roughness-metal", 64, 64, [](int x, int y) {
+        const int row = y / 8, bx = (x + (row & 1) * 8) / 16;
+        const std::uint32_t h = texel_hash(std::uint32_t(bx) + 7u, std::uint32_t(row));
+        const bool metal = h % 5 == 0;
+        return glm::u8vec4(255, std::uint8_t(40 + h % 200), metal ? 255 : 0, 255);
+      }),
+      procedural_image("corners", 32, 32, [](int x, int y) {
+        const double across = std::abs(x - 15.5) / 15.5, along = std::abs(y - 15.5) / 15.5;
+        return glm::u8vec4(std::uint8_t(255.0 * (1.0 - 0.7 * std::pow(std::max(across, along), 3.0)) + 0.5), 0, 0, 255);
+      }),
+      procedural_image("lamps", 64, 16, [](int x, int y) {
+        const bool lamp = x % 32 >= 6 && x % 32 < 26 && y >= 5 && y < 11;
+        const int glow = lamp ? 255 : std::max(0, 60 - 12 * std::min(std::abs(y - 8), std::abs(x % 32 - 16) / 2));
+        return glm::u8vec4(std::uint8_t(glow), std::uint8_t(glow * 9 / 10), std::uint8_t(glow * 7 / 10), 255);
+      })};
+  Sampler clamped;  // the occlusion's: across and along each surface, edge to edge, no mip levels
+  clamped.wrap_s = clamped.wrap_t = Wrap::ClampToEdge, clamped.mip = MipFilter::None;
+  Sampler nearest_mirrored;  // the lamps': sharp up close, filtered far off
+  nearest_mirrored.wrap_s = nearest_mirrored.wrap_t = Wrap::MirroredRepeat, nearest_mirrored.mag = Filter::Nearest;
+  Sampler nearest_mip;  // the metallic-roughness: LINEAR_MIPMAP_NEAREST
+  nearest_mip.mip = MipFilter::Nearest;
+  s.textures = {Texture{0, Sampler{}}, Texture{1, nearest_mip}, Texture{2, clamped}, Texture{3, nearest_mirrored}};
+  Material wall = material("brick", {1.0f, 1.0f, 1.0f}, 1.0f, 1.0f);
+  wall.base_color_texture = {0, 0};
+  wall.metallic_roughness_texture = {1, 0};
+  wall.occlusion_texture = {2, 1};
+  wall.occlusion_strength = 0.9f;
+  Material ceiling = material("lamps", {0.3f, 0.3f, 0.32f}, 0.0f, 0.6f);
+  ceiling.emissive = {1.0f, 0.95f, 0.85f};
+  ceiling.emissive_texture = {3, 0};
+  ceiling.occlusion_texture = {2, 1};
+  s.materials = {wall, ceiling};
+  const double w = 2.0, h = 3.0, len = 40.0;
+  Mesh walls = empty_mesh("walls", 0), top = empty_mesh("ceiling", 1);
+  const auto flat = [](glm::dvec3 n) { return [=](const glm::dvec3&) { return n; }; };
+  // Each surface: its texcoords 0 tile the world (a brick is 1 x 0.5 units), its texcoords 1 run
+  // 0 to 1 across and along it.
+  auto add_surface = [&](Mesh& m, glm::dvec3 origin, glm::dvec3 along, glm::dvec3 across, glm::dvec3 normal) {
+    const std::size_t first = m.positions.size();
+    add_grid(m, origin, along, across, 16, 2, flat(normal));
+    for (std::size_t i = first; i < m.positions.size(); ++i) {
+      const glm::dvec3 d = glm::dvec3(m.positions[i]) - origin;
+      const double a = glm::dot(d, along) / glm::dot(along, along), c = glm::dot(d, across) / glm::dot(across, across);
+      m.texcoords[0].push_back({float(a * glm::length(along) / 2.0), float(c * glm::length(across) / 1.5)});
+      m.texcoords[1].push_back({float(c), float(a)});
+    }
+  };
+  add_surface(walls, {-w, 0, 0}, {0, 0, -len}, {0, h, 0}, {1, 0, 0});
+  add_surface(walls, {w, 0, -len}, {0, 0, len}, {0, h, 0}, {-1, 0, 0});
+  add_surface(walls, {-w, 0, -len}, {0, 0, len}, {2 * w, 0, 0}, {0, 1, 0});
+  add_surface(top, {-w, h, 0}, {0, 0, -len}, {2 * w, 0, 0}, {0, -1, 0});
+  add_surface(walls, {-w, 0, -len}, {2 * w, 0, 0}, {0, h, 0}, {0, 0, 1});  // the far end
+  s.meshes = {walls, top};
+  s.instances = {{0, glm::dmat4(1.0)}, {1, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.6, 1.3, -0.5}, {-0.3, 1.5, -30.0}, 60.0, 0.1, 100.0)};
+  s.lights = {point_light({0.5, 1.8, -5}, {1.0f, 0.9f, 0.8f}, 5.0f), point_light({-0.5, 1.8, -18}, {0.8f, 0.9f, 1.0f}, 20.0f),
+              sun({0.2, -0.3, -1.0}, 0.2f)};
+  return s;
+}
+
 // Spheres whose colour comes from their vertices (glTF COLOR_0), untextured: the colour is
 // interpolated across each triangle like the normal and multiplies the material's base colour.
 Scene vertex_colours() {
@@ -330,6 +425,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
       {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear)", checker},
       {"vertex-colours", "two spheres coloured by their vertices (COLOR_0)", vertex_colours},
+      {"textured-corridor", "a tunnel of metallic-roughness, occlusion and emissive textures (by name, not in 'builtin')",
+       textured_corridor, false},
       {"alpha-mask", "a perforated screen (alphaMode MASK) before a sphere (by name, not in 'builtin')", alpha_mask,
        false},
   };

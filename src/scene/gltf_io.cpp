@@ -4,12 +4,14 @@
 #include "scene/gltf_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <type_traits>
 
@@ -288,12 +290,18 @@ struct Loader {
       m.roughness = float(pbr.roughnessFactor);
       m.double_sided = gm.doubleSided;
       const std::string what = "material " + std::to_string(scene.materials.size());
-      std::vector<UvSlot>& slots = uv_slots.emplace_back();
-      m.base_color_texture = texture_ref(pbr.baseColorTexture, what + ": baseColorTexture", slots);
-      m.metallic_roughness_texture = texture_ref(pbr.metallicRoughnessTexture, what + ": metallicRoughnessTexture", slots);
-      m.occlusion_texture = texture_ref(gm.occlusionTexture, what + ": occlusionTexture", slots);
-      m.occlusion_strength = finite(gm.occlusionTexture.strength, what + ": occlusionTexture strength");
-      m.emissive_texture = texture_ref(gm.emissiveTexture, what + ": emissiveTexture", slots);
+      const RefRead refs[] = {texture_ref(pbr.baseColorTexture, what + ": baseColorTexture"),
+                              texture_ref(pbr.metallicRoughnessTexture, what + ": metallicRoughnessTexture"),
+                              texture_ref(gm.occlusionTexture, what + ": occlusionTexture"),
+                              texture_ref(gm.emissiveTexture, what + ": emissiveTexture")};
+      TextureRef* into[] = {&m.base_color_texture, &m.metallic_roughness_texture, &m.occlusion_texture, &m.emissive_texture};
+      UvSlots& slots = uv_slots.emplace_back();
+      assign_uv_slots(refs, slots, what);
+      for (int k = 0; k < 4; ++k) {
+        *into[k] = refs[k].ref;
+        if (refs[k].ref.texture >= 0) into[k]->texcoord = slots[1] == refs[k].want ? 1 : 0;
+      }
+      m.occlusion_strength = float(finite(gm.occlusionTexture.strength, what + ": occlusionTexture strength"));
       if (gm.emissiveFactor.size() == 3)
         m.emissive = glm::vec3(glm::dvec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]) *
                                emissive_strength(gm.extensions, what));
@@ -327,7 +335,14 @@ struct Loader {
       return source == o.source && transformed == o.transformed && (!transformed || matrix == o.matrix);
     }
   };
-  std::vector<std::vector<UvSlot>> uv_slots;  // per material
+  using UvSlots = std::array<std::optional<UvSlot>, 2>;
+  std::vector<UvSlots> uv_slots;  // per material
+
+  // A texture reference as read, and the coordinates it wants.
+  struct RefRead {
+    TextureRef ref;
+    UvSlot want;
+  };
 
   double finite(double x, const std::string& what) const {
     if (!std::isfinite(x)) fail(what + " is not a finite number");
@@ -343,24 +358,33 @@ struct Loader {
     return finite(v.GetNumberAsDouble(), what + ": emissiveStrength");
   }
 
-  // A material's texture reference, checked, with the uv slot it reads. A third distinct set of
-  // coordinates in one material is drawn with the first's (a warning says so).
+  // A material's texture reference, checked, with the coordinates it reads.
   template <class Info>
-  TextureRef texture_ref(const Info& info, const std::string& what, std::vector<UvSlot>& slots) {
+  RefRead texture_ref(const Info& info, const std::string& what) const {
     if (info.index < 0) return {};
     if (info.index >= int(model.textures.size())) fail(what + " " + std::to_string(info.index) + " does not exist");
     if (info.texCoord < 0 || info.texCoord > 1)
       fail(what + " reads TEXCOORD_" + std::to_string(info.texCoord) + " (0 or 1 are drawn)");
     const TextureTransform t = texture_transform(info.extensions, info.texCoord, what);
-    const UvSlot want{t.texcoord, t.present, t.matrix};
-    auto it = std::find(slots.begin(), slots.end(), want);
-    if (it != slots.end()) return {info.index, int(it - slots.begin())};
-    if (slots.size() == 2) {
-      warn(what + ": a material's textures read more than two sets of coordinates; the others read the first");
-      return {info.index, 0};
+    return {{info.index, t.texcoord}, {t.texcoord, t.present, t.matrix}};
+  }
+
+  // Each reference's slot: an untransformed set keeps its own slot, so that a material without
+  // transforms reads its coordinates as the file has them; a transformed one takes its own set's
+  // slot if free, else the other. A third distinct set of coordinates is read from slot 0 (a
+  // warning says so).
+  void assign_uv_slots(const RefRead (&refs)[4], UvSlots& slots, const std::string& what) {
+    for (const RefRead& r : refs)
+      if (r.ref.texture >= 0 && !r.want.transformed && !slots[std::size_t(r.want.source)]) slots[std::size_t(r.want.source)] = r.want;
+    for (const RefRead& r : refs) {
+      if (r.ref.texture < 0) continue;
+      if (slots[0] == r.want || slots[1] == r.want) continue;
+      std::optional<UvSlot>& own = slots[std::size_t(r.want.source)];
+      std::optional<UvSlot>& other = slots[std::size_t(1 - r.want.source)];
+      if (!own) own = r.want;
+      else if (!other) other = r.want;
+      else warn(what + ": its textures read more than two sets of coordinates; the others read the first");
     }
-    slots.push_back(want);
-    return {info.index, int(slots.size()) - 1};
   }
 
   TextureTransform texture_transform(const tinygltf::ExtensionMap& ext, int texcoord, const std::string& what) const {
@@ -399,16 +423,15 @@ struct Loader {
   void apply_texture_transforms() {
     for (Mesh& m : scene.meshes) {
       if (m.material < 0 || m.material >= int(uv_slots.size())) continue;
-      const std::vector<UvSlot>& slots = uv_slots[std::size_t(m.material)];
-      bool as_read = true;
-      for (std::size_t k = 0; k < slots.size(); ++k) as_read = as_read && slots[k] == UvSlot{int(k)};
-      if (as_read) continue;
+      const UvSlots& slots = uv_slots[std::size_t(m.material)];
+      if ((!slots[0] || *slots[0] == UvSlot{0}) && (!slots[1] || *slots[1] == UvSlot{1})) continue;  // as read
       const std::vector<glm::vec2> file[2] = {m.texcoords[0], m.texcoords[1]};
       for (std::size_t k = 0; k < 2; ++k) {
+        if (!slots[k]) continue;
+        const UvSlot& slot = *slots[k];
         m.texcoords[k].clear();
-        if (k >= slots.size()) continue;
-        for (const glm::vec2& uv : file[slots[k].source])
-          m.texcoords[k].push_back(slots[k].transformed ? glm::vec2(slots[k].matrix * glm::dvec3(uv.x, uv.y, 1.0)) : uv);
+        for (const glm::vec2& uv : file[slot.source])
+          m.texcoords[k].push_back(slot.transformed ? glm::vec2(slot.matrix * glm::dvec3(uv.x, uv.y, 1.0)) : uv);
       }
     }
   }
