@@ -45,7 +45,11 @@ TEST(Plugin, TheBuiltinRendererThroughTheAbiEqualsItsCppFace) {
   for (const BuiltinScene& b : builtin_scenes()) {
     const Scene scene = b.make();
     const View view = make_view(scene, 0, {320, 240});
-    for (const char* model : {"exact", "affine", "cubic", "adaptive:0.5", "plane"})
+    // The scenes drawn by name carry what the ABI adds for them (textures, alpha cutoff) whatever
+    // the model: one model for those.
+    const std::vector<const char*> models =
+        b.in_builtin_set ? std::vector<const char*>{"exact", "affine", "cubic", "adaptive:0.5", "plane"} : std::vector<const char*>{"exact"};
+    for (const char* model : models)
       for (bool colour8 : {false, true})
         expect_same(direct->render(scene, view, options(model, colour8)),
                     through_abi->render(scene, view, options(model, colour8)), b.name + " " + std::string(model));

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "cli/renderer_registry.h"
+#include "core/lighting.h"
 #include "core/renderer.h"
 #include "cpu/draw.h"
 #include "cpu/draw_list.h"
@@ -46,8 +47,15 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   std::size_t pixels = 0;
   // Every built-in scene, and one seen through an orthographic camera (the kernel is compiled for
   // each projection: shade_wide.h, WideDraw).
+  // A scene of which the kernel draws nothing (every draw with material inputs takes the scalar
+  // path, shade_inputs.h) is left out: textured-corridor, which its own gates hold.
   std::vector<std::pair<std::string, Scene>> scenes;
-  for (const BuiltinScene& b : builtin_scenes()) scenes.emplace_back(b.name, b.make());
+  for (const BuiltinScene& b : builtin_scenes()) {
+    Scene scene = b.make();
+    bool wide = false;
+    for (const Instance& i : scene.instances) wide = wide || !uses_material_inputs(scene, scene.meshes[std::size_t(i.mesh)]);
+    if (wide) scenes.emplace_back(b.name, std::move(scene));
+  }
   Scene ortho = find_builtin_scene("spheres")->make();
   ortho.cameras[0].projection = Camera::Projection::Orthographic;
   ortho.cameras[0].xmag = 4.0;

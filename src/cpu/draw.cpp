@@ -81,10 +81,12 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   if (job.staging) shade_flush(*job.staging, frame);
   const DrawItem& item = job.items[std::size_t(t.instance)];
   ShadeContext ctx{&item.material, &job.lights, job.ortho, item.material.double_sided && !t.front_facing, job.varyings};
+  ctx.rate = job.rate;
   const EdgeWalkT<T> walk = make_edge_walk(t);
-  InputSpan<T> in{&item.material_inputs, item.textures, &job.inputs[t.inputs], {}, {}, job.edges != EdgeMode::ScreenLinear};
   // The lighting's bound holds for every coefficient the pixels can take.
   const PhongMaterial largest = largest_coefficients(item.material_inputs, item.material);
+  InputSpan<T> in{&item.material_inputs, item.textures, &job.inputs[t.inputs], {}, {}, job.edges != EdgeMode::ScreenLinear,
+                  0.0f, &largest};
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {

@@ -60,9 +60,11 @@ void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
 
 }  // namespace
 
-float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points) {
+float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points,
+                           bool varying) {
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;
-  const ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  ChordSpan chord = chord_span(a, b, *ctx.material, *ctx.lights, ctx.orthographic);
+  if (varying) chord.kd3 = chord.ka3 = glm::vec3(0.0f);  // the lowest coefficients: nothing saturates
   float ndl[2][kMaxLights], rdv[2][kMaxLights], largest = 0.0f;
   WindowEnd end[2];
   for (int k = 0; k < points; ++k) {

@@ -129,7 +129,10 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
 // the largest chord bound (chord_bound.h) of its segments, each taken as a window whole, the
 // points lit again with their lights' terms (only where the frame records bounds). The scalar
 // code and the wide kernel both record it, so both record the same.
-float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points);
+// `varying`: the coefficients vary per pixel (material inputs) and ctx's material holds their
+// largest values; no channel is then taken as saturated (chord_bound.h, eq. B10).
+float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points,
+                           bool varying = false);
 
 // After the last span of a band of rows (float): pixels the wide kernel held back in `staging` to
 // fill a vector are lit and written (shade_wide.h).

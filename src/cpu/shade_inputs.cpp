@@ -86,6 +86,55 @@ float inputs_term(const ShadeContext& ctx, const PhongMaterial& at, const glm::v
   return term;
 }
 
+// rate:N's shading points on a span of material inputs: their t_w and light sums, and each
+// segment's 1 / (t_w,k1 - t_w,k0) (0 where the two are equal), as shade.cpp's shade_coarse.
+template <class T>
+struct CoarseLight {
+  std::vector<T> tw, inv;
+  std::vector<Vec3<T>> diffuse, specular;  // L_d, L_s at each point
+};
+
+template <class T>
+void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, float shininess, const T* tw,
+                  int count, CoarseLight<T>& out) {
+  const int points = coarse_points(count, ctx.rate);
+  out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
+  out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
+  PhongMaterial diffuse_only, specular_only;
+  diffuse_only.diffuse = glm::vec3(1.0f);
+  specular_only.specular = glm::vec3(1.0f), specular_only.shininess = shininess;
+  for (std::size_t j = 0; j < std::size_t(points); ++j) {
+    const T w = tw[coarse_point(int(j), count, ctx.rate)];
+    out.tw[j] = w;
+    Vec3<T> n = shader_normalize(a.normal + w * (b.normal - a.normal));
+    if (ctx.flip_normal) n = -n;
+    const Vec3<T> p = a.position + w * (b.position - a.position);
+    out.diffuse[j] = phong_as<T>(diffuse_only, *ctx.lights, n, p, ctx.orthographic);
+    out.specular[j] = phong_as<T>(specular_only, *ctx.lights, n, p, ctx.orthographic);
+  }
+  for (std::size_t j = 0; j + 1 < std::size_t(points); ++j) {
+    const T dtw = out.tw[j + 1] - out.tw[j];
+    out.inv[j] = dtw != T(0) ? T(1) / dtw : T(0);
+  }
+}
+
+// Pixel i's colour from its coefficients and the light sums interpolated between its segment's
+// points (a point takes its own).
+template <class T>
+Vec3<T> coarse_colour(const CoarseLight<T>& cl, const PhongMaterial& m, int i, int count, int rate, T tw) {
+  const std::size_t j = std::size_t(i / rate), last = cl.tw.size() - 1;
+  Vec3<T> ld, ls;
+  if (i % rate == 0 || i == count - 1) {
+    const std::size_t k = i % rate == 0 ? j : last;
+    ld = cl.diffuse[k], ls = cl.specular[k];
+  } else {
+    const T along = (tw - cl.tw[j]) * cl.inv[j];
+    ld = cl.diffuse[j] + along * (cl.diffuse[j + 1] - cl.diffuse[j]);
+    ls = cl.specular[j] + along * (cl.specular[j + 1] - cl.specular[j]);
+  }
+  return Vec3<T>(m.ambient) + Vec3<T>(m.diffuse) * ld + Vec3<T>(m.specular) * ls;
+}
+
 }  // namespace
 
 template <class T>
@@ -101,6 +150,17 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
+  const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness];
+  thread_local CoarseLight<T> points;
+  if (coarse) {
+    light_points(ctx, a, b, m.shininess, tw, count, points);
+    if constexpr (std::is_same_v<T, float>)
+      if (bounds) {
+        ShadeContext widest = ctx;
+        widest.material = in.largest;
+        bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(widest, a, b, points.tw.data(), int(points.tw.size()), true));
+      }
+  }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   auto bound_at = [&](int) { return pixel_bound; };
@@ -167,7 +227,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       const float term = inputs_term<T>(ctx, material, glm::vec3(base), metallic, roughness, occlusion, d, n, p);
       pixel_bound = std::min(255.0f, bound_lsb + 255.0f * term);
     }
-    Vec3<T> c = phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
+    Vec3<T> c = coarse ? coarse_colour(points, material, i, count, ctx.rate, tw[i])
+                       : phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
     // A NaN colour (the inputs of a triangle the noperspective clipper made NaN, clip.cpp) is
     // written as the 0 that llvmpipe's NaN becomes in an 8-bit target, so that a float frame
     // stays finite as the ABI asks of every frame.

@@ -19,9 +19,15 @@ struct InputSpan {
   InputVaryingsT<T> a, b;  // at the span's ends (input_span_ends)
   bool perspective;        // the planes are over w (TriangleInputsT), not screen-linear
   float tw_error = 0;      // the model's bound on |t_w - exact t_w| on this span (with bounds)
+  const PhongMaterial* largest = nullptr;  // the largest coefficients (largest_coefficients), for bounds
 };
 
-// Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Where the
+// Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Under
+// rate:N (ctx.rate > 1) a span of at least kCoarseFrom pixels is lit coarsely, the texture read at
+// every pixel: the diffuse and specular light sums at its shading points, interpolated in t_w
+// between them, and each pixel's colour k_a + k_d L_d + k_s L_s from its own coefficients
+// (docs/textures.md, "Coarse lighting"); with a metallic-roughness texture, whose exponent varies
+// per pixel, every pixel is lit. Where the
 // frame records bounds, a pixel's is `bound_lsb` (the lighting's, from t_w) plus its material
 // inputs' terms: each texture's (texel_spread: the read may land on a neighbouring texel or weight)
 // and the colour's (tw_error times its change along the span), carried through the coefficients
