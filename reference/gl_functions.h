@@ -40,7 +40,8 @@ namespace pcphong {
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture) X(PFNGLUNIFORM4FVPROC, Uniform4fv)                      \
   X(PFNGLVERTEXATTRIB4FPROC, VertexAttrib4f) X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray) \
   X(PFNGLGENSAMPLERSPROC, GenSamplers) X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                  \
-  X(PFNGLBINDSAMPLERPROC, BindSampler) X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)
+  X(PFNGLBINDSAMPLERPROC, BindSampler) X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)              \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)
 
 struct GlFunctions {
 #define PCPHONG_GL_MEMBER(type, name) type name = nullptr;

@@ -281,6 +281,7 @@ class MesaRenderer final : public Renderer {
     gl_.Uniform1f(loc(program, "u_occlusion_strength"), in.occlusion_strength);
     gl_.Uniform3fv(loc(program, "u_emissive"), 1, glm::value_ptr(in.emissive));
     gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
+    gl_.Uniform1i(loc(program, "u_blend"), in.blend ? 1 : 0);
   }
 
   struct Target {
@@ -386,6 +387,14 @@ class MesaRenderer final : public Renderer {
       if (mesh_inputs.used) {
         set_inputs(program, mesh_inputs.in, textures);
         if (mesh.colors.size() != mesh.positions.size()) gl_.VertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
+      }
+      // alphaMode BLEND: over what is drawn, in draw order (glTF 2.0 spec. 3.9.4), depth written as
+      // for any fragment. Integer targets (the primitive ids) are never blended (GL 4.6 17.3.6).
+      if (mesh_inputs.used && mesh_inputs.in.blend) {
+        gl_.Enable(GL_BLEND);
+        gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      } else {
+        gl_.Disable(GL_BLEND);
       }
       if (m.double_sided) gl_.Disable(GL_CULL_FACE);
       else gl_.Enable(GL_CULL_FACE);

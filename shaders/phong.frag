@@ -27,6 +27,7 @@ uniform float u_roughness;               // clamped to [0, 1]
 uniform float u_occlusion_strength;
 uniform vec3 u_emissive;
 uniform float u_alpha_cutoff;            // alphaMode MASK's cutoff, -1 for none (glTF 2.0 spec. 3.9.4)
+uniform bool u_blend;                    // alphaMode BLEND: the output's alpha is the base colour's
 vec3 g_ambient, g_diffuse, g_specular;
 float g_shininess;
 #define MATERIAL_AMBIENT g_ambient
@@ -76,6 +77,9 @@ void main() {
   // glTF 2.0 spec. 3.9.2: back faces of double-sided materials use the reversed normal.
   if (u_double_sided && !gl_FrontFacing) n = -n;
   o_color = vec4(phong_lighting(n, v_position), 1.0);
+#ifdef MATERIAL_INPUTS
+  if (u_blend) o_color.a = base.a;
+#endif
 #ifdef PRIMITIVE_ID
   o_primitive = uvec2(uint(gl_PrimitiveID), u_instance);
 #endif

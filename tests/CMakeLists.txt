@@ -82,10 +82,11 @@ foreach(size 640x480 1920x1080)
            COMMAND pcphong compare builtin --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
   set_tests_properties(identical.builtin.gouraud.${size} PROPERTIES LABELS conformance)
   # The same baseline on the textured scenes drawn by name, not in builtin (whose checker and
-  # vertex-colours hold the base colour textures and colours): alphaMode MASK's discards, and the
-  # metallic-roughness, occlusion (second coordinates) and emissive textures of textured-corridor,
-  # every pixel (cpu/texture_sample.cpp is llvmpipe's sampler step for step).
-  foreach(scene alpha-mask textured-corridor)
+  # vertex-colours hold the base colour textures and colours): alphaMode MASK's discards, BLEND's
+  # blending (alpha-blend), and the metallic-roughness, occlusion (second coordinates) and emissive
+  # textures of textured-corridor, every pixel (cpu/texture_sample.cpp is llvmpipe's sampler step
+  # for step).
+  foreach(scene alpha-mask alpha-blend textured-corridor)
     add_test(NAME identical.textured.${scene}.plane.${size}
              COMMAND pcphong compare ${scene} --model plane --size ${size} ${PCPHONG_IDENTICAL})
     add_test(NAME identical.textured.${scene}.plane-noperspective.${size}
@@ -100,12 +101,14 @@ foreach(size 640x480 1920x1080)
   set_tests_properties(identical.builtin.plane.${size} identical.builtin.plane-noperspective.${size}
                        conformance.builtin.exact.hardfail1.${size} PROPERTIES LABELS conformance)
 endforeach()
-# exact and affine on textured-corridor: no pixel beyond its bound, whose texture terms take in
-# every texture the pixel reads (docs/textures.md, "The bound").
-foreach(model exact affine)
-  add_test(NAME conformance.textured.${model}.textured-corridor
-           COMMAND pcphong compare textured-corridor --model ${model} --bounds --failpercent 0)
-  set_tests_properties(conformance.textured.${model}.textured-corridor PROPERTIES LABELS conformance)
+# exact and affine on alpha-blend and textured-corridor: no pixel beyond its bound, whose terms take
+# in what a pixel is blended over and every texture it reads (docs/textures.md, "The bound").
+foreach(scene alpha-blend textured-corridor)
+  foreach(model exact affine)
+    add_test(NAME conformance.textured.${model}.${scene}
+             COMMAND pcphong compare ${scene} --model ${model} --bounds --failpercent 0)
+    set_tests_properties(conformance.textured.${model}.${scene} PROPERTIES LABELS conformance)
+  endforeach()
 endforeach()
 # The identity gate bites: exact, 1 LSB off on a few pixels of spheres, fails it (exit code 2).
 string(REPLACE ";" " " identical_flags "${PCPHONG_IDENTICAL}")

@@ -134,7 +134,7 @@ typedef struct pcphong_texture_ref {
 } pcphong_texture_ref;
 
 /* Version 2. A material's inputs, parallel to pcphong_scene.materials. A draw whose material reads
- * a texture or has an alpha cutoff, or whose mesh has colours, takes its coefficients per pixel
+ * a texture, has an alpha cutoff or blends, or whose mesh has colours, takes its coefficients per pixel
  * (src/core/lighting.h, phong_at), each texel 1 where its texture is not read:
  *   base = base_color_factor * base colour texel * COLOR_0 (colour 1 without colours)
  *   with a metallic-roughness texture: m = metallic * texel.b, s = clamp(2 / a^2 - 2, 1, 128) with
@@ -154,6 +154,11 @@ typedef struct pcphong_material_inputs {
   pcphong_texture_ref base_color, metallic_roughness, occlusion, emissive_texture;
   float alpha_cutoff;               /* alphaMode MASK: a pixel whose base alpha is below it is
                                        discarded (no colour, no depth); -1: none is */
+  int32_t blend;                    /* alphaMode BLEND: 1 blends the lit colour over the frame in
+                                       draw order with the base alpha a, as GL's SRC_ALPHA,
+                                       ONE_MINUS_SRC_ALPHA (rgb: c a + d (1 - a); alpha:
+                                       a + d_a (1 - a); each step rounded); depth is written as
+                                       for any fragment */
 } pcphong_material_inputs;
 
 typedef struct pcphong_scene {

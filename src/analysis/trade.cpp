@@ -8,6 +8,7 @@
 
 #include "analysis/timing.h"
 #include "compare/compare.h"
+#include "core/lighting.h"
 #include "cpu/models/tw_model.h"
 
 namespace pcphong {
@@ -84,7 +85,9 @@ std::vector<TradeRow> measure_trade(const Scene& scene, const std::string& scene
   RenderOptions base;
   base.threads = opt.threads;
   base.renderer_options = opt.renderer_options;
-  base.colour8 = true;  // both sides' fast path (an RGBA8 target): the comparison reads 8-bit colour
+  // Both sides' fast path (an RGBA8 target): the comparison reads 8-bit colour. A blending scene
+  // is drawn in float on both, since llvmpipe's 8-bit blend is not modelled (shade.h, blend_over).
+  base.colour8 = !scene_blends(scene);
   // The rows: Mesa, then a plug-in's one row (its own renderer, judged as every model is), or each
   // model of the built-in renderer with exact edges (and with the model's own, when asked).
   std::vector<TradeRow> rows(1);

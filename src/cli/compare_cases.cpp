@@ -56,7 +56,9 @@ CaseReport compare_case(const Scene& scene, const std::string& scene_name, int c
   options.record_bounds = s.bounds || s.inspector;
   mesa.render_into(scene, view, options, frames->reference);
   const Image& reference = frames->reference;
-  options.colour8 = true;  // the comparison reads 8-bit colour; the CPU's fast path writes it
+  // The comparison reads 8-bit colour, which the CPU's fast path writes; a blending scene is drawn
+  // in float as Mesa's is, since blending over an 8-bit frame reads its rounded values.
+  options.colour8 = !scene_blends(scene);
   cpu.render_into(scene, view, options, frames->candidate);
   const Image& candidate = frames->candidate;
   if (s.bounds && candidate.error_bound_lsb.empty())

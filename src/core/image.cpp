@@ -60,6 +60,8 @@ glm::vec4 Image::colour(std::size_t i) const {
 
 Rgba8 to_rgba8(const glm::vec4& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)}; }
 
+glm::vec4 from_rgba8(const Rgba8& c) { return glm::vec4(float(c.r), float(c.g), float(c.b), float(c.a)) / 255.0f; }
+
 std::uint8_t to_unorm8(float v) {
   if (!(v > 0.0f)) return 0;  // also maps NaN to 0
   if (v >= 1.0f) return 255;

@@ -71,6 +71,8 @@ std::uint8_t to_unorm8(float v);
 
 // to_unorm8 of each channel.
 Rgba8 to_rgba8(const glm::vec4& c);
+// An 8-bit value as GL reads it back into float: c / 255.
+glm::vec4 from_rgba8(const Rgba8& c);
 
 // covered = 1 where the colour's alpha is above 0, else 0 (sized to the image): the readback's
 // coverage (Image::covered).

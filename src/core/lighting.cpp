@@ -35,7 +35,16 @@ bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
   if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
   const Material& m = scene.materials[std::size_t(mesh.material)];
   return m.base_color_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
-         m.occlusion_texture.texture >= 0 || m.emissive_texture.texture >= 0 || m.alpha_mode == Material::AlphaMode::Mask;
+         m.occlusion_texture.texture >= 0 || m.emissive_texture.texture >= 0 || m.alpha_mode != Material::AlphaMode::Opaque;
+}
+
+bool scene_blends(const Scene& scene) {
+  for (const Instance& i : scene.instances) {
+    const int m = scene.meshes[std::size_t(i.mesh)].material;
+    if (m >= 0 && m < int(scene.materials.size()) && scene.materials[std::size_t(m)].alpha_mode == Material::AlphaMode::Blend)
+      return true;
+  }
+  return false;
 }
 
 namespace {
@@ -73,6 +82,7 @@ MaterialInputs material_inputs(const Scene& scene, int material_index) {
   in.textures[kOcclusion] = input_texture(scene, m.occlusion_texture);
   in.textures[kEmissive] = input_texture(scene, m.emissive_texture);
   if (m.alpha_mode == Material::AlphaMode::Mask) in.alpha_cutoff = m.alpha_cutoff;
+  in.blend = m.alpha_mode == Material::AlphaMode::Blend;
   return in;
 }
 

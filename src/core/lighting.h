@@ -58,12 +58,18 @@ struct MaterialInputs {
   InputTexture textures[kTextureSlots];
   // A pixel whose base colour alpha is below this is discarded (alphaMode MASK); -1: none is.
   float alpha_cutoff = -1.0f;
+  // alphaMode BLEND: the lit colour is blended over the frame with the base colour's alpha, as
+  // GL blends with SRC_ALPHA, ONE_MINUS_SRC_ALPHA (and ONE, ONE_MINUS_SRC_ALPHA for alpha).
+  bool blend = false;
 };
 
 // Whether a mesh is drawn with per-pixel material inputs: its material has a texture or alphaMode
-// MASK, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
+// MASK or BLEND, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
 MaterialInputs material_inputs(const Scene& scene, int material_index);
+// Whether a draw of the scene blends (alphaMode BLEND): its colours then depend on the frame's
+// stored values, which an 8-bit frame rounds (shade.h, blend_over).
+bool scene_blends(const Scene& scene);
 
 // A pixel's texels, one per slot (1 where the material has no such texture).
 struct MaterialTexels {

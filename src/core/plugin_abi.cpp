@@ -51,6 +51,7 @@ pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, const M
   out.occlusion = plugin_texture_ref(in.textures[kOcclusion], m.occlusion_texture.texture);
   out.emissive_texture = plugin_texture_ref(in.textures[kEmissive], m.emissive_texture.texture);
   out.alpha_cutoff = in.alpha_cutoff;
+  out.blend = in.blend ? 1 : 0;
   return out;
 }
 

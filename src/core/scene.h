@@ -52,7 +52,7 @@ struct Material {
   glm::vec3 emissive{0.0f};
   TextureRef emissive_texture;
   // glTF 2.0 spec. 3.9.4: MASK discards a pixel whose alpha (base colour's) is below the cutoff,
-  // and draws the others opaque; BLEND is drawn opaque (not yet blended).
+  // and draws the others opaque; BLEND blends the lit colour over what is drawn, in draw order.
   enum class AlphaMode { Opaque, Mask, Blend };
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;

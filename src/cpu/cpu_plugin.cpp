@@ -51,7 +51,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   for (int slot = 0; slot < kTextureSlots; ++slot) add_texture(s, *refs[slot], m.textures[slot], item.textures[slot]);
   bool textured = false;
   for (const InputTexture& t : m.textures) textured = textured || t.image;
-  if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f)) return;
+  if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f) && !in.blend) return;
   const std::uint32_t n = s.meshes[inst.mesh].vertex_count;
   item.inputs = true;
   m.factor = glm::make_vec4(in.base_color_factor);
@@ -64,6 +64,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   m.emissive = vec3_of(in.emissive);
   m.double_sided = item.material.double_sided;
   m.alpha_cutoff = in.alpha_cutoff;
+  m.blend = in.blend != 0;
   for (int set = 0; set < 2; ++set)
     if (const float* uv = mesh.texcoords[set]) item.mesh.texcoords[set] = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};

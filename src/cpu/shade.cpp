@@ -60,6 +60,15 @@ void shade_coarse(const ShadeContext& ctx, const SetupTriangleT<T>& t, int x0, i
 
 }  // namespace
 
+glm::vec4 blend_over(const glm::vec4& dst, const glm::vec3& colour, float alpha) {
+  glm::vec4 out;
+  for (int k = 0; k < 3; ++k) out[k] = colour[k] * alpha + dst[k] * (1.0f - alpha);
+  out.a = alpha + dst.a * (1.0f - alpha);
+  for (int k = 0; k < 4; ++k)
+    if (std::isnan(out[k])) out[k] = 0.0f;  // as shade_inputs.cpp writes a NaN colour
+  return out;
+}
+
 float coarse_shading_bound(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, const float* point_tw, int points,
                            bool varying) {
   const glm::vec3 dn = b.normal - a.normal, dp = b.position - a.position;

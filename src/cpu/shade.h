@@ -62,11 +62,22 @@ constexpr bool is_optional = false;
 template <class U>
 constexpr bool is_optional<std::optional<U>> = true;
 
+// alphaMode BLEND's write (GL 4.6 core spec. 17.3.6.1; SRC_ALPHA, ONE_MINUS_SRC_ALPHA for colour,
+// ONE, ONE_MINUS_SRC_ALPHA for alpha) as llvmpipe blends a float target: src a + dst (1 - a) and
+// src + dst (1 - a), each step rounded, no fusing. Its lerp shortcut for complementary factors,
+// fma(a, src - dst, dst), is not taken when alpha's factors differ from colour's (lp_build_blend,
+// not_alpha_dependent); measured: alpha-blend's every pixel equal in this form, 31,598 of them 1
+// ulp apart as a lerp. An 8-bit frame is blended in float from its stored value (llvmpipe's 8-bit
+// fixed-point blend is not modelled).
+glm::vec4 blend_over(const glm::vec4& dst, const glm::vec3& colour, float alpha);
+
 // `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour. A
 // `colour_at` that returns std::optional may discard the pixel (GLSL discard): nothing of it is
-// written, depth included.
+// written, depth included; one that returns a vec4 under `blend` is blended over the frame with its
+// alpha (blend_over).
 template <class T, class Colour, class Bound = float>
-void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at) {
+void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at,
+                  bool blend = false) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   for (int i = 0; i < count; ++i) {
@@ -79,6 +90,11 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bo
       const auto lit = colour_at(i, x);
       if (!lit) continue;
       colour = glm::vec4(glm::vec3(*lit), 1.0f);
+      if constexpr (std::is_same_v<std::decay_t<decltype(*lit)>, Vec4<T>>)
+        if (blend) {
+          const glm::vec4 dst = frame.format == ColourFormat::Float ? frame.rgba[at] : from_rgba8(frame.rgba8[at]);
+          colour = blend_over(dst, glm::vec3(*lit), float((*lit).w));
+        }
     } else {
       colour = glm::vec4(glm::vec3(colour_at(i, x)), 1.0f);
     }

@@ -135,6 +135,24 @@ Vec3<T> coarse_colour(const CoarseLight<T>& cl, const PhongMaterial& m, int i, i
   return Vec3<T>(m.ambient) + Vec3<T>(m.diffuse) * ld + Vec3<T>(m.specular) * ls;
 }
 
+// A blended pixel's bound (alphaMode BLEND): the result is a c + (1 - a) d, so its error is at
+// most a e_c + (1 - a) e_d + |da| |c - d| per channel, e_d the bound the frame holds for what is
+// under it (0 where nothing is), da the alpha's spread.
+float blended_bound(const Image& frame, std::size_t at, const glm::vec3& c, float alpha, float own, float da) {
+  const glm::vec4 dst = frame.format == ColourFormat::Float ? frame.rgba[at] : from_rgba8(frame.rgba8[at]);
+  const float a = std::clamp(alpha, 0.0f, 1.0f);
+  float apart = 0.0f;
+  for (int k = 0; k < 3; ++k) apart = std::max(apart, std::abs(std::min(c[k], 1.0f) - std::min(dst[k], 1.0f)));
+  return std::min(255.0f, a * own + (1.0f - a) * frame.error_bound_lsb[at] + 255.0f * da * apart);
+}
+
+// How far the base colour's alpha can move: factor_a (colour_a texel spread_a + (texel_a +
+// spread_a) colour spread).
+float alpha_spread(const MaterialInputs& m, const glm::vec4& colour, const glm::vec4& texel, float texel_spread,
+                   float colour_spread) {
+  return m.factor.a * (colour.a * texel_spread + (texel.a + texel_spread) * colour_spread);
+}
+
 }  // namespace
 
 template <class T>
@@ -164,7 +182,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   auto bound_at = [&](int) { return pixel_bound; };
-  shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec3<T>> {
+  shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
     Vec3<T> n, p;
     T v[kInputVaryings];
     if (planes) {
@@ -234,8 +252,10 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     // stays finite as the ABI asks of every frame.
     for (int k = 0; k < 3; ++k)
       if (std::isnan(c[k])) c[k] = T(0);
-    return c;
-  });
+    if (m.blend && bounds) pixel_bound = blended_bound(frame, frame.index(x, y), glm::vec3(c), base.a, pixel_bound,
+                                                       alpha_spread(m, colour, texel, spread[kBaseColour].a, in.tw_error * colour_change));
+    return Vec4<T>(c, T(base.a));
+  }, m.blend);
 }
 
 template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,

@@ -379,6 +379,37 @@ Scene textured_corridor() {
   return s;
 }
 
+// Two panes of tinted glass (glTF alphaMode BLEND) before a sphere, drawn back to front after it:
+// the farther pane's alpha comes from its texture (a gradient with stripes), the nearer one's from
+// its vertex colours times its factor, and where they overlap the sphere shows through both.
+Scene alpha_blend() {
+  Scene s;
+  s.name = "alpha-blend";
+  s.images = {procedural_image("tinted", 64, 64, [](int x, int y) {
+    const int alpha = 40 + 3 * y + ((x / 8) % 2) * 30;  // 40 .. 259, clamped below
+    return glm::u8vec4(std::uint8_t(90 + x), std::uint8_t(160 + y), 230, std::uint8_t(std::min(alpha, 245)));
+  })};
+  s.textures = {Texture{0, Sampler{}}};
+  Material far_pane = material("tinted glass", {1.0f, 1.0f, 1.0f}, 0.0f, 0.2f, true);
+  far_pane.base_color_texture = {0, 0};
+  far_pane.alpha_mode = Material::AlphaMode::Blend;
+  Material near_pane = material("smoked glass", {0.9f, 0.6f, 0.4f}, 0.0f, 0.3f, true);
+  near_pane.base_alpha = 0.8f;
+  near_pane.alpha_mode = Material::AlphaMode::Blend;
+  s.materials = {material("behind", {0.3f, 0.8f, 0.4f}, 0.2f, 0.35f), far_pane, near_pane};
+  Mesh far = empty_mesh("far pane", 1), near = empty_mesh("near pane", 2);
+  add_grid(far, {-2.0, -1.4, -2.6}, {3.2, 0, -0.8}, {0, 2.6, 0}, 4, 2, [](const glm::dvec3&) { return glm::dvec3(0.24, 0, 0.97); });
+  for (const glm::vec3& p : far.positions) far.texcoords[0].push_back({(p.x + 2.0f) / 1.6f, (1.2f - p.y) / 1.3f});
+  add_grid(near, {-0.6, -1.0, -1.2}, {2.2, 0, 0.4}, {0, 2.0, 0}, 3, 3, [](const glm::dvec3&) { return glm::dvec3(-0.18, 0, 0.98); });
+  for (const glm::vec3& p : near.positions)
+    near.colors.push_back({1.0f, 0.8f + 0.2f * p.y, 1.0f, std::clamp(0.25f + 0.3f * (p.x + 0.6f), 0.0f, 1.0f)});
+  s.meshes = {uv_sphere(40, 20, 0), far, near};
+  s.instances = {{0, glm::translate(glm::dmat4(1.0), glm::dvec3(0.2, 0, -4.2))}, {1, glm::dmat4(1.0)}, {2, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.3, 0.6, 2.5}, {0, 0, -3}, 50.0, 0.3, 30.0)};
+  s.lights = {point_light({-2, 3, 3}, {1, 1, 1}, 30.0f), sun({0.4, -0.5, -0.7}, 0.5f)};
+  return s;
+}
+
 // Spheres whose colour comes from their vertices (glTF COLOR_0), untextured: the colour is
 // interpolated across each triangle like the normal and multiplies the material's base colour.
 Scene vertex_colours() {
@@ -429,6 +460,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
        textured_corridor, false},
       {"alpha-mask", "a perforated screen (alphaMode MASK) before a sphere (by name, not in 'builtin')", alpha_mask,
        false},
+      {"alpha-blend", "two panes of tinted glass (alphaMode BLEND) before a sphere (by name, not in 'builtin')",
+       alpha_blend, false},
   };
   return all;
 }

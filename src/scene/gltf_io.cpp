@@ -312,7 +312,6 @@ struct Loader {
         if (!std::isfinite(m.alpha_cutoff)) fail(what + ": alphaCutoff is not a finite number");
       } else if (gm.alphaMode == "BLEND") {
         m.alpha_mode = Material::AlphaMode::Blend;
-        warn("alphaMode BLEND is drawn opaque (not yet blended)");
       }
       scene.materials.push_back(m);
     }
