@@ -58,9 +58,8 @@ struct InputSpreads {
 };
 
 template <class T>
-float inputs_term(const ShadeContext& ctx, const PhongMaterial& at, const glm::vec3& base,
-                  float metallic, float roughness, float occlusion, const InputSpreads& d, const Vec3<T>& n,
-                  const Vec3<T>& p) {
+float spread_term(const ShadeContext& ctx, const PhongMaterial& at, const glm::vec3& base, float metallic,
+                  float roughness, float occlusion, const InputSpreads& d, const Vec3<T>& n, const Vec3<T>& p) {
   auto light = [&](float kd, float ks, float s) {
     PhongMaterial only;
     only.diffuse = glm::vec3(kd), only.specular = glm::vec3(ks), only.shininess = s;
@@ -84,6 +83,51 @@ float inputs_term(const ShadeContext& ctx, const PhongMaterial& at, const glm::v
     term = std::max(term, std::abs(ambient) + std::abs(diffuse) + std::abs(specular));
   }
   return term;
+}
+
+// A pixel's inputs term: each input's value and spread from its texels' (and, for the base colour,
+// from the colour's spread dc), then spread_term.
+template <class T>
+float inputs_term(const ShadeContext& ctx, const MaterialInputs& m, const PhongMaterial& material, const glm::vec4& base,
+                  const glm::vec4& colour, const MaterialTexels& texels, const glm::vec4 (&spread)[kTextureSlots], float dc,
+                  const Vec3<T>& n, const Vec3<T>& p) {
+  InputSpreads d;
+  const glm::vec4 texel = texels.at[kBaseColour];
+  d.base = glm::vec3(m.factor) * (glm::vec3(colour) * glm::vec3(spread[kBaseColour]) +
+                                  (glm::vec3(texel) + glm::vec3(spread[kBaseColour])) * dc);
+  const glm::vec4 mr = texels.at[kMetallicRoughness];
+  const bool has_mr = m.textures[kMetallicRoughness].image;
+  const float metallic = has_mr ? m.metallic * mr.b : m.metallic, roughness = m.roughness * mr.g;
+  if (has_mr) d.metallic = m.metallic * spread[kMetallicRoughness].b, d.roughness = m.roughness * spread[kMetallicRoughness].g;
+  float occlusion = 1.0f;
+  if (m.textures[kOcclusion].image) {
+    occlusion = (1.0f - m.occlusion_strength) + texels.at[kOcclusion].r * m.occlusion_strength;
+    d.occlusion = std::abs(m.occlusion_strength) * spread[kOcclusion].r;
+  }
+  d.emissive = glm::abs(m.emissive) * glm::vec3(spread[kEmissive]);
+  return spread_term<T>(ctx, material, glm::vec3(base), metallic, roughness, occlusion, d, n, p);
+}
+
+// Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in
+// `lods`), and with bounds its spread over how far the model's t_w error moves them.
+template <class T>
+void read_slot(const SetupTriangleT<T>& t, const InputSpan<T>& in, int slot, const T* v, int x, int y, bool bounds,
+               SlotLod& q, glm::vec4& texel, glm::vec4& spread) {
+  const InputTexture& tex = in.inputs->textures[slot];
+  const TextureView& view = in.textures[slot];
+  const int qx = x & ~1, qy = y & ~1;
+  if (qx != q.qx || qy != q.qy) {
+    q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, in.perspective);
+    const bool switches = tex.sampler.min != tex.sampler.mag;
+    q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, in.perspective) : q.lod;
+    q.qx = qx, q.qy = qy;
+  }
+  const int k = kTexcoordVarying[tex.texcoord];
+  const float s = float(v[k]), tt = float(v[k + 1]);
+  texel = sample_texture(view, tex.sampler, slot_is_srgb(slot), s, tt, q.lod, q.partner);
+  if (bounds)
+    spread = texel_spread(view, tex.sampler, slot_is_srgb(slot), s, tt, in.tw_error * float(in.b.v[k] - in.a.v[k]),
+                          in.tw_error * float(in.b.v[k + 1] - in.a.v[k + 1]), q.lod);
 }
 
 // rate:N's shading points on a span of material inputs: their t_w and light sums, and each
@@ -200,25 +244,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     }
     MaterialTexels texels;
     glm::vec4 spread[kTextureSlots] = {};
-    for (int slot = 0; slot < kTextureSlots; ++slot) {
-      if (!read[slot]) continue;
-      const InputTexture& tex = m.textures[slot];
-      const TextureView& view = in.textures[slot];
-      SlotLod& q = lods[slot];
-      const int qx = x & ~1, qy = y & ~1;
-      if (qx != q.qx || qy != q.qy) {
-        q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, perspective);
-        const bool switches = tex.sampler.min != tex.sampler.mag;
-        q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, perspective) : q.lod;
-        q.qx = qx, q.qy = qy;
-      }
-      const int k = kTexcoordVarying[tex.texcoord];
-      const float s = float(v[k]), tt = float(v[k + 1]);
-      texels.at[slot] = sample_texture(view, tex.sampler, slot_is_srgb(slot), s, tt, q.lod, q.partner);
-      if (bounds)
-        spread[slot] = texel_spread(view, tex.sampler, slot_is_srgb(slot), s, tt, in.tw_error * float(in.b.v[k] - in.a.v[k]),
-                                    in.tw_error * float(in.b.v[k + 1] - in.a.v[k + 1]), q.lod);
-    }
+    for (int slot = 0; slot < kTextureSlots; ++slot)
+      if (read[slot]) read_slot(t, in, slot, v, x, y, bounds, lods[slot], texels.at[slot], spread[slot]);
     const glm::vec4 colour{float(v[kColourVarying]), float(v[kColourVarying + 1]), float(v[kColourVarying + 2]),
                            float(v[kColourVarying + 3])};
     const glm::vec4 texel = texels.at[kBaseColour];
@@ -228,22 +255,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     n = shader_normalize(n);
     if (ctx.flip_normal) n = -n;
     if (bounds) {
-      InputSpreads d;
       const float dc = in.tw_error * colour_change;
-      d.base = glm::vec3(m.factor) * (glm::vec3(colour) * glm::vec3(spread[kBaseColour]) +
-                                      (glm::vec3(texel) + glm::vec3(spread[kBaseColour])) * dc);
-      const glm::vec4 mr = texels.at[kMetallicRoughness];
-      const bool has_mr = read[kMetallicRoughness];
-      const float metallic = has_mr ? m.metallic * mr.b : m.metallic, roughness = m.roughness * mr.g;
-      if (has_mr) d.metallic = m.metallic * spread[kMetallicRoughness].b, d.roughness = m.roughness * spread[kMetallicRoughness].g;
-      float occlusion = 1.0f;
-      if (read[kOcclusion]) {
-        occlusion = (1.0f - m.occlusion_strength) + texels.at[kOcclusion].r * m.occlusion_strength;
-        d.occlusion = std::abs(m.occlusion_strength) * spread[kOcclusion].r;
-      }
-      d.emissive = glm::abs(m.emissive) * glm::vec3(spread[kEmissive]);
-      const float term = inputs_term<T>(ctx, material, glm::vec3(base), metallic, roughness, occlusion, d, n, p);
-      pixel_bound = std::min(255.0f, bound_lsb + 255.0f * term);
+      pixel_bound = std::min(255.0f, bound_lsb + 255.0f * inputs_term<T>(ctx, m, material, base, colour, texels, spread, dc, n, p));
     }
     Vec3<T> c = coarse ? coarse_colour(points, material, i, count, ctx.rate, tw[i])
                        : phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
