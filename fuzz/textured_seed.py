@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes a fuzzing seed with what the image path reads: a GLB whose quad has TEXCOORD_0 (normalized
-bytes), COLOR_0 and a material whose base colour texture is a PNG in a buffer view, with a sampler
-and KHR_texture_transform. Usage: textured_seed.py OUT.glb"""
+bytes), COLOR_0 and a blended material whose four textures read a PNG in a buffer view, with a
+sampler, KHR_texture_transform and KHR_materials_emissive_strength. Usage: textured_seed.py OUT.glb"""
 import json
 import struct
 import sys
@@ -41,7 +41,12 @@ def main(out):
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "COLOR_0": 3},
                                     "indices": 4, "material": 0}]}],
         "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {
-            "index": 0, "extensions": {"KHR_texture_transform": {"offset": [0.25, 0], "scale": [2, 2]}}}}}],
+            "index": 0, "extensions": {"KHR_texture_transform": {"offset": [0.25, 0], "scale": [2, 2]}}},
+                                                "metallicRoughnessTexture": {"index": 0}},
+                       "occlusionTexture": {"index": 0, "strength": 0.5},
+                       "emissiveTexture": {"index": 0}, "emissiveFactor": [1, 0.5, 0],
+                       "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2}},
+                       "alphaMode": "BLEND"}],
         "textures": [{"source": 0, "sampler": 0}],
         "samplers": [{"wrapS": 33648, "wrapT": 33071, "magFilter": 9728, "minFilter": 9986}],
         "images": [{"bufferView": image, "mimeType": "image/png"}],

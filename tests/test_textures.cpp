@@ -272,6 +272,13 @@ TEST(Textures, BadImagesAndSamplersAreOneLineNamingTheFileAndTheCause) {
   expect_bad([](json& j, const fs::path&) { j["samplers"][0]["minFilter"] = 9999; }, "unknown minFilter 9999");
   expect_bad([](json& j, const fs::path&) { j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 5; },
              "baseColorTexture 5 does not exist");
+  expect_bad([](json& j, const fs::path&) { j["materials"][0]["occlusionTexture"] = {{"index", 3}}; },
+             "occlusionTexture 3 does not exist");
+  expect_bad([](json& j, const fs::path&) { j["materials"][0]["emissiveTexture"] = {{"index", 0}, {"texCoord", 2}}; },
+             "emissiveTexture reads TEXCOORD_2");
+  expect_bad([](json& j, const fs::path&) {
+    j["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = "bright";
+  }, "emissiveStrength is not a number");
 }
 
 }  // namespace
