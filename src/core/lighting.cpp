@@ -157,6 +157,35 @@ std::vector<EyeLight> eye_lights(const Scene& scene, const glm::dmat4& view) {
   return out;
 }
 
+namespace {
+
+// Light `light`'s direction l (unit, towards it) and attenuation at eye position p: phong.frag's
+// statements for them.
+template <class T>
+void light_at(const EyeLight& light, const glm::vec<3, T>& p, glm::vec<3, T>& l, T& att) {
+  using V = glm::vec<3, T>;
+  l = V(light.to_light);
+  att = T(1);
+  if (light.type == 0) return;
+  const V d = V(light.position) - p;
+  const T dist2 = shader_dot(d, d);
+  l = d * (T(1) / std::sqrt(dist2));
+  att = T(1) / std::max(dist2, T(1e-8f));
+  if (light.range > 0.0f) {
+    const T r = dist2 / (T(light.range) * T(light.range));  // (d / range)^2
+    const T window = std::clamp(T(1) - r * r, T(0), T(1));
+    att *= window * window;
+  }
+  if (light.type == 2) {
+    const T cd = shader_dot(V(light.spot_direction), -l);
+    const T f = std::clamp((cd - T(light.cos_outer)) / std::max(T(light.cos_inner) - T(light.cos_outer), T(1e-4f)),
+                           T(0), T(1));
+    att *= f * f;
+  }
+}
+
+}  // namespace
+
 // Each line is one GLSL statement of phong.frag, in the shader's order of operations as llvmpipe
 // executes it (core/shader_math.h): no fused multiply-adds, dot() from the last component.
 template <class T>
@@ -168,25 +197,9 @@ glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lig
   int index = 0;
   for (const EyeLight& light : lights) {
     const int i = index++;
-    V l = V(light.to_light);
-    T att = T(1);
-    if (light.type != 0) {
-      const V d = V(light.position) - p;
-      const T dist2 = shader_dot(d, d);
-      l = d * (T(1) / std::sqrt(dist2));
-      att = T(1) / std::max(dist2, T(1e-8f));
-      if (light.range > 0.0f) {
-        const T r = dist2 / (T(light.range) * T(light.range));  // (d / range)^2
-        const T window = std::clamp(T(1) - r * r, T(0), T(1));
-        att *= window * window;
-      }
-      if (light.type == 2) {
-        const T cd = shader_dot(V(light.spot_direction), -l);
-        const T f = std::clamp((cd - T(light.cos_outer)) / std::max(T(light.cos_inner) - T(light.cos_outer), T(1e-4f)),
-                               T(0), T(1));
-        att *= f * f;
-      }
-    }
+    V l;
+    T att;
+    light_at(light, p, l, att);
     const T ndl = shader_dot(n, l);
     if (ndl_out) ndl_out[i] = ndl;
     if (ndl > T(0)) {
@@ -198,6 +211,31 @@ glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lig
   }
   return c;
 }
+
+template <class T>
+LightSums<T> light_sums_as(const std::vector<EyeLight>& lights, glm::vec<3, T> n, glm::vec<3, T> p, bool orthographic,
+                           float shininess) {
+  using V = glm::vec<3, T>;
+  const V v = orthographic ? V(0, 0, 1) : shader_normalize(-p);
+  LightSums<T> out{V(0), V(0)};
+  for (const EyeLight& light : lights) {
+    V l;
+    T att;
+    light_at(light, p, l, att);
+    const T ndl = shader_dot(n, l);
+    if (ndl > T(0)) {
+      const V r = (T(2) * ndl) * n - l;
+      const V lit = att * V(light.color);
+      out.diffuse += lit * ndl;
+      out.specular += lit * shader_pow(std::max(shader_dot(r, v), T(0)), T(shininess));
+    }
+  }
+  return out;
+}
+
+template LightSums<float> light_sums_as(const std::vector<EyeLight>&, glm::vec<3, float>, glm::vec<3, float>, bool, float);
+template LightSums<double> light_sums_as(const std::vector<EyeLight>&, glm::vec<3, double>, glm::vec<3, double>, bool,
+                                         float);
 
 template glm::vec<3, float> phong_as(const PhongMaterial&, const std::vector<EyeLight>&, glm::vec<3, float>,
                                      glm::vec<3, float>, bool, float*, float*);

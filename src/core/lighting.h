@@ -128,6 +128,18 @@ EyeLight default_light();
 template <class T>
 glm::vec<3, T> phong_as(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit,
                         glm::vec<3, T> position_eye, bool orthographic, T* ndl = nullptr, T* rdv = nullptr);
+// The diffuse and specular light sums apart, L_d = sum_i att_i c_i max(N.L_i, 0) and
+// L_s = sum_i att_i c_i [N.L_i > 0] max(R_i.V, 0)^s: the colour phong_as lights is k_a + k_d L_d +
+// k_s L_s up to rounding. rate:N's shading points of a textured draw, whose pixels take their own
+// coefficients (cpu/shade_inputs.cpp).
+template <class T>
+struct LightSums {
+  glm::vec<3, T> diffuse, specular;
+};
+template <class T>
+LightSums<T> light_sums_as(const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit, glm::vec<3, T> position_eye,
+                           bool orthographic, float shininess);
+
 inline glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
                        glm::vec3 position_eye, bool orthographic) {
   return phong_as<float>(m, lights, normal_unit, position_eye, orthographic);

@@ -144,17 +144,14 @@ void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<
   const int points = coarse_points(count, ctx.rate);
   out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
   out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
-  PhongMaterial diffuse_only, specular_only;
-  diffuse_only.diffuse = glm::vec3(1.0f);
-  specular_only.specular = glm::vec3(1.0f), specular_only.shininess = shininess;
   for (std::size_t j = 0; j < std::size_t(points); ++j) {
     const T w = tw[coarse_point(int(j), count, ctx.rate)];
     out.tw[j] = w;
     Vec3<T> n = shader_normalize(a.normal + w * (b.normal - a.normal));
     if (ctx.flip_normal) n = -n;
     const Vec3<T> p = a.position + w * (b.position - a.position);
-    out.diffuse[j] = phong_as<T>(diffuse_only, *ctx.lights, n, p, ctx.orthographic);
-    out.specular[j] = phong_as<T>(specular_only, *ctx.lights, n, p, ctx.orthographic);
+    const LightSums<T> sums = light_sums_as<T>(*ctx.lights, n, p, ctx.orthographic, shininess);
+    out.diffuse[j] = sums.diffuse, out.specular[j] = sums.specular;
   }
   for (std::size_t j = 0; j + 1 < std::size_t(points); ++j) {
     const T dtw = out.tw[j + 1] - out.tw[j];
