@@ -249,8 +249,12 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
     if (base.a < m.alpha_cutoff) return std::nullopt;    // alphaMode MASK: discarded
     const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
-    n = shader_normalize(n);
-    if (ctx.flip_normal) n = -n;
+    // The pixel's own normal lights it, and with bounds its inputs' term; a coarse pixel without
+    // bounds takes its light sums from the shading points instead.
+    if (!coarse || bounds) {
+      n = shader_normalize(n);
+      if (ctx.flip_normal) n = -n;
+    }
     if (bounds) {
       const float dc = in.tw_error * colour_change;
       pixel_bound = std::min(255.0f, bound_lsb + 255.0f * inputs_term<T>(ctx, m, material, base, colour, texels, spread, dc, n, p));
