@@ -37,7 +37,9 @@ set(PCPHONG_PURE_SOURCES
   src/core/view.cpp
   src/scene/gltf_io.cpp
   src/scene/gltf_export.cpp
+  src/scene/builtin_parts.cpp
   src/scene/builtin_scenes.cpp
+  src/scene/builtin_textured.cpp
   src/scene/mipmap.cpp
   src/scene/scene_stats.cpp
   src/cpu/clip.cpp
