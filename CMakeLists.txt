@@ -38,6 +38,7 @@ set(PCPHONG_PURE_SOURCES
   src/scene/gltf_io.cpp
   src/scene/gltf_export.cpp
   src/scene/builtin_parts.cpp
+  src/scene/builtin_points_lines.cpp
   src/scene/builtin_scenes.cpp
   src/scene/builtin_textured.cpp
   src/scene/mipmap.cpp
@@ -45,6 +46,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/clip.cpp
   src/cpu/setup.cpp
   src/cpu/setup_wide.cpp
+  src/cpu/setup_lines.cpp
   src/cpu/raster.cpp
   src/cpu/models/tw_model.cpp
   src/cpu/models/exact.cpp

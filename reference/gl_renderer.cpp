@@ -282,6 +282,7 @@ class MesaRenderer final : public Renderer {
     gl_.Uniform3fv(loc(program, "u_emissive"), 1, glm::value_ptr(in.emissive));
     gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
     gl_.Uniform1i(loc(program, "u_blend"), in.blend ? 1 : 0);
+    gl_.Uniform1i(loc(program, "u_unlit"), in.unlit ? 1 : 0);
   }
 
   struct Target {
@@ -349,7 +350,10 @@ class MesaRenderer final : public Renderer {
     std::vector<DrawInputs> out(scene.meshes.size());
     if (options.interp == Interp::Gouraud) return out;
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-      if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) out[i].in = material_inputs(scene, scene.meshes[i].material);
+      if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) {
+        out[i].in = material_inputs(scene, scene.meshes[i].material);
+        out[i].in.unlit = !scene.meshes[i].lit;
+      }
     return out;
   }
 
@@ -400,7 +404,10 @@ class MesaRenderer final : public Renderer {
       else gl_.Enable(GL_CULL_FACE);
       gl_.FrontFace(d.mirrored ? GL_CW : GL_CCW);
       gl_.BindVertexArray(buffers[inst.mesh].vao);
-      gl_.DrawElements(GL_TRIANGLES, buffers[inst.mesh].count, GL_UNSIGNED_INT, nullptr);
+      // Points of size 1 and lines of width 1, GL's defaults (the vertex shader writes no
+      // gl_PointSize): llvmpipe's rules for them are docs/points-and-lines.md's.
+      const GLenum mode = mesh.topology == Topology::Points ? GL_POINTS : mesh.topology == Topology::Lines ? GL_LINES : GL_TRIANGLES;
+      gl_.DrawElements(mode, buffers[inst.mesh].count, GL_UNSIGNED_INT, nullptr);
     }
   }
 

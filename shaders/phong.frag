@@ -28,6 +28,7 @@ uniform float u_occlusion_strength;
 uniform vec3 u_emissive;
 uniform float u_alpha_cutoff;            // alphaMode MASK's cutoff, -1 for none (glTF 2.0 spec. 3.9.4)
 uniform bool u_blend;                    // alphaMode BLEND: the output's alpha is the base colour's
+uniform bool u_unlit;                    // points or lines without normals: the base colour, unlit
 vec3 g_ambient, g_diffuse, g_specular;
 float g_shininess;
 #define MATERIAL_AMBIENT g_ambient
@@ -73,10 +74,19 @@ void main() {
   g_diffuse = base.rgb * one_minus_metallic;
   g_specular = dielectric + base.rgb * metallic;
 #endif
-  vec3 n = normalize(v_normal);
-  // glTF 2.0 spec. 3.9.2: back faces of double-sided materials use the reversed normal.
-  if (u_double_sided && !gl_FrontFacing) n = -n;
-  o_color = vec4(phong_lighting(n, v_position), 1.0);
+  vec3 colour;
+#ifdef MATERIAL_INPUTS
+  if (u_unlit) colour = base.rgb;
+  else
+#endif
+  {
+    vec3 n = normalize(v_normal);
+    // glTF 2.0 spec. 3.9.2: back faces of double-sided materials use the reversed normal (points
+    // and lines are front-facing, GL 4.6 core spec. 14.6.1).
+    if (u_double_sided && !gl_FrontFacing) n = -n;
+    colour = phong_lighting(n, v_position);
+  }
+  o_color = vec4(colour, 1.0);
 #ifdef MATERIAL_INPUTS
   if (u_blend) o_color.a = base.a;
 #endif

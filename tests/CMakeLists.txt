@@ -13,6 +13,7 @@ add_executable(pcphong_tests
   test_textures.cpp
   test_builtin.cpp
   test_compare.cpp
+  test_lines.cpp
   test_mesa.cpp
   test_shader_math.cpp
   test_conform.cpp
@@ -95,20 +96,37 @@ foreach(size 640x480 1920x1080)
     set_tests_properties(identical.textured.${scene}.plane.${size} identical.textured.${scene}.plane-noperspective.${size}
                          PROPERTIES LABELS conformance)
   endforeach()
+  # Points and lines (llvmpipe's rules, docs/points-and-lines.md), lit and unlit, clipped: every
+  # pixel, both baselines.
+  add_test(NAME identical.points-and-lines.plane.${size}
+           COMMAND pcphong compare points-and-lines --model plane --size ${size} ${PCPHONG_IDENTICAL})
+  add_test(NAME identical.points-and-lines.plane-noperspective.${size}
+           COMMAND pcphong compare points-and-lines --model plane-noperspective --against noperspective
+                   --size ${size} ${PCPHONG_IDENTICAL})
+  add_test(NAME identical.points-and-lines.gouraud.${size}
+           COMMAND pcphong compare points-and-lines --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
+  set_tests_properties(identical.points-and-lines.plane.${size} identical.points-and-lines.plane-noperspective.${size}
+                       identical.points-and-lines.gouraud.${size} PROPERTIES LABELS conformance)
   # exact (paper eq. 4 along spans): no pixel more than 1 LSB from Mesa smooth.
   add_test(NAME conformance.builtin.exact.hardfail1.${size}
            COMMAND pcphong compare builtin --model exact --size ${size} --hardfail 1)
   set_tests_properties(identical.builtin.plane.${size} identical.builtin.plane-noperspective.${size}
                        conformance.builtin.exact.hardfail1.${size} PROPERTIES LABELS conformance)
 endforeach()
-# exact and affine on alpha-blend and textured-corridor: no pixel beyond its bound, whose terms take
-# in what a pixel is blended over and every texture it reads (docs/textures.md, "The bound").
+# exact and affine on alpha-blend, textured-corridor and points-and-lines: no pixel beyond its
+# bound, whose terms take in what a pixel is blended over and every texture it reads
+# (docs/textures.md, "The bound"), and the unlit colours of lines and points.
 foreach(scene alpha-blend textured-corridor)
   foreach(model exact affine)
     add_test(NAME conformance.textured.${model}.${scene}
              COMMAND pcphong compare ${scene} --model ${model} --bounds --failpercent 0)
     set_tests_properties(conformance.textured.${model}.${scene} PROPERTIES LABELS conformance)
   endforeach()
+endforeach()
+foreach(model exact affine)
+  add_test(NAME conformance.points-and-lines.${model}
+           COMMAND pcphong compare points-and-lines --model ${model} --bounds --failpercent 0)
+  set_tests_properties(conformance.points-and-lines.${model} PROPERTIES LABELS conformance)
 endforeach()
 # The identity gate bites: exact, 1 LSB off on a few pixels of spheres, fails it (exit code 2).
 string(REPLACE ";" " " identical_flags "${PCPHONG_IDENTICAL}")

@@ -193,14 +193,34 @@ TEST(Gltf, TriangleFanIsConverted) {
   EXPECT_EQ(s.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
 }
 
-TEST(Gltf, PointsAndLinesAreSkippedWithOneWarning) {
+TEST(Gltf, PointsLinesLoopsAndStripsBecomeListsWithoutAWarning) {
   TempDir t;
-  Doc d = quad_doc({0, 1, 2, 3}, 1);
-  d.j["meshes"][0]["primitives"].push_back(d.j["meshes"][0]["primitives"][0]);
-  d.j["meshes"][0]["primitives"][1]["mode"] = 0;
-  const Scene s = load_gltf(d.write(t.path, "lines"));
-  EXPECT_TRUE(s.meshes.empty());
-  EXPECT_EQ(s.warnings.size(), 1u);
+  struct Case {
+    int mode;
+    Topology topology;
+    std::vector<std::uint32_t> indices;
+  };
+  const Case cases[] = {{0, Topology::Points, {0, 1, 2, 3}},
+                        {1, Topology::Lines, {0, 1, 2, 3}},
+                        {2, Topology::Lines, {0, 1, 1, 2, 2, 3, 3, 0}},  // LINE_LOOP closes
+                        {3, Topology::Lines, {0, 1, 1, 2, 2, 3}}};        // LINE_STRIP
+  for (const Case& c : cases) {
+    const Scene s = load_gltf(quad_doc({0, 1, 2, 3}, c.mode).write(t.path, "mode" + std::to_string(c.mode)));
+    ASSERT_EQ(s.meshes.size(), 1u) << c.mode;
+    EXPECT_EQ(s.meshes[0].topology, c.topology) << c.mode;
+    EXPECT_EQ(s.meshes[0].indices, c.indices) << c.mode;
+    EXPECT_TRUE(s.meshes[0].lit) << c.mode;
+    EXPECT_TRUE(s.warnings.empty()) << c.mode;
+  }
+}
+
+TEST(Gltf, PointsAndLinesWithoutNormalsAreUnlitNotFlatShaded) {
+  TempDir t;
+  const Scene s = load_gltf(quad_doc({0, 1, 2, 3}, 1, false).write(t.path, "unlit"));
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_FALSE(s.meshes[0].lit);
+  EXPECT_EQ(s.meshes[0].positions.size(), 4u);  // not expanded per primitive, as flat triangles are
+  EXPECT_EQ(s.meshes[0].normals, std::vector<glm::vec3>(4, glm::vec3(0.0f)));
 }
 
 TEST(Gltf, MissingNormalsBecomeFlatNormals) {
@@ -286,6 +306,11 @@ TEST(GltfErrors, NodeCycle) {
 }
 
 TEST(GltfErrors, NoSuchFile) { expect_error("/nonexistent/scene.gltf", "no such file"); }
+
+TEST(GltfErrors, UnknownPrimitiveMode) {
+  TempDir t;
+  expect_error(quad_doc({0, 1, 2}, 7).write(t.path, "mode7"), "unknown primitive mode 7");
+}
 
 }  // namespace
 }  // namespace pcphong

@@ -85,20 +85,24 @@ TEST(Plugin, AGoodPluginFillsTheImageAndReportsItsFrameTime) {
   EXPECT_EQ(im.metadata.at("renderer"), "grey-square");
 }
 
-// ABI version 2 added the material inputs at the end of the scene: a version-1 plug-in still loads
-// and draws a scene without them, and one with them is refused in one line naming the scene.
+// ABI version 2 added the material inputs and the topology at the end of the scene: a version-1
+// plug-in still loads and draws a scene without them, and one with them (vertex colours, points
+// and lines) is refused in one line naming the scene.
 TEST(Plugin, AVersion1PluginDrawsUntexturedScenesAndRefusesTexturedOnes) {
   const auto r = make_renderer(PCPHONG_TEST_PLUGINS "/bad_version1.so");
   const Scene plain = find_builtin_scene("spheres")->make();
   EXPECT_EQ(r->render(plain, make_view(plain, 0, {64, 48}), {}).width, 64);
-  const Scene coloured = find_builtin_scene("vertex-colours")->make();
-  try {
-    r->render(coloured, make_view(coloured, 0, {64, 48}), {});
-    FAIL() << "a version-1 plug-in drew vertex colours";
-  } catch (const RenderError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("ABI version-1 plug-in cannot draw the textures and vertex colours of 'vertex-colours'"), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  for (const char* name : {"vertex-colours", "points-and-lines"}) {
+    const Scene scene = find_builtin_scene(name)->make();
+    try {
+      r->render(scene, make_view(scene, 0, {64, 48}), {});
+      FAIL() << "a version-1 plug-in drew " << name;
+    } catch (const RenderError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("ABI version-1 plug-in cannot draw the textures, vertex colours, points and lines of '" + std::string(name) + "'"),
+                std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
   }
 }
 

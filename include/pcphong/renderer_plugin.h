@@ -46,12 +46,14 @@ extern "C" {
 #define PCPHONG_PLUGIN_EXPORT __attribute__((visibility("default")))
 #endif
 
-/* One triangle list with one material. */
+/* One primitive list with one material: triangles, unless its pcphong_mesh_inputs (version 2) say
+ * lines or points. */
 typedef struct pcphong_mesh {
   const float* positions;   /* 3 floats per vertex, object space */
-  const float* normals;     /* 3 floats per vertex, unit length */
+  const float* normals;     /* 3 floats per vertex, unit length (zeros where unlit) */
   uint32_t vertex_count;
-  const uint32_t* indices;  /* 3 per triangle, each < vertex_count; counter-clockwise is front */
+  const uint32_t* indices;  /* 3 per triangle (2 per line, 1 per point), each < vertex_count;
+                               counter-clockwise is front */
   uint32_t index_count;
 } pcphong_mesh;
 
@@ -101,10 +103,17 @@ typedef struct pcphong_view {
   int32_t orthographic;       /* 1: the eye vector is +Z, not -position */
 } pcphong_view;
 
-/* Version 2. A mesh's material inputs, parallel to pcphong_scene.meshes: NULL where absent. */
+enum { PCPHONG_TOPOLOGY_TRIANGLES = 0, PCPHONG_TOPOLOGY_LINES = 1, PCPHONG_TOPOLOGY_POINTS = 2 };
+
+/* Version 2. A mesh's material inputs and topology, parallel to pcphong_scene.meshes: NULL where
+ * absent. Lines and points are drawn as llvmpipe draws GL_LINES and GL_POINTS of width and size 1
+ * (docs/points-and-lines.md); an unlit mesh (points or lines without normals) takes the base colour
+ * as its colour, and is drawn with its material inputs. */
 typedef struct pcphong_mesh_inputs {
   const float* texcoords[2];  /* TEXCOORD_0, TEXCOORD_1: 2 floats per vertex (glTF uv: origin top left) */
   const float* colors;        /* COLOR_0: 4 floats per vertex, linear RGBA in [0, 1]; NULL = white */
+  uint32_t topology;          /* PCPHONG_TOPOLOGY_* */
+  int32_t unlit;              /* 1: colour = base colour, no lighting */
 } pcphong_mesh_inputs;
 
 enum { PCPHONG_WRAP_REPEAT = 0, PCPHONG_WRAP_CLAMP_TO_EDGE = 1, PCPHONG_WRAP_MIRRORED_REPEAT = 2 };

@@ -14,7 +14,8 @@ namespace {
 
 std::size_t triangle_count(const Scene& s) {
   std::size_t n = 0;
-  for (const Instance& i : s.instances) n += s.meshes[i.mesh].indices.size() / 3;
+  for (const Instance& i : s.instances)
+    if (s.meshes[i.mesh].topology == Topology::Triangles) n += s.meshes[i.mesh].indices.size() / 3;
   return n;
 }
 

@@ -46,6 +46,7 @@ int print_info(const std::string& arg, const CommonOptions& o) {
     const SceneInfo s = scene_info(scene, view);
     std::printf("scene        %s%s%s\n", src.name.c_str(), src.path.empty() ? " (built-in)" : "  ", src.path.c_str());
     std::printf("triangles    %zu drawn (%zu vertices)\n", s.triangles_drawn, s.vertices);
+    if (s.lines_drawn + s.points_drawn > 0) std::printf("lines        %zu drawn, points %zu\n", s.lines_drawn, s.points_drawn);
     std::printf("instances    %zu of %zu meshes\n", scene.instances.size(), scene.meshes.size());
     std::printf("materials    %zu\n", scene.materials.size());
     std::printf("lights       %zu%s\n", scene.lights.size(), scene.lights.empty() ? " (the default light is used)" : "");

@@ -31,7 +31,7 @@ PhongMaterial phong_material(const Scene& scene, int material_index) {
 }
 
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
-  if (!mesh.colors.empty()) return true;
+  if (!mesh.colors.empty() || !mesh.lit) return true;
   if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
   const Material& m = scene.materials[std::size_t(mesh.material)];
   return m.base_color_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||

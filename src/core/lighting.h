@@ -61,10 +61,13 @@ struct MaterialInputs {
   // alphaMode BLEND: the lit colour is blended over the frame with the base colour's alpha, as
   // GL blends with SRC_ALPHA, ONE_MINUS_SRC_ALPHA (and ONE, ONE_MINUS_SRC_ALPHA for alpha).
   bool blend = false;
+  // The mesh's points or lines have no normals (Mesh::lit false): the colour is the base colour,
+  // unlit. Set per draw, from the mesh (material_inputs leaves it false).
+  bool unlit = false;
 };
 
 // Whether a mesh is drawn with per-pixel material inputs: its material has a texture or alphaMode
-// MASK or BLEND, or the mesh has vertex colours. Draws without them keep the per-material coefficients.
+// MASK or BLEND, or the mesh has vertex colours or is unlit. Draws without them keep the per-material coefficients.
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
 MaterialInputs material_inputs(const Scene& scene, int material_index);
 // Whether a draw of the scene blends (alphaMode BLEND): its colours then depend on the frame's

@@ -65,7 +65,7 @@ void add_inputs(const Scene& scene, PluginScene& out) {
   out.mesh_inputs.clear();
   for (const Mesh& m : scene.meshes)
     out.mesh_inputs.push_back({{floats_or_null(m.texcoords[0], m.positions.size()), floats_or_null(m.texcoords[1], m.positions.size())},
-                               floats_or_null(m.colors, m.positions.size())});
+                               floats_or_null(m.colors, m.positions.size()), std::uint32_t(m.topology), m.lit ? 0 : 1});
   out.material_inputs.clear();
   for (int i = 0; i <= int(scene.materials.size()); ++i) {  // the last: the default material
     const int index = i < int(scene.materials.size()) ? i : -1;

@@ -33,8 +33,8 @@ class PluginRenderer final : public Renderer {
       throw RenderError(label_ + ": span statistics are the C++ CPU renderer's own (make_cpu_renderer), not the plug-in ABI's");
     if (plugin_.abi_version < 2)
       for (const Mesh& mesh : scene.meshes)
-        if (uses_material_inputs(scene, mesh))
-          throw RenderError(label_ + ": an ABI version-1 plug-in cannot draw the textures and vertex colours of '" +
+        if (uses_material_inputs(scene, mesh) || mesh.topology != Topology::Triangles)
+          throw RenderError(label_ + ": an ABI version-1 plug-in cannot draw the textures, vertex colours, points and lines of '" +
                             scene.name + "' (mesh '" + mesh.name + "'; they need version 2)");
     make_plugin_scene(scene, view, scene_);
     const std::vector<std::string> settings = settings_(options);

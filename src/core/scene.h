@@ -9,12 +9,23 @@
 
 namespace pcphong {
 
-// One triangle list with one material (a glTF primitive of mode 4, or a strip/fan converted).
+// What a mesh's indices list (glTF 2.0 spec. 3.7.2.1): strips, fans and loops are converted to
+// lists by the loader.
+enum class Topology { Triangles, Lines, Points };
+constexpr int vertices_per_primitive(Topology t) { return t == Topology::Triangles ? 3 : t == Topology::Lines ? 2 : 1; }
+
+// One primitive list with one material (a glTF primitive; strips, fans and loops converted).
 struct Mesh {
   std::string name;
+  Topology topology = Topology::Triangles;
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // one per position, unit length (flat ones when the file had none)
-  std::vector<std::uint32_t> indices;  // three per triangle
+  // One per position, unit length: flat ones for triangles the file gave none; zeros for points
+  // and lines without NORMAL, which are drawn unlit (`lit` false).
+  std::vector<glm::vec3> normals;
+  std::vector<std::uint32_t> indices;  // vertices_per_primitive(topology) per primitive
+  // False for points and lines without NORMAL: their colour is the base colour, unlit, as the
+  // Khronos sample PrimitiveModeNormalsTest asks (glTF gives them nothing to light them with).
+  bool lit = true;
   int material = -1;                   // index into Scene::materials; -1 = the default material
   // Optional, one per position where not empty: glTF TEXCOORD_0 and TEXCOORD_1 (KHR_texture_transform
   // already applied, in double, by the loader), and COLOR_0 as linear RGBA in [0, 1].

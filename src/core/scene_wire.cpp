@@ -81,7 +81,8 @@ json scene_to_json(const Scene& s) {
   for (const Mesh& m : s.meshes)
     meshes.push_back({{"name", m.name}, {"positions", bytes(m.positions)}, {"normals", bytes(m.normals)},
                       {"indices", bytes(m.indices)}, {"material", m.material}, {"texcoords0", bytes(m.texcoords[0])},
-                      {"texcoords1", bytes(m.texcoords[1])}, {"colors", bytes(m.colors)}});
+                      {"texcoords1", bytes(m.texcoords[1])}, {"colors", bytes(m.colors)},
+                      {"topology", int(m.topology)}, {"lit", m.lit}});
   json images = json::array(), textures = json::array();
   for (const TextureImage& image : s.images) {
     json levels = json::array();
@@ -121,6 +122,10 @@ Scene scene_from_json(const json& j) try {
     m.texcoords[0] = from_bytes<glm::vec2>(j_mesh.at("texcoords0"));
     m.texcoords[1] = from_bytes<glm::vec2>(j_mesh.at("texcoords1"));
     m.colors = from_bytes<glm::vec4>(j_mesh.at("colors"));
+    const int topology = j_mesh.at("topology");
+    if (topology < 0 || topology > int(Topology::Points)) throw std::runtime_error("unknown topology");
+    m.topology = Topology(topology);
+    m.lit = j_mesh.at("lit");
   }
   for (const json& j_image : j.at("images")) {
     TextureImage& image = s.images.emplace_back();

@@ -105,6 +105,31 @@ bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipV
   return out.count >= 3;
 }
 
+template <class T>
+bool clip_line(const ClipVertexT<T>& a, const ClipVertexT<T>& b, ClipAttributes mode, ClipVertexT<T>& out_a,
+               ClipVertexT<T>& out_b) {
+  for (const ClipVertexT<T>* v : {&a, &b})
+    for (int k = 0; k < 6; ++k)
+      if (!std::isfinite(clip_distance(v->clip, k))) return false;
+  const unsigned ca = outcode(a.clip), cb = outcode(b.clip);
+  if (ca & cb) return false;
+  T ta = 0, tb = 0;
+  for (int k = 0; k < 6; ++k) {
+    if (!((ca | cb) & (1u << k))) continue;
+    const T da = clip_distance(a.clip, k), db = clip_distance(b.clip, k);
+    if (db < T(0)) tb = std::max(tb, db / (db - da));
+    if (da < T(0)) ta = std::max(ta, da / (da - db));
+    if (ta + tb >= T(1)) return false;
+  }
+  out_a = ca ? intersect(a, b, ta, mode) : a;
+  out_b = cb ? intersect(b, a, tb, mode) : b;
+  return true;
+}
+
+template bool clip_line(const ClipVertexT<float>&, const ClipVertexT<float>&, ClipAttributes, ClipVertexT<float>&,
+                        ClipVertexT<float>&);
+template bool clip_line(const ClipVertexT<double>&, const ClipVertexT<double>&, ClipAttributes, ClipVertexT<double>&,
+                        ClipVertexT<double>&);
 template bool clip_triangle(const ClipVertexT<float>&, const ClipVertexT<float>&, const ClipVertexT<float>&,
                             ClipAttributes, ClipPolygonT<float>&);
 template bool clip_triangle(const ClipVertexT<double>&, const ClipVertexT<double>&, const ClipVertexT<double>&,

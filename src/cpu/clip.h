@@ -51,4 +51,22 @@ template <class T>
 bool clip_triangle(const ClipVertexT<T>& a, const ClipVertexT<T>& b, const ClipVertexT<T>& c, ClipAttributes mode,
                    ClipPolygonT<T>& out);
 
+// Clips line (a, b) as llvmpipe's draw module does (draw_pipe_clip.c, do_clip_line: no guard band
+// for GL, whose rasterizer state leaves point_line_tri_clip off): over the planes set in the OR of
+// the outcodes, in order, t_a = max(d_a / (d_a - d_b)) where d_a < 0 and t_b likewise; dropped
+// when t_a + t_b >= 1, when both outcodes share a bit, or when a clip distance is NaN or Inf. An
+// endpoint outside is replaced by a + t_a (b - a) (b + t_b (a - b)), attributes as clip_triangle
+// makes them. Returns false when nothing is left.
+template <class T>
+bool clip_line(const ClipVertexT<T>& a, const ClipVertexT<T>& b, ClipAttributes mode, ClipVertexT<T>& out_a,
+               ClipVertexT<T>& out_b);
+
+// A point is drawn only when its vertex is inside every plane (draw_pipe_clip.c, clip_point).
+template <class T>
+bool point_inside(const ClipVertexT<T>& p) {
+  for (int k = 0; k < 6; ++k)
+    if (!(clip_distance(p.clip, k) >= T(0))) return false;  // outside, or NaN
+  return true;
+}
+
 }  // namespace pcphong

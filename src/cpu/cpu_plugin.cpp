@@ -46,12 +46,14 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   if (!s.mesh_inputs || !s.material_inputs) return;
   const pcphong_mesh_inputs& mesh = s.mesh_inputs[inst.mesh];
   const pcphong_material_inputs& in = s.material_inputs[inst.material];
+  if (mesh.topology > PCPHONG_TOPOLOGY_POINTS) throw RenderError("mesh " + std::to_string(inst.mesh) + ": unknown topology");
+  item.mesh.topology = Topology(mesh.topology);
   MaterialInputs& m = item.material_inputs;
   const pcphong_texture_ref* refs[kTextureSlots] = {&in.base_color, &in.metallic_roughness, &in.occlusion, &in.emissive_texture};
   for (int slot = 0; slot < kTextureSlots; ++slot) add_texture(s, *refs[slot], m.textures[slot], item.textures[slot]);
   bool textured = false;
   for (const InputTexture& t : m.textures) textured = textured || t.image;
-  if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f) && !in.blend) return;
+  if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f) && !in.blend && !mesh.unlit) return;
   const std::uint32_t n = s.meshes[inst.mesh].vertex_count;
   item.inputs = true;
   m.factor = glm::make_vec4(in.base_color_factor);
@@ -65,6 +67,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   m.double_sided = item.material.double_sided;
   m.alpha_cutoff = in.alpha_cutoff;
   m.blend = in.blend != 0;
+  m.unlit = mesh.unlit != 0;
   for (int set = 0; set < 2; ++set)
     if (const float* uv = mesh.texcoords[set]) item.mesh.texcoords[set] = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};

@@ -242,7 +242,11 @@ class CpuRenderer::Pipeline {
     return f;
   }
 
-  static std::size_t triangle_count(const DrawList& list, int i) { return list.items[std::size_t(i)].mesh.indices.size() / 3; }
+  // The draw's primitives: triangles, lines or points (set-up takes a range of them).
+  static std::size_t triangle_count(const DrawList& list, int i) {
+    const MeshArrays& mesh = list.items[std::size_t(i)].mesh;
+    return mesh.indices.size() / std::size_t(vertices_per_primitive(mesh.topology));
+  }
   static std::size_t frame_triangles(const DrawList& list) {
     std::size_t n = 0;
     for (int i = 0; i < int(list.items.size()); ++i) n += triangle_count(list, i);

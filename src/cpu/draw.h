@@ -59,6 +59,19 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
                      ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
                      std::vector<SetupTriangleT<T>>& out, std::vector<TriangleInputsT<T>>* inputs = nullptr);
 
+// Vertex i of the instance as the clipper receives it: the vertex shader's outputs, with its
+// material inputs, and lit where the varyings are lit colours (InstanceVertices::lit).
+template <class T>
+ClipVertexT<T> clip_vertex(const DrawList& list, const InstanceVertices<T>& v, std::uint32_t i, bool with_inputs);
+
+// The same for a draw of lines or points (DrawItem's mesh topology), [begin, end) its primitives:
+// each becomes the one or two records of the quad llvmpipe rasterizes for it, with its planes
+// (setup_lines.cpp, docs/points-and-lines.md).
+template <class T>
+void setup_lines_and_points(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
+                            ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
+                            std::vector<SetupTriangleT<T>>& out, std::vector<TriangleInputsT<T>>* inputs);
+
 // The rectangle of pixels a frame's draws may touch: the viewport within the frame.
 struct PixelBox {
   int x_lo, x_hi, y_lo, y_hi;

@@ -14,11 +14,13 @@ DrawList draw_list(const Scene& scene, const View& view) {
     item.mesh.positions = mesh.positions;
     item.mesh.normals = mesh.normals;
     item.mesh.indices = mesh.indices;
+    item.mesh.topology = mesh.topology;
     item.world = inst.world;
     item.material = phong_material(scene, mesh.material);
     if (uses_material_inputs(scene, mesh)) {
       item.inputs = true;
       item.material_inputs = material_inputs(scene, mesh.material);
+      item.material_inputs.unlit = !mesh.lit;
       for (int slot = 0; slot < kTextureSlots; ++slot)
         if (const TextureImage* image = item.material_inputs.textures[slot].image) item.textures[slot] = texture_view(*image);
       for (int set = 0; set < 2; ++set)

@@ -20,7 +20,8 @@ namespace pcphong {
 struct MeshArrays {
   std::span<const glm::vec3> positions;
   std::span<const glm::vec3> normals;       // one per position
-  std::span<const std::uint32_t> indices;   // three per triangle
+  Topology topology = Topology::Triangles;
+  std::span<const std::uint32_t> indices;   // vertices_per_primitive(topology) per primitive
   // With material inputs: the two sets of texture coordinates the material's textures read and
   // the colours, one per position, or empty ((0, 0) and white).
   std::span<const glm::vec2> texcoords[2];

@@ -250,6 +250,28 @@ void setup_inputs(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const Wi
 }
 
 template <class T>
+int setup_quad(const FixedPoint (&p)[4], const WindowVertexT<T> (&corner)[4], const InputVaryingsT<T>* corner_inputs,
+               VaryingPlanes varyings, VaryingPlanes input_planes, const RowShare& share, std::vector<SetupTriangleT<T>>& out,
+               std::vector<TriangleInputsT<T>>* inputs) {
+  static constexpr int kHalves[2][3] = {{0, 1, 2}, {0, 2, 3}};
+  int appended = 0;
+  for (const auto& h : kHalves) {
+    SnappedTriangle snapped;
+    if (!snapped_triangle(p[h[0]], p[h[1]], p[h[2]], false, CullMode::None, share, snapped)) continue;
+    SetupTriangleT<T>& t = out.emplace_back();
+    setup_snapped(corner[h[0]], corner[h[1]], corner[h[2]], snapped, t, varyings);
+    t.front_facing = true;  // points and lines are front-facing (GL 4.6 core spec. 14.6.1)
+    if (inputs) {
+      t.inputs = std::uint32_t(inputs->size());
+      setup_inputs(corner[h[0]], corner[h[1]], corner[h[2]], corner_inputs[h[0]], corner_inputs[h[1]], corner_inputs[h[2]],
+                   snapped.ccw, input_planes, inputs->emplace_back());
+    }
+    ++appended;
+  }
+  return appended;
+}
+
+template <class T>
 bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const WindowVertexT<T>& c, bool mirrored,
                     CullMode cull, SetupTriangleT<T>& out, VaryingPlanes varyings) {
   SnappedTriangle snapped;
@@ -259,10 +281,24 @@ bool setup_triangle(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const 
 }
 
 template <class T>
+ClipVertexT<T> clip_vertex(const DrawList& list, const InstanceVertices<T>& v, std::uint32_t i, bool with_inputs) {
+  const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
+  ClipVertexT<T> c = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
+  if (with_inputs) c.inputs = input_varyings<T>(mesh, i);
+  if constexpr (std::is_same_v<T, float>)  // the vertex shader's outputs, which the clipper interpolates
+    if (v.lit) light_vertex(list.items[std::size_t(v.instance)].material, list.lights, list.orthographic, c.normal, c.position);
+  return c;
+}
+
+template <class T>
 void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::size_t begin, std::size_t end,
                      ClipAttributes clip_mode, VaryingPlanes varyings, const RowShare& share,
                      std::vector<SetupTriangleT<T>>& out, std::vector<TriangleInputsT<T>>* inputs) {
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
+  if (mesh.topology != Topology::Triangles) {
+    setup_lines_and_points(list, v, begin, end, clip_mode, varyings, share, out, inputs);
+    return;
+  }
   const std::vector<WindowVertexT<T>>& window = v.window;
   const bool mirrored = v.matrices.mirrored;
   // Each triangle is snapped and tested first; one that survives is set up in place at the end of
@@ -310,13 +346,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
         record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
       return;
     }
-    auto clip = [&](std::uint32_t i) {
-      ClipVertexT<T> c = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
-      if (with_inputs) c.inputs = input_varyings<T>(mesh, i);
-      if constexpr (std::is_same_v<T, float>)  // the vertex shader's outputs, which the clipper interpolates
-        if (v.lit) light_vertex(list.items[std::size_t(v.instance)].material, list.lights, list.orthographic, c.normal, c.position);
-      return c;
-    };
+    auto clip = [&](std::uint32_t i) { return clip_vertex(list, v, i, with_inputs); };
     if (!clip_triangle(clip(i0), clip(i1), clip(i2), clip_mode, poly)) return;
     WindowVertexT<T> fan[ClipPolygonT<T>::kCapacity];
     for (int j = 0; j < poly.count; ++j) to_window(poly.v[j], list.view.viewport, fan[j]);
@@ -349,6 +379,12 @@ template void setup_triangles(const DrawList&, const InstanceVertices<float>&, s
 template void setup_triangles(const DrawList&, const InstanceVertices<double>&, std::size_t, std::size_t, ClipAttributes,
                               VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<double>>&,
                               std::vector<TriangleInputsT<double>>*);
+template ClipVertexT<float> clip_vertex(const DrawList&, const InstanceVertices<float>&, std::uint32_t, bool);
+template ClipVertexT<double> clip_vertex(const DrawList&, const InstanceVertices<double>&, std::uint32_t, bool);
+template int setup_quad(const FixedPoint (&)[4], const WindowVertexT<float> (&)[4], const InputVaryingsT<float>*, VaryingPlanes,
+                        VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<float>>&, std::vector<TriangleInputsT<float>>*);
+template int setup_quad(const FixedPoint (&)[4], const WindowVertexT<double> (&)[4], const InputVaryingsT<double>*, VaryingPlanes,
+                        VaryingPlanes, const RowShare&, std::vector<SetupTriangleT<double>>&, std::vector<TriangleInputsT<double>>*);
 template bool setup_triangle(const WindowVertexT<float>&, const WindowVertexT<float>&, const WindowVertexT<float>&, bool,
                              CullMode, SetupTriangleT<float>&, VaryingPlanes);
 template bool setup_triangle(const WindowVertexT<double>&, const WindowVertexT<double>&, const WindowVertexT<double>&,

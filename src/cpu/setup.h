@@ -205,6 +205,18 @@ void setup_inputs(const WindowVertexT<T>& a, const WindowVertexT<T>& b, const Wi
                   const InputVaryingsT<T>& ia, const InputVaryingsT<T>& ib, const InputVaryingsT<T>& ic, bool ccw,
                   VaryingPlanes varyings, TriangleInputsT<T>& out);
 
+// The records of a convex quad that a line or point covers (setup_lines.cpp), snapped by the caller
+// to the corners p[0..3] (counter-clockwise or not): its halves (p0, p1, p2) and (p0, p2, p3),
+// appended to `out` where they cover a pixel centre of `share`'s rows. The shared diagonal's tie
+// rule gives its centres to exactly one half, and every other edge keeps the quad's own rule, so
+// the halves cover what the quad covers. Each is front-facing, with the corners' values
+// (`corner`, and `corner_inputs` where `inputs` is given) and the planes set up from them, which
+// the caller replaces by the primitive's own. Returns how many were appended.
+template <class T>
+int setup_quad(const FixedPoint (&p)[4], const WindowVertexT<T> (&corner)[4], const InputVaryingsT<T>* corner_inputs,
+               VaryingPlanes varyings, VaryingPlanes input_planes, const RowShare& share, std::vector<SetupTriangleT<T>>& out,
+               std::vector<TriangleInputsT<T>>* inputs);
+
 // Set-up's wide filter (setup_wide.cpp), for scenes of many small triangles. It makes the tests
 // that drop a triangle whatever the thread's share (zero snapped area, a back face under
 // CullMode::Back, no pixel centre in its box, none covered in a box of at most four) on

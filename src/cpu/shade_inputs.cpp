@@ -108,6 +108,14 @@ float inputs_term(const ShadeContext& ctx, const MaterialInputs& m, const PhongM
   return spread_term<T>(ctx, material, glm::vec3(base), metallic, roughness, occlusion, d, n, p);
 }
 
+// An unlit pixel's inputs term: its colour is the base colour, factor * texel * colour, whose change
+// is bounded as inputs_term bounds d.base. The span's bound_lsb, the lighting's part, is kept: an
+// over-count for a pixel that is not lit, never an under-count.
+inline float unlit_term(const MaterialInputs& m, const glm::vec4& colour, const glm::vec4& texel, const glm::vec4& spread, float dc) {
+  const glm::vec3 d = glm::abs(glm::vec3(m.factor)) * (glm::vec3(colour) * glm::vec3(spread) + (glm::vec3(texel) + glm::vec3(spread)) * dc);
+  return std::max({d.r, d.g, d.b});
+}
+
 // Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in
 // `lods`), and with bounds its spread over how far the model's t_w error moves them.
 template <class T>
@@ -209,7 +217,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
-  const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness];
+  const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !m.unlit;
   thread_local CoarseLight<T> points;
   if (coarse) {
     light_points(ctx, a, b, m.shininess, tw, count, points);
@@ -248,6 +256,10 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     const glm::vec4 texel = texels.at[kBaseColour];
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
     if (base.a < m.alpha_cutoff) return std::nullopt;    // alphaMode MASK: discarded
+    if (m.unlit) {  // points and lines without normals: the base colour (phong.frag, u_unlit)
+      if (bounds) pixel_bound = std::min(255.0f, bound_lsb + 255.0f * unlit_term(m, colour, texel, spread[kBaseColour], in.tw_error * colour_change));
+      return Vec4<T>(T(base.r), T(base.g), T(base.b), T(base.a));
+    }
     const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
     // The pixel's own normal lights it, and with bounds its inputs' term; a coarse pixel without
     // bounds takes its light sums from the shading points instead.

@@ -1,5 +1,6 @@
 // The pieces the built-in scenes are made of (builtin_parts.cpp), and the scene makers outside
-// builtin_scenes.cpp: the textured ones (builtin_textured.cpp).
+// builtin_scenes.cpp: the textured ones (builtin_textured.cpp) and points and lines
+// (builtin_points_lines.cpp).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -45,5 +46,6 @@ Scene alpha_mask();
 Scene textured_corridor();
 Scene alpha_blend();
 Scene vertex_colours();
+Scene points_and_lines();
 
 }  // namespace pcphong::builtin

@@ -156,8 +156,10 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
     materials.push_back(material);
   }
   for (const Mesh& m : scene.meshes) {
-    json prim = {{"attributes", {{"POSITION", bin.vec3(m.positions, true)}, {"NORMAL", bin.vec3(m.normals, false)}}},
-                 {"indices", bin.indices(m.indices)}, {"mode", 4}};
+    // glTF modes POINTS 0, LINES 1, TRIANGLES 4; unlit points and lines have no NORMAL (scene.h).
+    const int mode = m.topology == Topology::Points ? 0 : m.topology == Topology::Lines ? 1 : 4;
+    json prim = {{"attributes", {{"POSITION", bin.vec3(m.positions, true)}}}, {"indices", bin.indices(m.indices)}, {"mode", mode}};
+    if (m.lit) prim["attributes"]["NORMAL"] = bin.vec3(m.normals, false);
     for (int set = 0; set < 2; ++set)
       if (!m.texcoords[set].empty()) prim["attributes"]["TEXCOORD_" + std::to_string(set)] = bin.floats(m.texcoords[set], "VEC2");
     if (!m.colors.empty()) prim["attributes"]["COLOR_0"] = bin.floats(m.colors, "VEC4");

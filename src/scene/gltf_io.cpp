@@ -39,7 +39,6 @@ struct Loader {
   Scene& scene;
   std::set<std::string> warned;
   std::vector<std::vector<int>> meshes_of_gltf_mesh;  // glTF mesh -> Scene::meshes indices
-  int skipped_points_and_lines = 0;
 
   [[noreturn]] void fail(const std::string& cause) const { throw SceneError(path + ": " + cause); }
   void warn(const std::string& w) {
@@ -175,10 +174,23 @@ struct Loader {
     return out;
   }
 
-  // Strips and fans become lists (glTF 2.0 spec. 3.7.2.1), keeping the winding of the first triangle.
-  static std::vector<std::uint32_t> to_triangle_list(const std::vector<std::uint32_t>& idx, int mode) {
-    if (mode == TINYGLTF_MODE_TRIANGLES) return std::vector<std::uint32_t>(idx.begin(), idx.begin() + idx.size() / 3 * 3);
+  // Strips, fans and loops become lists (glTF 2.0 spec. 3.7.2.1), keeping the winding of a strip's
+  // first triangle. GL draws a strip or loop as the segments a list of them would give (GL 4.6
+  // core spec. 10.1.2-10.1.3), and llvmpipe's draw module splits it so before set-up: the list is
+  // drawn as the strip is.
+  static std::vector<std::uint32_t> to_list(const std::vector<std::uint32_t>& idx, int mode) {
+    switch (mode) {
+      case TINYGLTF_MODE_POINTS: return idx;
+      case TINYGLTF_MODE_LINE: return std::vector<std::uint32_t>(idx.begin(), idx.begin() + idx.size() / 2 * 2);
+      case TINYGLTF_MODE_TRIANGLES: return std::vector<std::uint32_t>(idx.begin(), idx.begin() + idx.size() / 3 * 3);
+      default: break;
+    }
     std::vector<std::uint32_t> out;
+    if (mode == TINYGLTF_MODE_LINE_STRIP || mode == TINYGLTF_MODE_LINE_LOOP) {
+      for (std::size_t i = 1; i < idx.size(); ++i) out.insert(out.end(), {idx[i - 1], idx[i]});
+      if (mode == TINYGLTF_MODE_LINE_LOOP && idx.size() >= 2) out.insert(out.end(), {idx.back(), idx[0]});
+      return out;
+    }
     for (std::size_t i = 2; i < idx.size(); ++i) {
       if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
@@ -188,6 +200,12 @@ struct Loader {
       }
     }
     return out;
+  }
+
+  static Topology topology_of(int mode) {
+    if (mode == TINYGLTF_MODE_POINTS) return Topology::Points;
+    if (mode <= TINYGLTF_MODE_LINE_STRIP) return Topology::Lines;  // LINES 1, LINE_LOOP 2, LINE_STRIP 3
+    return Topology::Triangles;
   }
 
   // Without NORMAL, glTF asks for flat normals: every triangle gets its own three vertices.
@@ -233,7 +251,8 @@ struct Loader {
       idx.resize(m.positions.size());
       for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = std::uint32_t(i);
     }
-    m.indices = to_triangle_list(idx, p.mode);
+    m.topology = topology_of(p.mode);
+    m.indices = to_list(idx, p.mode);
     m.material = p.material;
     if (p.material >= int(model.materials.size())) fail(what + ": material " + std::to_string(p.material) + " does not exist");
     auto nrm = p.attributes.find("NORMAL");
@@ -253,7 +272,14 @@ struct Loader {
       for (const glm::vec4& c : read_normalized(colour->second, 3, 4, what + " COLOR_0")) m.colors.push_back(glm::clamp(c, 0.0f, 1.0f));
       if (m.colors.size() != m.positions.size()) fail(what + ": COLOR_0 and POSITION counts differ");
     }
-    if (nrm == p.attributes.end()) make_flat_normals(m);
+    if (nrm == p.attributes.end()) {
+      if (m.topology == Topology::Triangles) {
+        make_flat_normals(m);
+      } else {  // nothing to light them with: drawn unlit (scene.h, Mesh::lit)
+        m.normals.assign(m.positions.size(), glm::vec3(0.0f));
+        m.lit = false;
+      }
+    }
     return m;
   }
 
@@ -264,10 +290,8 @@ struct Loader {
       for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
         const tinygltf::Primitive& p = gm.primitives[pi];
         const std::string what = "mesh " + std::to_string(mi) + " primitive " + std::to_string(pi);
-        if (p.mode < TINYGLTF_MODE_TRIANGLES || p.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
-          ++skipped_points_and_lines;
-          continue;
-        }
+        if (p.mode < TINYGLTF_MODE_POINTS || p.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+          fail(what + ": unknown primitive mode " + std::to_string(p.mode));
         Mesh m = load_primitive(p, what);
         m.name = gm.name.empty() ? "mesh" + std::to_string(mi) : gm.name;
         if (gm.primitives.size() > 1) m.name.append("/").append(std::to_string(pi));
@@ -275,8 +299,6 @@ struct Loader {
         scene.meshes.push_back(std::move(m));
       }
     }
-    if (skipped_points_and_lines > 0)
-      warn("points and lines are not drawn (" + std::to_string(skipped_points_and_lines) + " primitives skipped)");
   }
 
   void load_materials() {
@@ -650,7 +672,7 @@ Scene load_gltf(const std::string& path) {
   if (!ok) throw SceneError(path + ": " + one_line(err.empty() ? "tinygltf could not parse the file" : err));
   Scene scene;
   scene.name = fs::path(path).stem().string();
-  Loader loader{path, model, scene, {}, {}, 0, {}};
+  Loader loader{path, model, scene, {}, {}, {}};
   loader.load();
   return scene;
 }

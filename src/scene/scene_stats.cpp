@@ -12,7 +12,8 @@ SceneInfo scene_info(const Scene& scene, const View& view) {
   s.eye_depth_max = 0;
   for (const Instance& inst : scene.instances) {
     const Mesh& m = scene.meshes[inst.mesh];
-    s.triangles_drawn += m.indices.size() / 3;
+    const std::size_t primitives = m.indices.size() / std::size_t(vertices_per_primitive(m.topology));
+    (m.topology == Topology::Triangles ? s.triangles_drawn : m.topology == Topology::Lines ? s.lines_drawn : s.points_drawn) += primitives;
     s.vertices += m.positions.size();
     const glm::dmat4 mv = view.view * inst.world;
     for (const glm::vec3& p : m.positions) {

@@ -9,6 +9,7 @@ namespace pcphong {
 
 struct SceneInfo {
   std::size_t triangles_drawn = 0;  // over every instance
+  std::size_t lines_drawn = 0, points_drawn = 0;
   std::size_t vertices = 0;
   Bounds bounds;
   double eye_depth_min = 0, eye_depth_max = 0;  // of vertices in front of the eye (Z = -z_eye > 0)
