@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes a fuzzing seed with what the image path reads: a GLB whose quad has TEXCOORD_0 (normalized
-bytes), COLOR_0 and a blended material whose four textures read a PNG in a buffer view, with a
-sampler, KHR_texture_transform and KHR_materials_emissive_strength. Usage: textured_seed.py OUT.glb"""
+bytes), COLOR_0, TANGENT and a blended material whose five textures (normal included) read a PNG
+in a buffer view, with a sampler, KHR_texture_transform and KHR_materials_emissive_strength, and
+the same vertices drawn as a line loop and as points, unlit. Usage: textured_seed.py OUT.glb"""
 import json
 import struct
 import sys
@@ -27,6 +28,7 @@ def main(out):
     normals = struct.pack("<12f", *([0, 0, 1] * 4))
     uv = bytes([0, 0, 255, 0, 255, 255, 0, 255])
     colours = struct.pack("<16f", 1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1)
+    tangents = struct.pack("<16f", *([1, 0, 0, 1] * 3 + [1, 0, 0, -1]))
     indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3)
     accessors = [
         {"bufferView": view(positions), "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
@@ -34,17 +36,21 @@ def main(out):
         {"bufferView": view(uv), "componentType": 5121, "normalized": True, "count": 4, "type": "VEC2"},
         {"bufferView": view(colours), "componentType": 5126, "count": 4, "type": "VEC4"},
         {"bufferView": view(indices), "componentType": 5123, "count": 6, "type": "SCALAR"},
+        {"bufferView": view(tangents), "componentType": 5126, "count": 4, "type": "VEC4"},
     ]
     image = view(png(8, 6))
     doc = {
         "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "COLOR_0": 3},
-                                    "indices": 4, "material": 0}]}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "COLOR_0": 3,
+                                                   "TANGENT": 5}, "indices": 4, "material": 0},
+                                   {"attributes": {"POSITION": 0, "COLOR_0": 3}, "mode": 2},
+                                   {"attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "indices": 4, "mode": 0, "material": 0}]}],
         "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {
             "index": 0, "extensions": {"KHR_texture_transform": {"offset": [0.25, 0], "scale": [2, 2]}}},
                                                 "metallicRoughnessTexture": {"index": 0}},
                        "occlusionTexture": {"index": 0, "strength": 0.5},
                        "emissiveTexture": {"index": 0}, "emissiveFactor": [1, 0.5, 0],
+                       "normalTexture": {"index": 0, "scale": 0.8},
                        "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2}},
                        "alphaMode": "BLEND"}],
         "textures": [{"source": 0, "sampler": 0}],

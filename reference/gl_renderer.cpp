@@ -165,7 +165,7 @@ class MesaRenderer final : public Renderer {
   };
 
   struct MeshBuffers {
-    GLuint vao = 0, vbo[6] = {};  // positions, normals, indices, texcoords 0, colours, texcoords 1
+    GLuint vao = 0, vbo[7] = {};  // positions, normals, indices, texcoords 0, colours, texcoords 1, tangents
     GLsizei count = 0;
   };
 
@@ -176,7 +176,7 @@ class MesaRenderer final : public Renderer {
       MeshBuffers& b = out[i];
       gl_.GenVertexArrays(1, &b.vao);
       gl_.BindVertexArray(b.vao);
-      gl_.GenBuffers(6, b.vbo);
+      gl_.GenBuffers(7, b.vbo);
       gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[0]);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.positions.size() * 12), m.positions.data(), GL_STATIC_DRAW);
       gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
@@ -214,6 +214,15 @@ class MesaRenderer final : public Renderer {
       gl_.EnableVertexAttribArray(3);
     } else {
       gl_.DisableVertexAttribArray(3);
+    }
+    // Attribute 5: the tangents a normal texture reads (a constant where the mesh has none).
+    if (m.tangents.size() == m.positions.size()) {
+      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[6]);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.tangents.size() * 16), m.tangents.data(), GL_STATIC_DRAW);
+      gl_.VertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_.EnableVertexAttribArray(5);
+    } else {
+      gl_.DisableVertexAttribArray(5);
     }
   }
 
@@ -254,7 +263,7 @@ class MesaRenderer final : public Renderer {
   // of its own (two slots may read one image through different samplers).
   void set_inputs(GLuint program, const MaterialInputs& in, const TextureSet& textures) {
     static const char* const names[kTextureSlots] = {"u_base_color_texture", "u_mr_texture", "u_occlusion_texture",
-                                                     "u_emissive_texture"};
+                                                     "u_emissive_texture", "u_normal_texture"};
     GLint texcoord[kTextureSlots];
     for (int slot = 0; slot < kTextureSlots; ++slot) {
       const InputTexture& t = in.textures[slot];
@@ -283,6 +292,8 @@ class MesaRenderer final : public Renderer {
     gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
     gl_.Uniform1i(loc(program, "u_blend"), in.blend ? 1 : 0);
     gl_.Uniform1i(loc(program, "u_unlit"), in.unlit ? 1 : 0);
+    gl_.Uniform1i(loc(program, "u_has_normal_texture"), in.textures[kNormal].image ? 1 : 0);
+    gl_.Uniform1f(loc(program, "u_normal_scale"), in.normal_scale);
   }
 
   struct Target {
@@ -350,10 +361,7 @@ class MesaRenderer final : public Renderer {
     std::vector<DrawInputs> out(scene.meshes.size());
     if (options.interp == Interp::Gouraud) return out;
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-      if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) {
-        out[i].in = material_inputs(scene, scene.meshes[i].material);
-        out[i].in.unlit = !scene.meshes[i].lit;
-      }
+      if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) out[i].in = mesh_material_inputs(scene, scene.meshes[i]);
     return out;
   }
 
@@ -454,7 +462,7 @@ class MesaRenderer final : public Renderer {
     const GLenum error = gl_.GetError();
 
     for (const MeshBuffers& b : buffers) {
-      gl_.DeleteBuffers(6, b.vbo);
+      gl_.DeleteBuffers(7, b.vbo);
       gl_.DeleteVertexArrays(1, &b.vao);
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);

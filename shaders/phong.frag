@@ -12,11 +12,15 @@ INTERP in vec3 v_position;
 INTERP in vec2 v_texcoord0;
 INTERP in vec2 v_texcoord1;
 INTERP in vec4 v_color;
+INTERP in vec4 v_tangent;
 uniform sampler2D u_base_color_texture;  // GL_SRGB8_ALPHA8
 uniform sampler2D u_mr_texture;          // GL_RGBA8: roughness G, metallic B
 uniform sampler2D u_occlusion_texture;   // GL_RGBA8: R
 uniform sampler2D u_emissive_texture;    // GL_SRGB8_ALPHA8
-uniform int u_texcoord[4];               // the set each of the four reads, 0 or 1
+uniform sampler2D u_normal_texture;      // GL_RGBA8: a tangent-space normal
+uniform int u_texcoord[5];               // the set each of the five reads, 0 or 1
+uniform bool u_has_normal_texture;       // a normal texture is read (the mesh has tangents)
+uniform float u_normal_scale;
 uniform bool u_has_mr;                   // a metallic-roughness texture is read
 uniform bool u_has_occlusion;            // an occlusion texture is read
 uniform vec4 u_base_color_factor;
@@ -81,6 +85,20 @@ void main() {
 #endif
   {
     vec3 n = normalize(v_normal);
+#ifdef MATERIAL_INPUTS
+    // glTF 2.0 spec. 3.9.3: the texture's tangent-space normal, turned into the frame of the
+    // tangent, the bitangent cross(n, t) w and the normal. Written out as lighting.cpp's
+    // normal_mapped computes it, operation for operation.
+    if (u_has_normal_texture) {
+      vec3 t = normalize(v_tangent.xyz);
+      vec3 b = vec3(n.y * t.z - n.z * t.y, n.z * t.x - n.x * t.z, n.x * t.y - n.y * t.x) * v_tangent.w;
+      vec3 m = texture(u_normal_texture, texcoord(4)).rgb * 2.0 - 1.0;
+      m.x = m.x * u_normal_scale;
+      m.y = m.y * u_normal_scale;
+      m = normalize(m);
+      n = normalize((t * m.x + b * m.y) + n * m.z);
+    }
+#endif
     // glTF 2.0 spec. 3.9.2: back faces of double-sided materials use the reversed normal (points
     // and lines are front-facing, GL 4.6 core spec. 14.6.1).
     if (u_double_sided && !gl_FrontFacing) n = -n;

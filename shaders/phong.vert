@@ -17,9 +17,13 @@ INTERP out vec3 v_position;  // eye space
 layout(location = 2) in vec2 a_texcoord0;
 layout(location = 3) in vec4 a_color;
 layout(location = 4) in vec2 a_texcoord1;
+// TANGENT (xyz, w the bitangent's sign), into eye space by the model-view matrix as positions'
+// directions are (glTF 2.0 spec. 3.7.2.1); (0, 0, 0, 1) where the mesh has none.
+layout(location = 5) in vec4 a_tangent;
 INTERP out vec2 v_texcoord0;
 INTERP out vec2 v_texcoord1;
 INTERP out vec4 v_color;
+INTERP out vec4 v_tangent;
 #endif
 
 void main() {
@@ -31,5 +35,6 @@ void main() {
   v_texcoord0 = a_texcoord0;
   v_texcoord1 = a_texcoord1;
   v_color = a_color;
+  v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w);
 #endif
 }

@@ -85,9 +85,9 @@ foreach(size 640x480 1920x1080)
   # The same baseline on the textured scenes drawn by name, not in builtin (whose checker and
   # vertex-colours hold the base colour textures and colours): alphaMode MASK's discards, BLEND's
   # blending (alpha-blend), and the metallic-roughness, occlusion (second coordinates) and emissive
-  # textures of textured-corridor, every pixel (cpu/texture_sample.cpp is llvmpipe's sampler step
-  # for step).
-  foreach(scene alpha-mask alpha-blend textured-corridor)
+  # textures of textured-corridor, and normal-mapped's normal textures, every pixel
+  # (cpu/texture_sample.cpp is llvmpipe's sampler step for step).
+  foreach(scene alpha-mask alpha-blend textured-corridor normal-mapped)
     add_test(NAME identical.textured.${scene}.plane.${size}
              COMMAND pcphong compare ${scene} --model plane --size ${size} ${PCPHONG_IDENTICAL})
     add_test(NAME identical.textured.${scene}.plane-noperspective.${size}
@@ -116,7 +116,7 @@ endforeach()
 # exact and affine on alpha-blend, textured-corridor and points-and-lines: no pixel beyond its
 # bound, whose terms take in what a pixel is blended over and every texture it reads
 # (docs/textures.md, "The bound"), and the unlit colours of lines and points.
-foreach(scene alpha-blend textured-corridor)
+foreach(scene alpha-blend textured-corridor normal-mapped)
   foreach(model exact affine)
     add_test(NAME conformance.textured.${model}.${scene}
              COMMAND pcphong compare ${scene} --model ${model} --bounds --failpercent 0)

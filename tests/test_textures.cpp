@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/lighting.h"
 #include "cpu/texture_sample.h"
 #include "io/image_io.h"
 #include "io/texture_files.h"
@@ -225,6 +226,46 @@ TEST(Textures, TheLoaderReadsTheMaterialMapsEachAtItsCoordinates) {
   EXPECT_NE(s.warnings[0].find("more than two sets of coordinates"), std::string::npos) << s.warnings[0];
 }
 
+// Appends a float accessor of `count` VECn to the document built by textured_quad.
+int add_floats(json& j, std::vector<unsigned char>& bin, const std::vector<float>& values, int n) {
+  while (bin.size() % 4) bin.push_back(0);
+  j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", values.size() * 4}});
+  const auto* p = reinterpret_cast<const unsigned char*>(values.data());
+  bin.insert(bin.end(), p, p + values.size() * 4);
+  j["accessors"].push_back({{"bufferView", int(j["bufferViews"].size()) - 1}, {"componentType", 5126},
+                            {"count", int(values.size()) / n}, {"type", "VEC" + std::to_string(n)}});
+  return int(j["accessors"].size()) - 1;
+}
+
+TEST(Textures, ANormalTextureIsReadWithItsScaleWhereTheMeshHasTangents) {
+  TempDir t;
+  std::vector<unsigned char> bin;
+  json j = textured_quad(bin);
+  write_rgba8((t.path / "image.png").string(), 1, 1, {128, 128, 255, 255});
+  j["materials"][0]["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
+  json& attributes = j["meshes"][0]["primitives"][0]["attributes"];
+  attributes["NORMAL"] = add_floats(j, bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, 3);
+  attributes["TANGENT"] = add_floats(j, bin, {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, -1, 1, 0, 0, 1}, 4);
+  Scene s = load_with_images(write_doc(t.path, j, bin));
+  EXPECT_EQ(s.materials[0].normal_texture.texture, 0);
+  EXPECT_EQ(s.materials[0].normal_scale, 0.5f);
+  ASSERT_EQ(s.meshes[0].tangents.size(), 4u);
+  EXPECT_EQ(s.meshes[0].tangents[2], glm::vec4(1, 0, 0, -1));
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_TRUE(mesh_material_inputs(s, s.meshes[0]).textures[kNormal].image);
+  // Without TANGENT: one warning, and the normal texture is not read.
+  attributes.erase("TANGENT");
+  s = load_with_images(write_doc(t.path, j, bin));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("has none: drawn without its normal texture"), std::string::npos) << s.warnings[0];
+  EXPECT_FALSE(mesh_material_inputs(s, s.meshes[0]).textures[kNormal].image);
+  // Without NORMAL, TANGENT is ignored (glTF 2.0 spec. 3.7.2.1): the mesh is flat-shaded.
+  attributes.erase("NORMAL");
+  attributes["TANGENT"] = add_floats(j, bin, {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, 4);
+  s = load_with_images(write_doc(t.path, j, bin));
+  EXPECT_TRUE(s.meshes[0].tangents.empty());
+}
+
 TEST(Textures, AKhronosJpegDecodes) {
   const fs::path vc = fs::path(PCPHONG_SHARED_SCENES) / "khronos" / "VC" / "VC.gltf";
   if (!fs::exists(vc)) GTEST_SKIP() << "SKIPPED: " << vc << " is absent (its images are the JPEGs this reads)";
@@ -274,6 +315,8 @@ TEST(Textures, BadImagesAndSamplersAreOneLineNamingTheFileAndTheCause) {
              "baseColorTexture 5 does not exist");
   expect_bad([](json& j, const fs::path&) { j["materials"][0]["occlusionTexture"] = {{"index", 3}}; },
              "occlusionTexture 3 does not exist");
+  expect_bad([](json& j, const fs::path&) { j["materials"][0]["normalTexture"] = {{"index", 7}}; },
+             "material 0: normalTexture 7 does not exist");
   expect_bad([](json& j, const fs::path&) { j["materials"][0]["emissiveTexture"] = {{"index", 0}, {"texCoord", 2}}; },
              "emissiveTexture reads TEXCOORD_2");
   expect_bad([](json& j, const fs::path&) {

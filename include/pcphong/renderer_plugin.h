@@ -112,6 +112,8 @@ enum { PCPHONG_TOPOLOGY_TRIANGLES = 0, PCPHONG_TOPOLOGY_LINES = 1, PCPHONG_TOPOL
 typedef struct pcphong_mesh_inputs {
   const float* texcoords[2];  /* TEXCOORD_0, TEXCOORD_1: 2 floats per vertex (glTF uv: origin top left) */
   const float* colors;        /* COLOR_0: 4 floats per vertex, linear RGBA in [0, 1]; NULL = white */
+  const float* tangents;      /* TANGENT: 4 floats per vertex, object space, w the bitangent's sign;
+                                 NULL = none (the material's normal texture is then not read) */
   uint32_t topology;          /* PCPHONG_TOPOLOGY_* */
   int32_t unlit;              /* 1: colour = base colour, no lighting */
 } pcphong_mesh_inputs;
@@ -168,6 +170,12 @@ typedef struct pcphong_material_inputs {
                                        ONE_MINUS_SRC_ALPHA (rgb: c a + d (1 - a); alpha:
                                        a + d_a (1 - a); each step rounded); depth is written as
                                        for any fragment */
+  /* A tangent-space normal texture (linear), read where the mesh has tangents: with t =
+   * normalize(T), T the tangent times model_view's upper 3x3 and interpolated, b = cross(n, t) w,
+   * m = normalize((2 texel.rgb - 1) * (normal_scale, normal_scale, 1)), the normal lit is
+   * normalize((t m.x + b m.y) + n m.z), before a back face's flip (src/core/lighting.h, normal_mapped). */
+  pcphong_texture_ref normal_texture;
+  float normal_scale;
 } pcphong_material_inputs;
 
 typedef struct pcphong_scene {

@@ -35,7 +35,8 @@ bool uses_material_inputs(const Scene& scene, const Mesh& mesh) {
   if (mesh.material < 0 || mesh.material >= int(scene.materials.size())) return false;
   const Material& m = scene.materials[std::size_t(mesh.material)];
   return m.base_color_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
-         m.occlusion_texture.texture >= 0 || m.emissive_texture.texture >= 0 || m.alpha_mode != Material::AlphaMode::Opaque;
+         m.occlusion_texture.texture >= 0 || m.emissive_texture.texture >= 0 ||
+         (m.normal_texture.texture >= 0 && !mesh.tangents.empty()) || m.alpha_mode != Material::AlphaMode::Opaque;
 }
 
 bool scene_blends(const Scene& scene) {
@@ -81,8 +82,17 @@ MaterialInputs material_inputs(const Scene& scene, int material_index) {
   in.textures[kMetallicRoughness] = input_texture(scene, m.metallic_roughness_texture);
   in.textures[kOcclusion] = input_texture(scene, m.occlusion_texture);
   in.textures[kEmissive] = input_texture(scene, m.emissive_texture);
+  in.textures[kNormal] = input_texture(scene, m.normal_texture);
+  in.normal_scale = m.normal_scale;
   if (m.alpha_mode == Material::AlphaMode::Mask) in.alpha_cutoff = m.alpha_cutoff;
   in.blend = m.alpha_mode == Material::AlphaMode::Blend;
+  return in;
+}
+
+MaterialInputs mesh_material_inputs(const Scene& scene, const Mesh& mesh) {
+  MaterialInputs in = material_inputs(scene, mesh.material);
+  in.unlit = !mesh.lit;
+  if (mesh.tangents.size() != mesh.positions.size()) in.textures[kNormal] = {};
   return in;
 }
 
@@ -231,6 +241,34 @@ LightSums<T> light_sums_as(const std::vector<EyeLight>& lights, glm::vec<3, T> n
     }
   }
   return out;
+}
+
+// phong.frag's normal texture block, statement for statement (no fused operations, dot() from the
+// last component, cross() written out as the shader writes it).
+template <class T>
+glm::vec<3, T> normal_mapped(const glm::vec<3, T>& n, const glm::vec<4, T>& tangent, const glm::vec4& texel, float scale) {
+  using V = glm::vec<3, T>;
+  const V t = shader_normalize(V(tangent));
+  const V b = V(n.y * t.z - n.z * t.y, n.z * t.x - n.x * t.z, n.x * t.y - n.y * t.x) * tangent.w;
+  V m = V(glm::vec3(texel)) * T(2) - T(1);
+  m.x = m.x * T(scale);
+  m.y = m.y * T(scale);
+  m = shader_normalize(m);
+  return shader_normalize((t * m.x + b * m.y) + n * m.z);
+}
+
+template glm::vec<3, float> normal_mapped(const glm::vec<3, float>&, const glm::vec<4, float>&, const glm::vec4&, float);
+template glm::vec<3, double> normal_mapped(const glm::vec<3, double>&, const glm::vec<4, double>&, const glm::vec4&, float);
+
+float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& p) {
+  glm::vec3 sum(0.0f);
+  for (const EyeLight& light : lights) {
+    glm::vec3 l;
+    float att;
+    light_at(light, p, l, att);
+    sum += att * light.color * (m.diffuse + 4.0f * m.shininess * m.specular);
+  }
+  return std::max({sum.r, sum.g, sum.b});
 }
 
 template LightSums<float> light_sums_as(const std::vector<EyeLight>&, glm::vec<3, float>, glm::vec<3, float>, bool, float);

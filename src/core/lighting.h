@@ -30,8 +30,8 @@ PhongMaterial phong_material(const Material& m);
 PhongMaterial phong_material(const Scene& scene, int material_index);
 
 // The textures a material reads, each sampled per pixel (glTF 2.0 spec. 3.9): base colour and
-// emissive are sRGB (GL_SRGB8_ALPHA8), metallic-roughness and occlusion linear (GL_RGBA8).
-enum TextureSlot { kBaseColour, kMetallicRoughness, kOcclusion, kEmissive, kTextureSlots };
+// emissive are sRGB (GL_SRGB8_ALPHA8), metallic-roughness, occlusion and normal linear (GL_RGBA8).
+enum TextureSlot { kBaseColour, kMetallicRoughness, kOcclusion, kEmissive, kNormal, kTextureSlots };
 constexpr bool slot_is_srgb(int slot) { return slot == kBaseColour || slot == kEmissive; }
 
 struct InputTexture {
@@ -64,19 +64,23 @@ struct MaterialInputs {
   // The mesh's points or lines have no normals (Mesh::lit false): the colour is the base colour,
   // unlit. Set per draw, from the mesh (material_inputs leaves it false).
   bool unlit = false;
+  float normal_scale = 1.0f;  // the normal texture's scale (textures[kNormal], read with tangents only)
 };
 
 // Whether a mesh is drawn with per-pixel material inputs: its material has a texture or alphaMode
 // MASK or BLEND, or the mesh has vertex colours or is unlit. Draws without them keep the per-material coefficients.
 bool uses_material_inputs(const Scene& scene, const Mesh& mesh);
 MaterialInputs material_inputs(const Scene& scene, int material_index);
+// A mesh's draw of its material's inputs: unlit where the mesh is, and without the normal texture
+// where the mesh has no tangents (it is then drawn by its interpolated normals).
+MaterialInputs mesh_material_inputs(const Scene& scene, const Mesh& mesh);
 // Whether a draw of the scene blends (alphaMode BLEND): its colours then depend on the frame's
 // stored values, which an 8-bit frame rounds (shade.h, blend_over).
 bool scene_blends(const Scene& scene);
 
 // A pixel's texels, one per slot (1 where the material has no such texture).
 struct MaterialTexels {
-  glm::vec4 at[kTextureSlots] = {glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f)};
+  glm::vec4 at[kTextureSlots] = {glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f), glm::vec4(1.0f)};
 };
 
 // The coefficients at a pixel whose base colour is `base` (factor * texel * colour), in float,
@@ -93,6 +97,14 @@ PhongMaterial phong_at(const MaterialInputs& m, const glm::vec3& base, const Mat
 // the lighting's error bound (cpu/sensitivity.h grows with each of them): base at most its factor,
 // metallic anywhere in [0, factor], the exponent up to 128 with a metallic-roughness texture.
 PhongMaterial largest_coefficients(const MaterialInputs& m, const PhongMaterial& material);
+
+// A normal texture's normal (glTF 2.0 spec. 3.9.3), statement for statement as phong.frag computes
+// it from the unit interpolated normal n, the interpolated tangent (xyz, w the bitangent's sign)
+// and the texel (linear RGB):
+//   t = normalize(tangent.xyz), b = cross(n, t) tangent.w, m = normalize((2 texel - 1) (s, s, 1)),
+//   n' = normalize((t m.x + b m.y) + n m.z)
+template <class T>
+glm::vec<3, T> normal_mapped(const glm::vec<3, T>& n, const glm::vec<4, T>& tangent, const glm::vec4& texel, float scale);
 
 // The exponent of roughness r, in float as phong.frag computes it per pixel.
 float shininess_of_roughness(float r);
@@ -142,6 +154,11 @@ struct LightSums {
 template <class T>
 LightSums<T> light_sums_as(const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit, glm::vec<3, T> position_eye,
                            bool orthographic, float shininess);
+
+// How fast the lit colour can change, per radian the unit normal turns, at eye position p: the
+// largest channel of sum_i att_i c_i (k_d + 4 s k_s) (cpu/sensitivity.h's normal term: N.L moves
+// by at most the angle, R.V by 4 times it, (R.V)^s by s times that), in LSB when times 255.
+float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& p);
 
 inline glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
                        glm::vec3 position_eye, bool orthographic) {

@@ -52,6 +52,8 @@ pcphong_material_inputs plugin_material_inputs(const MaterialInputs& in, const M
   out.emissive_texture = plugin_texture_ref(in.textures[kEmissive], m.emissive_texture.texture);
   out.alpha_cutoff = in.alpha_cutoff;
   out.blend = in.blend ? 1 : 0;
+  out.normal_texture = plugin_texture_ref(in.textures[kNormal], m.normal_texture.texture);
+  out.normal_scale = in.normal_scale;
   return out;
 }
 
@@ -65,7 +67,8 @@ void add_inputs(const Scene& scene, PluginScene& out) {
   out.mesh_inputs.clear();
   for (const Mesh& m : scene.meshes)
     out.mesh_inputs.push_back({{floats_or_null(m.texcoords[0], m.positions.size()), floats_or_null(m.texcoords[1], m.positions.size())},
-                               floats_or_null(m.colors, m.positions.size()), std::uint32_t(m.topology), m.lit ? 0 : 1});
+                               floats_or_null(m.colors, m.positions.size()), floats_or_null(m.tangents, m.positions.size()),
+                               std::uint32_t(m.topology), m.lit ? 0 : 1});
   out.material_inputs.clear();
   for (int i = 0; i <= int(scene.materials.size()); ++i) {  // the last: the default material
     const int index = i < int(scene.materials.size()) ? i : -1;

@@ -31,6 +31,9 @@ struct Mesh {
   // already applied, in double, by the loader), and COLOR_0 as linear RGBA in [0, 1].
   std::vector<glm::vec2> texcoords[2];
   std::vector<glm::vec4> colors;
+  // Optional, one per position: glTF TANGENT, xyz unit and w = +-1 the bitangent's sign (glTF 2.0
+  // spec. 3.7.2.1). Read by a normal texture only; ignored (cleared) where the file has no NORMAL.
+  std::vector<glm::vec4> tangents;
 };
 
 // A mesh placed in the world. A negative determinant mirrors it and flips its winding.
@@ -62,6 +65,10 @@ struct Material {
   // emissiveFactor times KHR_materials_emissive_strength, and its sRGB texture (spec. 3.9.3).
   glm::vec3 emissive{0.0f};
   TextureRef emissive_texture;
+  // Linear, a tangent-space normal (glTF 2.0 spec. 3.9.3): n = normalize((2 texel.rgb - 1) *
+  // (scale, scale, 1)), turned by the tangent frame. Drawn where the mesh has TANGENT.
+  TextureRef normal_texture;
+  float normal_scale = 1.0f;
   // glTF 2.0 spec. 3.9.4: MASK discards a pixel whose alpha (base colour's) is below the cutoff,
   // and draws the others opaque; BLEND blends the lit colour over what is drawn, in draw order.
   enum class AlphaMode { Opaque, Mask, Blend };

@@ -82,7 +82,7 @@ json scene_to_json(const Scene& s) {
     meshes.push_back({{"name", m.name}, {"positions", bytes(m.positions)}, {"normals", bytes(m.normals)},
                       {"indices", bytes(m.indices)}, {"material", m.material}, {"texcoords0", bytes(m.texcoords[0])},
                       {"texcoords1", bytes(m.texcoords[1])}, {"colors", bytes(m.colors)},
-                      {"topology", int(m.topology)}, {"lit", m.lit}});
+                      {"tangents", bytes(m.tangents)}, {"topology", int(m.topology)}, {"lit", m.lit}});
   json images = json::array(), textures = json::array();
   for (const TextureImage& image : s.images) {
     json levels = json::array();
@@ -99,7 +99,8 @@ json scene_to_json(const Scene& s) {
                          {"base_texture", ref(m.base_color_texture)}, {"mr_texture", ref(m.metallic_roughness_texture)},
                          {"occlusion_texture", ref(m.occlusion_texture)}, {"occlusion_strength", m.occlusion_strength},
                          {"emissive", vec(m.emissive)}, {"emissive_texture", ref(m.emissive_texture)},
-                         {"alpha_mode", int(m.alpha_mode)}, {"alpha_cutoff", m.alpha_cutoff}});
+                         {"alpha_mode", int(m.alpha_mode)}, {"alpha_cutoff", m.alpha_cutoff},
+                         {"normal_texture", ref(m.normal_texture)}, {"normal_scale", m.normal_scale}});
   for (const Light& l : s.lights)
     lights.push_back({{"type", int(l.type)}, {"color", vec(l.color)}, {"intensity", l.intensity},
                       {"position", vec(l.position)}, {"direction", vec(l.direction)}, {"range", l.range},
@@ -122,6 +123,7 @@ Scene scene_from_json(const json& j) try {
     m.texcoords[0] = from_bytes<glm::vec2>(j_mesh.at("texcoords0"));
     m.texcoords[1] = from_bytes<glm::vec2>(j_mesh.at("texcoords1"));
     m.colors = from_bytes<glm::vec4>(j_mesh.at("colors"));
+    m.tangents = from_bytes<glm::vec4>(j_mesh.at("tangents"));
     const int topology = j_mesh.at("topology");
     if (topology < 0 || topology > int(Topology::Points)) throw std::runtime_error("unknown topology");
     m.topology = Topology(topology);
@@ -152,6 +154,8 @@ Scene scene_from_json(const json& j) try {
     m.emissive_texture = ref_from(j_material.at("emissive_texture"));
     m.alpha_mode = Material::AlphaMode(j_material.at("alpha_mode").get<int>());
     m.alpha_cutoff = j_material.at("alpha_cutoff");
+    m.normal_texture = ref_from(j_material.at("normal_texture"));
+    m.normal_scale = j_material.at("normal_scale");
   }
   for (const json& l : j.at("lights")) {
     Light L;

@@ -49,8 +49,10 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   if (mesh.topology > PCPHONG_TOPOLOGY_POINTS) throw RenderError("mesh " + std::to_string(inst.mesh) + ": unknown topology");
   item.mesh.topology = Topology(mesh.topology);
   MaterialInputs& m = item.material_inputs;
-  const pcphong_texture_ref* refs[kTextureSlots] = {&in.base_color, &in.metallic_roughness, &in.occlusion, &in.emissive_texture};
-  for (int slot = 0; slot < kTextureSlots; ++slot) add_texture(s, *refs[slot], m.textures[slot], item.textures[slot]);
+  const pcphong_texture_ref* refs[kTextureSlots] = {&in.base_color, &in.metallic_roughness, &in.occlusion, &in.emissive_texture,
+                                                    &in.normal_texture};
+  for (int slot = 0; slot < kTextureSlots; ++slot)
+    if (slot != kNormal || mesh.tangents) add_texture(s, *refs[slot], m.textures[slot], item.textures[slot]);
   bool textured = false;
   for (const InputTexture& t : m.textures) textured = textured || t.image;
   if (!textured && !mesh.colors && !(in.alpha_cutoff >= 0.0f) && !in.blend && !mesh.unlit) return;
@@ -68,6 +70,12 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   m.alpha_cutoff = in.alpha_cutoff;
   m.blend = in.blend != 0;
   m.unlit = mesh.unlit != 0;
+  m.normal_scale = in.normal_scale;
+  if (m.textures[kNormal].image) {
+    item.eye_tangents = eye_tangents(glm::make_mat4(inst.model_view),
+                                     {reinterpret_cast<const glm::vec4*>(mesh.tangents), n});
+    item.mesh.tangents = item.eye_tangents;
+  }
   for (int set = 0; set < 2; ++set)
     if (const float* uv = mesh.texcoords[set]) item.mesh.texcoords[set] = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};
@@ -78,6 +86,7 @@ DrawList draw_list_of(const pcphong_scene& s) {
   DrawList list;
   list.view = view_of(s.view);
   list.orthographic = s.view.orthographic != 0;
+  list.items.reserve(s.instance_count);  // an item's mesh.tangents may show its own eye_tangents
   for (std::uint32_t i = 0; i < s.instance_count; ++i) {
     const pcphong_instance& inst = s.instances[i];
     if (inst.mesh >= s.mesh_count || inst.material >= s.material_count) throw RenderError("instance " + std::to_string(i) + " names no mesh or material");

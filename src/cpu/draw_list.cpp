@@ -1,6 +1,16 @@
 #include "cpu/draw_list.h"
 
+#include "cpu/transform.h"
+
 namespace pcphong {
+
+std::vector<glm::vec4> eye_tangents(const glm::mat4& model_view, std::span<const glm::vec4> tangents) {
+  const glm::mat3 m(model_view);
+  std::vector<glm::vec4> out;
+  out.reserve(tangents.size());
+  for (const glm::vec4& t : tangents) out.push_back(glm::vec4(multiply(m, glm::vec3(t)), t.w));
+  return out;
+}
 
 DrawList draw_list(const Scene& scene, const View& view) {
   DrawList list;
@@ -19,13 +29,16 @@ DrawList draw_list(const Scene& scene, const View& view) {
     item.material = phong_material(scene, mesh.material);
     if (uses_material_inputs(scene, mesh)) {
       item.inputs = true;
-      item.material_inputs = material_inputs(scene, mesh.material);
-      item.material_inputs.unlit = !mesh.lit;
+      item.material_inputs = mesh_material_inputs(scene, mesh);
       for (int slot = 0; slot < kTextureSlots; ++slot)
         if (const TextureImage* image = item.material_inputs.textures[slot].image) item.textures[slot] = texture_view(*image);
       for (int set = 0; set < 2; ++set)
         if (mesh.texcoords[set].size() == mesh.positions.size()) item.mesh.texcoords[set] = mesh.texcoords[set];
       if (mesh.colors.size() == mesh.positions.size()) item.mesh.colors = mesh.colors;
+      if (item.material_inputs.textures[kNormal].image) {
+        item.eye_tangents = eye_tangents(draw_matrices(view, inst).model_view, mesh.tangents);
+        item.mesh.tangents = item.eye_tangents;
+      }
     }
   }
   return list;

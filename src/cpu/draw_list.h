@@ -26,6 +26,9 @@ struct MeshArrays {
   // the colours, one per position, or empty ((0, 0) and white).
   std::span<const glm::vec2> texcoords[2];
   std::span<const glm::vec4> colors;
+  // Where the draw reads a normal texture: the tangents in eye space, as phong.vert computes
+  // them (eye_tangents), one per position; else empty ((0, 0, 0, 1)).
+  std::span<const glm::vec4> tangents;
 };
 
 struct DrawItem {
@@ -35,7 +38,12 @@ struct DrawItem {
   bool inputs = false;          // drawn with per-pixel material inputs (uses_material_inputs)
   MaterialInputs material_inputs;
   TextureView textures[kTextureSlots];  // each slot's levels (MaterialInputs::textures); none: not read
+  std::vector<glm::vec4> eye_tangents;  // what mesh.tangents shows, where the draw reads a normal texture
 };
+
+// vec4(mat3(model_view) * t.xyz, t.w) for each tangent, in float as phong.vert computes it: the
+// tangent a normal texture reads turns with the surface, by the model-view matrix.
+std::vector<glm::vec4> eye_tangents(const glm::mat4& model_view, std::span<const glm::vec4> tangents);
 
 // Vertex i's material-input varyings: texture coordinates and colour, or their defaults.
 template <class T>
@@ -43,7 +51,8 @@ InputVaryingsT<T> input_varyings(const MeshArrays& mesh, std::uint32_t i) {
   const glm::vec2 uv0 = i < mesh.texcoords[0].size() ? mesh.texcoords[0][i] : glm::vec2(0.0f);
   const glm::vec2 uv1 = i < mesh.texcoords[1].size() ? mesh.texcoords[1][i] : glm::vec2(0.0f);
   const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
-  return {{T(uv0.x), T(uv0.y), T(uv1.x), T(uv1.y), T(c.r), T(c.g), T(c.b), T(c.a)}};
+  const glm::vec4 t = i < mesh.tangents.size() ? mesh.tangents[i] : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  return {{T(uv0.x), T(uv0.y), T(uv1.x), T(uv1.y), T(c.r), T(c.g), T(c.b), T(c.a), T(t.x), T(t.y), T(t.z), T(t.w)}};
 }
 
 struct DrawList {

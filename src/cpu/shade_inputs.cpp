@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/shader_math.h"
+#include "cpu/sensitivity.h"
 #include "cpu/texture_sample.h"
 
 namespace pcphong {
@@ -116,6 +117,42 @@ inline float unlit_term(const MaterialInputs& m, const glm::vec4& colour, const 
   return std::max({d.r, d.g, d.b});
 }
 
+// A normal-mapped pixel's term (docs/textures.md, "The bound"): the mapped normal
+// n' = normalize(t m_x + b m_y + n m_z) turns when t_w moves by its error d. Over the span the
+// interpolated normal turns by th_n <= (pi/2) d |N_b - N_a| / min |N| and the tangent by th_t
+// likewise (cpu/sensitivity.h's bound for a unit vector), the bitangent cross(n, t) w by at most
+// th_n + th_t, and m by the texel's spread, times 2 and the scale. So the sum s = t m_x + b m_y +
+// n m_z moves by at most e = |m_x| th_t + |m_y| (th_n + th_t) + |m_z| th_n + |dm|_1, and n' by
+// th <= (pi/2) e / (|s| - e), every column being at most unit long. The colour moves by at most
+// th times colour_per_normal_radian. The span's own bound already holds the view's and the
+// lights' turns. First order, as the span's is; 1 (255 LSB) where e reaches |s|.
+template <class T>
+float normal_texture_term(const ShadeContext& ctx, const PhongMaterial& material, const glm::vec3& n, const glm::vec4& tangent,
+                          const glm::vec4& texel, const glm::vec4& spread, float scale, const InputSpan<T>& in,
+                          const glm::vec3& normal_a, const glm::vec3& normal_b, const glm::vec3& p) {
+  constexpr float kHalfPi = 1.5707964f;
+  const glm::vec3 ta(float(in.a.v[kTangentVarying]), float(in.a.v[kTangentVarying + 1]), float(in.a.v[kTangentVarying + 2]));
+  const glm::vec3 tb(float(in.b.v[kTangentVarying]), float(in.b.v[kTangentVarying + 1]), float(in.b.v[kTangentVarying + 2]));
+  auto turn = [&](const glm::vec3& va, const glm::vec3& vb) {
+    const float shortest = distance_to_segment(glm::vec3(0.0f), va, vb);
+    return shortest > 0.0f ? kHalfPi * in.tw_error * glm::length(vb - va) / shortest : 1.0f;
+  };
+  const float th_n = turn(normal_a, normal_b), th_t = turn(ta, tb);
+  glm::vec3 m = glm::vec3(texel) * 2.0f - 1.0f;
+  m.x *= scale, m.y *= scale;
+  const glm::vec3 dm = 2.0f * glm::vec3(spread) * glm::vec3(std::abs(scale), std::abs(scale), 1.0f);
+  const float m_len = glm::length(m);
+  if (!(m_len > 0.0f)) return 1.0f;
+  // m normalized, and a bound on its change: |a/|a| - b/|b|| <= 2 |a - b| / |a|.
+  const glm::vec3 mu = m / m_len, dmu = 2.0f * dm / m_len;
+  const glm::vec3 t = glm::normalize(glm::vec3(tangent));
+  const glm::vec3 bt = glm::cross(n, t) * tangent.w;
+  const float s = glm::length(t * mu.x + bt * mu.y + n * mu.z);
+  const float e = std::abs(mu.x) * th_t + std::abs(mu.y) * (th_n + th_t) + std::abs(mu.z) * th_n + dmu.x + dmu.y + dmu.z;
+  if (!(e < s)) return 1.0f;
+  return std::min(1.0f, kHalfPi * e / (s - e) * colour_per_normal_radian(material, *ctx.lights, p));
+}
+
 // Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in
 // `lods`), and with bounds its spread over how far the model's t_w error moves them.
 template <class T>
@@ -217,7 +254,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
-  const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !m.unlit;
+  // Coarse lighting needs one normal along the segment: a normal texture turns it per pixel.
+  const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !read[kNormal] && !m.unlit;
   thread_local CoarseLight<T> points;
   if (coarse) {
     light_points(ctx, a, b, m.shininess, tw, count, points);
@@ -263,13 +301,21 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
     // The pixel's own normal lights it, and with bounds its inputs' term; a coarse pixel without
     // bounds takes its light sums from the shading points instead.
+    float turn_term = 0.0f;  // with bounds and a normal texture: how far the mapped normal can turn
     if (!coarse || bounds) {
       n = shader_normalize(n);
+      if (read[kNormal]) {
+        const Vec4<T> tangent(v[kTangentVarying], v[kTangentVarying + 1], v[kTangentVarying + 2], v[kTangentVarying + 3]);
+        if (bounds)
+          turn_term = normal_texture_term(ctx, material, glm::vec3(n), glm::vec4(tangent), texels.at[kNormal], spread[kNormal],
+                                          m.normal_scale, in, glm::vec3(a.normal), glm::vec3(b.normal), glm::vec3(p));
+        n = normal_mapped(n, tangent, texels.at[kNormal], m.normal_scale);
+      }
       if (ctx.flip_normal) n = -n;
     }
     if (bounds) {
       const float dc = in.tw_error * colour_change;
-      pixel_bound = std::min(255.0f, bound_lsb + 255.0f * inputs_term<T>(ctx, m, material, base, colour, texels, spread, dc, n, p));
+      pixel_bound = std::min(255.0f, bound_lsb + 255.0f * (inputs_term<T>(ctx, m, material, base, colour, texels, spread, dc, n, p) + turn_term));
     }
     Vec3<T> c = coarse ? coarse_colour(points, material, i, count, ctx.rate, tw[i])
                        : phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);

@@ -14,12 +14,13 @@ template <class T>
 using Vec4 = glm::vec<4, T, glm::defaultp>;
 
 // The varyings of a draw with material inputs (core/lighting.h, MaterialInputs): two sets of
-// texture coordinates s, t and the colour r, g, b, a (phong.vert's v_texcoord0, v_texcoord1,
-// v_color), at these indices. They are kept beside the set-up records, not in them, so that a
-// draw without them carries nothing more.
-constexpr int kInputVaryings = 8;
+// texture coordinates s, t, the colour r, g, b, a and the eye-space tangent x, y, z, w (phong.vert's
+// v_texcoord0, v_texcoord1, v_color, v_tangent), at these indices. They are kept beside the set-up
+// records, not in them, so that a draw without them carries nothing more.
+constexpr int kInputVaryings = 12;
 constexpr int kTexcoordVarying[2] = {0, 2};  // s of set 0 and of set 1; t follows
 constexpr int kColourVarying = 4;
+constexpr int kTangentVarying = 8;
 template <class T>
 struct InputVaryingsT {
   T v[kInputVaryings];

@@ -46,6 +46,7 @@ Scene alpha_mask();
 Scene textured_corridor();
 Scene alpha_blend();
 Scene vertex_colours();
+Scene normal_mapped();
 Scene points_and_lines();
 
 }  // namespace pcphong::builtin

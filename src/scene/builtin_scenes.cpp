@@ -158,6 +158,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
        false},
       {"alpha-blend", "two panes of tinted glass (alphaMode BLEND) before a sphere (by name, not in 'builtin')",
        alpha_blend, false},
+      {"normal-mapped", "a dimpled sphere and grooved floor tiles (normal textures with tangents; by name, not in 'builtin')",
+       normal_mapped, false},
       {"points-and-lines", "lit and unlit points and lines, clipped, among a sphere (by name, not in 'builtin')",
        points_and_lines, false},
   };

@@ -155,6 +155,64 @@ Scene textured_corridor() {
   return s;
 }
 
+// A tangent-space normal map of a height field h(x, y) over a w x h texel tile: n = normalize(
+// (-dh/dx, -dh/dy, 1)) by central differences, wrapped, stored as 0.5 n + 0.5.
+template <class Height>
+TextureImage normal_map(const std::string& name, int width, int height, const Height& h) {
+  return procedural_image(name, width, height, [&](int x, int y) {
+    const double dx = h((x + 1) % width, y) - h((x + width - 1) % width, y);
+    const double dy = h(x, (y + 1) % height) - h(x, (y + height - 1) % height);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(-dx, -dy, 2.0));
+    auto byte = [](double c) { return std::uint8_t(std::lround(127.5 + 127.5 * c)); };
+    return glm::u8vec4(byte(n.x), byte(n.y), byte(n.z), 255);
+  });
+}
+
+// Normal textures (glTF normalTexture with TANGENT): a dimpled sphere (its tangents along the
+// longitudes' direction of travel, u = i / slices) and a floor of grooved tiles to the horizon, its
+// map scaled by 1.5 and mirrored, lit by a point light and a low sun that rakes the relief.
+Scene normal_mapped() {
+  Scene s;
+  s.name = "normal-mapped";
+  s.images = {normal_map("dimples", 64, 32, [](int x, int y) {
+                const double u = (x % 16) - 7.5, v = (y % 16) - 7.5;
+                return 6.0 * std::exp(-(u * u + v * v) / 18.0);
+              }),
+              normal_map("grooves", 64, 64, [](int x, int y) {
+                const int gx = x % 32, gy = y % 32;
+                return std::min({gx, 31 - gx, gy, 31 - gy, 4}) * 1.5 + (texel_hash(std::uint32_t(x), std::uint32_t(y)) % 3) * 0.3;
+              })};
+  Sampler mirrored;
+  mirrored.wrap_s = mirrored.wrap_t = Wrap::MirroredRepeat;
+  s.textures = {Texture{0, Sampler{}}, Texture{1, mirrored}};
+  Material ball = material("dimpled", {0.8f, 0.55f, 0.3f}, 0.7f, 0.3f);
+  ball.normal_texture = {0, 0};
+  Material tiles = material("tiles", {0.5f, 0.55f, 0.6f}, 0.0f, 0.45f);
+  tiles.normal_texture = {1, 0};
+  tiles.normal_scale = 1.5f;
+  s.materials = {ball, tiles};
+  constexpr int kSlices = 64, kStacks = 32;
+  Mesh sphere = uv_sphere(kSlices, kStacks, 0);
+  for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
+    const int col = int(i % (kSlices + 1)), row = int(i / (kSlices + 1));
+    const double ph = 2.0 * kPi * col / kSlices;
+    sphere.texcoords[0].push_back({float(4.0 * col / kSlices), float(4.0 * row / kStacks)});  // 16 x 8 dimples
+    sphere.tangents.push_back({float(-std::sin(ph)), 0.0f, float(-std::cos(ph)), 1.0f});
+  }
+  Mesh floor = empty_mesh("floor", 1);
+  add_grid(floor, {-20, -1, 4}, {40, 0, 0}, {0, 0, -60}, 8, 12, [](const glm::dvec3&) { return glm::dvec3(0, 1, 0); });
+  for (const glm::vec3& p : floor.positions) {
+    floor.texcoords[0].push_back({(p.x + 20.0f) / 2.0f, (4.0f - p.z) / 2.0f});
+    floor.tangents.push_back({1.0f, 0.0f, 0.0f, -1.0f});  // +u along x; +v along -z, so the bitangent is -cross(n, t)
+  }
+  s.meshes = {sphere, floor};
+  s.instances = {{0, glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.2, -3.5)), 0.4, glm::dvec3(0.2, 1, 0))},
+                 {1, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.4, 0.9, 0.6}, {0, -0.2, -6}, 55.0, 0.2, 100.0)};
+  s.lights = {point_light({-1.5, 2.0, -1.5}, {1.0f, 0.95f, 0.9f}, 12.0f), sun({0.8, -0.25, -0.5}, 0.8f)};
+  return s;
+}
+
 // Two panes of tinted glass (glTF alphaMode BLEND) before a sphere, drawn back to front after it:
 // the farther pane's alpha comes from its texture (a gradient with stripes), the nearer one's from
 // its vertex colours times its factor, and where they overlap the sphere shows through both.

@@ -143,6 +143,8 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
     if (m.occlusion_texture.texture >= 0)
       material["occlusionTexture"] = ref(m.occlusion_texture), material["occlusionTexture"]["strength"] = m.occlusion_strength;
     if (m.emissive_texture.texture >= 0) material["emissiveTexture"] = ref(m.emissive_texture);
+    if (m.normal_texture.texture >= 0)
+      material["normalTexture"] = ref(m.normal_texture), material["normalTexture"]["scale"] = m.normal_scale;
     // emissiveFactor is at most 1 (glTF 2.0 spec. 5.19): a brighter emission is its largest
     // channel as KHR_materials_emissive_strength.
     const double strength = std::max({1.0, double(m.emissive.r), double(m.emissive.g), double(m.emissive.b)});
@@ -163,6 +165,7 @@ std::pair<json, std::vector<unsigned char>> build_document(const Scene& scene, c
     for (int set = 0; set < 2; ++set)
       if (!m.texcoords[set].empty()) prim["attributes"]["TEXCOORD_" + std::to_string(set)] = bin.floats(m.texcoords[set], "VEC2");
     if (!m.colors.empty()) prim["attributes"]["COLOR_0"] = bin.floats(m.colors, "VEC4");
+    if (!m.tangents.empty() && m.lit) prim["attributes"]["TANGENT"] = bin.floats(m.tangents, "VEC4");
     if (m.material >= 0) prim["material"] = m.material;
     meshes.push_back({{"name", m.name}, {"primitives", {prim}}});
   }

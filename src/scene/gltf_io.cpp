@@ -267,6 +267,14 @@ struct Loader {
       for (const glm::vec4& t : read_normalized(uv->second, 2, 2, name)) m.texcoords[set].push_back({t.x, t.y});
       if (m.texcoords[set].size() != m.positions.size()) fail(name + " and POSITION counts differ");
     }
+    auto tangent = p.attributes.find("TANGENT");
+    if (tangent != p.attributes.end() && nrm != p.attributes.end()) {  // without NORMAL, TANGENT is ignored (spec. 3.7.2.1)
+      m.tangents = read_normalized(tangent->second, 4, 4, what + " TANGENT");
+      if (m.tangents.size() != m.positions.size()) fail(what + ": TANGENT and POSITION counts differ");
+      for (const glm::vec4& t : m.tangents)
+        if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.z) || !std::isfinite(t.w))
+          fail(what + ": TANGENT holds NaN or Inf");
+    }
     auto colour = p.attributes.find("COLOR_0");
     if (colour != p.attributes.end()) {
       for (const glm::vec4& c : read_normalized(colour->second, 3, 4, what + " COLOR_0")) m.colors.push_back(glm::clamp(c, 0.0f, 1.0f));
@@ -312,14 +320,16 @@ struct Loader {
       m.roughness = float(pbr.roughnessFactor);
       m.double_sided = gm.doubleSided;
       const std::string what = "material " + std::to_string(scene.materials.size());
-      const RefRead refs[] = {texture_ref(pbr.baseColorTexture, what + ": baseColorTexture"),
-                              texture_ref(pbr.metallicRoughnessTexture, what + ": metallicRoughnessTexture"),
-                              texture_ref(gm.occlusionTexture, what + ": occlusionTexture"),
-                              texture_ref(gm.emissiveTexture, what + ": emissiveTexture")};
-      TextureRef* into[] = {&m.base_color_texture, &m.metallic_roughness_texture, &m.occlusion_texture, &m.emissive_texture};
+      const RefRead refs[kRefs] = {texture_ref(pbr.baseColorTexture, what + ": baseColorTexture"),
+                                   texture_ref(pbr.metallicRoughnessTexture, what + ": metallicRoughnessTexture"),
+                                   texture_ref(gm.occlusionTexture, what + ": occlusionTexture"),
+                                   texture_ref(gm.emissiveTexture, what + ": emissiveTexture"),
+                                   texture_ref(gm.normalTexture, what + ": normalTexture")};
+      TextureRef* into[kRefs] = {&m.base_color_texture, &m.metallic_roughness_texture, &m.occlusion_texture,
+                                 &m.emissive_texture, &m.normal_texture};
       UvSlots& slots = uv_slots.emplace_back();
       assign_uv_slots(refs, slots, what);
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < kRefs; ++k) {
         *into[k] = refs[k].ref;
         if (refs[k].ref.texture >= 0) into[k]->texcoord = slots[1] == refs[k].want ? 1 : 0;
       }
@@ -327,7 +337,7 @@ struct Loader {
       if (gm.emissiveFactor.size() == 3)
         m.emissive = glm::vec3(glm::dvec3(gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]) *
                                emissive_strength(gm.extensions, what));
-      if (gm.normalTexture.index >= 0) warn("normal textures are not drawn yet (the interpolated normals are)");
+      m.normal_scale = float(finite(gm.normalTexture.scale, what + ": normalTexture scale"));
       if (gm.alphaMode == "MASK") {
         m.alpha_mode = Material::AlphaMode::Mask;
         m.alpha_cutoff = float(gm.alphaCutoff);
@@ -394,7 +404,8 @@ struct Loader {
   // transforms reads its coordinates as the file has them; a transformed one takes its own set's
   // slot if free, else the other. A third distinct set of coordinates is read from slot 0 (a
   // warning says so).
-  void assign_uv_slots(const RefRead (&refs)[4], UvSlots& slots, const std::string& what) {
+  static constexpr int kRefs = 5;  // base colour, metallic-roughness, occlusion, emissive, normal
+  void assign_uv_slots(const RefRead (&refs)[kRefs], UvSlots& slots, const std::string& what) {
     for (const RefRead& r : refs)
       if (r.ref.texture >= 0 && !r.want.transformed && !slots[std::size_t(r.want.source)]) slots[std::size_t(r.want.source)] = r.want;
     for (const RefRead& r : refs) {
@@ -609,6 +620,10 @@ struct Loader {
     load_materials();
     load_meshes();
     apply_texture_transforms();
+    for (const Mesh& m : scene.meshes)
+      if (m.material >= 0 && scene.materials[std::size_t(m.material)].normal_texture.texture >= 0 && m.tangents.empty() &&
+          m.topology == Topology::Triangles)
+        warn("normal textures are drawn where the mesh has TANGENT (and NORMAL); mesh '" + m.name + "' has none: drawn without its normal texture");
     std::vector<char> on_path(model.nodes.size(), 0);
     if (model.scenes.empty()) {
       warn("the file has no scene; nothing is drawn");
