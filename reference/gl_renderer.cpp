@@ -194,36 +194,32 @@ class MesaRenderer final : public Renderer {
     return out;
   }
 
-  // Attributes 2, 3 and 4 of a mesh drawn with material inputs: its two sets of texture
-  // coordinates (zeros where the mesh has none: a texture read at (0, 0)) and its colours (the
-  // constant white of the current attribute value where it has none).
+  // Vertex attribute `location` from `buffer`, `components` floats a vertex: the array where it
+  // has one per vertex, else disabled (the shader reads the current attribute value).
+  template <class V>
+  void upload_attribute(GLuint location, GLuint buffer, const std::vector<V>& values, std::size_t vertices, GLint components) {
+    if (values.size() != vertices) {
+      gl_.DisableVertexAttribArray(location);
+      return;
+    }
+    gl_.BindBuffer(GL_ARRAY_BUFFER, buffer);
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(V)), values.data(), GL_STATIC_DRAW);
+    gl_.VertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_.EnableVertexAttribArray(location);
+  }
+
+  // Attributes 2 to 5 of a mesh drawn with material inputs: its two sets of texture coordinates
+  // (zeros where the mesh has none: a texture read at (0, 0)), its colours (the constant white of
+  // the current attribute value where it has none) and the tangents a normal texture reads.
   void upload_inputs(const Mesh& m, MeshBuffers& b) {
     const GLuint uv_location[2] = {2, 4}, uv_buffer[2] = {b.vbo[3], b.vbo[5]};
     for (int set = 0; set < 2; ++set) {
       std::vector<glm::vec2> uv = m.texcoords[set];
       uv.resize(m.positions.size(), glm::vec2(0.0f));
-      gl_.BindBuffer(GL_ARRAY_BUFFER, uv_buffer[set]);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * 8), uv.data(), GL_STATIC_DRAW);
-      gl_.VertexAttribPointer(uv_location[set], 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-      gl_.EnableVertexAttribArray(uv_location[set]);
+      upload_attribute(uv_location[set], uv_buffer[set], uv, m.positions.size(), 2);
     }
-    if (m.colors.size() == m.positions.size()) {
-      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[4]);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.colors.size() * 16), m.colors.data(), GL_STATIC_DRAW);
-      gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-      gl_.EnableVertexAttribArray(3);
-    } else {
-      gl_.DisableVertexAttribArray(3);
-    }
-    // Attribute 5: the tangents a normal texture reads (a constant where the mesh has none).
-    if (m.tangents.size() == m.positions.size()) {
-      gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo[6]);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.tangents.size() * 16), m.tangents.data(), GL_STATIC_DRAW);
-      gl_.VertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-      gl_.EnableVertexAttribArray(5);
-    } else {
-      gl_.DisableVertexAttribArray(5);
-    }
+    upload_attribute(3, b.vbo[4], m.colors, m.positions.size(), 4);
+    upload_attribute(5, b.vbo[6], m.tangents, m.positions.size(), 4);
   }
 
   // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8 for the base colour
