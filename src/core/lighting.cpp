@@ -260,13 +260,18 @@ glm::vec<3, T> normal_mapped(const glm::vec<3, T>& n, const glm::vec<4, T>& tang
 template glm::vec<3, float> normal_mapped(const glm::vec<3, float>&, const glm::vec<4, float>&, const glm::vec4&, float);
 template glm::vec<3, double> normal_mapped(const glm::vec<3, double>&, const glm::vec<4, double>&, const glm::vec4&, float);
 
-float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& p) {
+float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& n,
+                               const glm::vec3& p, bool orthographic, float turn) {
+  const glm::vec3 v = orthographic ? glm::vec3(0, 0, 1) : glm::normalize(-p);
   glm::vec3 sum(0.0f);
   for (const EyeLight& light : lights) {
     glm::vec3 l;
     float att;
     light_at(light, p, l, att);
-    sum += att * light.color * (m.diffuse + 4.0f * m.shininess * m.specular);
+    const glm::vec3 r = 2.0f * glm::dot(n, l) * n - l;
+    const float rdv = std::min(1.0f, std::max(glm::dot(r, v), 0.0f) + 4.0f * turn);
+    const float specular_rate = 4.0f * m.shininess * std::pow(rdv, std::max(m.shininess - 1.0f, 0.0f));
+    sum += att * light.color * (m.diffuse + specular_rate * m.specular);
   }
   return std::max({sum.r, sum.g, sum.b});
 }

@@ -155,10 +155,14 @@ template <class T>
 LightSums<T> light_sums_as(const std::vector<EyeLight>& lights, glm::vec<3, T> normal_unit, glm::vec<3, T> position_eye,
                            bool orthographic, float shininess);
 
-// How fast the lit colour can change, per radian the unit normal turns, at eye position p: the
-// largest channel of sum_i att_i c_i (k_d + 4 s k_s) (cpu/sensitivity.h's normal term: N.L moves
-// by at most the angle, R.V by 4 times it, (R.V)^s by s times that), in LSB when times 255.
-float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& p);
+// How fast the lit colour can change, per radian, while the unit normal n turns by up to `turn`
+// radians, at eye position p: the largest channel of
+//   sum_i att_i c_i (k_d + 4 s k_s min(1, R_i.V + 4 turn)^(s - 1))
+// (cpu/sensitivity.h's normal term: N.L moves by at most the angle, R.V by 4 times it, and
+// (R.V)^s by s (R.V)^(s-1) times that, R.V at most R_i.V + 4 turn over the turn). Times 255: LSB.
+// Not covered, as there: the specular term's jump where N.L crosses 0.
+float colour_per_normal_radian(const PhongMaterial& m, const std::vector<EyeLight>& lights, const glm::vec3& n,
+                               const glm::vec3& p, bool orthographic, float turn);
 
 inline glm::vec3 phong(const PhongMaterial& m, const std::vector<EyeLight>& lights, glm::vec3 normal_unit,
                        glm::vec3 position_eye, bool orthographic) {

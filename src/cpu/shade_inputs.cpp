@@ -118,14 +118,16 @@ inline float unlit_term(const MaterialInputs& m, const glm::vec4& colour, const 
 }
 
 // A normal-mapped pixel's term (docs/textures.md, "The bound"): the mapped normal
-// n' = normalize(t m_x + b m_y + n m_z) turns when t_w moves by its error d. Over the span the
-// interpolated normal turns by th_n <= (pi/2) d |N_b - N_a| / min |N| and the tangent by th_t
-// likewise (cpu/sensitivity.h's bound for a unit vector), the bitangent cross(n, t) w by at most
-// th_n + th_t, and m by the texel's spread, times 2 and the scale. So the sum s = t m_x + b m_y +
-// n m_z moves by at most e = |m_x| th_t + |m_y| (th_n + th_t) + |m_z| th_n + |dm|_1, and n' by
-// th <= (pi/2) e / (|s| - e), every column being at most unit long. The colour moves by at most
-// th times colour_per_normal_radian. The span's own bound already holds the view's and the
-// lights' turns. First order, as the span's is; 1 (255 LSB) where e reaches |s|.
+// n' = normalize(F m), F = (t, b, n), m = normalize(m_raw), turns when t_w moves by its error d.
+// Over the span the interpolated normal turns by th_n <= (pi/2) d |N_b - N_a| / min |N| and the
+// tangent by th_t likewise (cpu/sensitivity.h's bound for a unit vector), the bitangent
+// cross(n, t) w by at most th_n + th_t; m_raw moves by the texel's spread, times 2 and the scale,
+// and so m by th_m <= (pi/2) |dm_raw| / |m_raw|. F m then moves by at most
+// e = |m_x| th_t + |m_y| (th_n + th_t) + |m_z| th_n + ||F|| th_m, with ||F||^2 at most the largest
+// row sum of |F^T F| (Gershgorin: 1 for an orthonormal frame), and n' by th <= (pi/2) e / (|F m| - e).
+// The colour moves by at most th times colour_per_normal_radian over that turn (whose specular
+// part, s (R.V)^(s-1), is small away from a highlight). The span's own bound already holds the
+// view's and the lights' turns. First order, as the span's is; 1 (255 LSB) where e reaches |F m|.
 template <class T>
 float normal_texture_term(const ShadeContext& ctx, const PhongMaterial& material, const glm::vec3& n, const glm::vec4& tangent,
                           const glm::vec4& texel, const glm::vec4& spread, float scale, const InputSpan<T>& in,
@@ -133,24 +135,28 @@ float normal_texture_term(const ShadeContext& ctx, const PhongMaterial& material
   constexpr float kHalfPi = 1.5707964f;
   const glm::vec3 ta(float(in.a.v[kTangentVarying]), float(in.a.v[kTangentVarying + 1]), float(in.a.v[kTangentVarying + 2]));
   const glm::vec3 tb(float(in.b.v[kTangentVarying]), float(in.b.v[kTangentVarying + 1]), float(in.b.v[kTangentVarying + 2]));
-  auto turn = [&](const glm::vec3& va, const glm::vec3& vb) {
+  auto turn_of = [&](const glm::vec3& va, const glm::vec3& vb) {
     const float shortest = distance_to_segment(glm::vec3(0.0f), va, vb);
     return shortest > 0.0f ? kHalfPi * in.tw_error * glm::length(vb - va) / shortest : 1.0f;
   };
-  const float th_n = turn(normal_a, normal_b), th_t = turn(ta, tb);
+  const float th_n = turn_of(normal_a, normal_b), th_t = turn_of(ta, tb);
   glm::vec3 m = glm::vec3(texel) * 2.0f - 1.0f;
   m.x *= scale, m.y *= scale;
-  const glm::vec3 dm = 2.0f * glm::vec3(spread) * glm::vec3(std::abs(scale), std::abs(scale), 1.0f);
   const float m_len = glm::length(m);
   if (!(m_len > 0.0f)) return 1.0f;
-  // m normalized, and a bound on its change: |a/|a| - b/|b|| <= 2 |a - b| / |a|.
-  const glm::vec3 mu = m / m_len, dmu = 2.0f * dm / m_len;
+  const float th_m = kHalfPi * glm::length(2.0f * glm::vec3(spread) * glm::vec3(std::abs(scale), std::abs(scale), 1.0f)) / m_len;
+  const glm::vec3 mu = m / m_len;
   const glm::vec3 t = glm::normalize(glm::vec3(tangent));
   const glm::vec3 bt = glm::cross(n, t) * tangent.w;
+  const float tb_ = std::abs(glm::dot(t, bt)), tn = std::abs(glm::dot(t, n)), bn = std::abs(glm::dot(bt, n));
+  const float gram = std::max({glm::dot(t, t) + tb_ + tn, tb_ + glm::dot(bt, bt) + bn, tn + bn + glm::dot(n, n)});
   const float s = glm::length(t * mu.x + bt * mu.y + n * mu.z);
-  const float e = std::abs(mu.x) * th_t + std::abs(mu.y) * (th_n + th_t) + std::abs(mu.z) * th_n + dmu.x + dmu.y + dmu.z;
+  const float e = std::abs(mu.x) * th_t + std::abs(mu.y) * (th_n + th_t) + std::abs(mu.z) * th_n + std::sqrt(gram) * th_m;
   if (!(e < s)) return 1.0f;
-  return std::min(1.0f, kHalfPi * e / (s - e) * colour_per_normal_radian(material, *ctx.lights, p));
+  const float turn = kHalfPi * e / (s - e);
+  const glm::vec3 mapped = glm::normalize(t * mu.x + bt * mu.y + n * mu.z);
+  const glm::vec3 lit = ctx.flip_normal ? -mapped : mapped;  // the normal the pixel is lit by
+  return std::min(1.0f, turn * colour_per_normal_radian(material, *ctx.lights, lit, p, ctx.orthographic, turn));
 }
 
 // Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in

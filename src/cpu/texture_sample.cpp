@@ -337,6 +337,17 @@ __attribute__((target_clones("fma", "default"))) glm::vec4 texel_spread(const Te
         hi = glm::max(hi, c);
       }
   }
+  // A linear filter blends those texels with weights that move with the coordinates: by at most
+  // d 256 + 1 of the 8-bit path's 1/256 steps an axis for a move of d texels (ui = rint(256 s w)
+  // - 128, MESA-TEXTURES.md; the float path's weights move by d), so the read moves by at most
+  // that share of the range, plus one 8-bit unit for each axis whose lerp's rounding can tip
+  // (lerp8 rounds to an integer; a lerp whose weight stays, as the mip levels', moves its result by
+  // at most its inputs' move). A nearest filter can step to the neighbouring texel, the whole range.
+  if ((lod.minified ? smp.min : smp.mag) == Filter::Linear) {
+    const int finest = std::clamp(std::min(lod.level0, lod.level1), 0, int(image.levels.size()) - 1);
+    const float steps = (std::abs(ds) * float(level_size(w0, finest)) + std::abs(dt) * float(level_size(h0, finest))) * 256.0f + 2.0f;
+    return glm::min(hi - lo, (hi - lo) * (steps / 256.0f) + glm::vec4(2.0f / 255.0f));
+  }
   return hi - lo;
 }
 

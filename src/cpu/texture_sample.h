@@ -54,7 +54,9 @@ glm::vec4 sample_texture(const TextureView& image, const Sampler& sampler, bool 
 // texel nearest (s, t), at each level the read uses (the LOD stays: every model takes it from the
 // planes). A rounding-sized difference in (s, t) can land the read on a neighbouring texel or
 // weight, a t_w error as far as it moves the coordinates: the texture term of the error bound
-// (docs/textures.md). Beyond 8 texels, the whole range (1).
+// (docs/textures.md). With a linear filter, the range times the share of it the weights can move,
+// (256 (|ds| w + |dt| h) + 2) / 256 at the finest level read, plus the 2 / 255 the 8-bit lerps'
+// rounding can add, at most the range. Beyond 8 texels, the whole range (1).
 glm::vec4 texel_spread(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t, float ds, float dt,
                        const QuadLod& lod);
 
