@@ -55,6 +55,28 @@ TEST(Compare, CoverageMismatchFails) {
   EXPECT_EQ(r.verdict, Verdict::Failure);
 }
 
+// A difference of the same triangle is "another texel or weight" when it is more than 1 LSB beyond
+// the lighting's part of the pixel's bound and its texture part accounts for the rest.
+TEST(Compare, ADifferenceOnlyTheTextureTermExplainsIsClassedTexel) {
+  const Image a = flat(4, 1, 0.4f);  // 102 LSB
+  Image b = a;
+  b.primitive.assign(4, PrimitiveId{7, 0});
+  Image ref = a;
+  ref.primitive = b.primitive;
+  b.error_bound_lsb = {6.0f, 6.0f, 6.0f, 6.0f};
+  b.texture_bound_lsb = {5.5f, 0.0f, 5.5f, 2.0f};  // lighting parts 0.5, 6, 0.5, 4
+  const float lsb = 1.0f / 255.0f;
+  b.rgba[0].r += 3 * lsb;  // beyond 1 + floor(0.5): the texture's
+  b.rgba[1].r += 3 * lsb;  // no texture part: shading
+  b.rgba[2].r += 1 * lsb;  // within 1 LSB: rounding, shading
+  b.rgba[3].r += 3 * lsb;  // within 1 + floor(4): the lighting's bound explains it
+  const CompareResult r = compare_images(ref, b, {}, &b.error_bound_lsb);
+  EXPECT_EQ(r.differ_texel, 1u);
+  EXPECT_EQ(r.differ_shading, 3u);
+  EXPECT_EQ(classify_pixel(ref, b, 0, 3), PixelClass::Texel);
+  EXPECT_STREQ(pixel_class_name(PixelClass::Texel), "another texel or weight");
+}
+
 TEST(Compare, HardfailCatchesASinglePixel) {
   const Image a = flat(100, 100, 0.5f);
   Image b = a;

@@ -27,6 +27,7 @@ void expect_same(const Image& a, const Image& b, const std::string& what) {
   ASSERT_EQ(std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)), 0) << what;
   ASSERT_EQ(a.covered, b.covered) << what;
   ASSERT_EQ(a.error_bound_lsb, b.error_bound_lsb) << what;
+  ASSERT_EQ(a.texture_bound_lsb, b.texture_bound_lsb) << what;
   ASSERT_TRUE(a.primitive == b.primitive) << what;
 }
 

@@ -226,6 +226,10 @@ typedef struct pcphong_frame {
                                  instance index, 0xffffffff where nothing was drawn */
   const float* error_bound_lsb;  /* optional (NULL): a bound on each pixel's colour error, in LSB */
   const char* const* metadata;   /* optional (NULL): "key", "value", ..., NULL; shown in reports */
+  /* Version 2, optional (NULL), with error_bound_lsb only: the part of each pixel's bound that its
+   * material inputs' reads add (another texel or weight, the colours' spread), 0 where none;
+   * compare classifies a difference that needs it as "another texel or weight". */
+  const float* texture_bound_lsb;
 } pcphong_frame;
 
 /* Every call returns 0 on success; on failure, non-zero with a one-line message written to `error`

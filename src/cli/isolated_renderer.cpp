@@ -129,7 +129,7 @@ std::size_t byte_size(const std::vector<T>& v) {
 template <class F>
 void for_each_array(Image& image, F&& f) {
   f("rgba", image.rgba), f("rgba8", image.rgba8), f("depth", image.depth), f("covered", image.covered);
-  f("bounds", image.error_bound_lsb), f("primitive", image.primitive);
+  f("bounds", image.error_bound_lsb), f("texture_bounds", image.texture_bound_lsb), f("primitive", image.primitive);
 }
 
 // Worker side: the arrays into the file, their sizes and the rest of the image into the reply.

@@ -36,18 +36,23 @@ Verdict decide(const CompareResult& r, const CompareThresholds& t) {
 
 }  // namespace
 
-PixelClass classify_pixel(const Image& ref, const Image& cand, std::size_t gl, bool differs) {
+PixelClass classify_pixel(const Image& ref, const Image& cand, std::size_t gl, int error_lsb) {
   const bool ca = ref.covered[gl], cb = cand.covered[gl];
   if (!ca && !cb) return PixelClass::Empty;
   if (ca != cb) return ca ? PixelClass::ReferenceOnly : PixelClass::CandidateOnly;
-  if (!differs) return PixelClass::Same;
+  if (error_lsb <= 0) return PixelClass::Same;
   if (ref.primitive.empty() || cand.primitive.empty()) return PixelClass::Unclassified;
-  return ref.primitive[gl] == cand.primitive[gl] ? PixelClass::Shading : PixelClass::DepthTie;
+  if (ref.primitive[gl] != cand.primitive[gl]) return PixelClass::DepthTie;
+  if (!cand.texture_bound_lsb.empty() && !cand.error_bound_lsb.empty()) {
+    const float texture = cand.texture_bound_lsb[gl], lighting = cand.error_bound_lsb[gl] - texture;
+    if (texture > 0.0f && float(error_lsb) > 1.0f + std::floor(lighting)) return PixelClass::Texel;
+  }
+  return PixelClass::Shading;
 }
 
 const char* pixel_class_name(PixelClass c) {
   static const char* names[] = {"same", "shading", "depth tie", "drawn by Mesa only", "drawn by the CPU only",
-                                "unclassified", "empty"};
+                                "unclassified", "empty", "another texel or weight"};
   return names[int(c)];
 }
 
@@ -86,9 +91,10 @@ CompareResult compare_images(const Image& ref, const Image& cand, const CompareT
       // LSB of rounding allowance, so it takes floor(b).
       const double bound = allowance ? double((*allowance)[gl]) : 0.0;
       r.max_allowance = std::max(r.max_allowance, bound);
-      switch (classify_pixel(ref, cand, gl, e > 0)) {
+      switch (classify_pixel(ref, cand, gl, e)) {
         case PixelClass::Same: ++r.identical; break;
         case PixelClass::Shading: ++r.differ_shading; break;
+        case PixelClass::Texel: ++r.differ_texel; break;
         case PixelClass::DepthTie: ++r.differ_depth_tie; break;
         default: ++r.differ_unclassified; break;
       }

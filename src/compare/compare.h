@@ -44,8 +44,10 @@ struct CompareResult {
   // Why the differing pixels differ, where both images say which triangle drew each pixel
   // (Image::primitive): every pixel drawn by one side only is a coverage difference; a pixel both
   // drew with colours that differ is a depth tie when a different triangle won it, shading when
-  // the same triangle gave a different colour, and unclassified without triangle ids.
-  std::size_t differ_coverage = 0, differ_depth_tie = 0, differ_shading = 0, differ_unclassified = 0;
+  // the same triangle gave a different colour, and unclassified without triangle ids. A shading
+  // difference is "another texel or weight" (texel) when it is more than 1 LSB beyond the lighting's
+  // bound and the candidate's material inputs' reads account for the rest (Image::texture_bound_lsb).
+  std::size_t differ_coverage = 0, differ_depth_tie = 0, differ_shading = 0, differ_texel = 0, differ_unclassified = 0;
   std::size_t over_warn = 0, over_fail = 0, over_hardfail = 0;
   double max_allowance = 0;          // largest per-pixel bound used (LSB), 0 without one
   double max_error = 0, mean_error = 0, rms_error = 0, psnr = 0;  // LSB over covered_both channels; PSNR in dB
@@ -67,9 +69,10 @@ CompareResult compare_images(const Image& reference, const Image& candidate, con
                              const std::vector<float>* allowance_lsb = nullptr);
 
 // Why a pixel differs (CompareResult::differ_*), for the pixel at GL index `gl` whose 8-bit colours
-// differ (`differs`) or not: the classification compare_images counts and the report shows.
-enum class PixelClass : std::uint8_t { Same, Shading, DepthTie, ReferenceOnly, CandidateOnly, Unclassified, Empty };
-PixelClass classify_pixel(const Image& reference, const Image& candidate, std::size_t gl, bool differs);
+// differ by `error_lsb` (largest channel; 0: the same): the classification compare_images counts
+// and the report shows. Texel is last, so that the report's older classes keep their numbers.
+enum class PixelClass : std::uint8_t { Same, Shading, DepthTie, ReferenceOnly, CandidateOnly, Unclassified, Empty, Texel };
+PixelClass classify_pixel(const Image& reference, const Image& candidate, std::size_t gl, int error_lsb);
 const char* pixel_class_name(PixelClass c);
 
 // Explanatory images, 8-bit RGBA top-down, same size as the inputs.

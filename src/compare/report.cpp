@@ -32,8 +32,9 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
 // ", differing: 3 shading, 1 depth tie, 0 coverage" where any pixel differs.
 std::string differing(const CompareResult& r) {
   if (r.covered == r.identical) return "";
-  std::string s = ", differing: " + std::to_string(r.differ_shading) + " shading, " + std::to_string(r.differ_depth_tie) +
-                  " depth tie, " + std::to_string(r.differ_coverage) + " coverage";
+  std::string s = ", differing: " + std::to_string(r.differ_shading) + " shading, ";
+  if (r.differ_texel) s += std::to_string(r.differ_texel) + " another texel or weight, ";
+  s += std::to_string(r.differ_depth_tie) + " depth tie, " + std::to_string(r.differ_coverage) + " coverage";
   if (r.differ_unclassified) s += ", " + std::to_string(r.differ_unclassified) + " unclassified";
   return s;
 }
@@ -57,7 +58,8 @@ nlohmann::json case_json(const CaseReport& c) {
       {"coverage_mismatches_at_far_plane", r.depth_ties},
       {"identical_pixels", r.identical}, {"identical_percent", r.percent(r.identical)},
       {"differing_pixels", {{"coverage", r.differ_coverage}, {"depth_tie", r.differ_depth_tie},
-                            {"shading", r.differ_shading}, {"unclassified", r.differ_unclassified}}},
+                            {"shading", r.differ_shading}, {"texel", r.differ_texel},
+                            {"unclassified", r.differ_unclassified}}},
       {"max_error_lsb", r.max_error}, {"mean_error_lsb", r.mean_error}, {"rms_error_lsb", r.rms_error},
       {"psnr_db", finite_or(r.psnr, 999.0)},
       {"pixels_over_fail", r.over_fail}, {"percent_over_fail", r.percent(r.over_fail)},

@@ -28,6 +28,7 @@ void Image::resize(int w, int h, ColourFormat f) {
   depth.resize(n);
   covered.clear();  // sized by the readback that fills it (capacity kept: no allocation a frame)
   error_bound_lsb.clear();
+  texture_bound_lsb.clear();
   primitive.clear();
   metadata.clear();
 }

@@ -46,6 +46,10 @@ struct Image {
   // CPU renderer with RenderOptions::record_bounds: per pixel, the analytic bound (LSB) of its
   // colour error against the exact model, from the span that wrote it. Empty otherwise.
   std::vector<float> error_bound_lsb;
+  // Where error_bound_lsb is: the part of each pixel's bound that its material inputs' reads
+  // (another texel or weight, the colour's spread) add to the lighting's; 0 on draws without them.
+  // compare tells by it which differences need a texture read to explain them (PixelClass::Texel).
+  std::vector<float> texture_bound_lsb;
   // With RenderOptions::record_primitives: per pixel, the triangle that wrote it. Empty otherwise.
   std::vector<PrimitiveId> primitive;
 

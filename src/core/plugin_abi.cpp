@@ -141,6 +141,8 @@ bool frame_is_clean(const pcphong_frame& frame, std::size_t n) {
   }
   if (frame.error_bound_lsb)
     for (std::size_t i = 0; i < n; ++i) bad |= !(frame.error_bound_lsb[i] >= 0.0f);
+  if (frame.error_bound_lsb && frame.texture_bound_lsb)
+    for (std::size_t i = 0; i < n; ++i) bad |= !(frame.texture_bound_lsb[i] >= 0.0f);
   return !bad;
 }
 
@@ -170,7 +172,10 @@ void copy_plugin_frame(const pcphong_frame& frame, std::size_t n, bool colour8, 
     std::memcpy(static_cast<void*>(image.primitive.data()), frame.primitive, n * sizeof(PrimitiveId));
   }
   image.error_bound_lsb.clear();
+  image.texture_bound_lsb.clear();
   if (frame.error_bound_lsb) image.error_bound_lsb.assign(frame.error_bound_lsb, frame.error_bound_lsb + n);
+  if (frame.error_bound_lsb && frame.texture_bound_lsb)
+    image.texture_bound_lsb.assign(frame.texture_bound_lsb, frame.texture_bound_lsb + n);
   image.metadata.clear();
   for (const char* const* kv = frame.metadata; kv && kv[0] && kv[1]; kv += 2) image.metadata[kv[0]] = kv[1];
 }
@@ -244,6 +249,8 @@ void read_plugin_frame(const pcphong_frame& frame, const pcphong_view& view, boo
       bad_frame(label, pixel_name(i, width) + ": colour is not finite");
     if (frame.error_bound_lsb && !(frame.error_bound_lsb[i] >= 0.0f))
       bad_frame(label, pixel_name(i, width) + ": error bound " + std::to_string(frame.error_bound_lsb[i]) + " is not >= 0");
+    if (frame.error_bound_lsb && frame.texture_bound_lsb && !(frame.texture_bound_lsb[i] >= 0.0f))
+      bad_frame(label, pixel_name(i, width) + ": texture bound " + std::to_string(frame.texture_bound_lsb[i]) + " is not >= 0");
   }
   bad_frame(label, "a fault frame_is_clean found and the pixel loop did not");  // the two checks disagree
 }

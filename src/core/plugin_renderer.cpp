@@ -54,7 +54,7 @@ class PluginRenderer final : public Renderer {
     if (status != 0) throw RenderError(label_ + ": render failed: " + message(error));
     read_plugin_frame(drawn, scene_.scene.view, options.colour8, label_, frame);
     if (!options.record_primitives) frame.primitive.clear();
-    if (!options.record_bounds) frame.error_bound_lsb.clear();
+    if (!options.record_bounds) frame.error_bound_lsb.clear(), frame.texture_bound_lsb.clear();
     frame.metadata["renderer"] = plugin_.name;
     if (library_) frame.metadata["plugin"] = label_;
     frame.metadata["frame_ms"] = std::to_string(ms);

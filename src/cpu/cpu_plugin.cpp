@@ -147,6 +147,7 @@ void lend_frame(CpuPlugin& p, pcphong_frame& out) {
   out.covered = nullptr;  // the alpha is the coverage: pcphong reads it from there (Image::covered)
   out.primitive = im.primitive.empty() ? nullptr : &im.primitive.front().primitive;
   out.error_bound_lsb = im.error_bound_lsb.empty() ? nullptr : im.error_bound_lsb.data();
+  out.texture_bound_lsb = im.texture_bound_lsb.empty() ? nullptr : im.texture_bound_lsb.data();
   p.metadata.clear();
   for (const auto& [k, v] : im.metadata) p.metadata.insert(p.metadata.end(), {k, v});
   p.metadata_pointers.clear();

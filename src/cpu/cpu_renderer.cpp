@@ -216,7 +216,10 @@ class CpuRenderer::Pipeline {
     FrameState<T> f{list, options, buffers, frame, std::move(model), edges, varyings, inline_tw,
                     linear ? ClipAttributes::NoPerspective : ClipAttributes::Smooth, threads, queued, box,
                     std::vector<SpanStats>(stats ? std::size_t(threads) : 0)};
-    if (options.record_bounds && is_float) frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
+    if (options.record_bounds && is_float) {
+      frame.error_bound_lsb.assign(frame.pixel_count(), 0.0f);
+      frame.texture_bound_lsb.assign(frame.pixel_count(), 0.0f);
+    }
     if (options.record_primitives) frame.primitive.assign(frame.pixel_count(), PrimitiveId{});
     // Rows above the last band (a viewport below the top of the frame) are nobody's to draw.
     const std::size_t banded = std::min(std::size_t((box.y_hi + kBandRows - 1) / kBandRows) * kBandRows, std::size_t(frame.height));

@@ -71,13 +71,15 @@ constexpr bool is_optional<std::optional<U>> = true;
 // fixed-point blend is not modelled).
 glm::vec4 blend_over(const glm::vec4& dst, const glm::vec3& colour, float alpha);
 
-// `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour. A
-// `colour_at` that returns std::optional may discard the pixel (GLSL discard): nothing of it is
-// written, depth included; one that returns a vec4 under `blend` is blended over the frame with its
-// alpha (blend_over).
-template <class T, class Colour, class Bound = float>
+// `bound_lsb` is the span's bound, or a callable giving pixel i's, asked after its colour, and
+// `texture_lsb` the part of it the material inputs' reads add (Image::texture_bound_lsb; 0 unless
+// given). A `colour_at` that returns std::optional may discard the pixel (GLSL discard): nothing of
+// it is written, depth included; one that returns a vec4 under `blend` is blended over the frame
+// with its alpha (blend_over).
+inline float no_texture_part(int) { return 0.0f; }
+template <class T, class Colour, class Bound = float, class TexturePart = float (*)(int)>
 void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at,
-                  bool blend = false) {
+                  bool blend = false, TexturePart texture_lsb = no_texture_part) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
   for (int i = 0; i < count; ++i) {
@@ -104,6 +106,7 @@ void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bo
     if (bounds) {
       if constexpr (std::is_invocable_v<Bound, int>) frame.error_bound_lsb[at] = bound_lsb(i);
       else frame.error_bound_lsb[at] = bound_lsb;
+      if (!frame.texture_bound_lsb.empty()) frame.texture_bound_lsb[at] = texture_lsb(i);
     }
     if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }

@@ -274,7 +274,11 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
+  // The part of it the inputs' reads add (Image::texture_bound_lsb): all but the lighting's, which
+  // is the span's bound (for a blended pixel, that share of it and of the bound beneath).
+  float texture_part = 0.0f;
   auto bound_at = [&](int) { return pixel_bound; };
+  auto texture_at = [&](int) { return texture_part; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
     Vec3<T> n, p;
     T v[kInputVaryings];
@@ -301,7 +305,10 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     const glm::vec4 base = (m.factor * texel) * colour;  // phong.frag's order
     if (base.a < m.alpha_cutoff) return std::nullopt;    // alphaMode MASK: discarded
     if (m.unlit) {  // points and lines without normals: the base colour (phong.frag, u_unlit)
-      if (bounds) pixel_bound = std::min(255.0f, bound_lsb + 255.0f * unlit_term(m, colour, texel, spread[kBaseColour], in.tw_error * colour_change));
+      if (bounds) {
+        pixel_bound = std::min(255.0f, bound_lsb + 255.0f * unlit_term(m, colour, texel, spread[kBaseColour], in.tw_error * colour_change));
+        texture_part = std::max(0.0f, pixel_bound - bound_lsb);
+      }
       return Vec4<T>(T(base.r), T(base.g), T(base.b), T(base.a));
     }
     const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
@@ -330,10 +337,18 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     // stays finite as the ABI asks of every frame.
     for (int k = 0; k < 3; ++k)
       if (std::isnan(c[k])) c[k] = T(0);
-    if (m.blend && bounds) pixel_bound = blended_bound(frame, frame.index(x, y), glm::vec3(c), base.a, pixel_bound,
-                                                       alpha_spread(m, colour, texel, spread[kBaseColour].a, in.tw_error * colour_change));
+    float lighting_part = bound_lsb;
+    if (m.blend && bounds) {
+      const std::size_t at = frame.index(x, y);
+      const float a = std::clamp(base.a, 0.0f, 1.0f);
+      const float beneath = frame.texture_bound_lsb.empty() ? 0.0f : frame.texture_bound_lsb[at];
+      lighting_part = a * bound_lsb + (1.0f - a) * (frame.error_bound_lsb[at] - beneath);
+      pixel_bound = blended_bound(frame, at, glm::vec3(c), base.a, pixel_bound,
+                                  alpha_spread(m, colour, texel, spread[kBaseColour].a, in.tw_error * colour_change));
+    }
+    if (bounds) texture_part = std::max(0.0f, pixel_bound - lighting_part);
     return Vec4<T>(c, T(base.a));
-  }, m.blend);
+  }, m.blend, texture_at);
 }
 
 template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,

@@ -553,6 +553,7 @@ HWY_INLINE void ShadeFewPixels(const SetupTriangle& t, const SpanEnd& a, const S
     frame.depth[at] = z;
     if constexpr (kRecords) {
       if (!frame.error_bound_lsb.empty()) frame.error_bound_lsb[at] = bound_lsb;
+      if (!frame.texture_bound_lsb.empty()) frame.texture_bound_lsb[at] = 0.0f;  // no material inputs here
       if (!frame.primitive.empty()) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
     }
     if (st.triangle != &t) {
@@ -609,6 +610,7 @@ HWY_INLINE void WriteDepthAndRecords(const SetupTriangle& t, const PixelVector& 
     for (std::uint64_t bits = MaskBits(p.pass); bits != 0; bits &= bits - 1) {
       const std::size_t at = p.at + std::size_t(__builtin_ctzll(bits));
       if (bounds) frame.error_bound_lsb[at] = bound_lsb;
+      if (bounds && !frame.texture_bound_lsb.empty()) frame.texture_bound_lsb[at] = 0.0f;  // no material inputs here
       if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
     }
   }

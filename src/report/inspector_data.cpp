@@ -1,5 +1,6 @@
 #include "report/inspector_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -55,9 +56,9 @@ void write_inspector_data(const std::string& path, const std::string& case_name,
     const auto q = std::uint16_t(std::min(65535.0, std::ceil(double(lsb) * 100.0)));
     bound[2 * p] = std::uint8_t(q & 0xff);
     bound[2 * p + 1] = std::uint8_t(q >> 8);
-    bool differs = false;
-    for (int c = 0; c < 3; ++c) differs = differs || a[p * 4 + c] != b[p * 4 + c];
-    why[p] = std::uint8_t(classify_pixel(mesa, cpu, gl, differs));
+    int error = 0;
+    for (int c = 0; c < 3; ++c) error = std::max(error, std::abs(int(a[p * 4 + c]) - int(b[p * 4 + c])));
+    why[p] = std::uint8_t(classify_pixel(mesa, cpu, gl, error));
   }
   const nlohmann::json head = {{"width", mesa.width}, {"height", mesa.height}};
   write_text_file(path, "window.PCPHONG_PIXELS = window.PCPHONG_PIXELS || {};\nwindow.PCPHONG_PIXELS[" +

@@ -5,7 +5,8 @@
 "use strict";
 const D = window.PCPHONG_DATA;
 const $ = (id) => document.getElementById(id);
-const CLASSES = ["same", "shading", "depth tie", "drawn by Mesa only", "drawn by the CPU only", "unclassified", "empty"];
+const CLASSES = ["same", "shading", "depth tie", "drawn by Mesa only", "drawn by the CPU only", "unclassified", "empty",
+                 "another texel or weight"];
 const pct = (v, d) => (v === undefined ? "" : v.toFixed(d));
 
 function el(tag, attrs, ...children) {
@@ -307,7 +308,7 @@ async function selftest() {
       // The expected values come from the comparison's own record of its worst pixel.
       for (const k of ["mesa", "cpu", "err"])
         if (JSON.stringify(got[k]) !== JSON.stringify(t[k])) problems.push(`inspector ${k} at (${t.x}, ${t.y}): ${JSON.stringify(got[k])}, expected ${JSON.stringify(t[k])}`);
-      if (got.err > 0 && !["shading", "depth tie"].includes(got.why)) problems.push(`inspector says '${got.why}' of a differing pixel`);
+      if (got.err > 0 && !["shading", "depth tie", "another texel or weight"].includes(got.why)) problems.push(`inspector says '${got.why}' of a differing pixel`);
     }
   }
   out.hidden = false;
