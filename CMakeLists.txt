@@ -192,6 +192,7 @@ add_library(pcphong_core STATIC
   src/io/texture_files.cpp
   src/io/exr_file.cpp
   reference/gl_renderer.cpp
+  reference/gl_textures.cpp
   reference/gl_functions.cpp
   reference/egl_context.cpp
   reference/osmesa_context.cpp

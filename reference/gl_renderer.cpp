@@ -12,6 +12,7 @@
 #include "core/renderer.h"
 #include "reference/gl_context.h"
 #include "reference/gl_functions.h"
+#include "reference/gl_textures.h"
 #include "reference/mesa_renderer.h"
 #include "reference/shader_sources.h"
 
@@ -151,19 +152,6 @@ class MesaRenderer final : public Renderer {
     MaterialInputs in;
   };
 
-  // The GL textures of a frame: one per image and colour space (sRGB or linear), the 1x1 white
-  // ones last, and a sampler object per texture unit.
-  struct TextureSet {
-    const TextureImage* images = nullptr;
-    std::vector<GLuint> textures;
-    std::vector<GLuint> samplers;
-    std::size_t index(const TextureImage* image, bool srgb) const {
-      const std::size_t n = textures.size() / 2 - 1;  // the scene's images
-      return 2 * (image ? std::size_t(image - images) : n) + (srgb ? 1 : 0);
-    }
-    GLuint at(const TextureImage* image, bool srgb) const { return textures[index(image, srgb)]; }
-  };
-
   struct MeshBuffers {
     GLuint vao = 0, vbo[7] = {};  // positions, normals, indices, texcoords 0, colours, texcoords 1, tangents
     GLsizei count = 0;
@@ -222,76 +210,6 @@ class MesaRenderer final : public Renderer {
     upload_attribute(5, b.vbo[6], m.tangents, m.positions.size(), 4);
   }
 
-  // Every level of the chain pcphong built (scene/mipmap.h), as GL_SRGB8_ALPHA8 for the base colour
-  // and emissive slots and GL_RGBA8 for the others (glTF 2.0 spec. 3.9). Null: the 1x1 white
-  // texture of a slot not read.
-  GLuint upload_texture(const TextureImage* image, bool srgb) {
-    static const TextureImage white{"white", {MipLevel{1, 1, {255, 255, 255, 255}}}, {}};
-    if (!image) image = &white;
-    GLuint t = 0;
-    gl_.GenTextures(1, &t);
-    gl_.BindTexture(GL_TEXTURE_2D, t);
-    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (std::size_t l = 0; l < image->levels.size(); ++l) {
-      const MipLevel& level = image->levels[l];
-      gl_.TexImage2D(GL_TEXTURE_2D, GLint(l), srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     level.rgba.data());
-    }
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(image->levels.size()) - 1);
-    return t;
-  }
-
-  static GLint gl_wrap(Wrap w) {
-    return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::ClampToEdge ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT;
-  }
-  static GLint gl_min_filter(const Sampler& s) {
-    const bool linear = s.min == Filter::Linear;
-    switch (s.mip) {
-      case MipFilter::None: return linear ? GL_LINEAR : GL_NEAREST;
-      case MipFilter::Nearest: return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
-      case MipFilter::Linear: return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
-    }
-    return GL_LINEAR;
-  }
-
-  // The draw's material inputs as uniforms, texture slot k bound to unit k with a sampler object
-  // of its own (two slots may read one image through different samplers).
-  void set_inputs(GLuint program, const MaterialInputs& in, const TextureSet& textures) {
-    static const char* const names[kTextureSlots] = {"u_base_color_texture", "u_mr_texture", "u_occlusion_texture",
-                                                     "u_emissive_texture", "u_normal_texture"};
-    GLint texcoord[kTextureSlots];
-    for (int slot = 0; slot < kTextureSlots; ++slot) {
-      const InputTexture& t = in.textures[slot];
-      gl_.ActiveTexture(GLenum(GL_TEXTURE0 + slot));
-      gl_.BindTexture(GL_TEXTURE_2D, textures.at(t.image, slot_is_srgb(slot)));
-      const Sampler s = t.image ? t.sampler : Sampler{};
-      const GLuint sampler = textures.samplers[std::size_t(slot)];
-      gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, gl_wrap(s.wrap_s));
-      gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, gl_wrap(s.wrap_t));
-      gl_.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, s.mag == Filter::Linear ? GL_LINEAR : GL_NEAREST);
-      gl_.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, gl_min_filter(s));
-      gl_.BindSampler(GLuint(slot), sampler);
-      gl_.Uniform1i(loc(program, names[slot]), slot);
-      texcoord[slot] = t.texcoord;
-    }
-    gl_.Uniform1iv(loc(program, "u_texcoord"), kTextureSlots, texcoord);
-    gl_.Uniform1i(loc(program, "u_has_mr"), in.textures[kMetallicRoughness].image ? 1 : 0);
-    gl_.Uniform1i(loc(program, "u_has_occlusion"), in.textures[kOcclusion].image ? 1 : 0);
-    gl_.Uniform4fv(loc(program, "u_base_color_factor"), 1, glm::value_ptr(in.factor));
-    gl_.Uniform1f(loc(program, "u_metallic"), in.metallic);
-    gl_.Uniform1f(loc(program, "u_one_minus_metallic"), in.one_minus_metallic);
-    gl_.Uniform3fv(loc(program, "u_dielectric_specular"), 1, glm::value_ptr(in.dielectric_specular));
-    gl_.Uniform1f(loc(program, "u_roughness"), in.roughness);
-    gl_.Uniform1f(loc(program, "u_occlusion_strength"), in.occlusion_strength);
-    gl_.Uniform3fv(loc(program, "u_emissive"), 1, glm::value_ptr(in.emissive));
-    gl_.Uniform1f(loc(program, "u_alpha_cutoff"), in.alpha_cutoff);
-    gl_.Uniform1i(loc(program, "u_blend"), in.blend ? 1 : 0);
-    gl_.Uniform1i(loc(program, "u_unlit"), in.unlit ? 1 : 0);
-    gl_.Uniform1i(loc(program, "u_has_normal_texture"), in.textures[kNormal].image ? 1 : 0);
-    gl_.Uniform1f(loc(program, "u_normal_scale"), in.normal_scale);
-  }
-
   struct Target {
     GLuint fbo = 0, color = 0, depth = 0, primitive = 0;
   };
@@ -325,30 +243,6 @@ class MesaRenderer final : public Renderer {
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RenderError("the RGBA32F + DEPTH_COMPONENT32F framebuffer is incomplete");
     return t;
-  }
-
-  // The textures the draws read, uploaded before the frame is timed, as the meshes are.
-  TextureSet upload_textures(const Scene& scene, const std::vector<DrawInputs>& inputs) {
-    TextureSet set;
-    set.images = scene.images.data();
-    set.textures.assign(2 * (scene.images.size() + 1), 0);
-    for (const DrawInputs& d : inputs)
-      for (int slot = 0; slot < kTextureSlots && d.used; ++slot) {
-        const bool srgb = slot_is_srgb(slot);
-        const TextureImage* image = d.in.textures[slot].image;
-        GLuint& t = set.textures[set.index(image, srgb)];
-        if (!t) t = upload_texture(image, srgb);
-      }
-    set.samplers.resize(kTextureSlots);
-    gl_.GenSamplers(kTextureSlots, set.samplers.data());
-    return set;
-  }
-
-  void delete_textures(const TextureSet& set) {
-    for (GLuint t : set.textures)
-      if (t) gl_.DeleteTextures(1, &t);
-    gl_.DeleteSamplers(GLsizei(set.samplers.size()), set.samplers.data());
-    for (int slot = 0; slot < kTextureSlots; ++slot) gl_.BindSampler(GLuint(slot), 0);
   }
 
   // Each mesh's material inputs, found once a frame: whether it is drawn with them (never by the
@@ -393,7 +287,7 @@ class MesaRenderer final : public Renderer {
       gl_.Uniform1f(loc(program, "u_shininess"), m.shininess);
       gl_.Uniform1i(loc(program, "u_double_sided"), m.double_sided ? 1 : 0);
       if (mesh_inputs.used) {
-        set_inputs(program, mesh_inputs.in, textures);
+        set_material_inputs(gl_, program, mesh_inputs.in, textures);
         if (mesh.colors.size() != mesh.positions.size()) gl_.VertexAttrib4f(3, 1.0f, 1.0f, 1.0f, 1.0f);
       }
       // alphaMode BLEND: over what is drawn, in draw order (glTF 2.0 spec. 3.9.4), depth written as
@@ -429,7 +323,10 @@ class MesaRenderer final : public Renderer {
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LESS);
     gl_.CullFace(GL_BACK);
-    const TextureSet textures = upload_textures(scene, inputs);
+    std::vector<MaterialInputs> textured;
+    for (const DrawInputs& d : inputs)
+      if (d.used) textured.push_back(d.in);
+    const TextureSet textures = upload_textures(gl_, scene, textured);
 
     const auto start = std::chrono::steady_clock::now();
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -466,7 +363,7 @@ class MesaRenderer final : public Renderer {
     gl_.DeleteTextures(1, &target.color);
     if (target.primitive) gl_.DeleteTextures(1, &target.primitive);
     gl_.DeleteRenderbuffers(1, &target.depth);
-    delete_textures(textures);
+    delete_textures(gl_, textures);
     if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
 
     image.metadata = {{"renderer", "mesa"}, {"backend", options.backend}, {"driver", options.driver},
