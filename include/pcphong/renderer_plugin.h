@@ -10,10 +10,13 @@
  * refuses a descriptor whose version is neither 1 nor PCPHONG_PLUGIN_ABI_VERSION.
  *
  * Version 2 adds, at the end of pcphong_scene, the material inputs of textured and vertex-coloured
- * draws: per mesh its texture coordinates and colours, per material its base colour factor and
- * texture, and the textures with every mip level and their sampler state. Version 1's structs are
+ * draws: per mesh its texture coordinates, colours, tangents and topology (triangles, lines or
+ * points; lit or not), per material its factors and five textures (base colour, metallic-roughness,
+ * occlusion, emissive, normal), and the textures with every mip level and their sampler state; and,
+ * at the end of pcphong_frame, the texture part of the error bound. Version 1's structs are
  * unchanged; a version-1 plug-in is given the same scene and never reads the new fields, and a
- * scene that has material inputs is refused for it with one line (it would draw them grey).
+ * scene that has material inputs, points or lines is refused for it with one line (it would draw
+ * them grey, or as triangles).
  *
  * The scene arrives loaded and resolved for one view, as the reference's shaders receive it:
  * meshes in object space, per instance the float matrices of the vertex shader, materials as Phong
