@@ -1,7 +1,8 @@
 // Points and lines against llvmpipe, rendered live: random ones, many with their ends on pixel
 // centres, edges and corners (where the diamond-exit rule and the snapping's rounding decide), lit
 // and unlit, in orthographic and perspective views, many clipped. `plane` must equal Mesa on every
-// pixel, as it does on triangles; the span models draw them within their bounds.
+// pixel, as it does on triangles. A Mesa* suite: ./test runs those without leak checking (Mesa's
+// JIT keeps allocations LeakSanitizer cannot name).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -96,7 +97,7 @@ void expect_identical(const Scene& scene, const std::string& model, Interp inter
 }
 
 // Three seeds: the ends on pixel centres' rows and columns are a few in each (setup_lines.cpp).
-TEST(PointsAndLines, PlaneEqualsLlvmpipeOnEveryPixelOrthographic) {
+TEST(MesaPointsAndLines, PlaneEqualsLlvmpipeOnEveryPixelOrthographic) {
   for (unsigned seed : {11u, 12u, 13u}) {
     const Scene scene = random_points_and_lines(false, seed);
     expect_identical(scene, "plane", Interp::Smooth);
@@ -104,7 +105,7 @@ TEST(PointsAndLines, PlaneEqualsLlvmpipeOnEveryPixelOrthographic) {
   }
 }
 
-TEST(PointsAndLines, PlaneEqualsLlvmpipeOnEveryPixelPerspectiveAndClipped) {
+TEST(MesaPointsAndLines, PlaneEqualsLlvmpipeOnEveryPixelPerspectiveAndClipped) {
   for (unsigned seed : {11u, 12u}) {
     const Scene scene = random_points_and_lines(true, seed);
     expect_identical(scene, "plane", Interp::Smooth);
