@@ -233,8 +233,18 @@ void record_quad(const QuadJob<T>& job, const FixedPoint (&p)[4], const End<T> (
   }
 }
 
+// As snap_triangle: a window position beyond 2^22 px (or not finite) can only come from clip
+// arithmetic that overflowed; such a primitive is dropped, as llvmpipe drops one with a NaN or Inf
+// clip distance, before its snapping could overflow.
+template <class T>
+bool in_range(const WindowVertexT<T>& w) {
+  constexpr T kLimit = T(1 << 22);
+  return std::abs(w.x) < kLimit && std::abs(w.y) < kLimit;
+}
+
 template <class T>
 void setup_line(const QuadJob<T>& job, const End<T>& a, const End<T>& b, bool linear, std::uint32_t primitive) {
+  if (!in_range(a.w) || !in_range(b.w)) return;
   FixedPoint p[4];
   LineBasis<T> basis;
   if (!line_quad(a.w, b.w, p, basis)) return;
@@ -255,8 +265,7 @@ void setup_line(const QuadJob<T>& job, const End<T>& a, const End<T>& b, bool li
 // constant 1/w.
 template <class T>
 void setup_point(const QuadJob<T>& job, const End<T>& a, std::uint32_t primitive) {
-  constexpr T kLimit = T(1 << 22);  // as snap_triangle: beyond it only from overflowed arithmetic
-  if (!(std::abs(a.w.x) < kLimit && std::abs(a.w.y) < kLimit)) return;
+  if (!in_range(a.w)) return;
   const std::int64_t x0 = subpixel_snap(a.w.x - T(0.5)) - 128, y0 = subpixel_snap(a.w.y - T(0.5)) - 128;
   const FixedPoint p[4] = {{x0, y0}, {x0 + 256, y0}, {x0 + 256, y0 + 256}, {x0, y0 + 256}};
   End<T> corner[4];
