@@ -26,6 +26,7 @@ const COLUMNS = [
   ["identical %", (c) => c.identical_percent, false], ["max LSB", (c) => c.max_error_lsb, false],
   ["% > fail", (c) => c.percent_over_fail, false], ["coverage", (c) => c.coverage_mismatches, false],
   ["shading", (c) => c.differing_pixels && c.differing_pixels.shading, false],
+  ["texel", (c) => c.differing_pixels && c.differing_pixels.texel, false],
   ["depth tie", (c) => c.differing_pixels && c.differing_pixels.depth_tie, false],
   ["heat", null, true],
 ];
