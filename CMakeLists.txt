@@ -32,6 +32,7 @@ find_package(hwy CONFIG REQUIRED)  # Google Highway: the wide shade kernel (src/
 # The scene, the CPU pipeline and the models: no GL, no image files.
 set(PCPHONG_PURE_SOURCES
   src/core/image.cpp
+  src/core/frame_memory.cpp
   src/core/lighting.cpp
   src/core/shader_math.cpp
   src/core/view.cpp
@@ -171,6 +172,8 @@ add_library(pcphong_core STATIC
   src/report/html_report.cpp
   src/cli/renderer_registry.cpp
   src/cli/isolated_renderer.cpp
+  src/cli/worker_channel.cpp
+  src/cli/worker_frame.cpp
   src/cli/run_status.cpp
   src/cli/journal.cpp
   src/core/scene_wire.cpp

@@ -20,8 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A>
+bool same_bytes(const std::vector<T, A>& a, const std::vector<T, A>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
@@ -82,6 +82,7 @@ TEST(SceneWire, AMalformedMessageIsAnError) {
 
 void expect_same_image(const Image& a, const Image& b, const std::string& what) {
   ASSERT_EQ(a.width, b.width) << what;
+  ASSERT_EQ(a.height, b.height) << what;
   ASSERT_EQ(a.format, b.format) << what;
   EXPECT_TRUE(same_bytes(a.rgba, b.rgba)) << what;
   EXPECT_TRUE(a.rgba8 == b.rgba8) << what;
@@ -94,21 +95,26 @@ void expect_same_image(const Image& a, const Image& b, const std::string& what) 
 
 Isolation isolated() { return {true, 60, 0, PCPHONG_BINARY}; }
 
-// Every built-in scene in both colour formats, bounds and triangle ids included, into one reused
-// frame, as conform reuses its frames.
+// Every built-in scene in both colour formats, with and without bounds and triangle ids, into one
+// reused frame, as conform reuses its frames; the worker draws each frame in pcphong's memory,
+// copying none of its arrays back (docs/runner.md, "Frames").
 void expect_isolated_draws_the_same(const std::string& renderer) {
   const auto direct = make_renderer(renderer), isolated_renderer = make_isolated_renderer(renderer, isolated());
   EXPECT_EQ(isolated_renderer->name(), renderer);
   Image frame;
   for (const BuiltinScene& s : builtin_scenes()) {
     const Scene scene = s.make();
-    const View view = make_view(scene, 0, {160, 120});
-    for (bool colour8 : {false, true}) {
-      RenderOptions o;
-      o.model = "adaptive:1", o.colour8 = colour8, o.record_bounds = o.record_primitives = true;
-      isolated_renderer->render_into(scene, view, o, frame);
-      expect_same_image(direct->render(scene, view, o), frame, s.name + " " + renderer);
-    }
+    for (bool colour8 : {false, true})
+      for (bool extras : {true, false}) {
+        const View view = make_view(scene, 0, extras ? ViewportSize{160, 120} : ViewportSize{96, 64});
+        RenderOptions o;
+        o.model = "adaptive:1", o.colour8 = colour8, o.record_bounds = o.record_primitives = extras;
+        isolated_renderer->render_into(scene, view, o, frame);
+        const std::string what = s.name + " " + renderer + (colour8 ? " 8-bit" : " float") + (extras ? " with bounds" : "");
+        expect_same_image(direct->render(scene, view, o), frame, what);
+        EXPECT_EQ(frame.metadata.count("frame_copied"), 0u) << what << ": " << frame.metadata["frame_copied"];
+        EXPECT_TRUE(frame.depth.empty() || shared_block_at(frame.depth.data())) << what;
+      }
   }
 }
 

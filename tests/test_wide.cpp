@@ -94,7 +94,7 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
       // An 8-bit frame holds the float frame's colours converted, except where a draw blends over
       // it: blending reads the frame's stored, rounded values (shade.h, blend_over).
       if (scene_blends(scene)) continue;
-      std::vector<Rgba8> expected(scalar.pixel_count());
+      FrameArray<Rgba8> expected(scalar.pixel_count());
       for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = to_rgba8(scalar.rgba[i]);
       std::vector<std::string> every = {"scalar"};
       every.insert(every.end(), targets.begin(), targets.end());

@@ -1,7 +1,6 @@
 #include "cli/isolated_renderer.h"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mman.h>
@@ -14,14 +13,18 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/renderer_registry.h"
 #include "core/scene_wire.h"
+#include "cli/worker_channel.h"
+#include "cli/worker_frame.h"
 
 extern char** environ;
 
@@ -31,140 +34,10 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-// The worker's descriptors: the request socket and the frame file.
-constexpr int kChannelFd = 3, kFrameFd = 4;
+// The worker's descriptor of its request socket.
+constexpr int kChannelFd = 3;
 // Lines of the worker's output kept for a failure's message.
 constexpr std::size_t kTailLines = 4;
-
-enum class Message : std::uint32_t { Ready = 1, Render = 2, Frame = 3, Error = 4, OutOfMemory = 5 };
-struct Header {
-  std::uint32_t kind = 0, reserved = 0;
-  std::uint64_t size = 0;
-};
-
-// ---- the socket -------------------------------------------------------------------------------
-
-bool send_all(int fd, const void* data, std::size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t k = send(fd, p, n, MSG_NOSIGNAL);  // a dead peer is EPIPE, not SIGPIPE
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k, n -= std::size_t(k);
-  }
-  return true;
-}
-
-bool send_message(int fd, Message kind, const std::vector<std::uint8_t>& payload) {
-  const Header h{std::uint32_t(kind), 0, payload.size()};
-  return send_all(fd, &h, sizeof h) && send_all(fd, payload.data(), payload.size());
-}
-
-bool send_text(int fd, Message kind, const std::string& text) {
-  return send_message(fd, kind, std::vector<std::uint8_t>(text.begin(), text.end()));
-}
-
-enum class Read { Ok, Closed, Timeout };
-
-// Reads n bytes, waiting until `deadline` if there is one.
-Read read_all(int fd, void* data, std::size_t n, std::optional<Clock::time_point> deadline) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    if (deadline) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
-      if (left <= 0) return Read::Timeout;
-      pollfd pfd{fd, POLLIN, 0};
-      const int r = poll(&pfd, 1, int(std::min<long long>(left, 1 << 30)));
-      if (r < 0 && errno == EINTR) continue;
-      if (r == 0) return Read::Timeout;
-    }
-    const ssize_t k = recv(fd, p, n, 0);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return Read::Closed;
-    p += k, n -= std::size_t(k);
-  }
-  return Read::Ok;
-}
-
-Read read_message(int fd, Header& h, std::vector<std::uint8_t>& payload, std::optional<Clock::time_point> deadline) {
-  if (Read r = read_all(fd, &h, sizeof h, deadline); r != Read::Ok) return r;
-  if (h.size > (std::uint64_t(1) << 36)) return Read::Closed;  // not a message of ours
-  payload.resize(h.size);
-  return read_all(fd, payload.data(), payload.size(), deadline);
-}
-
-// ---- the frame file ---------------------------------------------------------------------------
-
-// A shared mapping of the frame file, grown as frames grow.
-class Mapping {
- public:
-  ~Mapping() { unmap(); }
-  void reset() { unmap(); }
-  // The worker sizes the file; the parent maps what the worker wrote.
-  std::uint8_t* at_least(int fd, std::size_t n, bool grow_file) {
-    if (n <= size_ && base_) return base_;
-    unmap();
-    if (grow_file && ftruncate(fd, off_t(n)) != 0) throw std::bad_alloc();
-    void* p = mmap(nullptr, std::max<std::size_t>(n, 1), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-    if (p == MAP_FAILED) throw std::bad_alloc();
-    base_ = static_cast<std::uint8_t*>(p), size_ = n;
-    return base_;
-  }
-
- private:
-  void unmap() {
-    if (base_) munmap(base_, std::max<std::size_t>(size_, 1));
-    base_ = nullptr, size_ = 0;
-  }
-  std::uint8_t* base_ = nullptr;
-  std::size_t size_ = 0;
-};
-
-template <class T>
-std::size_t byte_size(const std::vector<T>& v) {
-  return v.size() * sizeof(T);
-}
-
-// The image's arrays, in the order they lie in the frame file.
-template <class F>
-void for_each_array(Image& image, F&& f) {
-  f("rgba", image.rgba), f("rgba8", image.rgba8), f("depth", image.depth), f("covered", image.covered);
-  f("bounds", image.error_bound_lsb), f("texture_bounds", image.texture_bound_lsb), f("primitive", image.primitive);
-}
-
-// Worker side: the arrays into the file, their sizes and the rest of the image into the reply.
-std::vector<std::uint8_t> put_frame(Image& image, Mapping& map) {
-  json sizes = json::object();
-  std::size_t total = 0;
-  for_each_array(image, [&](const char* name, const auto& v) { sizes[name] = byte_size(v), total += byte_size(v); });
-  std::uint8_t* base = map.at_least(kFrameFd, total, true);
-  std::size_t at = 0;
-  for_each_array(image, [&](const char*, const auto& v) {
-    if (!v.empty()) std::memcpy(base + at, v.data(), byte_size(v));
-    at += byte_size(v);
-  });
-  const json reply = {{"width", image.width}, {"height", image.height},
-                      {"unorm8", image.format == ColourFormat::Unorm8}, {"metadata", image.metadata}, {"sizes", sizes}};
-  return json::to_cbor(reply);
-}
-
-// Parent side: the reply and the file into `image`, reusing its storage.
-void take_frame(const std::vector<std::uint8_t>& payload, int fd, Mapping& map, Image& image) {
-  const json reply = json::from_cbor(payload);
-  std::size_t total = 0;
-  for (const auto& [name, n] : reply.at("sizes").items()) total += n.get<std::size_t>();
-  const std::uint8_t* base = map.at_least(fd, total, false);
-  image.width = reply.at("width"), image.height = reply.at("height");
-  image.format = reply.at("unorm8").get<bool>() ? ColourFormat::Unorm8 : ColourFormat::Float;
-  image.metadata = reply.at("metadata").get<std::map<std::string, std::string>>();
-  std::size_t at = 0;
-  for_each_array(image, [&](const char* name, auto& v) {
-    const std::size_t n = reply.at("sizes").at(name);
-    v.resize(n / sizeof(v[0]));
-    if (n) std::memcpy(v.data(), base + at, n);
-    at += n;
-  });
-}
 
 // ---- the worker's process ---------------------------------------------------------------------
 
@@ -223,13 +96,15 @@ class IsolatedRenderer final : public Renderer {
       throw RenderError(renderer_ + ": span statistics are the in-process CPU renderer's own (--no-isolate)");
     if (pid_ < 0) start();
     json request = {{"view", view_to_json(view)}, {"options", options_to_json(options)}};
+    std::vector<int> fds;
+    offer_frame(frame, view, options, request["frame"], fds);
     // The scene crosses once while it stays the same (conform draws each one for every model, bench
     // frame after frame): encoding it for every render cost a copy of its arrays, and on this VM
     // their fresh pages' faults, each time.
     const std::uint64_t fingerprint = scene_fingerprint(scene);
     const bool same = sent_scene_ && fingerprint == fingerprint_;
     request["scene"] = same ? json(nullptr) : json::binary(json::to_cbor(scene_to_json(scene)));
-    if (!send_message(channel_, Message::Render, json::to_cbor(request))) died("while sending the scene");
+    if (!send_message(channel_, Message::Render, json::to_cbor(request), fds)) died("while sending the scene");
     sent_scene_ = true, fingerprint_ = fingerprint;
     std::vector<std::uint8_t> payload;
     const Message reply = await_reply(payload, "no frame", "while rendering");
@@ -242,7 +117,7 @@ class IsolatedRenderer final : public Renderer {
       stop();
       throw WorkerFailure(WorkerFailureKind::Resource, renderer_ + ": out of memory" + limit_text() + ": " + what);
     }
-    take_frame(payload, frame_, frame_map_, frame);
+    take_frame(payload, request["frame"], frame);
   }
 
   // Closes the socket (the worker ends on EOF, within half a second), else kills its process group.
@@ -277,7 +152,6 @@ class IsolatedRenderer final : public Renderer {
       throw RenderError(renderer_ + ": cannot create the worker's socket: " + std::strerror(errno));
     channel_ = cloexec_above(pair[0]);
     const int child_channel = cloexec_above(pair[1]);
-    frame_ = cloexec_above(memfd_create("pcphong-frame", MFD_CLOEXEC));
     log_ = cloexec_above(memfd_create("pcphong-worker-output", MFD_CLOEXEC));
     // The worker appends, so that truncating the log between renders restarts it at 0.
     const int log_append = cloexec_above(open(("/proc/self/fd/" + std::to_string(log_)).c_str(), O_WRONLY | O_APPEND));
@@ -302,7 +176,6 @@ class IsolatedRenderer final : public Renderer {
     posix_spawn_file_actions_adddup2(&files, log_append, 1);
     posix_spawn_file_actions_adddup2(&files, log_append, 2);
     posix_spawn_file_actions_adddup2(&files, child_channel, kChannelFd);
-    posix_spawn_file_actions_adddup2(&files, frame_, kFrameFd);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     // Its own process group: a timeout kills whatever the renderer started, and the terminal's
@@ -340,11 +213,10 @@ class IsolatedRenderer final : public Renderer {
   }
 
   void close_files() {
-    for (int* fd : {&channel_, &frame_, &log_})
+    for (int* fd : {&channel_, &log_})
       if (*fd >= 0) close(*fd), *fd = -1;
     pid_ = -1;
     sent_scene_ = false;
-    frame_map_.reset();
   }
 
   [[noreturn]] void timed_out(const char* what) {
@@ -416,8 +288,7 @@ class IsolatedRenderer final : public Renderer {
   std::string renderer_, name_;
   Isolation iso_;
   pid_t pid_ = -1;
-  int channel_ = -1, frame_ = -1, log_ = -1;
-  Mapping frame_map_;
+  int channel_ = -1, log_ = -1;
   bool sent_scene_ = false;  // the worker holds the scene of `fingerprint_`
   std::uint64_t fingerprint_ = 0;
   std::vector<std::string> tail_;
@@ -425,24 +296,30 @@ class IsolatedRenderer final : public Renderer {
 
 // The worker's loop: one request, one reply, until pcphong closes the socket.
 int serve(Renderer& renderer) {
-  Mapping map;
   Scene scene;
   Image frame;
+  AdoptedArrays adopted;
   Header h;
   std::vector<std::uint8_t> payload;
-  while (read_message(kChannelFd, h, payload, std::nullopt) == Read::Ok) {
+  std::vector<int> fds;
+  while (read_message(kChannelFd, h, payload, std::nullopt, &fds) == Read::Ok) {
     if (Message(h.kind) != Message::Render) return 1;
     try {
       const json request = json::from_cbor(payload);
       if (!request.at("scene").is_null()) scene = scene_from_json(json::from_cbor(request.at("scene").get_binary()));
+      adopt_frame(frame, request.at("frame"), fds, adopted);
       renderer.render_into(scene, view_from_json(request.at("view")), options_from_json(request.at("options")), frame);
-      if (!send_message(kChannelFd, Message::Frame, put_frame(frame, map))) return 1;
+      if (!send_message(kChannelFd, Message::Frame, reply_frame(frame, adopted))) return 1;
     } catch (const std::bad_alloc&) {
       frame = Image();
+      adopted.clear();
       if (!send_text(kChannelFd, Message::OutOfMemory, "an allocation failed")) return 1;
     } catch (const std::exception& e) {
       if (!send_text(kChannelFd, Message::Error, e.what())) return 1;
     }
+    for (int fd : fds)
+      if (fd >= 0) close(fd);
+    fds.clear();
   }
   return 0;
 }

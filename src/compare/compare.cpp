@@ -57,7 +57,7 @@ const char* pixel_class_name(PixelClass c) {
 }
 
 CompareResult compare_images(const Image& ref, const Image& cand, const CompareThresholds& t,
-                             const std::vector<float>* allowance) {
+                             const FrameArray<float>* allowance) {
   if (ref.width != cand.width || ref.height != cand.height)
     throw SizeMismatch("image sizes differ: " + std::to_string(ref.width) + "x" + std::to_string(ref.height) + " and " +
                        std::to_string(cand.width) + "x" + std::to_string(cand.height));

@@ -66,7 +66,7 @@ struct SizeMismatch : std::runtime_error {
 // with bound b fails above fail + floor(b) and warns above warn + ceil(b): a model is then judged
 // against its own analytic error bound instead of against identity.
 CompareResult compare_images(const Image& reference, const Image& candidate, const CompareThresholds& thresholds,
-                             const std::vector<float>* allowance_lsb = nullptr);
+                             const FrameArray<float>* allowance_lsb = nullptr);
 
 // Why a pixel differs (CompareResult::differ_*), for the pixel at GL index `gl` whose 8-bit colours
 // differ by `error_lsb` (largest channel; 0: the same): the classification compare_images counts

@@ -20,10 +20,10 @@ void Image::resize(int w, int h, ColourFormat f) {
   const std::size_t n = pixel_count();
   if (f == ColourFormat::Float) {
     rgba.resize(n);
-    std::vector<Rgba8>().swap(rgba8);
+    FrameArray<Rgba8>().swap(rgba8);
   } else {
     rgba8.resize(n);
-    std::vector<glm::vec4>().swap(rgba);
+    FrameArray<glm::vec4>().swap(rgba);
   }
   depth.resize(n);
   covered.clear();  // sized by the readback that fills it (capacity kept: no allocation a frame)

@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/frame_memory.h"
+
 namespace pcphong {
 
 // Which triangle wrote a pixel: its index in the mesh (GLSL gl_PrimitiveID of that draw) and the
@@ -33,25 +35,25 @@ struct Image {
   int width = 0;
   int height = 0;
   ColourFormat format = ColourFormat::Float;
-  std::vector<glm::vec4> rgba;          // Float: unclamped, as glReadPixels(GL_FLOAT) returns it
-  std::vector<Rgba8> rgba8;             // Unorm8: as glReadPixels(GL_UNSIGNED_BYTE) returns it
-  std::vector<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
+  FrameArray<glm::vec4> rgba;          // Float: unclamped, as glReadPixels(GL_FLOAT) returns it
+  FrameArray<Rgba8> rgba8;             // Unorm8: as glReadPixels(GL_UNSIGNED_BYTE) returns it
+  FrameArray<float> depth;             // window depth in [0, 1]; 1 where nothing was drawn
   // 1 where a fragment was written. Both renderers clear alpha to 0 and write alpha 1 (the GLSL
   // shader, shade.cpp), so alpha is coverage, as in a GL framebuffer: frames are drawn without this
   // array (llvmpipe has none; the CPU renderer no longer clears and writes a byte a pixel for it)
   // and the readback fills it from alpha (fill_coverage_from_alpha). Empty in a frame a renderer
   // has drawn and not yet read back (CpuRenderer::render_list, the plug-in's lent frame).
-  std::vector<std::uint8_t> covered;
+  FrameArray<std::uint8_t> covered;
   std::map<std::string, std::string> metadata;  // renderer, GL strings, model, timings
   // CPU renderer with RenderOptions::record_bounds: per pixel, the analytic bound (LSB) of its
   // colour error against the exact model, from the span that wrote it. Empty otherwise.
-  std::vector<float> error_bound_lsb;
+  FrameArray<float> error_bound_lsb;
   // Where error_bound_lsb is: the part of each pixel's bound that its material inputs' reads
   // (another texel or weight, the colour's spread) add to the lighting's; 0 on draws without them.
   // compare tells by it which differences need a texture read to explain them (PixelClass::Texel).
-  std::vector<float> texture_bound_lsb;
+  FrameArray<float> texture_bound_lsb;
   // With RenderOptions::record_primitives: per pixel, the triangle that wrote it. Empty otherwise.
-  std::vector<PrimitiveId> primitive;
+  FrameArray<PrimitiveId> primitive;
 
   Image() = default;
   Image(int w, int h, ColourFormat f = ColourFormat::Float);
