@@ -22,6 +22,7 @@ add_executable(pcphong_tests
   test_cli.cpp
   test_plugin.cpp
   test_runner.cpp
+  test_frame_memory.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
 
