@@ -92,11 +92,11 @@ class MesaRenderer final : public Renderer {
 
   // The INTERP placeholder becomes the GLSL qualifier at compile time (--interp) and LIGHTING the
   // lighting shared by both programs (shaders/phong_lighting.glsl); Interp::Gouraud is the program
-  // that lights the vertices (shaders/gouraud.*), which takes no material inputs. `primitives`
-  // defines PRIMITIVE_ID, the fragment shader's second output; `inputs` MATERIAL_INPUTS, the base
-  // colour per pixel (core/lighting.h, MaterialInputs).
+  // that lights the vertices (shaders/gouraud.*). `primitives` defines PRIMITIVE_ID, the fragment
+  // shader's second output; `inputs` MATERIAL_INPUTS, the base colour per pixel (core/lighting.h,
+  // MaterialInputs). Gouraud with material inputs is phong.vert and phong.frag with LIT_VERTICES:
+  // the light sums at the vertices, the coefficients per pixel.
   GLuint program_for(Interp interp, bool primitives, bool inputs) {
-    inputs = inputs && interp != Interp::Gouraud;
     GLuint& p = programs_[int(interp) + (primitives ? 3 : 0) + (inputs ? 6 : 0)];
     if (p) return p;
     const std::string qualifier = interp == Interp::NoPerspective ? "noperspective" : "smooth";
@@ -112,9 +112,10 @@ class MesaRenderer final : public Renderer {
       replace("INTERP", qualifier);
       if (primitives) s.insert(s.find('\n', s.find("#version")) + 1, "#define PRIMITIVE_ID\n");
       if (inputs) s.insert(s.find('\n', s.find("#version")) + 1, "#define MATERIAL_INPUTS\n");
+      if (inputs && interp == Interp::Gouraud) s.insert(s.find('\n', s.find("#version")) + 1, "#define LIT_VERTICES\n");
       return s;
     };
-    const bool gouraud = interp == Interp::Gouraud;
+    const bool gouraud = interp == Interp::Gouraud && !inputs;
     const GLuint vs = compile(GL_VERTEX_SHADER, substitute(gouraud ? kGouraudVertexShader : kPhongVertexShader));
     const GLuint fs = compile(GL_FRAGMENT_SHADER, substitute(gouraud ? kGouraudFragmentShader : kPhongFragmentShader));
     p = gl_.CreateProgram();
@@ -245,11 +246,9 @@ class MesaRenderer final : public Renderer {
     return t;
   }
 
-  // Each mesh's material inputs, found once a frame: whether it is drawn with them (never by the
-  // gouraud program, which lights the vertices) and their values.
-  static std::vector<DrawInputs> draw_inputs(const Scene& scene, const RenderOptions& options) {
+  // Each mesh's material inputs, found once a frame: whether it is drawn with them and their values.
+  static std::vector<DrawInputs> draw_inputs(const Scene& scene, const RenderOptions&) {
     std::vector<DrawInputs> out(scene.meshes.size());
-    if (options.interp == Interp::Gouraud) return out;
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)
       if ((out[i].used = uses_material_inputs(scene, scene.meshes[i]))) out[i].in = mesh_material_inputs(scene, scene.meshes[i]);
     return out;
@@ -376,7 +375,7 @@ class MesaRenderer final : public Renderer {
   GlFunctions gl_;
   std::string backend_, driver_, renderer_string_, version_string_;
   // smooth, noperspective, gouraud; then the same with PRIMITIVE_ID; then all six with
-  // MATERIAL_INPUTS (the gouraud ones unused).
+  // MATERIAL_INPUTS (gouraud's: LIT_VERTICES).
   GLuint programs_[12] = {};
 };
 

@@ -41,6 +41,14 @@ float g_shininess;
 #define MATERIAL_SHININESS g_shininess
 vec2 texcoord(int slot) { return u_texcoord[slot] == 1 ? v_texcoord1 : v_texcoord0; }
 #endif
+#ifdef LIT_VERTICES
+// gouraud with material inputs (phong.vert): v_normal and v_position are the front face's diffuse
+// and specular light sums, these the back face's; the pixel's colour is its coefficients times
+// them, k_a + k_d L_d + k_s L_s, as rate:N's coarse pixels are (cpu/shade_inputs.cpp). A normal
+// texture is not read: the lighting is the vertices'.
+INTERP in vec3 v_back_diffuse;
+INTERP in vec3 v_back_specular;
+#endif
 
 uniform bool u_double_sided;
 uniform uint u_instance;
@@ -83,6 +91,13 @@ void main() {
   if (u_unlit) colour = base.rgb;
   else
 #endif
+#ifdef LIT_VERTICES
+  {
+    bool back = u_double_sided && !gl_FrontFacing;
+    vec3 diffuse = back ? v_back_diffuse : v_normal, specular = back ? v_back_specular : v_position;
+    colour = (g_ambient + g_diffuse * diffuse) + g_specular * specular;
+  }
+#else
   {
     vec3 n = normalize(v_normal);
 #ifdef MATERIAL_INPUTS
@@ -104,6 +119,7 @@ void main() {
     if (u_double_sided && !gl_FrontFacing) n = -n;
     colour = phong_lighting(n, v_position);
   }
+#endif
   o_color = vec4(colour, 1.0);
 #ifdef MATERIAL_INPUTS
   if (u_blend) o_color.a = base.a;

@@ -96,6 +96,13 @@ foreach(size 640x480 1920x1080)
                      --size ${size} ${PCPHONG_IDENTICAL})
     set_tests_properties(identical.textured.${scene}.plane.${size} identical.textured.${scene}.plane-noperspective.${size}
                          PROPERTIES LABELS conformance)
+    # gouraud with material inputs: the light sums at the vertices, the coefficients per pixel
+    # (shaders/phong.vert, LIT_VERTICES). At one size: the Khronos gates draw it at 1920x1080.
+    if(size STREQUAL "640x480")
+      add_test(NAME identical.textured.${scene}.gouraud.${size}
+               COMMAND pcphong compare ${scene} --model gouraud --against gouraud --size ${size} ${PCPHONG_IDENTICAL})
+      set_tests_properties(identical.textured.${scene}.gouraud.${size} PROPERTIES LABELS conformance)
+    endif()
   endforeach()
   # Points and lines (llvmpipe's rules, docs/points-and-lines.md), lit and unlit, clipped: every
   # pixel, both baselines.

@@ -307,7 +307,7 @@ class CpuRenderer::Pipeline {
                            is_float ? &staging_[std::size_t(worker)] : nullptr, !w.cleared,
                            f.queued ? &band_queue_ : nullptr, is_float && f.model->lights_vertices(),
                            is_float ? f.model->shading_rate() : 1, is_float ? f.model->chord_tolerance() : 0.0f,
-                           f.model->lights_vertices() ? nullptr : w.inputs.data()};
+                           w.inputs.data()};
     raster_bands(job, share, f.frame);
     w.cleared = true;
     if (!f.queued || worker == 0)  // queued, every thread holds every triangle

@@ -82,6 +82,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   const DrawItem& item = job.items[std::size_t(t.instance)];
   ShadeContext ctx{&item.material, &job.lights, job.ortho, item.material.double_sided && !t.front_facing, job.varyings};
   ctx.rate = job.rate;
+  ctx.lit_vertices = job.lit_vertices;
   const EdgeWalkT<T> walk = make_edge_walk(t);
   // The lighting's bound holds for every coefficient the pixels can take.
   const PhongMaterial largest = largest_coefficients(item.material_inputs, item.material);

@@ -52,7 +52,7 @@ InputVaryingsT<T> input_varyings(const MeshArrays& mesh, std::uint32_t i) {
   const glm::vec2 uv1 = i < mesh.texcoords[1].size() ? mesh.texcoords[1][i] : glm::vec2(0.0f);
   const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
   const glm::vec4 t = i < mesh.tangents.size() ? mesh.tangents[i] : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  return {{T(uv0.x), T(uv0.y), T(uv1.x), T(uv1.y), T(c.r), T(c.g), T(c.b), T(c.a), T(t.x), T(t.y), T(t.z), T(t.w)}};
+  return {{T(uv0.x), T(uv0.y), T(uv1.x), T(uv1.y), T(c.r), T(c.g), T(c.b), T(c.a), T(t.x), T(t.y), T(t.z), T(t.w), T(0), T(0)}};
 }
 
 struct DrawList {

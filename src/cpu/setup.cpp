@@ -285,8 +285,11 @@ ClipVertexT<T> clip_vertex(const DrawList& list, const InstanceVertices<T>& v, s
   const MeshArrays& mesh = list.items[std::size_t(v.instance)].mesh;
   ClipVertexT<T> c = transform_vertex(v.matrices, mesh.positions[i], mesh.normals[i]);
   if (with_inputs) c.inputs = input_varyings<T>(mesh, i);
-  if constexpr (std::is_same_v<T, float>)  // the vertex shader's outputs, which the clipper interpolates
-    if (v.lit) light_vertex(list.items[std::size_t(v.instance)].material, list.lights, list.orthographic, c.normal, c.position);
+  if constexpr (std::is_same_v<T, float>) {  // the vertex shader's outputs, which the clipper interpolates
+    const DrawItem& item = list.items[std::size_t(v.instance)];
+    if (v.lit && item.inputs) light_vertex_sums(item.material, list.lights, list.orthographic, c.normal, c.position, with_inputs ? &c.inputs : nullptr);
+    else if (v.lit) light_vertex(item.material, list.lights, list.orthographic, c.normal, c.position);
+  }
   return c;
 }
 
@@ -335,7 +338,7 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
     if (with_inputs) {
       const std::uint32_t at[3] = {i0, i1, i2};
       for (int j = 0; j < 3; ++j) {
-        corner[j] = input_varyings<T>(mesh, at[j]);
+        corner[j] = vertex_inputs(list, v, at[j]);
         input_at[j] = &corner[j];
       }
     }

@@ -7,6 +7,7 @@
 
 #include "cpu/clip.h"
 #include "cpu/draw.h"
+#include "cpu/vertex_lighting.h"
 
 namespace pcphong {
 namespace {
@@ -295,7 +296,7 @@ void setup_lines_and_points(const DrawList& list, const InstanceVertices<T>& v, 
   auto vertex_end = [&](std::uint32_t i) {
     End<T> e;
     e.w = v.window[i];
-    if (with_inputs) e.in = input_varyings<T>(mesh, i);
+    if (with_inputs) e.in = vertex_inputs(list, v, i);
     return e;
   };
   auto clipped_end = [&](const ClipVertexT<T>& c) {

@@ -245,6 +245,27 @@ float alpha_spread(const MaterialInputs& m, const glm::vec4& colour, const glm::
   return m.factor.a * (colour.a * texel_spread + (texel.a + texel_spread) * colour_spread);
 }
 
+// gouraud's pixel (ShadeContext::lit_vertices): the face's light sums from the vertices (the
+// front's in the normal and position planes, the back's in the inputs', vertex_lighting.h), weighed
+// by the pixel's coefficients: (k_a + k_d L_d) + k_s L_s, as phong.frag's LIT_VERTICES writes it.
+// Its bound is the span's, as an untextured gouraud pixel's; a blended one's that share of it and
+// of the bound beneath (blended_bound).
+template <class T>
+Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, const Vec3<T>& front_diffuse,
+                       const Vec3<T>& front_specular, const T* v, float alpha, bool blended_bounds, float& pixel_bound,
+                       float& texture_part, float bound_lsb, const Image& frame, int x, int y) {
+  const Vec3<T> back_diffuse(v[kBackDiffuseVarying], v[kBackDiffuseVarying + 1], v[kBackDiffuseVarying + 2]);
+  const Vec3<T> back_specular(v[kBackSpecularVarying], v[kBackSpecularVarying + 1], v[kBackSpecularVarying + 2]);
+  const Vec3<T>& ld = ctx.flip_normal ? back_diffuse : front_diffuse;
+  const Vec3<T>& ls = ctx.flip_normal ? back_specular : front_specular;
+  Vec3<T> c = (Vec3<T>(material.ambient) + Vec3<T>(material.diffuse) * ld) + Vec3<T>(material.specular) * ls;
+  for (int k = 0; k < 3; ++k)
+    if (std::isnan(c[k])) c[k] = T(0);  // as shade_inputs_span writes a NaN
+  pixel_bound = bound_lsb, texture_part = 0.0f;
+  if (blended_bounds) pixel_bound = blended_bound(frame, frame.index(x, y), glm::vec3(c), alpha, bound_lsb, 0.0f);
+  return Vec4<T>(c, T(alpha));
+}
+
 }  // namespace
 
 template <class T>
@@ -312,6 +333,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       return Vec4<T>(T(base.r), T(base.g), T(base.b), T(base.a));
     }
     const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
+    if (ctx.lit_vertices) return gouraud_colour(ctx, material, n, p, v, base.a, m.blend && bounds, pixel_bound, texture_part, bound_lsb, frame, x, y);
     // The pixel's own normal lights it, and with bounds its inputs' term; a coarse pixel without
     // bounds takes its light sums from the shading points instead.
     float turn_term = 0.0f;  // with bounds and a normal texture: how far the mapped normal can turn

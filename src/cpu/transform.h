@@ -16,11 +16,14 @@ using Vec4 = glm::vec<4, T, glm::defaultp>;
 // The varyings of a draw with material inputs (core/lighting.h, MaterialInputs): two sets of
 // texture coordinates s, t, the colour r, g, b, a and the eye-space tangent x, y, z, w (phong.vert's
 // v_texcoord0, v_texcoord1, v_color, v_tangent), at these indices. They are kept beside the set-up
-// records, not in them, so that a draw without them carries nothing more.
-constexpr int kInputVaryings = 12;
+// records, not in them, so that a draw without them carries nothing more. Under gouraud, which
+// reads no tangent, the back face's diffuse and specular light sums take the tangent's place and
+// the two after it (phong.vert's v_back_diffuse, v_back_specular; cpu/vertex_lighting.h).
+constexpr int kInputVaryings = 14;
 constexpr int kTexcoordVarying[2] = {0, 2};  // s of set 0 and of set 1; t follows
 constexpr int kColourVarying = 4;
 constexpr int kTangentVarying = 8;
+constexpr int kBackDiffuseVarying = 8, kBackSpecularVarying = 11;
 template <class T>
 struct InputVaryingsT {
   T v[kInputVaryings];

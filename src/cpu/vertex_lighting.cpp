@@ -2,6 +2,9 @@
 
 #include "core/shader_math.h"
 #include "cpu/draw.h"
+#include "cpu/draw_list.h"
+
+#include <type_traits>
 
 namespace pcphong {
 
@@ -14,10 +17,41 @@ void light_vertex(const PhongMaterial& material, const std::vector<EyeLight>& li
   position = back;
 }
 
+void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight>& lights, bool orthographic,
+                       Vec3<float>& normal, Vec3<float>& position, InputVaryingsT<float>* back) {
+  PhongMaterial diffuse_only, specular_only;
+  diffuse_only.diffuse = glm::vec3(1.0f), specular_only.specular = glm::vec3(1.0f);
+  diffuse_only.shininess = specular_only.shininess = material.shininess;
+  const Vec3<float> n = shader_normalize(normal), p = position;
+  normal = phong(diffuse_only, lights, n, p, orthographic);
+  position = phong(specular_only, lights, n, p, orthographic);
+  if (!back) return;
+  const Vec3<float> back_diffuse = material.double_sided ? phong(diffuse_only, lights, -n, p, orthographic) : normal;
+  const Vec3<float> back_specular = material.double_sided ? phong(specular_only, lights, -n, p, orthographic) : position;
+  for (int k = 0; k < 3; ++k) back->v[kBackDiffuseVarying + k] = back_diffuse[k], back->v[kBackSpecularVarying + k] = back_specular[k];
+}
+
 void light_vertices(const DrawList& list, InstanceVertices<float>& v) {
-  const PhongMaterial& material = list.items[std::size_t(v.instance)].material;
-  for (WindowVertex& w : v.window) light_vertex(material, list.lights, list.orthographic, w.normal, w.position);
+  const DrawItem& item = list.items[std::size_t(v.instance)];
+  for (WindowVertex& w : v.window)
+    if (item.inputs) light_vertex_sums(item.material, list.lights, list.orthographic, w.normal, w.position, nullptr);
+    else light_vertex(item.material, list.lights, list.orthographic, w.normal, w.position);
   v.lit = true;
 }
+
+template <class T>
+InputVaryingsT<T> vertex_inputs(const DrawList& list, const InstanceVertices<T>& v, std::uint32_t i) {
+  const DrawItem& item = list.items[std::size_t(v.instance)];
+  InputVaryingsT<T> in = input_varyings<T>(item.mesh, i);
+  if constexpr (std::is_same_v<T, float>)
+    if (v.lit) {
+      ClipVertexT<float> c = transform_vertex(v.matrices, item.mesh.positions[i], item.mesh.normals[i]);
+      light_vertex_sums(item.material, list.lights, list.orthographic, c.normal, c.position, &in);
+    }
+  return in;
+}
+
+template InputVaryingsT<float> vertex_inputs(const DrawList&, const InstanceVertices<float>&, std::uint32_t);
+template InputVaryingsT<double> vertex_inputs(const DrawList&, const InstanceVertices<double>&, std::uint32_t);
 
 }  // namespace pcphong
