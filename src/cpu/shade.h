@@ -77,15 +77,26 @@ glm::vec4 blend_over(const glm::vec4& dst, const glm::vec3& colour, float alpha)
 // it is written, depth included; one that returns a vec4 under `blend` is blended over the frame
 // with its alpha (blend_over).
 inline float no_texture_part(int) { return 0.0f; }
+// The depth plane at pixels [x0, x0 + count) of row y, clamped to [0, 1] (shade_pixels' depth), into
+// `out`. Built with FMA and without (target_clones): PlaneT::at's std::fma is a libm call in the
+// baseline build, two of them a pixel on the scalar path (perf, checker); both round once.
+void depth_row(const PlaneT<float>& z, int x0, int count, int y, float* out);
 template <class T, class Colour, class Bound = float, class TexturePart = float (*)(int)>
 void shade_pixels(const SetupTriangleT<T>& t, int x0, int count, int y, Bound bound_lsb, Image& frame, Colour colour_at,
                   bool blend = false, TexturePart texture_lsb = no_texture_part) {
   const bool bounds = !frame.error_bound_lsb.empty(), ids = !frame.primitive.empty();
   const std::size_t row = frame.index(0, y);
+  thread_local std::vector<float> depths;
+  if constexpr (std::is_same_v<T, float>) {
+    if (depths.size() < std::size_t(count)) depths.resize(std::size_t(count));
+    depth_row(t.z, x0, count, y, depths.data());
+  }
   for (int i = 0; i < count; ++i) {
     const int x = x0 + i;
     const std::size_t at = row + std::size_t(x);
-    const float z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
+    float z;
+    if constexpr (std::is_same_v<T, float>) z = depths[std::size_t(i)];
+    else z = float(std::clamp(t.z.at(x, y), T(0), T(1)));
     if (!(z < frame.depth[at])) continue;
     glm::vec4 colour;
     if constexpr (is_optional<decltype(colour_at(i, x))>) {

@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <optional>
+#include <span>
 
 #include "core/shader_math.h"
 #include "cpu/sensitivity.h"
@@ -12,30 +13,62 @@
 namespace pcphong {
 namespace {
 
-// Varying k of the material inputs at pixel (x, y) from the triangle's plane, as llvmpipe
-// interpolates it: plane * (1 / plane_{1/w}) for a smooth varying (lp_bld_interp.c), the plane
-// itself for a noperspective one.
+// Planes k of `planes` (for each k in `used`) at pixel (x, y), as llvmpipe interpolates a varying:
+// plane * (1 / plane_{1/w}) for a smooth one (lp_bld_interp.c; w = that reciprocal, taken once a
+// pixel), the plane itself for a noperspective one; into out[k]. Float only, and built with FMA and without as
+// texture_sample.cpp's entry points are: std::fma in the baseline build is a libm call, which
+// was most of a planes-drawn textured pixel's own time (perf, gouraud, checker); both round once,
+// so both give the same bits.
+__attribute__((target_clones("fma", "default"))) void planes_at(const PlaneT<float>* planes, const int* used, int count,
+                                                                int x, int y, float w, bool perspective, float* out) {
+  for (int i = 0; i < count; ++i) {
+    const int k = used[i];
+    const float a = std::fma(planes[k].dady, float(y), std::fma(planes[k].dadx, float(x), planes[k].a0));
+    out[k] = perspective ? a * w : a;
+  }
+}
 template <class T>
-T input_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, int k, int x, int y, bool perspective) {
-  const T a = in.plane[k].at(x, y);
-  return perspective ? a * (T(1) / t.oow.at(x, y)) : a;
+void planes_at(const PlaneT<T>* planes, const int* used, int count, int x, int y, T w, bool perspective, T* out) {
+  for (int i = 0; i < count; ++i) out[used[i]] = perspective ? planes[used[i]].at(x, y) * w : planes[used[i]].at(x, y);
 }
 
 // The implicit LOD of the 2x2 quad whose top-left pixel is (qx, qy) for a texture read at
 // coordinates `set`: its coordinates at TL, TR and BL from the planes, as llvmpipe's helper pixels
 // evaluate them on the current triangle's plane whether or not they are covered
 // (MESA-TEXTURES.md, section 2).
+// The quad's coordinates (planes s and t at TL, TR, BL) as planes_at evaluates them; the float one
+// built with FMA and without, as planes_at.
+template <class T>
+QuadCoords quad_coords(const PlaneT<T>& oow, const PlaneT<T>& s, const PlaneT<T>& t, int qx, int qy, bool perspective) {
+  QuadCoords q;
+  const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
+  for (int i = 0; i < 3; ++i) {
+    const T w = perspective ? T(1) / oow.at(xs[i], ys[i]) : T(1);
+    q.s[i] = float(perspective ? s.at(xs[i], ys[i]) * w : s.at(xs[i], ys[i]));
+    q.t[i] = float(perspective ? t.at(xs[i], ys[i]) * w : t.at(xs[i], ys[i]));
+  }
+  return q;
+}
+template <>
+__attribute__((target_clones("fma", "default"))) QuadCoords quad_coords(const PlaneT<float>& oow, const PlaneT<float>& s,
+                                                                        const PlaneT<float>& t, int qx, int qy,
+                                                                        bool perspective) {
+  QuadCoords q;
+  const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
+  auto at = [](const PlaneT<float>& p, int x, int y) { return std::fma(p.dady, float(y), std::fma(p.dadx, float(x), p.a0)); };
+  for (int i = 0; i < 3; ++i) {
+    const float w = perspective ? 1.0f / at(oow, xs[i], ys[i]) : 1.0f;
+    q.s[i] = perspective ? at(s, xs[i], ys[i]) * w : at(s, xs[i], ys[i]);
+    q.t[i] = perspective ? at(t, xs[i], ys[i]) * w : at(t, xs[i], ys[i]);
+  }
+  return q;
+}
+
 template <class T>
 QuadLod lod_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, const TextureView& texture,
                const Sampler& sampler, int set, int qx, int qy, bool perspective) {
-  QuadCoords q;
-  const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
   const int k = kTexcoordVarying[set];
-  for (int i = 0; i < 3; ++i) {
-    q.s[i] = float(input_at(t, in, k, xs[i], ys[i], perspective));
-    q.t[i] = float(input_at(t, in, k + 1, xs[i], ys[i], perspective));
-  }
-  return quad_lod(texture, sampler, q);
+  return quad_lod(texture, sampler, quad_coords(t.oow, in.plane[k], in.plane[k + 1], qx, qy, perspective));
 }
 
 // One texture slot's LODs, found once per quad: a span's next pixel is in the same quad every
@@ -278,6 +311,19 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const bool bounds = !frame.error_bound_lsb.empty();
   bool read[kTextureSlots];
   for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
+  // The varyings a pixel reads, the only ones interpolated: the coordinates of the textures read,
+  // the colour, the tangent under a normal texture, gouraud's back-face sums.
+  bool wanted[kInputVaryings] = {};
+  for (int slot = 0; slot < kTextureSlots; ++slot)
+    if (read[slot]) wanted[kTexcoordVarying[m.textures[slot].texcoord]] = wanted[kTexcoordVarying[m.textures[slot].texcoord] + 1] = true;
+  for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = true;
+  if (ctx.lit_vertices)
+    for (int k = kBackDiffuseVarying; k < kBackSpecularVarying + 3; ++k) wanted[k] = true;
+  else if (read[kNormal])
+    for (int k = kTangentVarying; k < kTangentVarying + 4; ++k) wanted[k] = true;
+  int used[kInputVaryings], used_count = 0;
+  for (int k = 0; k < kInputVaryings; ++k)
+    if (wanted[k]) used[used_count++] = k;
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
@@ -302,19 +348,19 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   auto texture_at = [&](int) { return texture_part; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
     Vec3<T> n, p;
-    T v[kInputVaryings];
+    T v[kInputVaryings] = {};
     if (planes) {
       const T w = perspective ? T(1) / t.oow.at(x, y) : T(1);
-      for (int k = 0; k < 3; ++k) {
-        n[k] = perspective ? t.varying[k].at(x, y) * w : t.varying[k].at(x, y);
-        p[k] = perspective ? t.varying[k + 3].at(x, y) * w : t.varying[k + 3].at(x, y);
-      }
-      for (int k = 0; k < kInputVaryings; ++k) v[k] = input_at(t, *in.triangle, k, x, y, perspective);
+      static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};
+      T np[6];
+      planes_at(t.varying, kSix, 6, x, y, w, perspective, np);
+      n = Vec3<T>(np[0], np[1], np[2]), p = Vec3<T>(np[3], np[4], np[5]);
+      planes_at(in.triangle->plane, used, used_count, x, y, w, perspective, v);
     } else {
       const T w = tw[i];
       n = a.normal + w * dn;
       p = a.position + w * dp;
-      for (int k = 0; k < kInputVaryings; ++k) v[k] = in.a.v[k] + w * (in.b.v[k] - in.a.v[k]);
+      for (const int k : std::span(used, std::size_t(used_count))) v[k] = in.a.v[k] + w * (in.b.v[k] - in.a.v[k]);
     }
     MaterialTexels texels;
     glm::vec4 spread[kTextureSlots] = {};
