@@ -39,6 +39,34 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
   return make_renderer("cpu")->render(scene, view, o);
 }
 
+// A textured pixel is lit by the wide target's LightMaterialPixels (shade_inputs.cpp stages it),
+// its coefficients its own: the metallic-roughness texture's exponent per pixel, occlusion and
+// emission (textured-corridor), mapped normals on double-sided tiles (normal-mapped), discards
+// (alpha-mask), the scalar code's colour bit for bit, in float and 8-bit frames, at every model
+// that lights each pixel (rate:N lights coarsely, with the scalar code: its own gates hold it).
+TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask"}) {
+    const Scene scene = find_builtin_scene(name)->make();
+    const View view = make_view(scene, 0, {200, 150});
+    for (const char* model : {"exact", "affine", "plane", "cubic"})
+      for (bool colour8 : {false, true}) {
+        const Image scalar = render(scene, view, model, "scalar", colour8);
+        for (const std::string& target : targets) {
+          const Image wide = render(scene, view, model, target, colour8);
+          const std::string what = std::string(name) + " " + model + " " + target + (colour8 ? " 8-bit" : "");
+          if (colour8) ASSERT_TRUE(scalar.rgba8 == wide.rgba8) << what;
+          else ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << what;
+          ASSERT_EQ(std::memcmp(scalar.depth.data(), wide.depth.data(), scalar.depth.size() * sizeof(float)), 0) << what;
+          ASSERT_EQ(scalar.error_bound_lsb, wide.error_bound_lsb) << what;
+          ASSERT_EQ(scalar.texture_bound_lsb, wide.texture_bound_lsb) << what;
+        }
+      }
+  }
+  set_simd_target("auto");
+}
+
 TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
@@ -47,8 +75,8 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   std::size_t pixels = 0;
   // Every built-in scene, and one seen through an orthographic camera (the kernel is compiled for
   // each projection: shade_wide.h, WideDraw).
-  // A scene of which the kernel draws nothing (every draw with material inputs takes the scalar
-  // path, shade_inputs.h) is left out: textured-corridor, which its own gates hold.
+  // A scene all of whose draws have material inputs is left out (the span kernel draws none of
+  // them; their lighting's wide twin has the test above).
   std::vector<std::pair<std::string, Scene>> scenes;
   for (const BuiltinScene& b : builtin_scenes()) {
     Scene scene = b.make();

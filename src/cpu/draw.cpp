@@ -87,7 +87,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   // The lighting's bound holds for every coefficient the pixels can take.
   const PhongMaterial largest = largest_coefficients(item.material_inputs, item.material);
   InputSpan<T> in{&item.material_inputs, item.textures, &job.inputs[t.inputs], {}, {}, job.edges != EdgeMode::ScreenLinear,
-                  0.0f, &largest};
+                  0.0f, &largest, job.staging};
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {

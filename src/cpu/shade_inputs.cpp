@@ -8,6 +8,7 @@
 
 #include "core/shader_math.h"
 #include "cpu/sensitivity.h"
+#include "cpu/shade_wide.h"
 #include "cpu/texture_sample.h"
 
 namespace pcphong {
@@ -299,6 +300,23 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
   return Vec4<T>(c, T(alpha));
 }
 
+// The staged pixels of a span starting at x0 of row y, lit by the wide target (phong_as, bit for
+// bit), their colours written as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1.
+void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Image& frame) {
+  MaterialPixels& px = wide.material_pixels;
+  wide.light_material(ctx, px);
+  const std::size_t row = frame.index(x0, y);
+  for (std::size_t j = 0; j < std::size_t(px.count); ++j) {
+    glm::vec4 c(px.colour[0][j], px.colour[1][j], px.colour[2][j], 1.0f);
+    for (int k = 0; k < 3; ++k)
+      if (std::isnan(c[k])) c[k] = 0.0f;
+    const std::size_t at = row + std::size_t(px.pixel[j]);
+    if (frame.format == ColourFormat::Float) frame.rgba[at] = c;
+    else frame.rgba8[at] = to_rgba8(c);
+  }
+  px.count = 0;
+}
+
 }  // namespace
 
 template <class T>
@@ -339,6 +357,15 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
         bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(widest, a, b, points.tw.data(), int(points.tw.size()), true));
       }
   }
+  // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
+  // blended (a blend reads the colour it lands on before the next pixel is lit).
+  MaterialPixels* staged = nullptr;
+  if constexpr (std::is_same_v<T, float>)
+    if (in.wide && in.wide->light_material && !coarse && !m.blend && !m.unlit && !ctx.lit_vertices) {
+      staged = &in.wide->material_pixels;
+      staged->reserve(std::size_t(count));
+      staged->count = 0;
+    }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   // The part of it the inputs' reads add (Image::texture_bound_lsb): all but the lighting's, which
@@ -398,6 +425,19 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       const float dc = in.tw_error * colour_change;
       pixel_bound = std::min(255.0f, bound_lsb + 255.0f * (inputs_term<T>(ctx, m, material, base, colour, texels, spread, dc, n, p) + turn_term));
     }
+    if constexpr (std::is_same_v<T, float>)
+      if (staged) {  // lit after the span, its colour written over the one returned here
+        const std::size_t j = std::size_t(staged->count++);
+        for (int k = 0; k < 3; ++k) {
+          staged->normal[k][j] = n[k], staged->position[k][j] = p[k];
+          staged->ambient[k][j] = material.ambient[k], staged->diffuse[k][j] = material.diffuse[k];
+          staged->specular[k][j] = material.specular[k];
+        }
+        staged->shininess[j] = material.shininess;
+        staged->pixel[j] = i;
+        if (bounds) texture_part = std::max(0.0f, pixel_bound - bound_lsb);
+        return Vec4<T>(T(0), T(0), T(0), T(base.a));
+      }
     Vec3<T> c = coarse ? coarse_colour(points, material, i, count, ctx.rate, tw[i])
                        : phong_as<T>(material, *ctx.lights, n, p, ctx.orthographic);
     // A NaN colour (the inputs of a triangle the noperspective clipper made NaN, clip.cpp) is
@@ -417,6 +457,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     if (bounds) texture_part = std::max(0.0f, pixel_bound - lighting_part);
     return Vec4<T>(c, T(base.a));
   }, m.blend, texture_at);
+  if (staged && staged->count > 0) write_staged(ctx, *in.wide, x0, y, frame);
 }
 
 template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,

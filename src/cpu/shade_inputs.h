@@ -2,14 +2,18 @@
 // the texture coordinates and colour, by the model's t_w along the span as the normal is (or from
 // the triangle's planes for plane and plane-noperspective), the base colour factor * texel *
 // colour, the Phong coefficients from it (phong_at), then lit as shade.cpp lights. The texture's
-// LOD comes from the triangle's planes whatever the model (docs/textures.md). Scalar code only:
-// an untextured draw keeps the wide kernel and pays nothing for this path.
+// LOD comes from the triangle's planes whatever the model (docs/textures.md). The reads are scalar
+// code; where a wide target runs, the lighting of a span's pixels that are lit one by one (not
+// blended, coarse, unlit or gouraud's) waits for the span's end and runs a vector at a time
+// (shade_wide.h, MaterialPixels), phong_as bit for bit. An untextured draw keeps the wide kernel
+// and pays nothing for this path.
 #pragma once
 #include "cpu/shade.h"
 
 namespace pcphong {
 
 struct TextureView;
+struct ShadeStaging;  // shade_wide.h
 
 template <class T>
 struct InputSpan {
@@ -20,6 +24,9 @@ struct InputSpan {
   bool perspective;        // the planes are over w (TriangleInputsT), not screen-linear
   float tw_error = 0;      // the model's bound on |t_w - exact t_w| on this span (with bounds)
   const PhongMaterial* largest = nullptr;  // the largest coefficients (largest_coefficients), for bounds
+  // The drawing thread's staging, whose light_material (the chosen wide target's) lights the span's
+  // pixels after their inputs are read, a vector at a time; null, or without one: phong_as per pixel.
+  ShadeStaging* wide = nullptr;
 };
 
 // Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Under

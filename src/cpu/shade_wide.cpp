@@ -78,8 +78,8 @@ HWY_INLINE V Polynomial(V x, const float (&c)[N]) {
 }
 
 
-// llvmpipe_pow of shader_math.cpp.
-HWY_INLINE V Pow(V x, float y) {
+// llvmpipe_pow of shader_math.cpp, each lane's exponent its own (a textured pixel's, phong_at).
+HWY_INLINE V Pow(V x, V y) {
   const D d;
   const DI di;
   const auto bits = hn::BitCast(di, x);
@@ -93,7 +93,7 @@ HWY_INLINE V Pow(V x, float y) {
   log2 = hn::IfThenElse(hn::Eq(x, hn::Zero(d)), hn::Neg(inf), log2);
   log2 = hn::IfThenElse(hn::Lt(x, hn::Zero(d)), hn::Set(d, std::numeric_limits<float>::quiet_NaN()), log2);
   // exp2(log2 * y): NaN stays NaN; else clamped to [-126.99999, 128].
-  const V e = hn::Mul(log2, hn::Set(d, y));
+  const V e = hn::Mul(log2, y);
   const V clamped = hn::Max(hn::Min(e, hn::Set(d, 128.0f)), hn::Set(d, -126.99999f));
   const V floor_e = hn::Floor(clamped);
   const V fraction = hn::Sub(clamped, floor_e);
@@ -102,6 +102,31 @@ HWY_INLINE V Pow(V x, float y) {
   const V exp2 = hn::IfThenElse(hn::IsNaN(e), e, hn::Mul(scale, Polynomial(fraction, kLlvmpipeExp2Poly)));
   return hn::IfThenZeroElse(hn::Lt(hn::Abs(x), hn::Set(d, FLT_MIN)), exp2);  // 0 where x == 0 (denormals too)
 }
+
+HWY_INLINE V Pow(V x, float y) { return Pow(x, hn::Set(D(), y)); }
+
+// The coefficients Phong lights with: one material for every lane (a draw's), or each lane's own
+// (LaneMaterials: a textured pixel's, phong_at), loaded from arrays at `at`.
+struct UniformMaterial {
+  const PhongMaterial& m;
+  HWY_INLINE V3 ambient(int) const { const D d; return {hn::Set(d, m.ambient.x), hn::Set(d, m.ambient.y), hn::Set(d, m.ambient.z)}; }
+  HWY_INLINE V3 diffuse(int) const { const D d; return {hn::Set(d, m.diffuse.x), hn::Set(d, m.diffuse.y), hn::Set(d, m.diffuse.z)}; }
+  HWY_INLINE V3 specular(int) const { const D d; return {hn::Set(d, m.specular.x), hn::Set(d, m.specular.y), hn::Set(d, m.specular.z)}; }
+  HWY_INLINE V shininess(int) const { return hn::Set(D(), m.shininess); }
+};
+struct LaneMaterials {
+  const MaterialPixels& px;
+  std::size_t at;
+  HWY_INLINE V3 load(const std::vector<float> (&c)[3], int k) const {
+    const D d;
+    const std::size_t i = at + std::size_t(k) * hn::Lanes(d);
+    return {hn::LoadU(d, c[0].data() + i), hn::LoadU(d, c[1].data() + i), hn::LoadU(d, c[2].data() + i)};
+  }
+  HWY_INLINE V3 ambient(int k) const { return load(px.ambient, k); }
+  HWY_INLINE V3 diffuse(int k) const { return load(px.diffuse, k); }
+  HWY_INLINE V3 specular(int k) const { return load(px.specular, k); }
+  HWY_INLINE V shininess(int k) const { return hn::LoadU(D(), px.shininess.data() + at + std::size_t(k) * hn::Lanes(D())); }
+};
 
 // phong_as<float> of core/lighting.cpp, on K vectors of pixels at once: every step is taken for
 // each of the K vectors in turn before the next step, so that the processor finds K independent
@@ -119,8 +144,8 @@ struct LightTerms {
   float* normal_length;    // |normal| before Normalize (Light)
   std::size_t at;
 };
-template <bool kOrtho, int K>
-HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lights, const V3 (&n)[K], const V3 (&p)[K],
+template <bool kOrtho, int K, class Material = UniformMaterial>
+HWY_INLINE void Phong(const Material& mat, const std::vector<EyeLight>& lights, const V3 (&n)[K], const V3 (&p)[K],
                       V3 (&c)[K], const LightTerms* terms = nullptr) {
   const D d;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
@@ -135,7 +160,7 @@ HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lig
       if (terms) hn::StoreU(length, d, terms->position_length + terms->at + std::size_t(k) * lanes);
       v[k] = Scale(to_eye, hn::Div(one, length));
     }
-    c[k] = {hn::Set(d, mat.ambient.x), hn::Set(d, mat.ambient.y), hn::Set(d, mat.ambient.z)};
+    c[k] = mat.ambient(k);
   }
   int index = 0;
   for (const EyeLight& light : lights) {
@@ -187,17 +212,18 @@ HWY_INLINE void Phong(const PhongMaterial& mat, const std::vector<EyeLight>& lig
                  hn::Sub(hn::Mul(two_ndl, n[k].z), l[k].z)};
       const V rdv = StdMax(Dot(r, v[k]), zero);
       if (terms) hn::StoreU(rdv, d, terms->rdv[li] + terms->at + std::size_t(k) * lanes);
-      pw[k] = Pow(rdv, mat.shininess);
+      pw[k] = Pow(rdv, mat.shininess(k));
     }
     for (int k = 0; k < K; ++k) {
-      auto add = [&](V& ck, float colour, float diffuse, float specular) {
+      auto add = [&](V& ck, float colour, V diffuse, V specular) {
         const V term = hn::Mul(hn::Mul(att[k], hn::Set(d, colour)),
-                               hn::Add(hn::Mul(hn::Set(d, diffuse), ndl[k]), hn::Mul(hn::Set(d, specular), pw[k])));
+                               hn::Add(hn::Mul(diffuse, ndl[k]), hn::Mul(specular, pw[k])));
         ck = hn::IfThenElse(lit[k], hn::Add(ck, term), ck);
       };
-      add(c[k].x, light.color.x, mat.diffuse.x, mat.specular.x);
-      add(c[k].y, light.color.y, mat.diffuse.y, mat.specular.y);
-      add(c[k].z, light.color.z, mat.diffuse.z, mat.specular.z);
+      const V3 kd = mat.diffuse(k), ks = mat.specular(k);
+      add(c[k].x, light.color.x, kd.x, ks.x);
+      add(c[k].y, light.color.y, kd.y, ks.y);
+      add(c[k].z, light.color.z, kd.z, ks.z);
     }
   }
 }
@@ -258,7 +284,38 @@ HWY_NOINLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K
     nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), length));
     if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
   }
-  Phong<kOrtho, K>(*ctx.material, *ctx.lights, nrm, pos, c, terms);
+  Phong<kOrtho, K>(UniformMaterial{*ctx.material}, *ctx.lights, nrm, pos, c, terms);
+}
+
+// phong_as of each of the first px.count staged textured pixels (their normals final, their
+// coefficients their own), K vectors at a time, into px.colour.
+template <bool kOrtho, int K>
+HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& px, std::size_t at) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  V3 n[K], p[K], c[K];
+  for (int k = 0; k < K; ++k) {
+    const std::size_t i = at + std::size_t(k) * lanes;
+    n[k] = {hn::LoadU(d, px.normal[0].data() + i), hn::LoadU(d, px.normal[1].data() + i), hn::LoadU(d, px.normal[2].data() + i)};
+    p[k] = {hn::LoadU(d, px.position[0].data() + i), hn::LoadU(d, px.position[1].data() + i),
+            hn::LoadU(d, px.position[2].data() + i)};
+  }
+  Phong<kOrtho, K>(LaneMaterials{px, at}, *ctx.lights, n, p, c);
+  for (int k = 0; k < K; ++k) {
+    const std::size_t i = at + std::size_t(k) * lanes;
+    hn::StoreU(c[k].x, d, px.colour[0].data() + i);
+    hn::StoreU(c[k].y, d, px.colour[1].data() + i);
+    hn::StoreU(c[k].z, d, px.colour[2].data() + i);
+  }
+}
+
+void LightMaterialPixels(const ShadeContext& ctx, MaterialPixels& px) {
+  const std::size_t lanes = hn::Lanes(D()), n = std::size_t(px.count);
+  std::size_t at = 0;
+  for (; at + kLitTogether * lanes <= n; at += kLitTogether * lanes)
+    ctx.orthographic ? LightMaterialVectors<true, kLitTogether>(ctx, px, at) : LightMaterialVectors<false, kLitTogether>(ctx, px, at);
+  for (; at < n; at += lanes)  // the rest a vector at a time, its last lanes in the arrays' room past count
+    ctx.orthographic ? LightMaterialVectors<true, 1>(ctx, px, at) : LightMaterialVectors<false, 1>(ctx, px, at);
 }
 
 // Lights the first `n` staged pixels (n <= K vectors' lanes) and writes their colours, in the
@@ -1028,6 +1085,7 @@ namespace pcphong {
 namespace {
 
 using FlushKernel = void (*)(ShadeStaging&, Image&);
+using MaterialLighting = void (*)(const ShadeContext&, MaterialPixels&);
 using KernelSelector = WideShadeKernel (*)(const WideDraw&);
 
 struct Target {
@@ -1037,16 +1095,19 @@ struct Target {
   FlushKernel flush;
   WideClear clear;
   WideClear clear_stream;
+  MaterialLighting light_material;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide},
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
+       &N_AVX3::LightMaterialPixels},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide},
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
+       &N_AVX2::LightMaterialPixels},
 #endif
   };
   return t;
@@ -1098,6 +1159,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.flush = t ? t->flush : nullptr;
   staging.clear = t ? t->clear : nullptr;
   staging.clear_stream = t ? t->clear_stream : nullptr;
+  staging.light_material = t ? t->light_material : nullptr;
 }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {

@@ -106,6 +106,24 @@ struct AdaptivePoints {
   std::vector<std::int32_t> lit_apart;  // per pixel: -1 in a window lit at every pixel, else 0
 };
 
+// A textured span's lit pixels (shade_inputs.cpp), staged for the wide lighting: each one's unit
+// normal (mapped and faced), eye position and coefficients (phong_at), and the colour phong_as
+// gives them, written back. Its arrays hold a vector's room past `count`, in which the kernel
+// lights what they hold (zeros at first).
+struct MaterialPixels {
+  static constexpr std::size_t kRoom = 16;  // the widest target's lanes (AVX-512)
+  std::vector<float> normal[3], position[3], ambient[3], diffuse[3], specular[3], shininess, colour[3];
+  std::vector<std::int32_t> pixel;  // the pixel's index in its span
+  int count = 0;
+  void reserve(std::size_t n) {
+    if (shininess.size() >= n + kRoom) return;
+    for (int c = 0; c < 3; ++c)
+      for (std::vector<float>* v : {&normal[c], &position[c], &ambient[c], &diffuse[c], &specular[c], &colour[c]}) v->resize(n + kRoom);
+    shininess.resize(n + kRoom);
+    pixel.resize(n + kRoom);
+  }
+};
+
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
 // it that are lit alike (same material, lights and facing), are packed together before lighting
@@ -142,6 +160,9 @@ struct alignas(64) ShadeStaging {
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws
+  // phong_as of a textured span's staged pixels (MaterialPixels), for shade_inputs.cpp.
+  void (*light_material)(const ShadeContext&, MaterialPixels&) = nullptr;
+  MaterialPixels material_pixels;
   CoarsePoints coarse;  // rate:N's points for the span being shaded; adaptive:TOL's top points for its queue
   AdaptivePoints adaptive;
 };
