@@ -28,6 +28,10 @@
 #include "core/shader_math.h"
 #include "cpu/shade_wide.h"
 
+// The kernel is compiled for the targets it dispatches to (compiled_targets below) and for no
+// other: Highway also builds its static baseline target, which nothing here calls, and compiling
+// the kernel for it cost a third of this file's time (and under the sanitizers most of it).
+#if HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
 HWY_BEFORE_NAMESPACE();
 namespace pcphong {
 namespace HWY_NAMESPACE {
@@ -1079,6 +1083,7 @@ WideShadeKernel SelectKernel(const WideDraw& draw) {
 }  // namespace HWY_NAMESPACE
 }  // namespace pcphong
 HWY_AFTER_NAMESPACE();
+#endif  // HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
 
 #if HWY_ONCE
 namespace pcphong {
