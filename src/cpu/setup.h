@@ -96,7 +96,8 @@ Edge make_edge(FixedPoint from, FixedPoint to);
 template <class T>
 struct PlaneT {
   T a0, dadx, dady;
-  T at(int x, int y) const { return std::fma(dady, T(y), std::fma(dadx, T(x), a0)); }
+  // Always inlined, so that a caller built with FMA (target_clones) evaluates it with the instruction.
+  [[gnu::always_inline]] T at(int x, int y) const { return std::fma(dady, T(y), std::fma(dadx, T(x), a0)); }
 };
 
 // Which plane equations a triangle carries beside depth and 1/w (PlaneT): none, those of the

@@ -286,7 +286,7 @@ void shade_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanE
 __attribute__((target_clones("fma", "default"))) void depth_row(const PlaneT<float>& z, int x0, int count, int y,
                                                                 float* out) {
   for (int i = 0; i < count; ++i)
-    out[i] = std::clamp(std::fma(z.dady, float(y), std::fma(z.dadx, float(x0 + i), z.a0)), 0.0f, 1.0f);
+    out[i] = std::clamp(z.at(x0 + i, y), 0.0f, 1.0f);
 }
 
 void shade_flush(ShadeStaging& staging, Image& frame) {

@@ -16,31 +16,19 @@ namespace {
 
 // Planes k of `planes` (for each k in `used`) at pixel (x, y), as llvmpipe interpolates a varying:
 // plane * (1 / plane_{1/w}) for a smooth one (lp_bld_interp.c; w = that reciprocal, taken once a
-// pixel), the plane itself for a noperspective one; into out[k]. Float only, and built with FMA and without as
-// texture_sample.cpp's entry points are: std::fma in the baseline build is a libm call, which
-// was most of a planes-drawn textured pixel's own time (perf, gouraud, checker); both round once,
-// so both give the same bits.
-__attribute__((target_clones("fma", "default"))) void planes_at(const PlaneT<float>* planes, const int* used, int count,
-                                                                int x, int y, float w, bool perspective, float* out) {
-  for (int i = 0; i < count; ++i) {
-    const int k = used[i];
-    const float a = std::fma(planes[k].dady, float(y), std::fma(planes[k].dadx, float(x), planes[k].a0));
-    out[k] = perspective ? a * w : a;
-  }
-}
+// pixel), the plane itself for a noperspective one; into out[k].
 template <class T>
-void planes_at(const PlaneT<T>* planes, const int* used, int count, int x, int y, T w, bool perspective, T* out) {
+[[gnu::always_inline]] inline void planes_at(const PlaneT<T>* planes, const int* used, int count, int x, int y, T w,
+                                             bool perspective, T* out) {
   for (int i = 0; i < count; ++i) out[used[i]] = perspective ? planes[used[i]].at(x, y) * w : planes[used[i]].at(x, y);
 }
 
-// The implicit LOD of the 2x2 quad whose top-left pixel is (qx, qy) for a texture read at
-// coordinates `set`: its coordinates at TL, TR and BL from the planes, as llvmpipe's helper pixels
-// evaluate them on the current triangle's plane whether or not they are covered
-// (MESA-TEXTURES.md, section 2).
-// The quad's coordinates (planes s and t at TL, TR, BL) as planes_at evaluates them; the float one
-// built with FMA and without, as planes_at.
+// The coordinates of the 2x2 quad whose top-left pixel is (qx, qy) (planes s and t at TL, TR and
+// BL), as llvmpipe's helper pixels evaluate them on the current triangle's plane whether or not
+// they are covered (MESA-TEXTURES.md, section 2), from which its implicit LOD is found.
 template <class T>
-QuadCoords quad_coords(const PlaneT<T>& oow, const PlaneT<T>& s, const PlaneT<T>& t, int qx, int qy, bool perspective) {
+[[gnu::always_inline]] inline QuadCoords quad_coords(const PlaneT<T>& oow, const PlaneT<T>& s, const PlaneT<T>& t,
+                                                     int qx, int qy, bool perspective) {
   QuadCoords q;
   const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
   for (int i = 0; i < 3; ++i) {
@@ -50,26 +38,35 @@ QuadCoords quad_coords(const PlaneT<T>& oow, const PlaneT<T>& s, const PlaneT<T>
   }
   return q;
 }
-template <>
-__attribute__((target_clones("fma", "default"))) QuadCoords quad_coords(const PlaneT<float>& oow, const PlaneT<float>& s,
-                                                                        const PlaneT<float>& t, int qx, int qy,
-                                                                        bool perspective) {
-  QuadCoords q;
-  const int xs[3] = {qx, qx + 1, qx}, ys[3] = {qy, qy, qy + 1};
-  auto at = [](const PlaneT<float>& p, int x, int y) { return std::fma(p.dady, float(y), std::fma(p.dadx, float(x), p.a0)); };
-  for (int i = 0; i < 3; ++i) {
-    const float w = perspective ? 1.0f / at(oow, xs[i], ys[i]) : 1.0f;
-    q.s[i] = perspective ? at(s, xs[i], ys[i]) * w : at(s, xs[i], ys[i]);
-    q.t[i] = perspective ? at(t, xs[i], ys[i]) * w : at(t, xs[i], ys[i]);
-  }
-  return q;
+
+// The float renderer's entry points to the two above, built with FMA and without as
+// texture_sample.cpp's are: PlaneT::at's std::fma in the baseline build is a libm call, which was
+// most of a planes-drawn textured pixel's own time (perf, gouraud, checker); both round once, so
+// both give the same bits.
+__attribute__((target_clones("fma", "default"))) void float_planes_at(const PlaneT<float>* planes, const int* used,
+                                                                      int count, int x, int y, float w, bool perspective,
+                                                                      float* out) {
+  planes_at(planes, used, count, x, y, w, perspective, out);
+}
+__attribute__((target_clones("fma", "default"))) QuadCoords float_quad_coords(const PlaneT<float>& oow, const PlaneT<float>& s,
+                                                                              const PlaneT<float>& t, int qx, int qy,
+                                                                              bool perspective) {
+  return quad_coords(oow, s, t, qx, qy, perspective);
+}
+template <class T>
+void input_planes_at(const PlaneT<T>* planes, const int* used, int count, int x, int y, T w, bool perspective, T* out) {
+  if constexpr (std::is_same_v<T, float>) float_planes_at(planes, used, count, x, y, w, perspective, out);
+  else planes_at(planes, used, count, x, y, w, perspective, out);
 }
 
 template <class T>
 QuadLod lod_at(const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, const TextureView& texture,
                const Sampler& sampler, int set, int qx, int qy, bool perspective) {
   const int k = kTexcoordVarying[set];
-  return quad_lod(texture, sampler, quad_coords(t.oow, in.plane[k], in.plane[k + 1], qx, qy, perspective));
+  if constexpr (std::is_same_v<T, float>)
+    return quad_lod(texture, sampler, float_quad_coords(t.oow, in.plane[k], in.plane[k + 1], qx, qy, perspective));
+  else
+    return quad_lod(texture, sampler, quad_coords(t.oow, in.plane[k], in.plane[k + 1], qx, qy, perspective));
 }
 
 // One texture slot's LODs, found once per quad: a span's next pixel is in the same quad every
@@ -380,9 +377,9 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       const T w = perspective ? T(1) / t.oow.at(x, y) : T(1);
       static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};
       T np[6];
-      planes_at(t.varying, kSix, 6, x, y, w, perspective, np);
+      input_planes_at(t.varying, kSix, 6, x, y, w, perspective, np);
       n = Vec3<T>(np[0], np[1], np[2]), p = Vec3<T>(np[3], np[4], np[5]);
-      planes_at(in.triangle->plane, used, used_count, x, y, w, perspective, v);
+      input_planes_at(in.triangle->plane, used, used_count, x, y, w, perspective, v);
     } else {
       const T w = tw[i];
       n = a.normal + w * dn;
