@@ -224,7 +224,9 @@ struct Axes {
 [[gnu::always_inline]] inline glm::vec4 sample_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, float s, float t,
                      const QuadLod& lod, const QuadLod& partner) {
   const MipFilter mip = effective_mip(image, smp);
-  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) {
+  // Lambdas are always inlined too: one left out of line is built for the baseline, its std::fma a
+  // libm call.
+  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) __attribute__((always_inline)) {
     const glm::vec4 c0 = filter_soa(image, ax, smp, srgb, filter, emulate, l.level0, s, t);
     // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
     if (!mip_lerp || l.level1 == l.level0) return c0;
@@ -234,7 +236,7 @@ struct Axes {
   if (smp.min == smp.mag) return at_levels(smp.min, false, minified_levels(lod, mip), mip == MipFilter::Linear);
   // lp_build_sample_general: linmask per quad; if either quad of the vector has it, the whole
   // vector runs the linear path.
-  auto linmask = [&](const QuadLod& q) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
+  auto linmask = [&](const QuadLod& q) __attribute__((always_inline)) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
   if (linmask(lod) || linmask(partner)) {
     const QuadLod levels = lod.minified ? minified_levels(lod, mip) : QuadLod{};
     const bool mip_lerp = mip == MipFilter::Linear && (lod.minified || partner.minified);
