@@ -28,14 +28,14 @@ namespace pcphong {
 namespace {
 
 Image render(const Scene& scene, const View& view, const std::string& model, const std::string& target,
-             bool colour8 = false) {
+             bool colour8 = false, bool records = true) {
   set_simd_target(target);
   RenderOptions o;
   o.colour8 = colour8;
   o.model = model;
   o.threads = 2;
-  o.record_bounds = !colour8;  // 8-bit: what compare and bench draw, t_w computed in the shade kernel
-  o.record_primitives = !colour8;
+  o.record_bounds = !colour8 && records;  // 8-bit: what compare and bench draw, t_w computed in the shade kernel
+  o.record_primitives = !colour8 && records;
   return make_renderer("cpu")->render(scene, view, o);
 }
 
@@ -44,18 +44,22 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 // emission (textured-corridor), mapped normals on double-sided tiles (normal-mapped), discards
 // (alpha-mask), the scalar code's colour bit for bit, in float and 8-bit frames, at every model
 // that lights each pixel (rate:N lights coarsely, with the scalar code: its own gates hold it).
+// Without bounds and ids its reads on llvmpipe's float path (sRGB, MIRRORED_REPEAT) are the wide
+// target's too (texture_sample_wide-inl.h), a run of pixels of one plan at a time: the checker's
+// trilinear minification and magnification, and the corridor's and the tiles' other textures.
 TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
-  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask"}) {
+  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask", "checker", "vertex-colours"}) {
     const Scene scene = find_builtin_scene(name)->make();
     const View view = make_view(scene, 0, {200, 150});
     for (const char* model : {"exact", "affine", "plane", "cubic"})
-      for (bool colour8 : {false, true}) {
-        const Image scalar = render(scene, view, model, "scalar", colour8);
+      for (const auto [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
+        const Image scalar = render(scene, view, model, "scalar", colour8, records);
         for (const std::string& target : targets) {
-          const Image wide = render(scene, view, model, target, colour8);
-          const std::string what = std::string(name) + " " + model + " " + target + (colour8 ? " 8-bit" : "");
+          const Image wide = render(scene, view, model, target, colour8, records);
+          const std::string what = std::string(name) + " " + model + " " + target + (colour8 ? " 8-bit" : "") +
+                                   (records ? "" : " without bounds");
           if (colour8) ASSERT_TRUE(scalar.rgba8 == wide.rgba8) << what;
           else ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << what;
           ASSERT_EQ(std::memcmp(scalar.depth.data(), wide.depth.data(), scalar.depth.size() * sizeof(float)), 0) << what;

@@ -190,6 +190,20 @@ float normal_texture_term(const ShadeContext& ctx, const PhongMaterial& material
   return std::min(1.0f, turn * colour_per_normal_radian(material, *ctx.lights, lit, p, ctx.orthographic, turn));
 }
 
+// Slot `slot`'s LODs for the quad of pixel (x, y), found when the quad is not q's; true then.
+template <class T>
+bool quad_at(const SetupTriangleT<T>& t, const InputSpan<T>& in, int slot, int x, int y, SlotLod& q) {
+  const int qx = x & ~1, qy = y & ~1;
+  if (qx == q.qx && qy == q.qy) return false;
+  const InputTexture& tex = in.inputs->textures[slot];
+  const TextureView& view = in.textures[slot];
+  q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, in.perspective);
+  const bool switches = tex.sampler.min != tex.sampler.mag;
+  q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, in.perspective) : q.lod;
+  q.qx = qx, q.qy = qy;
+  return true;
+}
+
 // Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in
 // `lods`), and with bounds its spread over how far the model's t_w error moves them.
 template <class T>
@@ -197,13 +211,7 @@ void read_slot(const SetupTriangleT<T>& t, const InputSpan<T>& in, int slot, con
                SlotLod& q, glm::vec4& texel, glm::vec4& spread) {
   const InputTexture& tex = in.inputs->textures[slot];
   const TextureView& view = in.textures[slot];
-  const int qx = x & ~1, qy = y & ~1;
-  if (qx != q.qx || qy != q.qy) {
-    q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, in.perspective);
-    const bool switches = tex.sampler.min != tex.sampler.mag;
-    q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, in.perspective) : q.lod;
-    q.qx = qx, q.qy = qy;
-  }
+  quad_at(t, in, slot, x, y, q);
   const int k = kTexcoordVarying[tex.texcoord];
   const float s = float(v[k]), tt = float(v[k + 1]);
   texel = sample_texture(view, tex.sampler, slot_is_srgb(slot), s, tt, q.lod, q.partner);
@@ -314,6 +322,91 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Im
   px.count = 0;
 }
 
+// A lit pixel staged for the wide lighting: its unit normal (mapped and faced), position and
+// coefficients.
+[[gnu::always_inline]] inline void stage_lit(MaterialPixels& px, std::size_t j, int pixel, const Vec3<float>& n,
+                                             const Vec3<float>& p, const PhongMaterial& material) {
+  for (int k = 0; k < 3; ++k) {
+    px.normal[k][j] = n[k], px.position[k][j] = p[k];
+    px.ambient[k][j] = material.ambient[k], px.diffuse[k][j] = material.diffuse[k];
+    px.specular[k][j] = material.specular[k];
+  }
+  px.shininess[j] = material.shininess;
+  px.pixel[j] = pixel;
+}
+
+// One slot's reads of the pixels `reads` holds: on the float path a run of pixels of alike plans
+// at a time by the wide reads (each quad's plan found once), else sample_texture pixel by pixel.
+void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int slot, WideFloatPathReads wide_reads,
+                        MaterialReads& reads, int x0, int y) {
+  const InputTexture& tex = in.inputs->textures[slot];
+  const TextureView& view = in.textures[slot];
+  const bool srgb = slot_is_srgb(slot);
+  const int k = kTexcoordVarying[tex.texcoord];
+  const float *s = reads.v[k].data(), *tt = reads.v[k + 1].data();
+  float* const out[4] = {reads.texel[slot][0].data(), reads.texel[slot][1].data(), reads.texel[slot][2].data(),
+                         reads.texel[slot][3].data()};
+  SlotLod q;
+  const int count = reads.count;
+  if (!wide_reads || !reads_float_path(tex.sampler, srgb)) {
+    for (int j = 0; j < count; ++j) {
+      quad_at(t, in, slot, x0 + reads.pixel[std::size_t(j)], y, q);
+      const glm::vec4 c = sample_texture(view, tex.sampler, srgb, s[j], tt[j], q.lod, q.partner);
+      for (int c4 = 0; c4 < 4; ++c4) out[c4][j] = c[c4];
+    }
+    return;
+  }
+  float* fraction = reads.fraction.data();
+  ReadPlan plan, run;
+  auto read_run = [&](int from, int n) {
+    float* const at[4] = {out[0] + from, out[1] + from, out[2] + from, out[3] + from};
+    wide_reads(view, tex.sampler, srgb, run, s + from, tt + from, fraction + from, n, at);
+  };
+  int from = 0;
+  for (int j = 0; j < count; ++j) {
+    if (quad_at(t, in, slot, x0 + reads.pixel[std::size_t(j)], y, q)) plan = float_path_plan(view, tex.sampler, q.lod, q.partner);
+    if (j == from) run = plan;
+    else if (!plan.alike(run)) {
+      read_run(from, j - from);
+      from = j, run = plan;
+    }
+    fraction[j] = plan.fraction;
+  }
+  if (count > from) read_run(from, count - from);
+}
+
+// The pixels `reads` holds, read (read_slot_deferred) and lit as shade_inputs_span lights a pixel
+// without bounds, then written (write_staged).
+void finish_deferred(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, const bool (&read)[kTextureSlots],
+                     int x0, int y, Image& frame) {
+  ShadeStaging& wide = *in.wide;
+  MaterialReads& reads = wide.material_reads;
+  const MaterialInputs& m = *in.inputs;
+  for (int slot = 0; slot < kTextureSlots; ++slot)
+    if (read[slot]) read_slot_deferred(t, in, slot, wide.sample_float_path, reads, x0, y);
+  MaterialPixels& px = wide.material_pixels;
+  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
+    MaterialTexels texels;
+    for (int slot = 0; slot < kTextureSlots; ++slot)
+      if (read[slot]) texels.at[slot] = {reads.texel[slot][0][j], reads.texel[slot][1][j], reads.texel[slot][2][j], reads.texel[slot][3][j]};
+    const glm::vec4 colour{reads.v[kColourVarying][j], reads.v[kColourVarying + 1][j], reads.v[kColourVarying + 2][j],
+                           reads.v[kColourVarying + 3][j]};
+    const glm::vec4 base = (m.factor * texels.at[kBaseColour]) * colour;  // phong.frag's order
+    const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
+    Vec3<float> n = shader_normalize(Vec3<float>(reads.normal[0][j], reads.normal[1][j], reads.normal[2][j]));
+    if (read[kNormal]) {
+      const Vec4<float> tangent(reads.v[kTangentVarying][j], reads.v[kTangentVarying + 1][j], reads.v[kTangentVarying + 2][j],
+                                reads.v[kTangentVarying + 3][j]);
+      n = normal_mapped(n, tangent, texels.at[kNormal], m.normal_scale);
+    }
+    if (ctx.flip_normal) n = -n;
+    stage_lit(px, j, reads.pixel[j], n, Vec3<float>(reads.position[0][j], reads.position[1][j], reads.position[2][j]), material);
+  }
+  px.count = reads.count;
+  reads.count = 0;
+  write_staged(ctx, wide, x0, y, frame);
+}
+
 }  // namespace
 
 template <class T>
@@ -363,6 +456,15 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       staged->reserve(std::size_t(count));
       staged->count = 0;
     }
+  // Without bounds, and where no pixel is discarded, the span's reads wait for its end, where the
+  // wide reads take a run of them at a time (finish_deferred).
+  MaterialReads* deferred = nullptr;
+  if constexpr (std::is_same_v<T, float>)
+    if (staged && !bounds && m.alpha_cutoff < 0.0f && in.wide->sample_float_path) {
+      deferred = &in.wide->material_reads;
+      deferred->reserve(std::size_t(count));
+      deferred->count = 0;
+    }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   // The part of it the inputs' reads add (Image::texture_bound_lsb): all but the lighting's, which
@@ -388,6 +490,23 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     }
     MaterialTexels texels;
     glm::vec4 spread[kTextureSlots] = {};
+    if constexpr (std::is_same_v<T, float>)
+      if (deferred) {
+        // A texel's alpha is in [0, 1], so |base.a| <= fl(|factor.a| |colour.a|): a pixel whose
+        // product stays within -alpha_cutoff is never discarded, and waits. Another is read now.
+        const float alpha = v[kColourVarying + 3];
+        if (!(std::abs(m.factor.a) * std::abs(alpha) <= -m.alpha_cutoff)) {
+          if (read[kBaseColour])
+            read_slot(t, in, kBaseColour, v, x, y, false, lods[kBaseColour], texels.at[kBaseColour], spread[kBaseColour]);
+          if ((m.factor.a * texels.at[kBaseColour].a) * alpha < m.alpha_cutoff) return std::nullopt;
+        }
+        MaterialReads& r = *deferred;
+        const std::size_t j = std::size_t(r.count++);
+        r.pixel[j] = i;
+        for (int c = 0; c < 3; ++c) r.normal[c][j] = n[c], r.position[c][j] = p[c];
+        for (const int k : std::span(used, std::size_t(used_count))) r.v[k][j] = v[k];
+        return Vec4<T>(T(0), T(0), T(0), T(1));
+      }
     for (int slot = 0; slot < kTextureSlots; ++slot)
       if (read[slot]) read_slot(t, in, slot, v, x, y, bounds, lods[slot], texels.at[slot], spread[slot]);
     const glm::vec4 colour{float(v[kColourVarying]), float(v[kColourVarying + 1]), float(v[kColourVarying + 2]),
@@ -424,14 +543,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     }
     if constexpr (std::is_same_v<T, float>)
       if (staged) {  // lit after the span, its colour written over the one returned here
-        const std::size_t j = std::size_t(staged->count++);
-        for (int k = 0; k < 3; ++k) {
-          staged->normal[k][j] = n[k], staged->position[k][j] = p[k];
-          staged->ambient[k][j] = material.ambient[k], staged->diffuse[k][j] = material.diffuse[k];
-          staged->specular[k][j] = material.specular[k];
-        }
-        staged->shininess[j] = material.shininess;
-        staged->pixel[j] = i;
+        stage_lit(*staged, std::size_t(staged->count++), i, n, p, material);
         if (bounds) texture_part = std::max(0.0f, pixel_bound - bound_lsb);
         return Vec4<T>(T(0), T(0), T(0), T(base.a));
       }
@@ -454,6 +566,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     if (bounds) texture_part = std::max(0.0f, pixel_bound - lighting_part);
     return Vec4<T>(c, T(base.a));
   }, m.blend, texture_at);
+  if constexpr (std::is_same_v<T, float>)
+    if (deferred && deferred->count > 0) finish_deferred(ctx, t, in, read, x0, y, frame);
   if (staged && staged->count > 0) write_staged(ctx, *in.wide, x0, y, frame);
 }
 

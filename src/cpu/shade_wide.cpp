@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cfloat>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +28,7 @@
 #include "core/lighting.h"
 #include "core/shader_math.h"
 #include "cpu/shade_wide.h"
+#include "cpu/texture_sample.h"
 
 // The kernel is compiled for the targets it dispatches to (compiled_targets below) and for no
 // other: Highway also builds its static baseline target, which nothing here calls, and compiling
@@ -955,6 +957,9 @@ HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangl
 // adaptive:TOL's kernels, a part of this file kept apart.
 #include "cpu/shade_wide_adaptive-inl.h"  // NOLINT(build/include)
 
+// The texture reads' float path, kept beside texture_sample.cpp.
+#include "cpu/texture_sample_wide-inl.h"  // NOLINT(build/include)
+
 // gouraud's span (WideDraw::lit_vertices): the colour planes evaluated as the Perspective case of
 // ShadeVectors evaluates the varyings' (the front face's colour in varyings 0-2, the back's in
 // 3-5) and written at once: there is nothing to light, so nothing is staged.
@@ -1101,6 +1106,7 @@ struct Target {
   WideClear clear;
   WideClear clear_stream;
   MaterialLighting light_material;
+  WideFloatPathReads sample_float_path;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
@@ -1108,11 +1114,11 @@ const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
-       &N_AVX3::LightMaterialPixels},
+       &N_AVX3::LightMaterialPixels, &N_AVX3::SampleFloatPathRun},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
-       &N_AVX2::LightMaterialPixels},
+       &N_AVX2::LightMaterialPixels, &N_AVX2::SampleFloatPathRun},
 #endif
   };
   return t;
@@ -1165,6 +1171,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.clear = t ? t->clear : nullptr;
   staging.clear_stream = t ? t->clear_stream : nullptr;
   staging.light_material = t ? t->light_material : nullptr;
+  staging.sample_float_path = t ? t->sample_float_path : nullptr;
 }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {

@@ -9,6 +9,7 @@
 
 #include "cpu/shade.h"
 #include "cpu/shading_plan.h"
+#include "cpu/texture_sample.h"
 
 namespace pcphong {
 
@@ -124,6 +125,27 @@ struct MaterialPixels {
   }
 };
 
+// A textured span's pixels waiting for their texture reads (shade_inputs.cpp, the float renderer
+// without bounds, every pixel lit one by one): each one's index in its span, its varyings (normal
+// and position as interpolated, the inputs it reads), and per texture slot the fraction of its
+// read's plan and the texel read. Its arrays hold a vector's room past `count` (the wide reads'
+// tails read and write there).
+struct MaterialReads {
+  static constexpr std::size_t kRoom = 16;
+  std::vector<float> normal[3], position[3], v[kInputVaryings], fraction, texel[kTextureSlots][4];
+  std::vector<std::int32_t> pixel;
+  int count = 0;
+  void reserve(std::size_t n) {
+    if (pixel.size() >= n + kRoom) return;
+    for (int c = 0; c < 3; ++c) normal[c].resize(n + kRoom), position[c].resize(n + kRoom);
+    for (std::vector<float>& k : v) k.resize(n + kRoom);
+    for (auto& slot : texel)
+      for (std::vector<float>& c : slot) c.resize(n + kRoom);
+    fraction.resize(n + kRoom);
+    pixel.resize(n + kRoom);
+  }
+};
+
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
 // it that are lit alike (same material, lights and facing), are packed together before lighting
@@ -163,6 +185,10 @@ struct alignas(64) ShadeStaging {
   // phong_as of a textured span's staged pixels (MaterialPixels), for shade_inputs.cpp.
   void (*light_material)(const ShadeContext&, MaterialPixels&) = nullptr;
   MaterialPixels material_pixels;
+  // The float path of a textured span's reads, a run of pixels at a time (texture_sample.h), and
+  // the pixels waiting for them (shade_inputs.cpp).
+  WideFloatPathReads sample_float_path = nullptr;
+  MaterialReads material_reads;
   CoarsePoints coarse;  // rate:N's points for the span being shaded; adaptive:TOL's top points for its queue
   AdaptivePoints adaptive;
 };

@@ -222,29 +222,10 @@ struct Axes {
 }
 
 [[gnu::always_inline]] inline glm::vec4 sample_soa(const TextureView& image, const Axes& ax, const Sampler& smp, bool srgb, float s, float t,
-                     const QuadLod& lod, const QuadLod& partner) {
-  const MipFilter mip = effective_mip(image, smp);
-  // Lambdas are always inlined too: one left out of line is built for the baseline, its std::fma a
-  // libm call.
-  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) __attribute__((always_inline)) {
-    const glm::vec4 c0 = filter_soa(image, ax, smp, srgb, filter, emulate, l.level0, s, t);
-    // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
-    if (!mip_lerp || l.level1 == l.level0) return c0;
-    const glm::vec4 c1 = filter_soa(image, ax, smp, srgb, filter, emulate, l.level1, s, t);
-    return lerpf(std::max(l.fraction, 0.0f), c0, c1);
-  };
-  if (smp.min == smp.mag) return at_levels(smp.min, false, minified_levels(lod, mip), mip == MipFilter::Linear);
-  // lp_build_sample_general: linmask per quad; if either quad of the vector has it, the whole
-  // vector runs the linear path.
-  auto linmask = [&](const QuadLod& q) __attribute__((always_inline)) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
-  if (linmask(lod) || linmask(partner)) {
-    const QuadLod levels = lod.minified ? minified_levels(lod, mip) : QuadLod{};
-    const bool mip_lerp = mip == MipFilter::Linear && (lod.minified || partner.minified);
-    return at_levels(Filter::Linear, !linmask(lod), levels, mip_lerp);
-  }
-  // True nearest: mip filter NONE if min is LINEAR (both quads magnified), else the real one.
-  if (smp.min == Filter::Linear) return at_levels(Filter::Nearest, false, QuadLod{}, false);
-  return at_levels(Filter::Nearest, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+                     const ReadPlan& plan) {
+  const glm::vec4 c0 = filter_soa(image, ax, smp, srgb, plan.filter, plan.emulate_nearest, plan.level0, s, t);
+  if (!plan.mip_lerp) return c0;
+  return lerpf(plan.fraction, c0, filter_soa(image, ax, smp, srgb, plan.filter, plan.emulate_nearest, plan.level1, s, t));
 }
 
 [[gnu::always_inline]] inline glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& smp, float s, float t, const QuadLod& lod) {
@@ -284,6 +265,36 @@ const float* srgb_decode_table() {
     return lut;
   }();
   return table.data();
+}
+
+ReadPlan float_path_plan(const TextureView& image, const Sampler& smp, const QuadLod& lod, const QuadLod& partner) {
+  const MipFilter mip = effective_mip(image, smp);
+  // A level read with a filter; with mip_lerp a second level and the mip filter's lerp towards it.
+  // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
+  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) {
+    ReadPlan plan;
+    plan.filter = filter, plan.emulate_nearest = emulate, plan.level0 = l.level0, plan.level1 = l.level1;
+    plan.mip_lerp = mip_lerp && l.level1 != l.level0;
+    plan.fraction = plan.mip_lerp ? std::max(l.fraction, 0.0f) : 0.0f;
+    return plan;
+  };
+  if (smp.min == smp.mag) return at_levels(smp.min, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+  // lp_build_sample_general: linmask per quad; if either quad of the vector has it, the whole
+  // vector runs the linear path.
+  auto linmask = [&](const QuadLod& q) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
+  if (linmask(lod) || linmask(partner)) {
+    const QuadLod levels = lod.minified ? minified_levels(lod, mip) : QuadLod{};
+    const bool mip_lerp = mip == MipFilter::Linear && (lod.minified || partner.minified);
+    return at_levels(Filter::Linear, !linmask(lod), levels, mip_lerp);
+  }
+  // True nearest: mip filter NONE if min is LINEAR (both quads magnified), else the real one.
+  if (smp.min == Filter::Linear) return at_levels(Filter::Nearest, false, QuadLod{}, false);
+  return at_levels(Filter::Nearest, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+}
+
+bool reads_float_path(const Sampler& smp, bool srgb) {
+  auto simple = [](Wrap wrap) { return wrap != Wrap::MirroredRepeat; };  // lp_is_simple_wrap_mode
+  return srgb || !simple(smp.wrap_s) || !simple(smp.wrap_t);
 }
 
 // Each entry point is built twice, with FMA and without (as llvmpipe_pow is, core/shader_math.cpp):
@@ -358,9 +369,8 @@ __attribute__((target_clones("fma", "default"))) glm::vec4 sample_texture(const 
                                                                           const QuadLod& partner) {
   const int w = image.levels[0].width, h = image.levels[0].height;
   const Axes ax{w, h, power_of_two(w), power_of_two(h)};
-  auto simple = [](Wrap wrap) { return wrap != Wrap::MirroredRepeat; };  // lp_is_simple_wrap_mode
-  if (!srgb && simple(smp.wrap_s) && simple(smp.wrap_t)) return sample_aos(image, ax, smp, s, t, lod);
-  return sample_soa(image, ax, smp, srgb, s, t, lod, partner);
+  if (!reads_float_path(smp, srgb)) return sample_aos(image, ax, smp, s, t, lod);
+  return sample_soa(image, ax, smp, srgb, s, t, float_path_plan(image, smp, lod, partner));
 }
 
 }  // namespace pcphong

@@ -49,6 +49,35 @@ QuadLod quad_lod(const TextureView& image, const Sampler& sampler, const QuadCoo
 glm::vec4 sample_texture(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t,
                          const QuadLod& lod, const QuadLod& partner);
 
+// Whether llvmpipe reads this image and sampler on its float path (lp_is_simple_wrap_mode, section
+// 4): sRGB or MIRRORED_REPEAT; else the 8-bit one.
+bool reads_float_path(const Sampler& sampler, bool srgb);
+
+// What the float path does for a pixel of quad `lod` whose 4x2 block's other quad is `partner`
+// (section 3, "SoA"): the filter (`emulate_nearest`: the linear one run with its weights forced to
+// w > 0.5 ? 1 : 0, for a pixel that wants nearest in a vector that runs linear), the level read and,
+// with mip_lerp, a second level lerped towards by `fraction`. sample_texture follows it; the wide
+// sampler (texture_sample_wide-inl.h) reads a run of pixels of one plan, their fractions their own.
+struct ReadPlan {
+  Filter filter = Filter::Nearest;
+  bool emulate_nearest = false, mip_lerp = false;
+  int level0 = 0, level1 = 0;
+  float fraction = 0.0f;
+  // Pixels of plans alike share a run (their fractions may differ).
+  bool alike(const ReadPlan& o) const {
+    return filter == o.filter && emulate_nearest == o.emulate_nearest && mip_lerp == o.mip_lerp && level0 == o.level0 &&
+           (!mip_lerp || level1 == o.level1);
+  }
+};
+ReadPlan float_path_plan(const TextureView& image, const Sampler& sampler, const QuadLod& lod, const QuadLod& partner);
+
+// The float path a vector of pixels at a time (texture_sample_wide-inl.h, the chosen target's:
+// ShadeStaging::sample_float_path): sample_texture of pixels [0, n) whose plans are alike, pixel j
+// at (s[j], t[j]) with its plan's fraction fraction[j], into out[0..3][j], bit for bit. Each array
+// holds a vector's room past n (16 floats), which it reads and writes.
+using WideFloatPathReads = void (*)(const TextureView& image, const Sampler& sampler, bool srgb, const ReadPlan& plan,
+                                    const float* s, const float* t, const float* fraction, int n, float* const out[4]);
+
 // How far the value read at (s, t) can move when the coordinates move by up to (ds, dt), per
 // channel: the range (max - min) of the decoded texels within 1 + that distance in texels of the
 // texel nearest (s, t), at each level the read uses (the LOD stays: every model takes it from the

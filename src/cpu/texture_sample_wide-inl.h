@@ -1,0 +1,166 @@
+// The float path of texture_sample.cpp (MESA-TEXTURES.md section 5: sRGB or MIRRORED_REPEAT), a
+// vector of pixels at a time, for a run of pixels that share one ReadPlan (their fractions their
+// own): the same steps in the same order and rounding, every conversion's NaN and out-of-range
+// lanes made INT_MIN as the scalar code makes them, std::min and std::max with their comparisons.
+// tests/test_wide.cpp holds it to sample_texture bit for bit.
+// A textual part of shade_wide.cpp, which includes it inside its Highway target namespace once for
+// each target (foreach_target), so it has no include guard and includes nothing itself:
+// shade_wide.cpp stays the one file that includes Highway. It uses its types (D, DI, V, M) and
+// StdMax.
+// NOLINT(build/header_guard)
+
+namespace texture_wide {
+
+using VI = hn::Vec<DI>;
+
+// cvttps2dq with the scalar code's rule: INT_MIN for a NaN or a value outside [-2^31, 2^31).
+HWY_INLINE VI TruncToInt(V x) {
+  const D d;
+  const M in = hn::And(hn::Ge(x, hn::Set(d, -2147483648.0f)), hn::Lt(x, hn::Set(d, 2147483648.0f)));
+  return hn::IfThenElse(hn::RebindMask(DI(), in), hn::ConvertTo(DI(), hn::IfThenElseZero(in, x)),
+                        hn::Set(DI(), INT32_MIN));
+}
+HWY_INLINE VI FloorToInt(V x) { return TruncToInt(hn::Floor(x)); }
+// std::min(a, b): b < a ? b : a.
+HWY_INLINE V StdMin(V a, V b) { return hn::IfThenElse(hn::Lt(b, a), b, a); }
+HWY_INLINE VI Clamp(VI v, int lo, int hi) { return hn::Min(hn::Max(v, hn::Set(DI(), lo)), hn::Set(DI(), hi)); }
+
+// |2 (s/2 - nearbyint(s/2))|, NaN -> 0 (ties to even).
+HWY_INLINE V Mirror(V s) {
+  const D d;
+  const V m = hn::Mul(hn::Set(d, 0.5f), s);
+  const V r = hn::Abs(hn::Mul(hn::Set(d, 2.0f), hn::Sub(m, hn::Round(m))));
+  return hn::IfThenZeroElse(hn::IsNaN(r), r);
+}
+
+// One level's texels and size along each axis; pot: the base level's (texture_sample.cpp's Axes).
+struct Level {
+  const std::int32_t* texels;
+  int w, h;
+};
+
+HWY_INLINE VI NearestAxis(V s, int w, bool pot, Wrap wrap) {
+  const D d;
+  const V wf = hn::Set(d, float(w));
+  switch (wrap) {
+    case Wrap::Repeat:
+      if (pot) return hn::And(FloorToInt(hn::Mul(s, wf)), hn::Set(DI(), w - 1));
+      return TruncToInt(hn::Mul(StdMin(hn::Sub(s, hn::Floor(s)), hn::Set(d, std::bit_cast<float>(0x3F7FFFFFu))), wf));
+    case Wrap::ClampToEdge: return Clamp(TruncToInt(hn::Mul(s, wf)), 0, w - 1);
+    case Wrap::MirroredRepeat: return hn::Min(TruncToInt(hn::Mul(Mirror(s), wf)), hn::Set(DI(), w - 1));
+  }
+  return hn::Zero(DI());
+}
+
+struct Tap {
+  VI i0, i1;
+  V weight;
+};
+
+HWY_INLINE Tap LinearAxis(V s, int w, bool pot, Wrap wrap) {
+  const D d;
+  const DI di;
+  const V wf = hn::Set(d, float(w)), half = hn::Set(d, 0.5f), zero = hn::Zero(d);
+  const VI last = hn::Set(di, w - 1), one = hn::Set(di, 1);
+  Tap tap;
+  switch (wrap) {
+    case Wrap::Repeat:
+      if (pot) {
+        const V c = hn::Sub(hn::Mul(s, wf), half), f = hn::Floor(c);
+        const VI i = TruncToInt(f);
+        tap.i0 = hn::And(i, last);
+        tap.i1 = hn::And(hn::Add(i, one), last);
+        tap.weight = hn::Sub(c, f);
+      } else {
+        const V c = hn::Sub(hn::Mul(hn::Sub(s, hn::Floor(s)), wf), half), f = hn::Floor(c);
+        tap.weight = hn::Sub(c, f);
+        tap.i0 = hn::IfThenElse(hn::RebindMask(di, hn::Lt(c, zero)), last, TruncToInt(f));
+        tap.i1 = hn::IfThenElse(hn::Ne(tap.i0, last), hn::Add(tap.i0, one), hn::Zero(di));
+      }
+      break;
+    case Wrap::ClampToEdge: {
+      const V c = StdMax(hn::Sub(StdMin(hn::Mul(s, wf), wf), half), zero), f = hn::Floor(c);
+      tap.i0 = TruncToInt(f);
+      tap.weight = hn::Sub(c, f);
+      tap.i1 = hn::Min(hn::Add(tap.i0, one), last);
+      break;
+    }
+    case Wrap::MirroredRepeat: {
+      const V c = hn::Sub(hn::Mul(Mirror(s), wf), half), f = hn::Floor(c);
+      const VI i = TruncToInt(f);
+      tap.weight = hn::Sub(c, f);
+      tap.i0 = hn::Max(i, hn::Zero(di));
+      tap.i1 = hn::Min(hn::Add(i, one), last);
+      break;
+    }
+  }
+  return tap;
+}
+
+struct V4 {
+  V c[4];
+};
+
+// fetch8 (indices clamped into the level) and decode: the sRGB table for r, g, b of an sRGB
+// image, else c * fl(1 / 255).
+HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb, const float* lut) {
+  const D d;
+  const DI di;
+  x = Clamp(x, 0, l.w - 1), y = Clamp(y, 0, l.h - 1);
+  const VI texel = hn::GatherIndex(di, l.texels, hn::Add(hn::Mul(y, hn::Set(di, l.w)), x));
+  const VI byte = hn::Set(di, 255);
+  const V inv255 = hn::Set(d, std::bit_cast<float>(0x3B808081u));
+  const VI c8[4] = {hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
+                    hn::And(hn::ShiftRight<24>(texel), byte)};
+  V4 out;
+  for (int k = 0; k < 4; ++k)
+    out.c[k] = srgb && k < 3 ? hn::GatherIndex(d, lut, c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
+  return out;
+}
+
+// fma(w, b - a, a) per channel.
+HWY_INLINE V4 Lerp(V w, const V4& a, const V4& b) {
+  V4 c;
+  for (int k = 0; k < 4; ++k) c.c[k] = hn::MulAdd(w, hn::Sub(b.c[k], a.c[k]), a.c[k]);
+  return c;
+}
+
+HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool pot_h, bool srgb, const float* lut,
+                          const ReadPlan& plan, V s, V t) {
+  const D d;
+  if (plan.filter == Filter::Nearest)
+    return Texel(l, NearestAxis(s, l.w, pot_w, smp.wrap_s), NearestAxis(t, l.h, pot_h, smp.wrap_t), srgb, lut);
+  Tap x = LinearAxis(s, l.w, pot_w, smp.wrap_s), y = LinearAxis(t, l.h, pot_h, smp.wrap_t);
+  if (plan.emulate_nearest) {
+    const V half = hn::Set(d, 0.5f), one = hn::Set(d, 1.0f);
+    x.weight = hn::IfThenElseZero(hn::Gt(x.weight, half), one);
+    y.weight = hn::IfThenElseZero(hn::Gt(y.weight, half), one);
+  }
+  const V4 r0 = Lerp(x.weight, Texel(l, x.i0, y.i0, srgb, lut), Texel(l, x.i1, y.i0, srgb, lut));
+  const V4 r1 = Lerp(x.weight, Texel(l, x.i0, y.i1, srgb, lut), Texel(l, x.i1, y.i1, srgb, lut));
+  return Lerp(y.weight, r0, r1);
+}
+
+}  // namespace texture_wide
+
+// The float path's reads of pixels [0, n) of a run of one plan (WideFloatPathReads, texture_sample.h).
+void SampleFloatPathRun(const TextureView& image, const Sampler& smp, bool srgb, const ReadPlan& plan, const float* s,
+                        const float* t, const float* fraction, int n, float* const out[4]) {
+  namespace tw = texture_wide;
+  const D d;
+  const int lanes = int(hn::Lanes(d));
+  const int w0 = image.levels[0].width, h0 = image.levels[0].height;
+  const bool pot_w = (w0 & (w0 - 1)) == 0, pot_h = (h0 & (h0 - 1)) == 0;
+  auto level = [&](int k) {
+    const TextureLevelView& l = image.levels[std::size_t(k)];
+    return tw::Level{reinterpret_cast<const std::int32_t*>(l.rgba), std::max(1, w0 >> k), std::max(1, h0 >> k)};
+  };
+  const tw::Level l0 = level(plan.level0), l1 = plan.mip_lerp ? level(plan.level1) : l0;
+  const float* lut = srgb_decode_table();
+  for (int j = 0; j < n; j += lanes) {
+    const V sj = hn::LoadU(d, s + j), tj = hn::LoadU(d, t + j);
+    tw::V4 c = tw::FilterLevel(l0, smp, pot_w, pot_h, srgb, lut, plan, sj, tj);
+    if (plan.mip_lerp) c = tw::Lerp(hn::LoadU(d, fraction + j), c, tw::FilterLevel(l1, smp, pot_w, pot_h, srgb, lut, plan, sj, tj));
+    for (int k = 0; k < 4; ++k) hn::StoreU(c.c[k], d, out[k] + j);
+  }
+}
