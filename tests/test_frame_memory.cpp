@@ -4,6 +4,10 @@
 
 #include <unistd.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
 #include "core/image.h"
 
 namespace pcphong {
@@ -53,6 +57,30 @@ TEST(FrameMemory, AnAdoptedFileIsTheSameMemory) {
   EXPECT_FALSE(shared_block_at(worker.data()));
   parent[8] = 1.0f;
   EXPECT_EQ(parent[8], 1.0f);
+}
+
+}  // namespace
+}  // namespace pcphong
+
+namespace pcphong {
+namespace {
+
+// to_unorm8 rounds v * 255 by adding and taking away 2^23 (image.cpp): the same integer as
+// nearbyint, ties to even, for every float in (0, 1) (checked exhaustively once, 0 of 2^30 apart;
+// here every 61st float and both neighbours of each tie k + 1/2).
+TEST(FrameFormats, To8BitRoundsAsNearbyint) {
+  auto expected = [](float v) { return int(std::nearbyint(v * 255.0f)); };
+  for (std::uint32_t bits = 1; bits < 0x3F800000u; bits += 61) {
+    const float v = std::bit_cast<float>(bits);
+    ASSERT_EQ(int(to_unorm8(v)), expected(v)) << v;
+  }
+  for (int k = 0; k < 255; ++k) {
+    const float tie = (float(k) + 0.5f) / 255.0f;
+    for (const float v : {std::nextafter(tie, 0.0f), tie, std::nextafter(tie, 1.0f)}) ASSERT_EQ(int(to_unorm8(v)), expected(v)) << v;
+  }
+  EXPECT_EQ(to_unorm8(0.0f), 0);
+  EXPECT_EQ(to_unorm8(std::nanf("")), 0);
+  EXPECT_EQ(to_unorm8(1.0f), 255);
 }
 
 }  // namespace

@@ -343,7 +343,7 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   const TextureView& view = in.textures[slot];
   const bool srgb = slot_is_srgb(slot);
   const int k = kTexcoordVarying[tex.texcoord];
-  const float *s = reads.v[k].data(), *tt = reads.v[k + 1].data();
+  const float *s = reads.varying[MaterialReads::kInputs + k].data(), *tt = reads.varying[MaterialReads::kInputs + k + 1].data();
   float* const out[4] = {reads.texel[slot][0].data(), reads.texel[slot][1].data(), reads.texel[slot][2].data(),
                          reads.texel[slot][3].data()};
   SlotLod q;
@@ -375,34 +375,42 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   if (count > from) read_run(from, count - from);
 }
 
-// The pixels `reads` holds, read (read_slot_deferred) and lit as shade_inputs_span lights a pixel
-// without bounds, then written (write_staged).
+// The pixels `reads` holds, their varyings interpolated from `ends` at t_w `tw` (a span model's;
+// with planes, ends is null: they were staged), read (read_slot_deferred) and lit as
+// shade_inputs_span lights a pixel without bounds, then written (write_staged).
 void finish_deferred(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, const bool (&read)[kTextureSlots],
-                     int x0, int y, Image& frame) {
+                     const MaterialSpanEnds* ends, const float* tw, int x0, int count, int y, Image& frame) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
   const MaterialInputs& m = *in.inputs;
+  if (ends) wide.material_varyings(*ends, tw, count, reads);
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (read[slot]) read_slot_deferred(t, in, slot, wide.sample_float_path, reads, x0, y);
   MaterialPixels& px = wide.material_pixels;
-  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
-    MaterialTexels texels;
-    for (int slot = 0; slot < kTextureSlots; ++slot)
-      if (read[slot]) texels.at[slot] = {reads.texel[slot][0][j], reads.texel[slot][1][j], reads.texel[slot][2][j], reads.texel[slot][3][j]};
-    const glm::vec4 colour{reads.v[kColourVarying][j], reads.v[kColourVarying + 1][j], reads.v[kColourVarying + 2][j],
-                           reads.v[kColourVarying + 3][j]};
-    const glm::vec4 base = (m.factor * texels.at[kBaseColour]) * colour;  // phong.frag's order
-    const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
-    Vec3<float> n = shader_normalize(Vec3<float>(reads.normal[0][j], reads.normal[1][j], reads.normal[2][j]));
-    if (read[kNormal]) {
-      const Vec4<float> tangent(reads.v[kTangentVarying][j], reads.v[kTangentVarying + 1][j], reads.v[kTangentVarying + 2][j],
-                                reads.v[kTangentVarying + 3][j]);
-      n = normal_mapped(n, tangent, texels.at[kNormal], m.normal_scale);
+  if (wide.material_coefficients && !read[kNormal]) {
+    wide.material_coefficients(m, read, ctx.flip_normal, reads, px);
+  } else {
+    auto input = [&](int k, std::size_t j) { return reads.varying[MaterialReads::kInputs + k][j]; };
+    auto vec3_at = [&](int k, std::size_t j) { return Vec3<float>(reads.varying[k][j], reads.varying[k + 1][j], reads.varying[k + 2][j]); };
+    for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
+      MaterialTexels texels;
+      for (int slot = 0; slot < kTextureSlots; ++slot)
+        if (read[slot]) texels.at[slot] = {reads.texel[slot][0][j], reads.texel[slot][1][j], reads.texel[slot][2][j], reads.texel[slot][3][j]};
+      const glm::vec4 colour{input(kColourVarying, j), input(kColourVarying + 1, j), input(kColourVarying + 2, j),
+                             input(kColourVarying + 3, j)};
+      const glm::vec4 base = (m.factor * texels.at[kBaseColour]) * colour;  // phong.frag's order
+      const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
+      Vec3<float> n = shader_normalize(vec3_at(MaterialReads::kNormal, j));
+      if (read[kNormal]) {
+        const Vec4<float> tangent(input(kTangentVarying, j), input(kTangentVarying + 1, j), input(kTangentVarying + 2, j),
+                                  input(kTangentVarying + 3, j));
+        n = normal_mapped(n, tangent, texels.at[kNormal], m.normal_scale);
+      }
+      if (ctx.flip_normal) n = -n;
+      stage_lit(px, j, reads.pixel[j], n, vec3_at(MaterialReads::kPosition, j), material);
     }
-    if (ctx.flip_normal) n = -n;
-    stage_lit(px, j, reads.pixel[j], n, Vec3<float>(reads.position[0][j], reads.position[1][j], reads.position[2][j]), material);
+    px.count = reads.count;
   }
-  px.count = reads.count;
   reads.count = 0;
   write_staged(ctx, wide, x0, y, frame);
 }
@@ -465,6 +473,21 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       deferred->reserve(std::size_t(count));
       deferred->count = 0;
     }
+  // A span model's deferred pixels are interpolated after the span (MaterialVaryings), from its ends.
+  MaterialSpanEnds ends;
+  if constexpr (std::is_same_v<T, float>)
+    if (deferred && !planes) {
+      auto end = [&](int k, float start, float change) {
+        ends.start[k] = start, ends.change[k] = change;
+        ends.used[ends.used_count++] = k;
+      };
+      for (int c = 0; c < 3; ++c) {
+        end(MaterialReads::kNormal + c, a.normal[c], dn[c]);
+        end(MaterialReads::kPosition + c, a.position[c], dp[c]);
+      }
+      for (const int k : std::span(used, std::size_t(used_count)))
+        end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
+    }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   // The part of it the inputs' reads add (Image::texture_bound_lsb): all but the lighting's, which
@@ -473,6 +496,15 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   auto bound_at = [&](int) { return pixel_bound; };
   auto texture_at = [&](int) { return texture_part; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
+    if constexpr (std::is_same_v<T, float>)
+      if (deferred && !planes) {  // waits for MaterialVaryings, unless a MASK could discard it (below)
+        const int k = kColourVarying + 3;
+        const float alpha = in.a.v[k] + tw[i] * (in.b.v[k] - in.a.v[k]);
+        if (std::abs(m.factor.a) * std::abs(alpha) <= -m.alpha_cutoff) {
+          deferred->pixel[std::size_t(deferred->count++)] = i;
+          return Vec4<T>(T(0), T(0), T(0), T(1));
+        }
+      }
     Vec3<T> n, p;
     T v[kInputVaryings] = {};
     if (planes) {
@@ -503,8 +535,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
         MaterialReads& r = *deferred;
         const std::size_t j = std::size_t(r.count++);
         r.pixel[j] = i;
-        for (int c = 0; c < 3; ++c) r.normal[c][j] = n[c], r.position[c][j] = p[c];
-        for (const int k : std::span(used, std::size_t(used_count))) r.v[k][j] = v[k];
+        for (int c = 0; c < 3; ++c) r.varying[MaterialReads::kNormal + c][j] = n[c], r.varying[MaterialReads::kPosition + c][j] = p[c];
+        for (const int k : std::span(used, std::size_t(used_count))) r.varying[MaterialReads::kInputs + k][j] = v[k];
         return Vec4<T>(T(0), T(0), T(0), T(1));
       }
     for (int slot = 0; slot < kTextureSlots; ++slot)
@@ -567,7 +599,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     return Vec4<T>(c, T(base.a));
   }, m.blend, texture_at);
   if constexpr (std::is_same_v<T, float>)
-    if (deferred && deferred->count > 0) finish_deferred(ctx, t, in, read, x0, y, frame);
+    if (deferred && deferred->count > 0) finish_deferred(ctx, t, in, read, planes ? nullptr : &ends, tw, x0, count, y, frame);
   if (staged && staged->count > 0) write_staged(ctx, *in.wide, x0, y, frame);
 }
 

@@ -957,8 +957,10 @@ HWY_INLINE Staging& BeforeCoarseSpan(const ShadeContext& ctx, const SetupTriangl
 // adaptive:TOL's kernels, a part of this file kept apart.
 #include "cpu/shade_wide_adaptive-inl.h"  // NOLINT(build/include)
 
-// The texture reads' float path, kept beside texture_sample.cpp.
+// The texture reads' float path, kept beside texture_sample.cpp, and a textured span's deferred
+// pixels' varyings and coefficients, beside shade_inputs.cpp.
 #include "cpu/texture_sample_wide-inl.h"  // NOLINT(build/include)
+#include "cpu/shade_inputs_wide-inl.h"  // NOLINT(build/include)
 
 // gouraud's span (WideDraw::lit_vertices): the colour planes evaluated as the Perspective case of
 // ShadeVectors evaluates the varyings' (the front face's colour in varyings 0-2, the back's in
@@ -1107,6 +1109,8 @@ struct Target {
   WideClear clear_stream;
   MaterialLighting light_material;
   WideFloatPathReads sample_float_path;
+  WideMaterialVaryings material_varyings;
+  WideMaterialCoefficients material_coefficients;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
@@ -1114,11 +1118,13 @@ const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
-       &N_AVX3::LightMaterialPixels, &N_AVX3::SampleFloatPathRun},
+       &N_AVX3::LightMaterialPixels, &N_AVX3::SampleFloatPathRun,
+       &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
-       &N_AVX2::LightMaterialPixels, &N_AVX2::SampleFloatPathRun},
+       &N_AVX2::LightMaterialPixels, &N_AVX2::SampleFloatPathRun,
+       &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
 #endif
   };
   return t;
@@ -1172,6 +1178,8 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.clear_stream = t ? t->clear_stream : nullptr;
   staging.light_material = t ? t->light_material : nullptr;
   staging.sample_float_path = t ? t->sample_float_path : nullptr;
+  staging.material_varyings = t ? t->material_varyings : nullptr;
+  staging.material_coefficients = t ? t->material_coefficients : nullptr;
 }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {

@@ -127,24 +127,41 @@ struct MaterialPixels {
 
 // A textured span's pixels waiting for their texture reads (shade_inputs.cpp, the float renderer
 // without bounds, every pixel lit one by one): each one's index in its span, its varyings (normal
-// and position as interpolated, the inputs it reads), and per texture slot the fraction of its
-// read's plan and the texel read. Its arrays hold a vector's room past `count` (the wide reads'
-// tails read and write there).
+// and position as interpolated, then the inputs: transform.h's kInputVaryings), and per texture
+// slot the fraction of its read's plan and the texel read. Its arrays hold a vector's room past
+// `count` (the wide kernels' tails read and write there).
 struct MaterialReads {
   static constexpr std::size_t kRoom = 16;
-  std::vector<float> normal[3], position[3], v[kInputVaryings], fraction, texel[kTextureSlots][4];
+  static constexpr int kNormal = 0, kPosition = 3, kInputs = 6, kVaryings = kInputs + kInputVaryings;
+  std::vector<float> varying[kVaryings], fraction, texel[kTextureSlots][4];
   std::vector<std::int32_t> pixel;
   int count = 0;
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
-    for (int c = 0; c < 3; ++c) normal[c].resize(n + kRoom), position[c].resize(n + kRoom);
-    for (std::vector<float>& k : v) k.resize(n + kRoom);
+    for (std::vector<float>& k : varying) k.resize(n + kRoom);
     for (auto& slot : texel)
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
     fraction.resize(n + kRoom);
     pixel.resize(n + kRoom);
   }
 };
+
+// A span's ends as the deferred reads' varyings are interpolated from them (MaterialReads' order):
+// varying k of a pixel of t_w w is start[k] + w * change[k], change[k] = its end's - its start's,
+// as shade_inputs_span interpolates it; only the `used` ones.
+struct MaterialSpanEnds {
+  float start[MaterialReads::kVaryings], change[MaterialReads::kVaryings];
+  int used[MaterialReads::kVaryings];
+  int used_count = 0;
+};
+
+// The wide kernels of a textured span's deferred pixels (the chosen target's; shade_inputs_wide-inl.h):
+// their varyings at t_w tw[pixel] (span_count: tw's length), and their coefficients and faced unit
+// normals from their texels as phong_at, shader_normalize and the facing give them, into `px`
+// (without a normal texture: normal_mapped stays scalar).
+using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, MaterialReads& reads);
+using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
+                                          const MaterialReads& reads, MaterialPixels& px);
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
@@ -188,6 +205,8 @@ struct alignas(64) ShadeStaging {
   // The float path of a textured span's reads, a run of pixels at a time (texture_sample.h), and
   // the pixels waiting for them (shade_inputs.cpp).
   WideFloatPathReads sample_float_path = nullptr;
+  WideMaterialVaryings material_varyings = nullptr;
+  WideMaterialCoefficients material_coefficients = nullptr;
   MaterialReads material_reads;
   CoarsePoints coarse;  // rate:N's points for the span being shaded; adaptive:TOL's top points for its queue
   AdaptivePoints adaptive;

@@ -1,0 +1,73 @@
+// A textured span's deferred pixels (shade_inputs.cpp, MaterialReads), a vector at a time: their
+// varyings from t_w, and their coefficients and unit normals from their texels, each step the
+// scalar step (a + w (b - a); phong_at's products and sums in its order; shader_normalize;
+// std::clamp with its comparisons). tests/test_wide.cpp holds them to the scalar code bit for bit.
+// A textual part of shade_wide.cpp, which includes it inside its Highway target namespace once for
+// each target (foreach_target), so it has no include guard and includes nothing itself:
+// shade_wide.cpp stays the one file that includes Highway. It uses its types and helpers (D, DI,
+// V, V3, Normalize, StdClamp).
+// NOLINT(build/header_guard)
+
+// WideMaterialVaryings (shade_wide.h).
+void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_count, MaterialReads& reads) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const auto last = hn::Set(di, span_count - 1);
+  for (int j = 0; j < reads.count; j += lanes) {
+    // The tail's lanes hold earlier spans' pixels: their index is kept within this span's t_w.
+    const auto pixel = hn::Min(hn::Max(hn::LoadU(di, reads.pixel.data() + j), hn::Zero(di)), last);
+    const V w = hn::GatherIndex(d, tw, pixel);
+    for (int u = 0; u < ends.used_count; ++u) {
+      const int k = ends.used[u];
+      hn::StoreU(hn::Add(hn::Set(d, ends.start[k]), hn::Mul(w, hn::Set(d, ends.change[k]))), d, reads.varying[k].data() + j);
+    }
+  }
+}
+
+// WideMaterialCoefficients (shade_wide.h): phong_at of base = (factor * texel) * colour, a texel
+// of a slot not read being 1 (MaterialTexels), and the interpolated normal normalized and faced.
+void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip, const MaterialReads& reads,
+                          MaterialPixels& px) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const V one = hn::Set(d, 1.0f);
+  auto texel = [&](int slot, int c, int j) { return read[slot] ? hn::LoadU(d, reads.texel[slot][c].data() + j) : one; };
+  auto varying = [&](int k, int j) { return hn::LoadU(d, reads.varying[k].data() + j); };
+  const bool has_mr = m.textures[kMetallicRoughness].image, has_occlusion = m.textures[kOcclusion].image;
+  const V occlusion_keep = hn::Set(d, 1.0f - m.occlusion_strength), occlusion_strength = hn::Set(d, m.occlusion_strength);
+  for (int j = 0; j < reads.count; j += lanes) {
+    V metallic = hn::Set(d, m.metallic), one_minus_metallic = hn::Set(d, m.one_minus_metallic);
+    V dielectric[3] = {hn::Set(d, m.dielectric_specular.x), hn::Set(d, m.dielectric_specular.y),
+                       hn::Set(d, m.dielectric_specular.z)};
+    V shininess = hn::Set(d, m.shininess);
+    if (has_mr) {
+      metallic = hn::Mul(hn::Set(d, m.metallic), texel(kMetallicRoughness, 2, j));
+      one_minus_metallic = hn::Sub(one, metallic);
+      dielectric[0] = dielectric[1] = dielectric[2] = hn::Mul(hn::Set(d, 0.04f), one_minus_metallic);
+      const V r = hn::Mul(hn::Set(d, m.roughness), texel(kMetallicRoughness, 1, j)), alpha = hn::Mul(r, r);
+      shininess = StdClamp(hn::Sub(hn::Div(hn::Set(d, 2.0f), hn::Mul(alpha, alpha)), hn::Set(d, 2.0f)), one,
+                           hn::Set(d, 128.0f));
+    }
+    const V occlusion = has_occlusion ? hn::Add(occlusion_keep, hn::Mul(texel(kOcclusion, 0, j), occlusion_strength)) : one;
+    for (int c = 0; c < 3; ++c) {
+      const V base = hn::Mul(hn::Mul(hn::Set(d, m.factor[c]), texel(kBaseColour, c, j)), varying(MaterialReads::kInputs + kColourVarying + c, j));
+      V ambient = hn::Mul(hn::Set(d, 0.05f), base);
+      if (has_occlusion) ambient = hn::Mul(ambient, occlusion);
+      ambient = hn::Add(ambient, hn::Mul(hn::Set(d, m.emissive[c]), texel(kEmissive, c, j)));
+      hn::StoreU(ambient, d, px.ambient[c].data() + j);
+      hn::StoreU(hn::Mul(base, one_minus_metallic), d, px.diffuse[c].data() + j);
+      hn::StoreU(hn::Add(dielectric[c], hn::Mul(base, metallic)), d, px.specular[c].data() + j);
+      hn::StoreU(varying(MaterialReads::kPosition + c, j), d, px.position[c].data() + j);
+    }
+    hn::StoreU(shininess, d, px.shininess.data() + j);
+    V3 n = Normalize({varying(MaterialReads::kNormal, j), varying(MaterialReads::kNormal + 1, j), varying(MaterialReads::kNormal + 2, j)});
+    if (flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
+    hn::StoreU(n.x, d, px.normal[0].data() + j);
+    hn::StoreU(n.y, d, px.normal[1].data() + j);
+    hn::StoreU(n.z, d, px.normal[2].data() + j);
+    hn::StoreU(hn::LoadU(di, reads.pixel.data() + j), di, px.pixel.data() + j);
+  }
+  px.count = reads.count;
+}
