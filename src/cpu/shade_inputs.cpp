@@ -335,9 +335,25 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Im
   px.pixel[j] = pixel;
 }
 
-// One slot's reads of the pixels `reads` holds: on the float path a run of pixels of alike plans
-// at a time by the wide reads (each quad's plan found once), else sample_texture pixel by pixel.
-void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int slot, WideFloatPathReads wide_reads,
+// One slot's LODs for the quads of row y from x = qx0 on, two pixels apart (MaterialReads::lods).
+void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, int qx0, int y,
+               int quads, QuadLod* out) {
+  const InputTexture& tex = in.inputs->textures[slot];
+  const TextureView& view = in.textures[slot];
+  const int k = kTexcoordVarying[tex.texcoord];
+  if (!wide.quad_lods) {
+    for (int q = 0; q < quads; ++q) out[q] = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx0 + 2 * q, y & ~1, in.perspective);
+    return;
+  }
+  const PlaneT<float>&s = in.triangle->plane[k], &tt = in.triangle->plane[k + 1];
+  const CoordPlanes planes{{t.oow.a0, t.oow.dadx, t.oow.dady}, {s.a0, s.dadx, s.dady}, {tt.a0, tt.dadx, tt.dady}, in.perspective};
+  wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
+}
+
+// One slot's reads of the pixels `reads` holds: the LODs of their quads (and of their 4x2 blocks'
+// other quads) at once, then on the float path a run of pixels of alike plans at a time by the wide
+// reads (each quad's plan found once), else sample_texture pixel by pixel.
+void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide,
                         MaterialReads& reads, int x0, int y) {
   const InputTexture& tex = in.inputs->textures[slot];
   const TextureView& view = in.textures[slot];
@@ -346,12 +362,17 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   const float *s = reads.varying[MaterialReads::kInputs + k].data(), *tt = reads.varying[MaterialReads::kInputs + k + 1].data();
   float* const out[4] = {reads.texel[slot][0].data(), reads.texel[slot][1].data(), reads.texel[slot][2].data(),
                          reads.texel[slot][3].data()};
-  SlotLod q;
   const int count = reads.count;
-  if (!wide_reads || !reads_float_path(tex.sampler, srgb)) {
+  // Quads from the first pixel's 4x2 block to the last pixel's, an even number: quad q's partner is q ^ 1.
+  const int qx0 = (x0 + reads.pixel[0]) & ~3, quads = ((((x0 + reads.pixel[std::size_t(count - 1)]) & ~1) - qx0) / 2 + 2) & ~1;
+  QuadLod* lods = reads.lods.data();
+  quad_lods(t, in, slot, wide, qx0, y, quads, lods);
+  const bool switches = tex.sampler.min != tex.sampler.mag;
+  auto quad_of = [&](int j) { return (((x0 + reads.pixel[std::size_t(j)]) & ~1) - qx0) >> 1; };
+  if (!wide.sample_float_path || !reads_float_path(tex.sampler, srgb)) {
     for (int j = 0; j < count; ++j) {
-      quad_at(t, in, slot, x0 + reads.pixel[std::size_t(j)], y, q);
-      const glm::vec4 c = sample_texture(view, tex.sampler, srgb, s[j], tt[j], q.lod, q.partner);
+      const int q = quad_of(j);
+      const glm::vec4 c = sample_texture(view, tex.sampler, srgb, s[j], tt[j], lods[q], lods[switches ? q ^ 1 : q]);
       for (int c4 = 0; c4 < 4; ++c4) out[c4][j] = c[c4];
     }
     return;
@@ -360,11 +381,12 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   ReadPlan plan, run;
   auto read_run = [&](int from, int n) {
     float* const at[4] = {out[0] + from, out[1] + from, out[2] + from, out[3] + from};
-    wide_reads(view, tex.sampler, srgb, run, s + from, tt + from, fraction + from, n, at);
+    wide.sample_float_path(view, tex.sampler, srgb, run, s + from, tt + from, fraction + from, n, at);
   };
-  int from = 0;
+  int from = 0, planned = -1;
   for (int j = 0; j < count; ++j) {
-    if (quad_at(t, in, slot, x0 + reads.pixel[std::size_t(j)], y, q)) plan = float_path_plan(view, tex.sampler, q.lod, q.partner);
+    const int q = quad_of(j);
+    if (q != planned) plan = float_path_plan(view, tex.sampler, lods[q], lods[switches ? q ^ 1 : q]), planned = q;
     if (j == from) run = plan;
     else if (!plan.alike(run)) {
       read_run(from, j - from);
@@ -385,7 +407,7 @@ void finish_deferred(const ShadeContext& ctx, const SetupTriangle& t, const Inpu
   const MaterialInputs& m = *in.inputs;
   if (ends) wide.material_varyings(*ends, tw, count, reads);
   for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) read_slot_deferred(t, in, slot, wide.sample_float_path, reads, x0, y);
+    if (read[slot]) read_slot_deferred(t, in, slot, wide, reads, x0, y);
   MaterialPixels& px = wide.material_pixels;
   if (wide.material_coefficients && !read[kNormal]) {
     wide.material_coefficients(m, read, ctx.flip_normal, reads, px);

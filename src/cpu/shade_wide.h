@@ -135,9 +135,11 @@ struct MaterialReads {
   static constexpr int kNormal = 0, kPosition = 3, kInputs = 6, kVaryings = kInputs + kInputVaryings;
   std::vector<float> varying[kVaryings], fraction, texel[kTextureSlots][4];
   std::vector<std::int32_t> pixel;
+  std::vector<QuadLod> lods;  // one slot's, of the span's quads (and their 4x2 blocks' partners)
   int count = 0;
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
+    lods.resize(n / 2 + 4 + kRoom);
     for (std::vector<float>& k : varying) k.resize(n + kRoom);
     for (auto& slot : texel)
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
@@ -205,6 +207,7 @@ struct alignas(64) ShadeStaging {
   // The float path of a textured span's reads, a run of pixels at a time (texture_sample.h), and
   // the pixels waiting for them (shade_inputs.cpp).
   WideFloatPathReads sample_float_path = nullptr;
+  WideQuadLods quad_lods = nullptr;
   WideMaterialVaryings material_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;
   MaterialReads material_reads;

@@ -78,6 +78,20 @@ ReadPlan float_path_plan(const TextureView& image, const Sampler& sampler, const
 using WideFloatPathReads = void (*)(const TextureView& image, const Sampler& sampler, bool srgb, const ReadPlan& plan,
                                     const float* s, const float* t, const float* fraction, int n, float* const out[4]);
 
+// A triangle's planes of 1/w and of one set of texture coordinates (setup.h's PlaneT: a0, dadx,
+// dady), from which each quad's coordinates and LOD are found (quad_lod).
+struct CoordPlanes {
+  float oow[3], s[3], t[3];
+  bool perspective;  // s and t are over w, divided per pixel by the 1/w plane
+};
+
+// quad_lod of `quads` quads of row qy whose top-left pixels are qx0, qx0 + 2, ..., their
+// coordinates from the planes as shade_inputs.cpp's quad_coords takes them, a vector of quads at a
+// time (texture_sample_wide-inl.h, the chosen target's: ShadeStaging::quad_lods), bit for bit, into
+// out[0 .. quads). `out` holds a vector's room past quads (16).
+using WideQuadLods = void (*)(const CoordPlanes& planes, const TextureView& image, const Sampler& sampler, int qx0, int qy,
+                              int quads, QuadLod* out);
+
 // How far the value read at (s, t) can move when the coordinates move by up to (ds, dt), per
 // channel: the range (max - min) of the decoded texels within 1 + that distance in texels of the
 // texel nearest (s, t), at each level the read uses (the LOD stays: every model takes it from the

@@ -164,3 +164,69 @@ void SampleFloatPathRun(const TextureView& image, const Sampler& smp, bool srgb,
     for (int k = 0; k < 4; ++k) hn::StoreU(c.c[k], d, out[k] + j);
   }
 }
+
+// quad_lod of a row's quads (WideQuadLods, texture_sample.h): the coordinates at each quad's TL,
+// TR and BL pixels as fma(dady, y, fma(dadx, x, a0)) (times 1 / the 1/w plane's), then the
+// derivatives, rho^2, the exponent's and mantissa's LOD and the levels, each step quad_lod's.
+void QuadLodsRow(const CoordPlanes& planes, const TextureView& image, const Sampler& smp, int qx0, int qy, int quads,
+                 QuadLod* out) {
+  namespace tw = texture_wide;
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const MipFilter mip = image.levels.size() <= 1 ? MipFilter::None : smp.mip;
+  if (smp.min == smp.mag && mip == MipFilter::None) {  // no LOD at all
+    std::fill(out, out + quads, QuadLod{});
+    return;
+  }
+  const int last = int(image.levels.size()) - 1;
+  auto plane = [&](const float (&p)[3], V x, V y) {
+    return hn::MulAdd(hn::Set(d, p[2]), y, hn::MulAdd(hn::Set(d, p[1]), x, hn::Set(d, p[0])));
+  };
+  const V one = hn::Set(d, 1.0f), W = hn::Set(d, float(image.levels[0].width)), H = hn::Set(d, float(image.levels[0].height));
+  const V y0 = hn::Set(d, float(qy)), y1 = hn::Set(d, float(qy + 1));
+  HWY_ALIGN std::int32_t level0[16], level1[16], minified[16];
+  HWY_ALIGN float fraction[16];
+  for (int q = 0; q < quads; q += lanes) {
+    const V x0 = hn::ConvertTo(d, hn::Add(hn::Set(di, qx0 + 2 * q), hn::Mul(hn::Iota(di, 0), hn::Set(di, 2))));
+    const V x1 = hn::Add(x0, one);
+    V s[3], t[3];
+    const V xs[3] = {x0, x1, x0}, ys[3] = {y0, y0, y1};
+    for (int i = 0; i < 3; ++i) {
+      if (planes.perspective) {
+        const V w = hn::Div(one, plane(planes.oow, xs[i], ys[i]));
+        s[i] = hn::Mul(plane(planes.s, xs[i], ys[i]), w), t[i] = hn::Mul(plane(planes.t, xs[i], ys[i]), w);
+      } else {
+        s[i] = plane(planes.s, xs[i], ys[i]), t[i] = plane(planes.t, xs[i], ys[i]);
+      }
+    }
+    const V a = hn::Mul(hn::Sub(s[1], s[0]), W), b = hn::Mul(hn::Sub(s[2], s[0]), W);
+    const V c = hn::Mul(hn::Sub(t[1], t[0]), H), dd = hn::Mul(hn::Sub(t[2], t[0]), H);
+    const V rho2 = StdMax(hn::Add(hn::Mul(a, a), hn::Mul(c, c)), hn::Add(hn::Mul(b, b), hn::Mul(dd, dd)));
+    const auto bits = hn::BitCast(di, rho2);
+    const auto exponent = hn::And(hn::ShiftRight<23>(bits), hn::Set(di, 255));
+    auto l0 = hn::Zero(di), l1 = hn::Zero(di);
+    V f = hn::Zero(d);
+    M minify;
+    if (mip != MipFilter::Linear) {  // lp_build_ilog2_sqrt: iround(log2 rho)
+      minify = hn::Gt(rho2, one);
+      if (mip == MipFilter::Nearest) l0 = l1 = tw::Clamp(hn::ShiftRight<1>(hn::Sub(exponent, hn::Set(di, 126))), 0, last);
+    } else {
+      const V mantissa = hn::BitCast(d, hn::Or(hn::And(bits, hn::Set(di, 0x7FFFFF)), hn::Set(di, 0x3F800000)));
+      const V lod = hn::Mul(hn::Add(hn::ConvertTo(d, hn::Sub(exponent, hn::Set(di, 128))), mantissa), hn::Set(d, 0.5f));
+      minify = hn::Gt(lod, hn::Zero(d));
+      const V fl = hn::Floor(lod);
+      l0 = tw::TruncToInt(fl), l1 = hn::Add(l0, hn::Set(di, 1));
+      f = hn::Sub(lod, fl);
+      const auto below = hn::Lt(l0, hn::Zero(di));  // then beyond, of the l0 that leaves, as quad_lod's two ifs
+      l0 = hn::IfThenElse(below, hn::Zero(di), l0), l1 = hn::IfThenElse(below, hn::Zero(di), l1);
+      f = hn::IfThenZeroElse(hn::RebindMask(d, below), f);
+      const auto beyond = hn::Gt(l0, hn::Set(di, last - 1));  // l0 >= last
+      l0 = hn::IfThenElse(beyond, hn::Set(di, last), l0), l1 = hn::IfThenElse(beyond, hn::Set(di, last), l1);
+      f = hn::IfThenZeroElse(hn::RebindMask(d, beyond), f);
+    }
+    hn::Store(l0, di, level0), hn::Store(l1, di, level1), hn::Store(f, d, fraction);
+    hn::Store(hn::IfThenElseZero(hn::RebindMask(di, minify), hn::Set(di, 1)), di, minified);
+    for (int k = 0; k < lanes && q + k < quads; ++k) out[q + k] = {minified[k] != 0, level0[k], level1[k], fraction[k]};
+  }
+}
