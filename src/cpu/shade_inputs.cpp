@@ -397,6 +397,30 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   if (count > from) read_run(from, count - from);
 }
 
+// A span model's span all of whose pixels can wait (no MASK can discard one: see the lambda in
+// shade_inputs_span): shade_pixels' depth test and depth and id writes, the pixels that pass
+// recorded in `reads`, their colours left to finish_deferred. False, having written nothing, where
+// a pixel could be discarded.
+bool stage_span(const SetupTriangle& t, const MaterialInputs& m, const InputSpan<float>& in, const float* tw, int x0,
+                int count, int y, Image& frame, MaterialReads& reads) {
+  const int k = kColourVarying + 3;
+  const float a = in.a.v[k], change = in.b.v[k] - in.a.v[k], factor = std::abs(m.factor.a), keep = -m.alpha_cutoff;
+  for (int i = 0; i < count; ++i)
+    if (!(factor * std::abs(a + tw[i] * change) <= keep)) return false;
+  float* depth = reads.depth.data();
+  depth_row(t.z, x0, count, y, depth);
+  const std::size_t row = frame.index(x0, y);
+  const bool ids = !frame.primitive.empty();
+  for (int i = 0; i < count; ++i) {
+    const std::size_t at = row + std::size_t(i);
+    if (!(depth[i] < frame.depth[at])) continue;
+    frame.depth[at] = depth[i];
+    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+    reads.pixel[std::size_t(reads.count++)] = i;
+  }
+  return true;
+}
+
 // The pixels `reads` holds, their varyings interpolated from `ends` at t_w `tw` (a span model's;
 // with planes, ends is null: they were staged), read (read_slot_deferred) and lit as
 // shade_inputs_span lights a pixel without bounds, then written (write_staged).
@@ -509,6 +533,11 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       }
       for (const int k : std::span(used, std::size_t(used_count)))
         end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
+    }
+  if constexpr (std::is_same_v<T, float>)
+    if (deferred && !planes && stage_span(t, m, in, tw, x0, count, y, frame, *deferred)) {
+      if (deferred->count > 0) finish_deferred(ctx, t, in, read, &ends, tw, x0, count, y, frame);
+      return;
     }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
