@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <span>
 
@@ -309,8 +310,15 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
 // bit), their colours written as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1.
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Image& frame) {
   MaterialPixels& px = wide.material_pixels;
+  px.pack8 = frame.format == ColourFormat::Unorm8;
   wide.light_material(ctx, px);
   const std::size_t row = frame.index(x0, y);
+  if (px.pack8) {  // PackRgba8: to_rgba8 of the colour below, a NaN channel 0
+    for (std::size_t j = 0; j < std::size_t(px.count); ++j)
+      std::memcpy(static_cast<void*>(&frame.rgba8[row + std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
+    px.count = 0;
+    return;
+  }
   for (std::size_t j = 0; j < std::size_t(px.count); ++j) {
     glm::vec4 c(px.colour[0][j], px.colour[1][j], px.colour[2][j], 1.0f);
     for (int k = 0; k < 3; ++k)

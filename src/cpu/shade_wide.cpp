@@ -312,6 +312,7 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
     hn::StoreU(c[k].x, d, px.colour[0].data() + i);
     hn::StoreU(c[k].y, d, px.colour[1].data() + i);
     hn::StoreU(c[k].z, d, px.colour[2].data() + i);
+    if (px.pack8) hn::StoreU(PackRgba8(c[k]), DI(), px.packed.data() + i);
   }
 }
 

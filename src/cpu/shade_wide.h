@@ -115,9 +115,13 @@ struct MaterialPixels {
   static constexpr std::size_t kRoom = 16;  // the widest target's lanes (AVX-512)
   std::vector<float> normal[3], position[3], ambient[3], diffuse[3], specular[3], shininess, colour[3];
   std::vector<std::int32_t> pixel;  // the pixel's index in its span
+  // With pack8 the kernel also writes each colour as the 8-bit frame takes it (to_rgba8, alpha 1).
+  bool pack8 = false;
+  std::vector<std::int32_t> packed;
   int count = 0;
   void reserve(std::size_t n) {
     if (shininess.size() >= n + kRoom) return;
+    packed.resize(n + kRoom);
     for (int c = 0; c < 3; ++c)
       for (std::vector<float>* v : {&normal[c], &position[c], &ambient[c], &diffuse[c], &specular[c], &colour[c]}) v->resize(n + kRoom);
     shininess.resize(n + kRoom);
