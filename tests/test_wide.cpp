@@ -8,9 +8,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <random>
 #include <utility>
 
@@ -21,7 +23,9 @@
 #include "cpu/draw_list.h"
 #include "cpu/models/tw_model.h"
 #include "cpu/shade_wide.h"
+#include "cpu/texture_sample.h"
 #include "scene/builtin_scenes.h"
+#include "scene/mipmap.h"
 #include "test_scenes.h"
 
 namespace pcphong {
@@ -69,6 +73,102 @@ TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
       }
   }
   set_simd_target("auto");
+}
+
+// The wide texture kernels (texture_sample_wide-inl.h) against the scalar sampler, bit for bit, on
+// every target, for every wrap, filter and mip mode, linear and sRGB, POT and NPOT: QuadLodsRow
+// against quad_lod of a row of quads on random planes (minified and magnified, perspective and
+// not), and SampleFloatPathRun, a run of alike plans at a time as shade_inputs.cpp calls it,
+// against sample_texture at random coordinates, some NaN, huge or negative.
+TEST(Wide, TextureReadsAndLodsEqualTheScalarSampler) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  std::mt19937 rng(27);
+  auto bytes = [&](int w, int h) {
+    std::vector<std::uint8_t> rgba(std::size_t(w) * std::size_t(h) * 4);
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = std::uint8_t(i < 1024 ? i / 4 + (i % 4) * 61 : rng() & 255);
+    return rgba;
+  };
+  const TextureImage images[] = {mip_chain("pot", 16, 16, bytes(16, 16)), mip_chain("npot", 12, 10, bytes(12, 10))};
+  auto fma_plane = [](const float (&p)[3], int x, int y) { return std::fma(p[2], float(y), std::fma(p[1], float(x), p[0])); };
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  constexpr int kQuads = 40, kPixels = 2 * kQuads;
+  std::size_t reads = 0;
+  for (const std::string& target : targets) {
+    set_simd_target(target);
+    auto staging = std::make_unique<ShadeStaging>();
+    set_wide_kernels(*staging, WideDraw{});
+    ASSERT_TRUE(staging->quad_lods && staging->sample_float_path) << target;
+    for (const TextureImage& image : images)
+      for (const Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat})
+        for (const Filter min : {Filter::Nearest, Filter::Linear})
+          for (const Filter mag : {Filter::Nearest, Filter::Linear})
+            for (const MipFilter mip : {MipFilter::None, MipFilter::Nearest, MipFilter::Linear})
+              for (const bool perspective : {false, true}) {
+                const Sampler smp{wrap, wrap == Wrap::Repeat ? Wrap::MirroredRepeat : wrap, mag, min, mip};
+                const TextureView view = texture_view(image);
+                // Planes whose scale runs from many texels a pixel to a fraction of one.
+                const float scale = std::pow(2.0f, 4.0f * unit(rng) - 4.0f);
+                const CoordPlanes planes{{1.0f, 0.01f * unit(rng), 0.01f * unit(rng)},
+                                         {unit(rng), scale * unit(rng), scale * unit(rng)},
+                                         {unit(rng), scale * unit(rng), scale * unit(rng)},
+                                         perspective};
+                const int qx0 = 4 * int(rng() % 50), qy = 2 * int(rng() % 50);
+                std::vector<QuadLod> wide(kQuads + 16), scalar(kQuads);
+                staging->quad_lods(planes, view, smp, qx0, qy, kQuads, wide.data());
+                for (int q = 0; q < kQuads; ++q) {
+                  QuadCoords c;
+                  const int xs[3] = {qx0 + 2 * q, qx0 + 2 * q + 1, qx0 + 2 * q}, ys[3] = {qy, qy, qy + 1};
+                  for (int i = 0; i < 3; ++i) {
+                    const float w = perspective ? 1.0f / fma_plane(planes.oow, xs[i], ys[i]) : 1.0f;
+                    c.s[i] = perspective ? fma_plane(planes.s, xs[i], ys[i]) * w : fma_plane(planes.s, xs[i], ys[i]);
+                    c.t[i] = perspective ? fma_plane(planes.t, xs[i], ys[i]) * w : fma_plane(planes.t, xs[i], ys[i]);
+                  }
+                  scalar[std::size_t(q)] = quad_lod(view, smp, c);
+                  const QuadLod& a = scalar[std::size_t(q)], &b = wide[std::size_t(q)];
+                  ASSERT_TRUE(a.minified == b.minified && a.level0 == b.level0 && a.level1 == b.level1 &&
+                              std::bit_cast<std::uint32_t>(a.fraction) == std::bit_cast<std::uint32_t>(b.fraction))
+                      << target << " " << image.name << " quad " << q;
+                }
+                for (const bool srgb : {false, true}) {
+                  if (!reads_float_path(smp, srgb)) continue;
+                  std::vector<float> s(kPixels + 16), t(kPixels + 16), fraction(kPixels + 16), out[4];
+                  for (std::vector<float>& o : out) o.resize(kPixels + 16);
+                  for (int j = 0; j < kPixels; ++j) {
+                    s[std::size_t(j)] = 3.0f * unit(rng), t[std::size_t(j)] = 3.0f * unit(rng);
+                    if (j % 17 == 5) s[std::size_t(j)] = std::nanf("");
+                    if (j % 19 == 7) t[std::size_t(j)] = 3e9f * unit(rng);
+                  }
+                  auto plan_of = [&](int j) {
+                    const int q = j / 2;
+                    return float_path_plan(view, smp, scalar[std::size_t(q)], scalar[std::size_t(q ^ 1)]);
+                  };
+                  int from = 0;
+                  ReadPlan run = plan_of(0);
+                  auto read_run = [&](int n) {
+                    float* const at[4] = {out[0].data() + from, out[1].data() + from, out[2].data() + from, out[3].data() + from};
+                    staging->sample_float_path(view, smp, srgb, run, s.data() + from, t.data() + from, fraction.data() + from, n, at);
+                  };
+                  for (int j = 0; j < kPixels; ++j) {
+                    const ReadPlan plan = plan_of(j);
+                    if (!plan.alike(run)) read_run(j - from), from = j, run = plan;
+                    fraction[std::size_t(j)] = plan.fraction;
+                  }
+                  read_run(kPixels - from);
+                  for (int j = 0; j < kPixels; ++j, ++reads) {
+                    const int q = j / 2;
+                    const glm::vec4 c = sample_texture(view, smp, srgb, s[std::size_t(j)], t[std::size_t(j)], scalar[std::size_t(q)],
+                                                       scalar[std::size_t(q ^ 1)]);
+                    for (int k = 0; k < 4; ++k)
+                      ASSERT_EQ(std::bit_cast<std::uint32_t>(c[k]), std::bit_cast<std::uint32_t>(out[k][std::size_t(j)]))
+                          << target << " " << image.name << (srgb ? " sRGB" : "") << " pixel " << j << " channel " << k
+                          << " at " << s[std::size_t(j)] << ", " << t[std::size_t(j)];
+                  }
+                }
+              }
+  }
+  set_simd_target("auto");
+  EXPECT_GT(reads, 10000u);
 }
 
 TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {

@@ -101,9 +101,20 @@ struct V4 {
   V c[4];
 };
 
+// srgb_decode_table()[c] computed rather than looked up: the table is these operations on
+// x = float(c) (texture_sample.cpp), x <= 15 ? x fl(1 / (12.6 * 255)) : fma(fma(x^2, c3, c1), x,
+// fma(x^2, c2, c0)), and a few fused multiply-adds cost less than a gather.
+HWY_INLINE V SrgbDecode(VI c8) {
+  const D d;
+  const V x = hn::ConvertTo(d, c8), x2 = hn::Mul(x, x);
+  const V poly = hn::MulAdd(hn::MulAdd(x2, hn::Set(d, std::bit_cast<float>(0x329C092Bu)), hn::Set(d, std::bit_cast<float>(0x37456107u))), x,
+                            hn::MulAdd(x2, hn::Set(d, std::bit_cast<float>(0x3732EE61u)), hn::Set(d, std::bit_cast<float>(0x3B16BB99u))));
+  return hn::IfThenElse(hn::Le(x, hn::Set(d, 15.0f)), hn::Mul(x, hn::Set(d, std::bit_cast<float>(0x39A32D56u))), poly);
+}
+
 // fetch8 (indices clamped into the level) and decode: the sRGB table for r, g, b of an sRGB
 // image, else c * fl(1 / 255).
-HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb, const float* lut) {
+HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) {
   const D d;
   const DI di;
   x = Clamp(x, 0, l.w - 1), y = Clamp(y, 0, l.h - 1);
@@ -114,7 +125,7 @@ HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb, const float* lut) {
                     hn::And(hn::ShiftRight<24>(texel), byte)};
   V4 out;
   for (int k = 0; k < 4; ++k)
-    out.c[k] = srgb && k < 3 ? hn::GatherIndex(d, lut, c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
+    out.c[k] = srgb && k < 3 ? SrgbDecode(c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
   return out;
 }
 
@@ -125,19 +136,19 @@ HWY_INLINE V4 Lerp(V w, const V4& a, const V4& b) {
   return c;
 }
 
-HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool pot_h, bool srgb, const float* lut,
+HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool pot_h, bool srgb,
                           const ReadPlan& plan, V s, V t) {
   const D d;
   if (plan.filter == Filter::Nearest)
-    return Texel(l, NearestAxis(s, l.w, pot_w, smp.wrap_s), NearestAxis(t, l.h, pot_h, smp.wrap_t), srgb, lut);
+    return Texel(l, NearestAxis(s, l.w, pot_w, smp.wrap_s), NearestAxis(t, l.h, pot_h, smp.wrap_t), srgb);
   Tap x = LinearAxis(s, l.w, pot_w, smp.wrap_s), y = LinearAxis(t, l.h, pot_h, smp.wrap_t);
   if (plan.emulate_nearest) {
     const V half = hn::Set(d, 0.5f), one = hn::Set(d, 1.0f);
     x.weight = hn::IfThenElseZero(hn::Gt(x.weight, half), one);
     y.weight = hn::IfThenElseZero(hn::Gt(y.weight, half), one);
   }
-  const V4 r0 = Lerp(x.weight, Texel(l, x.i0, y.i0, srgb, lut), Texel(l, x.i1, y.i0, srgb, lut));
-  const V4 r1 = Lerp(x.weight, Texel(l, x.i0, y.i1, srgb, lut), Texel(l, x.i1, y.i1, srgb, lut));
+  const V4 r0 = Lerp(x.weight, Texel(l, x.i0, y.i0, srgb), Texel(l, x.i1, y.i0, srgb));
+  const V4 r1 = Lerp(x.weight, Texel(l, x.i0, y.i1, srgb), Texel(l, x.i1, y.i1, srgb));
   return Lerp(y.weight, r0, r1);
 }
 
@@ -156,11 +167,10 @@ void SampleFloatPathRun(const TextureView& image, const Sampler& smp, bool srgb,
     return tw::Level{reinterpret_cast<const std::int32_t*>(l.rgba), std::max(1, w0 >> k), std::max(1, h0 >> k)};
   };
   const tw::Level l0 = level(plan.level0), l1 = plan.mip_lerp ? level(plan.level1) : l0;
-  const float* lut = srgb_decode_table();
   for (int j = 0; j < n; j += lanes) {
     const V sj = hn::LoadU(d, s + j), tj = hn::LoadU(d, t + j);
-    tw::V4 c = tw::FilterLevel(l0, smp, pot_w, pot_h, srgb, lut, plan, sj, tj);
-    if (plan.mip_lerp) c = tw::Lerp(hn::LoadU(d, fraction + j), c, tw::FilterLevel(l1, smp, pot_w, pot_h, srgb, lut, plan, sj, tj));
+    tw::V4 c = tw::FilterLevel(l0, smp, pot_w, pot_h, srgb, plan, sj, tj);
+    if (plan.mip_lerp) c = tw::Lerp(hn::LoadU(d, fraction + j), c, tw::FilterLevel(l1, smp, pot_w, pot_h, srgb, plan, sj, tj));
     for (int k = 0; k < 4; ++k) hn::StoreU(c.c[k], d, out[k] + j);
   }
 }
