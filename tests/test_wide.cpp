@@ -46,7 +46,7 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 // A textured pixel is lit by the wide target's LightMaterialPixels (shade_inputs.cpp stages it),
 // its coefficients its own: the metallic-roughness texture's exponent per pixel, occlusion and
 // emission (textured-corridor), mapped normals on double-sided tiles (normal-mapped), discards
-// (alpha-mask), the scalar code's colour bit for bit, in float and 8-bit frames, at every model
+// (alpha-mask), blending (alpha-blend), the scalar code's colour bit for bit, in float and 8-bit frames, at every model
 // that lights each pixel (rate:N lights coarsely, with the scalar code: its own gates hold it).
 // Without bounds and ids its reads on llvmpipe's float path (sRGB, MIRRORED_REPEAT) are the wide
 // target's too (texture_sample_wide-inl.h), a run of pixels of one plan at a time: the checker's
@@ -54,11 +54,11 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
-  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask", "checker", "vertex-colours"}) {
+  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask", "alpha-blend", "checker", "vertex-colours"}) {
     const Scene scene = find_builtin_scene(name)->make();
     const View view = make_view(scene, 0, {200, 150});
     for (const char* model : {"exact", "affine", "plane", "cubic"})
-      for (const auto [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
+      for (const auto& [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
         const Image scalar = render(scene, view, model, "scalar", colour8, records);
         for (const std::string& target : targets) {
           const Image wide = render(scene, view, model, target, colour8, records);

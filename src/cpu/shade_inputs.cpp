@@ -307,23 +307,30 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
 }
 
 // The staged pixels of a span starting at x0 of row y, lit by the wide target (phong_as, bit for
-// bit), their colours written as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1.
-void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Image& frame) {
+// bit), their colours written as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1; with
+// `alpha` (a deferred span's base alphas, blended), blended over the frame as shade_pixels blends.
+// A pixel of index -1 (discarded) is skipped.
+void write_staged(const ShadeContext& ctx, ShadeStaging& wide, int x0, int y, Image& frame, const float* alpha = nullptr) {
   MaterialPixels& px = wide.material_pixels;
-  px.pack8 = frame.format == ColourFormat::Unorm8;
+  px.pack8 = frame.format == ColourFormat::Unorm8 && !alpha;
   wide.light_material(ctx, px);
   const std::size_t row = frame.index(x0, y);
   if (px.pack8) {  // PackRgba8: to_rgba8 of the colour below, a NaN channel 0
     for (std::size_t j = 0; j < std::size_t(px.count); ++j)
-      std::memcpy(static_cast<void*>(&frame.rgba8[row + std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
+      if (px.pixel[j] >= 0) std::memcpy(static_cast<void*>(&frame.rgba8[row + std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
     px.count = 0;
     return;
   }
   for (std::size_t j = 0; j < std::size_t(px.count); ++j) {
+    if (px.pixel[j] < 0) continue;
     glm::vec4 c(px.colour[0][j], px.colour[1][j], px.colour[2][j], 1.0f);
     for (int k = 0; k < 3; ++k)
       if (std::isnan(c[k])) c[k] = 0.0f;
     const std::size_t at = row + std::size_t(px.pixel[j]);
+    if (alpha) {
+      const glm::vec4 dst = frame.format == ColourFormat::Float ? frame.rgba[at] : from_rgba8(frame.rgba8[at]);
+      c = blend_over(dst, glm::vec3(c), alpha[j]);
+    }
     if (frame.format == ColourFormat::Float) frame.rgba[at] = c;
     else frame.rgba8[at] = to_rgba8(c);
   }
@@ -405,41 +412,91 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   if (count > from) read_run(from, count - from);
 }
 
-// A span model's span all of whose pixels can wait (no MASK can discard one: see the lambda in
-// shade_inputs_span): shade_pixels' depth test and depth and id writes, the pixels that pass
-// recorded in `reads`, their colours left to finish_deferred. False, having written nothing, where
-// a pixel could be discarded.
-bool stage_span(const SetupTriangle& t, const MaterialInputs& m, const InputSpan<float>& in, const float* tw, int x0,
-                int count, int y, Image& frame, MaterialReads& reads) {
-  const int k = kColourVarying + 3;
-  const float a = in.a.v[k], change = in.b.v[k] - in.a.v[k], factor = std::abs(m.factor.a), keep = -m.alpha_cutoff;
-  for (int i = 0; i < count; ++i)
-    if (!(factor * std::abs(a + tw[i] * change) <= keep)) return false;
+// A deferred span's pixels that pass the depth test (shade_pixels' test, their writes left until
+// the alpha test: a span's pixels are distinct), recorded in `reads` with their depths.
+void depth_test_span(const SetupTriangle& t, int x0, int count, int y, const Image& frame, MaterialReads& reads) {
   float* depth = reads.depth.data();
   depth_row(t.z, x0, count, y, depth);
   const std::size_t row = frame.index(x0, y);
-  const bool ids = !frame.primitive.empty();
-  for (int i = 0; i < count; ++i) {
-    const std::size_t at = row + std::size_t(i);
-    if (!(depth[i] < frame.depth[at])) continue;
-    frame.depth[at] = depth[i];
-    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
-    reads.pixel[std::size_t(reads.count++)] = i;
-  }
-  return true;
+  for (int i = 0; i < count; ++i)
+    if (depth[i] < frame.depth[row + std::size_t(i)]) {
+      depth[reads.count] = depth[i];  // count <= i
+      reads.pixel[std::size_t(reads.count++)] = i;
+    }
 }
 
-// The pixels `reads` holds, their varyings interpolated from `ends` at t_w `tw` (a span model's;
-// with planes, ends is null: they were staged), read (read_slot_deferred) and lit as
-// shade_inputs_span lights a pixel without bounds, then written (write_staged).
-void finish_deferred(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, const bool (&read)[kTextureSlots],
-                     const MaterialSpanEnds* ends, const float* tw, int x0, int count, int y, Image& frame) {
+// The varyings of the pixels `reads` holds, from the triangle's planes as the lambda in
+// shade_inputs_span evaluates them (plane and plane-noperspective).
+void plane_varyings(const SetupTriangle& t, const InputSpan<float>& in, const int* used, int used_count, int x0, int y,
+                    MaterialReads& reads) {
+  static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};
+  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
+    const int x = x0 + reads.pixel[j];
+    const float w = in.perspective ? 1.0f / t.oow.at(x, y) : 1.0f;
+    float np[6], v[kInputVaryings];
+    input_planes_at(t.varying, kSix, 6, x, y, w, in.perspective, np);
+    input_planes_at(in.triangle->plane, used, used_count, x, y, w, in.perspective, v);
+    for (int k = 0; k < 6; ++k) reads.varying[std::size_t(k)][j] = np[k];
+    for (const int k : std::span(used, std::size_t(used_count))) reads.varying[std::size_t(MaterialReads::kInputs + k)][j] = v[k];
+  }
+}
+
+// alphaMode MASK (base.a < alpha_cutoff, phong.frag's discard): a discarded pixel's index becomes -1;
+// the others' depths and ids are written, and their base alphas kept for a blend.
+void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool base_read, int x0, int y, Image& frame,
+                          MaterialReads& reads) {
+  const std::size_t row = frame.index(x0, y);
+  const bool ids = !frame.primitive.empty();
+  const float* texel_alpha = reads.texel[kBaseColour][3].data();
+  const float* colour_alpha = reads.varying[MaterialReads::kInputs + kColourVarying + 3].data();
+  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
+    const float alpha = (m.factor.a * (base_read ? texel_alpha[j] : 1.0f)) * colour_alpha[j];  // phong.frag's order
+    reads.alpha[j] = alpha;
+    if (alpha < m.alpha_cutoff) {
+      reads.pixel[j] = -1;
+      continue;
+    }
+    const std::size_t at = row + std::size_t(reads.pixel[j]);
+    frame.depth[at] = reads.depth[j];
+    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+  }
+}
+
+// A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
+// bounds, lit at every pixel): the depth test, the varyings (from the planes, or a span model's
+// from t_w, a vector at a time), each texture's reads (read_slot_deferred), the alpha test and the
+// depth writes, the coefficients (MaterialCoefficients, or the scalar code under a normal texture),
+// the lighting and the writes (write_staged): the per-pixel code's values in its order.
+void shade_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
+                    const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
+                    const float* tw, int x0, int count, int y, Image& frame) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
   const MaterialInputs& m = *in.inputs;
-  if (ends) wide.material_varyings(*ends, tw, count, reads);
+  reads.reserve(std::size_t(count));
+  wide.material_pixels.reserve(std::size_t(count));
+  reads.count = 0;
+  depth_test_span(t, x0, count, y, frame, reads);
+  if (reads.count == 0) return;
+  if (ctx.varyings != VaryingPlanes::None) {
+    plane_varyings(t, in, used, used_count, x0, y, reads);
+  } else {
+    MaterialSpanEnds ends;
+    auto end = [&](int k, float start, float change) {
+      ends.start[k] = start, ends.change[k] = change;
+      ends.used[ends.used_count++] = k;
+    };
+    const Vec3<float> dn = b.normal - a.normal, dp = b.position - a.position;
+    for (int c = 0; c < 3; ++c) {
+      end(MaterialReads::kNormal + c, a.normal[c], dn[c]);
+      end(MaterialReads::kPosition + c, a.position[c], dp[c]);
+    }
+    for (const int k : std::span(used, std::size_t(used_count))) end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
+    wide.material_varyings(ends, tw, count, reads);
+  }
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (read[slot]) read_slot_deferred(t, in, slot, wide, reads, x0, y);
+  alpha_test_and_write(t, m, read[kBaseColour], x0, y, frame, reads);
   MaterialPixels& px = wide.material_pixels;
   if (wide.material_coefficients && !read[kNormal]) {
     wide.material_coefficients(m, read, ctx.flip_normal, reads, px);
@@ -466,7 +523,7 @@ void finish_deferred(const ShadeContext& ctx, const SetupTriangle& t, const Inpu
     px.count = reads.count;
   }
   reads.count = 0;
-  write_staged(ctx, wide, x0, y, frame);
+  write_staged(ctx, wide, x0, y, frame, m.blend ? reads.alpha.data() : nullptr);
 }
 
 }  // namespace
@@ -509,6 +566,11 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
         bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(widest, a, b, points.tw.data(), int(points.tw.size()), true));
       }
   }
+  // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
+  // reads and lighting a vector of pixels at a time (shade_deferred).
+  if constexpr (std::is_same_v<T, float>)
+    if (in.wide && in.wide->light_material && in.wide->sample_float_path && !bounds && !coarse && !m.unlit && !ctx.lit_vertices)
+      return shade_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
   // blended (a blend reads the colour it lands on before the next pixel is lit).
   MaterialPixels* staged = nullptr;
@@ -518,35 +580,6 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
       staged->reserve(std::size_t(count));
       staged->count = 0;
     }
-  // Without bounds, and where no pixel is discarded, the span's reads wait for its end, where the
-  // wide reads take a run of them at a time (finish_deferred).
-  MaterialReads* deferred = nullptr;
-  if constexpr (std::is_same_v<T, float>)
-    if (staged && !bounds && m.alpha_cutoff < 0.0f && in.wide->sample_float_path) {
-      deferred = &in.wide->material_reads;
-      deferred->reserve(std::size_t(count));
-      deferred->count = 0;
-    }
-  // A span model's deferred pixels are interpolated after the span (MaterialVaryings), from its ends.
-  MaterialSpanEnds ends;
-  if constexpr (std::is_same_v<T, float>)
-    if (deferred && !planes) {
-      auto end = [&](int k, float start, float change) {
-        ends.start[k] = start, ends.change[k] = change;
-        ends.used[ends.used_count++] = k;
-      };
-      for (int c = 0; c < 3; ++c) {
-        end(MaterialReads::kNormal + c, a.normal[c], dn[c]);
-        end(MaterialReads::kPosition + c, a.position[c], dp[c]);
-      }
-      for (const int k : std::span(used, std::size_t(used_count)))
-        end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
-    }
-  if constexpr (std::is_same_v<T, float>)
-    if (deferred && !planes && stage_span(t, m, in, tw, x0, count, y, frame, *deferred)) {
-      if (deferred->count > 0) finish_deferred(ctx, t, in, read, &ends, tw, x0, count, y, frame);
-      return;
-    }
   float pixel_bound = bound_lsb;
   SlotLod lods[kTextureSlots];
   // The part of it the inputs' reads add (Image::texture_bound_lsb): all but the lighting's, which
@@ -555,15 +588,6 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   auto bound_at = [&](int) { return pixel_bound; };
   auto texture_at = [&](int) { return texture_part; };
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
-    if constexpr (std::is_same_v<T, float>)
-      if (deferred && !planes) {  // waits for MaterialVaryings, unless a MASK could discard it (below)
-        const int k = kColourVarying + 3;
-        const float alpha = in.a.v[k] + tw[i] * (in.b.v[k] - in.a.v[k]);
-        if (std::abs(m.factor.a) * std::abs(alpha) <= -m.alpha_cutoff) {
-          deferred->pixel[std::size_t(deferred->count++)] = i;
-          return Vec4<T>(T(0), T(0), T(0), T(1));
-        }
-      }
     Vec3<T> n, p;
     T v[kInputVaryings] = {};
     if (planes) {
@@ -581,23 +605,6 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     }
     MaterialTexels texels;
     glm::vec4 spread[kTextureSlots] = {};
-    if constexpr (std::is_same_v<T, float>)
-      if (deferred) {
-        // A texel's alpha is in [0, 1], so |base.a| <= fl(|factor.a| |colour.a|): a pixel whose
-        // product stays within -alpha_cutoff is never discarded, and waits. Another is read now.
-        const float alpha = v[kColourVarying + 3];
-        if (!(std::abs(m.factor.a) * std::abs(alpha) <= -m.alpha_cutoff)) {
-          if (read[kBaseColour])
-            read_slot(t, in, kBaseColour, v, x, y, false, lods[kBaseColour], texels.at[kBaseColour], spread[kBaseColour]);
-          if ((m.factor.a * texels.at[kBaseColour].a) * alpha < m.alpha_cutoff) return std::nullopt;
-        }
-        MaterialReads& r = *deferred;
-        const std::size_t j = std::size_t(r.count++);
-        r.pixel[j] = i;
-        for (int c = 0; c < 3; ++c) r.varying[MaterialReads::kNormal + c][j] = n[c], r.varying[MaterialReads::kPosition + c][j] = p[c];
-        for (const int k : std::span(used, std::size_t(used_count))) r.varying[MaterialReads::kInputs + k][j] = v[k];
-        return Vec4<T>(T(0), T(0), T(0), T(1));
-      }
     for (int slot = 0; slot < kTextureSlots; ++slot)
       if (read[slot]) read_slot(t, in, slot, v, x, y, bounds, lods[slot], texels.at[slot], spread[slot]);
     const glm::vec4 colour{float(v[kColourVarying]), float(v[kColourVarying + 1]), float(v[kColourVarying + 2]),
@@ -657,8 +664,6 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     if (bounds) texture_part = std::max(0.0f, pixel_bound - lighting_part);
     return Vec4<T>(c, T(base.a));
   }, m.blend, texture_at);
-  if constexpr (std::is_same_v<T, float>)
-    if (deferred && deferred->count > 0) finish_deferred(ctx, t, in, read, planes ? nullptr : &ends, tw, x0, count, y, frame);
   if (staged && staged->count > 0) write_staged(ctx, *in.wide, x0, y, frame);
 }
 

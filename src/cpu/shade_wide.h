@@ -140,12 +140,14 @@ struct MaterialReads {
   std::vector<float> varying[kVaryings], fraction, texel[kTextureSlots][4];
   std::vector<std::int32_t> pixel;
   std::vector<QuadLod> lods;  // one slot's, of the span's quads (and their 4x2 blocks' partners)
-  std::vector<float> depth;   // the span's depths (depth_row)
+  std::vector<float> depth;   // the depths of the pixels that pass the depth test
+  std::vector<float> alpha;   // their base colours' alphas
   int count = 0;
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
     lods.resize(n / 2 + 4 + kRoom);
     depth.resize(n + kRoom);
+    alpha.resize(n + kRoom);
     for (std::vector<float>& k : varying) k.resize(n + kRoom);
     for (auto& slot : texel)
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
