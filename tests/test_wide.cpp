@@ -78,7 +78,7 @@ TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
 // The wide texture kernels (texture_sample_wide-inl.h) against the scalar sampler, bit for bit, on
 // every target, for every wrap, filter and mip mode, linear and sRGB, POT and NPOT: QuadLodsRow
 // against quad_lod of a row of quads on random planes (minified and magnified, perspective and
-// not), and SampleFloatPathRun, a run of alike plans at a time as shade_inputs.cpp calls it,
+// not), and SampleRun, on the float and the 8-bit path, a run of alike plans at a time as shade_inputs.cpp calls it,
 // against sample_texture at random coordinates, some NaN, huge or negative.
 TEST(Wide, TextureReadsAndLodsEqualTheScalarSampler) {
   const std::vector<std::string> targets = available_simd_targets();
@@ -98,7 +98,7 @@ TEST(Wide, TextureReadsAndLodsEqualTheScalarSampler) {
     set_simd_target(target);
     auto staging = std::make_unique<ShadeStaging>();
     set_wide_kernels(*staging, WideDraw{});
-    ASSERT_TRUE(staging->quad_lods && staging->sample_float_path) << target;
+    ASSERT_TRUE(staging->quad_lods && staging->sample_run) << target;
     for (const TextureImage& image : images)
       for (const Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat})
         for (const Filter min : {Filter::Nearest, Filter::Linear})
@@ -131,7 +131,6 @@ TEST(Wide, TextureReadsAndLodsEqualTheScalarSampler) {
                       << target << " " << image.name << " quad " << q;
                 }
                 for (const bool srgb : {false, true}) {
-                  if (!reads_float_path(smp, srgb)) continue;
                   std::vector<float> s(kPixels + 16), t(kPixels + 16), fraction(kPixels + 16), out[4];
                   for (std::vector<float>& o : out) o.resize(kPixels + 16);
                   for (int j = 0; j < kPixels; ++j) {
@@ -141,13 +140,13 @@ TEST(Wide, TextureReadsAndLodsEqualTheScalarSampler) {
                   }
                   auto plan_of = [&](int j) {
                     const int q = j / 2;
-                    return float_path_plan(view, smp, scalar[std::size_t(q)], scalar[std::size_t(q ^ 1)]);
+                    return read_plan(view, smp, srgb, scalar[std::size_t(q)], scalar[std::size_t(q ^ 1)]);
                   };
                   int from = 0;
                   ReadPlan run = plan_of(0);
                   auto read_run = [&](int n) {
                     float* const at[4] = {out[0].data() + from, out[1].data() + from, out[2].data() + from, out[3].data() + from};
-                    staging->sample_float_path(view, smp, srgb, run, s.data() + from, t.data() + from, fraction.data() + from, n, at);
+                    staging->sample_run(view, smp, srgb, run, s.data() + from, t.data() + from, fraction.data() + from, n, at);
                   };
                   for (int j = 0; j < kPixels; ++j) {
                     const ReadPlan plan = plan_of(j);

@@ -366,8 +366,8 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
 }
 
 // One slot's reads of the pixels `reads` holds: the LODs of their quads (and of their 4x2 blocks'
-// other quads) at once, then on the float path a run of pixels of alike plans at a time by the wide
-// reads (each quad's plan found once), else sample_texture pixel by pixel.
+// other quads) at once, then a run of pixels of alike plans at a time by the wide reads (each quad's
+// plan found once), or without them sample_texture pixel by pixel.
 void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide,
                         MaterialReads& reads, int x0, int y) {
   const InputTexture& tex = in.inputs->textures[slot];
@@ -384,7 +384,7 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   quad_lods(t, in, slot, wide, qx0, y, quads, lods);
   const bool switches = tex.sampler.min != tex.sampler.mag;
   auto quad_of = [&](int j) { return (((x0 + reads.pixel[std::size_t(j)]) & ~1) - qx0) >> 1; };
-  if (!wide.sample_float_path || !reads_float_path(tex.sampler, srgb)) {
+  if (!wide.sample_run) {
     for (int j = 0; j < count; ++j) {
       const int q = quad_of(j);
       const glm::vec4 c = sample_texture(view, tex.sampler, srgb, s[j], tt[j], lods[q], lods[switches ? q ^ 1 : q]);
@@ -396,12 +396,12 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   ReadPlan plan, run;
   auto read_run = [&](int from, int n) {
     float* const at[4] = {out[0] + from, out[1] + from, out[2] + from, out[3] + from};
-    wide.sample_float_path(view, tex.sampler, srgb, run, s + from, tt + from, fraction + from, n, at);
+    wide.sample_run(view, tex.sampler, srgb, run, s + from, tt + from, fraction + from, n, at);
   };
   int from = 0, planned = -1;
   for (int j = 0; j < count; ++j) {
     const int q = quad_of(j);
-    if (q != planned) plan = float_path_plan(view, tex.sampler, lods[q], lods[switches ? q ^ 1 : q]), planned = q;
+    if (q != planned) plan = read_plan(view, tex.sampler, srgb, lods[q], lods[switches ? q ^ 1 : q]), planned = q;
     if (j == from) run = plan;
     else if (!plan.alike(run)) {
       read_run(from, j - from);
@@ -569,7 +569,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
   // reads and lighting a vector of pixels at a time (shade_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (in.wide && in.wide->light_material && in.wide->sample_float_path && !bounds && !coarse && !m.unlit && !ctx.lit_vertices)
+    if (in.wide && in.wide->light_material && in.wide->sample_run && !bounds && !coarse && !m.unlit && !ctx.lit_vertices)
       return shade_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
   // blended (a blend reads the colour it lands on before the next pixel is lit).

@@ -1109,7 +1109,7 @@ struct Target {
   WideClear clear;
   WideClear clear_stream;
   MaterialLighting light_material;
-  WideFloatPathReads sample_float_path;
+  WideTextureReads sample_run;
   WideQuadLods quad_lods;
   WideMaterialVaryings material_varyings;
   WideMaterialCoefficients material_coefficients;
@@ -1120,12 +1120,12 @@ const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
-       &N_AVX3::LightMaterialPixels, &N_AVX3::SampleFloatPathRun, &N_AVX3::QuadLodsRow,
+       &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
        &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
-       &N_AVX2::LightMaterialPixels, &N_AVX2::SampleFloatPathRun, &N_AVX2::QuadLodsRow,
+       &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
        &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
 #endif
   };
@@ -1179,7 +1179,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.clear = t ? t->clear : nullptr;
   staging.clear_stream = t ? t->clear_stream : nullptr;
   staging.light_material = t ? t->light_material : nullptr;
-  staging.sample_float_path = t ? t->sample_float_path : nullptr;
+  staging.sample_run = t ? t->sample_run : nullptr;
   staging.quad_lods = t ? t->quad_lods : nullptr;
   staging.material_varyings = t ? t->material_varyings : nullptr;
   staging.material_coefficients = t ? t->material_coefficients : nullptr;

@@ -214,7 +214,7 @@ struct alignas(64) ShadeStaging {
   MaterialPixels material_pixels;
   // The float path of a textured span's reads, a run of pixels at a time (texture_sample.h), and
   // the pixels waiting for them (shade_inputs.cpp).
-  WideFloatPathReads sample_float_path = nullptr;
+  WideTextureReads sample_run = nullptr;
   WideQuadLods quad_lods = nullptr;
   WideMaterialVaryings material_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;

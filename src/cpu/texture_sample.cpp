@@ -228,20 +228,56 @@ struct Axes {
   return lerpf(plan.fraction, c0, filter_soa(image, ax, smp, srgb, plan.filter, plan.emulate_nearest, plan.level1, s, t));
 }
 
-[[gnu::always_inline]] inline glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& smp, float s, float t, const QuadLod& lod) {
-  const MipFilter mip = effective_mip(image, smp);
-  Texel8 c;
-  if (smp.min != smp.mag && !lod.minified) {
-    c = filter_aos(image, ax, smp, smp.mag, lod.level0, s, t);  // magnified: no mip filtering
-  } else {
-    const QuadLod l = minified_levels(lod, mip);
-    c = filter_aos(image, ax, smp, smp.min, l.level0, s, t);
-    if (mip == MipFilter::Linear && l.level1 != l.level0) {  // else lerp8(f8, c, c) = c
-      const int f8 = trunc_to_int(l.fraction * 256.0f);  // fptosi, 0..255
-      c = lerp8(f8, c, filter_aos(image, ax, smp, smp.min, l.level1, s, t));
-    }
+[[gnu::always_inline]] inline glm::vec4 sample_aos(const TextureView& image, const Axes& ax, const Sampler& smp, float s, float t,
+                                                   const ReadPlan& plan) {
+  Texel8 c = filter_aos(image, ax, smp, plan.filter, plan.level0, s, t);
+  if (plan.mip_lerp) {  // else lerp8(f8, c, c) = c
+    const int f8 = trunc_to_int(plan.fraction * 256.0f);  // fptosi, 0..255
+    c = lerp8(f8, c, filter_aos(image, ax, smp, plan.filter, plan.level1, s, t));
   }
   return {float(c[0]) * kInv255, float(c[1]) * kInv255, float(c[2]) * kInv255, float(c[3]) * kInv255};
+}
+
+// The float path's plan (section 3, "SoA").
+ReadPlan float_path_plan(const TextureView& image, const Sampler& smp, const QuadLod& lod, const QuadLod& partner) {
+  const MipFilter mip = effective_mip(image, smp);
+  // A level read with a filter; with mip_lerp a second level and the mip filter's lerp towards it.
+  // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
+  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) {
+    ReadPlan plan;
+    plan.filter = filter, plan.emulate_nearest = emulate, plan.level0 = l.level0, plan.level1 = l.level1;
+    plan.mip_lerp = mip_lerp && l.level1 != l.level0;
+    plan.fraction = plan.mip_lerp ? std::max(l.fraction, 0.0f) : 0.0f;
+    return plan;
+  };
+  if (smp.min == smp.mag) return at_levels(smp.min, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+  // lp_build_sample_general: linmask per quad; if either quad of the vector has it, the whole
+  // vector runs the linear path.
+  auto linmask = [&](const QuadLod& q) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
+  if (linmask(lod) || linmask(partner)) {
+    const QuadLod levels = lod.minified ? minified_levels(lod, mip) : QuadLod{};
+    const bool mip_lerp = mip == MipFilter::Linear && (lod.minified || partner.minified);
+    return at_levels(Filter::Linear, !linmask(lod), levels, mip_lerp);
+  }
+  // True nearest: mip filter NONE if min is LINEAR (both quads magnified), else the real one.
+  if (smp.min == Filter::Linear) return at_levels(Filter::Nearest, false, QuadLod{}, false);
+  return at_levels(Filter::Nearest, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+}
+
+// The 8-bit path's plan (section 4): a magnified quad of a min/mag switch reads its level with the
+// mag filter and no mip filtering; else the min filter at the mip filter's levels.
+ReadPlan aos_path_plan(const TextureView& image, const Sampler& smp, const QuadLod& lod) {
+  ReadPlan plan;
+  if (smp.min != smp.mag && !lod.minified) {
+    plan.filter = smp.mag, plan.level0 = plan.level1 = lod.level0;
+    return plan;
+  }
+  const MipFilter mip = effective_mip(image, smp);
+  const QuadLod l = minified_levels(lod, mip);
+  plan.filter = smp.min, plan.level0 = l.level0, plan.level1 = l.level1;
+  plan.mip_lerp = mip == MipFilter::Linear && l.level1 != l.level0;
+  plan.fraction = plan.mip_lerp ? l.fraction : 0.0f;
+  return plan;
 }
 
 }  // namespace
@@ -267,29 +303,8 @@ const float* srgb_decode_table() {
   return table.data();
 }
 
-ReadPlan float_path_plan(const TextureView& image, const Sampler& smp, const QuadLod& lod, const QuadLod& partner) {
-  const MipFilter mip = effective_mip(image, smp);
-  // A level read with a filter; with mip_lerp a second level and the mip filter's lerp towards it.
-  // One level twice (l0 = l1, fraction 0, clamped): fma(0, c0 - c0, c0) = c0, not read again.
-  auto at_levels = [&](Filter filter, bool emulate, const QuadLod& l, bool mip_lerp) {
-    ReadPlan plan;
-    plan.filter = filter, plan.emulate_nearest = emulate, plan.level0 = l.level0, plan.level1 = l.level1;
-    plan.mip_lerp = mip_lerp && l.level1 != l.level0;
-    plan.fraction = plan.mip_lerp ? std::max(l.fraction, 0.0f) : 0.0f;
-    return plan;
-  };
-  if (smp.min == smp.mag) return at_levels(smp.min, false, minified_levels(lod, mip), mip == MipFilter::Linear);
-  // lp_build_sample_general: linmask per quad; if either quad of the vector has it, the whole
-  // vector runs the linear path.
-  auto linmask = [&](const QuadLod& q) { return smp.min == Filter::Linear ? q.minified : !q.minified; };
-  if (linmask(lod) || linmask(partner)) {
-    const QuadLod levels = lod.minified ? minified_levels(lod, mip) : QuadLod{};
-    const bool mip_lerp = mip == MipFilter::Linear && (lod.minified || partner.minified);
-    return at_levels(Filter::Linear, !linmask(lod), levels, mip_lerp);
-  }
-  // True nearest: mip filter NONE if min is LINEAR (both quads magnified), else the real one.
-  if (smp.min == Filter::Linear) return at_levels(Filter::Nearest, false, QuadLod{}, false);
-  return at_levels(Filter::Nearest, false, minified_levels(lod, mip), mip == MipFilter::Linear);
+ReadPlan read_plan(const TextureView& image, const Sampler& smp, bool srgb, const QuadLod& lod, const QuadLod& partner) {
+  return reads_float_path(smp, srgb) ? float_path_plan(image, smp, lod, partner) : aos_path_plan(image, smp, lod);
 }
 
 bool reads_float_path(const Sampler& smp, bool srgb) {
@@ -369,7 +384,7 @@ __attribute__((target_clones("fma", "default"))) glm::vec4 sample_texture(const 
                                                                           const QuadLod& partner) {
   const int w = image.levels[0].width, h = image.levels[0].height;
   const Axes ax{w, h, power_of_two(w), power_of_two(h)};
-  if (!reads_float_path(smp, srgb)) return sample_aos(image, ax, smp, s, t, lod);
+  if (!reads_float_path(smp, srgb)) return sample_aos(image, ax, smp, s, t, aos_path_plan(image, smp, lod));
   return sample_soa(image, ax, smp, srgb, s, t, float_path_plan(image, smp, lod, partner));
 }
 

@@ -53,11 +53,14 @@ glm::vec4 sample_texture(const TextureView& image, const Sampler& sampler, bool 
 // 4): sRGB or MIRRORED_REPEAT; else the 8-bit one.
 bool reads_float_path(const Sampler& sampler, bool srgb);
 
-// What the float path does for a pixel of quad `lod` whose 4x2 block's other quad is `partner`
-// (section 3, "SoA"): the filter (`emulate_nearest`: the linear one run with its weights forced to
-// w > 0.5 ? 1 : 0, for a pixel that wants nearest in a vector that runs linear), the level read and,
-// with mip_lerp, a second level lerped towards by `fraction`. sample_texture follows it; the wide
-// sampler (texture_sample_wide-inl.h) reads a run of pixels of one plan, their fractions their own.
+// What a read does for a pixel of quad `lod` whose 4x2 block's other quad is `partner`: the filter,
+// the level read and, with mip_lerp, a second level lerped towards by `fraction`. On the float path
+// (section 3, "SoA"; `emulate_nearest`: the linear filter run with its weights forced to
+// w > 0.5 ? 1 : 0, for a pixel that wants nearest in a vector that runs linear) the lerp's weight
+// is max(fraction, 0); on the 8-bit path (section 4: a magnified quad of a min/mag switch reads
+// its level with the mag filter, no mip filter) it is trunc(fraction * 256). sample_texture
+// follows it; the wide reads (texture_sample_wide-inl.h) take a run of pixels of alike plans, their
+// fractions their own.
 struct ReadPlan {
   Filter filter = Filter::Nearest;
   bool emulate_nearest = false, mip_lerp = false;
@@ -69,14 +72,14 @@ struct ReadPlan {
            (!mip_lerp || level1 == o.level1);
   }
 };
-ReadPlan float_path_plan(const TextureView& image, const Sampler& sampler, const QuadLod& lod, const QuadLod& partner);
+ReadPlan read_plan(const TextureView& image, const Sampler& sampler, bool srgb, const QuadLod& lod, const QuadLod& partner);
 
-// The float path a vector of pixels at a time (texture_sample_wide-inl.h, the chosen target's:
-// ShadeStaging::sample_float_path): sample_texture of pixels [0, n) whose plans are alike, pixel j
-// at (s[j], t[j]) with its plan's fraction fraction[j], into out[0..3][j], bit for bit. Each array
-// holds a vector's room past n (16 floats), which it reads and writes.
-using WideFloatPathReads = void (*)(const TextureView& image, const Sampler& sampler, bool srgb, const ReadPlan& plan,
-                                    const float* s, const float* t, const float* fraction, int n, float* const out[4]);
+// The reads a vector of pixels at a time (texture_sample_wide-inl.h, the chosen target's:
+// ShadeStaging::sample_run): sample_texture of pixels [0, n) whose plans (read_plan) are alike,
+// pixel j at (s[j], t[j]) with its plan's fraction fraction[j], into out[0..3][j], bit for bit. Each
+// array holds a vector's room past n (16 floats), which it reads and writes.
+using WideTextureReads = void (*)(const TextureView& image, const Sampler& sampler, bool srgb, const ReadPlan& plan,
+                                  const float* s, const float* t, const float* fraction, int n, float* const out[4]);
 
 // A triangle's planes of 1/w and of one set of texture coordinates (setup.h's PlaneT: a0, dadx,
 // dady), from which each quad's coordinates and LOD are found (quad_lod).

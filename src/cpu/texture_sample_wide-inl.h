@@ -152,11 +152,89 @@ HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool p
   return Lerp(y.weight, r0, r1);
 }
 
+
+// The 8-bit path (section 4: linear RGBA8 with REPEAT or CLAMP_TO_EDGE), nearest_aos and
+// linear_aos of texture_sample.cpp: round_to_int is cvtps2dq, INT_MIN out of range.
+HWY_INLINE VI RoundToInt(V x) { return TruncToInt(hn::Round(x)); }
+
+HWY_INLINE VI NearestAxis8(V s, int w, bool pot, Wrap wrap) {
+  const D d;
+  const V wf = hn::Set(d, float(w));
+  if (wrap == Wrap::Repeat) {
+    if (pot) return hn::And(FloorToInt(hn::Mul(s, wf)), hn::Set(DI(), w - 1));
+    return TruncToInt(hn::Mul(StdMin(hn::Sub(s, hn::Floor(s)), hn::Set(d, std::bit_cast<float>(0x3F7FFFFFu))), wf));
+  }
+  return Clamp(FloorToInt(hn::Mul(s, wf)), 0, w - 1);
+}
+
+struct Tap8 {
+  VI i0, i1, weight;
+};
+
+HWY_INLINE Tap8 LinearAxis8(V s, int w, bool pot, Wrap wrap) {
+  const D d;
+  const DI di;
+  const VI last = hn::Set(di, w - 1), one = hn::Set(di, 1), byte = hn::Set(di, 255), half = hn::Set(di, 128);
+  Tap8 tap;
+  if (wrap == Wrap::Repeat && !pot) {
+    const VI ui = hn::Sub(RoundToInt(hn::Mul(hn::Mul(hn::Sub(s, hn::Floor(s)), hn::Set(d, float(w))), hn::Set(d, 256.0f))), half);
+    tap.weight = hn::And(ui, byte);
+    VI x0 = hn::ShiftRight<8>(ui);
+    x0 = hn::IfThenElse(hn::Lt(x0, hn::Zero(di)), last, x0);
+    x0 = hn::Min(x0, last);
+    tap.i0 = x0;
+    tap.i1 = hn::IfThenElse(hn::Ne(x0, last), hn::Add(x0, one), hn::Zero(di));
+    return tap;
+  }
+  const VI ui = hn::Sub(RoundToInt(hn::Mul(s, hn::Set(d, float(w << 8)))), half);
+  const VI xi = hn::ShiftRight<8>(ui);  // arithmetic
+  tap.weight = hn::And(ui, byte);
+  if (wrap == Wrap::Repeat) {
+    tap.i0 = hn::And(xi, last);
+    tap.i1 = hn::IfThenElse(hn::Eq(tap.i0, last), hn::Zero(di), hn::Add(tap.i0, one));
+  } else {
+    tap.i0 = Clamp(xi, 0, w - 1);
+    const auto inside = hn::And(hn::Gt(xi, hn::Set(di, -1)), hn::Lt(xi, last));  // 0 <= xi < w - 1
+    tap.i1 = hn::IfThenElse(inside, hn::Add(tap.i0, one), tap.i0);
+  }
+  return tap;
+}
+
+struct C4 {
+  VI c[4];
+};
+
+HWY_INLINE C4 Texel8(const Level& l, VI x, VI y) {
+  const DI di;
+  x = Clamp(x, 0, l.w - 1), y = Clamp(y, 0, l.h - 1);
+  const VI texel = hn::GatherIndex(di, l.texels, hn::Add(hn::Mul(y, hn::Set(di, l.w)), x));
+  const VI byte = hn::Set(di, 255);
+  return {{hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
+           hn::And(hn::ShiftRight<24>(texel), byte)}};
+}
+
+// lerp8(w, a, b) = a + ((w (b - a) + 128) >> 8), arithmetic shift.
+HWY_INLINE C4 Lerp8(VI w, const C4& a, const C4& b) {
+  const VI half = hn::Set(DI(), 128);
+  C4 c;
+  for (int k = 0; k < 4; ++k) c.c[k] = hn::Add(a.c[k], hn::ShiftRight<8>(hn::Add(hn::Mul(w, hn::Sub(b.c[k], a.c[k])), half)));
+  return c;
+}
+
+HWY_INLINE C4 FilterLevel8(const Level& l, const Sampler& smp, bool pot_w, bool pot_h, Filter filter, V s, V t) {
+  if (filter == Filter::Nearest) return Texel8(l, NearestAxis8(s, l.w, pot_w, smp.wrap_s), NearestAxis8(t, l.h, pot_h, smp.wrap_t));
+  const Tap8 x = LinearAxis8(s, l.w, pot_w, smp.wrap_s), y = LinearAxis8(t, l.h, pot_h, smp.wrap_t);
+  const C4 r0 = Lerp8(x.weight, Texel8(l, x.i0, y.i0), Texel8(l, x.i1, y.i0));
+  const C4 r1 = Lerp8(x.weight, Texel8(l, x.i0, y.i1), Texel8(l, x.i1, y.i1));
+  return Lerp8(y.weight, r0, r1);
+}
+
 }  // namespace texture_wide
 
-// The float path's reads of pixels [0, n) of a run of one plan (WideFloatPathReads, texture_sample.h).
-void SampleFloatPathRun(const TextureView& image, const Sampler& smp, bool srgb, const ReadPlan& plan, const float* s,
-                        const float* t, const float* fraction, int n, float* const out[4]) {
+// The reads of pixels [0, n) of a run of one plan (WideTextureReads, texture_sample.h), on the
+// path llvmpipe takes for this image and sampler (reads_float_path).
+void SampleRun(const TextureView& image, const Sampler& smp, bool srgb, const ReadPlan& plan, const float* s, const float* t,
+               const float* fraction, int n, float* const out[4]) {
   namespace tw = texture_wide;
   const D d;
   const int lanes = int(hn::Lanes(d));
@@ -167,11 +245,24 @@ void SampleFloatPathRun(const TextureView& image, const Sampler& smp, bool srgb,
     return tw::Level{reinterpret_cast<const std::int32_t*>(l.rgba), std::max(1, w0 >> k), std::max(1, h0 >> k)};
   };
   const tw::Level l0 = level(plan.level0), l1 = plan.mip_lerp ? level(plan.level1) : l0;
+  if (reads_float_path(smp, srgb)) {
+    for (int j = 0; j < n; j += lanes) {
+      const V sj = hn::LoadU(d, s + j), tj = hn::LoadU(d, t + j);
+      tw::V4 c = tw::FilterLevel(l0, smp, pot_w, pot_h, srgb, plan, sj, tj);
+      if (plan.mip_lerp) c = tw::Lerp(hn::LoadU(d, fraction + j), c, tw::FilterLevel(l1, smp, pot_w, pot_h, srgb, plan, sj, tj));
+      for (int k = 0; k < 4; ++k) hn::StoreU(c.c[k], d, out[k] + j);
+    }
+    return;
+  }
+  const V inv255 = hn::Set(d, std::bit_cast<float>(0x3B808081u));
   for (int j = 0; j < n; j += lanes) {
     const V sj = hn::LoadU(d, s + j), tj = hn::LoadU(d, t + j);
-    tw::V4 c = tw::FilterLevel(l0, smp, pot_w, pot_h, srgb, plan, sj, tj);
-    if (plan.mip_lerp) c = tw::Lerp(hn::LoadU(d, fraction + j), c, tw::FilterLevel(l1, smp, pot_w, pot_h, srgb, plan, sj, tj));
-    for (int k = 0; k < 4; ++k) hn::StoreU(c.c[k], d, out[k] + j);
+    tw::C4 c = tw::FilterLevel8(l0, smp, pot_w, pot_h, plan.filter, sj, tj);
+    if (plan.mip_lerp) {  // fptosi(fraction * 256)
+      const auto f8 = tw::TruncToInt(hn::Mul(hn::LoadU(d, fraction + j), hn::Set(d, 256.0f)));
+      c = tw::Lerp8(f8, c, tw::FilterLevel8(l1, smp, pot_w, pot_h, plan.filter, sj, tj));
+    }
+    for (int k = 0; k < 4; ++k) hn::StoreU(hn::Mul(hn::ConvertTo(d, c.c[k]), inv255), d, out[k] + j);
   }
 }
 
