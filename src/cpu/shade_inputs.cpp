@@ -356,10 +356,6 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
   const InputTexture& tex = in.inputs->textures[slot];
   const TextureView& view = in.textures[slot];
   const int k = kTexcoordVarying[tex.texcoord];
-  if (!wide.quad_lods) {
-    for (int q = 0; q < quads; ++q) out[q] = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx0 + 2 * q, y & ~1, in.perspective);
-    return;
-  }
   const PlaneT<float>&s = in.triangle->plane[k], &tt = in.triangle->plane[k + 1];
   const CoordPlanes planes{{t.oow.a0, t.oow.dadx, t.oow.dady}, {s.a0, s.dadx, s.dady}, {tt.a0, tt.dadx, tt.dady}, in.perspective};
   wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
@@ -367,7 +363,7 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
 
 // One slot's reads of the pixels `reads` holds: the LODs of their quads (and of their 4x2 blocks'
 // other quads) at once, then a run of pixels of alike plans at a time by the wide reads (each quad's
-// plan found once), or without them sample_texture pixel by pixel.
+// plan found once).
 void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide,
                         MaterialReads& reads, int x0, int y) {
   const InputTexture& tex = in.inputs->textures[slot];
@@ -384,14 +380,6 @@ void read_slot_deferred(const SetupTriangle& t, const InputSpan<float>& in, int 
   quad_lods(t, in, slot, wide, qx0, y, quads, lods);
   const bool switches = tex.sampler.min != tex.sampler.mag;
   auto quad_of = [&](int j) { return (((x0 + reads.pixel[std::size_t(j)]) & ~1) - qx0) >> 1; };
-  if (!wide.sample_run) {
-    for (int j = 0; j < count; ++j) {
-      const int q = quad_of(j);
-      const glm::vec4 c = sample_texture(view, tex.sampler, srgb, s[j], tt[j], lods[q], lods[switches ? q ^ 1 : q]);
-      for (int c4 = 0; c4 < 4; ++c4) out[c4][j] = c[c4];
-    }
-    return;
-  }
   float* fraction = reads.fraction.data();
   ReadPlan plan, run;
   auto read_run = [&](int from, int n) {
@@ -463,10 +451,10 @@ void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool 
 }
 
 // A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
-// bounds, lit at every pixel): the depth test, the varyings (from the planes, or a span model's
-// from t_w, a vector at a time), each texture's reads (read_slot_deferred), the alpha test and the
-// depth writes, the coefficients (MaterialCoefficients, or the scalar code under a normal texture),
-// the lighting and the writes (write_staged): the per-pixel code's values in its order.
+// bounds, lit at every pixel, on a wide target): the depth test, the varyings (from the planes, or
+// a span model's from t_w, a vector at a time), each texture's reads (read_slot_deferred), the alpha
+// test and the depth writes, the coefficients (MaterialCoefficients), the lighting and the writes
+// (write_staged): the per-pixel code's values, each stage's wide kernel held to it bit for bit.
 void shade_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
                     const float* tw, int x0, int count, int y, Image& frame) {
@@ -497,31 +485,7 @@ void shade_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (read[slot]) read_slot_deferred(t, in, slot, wide, reads, x0, y);
   alpha_test_and_write(t, m, read[kBaseColour], x0, y, frame, reads);
-  MaterialPixels& px = wide.material_pixels;
-  if (wide.material_coefficients && !read[kNormal]) {
-    wide.material_coefficients(m, read, ctx.flip_normal, reads, px);
-  } else {
-    auto input = [&](int k, std::size_t j) { return reads.varying[MaterialReads::kInputs + k][j]; };
-    auto vec3_at = [&](int k, std::size_t j) { return Vec3<float>(reads.varying[k][j], reads.varying[k + 1][j], reads.varying[k + 2][j]); };
-    for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
-      MaterialTexels texels;
-      for (int slot = 0; slot < kTextureSlots; ++slot)
-        if (read[slot]) texels.at[slot] = {reads.texel[slot][0][j], reads.texel[slot][1][j], reads.texel[slot][2][j], reads.texel[slot][3][j]};
-      const glm::vec4 colour{input(kColourVarying, j), input(kColourVarying + 1, j), input(kColourVarying + 2, j),
-                             input(kColourVarying + 3, j)};
-      const glm::vec4 base = (m.factor * texels.at[kBaseColour]) * colour;  // phong.frag's order
-      const PhongMaterial material = phong_at(m, glm::vec3(base), texels);
-      Vec3<float> n = shader_normalize(vec3_at(MaterialReads::kNormal, j));
-      if (read[kNormal]) {
-        const Vec4<float> tangent(input(kTangentVarying, j), input(kTangentVarying + 1, j), input(kTangentVarying + 2, j),
-                                  input(kTangentVarying + 3, j));
-        n = normal_mapped(n, tangent, texels.at[kNormal], m.normal_scale);
-      }
-      if (ctx.flip_normal) n = -n;
-      stage_lit(px, j, reads.pixel[j], n, vec3_at(MaterialReads::kPosition, j), material);
-    }
-    px.count = reads.count;
-  }
+  wide.material_coefficients(m, read, ctx.flip_normal, reads, wide.material_pixels);
   reads.count = 0;
   write_staged(ctx, wide, x0, y, frame, m.blend ? reads.alpha.data() : nullptr);
 }

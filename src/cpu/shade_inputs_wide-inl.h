@@ -25,6 +25,26 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
   }
 }
 
+// normal_mapped (core/lighting.cpp), phong.frag's normal texture block statement for statement:
+// the tangent normalized, the bitangent cross(n, t) * w written out, m = texel * 2 - 1 with its x
+// and y scaled, normalized, and normalize((t m.x + b m.y) + n m.z).
+template <class Texel>
+HWY_INLINE V3 NormalMapped(const V3& n, const MaterialReads& reads, const Texel& texel, float scale, int j) {
+  const D d;
+  auto input = [&](int k) { return hn::LoadU(d, reads.varying[MaterialReads::kInputs + k].data() + j); };
+  const V3 t = Normalize({input(kTangentVarying), input(kTangentVarying + 1), input(kTangentVarying + 2)});
+  const V w = input(kTangentVarying + 3);
+  const V3 b = {hn::Mul(hn::Sub(hn::Mul(n.y, t.z), hn::Mul(n.z, t.y)), w), hn::Mul(hn::Sub(hn::Mul(n.z, t.x), hn::Mul(n.x, t.z)), w),
+                hn::Mul(hn::Sub(hn::Mul(n.x, t.y), hn::Mul(n.y, t.x)), w)};
+  const V two = hn::Set(d, 2.0f), one = hn::Set(d, 1.0f), s = hn::Set(d, scale);
+  V3 mv = {hn::Sub(hn::Mul(texel(kNormal, 0, j), two), one), hn::Sub(hn::Mul(texel(kNormal, 1, j), two), one),
+           hn::Sub(hn::Mul(texel(kNormal, 2, j), two), one)};
+  mv.x = hn::Mul(mv.x, s), mv.y = hn::Mul(mv.y, s);
+  mv = Normalize(mv);
+  auto along = [&](V tc, V bc, V nc) { return hn::Add(hn::Add(hn::Mul(tc, mv.x), hn::Mul(bc, mv.y)), hn::Mul(nc, mv.z)); };
+  return Normalize({along(t.x, b.x, n.x), along(t.y, b.y, n.y), along(t.z, b.z, n.z)});
+}
+
 // WideMaterialCoefficients (shade_wide.h): phong_at of base = (factor * texel) * colour, a texel
 // of a slot not read being 1 (MaterialTexels), and the interpolated normal normalized and faced.
 void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip, const MaterialReads& reads,
@@ -63,6 +83,7 @@ void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSl
     }
     hn::StoreU(shininess, d, px.shininess.data() + j);
     V3 n = Normalize({varying(MaterialReads::kNormal, j), varying(MaterialReads::kNormal + 1, j), varying(MaterialReads::kNormal + 2, j)});
+    if (read[kNormal]) n = NormalMapped(n, reads, texel, m.normal_scale, j);
     if (flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
     hn::StoreU(n.x, d, px.normal[0].data() + j);
     hn::StoreU(n.y, d, px.normal[1].data() + j);

@@ -167,8 +167,8 @@ struct MaterialSpanEnds {
 
 // The wide kernels of a textured span's deferred pixels (the chosen target's; shade_inputs_wide-inl.h):
 // their varyings at t_w tw[pixel] (span_count: tw's length), and their coefficients and faced unit
-// normals from their texels as phong_at, shader_normalize and the facing give them, into `px`
-// (without a normal texture: normal_mapped stays scalar).
+// normals from their texels as phong_at, shader_normalize, normal_mapped and the facing give them,
+// into `px`.
 using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
