@@ -109,6 +109,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     }
     shade_inputs_span(ctx, t, row.a, row.b, in, tw, row.px.x0, count, row.y, bound, frame);
   }
+  if constexpr (std::is_same_v<T, float>) shade_inputs_flush(ctx, t, in, frame);
 }
 
 // One triangle's rows in [y_lo, y_hi): span ends, t_w, shading.

@@ -43,4 +43,9 @@ template <class T>
 void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                        const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame);
 
+// The float renderer's textured spans without bounds wait, with the rest of their triangle's, to be
+// read and lit together (shade_inputs.cpp, stage_deferred): this shades and writes them, and must
+// follow the triangle's last span.
+void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame);
+
 }  // namespace pcphong

@@ -9,14 +9,14 @@
 // NOLINT(build/header_guard)
 
 // WideMaterialVaryings (shade_wide.h).
-void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_count, MaterialReads& reads) {
+void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
   const auto last = hn::Set(di, span_count - 1);
-  for (int j = 0; j < reads.count; j += lanes) {
+  for (int j = from; j < reads.count; j += lanes) {
     // The tail's lanes hold earlier spans' pixels: their index is kept within this span's t_w.
-    const auto pixel = hn::Min(hn::Max(hn::LoadU(di, reads.pixel.data() + j), hn::Zero(di)), last);
+    const auto pixel = hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last);
     const V w = hn::GatherIndex(d, tw, pixel);
     for (int u = 0; u < ends.used_count; ++u) {
       const int k = ends.used[u];

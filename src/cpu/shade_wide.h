@@ -3,6 +3,7 @@
 // multiply-adds). It must equal the scalar code bit for bit (tests/test_wide.cpp); shade.cpp is the
 // specification. The only file that includes Highway is shade_wide.cpp.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -129,30 +130,40 @@ struct MaterialPixels {
   }
 };
 
-// A textured span's pixels waiting for their texture reads (shade_inputs.cpp, the float renderer
-// without bounds, every pixel lit one by one): each one's index in its span, its varyings (normal
-// and position as interpolated, then the inputs: transform.h's kInputVaryings), and per texture
-// slot the fraction of its read's plan and the texel read. Its arrays hold a vector's room past
-// `count` (the wide kernels' tails read and write there).
+// A textured triangle's pixels waiting for their texture reads and lighting (shade_inputs.cpp, the
+// float renderer without bounds, every pixel lit one by one), its spans' one after another: each
+// one's frame index (-1 once discarded), its index in its span and depth, its varyings (normal and
+// position as interpolated, then the inputs: transform.h's kInputVaryings), and per texture slot
+// its read's fraction (the runs of alike plans beside) and the texel read. Its arrays hold a vector's room past `count` (the wide
+// kernels' tails read and write there). At most kBatch pixels wait (their arrays stay in cache).
 struct MaterialReads {
   static constexpr std::size_t kRoom = 16;
+  static constexpr int kBatch = 2048;
   static constexpr int kNormal = 0, kPosition = 3, kInputs = 6, kVaryings = kInputs + kInputVaryings;
-  std::vector<float> varying[kVaryings], fraction, texel[kTextureSlots][4];
-  std::vector<std::int32_t> pixel;
-  std::vector<QuadLod> lods;  // one slot's, of the span's quads (and their 4x2 blocks' partners)
-  std::vector<float> depth;   // the depths of the pixels that pass the depth test
-  std::vector<float> alpha;   // their base colours' alphas
+  std::vector<float> varying[kVaryings], fraction[kTextureSlots], texel[kTextureSlots][4];
+  // Per slot, its runs of pixels of alike plans: each run's first pixel and plan.
+  struct Run {
+    int from;
+    ReadPlan plan;
+  };
+  std::vector<Run> runs[kTextureSlots];
+  std::vector<std::int32_t> pixel, in_span;
+  std::vector<QuadLod> lods;   // one slot's, of a span's quads (and their 4x2 blocks' partners)
+  std::vector<float> depth;    // the depths of the pixels that pass the depth test
+  std::vector<float> span_depth;  // a span's depths (depth_row)
+  std::vector<float> alpha;    // their base colours' alphas
   int count = 0;
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
-    lods.resize(n / 2 + 4 + kRoom);
-    depth.resize(n + kRoom);
-    alpha.resize(n + kRoom);
+    n = std::max(n, std::size_t(kBatch));
     for (std::vector<float>& k : varying) k.resize(n + kRoom);
     for (auto& slot : texel)
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
-    fraction.resize(n + kRoom);
+    for (std::vector<float>& f : fraction) f.resize(n + kRoom);
+    for (std::vector<float>* v : {&depth, &span_depth, &alpha}) v->resize(n + kRoom);
+    lods.resize(n / 2 + 4 + kRoom);
     pixel.resize(n + kRoom);
+    in_span.resize(n + kRoom);
   }
 };
 
@@ -166,10 +177,11 @@ struct MaterialSpanEnds {
 };
 
 // The wide kernels of a textured span's deferred pixels (the chosen target's; shade_inputs_wide-inl.h):
-// their varyings at t_w tw[pixel] (span_count: tw's length), and their coefficients and faced unit
+// the varyings of pixels [from, count) at t_w tw[in_span] (span_count: tw's length), and all their
+// coefficients and faced unit
 // normals from their texels as phong_at, shader_normalize, normal_mapped and the facing give them,
 // into `px`.
-using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, MaterialReads& reads);
+using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
 
