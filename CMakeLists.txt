@@ -72,6 +72,7 @@ set(PCPHONG_PURE_SOURCES
   src/cpu/shade.cpp
   src/cpu/texture_sample.cpp
   src/cpu/shade_inputs.cpp
+  src/cpu/shade_inputs_batch.cpp
   src/cpu/shade_wide.cpp
   src/cpu/draw_list.cpp
   src/cpu/draw.cpp

@@ -9,6 +9,7 @@
 
 #include "core/shader_math.h"
 #include "cpu/sensitivity.h"
+#include "cpu/shade_inputs_batch.h"
 #include "cpu/shade_wide.h"
 #include "cpu/texture_sample.h"
 
@@ -44,11 +45,13 @@ template <class T>
 // texture_sample.cpp's are: PlaneT::at's std::fma in the baseline build is a libm call, which was
 // most of a planes-drawn textured pixel's own time (perf, gouraud, checker); both round once, so
 // both give the same bits.
+}  // namespace
 __attribute__((target_clones("fma", "default"))) void float_planes_at(const PlaneT<float>* planes, const int* used,
                                                                       int count, int x, int y, float w, bool perspective,
                                                                       float* out) {
   planes_at(planes, used, count, x, y, w, perspective, out);
 }
+namespace {
 __attribute__((target_clones("fma", "default"))) QuadCoords float_quad_coords(const PlaneT<float>& oow, const PlaneT<float>& s,
                                                                               const PlaneT<float>& t, int qx, int qy,
                                                                               bool perspective) {
@@ -306,36 +309,6 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
   return Vec4<T>(c, T(alpha));
 }
 
-// The staged pixels, lit by the wide target (phong_as, bit for bit), their colours written at their
-// frame indices as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1; with `alpha` (a
-// deferred batch's base alphas, blended), blended over the frame as shade_pixels blends. A pixel of
-// index -1 (discarded) is skipped.
-void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr) {
-  MaterialPixels& px = wide.material_pixels;
-  px.pack8 = frame.format == ColourFormat::Unorm8 && !alpha;
-  wide.light_material(ctx, px);
-  if (px.pack8) {  // PackRgba8: to_rgba8 of the colour below, a NaN channel 0
-    for (std::size_t j = 0; j < std::size_t(px.count); ++j)
-      if (px.pixel[j] >= 0) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
-    px.count = 0;
-    return;
-  }
-  for (std::size_t j = 0; j < std::size_t(px.count); ++j) {
-    if (px.pixel[j] < 0) continue;
-    glm::vec4 c(px.colour[0][j], px.colour[1][j], px.colour[2][j], 1.0f);
-    for (int k = 0; k < 3; ++k)
-      if (std::isnan(c[k])) c[k] = 0.0f;
-    const std::size_t at = std::size_t(px.pixel[j]);
-    if (alpha) {
-      const glm::vec4 dst = frame.format == ColourFormat::Float ? frame.rgba[at] : from_rgba8(frame.rgba8[at]);
-      c = blend_over(dst, glm::vec3(c), alpha[j]);
-    }
-    if (frame.format == ColourFormat::Float) frame.rgba[at] = c;
-    else frame.rgba8[at] = to_rgba8(c);
-  }
-  px.count = 0;
-}
-
 // A lit pixel staged for the wide lighting: its unit normal (mapped and faced), position and
 // coefficients.
 [[gnu::always_inline]] inline void stage_lit(MaterialPixels& px, std::size_t j, int pixel, const Vec3<float>& n,
@@ -347,173 +320,6 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
   }
   px.shininess[j] = material.shininess;
   px.pixel[j] = pixel;
-}
-
-// One slot's LODs for the quads of row y from x = qx0 on, two pixels apart (MaterialReads::lods).
-void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, int qx0, int y,
-               int quads, QuadLod* out) {
-  const InputTexture& tex = in.inputs->textures[slot];
-  const TextureView& view = in.textures[slot];
-  const int k = kTexcoordVarying[tex.texcoord];
-  const PlaneT<float>&s = in.triangle->plane[k], &tt = in.triangle->plane[k + 1];
-  const CoordPlanes planes{{t.oow.a0, t.oow.dadx, t.oow.dady}, {s.a0, s.dadx, s.dady}, {tt.a0, tt.dadx, tt.dady}, in.perspective};
-  wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
-}
-
-// Slot `slot`'s plan for each of the span's pixels [from, count) of `reads`, from the LODs of its
-// quads (and of their 4x2 blocks' other quads), found at once; each quad's plan found once.
-void plan_slot_reads(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
-                     int from, int x0, int y) {
-  const InputTexture& tex = in.inputs->textures[slot];
-  const TextureView& view = in.textures[slot];
-  const bool srgb = slot_is_srgb(slot);
-  const std::int32_t* in_span = reads.in_span.data();
-  // Quads from the first pixel's 4x2 block to the last pixel's, an even number: quad q's partner is q ^ 1.
-  const int qx0 = (x0 + in_span[from]) & ~3, quads = ((((x0 + in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
-  QuadLod* lods = reads.lods.data();
-  quad_lods(t, in, slot, wide, qx0, y, quads, lods);
-  const bool switches = tex.sampler.min != tex.sampler.mag;
-  std::vector<MaterialReads::Run>& runs = reads.runs[slot];
-  float* fraction = reads.fraction[slot].data();
-  ReadPlan plan;
-  for (int j = from, planned = -1; j < reads.count; ++j) {
-    const int q = (((x0 + in_span[j]) & ~1) - qx0) >> 1;
-    if (q != planned) {
-      plan = read_plan(view, tex.sampler, srgb, lods[q], lods[switches ? q ^ 1 : q]), planned = q;
-      if (runs.empty() || !plan.alike(runs.back().plan)) runs.push_back({j, plan});
-    }
-    fraction[j] = plan.fraction;
-  }
-}
-
-// Slot `slot`'s reads of the pixels `reads` holds, a run of pixels of alike plans at a time (across
-// the triangle's spans) by the wide reads.
-void read_slot_batch(const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads) {
-  const InputTexture& tex = in.inputs->textures[slot];
-  const TextureView& view = in.textures[slot];
-  const bool srgb = slot_is_srgb(slot);
-  const int k = kTexcoordVarying[tex.texcoord];
-  const float *s = reads.varying[MaterialReads::kInputs + k].data(), *tt = reads.varying[MaterialReads::kInputs + k + 1].data();
-  float* const out[4] = {reads.texel[slot][0].data(), reads.texel[slot][1].data(), reads.texel[slot][2].data(),
-                         reads.texel[slot][3].data()};
-  const float* fraction = reads.fraction[slot].data();
-  std::vector<MaterialReads::Run>& runs = reads.runs[slot];
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const int from = runs[r].from, to = r + 1 < runs.size() ? runs[r + 1].from : reads.count;
-    float* const at[4] = {out[0] + from, out[1] + from, out[2] + from, out[3] + from};
-    wide.sample_run(view, tex.sampler, srgb, runs[r].plan, s + from, tt + from, fraction + from, to - from, at);
-  }
-  runs.clear();
-}
-
-// A deferred span's pixels that pass the depth test (shade_pixels' test; their writes wait for the
-// alpha test, and a triangle's pixels are distinct), appended to `reads` with their frame indices,
-// their indices in the span and their depths.
-void depth_test_span(const SetupTriangle& t, int x0, int count, int y, const Image& frame, MaterialReads& reads) {
-  float* depth = reads.span_depth.data();
-  depth_row(t.z, x0, count, y, depth);
-  const std::size_t row = frame.index(x0, y);
-  for (int i = 0; i < count; ++i)
-    if (depth[i] < frame.depth[row + std::size_t(i)]) {
-      const std::size_t j = std::size_t(reads.count++);
-      reads.depth[j] = depth[i];
-      reads.pixel[j] = std::int32_t(row + std::size_t(i));
-      reads.in_span[j] = i;
-    }
-}
-
-// The varyings of the span's pixels [from, count) of `reads`, from the triangle's planes as the
-// lambda in shade_inputs_span evaluates them (plane and plane-noperspective).
-void plane_varyings(const SetupTriangle& t, const InputSpan<float>& in, const int* used, int used_count, int from, int x0,
-                    int y, MaterialReads& reads) {
-  static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};
-  for (std::size_t j = std::size_t(from); j < std::size_t(reads.count); ++j) {
-    const int x = x0 + reads.in_span[j];
-    const float w = in.perspective ? 1.0f / t.oow.at(x, y) : 1.0f;
-    float np[6], v[kInputVaryings];
-    input_planes_at(t.varying, kSix, 6, x, y, w, in.perspective, np);
-    input_planes_at(in.triangle->plane, used, used_count, x, y, w, in.perspective, v);
-    for (int k = 0; k < 6; ++k) reads.varying[std::size_t(k)][j] = np[k];
-    for (const int k : std::span(used, std::size_t(used_count))) reads.varying[std::size_t(MaterialReads::kInputs + k)][j] = v[k];
-  }
-}
-
-// alphaMode MASK (base.a < alpha_cutoff, phong.frag's discard): a discarded pixel's index becomes -1;
-// the others' depths and ids are written, and their base alphas kept for a blend.
-void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool base_read, Image& frame, MaterialReads& reads) {
-  const bool ids = !frame.primitive.empty();
-  const float* texel_alpha = reads.texel[kBaseColour][3].data();
-  const float* colour_alpha = reads.varying[MaterialReads::kInputs + kColourVarying + 3].data();
-  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
-    const float alpha = (m.factor.a * (base_read ? texel_alpha[j] : 1.0f)) * colour_alpha[j];  // phong.frag's order
-    reads.alpha[j] = alpha;
-    if (alpha < m.alpha_cutoff) {
-      reads.pixel[j] = -1;
-      continue;
-    }
-    const std::size_t at = std::size_t(reads.pixel[j]);
-    frame.depth[at] = reads.depth[j];
-    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
-  }
-}
-
-// The textures a draw reads (a slot without levels is not read).
-void slots_read(const InputSpan<float>& in, bool (&read)[kTextureSlots]) {
-  for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
-}
-
-// The triangle's deferred pixels (MaterialReads), shaded a stage at a time: each texture's reads,
-// the alpha test and the depth writes, the coefficients (MaterialCoefficients), the lighting and
-// the writes (write_staged).
-void flush_deferred(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
-  ShadeStaging& wide = *in.wide;
-  MaterialReads& reads = wide.material_reads;
-  if (reads.count == 0) return;
-  const MaterialInputs& m = *in.inputs;
-  bool read[kTextureSlots];
-  slots_read(in, read);
-  for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) read_slot_batch(in, slot, wide, reads);
-  alpha_test_and_write(t, m, read[kBaseColour], frame, reads);
-  wide.material_pixels.reserve(std::size_t(reads.count));
-  wide.material_coefficients(m, read, ctx.flip_normal, reads, wide.material_pixels);
-  reads.count = 0;
-  write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr);
-}
-
-// A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
-// bounds, lit at every pixel, on a wide target), with the triangle's other spans: its depth test and
-// varyings (from the planes, or a span model's from t_w, a vector at a time) now, and each
-// texture's plan per pixel; the rest when the triangle ends (shade_inputs_flush) or the batch is
-// full (flush_deferred). The per-pixel code's values, each stage's wide kernel held to it bit for bit.
-void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
-                    const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
-                    const float* tw, int x0, int count, int y, Image& frame) {
-  ShadeStaging& wide = *in.wide;
-  MaterialReads& reads = wide.material_reads;
-  if (reads.count > 0 && reads.count + count > MaterialReads::kBatch) flush_deferred(ctx, t, in, frame);
-  reads.reserve(std::size_t(reads.count + count));
-  const int from = reads.count;
-  depth_test_span(t, x0, count, y, frame, reads);
-  if (reads.count == from) return;
-  if (ctx.varyings != VaryingPlanes::None) {
-    plane_varyings(t, in, used, used_count, from, x0, y, reads);
-  } else {
-    MaterialSpanEnds ends;
-    auto end = [&](int k, float start, float change) {
-      ends.start[k] = start, ends.change[k] = change;
-      ends.used[ends.used_count++] = k;
-    };
-    const Vec3<float> dn = b.normal - a.normal, dp = b.position - a.position;
-    for (int c = 0; c < 3; ++c) {
-      end(MaterialReads::kNormal + c, a.normal[c], dn[c]);
-      end(MaterialReads::kPosition + c, a.position[c], dp[c]);
-    }
-    for (const int k : std::span(used, std::size_t(used_count))) end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
-    wide.material_varyings(ends, tw, count, from, reads);
-  }
-  for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) plan_slot_reads(t, in, slot, wide, reads, from, x0, y);
 }
 
 }  // namespace
@@ -655,10 +461,6 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     return Vec4<T>(c, T(base.a));
   }, m.blend, texture_at);
   if (staged && staged->count > 0) write_staged(ctx, *in.wide, frame);
-}
-
-void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
-  if (in.wide && in.wide->material_reads.count > 0) flush_deferred(ctx, t, in, frame);
 }
 
 template void shade_inputs_span(const ShadeContext&, const SetupTriangleT<float>&, const SpanEndT<float>&,

@@ -2,11 +2,14 @@
 // the texture coordinates and colour, by the model's t_w along the span as the normal is (or from
 // the triangle's planes for plane and plane-noperspective), the base colour factor * texel *
 // colour, the Phong coefficients from it (phong_at), then lit as shade.cpp lights. The texture's
-// LOD comes from the triangle's planes whatever the model (docs/textures.md). The reads are scalar
-// code; where a wide target runs, the lighting of a span's pixels that are lit one by one (not
-// blended, coarse, unlit or gouraud's) waits for the span's end and runs a vector at a time
-// (shade_wide.h, MaterialPixels), phong_as bit for bit. An untextured draw keeps the wide kernel
-// and pays nothing for this path.
+// LOD comes from the triangle's planes whatever the model (docs/textures.md). Without bounds, on a
+// wide target, a span is shaded a stage at a time with the rest of its triangle (stage_deferred,
+// shade_inputs_flush): depth test, varyings, each texture's LODs and plans, then the reads in runs
+// of alike plans, the alpha test, coefficients, lighting and writes, each stage's wide kernel
+// (texture_sample_wide-inl.h, shade_inputs_wide-inl.h, shade_wide.cpp) held to the per-pixel
+// code bit for bit. With bounds, or coarse (rate:N), unlit or gouraud pixels, the per-pixel code
+// runs, its lit pixels' lighting still a vector at a time (MaterialPixels). An untextured draw keeps
+// the span kernel and pays nothing for this path.
 #pragma once
 #include "cpu/shade.h"
 
