@@ -178,12 +178,13 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle& t, const Input
   write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr);
 }
 
+}  // namespace
+
 // A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
 // bounds, lit at every pixel, on a wide target), with the triangle's other spans: its depth test and
 // varyings (from the planes, or a span model's from t_w, a vector at a time) now, and each
 // texture's plan per pixel; the rest when the triangle ends (shade_inputs_flush) or the batch is
 // full (flush_deferred). The per-pixel code's values, each stage's wide kernel held to it bit for bit.
-}  // namespace
 
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
