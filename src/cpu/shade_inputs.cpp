@@ -194,18 +194,17 @@ float normal_texture_term(const ShadeContext& ctx, const PhongMaterial& material
   return std::min(1.0f, turn * colour_per_normal_radian(material, *ctx.lights, lit, p, ctx.orthographic, turn));
 }
 
-// Slot `slot`'s LODs for the quad of pixel (x, y), found when the quad is not q's; true then.
+// Slot `slot`'s LODs for the quad of pixel (x, y), found when the quad is not q's.
 template <class T>
-bool quad_at(const SetupTriangleT<T>& t, const InputSpan<T>& in, int slot, int x, int y, SlotLod& q) {
+void quad_at(const SetupTriangleT<T>& t, const InputSpan<T>& in, int slot, int x, int y, SlotLod& q) {
   const int qx = x & ~1, qy = y & ~1;
-  if (qx == q.qx && qy == q.qy) return false;
+  if (qx == q.qx && qy == q.qy) return;
   const InputTexture& tex = in.inputs->textures[slot];
   const TextureView& view = in.textures[slot];
   q.lod = lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx, qy, in.perspective);
   const bool switches = tex.sampler.min != tex.sampler.mag;
   q.partner = switches ? lod_at(t, *in.triangle, view, tex.sampler, tex.texcoord, qx ^ 2, qy, in.perspective) : q.lod;
   q.qx = qx, q.qy = qy;
-  return true;
 }
 
 // Texture slot `slot` read at the pixel's coordinates v (its quad's LODs found once per quad, in
@@ -368,7 +367,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     if (in.wide && in.wide->light_material && in.wide->sample_run && !bounds && !coarse && !m.unlit && !ctx.lit_vertices)
       return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
-  // blended (a blend reads the colour it lands on before the next pixel is lit).
+  // blended (a blend reads the colour it lands on before the next pixel is lit); with the wide
+  // path above, that is a span drawn with bounds.
   MaterialPixels* staged = nullptr;
   if constexpr (std::is_same_v<T, float>)
     if (in.wide && in.wide->light_material && !coarse && !m.blend && !m.unlit && !ctx.lit_vertices) {

@@ -291,12 +291,10 @@ TextureView texture_view(const TextureImage& image) {
 const float* srgb_decode_table() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> lut{};
-    const float low = std::bit_cast<float>(0x39A32D56u);  // fl(1 / (12.6 * 255))
-    const float c0 = std::bit_cast<float>(0x3B16BB99u), c1 = std::bit_cast<float>(0x37456107u);
-    const float c2 = std::bit_cast<float>(0x3732EE61u), c3 = std::bit_cast<float>(0x329C092Bu);
+    using K = SrgbDecode;
     for (int v = 0; v < 256; ++v) {
       const float x = float(v), x2 = x * x;
-      lut[std::size_t(v)] = x <= 15.0f ? x * low : std::fma(std::fma(x2, c3, c1), x, std::fma(x2, c2, c0));
+      lut[std::size_t(v)] = x <= K::kLinearUpTo ? x * K::kLow : std::fma(std::fma(x2, K::kC3, K::kC1), x, std::fma(x2, K::kC2, K::kC0));
     }
     return lut;
   }();

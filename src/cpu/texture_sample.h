@@ -4,6 +4,7 @@
 // 8-bit fixed-point path for linear RGBA8 with REPEAT or CLAMP_TO_EDGE, the float path for sRGB
 // and MIRRORED_REPEAT.
 #pragma once
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -106,7 +107,15 @@ using WideQuadLods = void (*)(const CoordPlanes& planes, const TextureView& imag
 glm::vec4 texel_spread(const TextureView& image, const Sampler& sampler, bool srgb, float s, float t, float ds, float dt,
                        const QuadLod& lod);
 
-// The 256 values llvmpipe's sRGB decode gives (section 5; MESA-SRGB-DECODE.txt).
+// The 256 values llvmpipe's sRGB decode gives (section 5; MESA-SRGB-DECODE.txt): of x = float(c),
+// x <= 15 ? x * low : fma(fma(x^2, c3, c1), x, fma(x^2, c2, c0)), with these constants (the wide
+// float path computes it from them too).
+struct SrgbDecode {
+  static constexpr float kLow = std::bit_cast<float>(0x39A32D56u);  // fl(1 / (12.6 * 255))
+  static constexpr float kC0 = std::bit_cast<float>(0x3B16BB99u), kC1 = std::bit_cast<float>(0x37456107u);
+  static constexpr float kC2 = std::bit_cast<float>(0x3732EE61u), kC3 = std::bit_cast<float>(0x329C092Bu);
+  static constexpr float kLinearUpTo = 15.0f;
+};
 const float* srgb_decode_table();
 
 }  // namespace pcphong

@@ -101,15 +101,15 @@ struct V4 {
   V c[4];
 };
 
-// srgb_decode_table()[c] computed rather than looked up: the table is these operations on
-// x = float(c) (texture_sample.cpp), x <= 15 ? x fl(1 / (12.6 * 255)) : fma(fma(x^2, c3, c1), x,
-// fma(x^2, c2, c0)), and a few fused multiply-adds cost less than a gather.
-HWY_INLINE V SrgbDecode(VI c8) {
+// srgb_decode_table()[c] computed rather than looked up, from SrgbDecode's constants
+// (texture_sample.h): a few fused multiply-adds cost less than a gather.
+HWY_INLINE V SrgbDecodeLanes(VI c8) {
   const D d;
+  using K = SrgbDecode;
   const V x = hn::ConvertTo(d, c8), x2 = hn::Mul(x, x);
-  const V poly = hn::MulAdd(hn::MulAdd(x2, hn::Set(d, std::bit_cast<float>(0x329C092Bu)), hn::Set(d, std::bit_cast<float>(0x37456107u))), x,
-                            hn::MulAdd(x2, hn::Set(d, std::bit_cast<float>(0x3732EE61u)), hn::Set(d, std::bit_cast<float>(0x3B16BB99u))));
-  return hn::IfThenElse(hn::Le(x, hn::Set(d, 15.0f)), hn::Mul(x, hn::Set(d, std::bit_cast<float>(0x39A32D56u))), poly);
+  const V poly = hn::MulAdd(hn::MulAdd(x2, hn::Set(d, K::kC3), hn::Set(d, K::kC1)), x,
+                            hn::MulAdd(x2, hn::Set(d, K::kC2), hn::Set(d, K::kC0)));
+  return hn::IfThenElse(hn::Le(x, hn::Set(d, K::kLinearUpTo)), hn::Mul(x, hn::Set(d, K::kLow)), poly);
 }
 
 // fetch8 (indices clamped into the level) and decode: the sRGB table for r, g, b of an sRGB
@@ -125,7 +125,7 @@ HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) {
                     hn::And(hn::ShiftRight<24>(texel), byte)};
   V4 out;
   for (int k = 0; k < 4; ++k)
-    out.c[k] = srgb && k < 3 ? SrgbDecode(c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
+    out.c[k] = srgb && k < 3 ? SrgbDecodeLanes(c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
   return out;
 }
 
@@ -157,14 +157,10 @@ HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool p
 // linear_aos of texture_sample.cpp: round_to_int is cvtps2dq, INT_MIN out of range.
 HWY_INLINE VI RoundToInt(V x) { return TruncToInt(hn::Round(x)); }
 
+// REPEAT as the float path's (the two paths' nearest differ only at CLAMP_TO_EDGE: floor, not trunc).
 HWY_INLINE VI NearestAxis8(V s, int w, bool pot, Wrap wrap) {
-  const D d;
-  const V wf = hn::Set(d, float(w));
-  if (wrap == Wrap::Repeat) {
-    if (pot) return hn::And(FloorToInt(hn::Mul(s, wf)), hn::Set(DI(), w - 1));
-    return TruncToInt(hn::Mul(StdMin(hn::Sub(s, hn::Floor(s)), hn::Set(d, std::bit_cast<float>(0x3F7FFFFFu))), wf));
-  }
-  return Clamp(FloorToInt(hn::Mul(s, wf)), 0, w - 1);
+  if (wrap == Wrap::Repeat) return NearestAxis(s, w, pot, wrap);
+  return Clamp(FloorToInt(hn::Mul(s, hn::Set(D(), float(w)))), 0, w - 1);
 }
 
 struct Tap8 {
