@@ -131,6 +131,11 @@ foreach(scene alpha-blend textured-corridor normal-mapped)
     set_tests_properties(conformance.textured.${model}.${scene} PROPERTIES LABELS conformance)
   endforeach()
 endforeach()
+# The double reference on a textured scene: judged by the thresholds (it records no bound), its
+# reads within 1 LSB of llvmpipe's on every camera (docs/textures.md, "Why exact is not 99.95 %").
+add_test(NAME conformance.textured.exact-double.checker
+         COMMAND pcphong compare checker --model exact --precision double --failpercent 0)
+set_tests_properties(conformance.textured.exact-double.checker PROPERTIES LABELS conformance)
 foreach(model exact affine)
   add_test(NAME conformance.points-and-lines.${model}
            COMMAND pcphong compare points-and-lines --model ${model} --bounds --failpercent 0)

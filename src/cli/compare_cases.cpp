@@ -33,7 +33,7 @@ void write_case_images(const std::string& dir, const Image& cpu, const Image& me
 
 CaseSettings settings_for_scene(CaseSettings s, const Scene& scene, bool builtin_cpu) {
   const std::string& model = s.o.render.model;
-  if (!builtin_cpu || (model != "exact" && model != "affine")) return s;
+  if (!builtin_cpu || (model != "exact" && model != "affine") || s.o.render.precision == Precision::Double) return s;
   for (const Instance& i : scene.instances)
     if (uses_material_inputs(scene, scene.meshes[std::size_t(i.mesh)])) {
       s.bounds = true;

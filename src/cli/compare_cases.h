@@ -22,7 +22,9 @@ struct CaseSettings {
 // The settings for a case of `scene`: as given, except that exact and affine (of the built-in
 // renderer) on a scene with material inputs are judged against their bound, as the
 // approximations are: its texture term allows a read on a neighbouring texel, which float
-// rounding of uv can cause whatever the model (docs/textures.md).
+// rounding of uv can cause whatever the model (docs/textures.md). The double reference records
+// no bound, and its coordinates carry only double's rounding, far below an 8-bit weight step: its
+// case is judged by the thresholds.
 CaseSettings settings_for_scene(CaseSettings s, const Scene& scene, bool builtin_cpu);
 
 // Mesa `noperspective` for screen-linear models, `gouraud` (its twin) for gouraud, `smooth` for
