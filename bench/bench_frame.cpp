@@ -14,6 +14,7 @@
 #include "cpu/cpu_renderer.h"
 #include <cstdlib>
 
+#include "io/texture_files.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_io.h"
 
@@ -46,9 +47,11 @@ void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
   state.counters["raster_ms"] = benchmark::Counter(raster_ms / double(state.iterations()));
 }
 
-// The Khronos scenes of many triangles a few pixels across, where the bar is hardest (README).
+// The Khronos scenes of many triangles a few pixels across, where the bar is hardest (README),
+// and MultiUVTest: a few large triangles, each pixel reading two textures (docs/textures.md).
 const char* const kKhronosScenes[] = {"Suzanne/Suzanne.gltf", "Duck/Duck.glb",
-                                      "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf"};
+                                      "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf",
+                                      "MultiUVTest/MultiUVTest.gltf"};
 
 void register_frame(const std::string& name, const Scene* scene) {
   for (int threads : {1, 2})
@@ -74,6 +77,7 @@ const bool registered = [] {
       continue;
     }
     scenes.push_back(load_gltf(path.string()));
+    decode_scene_images(scenes.back(), path.string());  // drawn as they look, textures included
     names.push_back(path.parent_path().filename().string());
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) register_frame(names[i], &scenes[i]);

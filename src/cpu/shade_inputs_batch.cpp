@@ -55,29 +55,47 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
   wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
 }
 
-// Slot `slot`'s plan for each of the span's pixels [from, count) of `reads`, from the LODs of its
-// quads (and of their 4x2 blocks' other quads), found at once; each quad's plan found once.
+// Slot `slot`'s plans of the quads of quad row qy from x = qx0 on, into its QuadRowPlans: with
+// those it holds of the same quad row, when the range does not cover them, so that both spans of
+// the row find theirs. Each plan from its quad's LOD and its 4x2 block's other quad's (qx0 is a
+// multiple of 4 and the count even: quad i's partner is i ^ 1).
+void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
+                   int qy, int qx0, int quads) {
+  MaterialReads::QuadRowPlans& row = reads.quad_rows[slot];
+  if (row.qy == qy) {
+    const int end = std::max(qx0 + 2 * quads, row.qx0 + 2 * row.quads);
+    qx0 = std::min(qx0, row.qx0), quads = (end - qx0) / 2;
+  }
+  if (reads.lods.size() < std::size_t(quads) + MaterialReads::kRoom) reads.lods.resize(std::size_t(quads) + MaterialReads::kRoom);
+  if (row.plan.size() < std::size_t(quads)) row.plan.resize(std::size_t(quads));
+  const QuadLod* lods = reads.lods.data();
+  quad_lods(t, in, slot, wide, qx0, qy, quads, reads.lods.data());
+  const InputTexture& tex = in.inputs->textures[slot];
+  const bool switches = tex.sampler.min != tex.sampler.mag, srgb = slot_is_srgb(slot);
+  for (int q = 0; q < quads; ++q)
+    row.plan[std::size_t(q)] = read_plan(in.textures[slot], tex.sampler, srgb, lods[q], lods[switches ? q ^ 1 : q]);
+  row.qy = qy, row.qx0 = qx0, row.quads = quads;
+}
+
+// Slot `slot`'s plan for each of the span's pixels [from, count) of `reads`, from its quad row's
+// plans (plan_quad_row), kept as runs of alike plans.
 void plan_slot_reads(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
                      int from, int x0, int y) {
-  const InputTexture& tex = in.inputs->textures[slot];
-  const TextureView& view = in.textures[slot];
-  const bool srgb = slot_is_srgb(slot);
   const std::int32_t* in_span = reads.in_span.data();
-  // Quads from the first pixel's 4x2 block to the last pixel's, an even number: quad q's partner is q ^ 1.
+  // Quads from the first pixel's 4x2 block to the last pixel's, an even number.
   const int qx0 = (x0 + in_span[from]) & ~3, quads = ((((x0 + in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
-  QuadLod* lods = reads.lods.data();
-  quad_lods(t, in, slot, wide, qx0, y, quads, lods);
-  const bool switches = tex.sampler.min != tex.sampler.mag;
+  const MaterialReads::QuadRowPlans& row = reads.quad_rows[slot];
+  if (!row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, slot, wide, reads, y & ~1, qx0, quads);
   std::vector<MaterialReads::Run>& runs = reads.runs[slot];
   float* fraction = reads.fraction[slot].data();
-  ReadPlan plan;
+  const ReadPlan* plan = nullptr;
   for (int j = from, planned = -1; j < reads.count; ++j) {
-    const int q = (((x0 + in_span[j]) & ~1) - qx0) >> 1;
+    const int q = (((x0 + in_span[j]) & ~1) - row.qx0) >> 1;
     if (q != planned) {
-      plan = read_plan(view, tex.sampler, srgb, lods[q], lods[switches ? q ^ 1 : q]), planned = q;
-      if (runs.empty() || !plan.alike(runs.back().plan)) runs.push_back({j, plan});
+      plan = &row.plan[std::size_t(q)], planned = q;
+      if (runs.empty() || !plan->alike(runs.back().plan)) runs.push_back({j, *plan});
     }
-    fraction[j] = plan.fraction;
+    fraction[j] = plan->fraction;
   }
 }
 
@@ -217,7 +235,9 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
 }
 
 void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
-  if (in.wide && in.wide->material_reads.count > 0) flush_deferred(ctx, t, in, frame);
+  if (!in.wide) return;
+  if (in.wide->material_reads.count > 0) flush_deferred(ctx, t, in, frame);
+  in.wide->material_reads.forget_quad_rows();  // the next triangle's quads have their own LODs
 }
 
 }  // namespace pcphong
