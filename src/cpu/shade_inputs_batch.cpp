@@ -57,8 +57,8 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
 
 // Slot `slot`'s plans of the quads of quad row qy from x = qx0 on, into its QuadRowPlans: with
 // those it holds of the same quad row, when the range does not cover them, so that both spans of
-// the row find theirs. Each plan from its quad's LOD and its 4x2 block's other quad's (qx0 is a
-// multiple of 4 and the count even: quad i's partner is i ^ 1).
+// the row find theirs (read_plans: qx0 is a multiple of 4 and the count even, so that quad i's
+// partner is i ^ 1).
 void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
                    int qy, int qx0, int quads) {
   MaterialReads::QuadRowPlans& row = reads.quad_rows[slot];
@@ -68,12 +68,8 @@ void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, int slot,
   }
   if (reads.lods.size() < std::size_t(quads) + MaterialReads::kRoom) reads.lods.resize(std::size_t(quads) + MaterialReads::kRoom);
   if (row.plan.size() < std::size_t(quads)) row.plan.resize(std::size_t(quads));
-  const QuadLod* lods = reads.lods.data();
   quad_lods(t, in, slot, wide, qx0, qy, quads, reads.lods.data());
-  const InputTexture& tex = in.inputs->textures[slot];
-  const bool switches = tex.sampler.min != tex.sampler.mag, srgb = slot_is_srgb(slot);
-  for (int q = 0; q < quads; ++q)
-    row.plan[std::size_t(q)] = read_plan(in.textures[slot], tex.sampler, srgb, lods[q], lods[switches ? q ^ 1 : q]);
+  read_plans(in.textures[slot], in.inputs->textures[slot].sampler, slot_is_srgb(slot), reads.lods.data(), quads, row.plan.data());
   row.qy = qy, row.qx0 = qx0, row.quads = quads;
 }
 

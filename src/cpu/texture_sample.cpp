@@ -305,6 +305,11 @@ ReadPlan read_plan(const TextureView& image, const Sampler& smp, bool srgb, cons
   return reads_float_path(smp, srgb) ? float_path_plan(image, smp, lod, partner) : aos_path_plan(image, smp, lod);
 }
 
+void read_plans(const TextureView& image, const Sampler& smp, bool srgb, const QuadLod* lods, int quads, ReadPlan* out) {
+  const bool switches = smp.min != smp.mag;
+  for (int q = 0; q < quads; ++q) out[q] = read_plan(image, smp, srgb, lods[q], lods[switches ? q ^ 1 : q]);
+}
+
 bool reads_float_path(const Sampler& smp, bool srgb) {
   auto simple = [](Wrap wrap) { return wrap != Wrap::MirroredRepeat; };  // lp_is_simple_wrap_mode
   return srgb || !simple(smp.wrap_s) || !simple(smp.wrap_t);

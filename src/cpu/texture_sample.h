@@ -74,6 +74,11 @@ struct ReadPlan {
   }
 };
 ReadPlan read_plan(const TextureView& image, const Sampler& sampler, bool srgb, const QuadLod& lod, const QuadLod& partner);
+// read_plan of each quad [0, quads) of a row whose first quad starts a 4x2 block: quad q's partner
+// is q ^ 1 (its block's other quad) where the sampler switches between min and mag filters. One
+// call a row: a call a quad, its plan returned through memory, cost a textured pixel 7 % (perf,
+// MultiUVTest).
+void read_plans(const TextureView& image, const Sampler& sampler, bool srgb, const QuadLod* lods, int quads, ReadPlan* out);
 
 // The reads a vector of pixels at a time (texture_sample_wide-inl.h, the chosen target's:
 // ShadeStaging::sample_run): sample_texture of pixels [0, n) whose plans (read_plan) are alike,
