@@ -112,13 +112,48 @@ HWY_INLINE V SrgbDecodeLanes(VI c8) {
   return hn::IfThenElse(hn::Le(x, hn::Set(d, K::kLinearUpTo)), hn::Mul(x, hn::Set(d, K::kLow)), poly);
 }
 
-// fetch8 (indices clamped into the level) and decode: the sRGB table for r, g, b of an sRGB
-// image, else c * fl(1 / 255).
-HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) {
-  const D d;
+// fetch8: the texels at (x, y), indices clamped into the level.
+HWY_INLINE VI Fetch(const Level& l, VI x, VI y) {
   const DI di;
   x = Clamp(x, 0, l.w - 1), y = Clamp(y, 0, l.h - 1);
-  const VI texel = hn::GatherIndex(di, l.texels, hn::Add(hn::Mul(y, hn::Set(di, l.w)), x));
+  return hn::GatherIndex(di, l.texels, hn::Add(hn::Mul(y, hn::Set(di, l.w)), x));
+}
+
+// A linear filter's two texels of a row, (x0, y) and (x1, y), as two Fetch would give them. Where
+// the level is two texels wide or more, one 64-bit gather takes the pair (p, p + 1), p =
+// min(x0, w - 2) (in the level always), which holds x0 and, but across a REPEAT edge, x1; a
+// 32-bit gather takes x1 in the vectors with a lane across it. Half the elements gathered:
+// waiting on gathers was most of a textured pixel's reads (perf, MultiUVTest).
+struct Pair {
+  VI a, b;
+};
+HWY_INLINE Pair FetchPair(const Level& l, VI x0, VI x1, VI y) {
+  const DI di;
+#if HWY_TARGET == HWY_SCALAR || HWY_TARGET == HWY_EMU128
+  return {Fetch(l, x0, y), Fetch(l, x1, y)};
+#else
+  if (l.w < 2) return {Fetch(l, x0, y), Fetch(l, x1, y)};
+  x0 = Clamp(x0, 0, l.w - 1), x1 = Clamp(x1, 0, l.w - 1);
+  const VI row = hn::Mul(Clamp(y, 0, l.h - 1), hn::Set(di, l.w));
+  const VI p = hn::Min(x0, hn::Set(di, l.w - 2)), at = hn::Add(row, p);
+  const hn::Half<DI> dh;
+  const hn::Repartition<std::int64_t, DI> d64;
+  const auto* base = reinterpret_cast<const std::int64_t*>(l.texels);
+  const auto lower = hn::GatherOffset(d64, base, hn::ShiftLeft<2>(hn::PromoteTo(d64, hn::LowerHalf(dh, at))));
+  const auto upper = hn::GatherOffset(d64, base, hn::ShiftLeft<2>(hn::PromoteTo(d64, hn::UpperHalf(dh, at))));
+  const VI first = hn::ConcatEven(di, hn::BitCast(di, upper), hn::BitCast(di, lower));  // the texels at p
+  const VI second = hn::ConcatOdd(di, hn::BitCast(di, upper), hn::BitCast(di, lower));  // at p + 1
+  const auto b_first = hn::Eq(x1, p), b_in_pair = hn::Or(b_first, hn::Eq(x1, hn::Add(p, hn::Set(di, 1))));
+  Pair out{hn::IfThenElse(hn::Eq(x0, p), first, second), hn::IfThenElse(b_first, first, second)};
+  if (!hn::AllTrue(di, b_in_pair)) out.b = hn::IfThenElse(b_in_pair, out.b, hn::GatherIndex(di, l.texels, hn::Add(row, x1)));
+  return out;
+#endif
+}
+
+// Decode: the sRGB table for r, g, b of an sRGB image, else c * fl(1 / 255).
+HWY_INLINE V4 Decode(VI texel, bool srgb) {
+  const D d;
+  const DI di;
   const VI byte = hn::Set(di, 255);
   const V inv255 = hn::Set(d, std::bit_cast<float>(0x3B808081u));
   const VI c8[4] = {hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
@@ -128,6 +163,7 @@ HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) {
     out.c[k] = srgb && k < 3 ? SrgbDecodeLanes(c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
   return out;
 }
+HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) { return Decode(Fetch(l, x, y), srgb); }
 
 // fma(w, b - a, a) per channel.
 HWY_INLINE V4 Lerp(V w, const V4& a, const V4& b) {
@@ -147,8 +183,9 @@ HWY_INLINE V4 FilterLevel(const Level& l, const Sampler& smp, bool pot_w, bool p
     x.weight = hn::IfThenElseZero(hn::Gt(x.weight, half), one);
     y.weight = hn::IfThenElseZero(hn::Gt(y.weight, half), one);
   }
-  const V4 r0 = Lerp(x.weight, Texel(l, x.i0, y.i0, srgb), Texel(l, x.i1, y.i0, srgb));
-  const V4 r1 = Lerp(x.weight, Texel(l, x.i0, y.i1, srgb), Texel(l, x.i1, y.i1, srgb));
+  const Pair p0 = FetchPair(l, x.i0, x.i1, y.i0), p1 = FetchPair(l, x.i0, x.i1, y.i1);
+  const V4 r0 = Lerp(x.weight, Decode(p0.a, srgb), Decode(p0.b, srgb));
+  const V4 r1 = Lerp(x.weight, Decode(p1.a, srgb), Decode(p1.b, srgb));
   return Lerp(y.weight, r0, r1);
 }
 
@@ -200,14 +237,13 @@ struct C4 {
   VI c[4];
 };
 
-HWY_INLINE C4 Texel8(const Level& l, VI x, VI y) {
+HWY_INLINE C4 Channels8(VI texel) {
   const DI di;
-  x = Clamp(x, 0, l.w - 1), y = Clamp(y, 0, l.h - 1);
-  const VI texel = hn::GatherIndex(di, l.texels, hn::Add(hn::Mul(y, hn::Set(di, l.w)), x));
   const VI byte = hn::Set(di, 255);
   return {{hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
            hn::And(hn::ShiftRight<24>(texel), byte)}};
 }
+HWY_INLINE C4 Texel8(const Level& l, VI x, VI y) { return Channels8(Fetch(l, x, y)); }
 
 // lerp8(w, a, b) = a + ((w (b - a) + 128) >> 8), arithmetic shift.
 HWY_INLINE C4 Lerp8(VI w, const C4& a, const C4& b) {
@@ -220,8 +256,9 @@ HWY_INLINE C4 Lerp8(VI w, const C4& a, const C4& b) {
 HWY_INLINE C4 FilterLevel8(const Level& l, const Sampler& smp, bool pot_w, bool pot_h, Filter filter, V s, V t) {
   if (filter == Filter::Nearest) return Texel8(l, NearestAxis8(s, l.w, pot_w, smp.wrap_s), NearestAxis8(t, l.h, pot_h, smp.wrap_t));
   const Tap8 x = LinearAxis8(s, l.w, pot_w, smp.wrap_s), y = LinearAxis8(t, l.h, pot_h, smp.wrap_t);
-  const C4 r0 = Lerp8(x.weight, Texel8(l, x.i0, y.i0), Texel8(l, x.i1, y.i0));
-  const C4 r1 = Lerp8(x.weight, Texel8(l, x.i0, y.i1), Texel8(l, x.i1, y.i1));
+  const Pair p0 = FetchPair(l, x.i0, x.i1, y.i0), p1 = FetchPair(l, x.i0, x.i1, y.i1);
+  const C4 r0 = Lerp8(x.weight, Channels8(p0.a), Channels8(p0.b));
+  const C4 r1 = Lerp8(x.weight, Channels8(p1.a), Channels8(p1.b));
   return Lerp8(y.weight, r0, r1);
 }
 
