@@ -18,9 +18,15 @@ namespace pcphong {
 // index -1 (discarded) is skipped.
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha) {
   MaterialPixels& px = wide.material_pixels;
-  px.pack8 = frame.format == ColourFormat::Unorm8 && !alpha;
+  // An 8-bit frame's pixels are packed by the kernel, blended there too (what is under a blended
+  // pixel read first: a batch's pixels are of one triangle, each its own).
+  px.pack8 = frame.format == ColourFormat::Unorm8;
+  px.blend_alpha = px.pack8 ? alpha : nullptr;
+  if (px.blend_alpha)
+    for (std::size_t j = 0; j < std::size_t(px.count); ++j)
+      if (px.pixel[j] >= 0) std::memcpy(&px.under[j], &frame.rgba8[std::size_t(px.pixel[j])], sizeof(Rgba8));
   wide.light_material(ctx, px);
-  if (px.pack8) {  // PackRgba8: to_rgba8 of the colour below, a NaN channel 0
+  if (px.pack8) {  // PackRgba8 or BlendPackRgba8: to_rgba8 of the colour below, a NaN channel 0
     for (std::size_t j = 0; j < std::size_t(px.count); ++j)
       if (px.pixel[j] >= 0) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
     px.count = 0;

@@ -253,6 +253,28 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
   return hn::Or(hn::Or(rg, hn::ShiftLeft<16>(Unorm8(c.z))), hn::Set(di, int32_t(0xff000000u)));
 }
 
+// blend_over (shade.cpp) of colour c, its NaN channels 0 (write_staged), by alpha over the RGBA8
+// pixels `under` (from_rgba8: each channel / 255), packed as to_rgba8 packs: each channel
+// c alpha + dst (1 - alpha), products rounded apart, a NaN result 0; alpha's own alpha + dst (1 - alpha).
+HWY_INLINE hn::Vec<DI> BlendPackRgba8(const V3& c, hn::Vec<DI> under, V alpha) {
+  const D d;
+  const DI di;
+  const hn::Vec<DI> byte = hn::Set(di, 255);
+  const V k255 = hn::Set(d, 255.0f), rest = hn::Sub(hn::Set(d, 1.0f), alpha);
+  const V dst[4] = {hn::Div(hn::ConvertTo(d, hn::And(under, byte)), k255),
+                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<8>(under), byte)), k255),
+                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<16>(under), byte)), k255),
+                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<24>(under), byte)), k255)};
+  auto zero_nan = [](V v) { return hn::IfThenZeroElse(hn::IsNaN(v), v); };
+  const V src[3] = {zero_nan(c.x), zero_nan(c.y), zero_nan(c.z)};
+  hn::Vec<DI> packed = hn::Zero(di);
+  for (int k = 0; k < 3; ++k) {
+    const V out = zero_nan(hn::Add(hn::Mul(src[k], alpha), hn::Mul(dst[k], rest)));
+    packed = hn::Or(packed, hn::ShiftLeftSame(Unorm8(out), 8 * k));
+  }
+  return hn::Or(packed, hn::ShiftLeft<24>(Unorm8(zero_nan(hn::Add(alpha, hn::Mul(dst[3], rest))))));
+}
+
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
 // Pixels are lit kLitTogether vectors at a time where as many are at hand (Phong: that many chains
@@ -312,7 +334,12 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
     hn::StoreU(c[k].x, d, px.colour[0].data() + i);
     hn::StoreU(c[k].y, d, px.colour[1].data() + i);
     hn::StoreU(c[k].z, d, px.colour[2].data() + i);
-    if (px.pack8) hn::StoreU(PackRgba8(c[k]), DI(), px.packed.data() + i);
+    if (px.pack8 && px.blend_alpha) {
+      const hn::Vec<DI> under = hn::LoadU(DI(), px.under.data() + i);
+      hn::StoreU(BlendPackRgba8(c[k], under, hn::LoadU(d, px.blend_alpha + i)), DI(), px.packed.data() + i);
+    } else if (px.pack8) {
+      hn::StoreU(PackRgba8(c[k]), DI(), px.packed.data() + i);
+    }
   }
 }
 

@@ -116,13 +116,17 @@ struct MaterialPixels {
   static constexpr std::size_t kRoom = 16;  // the widest target's lanes (AVX-512)
   std::vector<float> normal[3], position[3], ambient[3], diffuse[3], specular[3], shininess, colour[3];
   std::vector<std::int32_t> pixel;  // the pixel's index in its span
-  // With pack8 the kernel also writes each colour as the 8-bit frame takes it (to_rgba8, alpha 1).
+  // With pack8 the kernel also writes each colour as the 8-bit frame takes it (to_rgba8, alpha 1);
+  // with blend_alpha as well (alphaMode BLEND), blended over `under`, the frame's value beneath each
+  // (blend_over of from_rgba8, then to_rgba8), by each one's alpha (a vector's room past count).
   bool pack8 = false;
-  std::vector<std::int32_t> packed;
+  const float* blend_alpha = nullptr;
+  std::vector<std::int32_t> packed, under;
   int count = 0;
   void reserve(std::size_t n) {
     if (shininess.size() >= n + kRoom) return;
     packed.resize(n + kRoom);
+    under.resize(n + kRoom);
     for (int c = 0; c < 3; ++c)
       for (std::vector<float>* v : {&normal[c], &position[c], &ambient[c], &diffuse[c], &specular[c], &colour[c]}) v->resize(n + kRoom);
     shininess.resize(n + kRoom);
