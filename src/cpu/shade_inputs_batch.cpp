@@ -90,9 +90,20 @@ void plan_slot_reads(const SetupTriangle& t, const InputSpan<float>& in, int slo
   if (!row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, slot, wide, reads, y & ~1, qx0, quads);
   std::vector<MaterialReads::Run>& runs = reads.runs[slot];
   float* fraction = reads.fraction[slot].data();
+  auto quad_of = [&](int j) { return (((x0 + in_span[j]) & ~1) - row.qx0) >> 1; };
+  const ReadPlan* plans = row.plan.data();
+  const int first = quad_of(from), last = quad_of(reads.count - 1);
+  if (std::all_of(plans + first + 1, plans + last + 1, [&](const ReadPlan& p) { return p.alike(plans[first]); })) {
+    // The span's quads alike, as a triangle's are but where its LOD crosses a level: one run, and
+    // the fractions only where they are read (SampleRun: with mip_lerp).
+    if (runs.empty() || !plans[first].alike(runs.back().plan)) runs.push_back({from, plans[first]});
+    if (plans[first].mip_lerp)
+      for (int j = from; j < reads.count; ++j) fraction[j] = plans[quad_of(j)].fraction;
+    return;
+  }
   const ReadPlan* plan = nullptr;
   for (int j = from, planned = -1; j < reads.count; ++j) {
-    const int q = (((x0 + in_span[j]) & ~1) - row.qx0) >> 1;
+    const int q = quad_of(j);
     if (q != planned) {
       plan = &row.plan[std::size_t(q)], planned = q;
       if (runs.empty() || !plan->alike(runs.back().plan)) runs.push_back({j, *plan});
