@@ -139,13 +139,19 @@ void depth_test_span(const SetupTriangle& t, int x0, int count, int y, const Ima
   float* depth = reads.span_depth.data();
   depth_row(t.z, x0, count, y, depth);
   const std::size_t row = frame.index(x0, y);
+  // Locals, not the members: a store to pixel[] or in_span[] could be one to reads.count for all
+  // the compiler knows, which it then reloaded every pixel.
+  const float* stored = frame.depth.data() + row;
+  float* passed = reads.depth.data();
+  std::int32_t *pixel = reads.pixel.data(), *in_span = reads.in_span.data();
+  std::size_t j = std::size_t(reads.count);
   for (int i = 0; i < count; ++i)
-    if (depth[i] < frame.depth[row + std::size_t(i)]) {
-      const std::size_t j = std::size_t(reads.count++);
-      reads.depth[j] = depth[i];
-      reads.pixel[j] = std::int32_t(row + std::size_t(i));
-      reads.in_span[j] = i;
+    if (depth[i] < stored[i]) {
+      passed[j] = depth[i];
+      pixel[j] = std::int32_t(row + std::size_t(i));
+      in_span[j++] = i;
     }
+  reads.count = int(j);
 }
 
 // The varyings of the span's pixels [from, count) of `reads`, from the triangle's planes as the
