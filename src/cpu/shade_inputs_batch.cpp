@@ -61,37 +61,35 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
   wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
 }
 
-// Slot `slot`'s plans of the quads of quad row qy from x = qx0 on, into its QuadRowPlans: with
-// those it holds of the same quad row, when the range does not cover them, so that both spans of
-// the row find theirs (read_plans: qx0 is a multiple of 4 and the count even, so that quad i's
-// partner is i ^ 1).
-void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
-                   int qy, int qx0, int quads) {
-  MaterialReads::QuadRowPlans& row = reads.quad_rows[slot];
+// The plans of the quads of quad row qy from x = qx0 on, for each slot read, into quad_plans: with
+// the quads the row holds, when the range does not cover them, so that both spans of the row find
+// theirs (read_plans: qx0 is a multiple of 4 and the count even, so that quad i's partner is i ^ 1).
+void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, const bool (&read)[kTextureSlots],
+                   const ShadeStaging& wide, MaterialReads& reads, int qy, int qx0, int quads) {
+  MaterialReads::QuadRow& row = reads.quad_row;
   if (row.qy == qy) {
     const int end = std::max(qx0 + 2 * quads, row.qx0 + 2 * row.quads);
     qx0 = std::min(qx0, row.qx0), quads = (end - qx0) / 2;
   }
+  row = {qy, qx0, quads};
   if (reads.lods.size() < std::size_t(quads) + MaterialReads::kRoom) reads.lods.resize(std::size_t(quads) + MaterialReads::kRoom);
-  if (row.plan.size() < std::size_t(quads)) row.plan.resize(std::size_t(quads));
-  quad_lods(t, in, slot, wide, qx0, qy, quads, reads.lods.data());
-  read_plans(in.textures[slot], in.inputs->textures[slot].sampler, slot_is_srgb(slot), reads.lods.data(), quads, row.plan.data());
-  row.qy = qy, row.qx0 = qx0, row.quads = quads;
+  for (int slot = 0; slot < kTextureSlots; ++slot) {
+    if (!read[slot]) continue;
+    std::vector<ReadPlan>& plans = reads.quad_plans[slot];
+    if (plans.size() < std::size_t(quads)) plans.resize(std::size_t(quads));
+    quad_lods(t, in, slot, wide, qx0, qy, quads, reads.lods.data());
+    read_plans(in.textures[slot], in.inputs->textures[slot].sampler, slot_is_srgb(slot), reads.lods.data(), quads, plans.data());
+  }
 }
 
 // Slot `slot`'s plan for each of the span's pixels [from, count) of `reads`, from its quad row's
 // plans (plan_quad_row), kept as runs of alike plans.
-void plan_slot_reads(const SetupTriangle& t, const InputSpan<float>& in, int slot, const ShadeStaging& wide, MaterialReads& reads,
-                     int from, int x0, int y) {
+void plan_slot_reads(int slot, MaterialReads& reads, int from, int x0) {
   const std::int32_t* in_span = reads.in_span.data();
-  // Quads from the first pixel's 4x2 block to the last pixel's, an even number.
-  const int qx0 = (x0 + in_span[from]) & ~3, quads = ((((x0 + in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
-  const MaterialReads::QuadRowPlans& row = reads.quad_rows[slot];
-  if (!row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, slot, wide, reads, y & ~1, qx0, quads);
   std::vector<MaterialReads::Run>& runs = reads.runs[slot];
   float* fraction = reads.fraction[slot].data();
-  auto quad_of = [&](int j) { return (((x0 + in_span[j]) & ~1) - row.qx0) >> 1; };
-  const ReadPlan* plans = row.plan.data();
+  auto quad_of = [&, qx0 = reads.quad_row.qx0](int j) { return (((x0 + in_span[j]) & ~1) - qx0) >> 1; };
+  const ReadPlan* plans = reads.quad_plans[slot].data();
   const int first = quad_of(from), last = quad_of(reads.count - 1);
   if (std::all_of(plans + first + 1, plans + last + 1, [&](const ReadPlan& p) { return p.alike(plans[first]); })) {
     // The span's quads alike, as a triangle's are but where its LOD crosses a level: one run, and
@@ -105,7 +103,7 @@ void plan_slot_reads(const SetupTriangle& t, const InputSpan<float>& in, int slo
   for (int j = from, planned = -1; j < reads.count; ++j) {
     const int q = quad_of(j);
     if (q != planned) {
-      plan = &row.plan[std::size_t(q)], planned = q;
+      plan = &plans[q], planned = q;
       if (runs.empty() || !plan->alike(runs.back().plan)) runs.push_back({j, *plan});
     }
     fraction[j] = plan->fraction;
@@ -249,14 +247,18 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     for (const int k : std::span(used, std::size_t(used_count))) end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
     wide.material_varyings(ends, tw, count, from, reads);
   }
+  // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
+  const int qx0 = (x0 + reads.in_span[from]) & ~3;
+  const int quads = ((((x0 + reads.in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
+  if (!reads.quad_row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, read, wide, reads, y & ~1, qx0, quads);
   for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) plan_slot_reads(t, in, slot, wide, reads, from, x0, y);
+    if (read[slot]) plan_slot_reads(slot, reads, from, x0);
 }
 
 void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
   if (!in.wide) return;
   if (in.wide->material_reads.count > 0) flush_deferred(ctx, t, in, frame);
-  in.wide->material_reads.forget_quad_rows();  // the next triangle's quads have their own LODs
+  in.wide->material_reads.forget_quad_row();  // the next triangle's quads have their own LODs
 }
 
 }  // namespace pcphong

@@ -253,26 +253,33 @@ HWY_INLINE hn::Vec<DI> PackRgba8(const V3& c) {
   return hn::Or(hn::Or(rg, hn::ShiftLeft<16>(Unorm8(c.z))), hn::Set(di, int32_t(0xff000000u)));
 }
 
+// The four channels of RGBA8 pixels, each one little-endian 32-bit word (Rgba8), r first.
+struct Rgba8Lanes {
+  hn::Vec<DI> c[4];
+};
+HWY_INLINE Rgba8Lanes UnpackRgba8(hn::Vec<DI> packed) {
+  const hn::Vec<DI> byte = hn::Set(DI(), 255);
+  return {{hn::And(packed, byte), hn::And(hn::ShiftRight<8>(packed), byte), hn::And(hn::ShiftRight<16>(packed), byte),
+           hn::And(hn::ShiftRight<24>(packed), byte)}};
+}
+
 // blend_over (shade.cpp) of colour c, its NaN channels 0 (write_staged), by alpha over the RGBA8
 // pixels `under` (from_rgba8: each channel / 255), packed as to_rgba8 packs: each channel
-// c alpha + dst (1 - alpha), products rounded apart, a NaN result 0; alpha's own alpha + dst (1 - alpha).
+// c alpha + dst (1 - alpha), products rounded apart; alpha's own alpha + dst (1 - alpha). A NaN
+// result, which blend_over makes 0, Unorm8 makes 0 too.
 HWY_INLINE hn::Vec<DI> BlendPackRgba8(const V3& c, hn::Vec<DI> under, V alpha) {
   const D d;
-  const DI di;
-  const hn::Vec<DI> byte = hn::Set(di, 255);
   const V k255 = hn::Set(d, 255.0f), rest = hn::Sub(hn::Set(d, 1.0f), alpha);
-  const V dst[4] = {hn::Div(hn::ConvertTo(d, hn::And(under, byte)), k255),
-                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<8>(under), byte)), k255),
-                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<16>(under), byte)), k255),
-                    hn::Div(hn::ConvertTo(d, hn::And(hn::ShiftRight<24>(under), byte)), k255)};
-  auto zero_nan = [](V v) { return hn::IfThenZeroElse(hn::IsNaN(v), v); };
-  const V src[3] = {zero_nan(c.x), zero_nan(c.y), zero_nan(c.z)};
-  hn::Vec<DI> packed = hn::Zero(di);
+  const Rgba8Lanes u = UnpackRgba8(under);
+  V dst[4];
+  for (int k = 0; k < 4; ++k) dst[k] = hn::Div(hn::ConvertTo(d, u.c[k]), k255);
+  const V src[3] = {c.x, c.y, c.z};
+  hn::Vec<DI> packed = hn::ShiftLeft<24>(Unorm8(hn::Add(alpha, hn::Mul(dst[3], rest))));
   for (int k = 0; k < 3; ++k) {
-    const V out = zero_nan(hn::Add(hn::Mul(src[k], alpha), hn::Mul(dst[k], rest)));
-    packed = hn::Or(packed, hn::ShiftLeftSame(Unorm8(out), 8 * k));
+    const V colour = hn::IfThenZeroElse(hn::IsNaN(src[k]), src[k]);
+    packed = hn::Or(packed, hn::ShiftLeftSame(Unorm8(hn::Add(hn::Mul(colour, alpha), hn::Mul(dst[k], rest))), 8 * k));
   }
-  return hn::Or(packed, hn::ShiftLeft<24>(Unorm8(zero_nan(hn::Add(alpha, hn::Mul(dst[3], rest))))));
+  return packed;
 }
 
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);

@@ -151,25 +151,23 @@ struct MaterialReads {
     ReadPlan plan;
   };
   std::vector<Run> runs[kTextureSlots];
-  // Per slot, the plans of the quads of one quad row of the triangle being staged, quads from
-  // x = qx0 on, two pixels apart: a quad's LOD is the same for the spans of both its pixel rows
+  // The quads of one quad row of the triangle being staged, from x = qx0 on, two pixels apart, and
+  // per slot their plans: a quad's LOD is the same for the spans of both its pixel rows
   // (MESA-TEXTURES.md: one LOD per 2x2 quad), so the second span finds its plans here. qy = -1:
-  // none (forget_quad_rows, at each triangle's end).
-  struct QuadRowPlans {
+  // none (forget_quad_row, at each triangle's end).
+  struct QuadRow {
     int qy = -1, qx0 = 0, quads = 0;
-    std::vector<ReadPlan> plan;
     bool holds(int y, int x0, int n) const { return qy == y && x0 >= qx0 && x0 + 2 * n <= qx0 + 2 * quads; }
   };
-  QuadRowPlans quad_rows[kTextureSlots];
+  QuadRow quad_row;
+  std::vector<ReadPlan> quad_plans[kTextureSlots];
   std::vector<std::int32_t> pixel, in_span;
   std::vector<QuadLod> lods;   // one slot's, of a quad row's quads (and their 4x2 blocks' partners)
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
   std::vector<float> span_depth;  // a span's depths (depth_row)
   std::vector<float> alpha;    // their base colours' alphas
   int count = 0;
-  void forget_quad_rows() {
-    for (QuadRowPlans& r : quad_rows) r.qy = -1;
-  }
+  void forget_quad_row() { quad_row.qy = -1; }
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
     n = std::max(n, std::size_t(kBatch));

@@ -5,8 +5,8 @@
 // tests/test_wide.cpp holds it to sample_texture bit for bit.
 // A textual part of shade_wide.cpp, which includes it inside its Highway target namespace once for
 // each target (foreach_target), so it has no include guard and includes nothing itself:
-// shade_wide.cpp stays the one file that includes Highway. It uses its types (D, DI, V, M) and
-// StdMax.
+// shade_wide.cpp stays the one file that includes Highway. It uses its types (D, DI, V, M),
+// StdMax and UnpackRgba8.
 // NOLINT(build/header_guard)
 
 namespace texture_wide {
@@ -153,14 +153,11 @@ HWY_INLINE Pair FetchPair(const Level& l, VI x0, VI x1, VI y) {
 // Decode: the sRGB table for r, g, b of an sRGB image, else c * fl(1 / 255).
 HWY_INLINE V4 Decode(VI texel, bool srgb) {
   const D d;
-  const DI di;
-  const VI byte = hn::Set(di, 255);
   const V inv255 = hn::Set(d, std::bit_cast<float>(0x3B808081u));
-  const VI c8[4] = {hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
-                    hn::And(hn::ShiftRight<24>(texel), byte)};
+  const Rgba8Lanes c8 = UnpackRgba8(texel);
   V4 out;
   for (int k = 0; k < 4; ++k)
-    out.c[k] = srgb && k < 3 ? SrgbDecodeLanes(c8[k]) : hn::Mul(hn::ConvertTo(d, c8[k]), inv255);
+    out.c[k] = srgb && k < 3 ? SrgbDecodeLanes(c8.c[k]) : hn::Mul(hn::ConvertTo(d, c8.c[k]), inv255);
   return out;
 }
 HWY_INLINE V4 Texel(const Level& l, VI x, VI y, bool srgb) { return Decode(Fetch(l, x, y), srgb); }
@@ -233,17 +230,8 @@ HWY_INLINE Tap8 LinearAxis8(V s, int w, bool pot, Wrap wrap) {
   return tap;
 }
 
-struct C4 {
-  VI c[4];
-};
-
-HWY_INLINE C4 Channels8(VI texel) {
-  const DI di;
-  const VI byte = hn::Set(di, 255);
-  return {{hn::And(texel, byte), hn::And(hn::ShiftRight<8>(texel), byte), hn::And(hn::ShiftRight<16>(texel), byte),
-           hn::And(hn::ShiftRight<24>(texel), byte)}};
-}
-HWY_INLINE C4 Texel8(const Level& l, VI x, VI y) { return Channels8(Fetch(l, x, y)); }
+using C4 = Rgba8Lanes;  // a texel's channels, and their lerps
+HWY_INLINE C4 Texel8(const Level& l, VI x, VI y) { return UnpackRgba8(Fetch(l, x, y)); }
 
 // lerp8(w, a, b) = a + ((w (b - a) + 128) >> 8), arithmetic shift.
 HWY_INLINE C4 Lerp8(VI w, const C4& a, const C4& b) {
@@ -257,8 +245,8 @@ HWY_INLINE C4 FilterLevel8(const Level& l, const Sampler& smp, bool pot_w, bool 
   if (filter == Filter::Nearest) return Texel8(l, NearestAxis8(s, l.w, pot_w, smp.wrap_s), NearestAxis8(t, l.h, pot_h, smp.wrap_t));
   const Tap8 x = LinearAxis8(s, l.w, pot_w, smp.wrap_s), y = LinearAxis8(t, l.h, pot_h, smp.wrap_t);
   const Pair p0 = FetchPair(l, x.i0, x.i1, y.i0), p1 = FetchPair(l, x.i0, x.i1, y.i1);
-  const C4 r0 = Lerp8(x.weight, Channels8(p0.a), Channels8(p0.b));
-  const C4 r1 = Lerp8(x.weight, Channels8(p1.a), Channels8(p1.b));
+  const C4 r0 = Lerp8(x.weight, UnpackRgba8(p0.a), UnpackRgba8(p0.b));
+  const C4 r1 = Lerp8(x.weight, UnpackRgba8(p1.a), UnpackRgba8(p1.b));
   return Lerp8(y.weight, r0, r1);
 }
 
