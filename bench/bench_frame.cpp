@@ -48,10 +48,11 @@ void BM_Frame(benchmark::State& state, const Scene* scene_ptr, int threads) {
 }
 
 // The Khronos scenes of many triangles a few pixels across, where the bar is hardest (README),
-// and MultiUVTest: a few large triangles, each pixel reading two textures (docs/textures.md).
+// MultiUVTest: a few large triangles, each pixel reading two textures, and LightsPunctualLamp: small
+// triangles of four textures under five point lights, some blended (docs/textures.md).
 const char* const kKhronosScenes[] = {"Suzanne/Suzanne.gltf", "Duck/Duck.glb",
                                       "MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf",
-                                      "MultiUVTest/MultiUVTest.gltf"};
+                                      "MultiUVTest/MultiUVTest.gltf", "LightsPunctualLamp/LightsPunctualLamp.gltf"};
 
 void register_frame(const std::string& name, const Scene* scene) {
   for (int threads : {1, 2})
