@@ -54,15 +54,27 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
-  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask", "alpha-blend", "checker", "vertex-colours"}) {
-    const Scene scene = find_builtin_scene(name)->make();
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const char* name : {"textured-corridor", "normal-mapped", "alpha-mask", "alpha-blend", "checker", "vertex-colours"})
+    scenes.emplace_back(name, find_builtin_scene(name)->make());
+  // And the corridor with every map one image under one sampler through one set of coordinates, as
+  // real scenes' maps mostly are:
+  // slots read through the same coordinates share their LODs, and on the same path their plans
+  // (shade_inputs_batch.cpp, find_twins).
+  Scene alike = find_builtin_scene("textured-corridor")->make();
+  for (Texture& t : alike.textures) t = alike.textures[0];
+  for (Material& m : alike.materials)
+    for (TextureRef* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.occlusion_texture, &m.emissive_texture})
+      r->texcoord = 0;
+  scenes.emplace_back("textured-corridor (maps alike)", std::move(alike));
+  for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {200, 150});
     for (const char* model : {"exact", "affine", "plane", "cubic"})
       for (const auto& [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
         const Image scalar = render(scene, view, model, "scalar", colour8, records);
         for (const std::string& target : targets) {
           const Image wide = render(scene, view, model, target, colour8, records);
-          const std::string what = std::string(name) + " " + model + " " + target + (colour8 ? " 8-bit" : "") +
+          const std::string what = name + " " + model + " " + target + (colour8 ? " 8-bit" : "") +
                                    (records ? "" : " without bounds");
           if (colour8) ASSERT_TRUE(scalar.rgba8 == wide.rgba8) << what;
           else ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << what;

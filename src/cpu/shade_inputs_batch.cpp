@@ -61,6 +61,34 @@ void quad_lods(const SetupTriangle& t, const InputSpan<float>& in, int slot, con
   wide.quad_lods(planes, view, tex.sampler, qx0, y & ~1, quads, out);
 }
 
+// For each slot read, the earlier slot whose LODs it shares: read through the same texture
+// coordinates, an image of the same size and level count, the same filters (all quad_lod reads of
+// an image and sampler); and whose plans it shares too: read on the same path (read_plan: the path
+// and the level count). Real scenes' maps are mostly alike (Suzanne's, VC's: base colour and one
+// linear map; LightsPunctualLamp's four): one LOD for them all, one plan per path. Else itself.
+void find_twins(const InputSpan<float>& in, const bool (&read)[kTextureSlots], MaterialReads& reads) {
+  for (int slot = 0; slot < kTextureSlots; ++slot) {
+    reads.lod_source[slot] = reads.plan_source[slot] = slot;
+    if (!read[slot]) continue;
+    const InputTexture& tex = in.inputs->textures[slot];
+    const TextureView& view = in.textures[slot];
+    for (int r = 0; r < slot; ++r) {
+      const InputTexture& other = in.inputs->textures[r];
+      const TextureView& other_view = in.textures[r];
+      const bool lods_alike = read[r] && other.texcoord == tex.texcoord && other_view.levels.size() == view.levels.size() &&
+                              other_view.levels[0].width == view.levels[0].width &&
+                              other_view.levels[0].height == view.levels[0].height && other.sampler.min == tex.sampler.min &&
+                              other.sampler.mag == tex.sampler.mag && other.sampler.mip == tex.sampler.mip;
+      if (!lods_alike) continue;
+      reads.lod_source[slot] = reads.lod_source[r];
+      if (reads_float_path(other.sampler, slot_is_srgb(r)) == reads_float_path(tex.sampler, slot_is_srgb(slot))) {
+        reads.plan_source[slot] = reads.plan_source[r];
+        break;
+      }
+    }
+  }
+}
+
 // The plans of the quads of quad row qy from x = qx0 on, for each slot read, into quad_plans: with
 // the quads the row holds, when the range does not cover them, so that both spans of the row find
 // theirs (read_plans: qx0 is a multiple of 4 and the count even, so that quad i's partner is i ^ 1).
@@ -72,13 +100,22 @@ void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, const boo
     qx0 = std::min(qx0, row.qx0), quads = (end - qx0) / 2;
   }
   row = {qy, qx0, quads};
-  if (reads.lods.size() < std::size_t(quads) + MaterialReads::kRoom) reads.lods.resize(std::size_t(quads) + MaterialReads::kRoom);
   for (int slot = 0; slot < kTextureSlots; ++slot) {
-    if (!read[slot]) continue;
+    if (!read[slot] || reads.plan_source[slot] != slot) continue;
+    std::vector<QuadLod>& lods = reads.lods[reads.lod_source[slot]];
+    if (reads.lod_source[slot] == slot) {
+      if (lods.size() < std::size_t(quads) + MaterialReads::kRoom) lods.resize(std::size_t(quads) + MaterialReads::kRoom);
+      quad_lods(t, in, slot, wide, qx0, qy, quads, lods.data());
+    }
     std::vector<ReadPlan>& plans = reads.quad_plans[slot];
-    if (plans.size() < std::size_t(quads)) plans.resize(std::size_t(quads));
-    quad_lods(t, in, slot, wide, qx0, qy, quads, reads.lods.data());
-    read_plans(in.textures[slot], in.inputs->textures[slot].sampler, slot_is_srgb(slot), reads.lods.data(), quads, plans.data());
+    std::vector<std::int32_t>& until = reads.alike_until[slot];
+    std::vector<float>& fraction = reads.column_fraction[slot];
+    if (plans.size() < std::size_t(quads)) plans.resize(std::size_t(quads)), until.resize(std::size_t(quads)), fraction.resize(2 * std::size_t(quads));
+    read_plans(in.textures[slot], in.inputs->textures[slot].sampler, slot_is_srgb(slot), lods.data(), quads, plans.data());
+    for (std::size_t q = std::size_t(quads); q-- > 0;) {
+      until[q] = q + 1 < std::size_t(quads) && plans[q].alike(plans[q + 1]) ? until[q + 1] : std::int32_t(q + 1);
+      fraction[2 * q] = fraction[2 * q + 1] = plans[q].fraction;
+    }
   }
 }
 
@@ -88,15 +125,20 @@ void plan_slot_reads(int slot, MaterialReads& reads, int from, int x0) {
   const std::int32_t* in_span = reads.in_span.data();
   std::vector<MaterialReads::Run>& runs = reads.runs[slot];
   float* fraction = reads.fraction[slot].data();
-  auto quad_of = [&, qx0 = reads.quad_row.qx0](int j) { return (((x0 + in_span[j]) & ~1) - qx0) >> 1; };
+  const int qx0 = reads.quad_row.qx0;
+  auto quad_of = [&](int j) { return (((x0 + in_span[j]) & ~1) - qx0) >> 1; };
   const ReadPlan* plans = reads.quad_plans[slot].data();
   const int first = quad_of(from), last = quad_of(reads.count - 1);
-  if (std::all_of(plans + first + 1, plans + last + 1, [&](const ReadPlan& p) { return p.alike(plans[first]); })) {
+  if (reads.alike_until[slot][std::size_t(first)] > last) {
     // The span's quads alike, as a triangle's are but where its LOD crosses a level: one run, and
     // the fractions only where they are read (SampleRun: with mip_lerp).
     if (runs.empty() || !plans[first].alike(runs.back().plan)) runs.push_back({from, plans[first]});
-    if (plans[first].mip_lerp)
-      for (int j = from; j < reads.count; ++j) fraction[j] = plans[quad_of(j)].fraction;
+    if (!plans[first].mip_lerp) return;
+    const float* column = reads.column_fraction[slot].data() + (x0 - qx0);
+    if (in_span[reads.count - 1] - in_span[from] == reads.count - 1 - from)  // every pixel between passed
+      std::memcpy(fraction + from, column + in_span[from], sizeof(float) * std::size_t(reads.count - from));
+    else
+      for (int j = from; j < reads.count; ++j) fraction[j] = column[in_span[j]];
     return;
   }
   const ReadPlan* plan = nullptr;
@@ -120,36 +162,13 @@ void read_slot_batch(const InputSpan<float>& in, int slot, const ShadeStaging& w
   const float *s = reads.varying[MaterialReads::kInputs + k].data(), *tt = reads.varying[MaterialReads::kInputs + k + 1].data();
   float* const out[4] = {reads.texel[slot][0].data(), reads.texel[slot][1].data(), reads.texel[slot][2].data(),
                          reads.texel[slot][3].data()};
-  const float* fraction = reads.fraction[slot].data();
-  std::vector<MaterialReads::Run>& runs = reads.runs[slot];
+  const float* fraction = reads.fraction[reads.plan_source[slot]].data();
+  const std::vector<MaterialReads::Run>& runs = reads.runs[reads.plan_source[slot]];
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const int from = runs[r].from, to = r + 1 < runs.size() ? runs[r + 1].from : reads.count;
     float* const at[4] = {out[0] + from, out[1] + from, out[2] + from, out[3] + from};
     wide.sample_run(view, tex.sampler, srgb, runs[r].plan, s + from, tt + from, fraction + from, to - from, at);
   }
-  runs.clear();
-}
-
-// A deferred span's pixels that pass the depth test (shade_pixels' test; their writes wait for the
-// alpha test, and a triangle's pixels are distinct), appended to `reads` with their frame indices,
-// their indices in the span and their depths.
-void depth_test_span(const SetupTriangle& t, int x0, int count, int y, const Image& frame, MaterialReads& reads) {
-  float* depth = reads.span_depth.data();
-  depth_row(t.z, x0, count, y, depth);
-  const std::size_t row = frame.index(x0, y);
-  // Locals, not the members: a store to pixel[] or in_span[] could be one to reads.count for all
-  // the compiler knows, which it then reloaded every pixel.
-  const float* stored = frame.depth.data() + row;
-  float* passed = reads.depth.data();
-  std::int32_t *pixel = reads.pixel.data(), *in_span = reads.in_span.data();
-  std::size_t j = std::size_t(reads.count);
-  for (int i = 0; i < count; ++i)
-    if (depth[i] < stored[i]) {
-      passed[j] = depth[i];
-      pixel[j] = std::int32_t(row + std::size_t(i));
-      in_span[j++] = i;
-    }
-  reads.count = int(j);
 }
 
 // The varyings of the span's pixels [from, count) of `reads`, from the triangle's planes as the
@@ -206,6 +225,7 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle& t, const Input
   slots_read(in, read);
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (read[slot]) read_slot_batch(in, slot, wide, reads);
+  for (std::vector<MaterialReads::Run>& runs : reads.runs) runs.clear();
   alpha_test_and_write(t, m, read[kBaseColour], frame, reads);
   wide.material_pixels.reserve(std::size_t(reads.count));
   wide.material_coefficients(m, read, ctx.flip_normal, reads, wide.material_pixels);
@@ -229,7 +249,7 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   if (reads.count > 0 && reads.count + count > MaterialReads::kBatch) flush_deferred(ctx, t, in, frame);
   reads.reserve(std::size_t(reads.count + count));
   const int from = reads.count;
-  depth_test_span(t, x0, count, y, frame, reads);
+  wide.material_depth_test(t, frame, x0, count, y, reads);  // the passing pixels, their writes after the alpha test
   if (reads.count == from) return;
   if (ctx.varyings != VaryingPlanes::None) {
     plane_varyings(t, in, used, used_count, from, x0, y, reads);
@@ -250,9 +270,10 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
   const int qx0 = (x0 + reads.in_span[from]) & ~3;
   const int quads = ((((x0 + reads.in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
+  if (reads.quad_row.qy < 0) find_twins(in, read, reads);  // the triangle's first quad row
   if (!reads.quad_row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, read, wide, reads, y & ~1, qx0, quads);
   for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) plan_slot_reads(slot, reads, from, x0);
+    if (read[slot] && reads.plan_source[slot] == slot) plan_slot_reads(slot, reads, from, x0);
 }
 
 void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {

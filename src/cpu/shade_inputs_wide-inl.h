@@ -8,6 +8,29 @@
 // V, V3, Normalize, StdClamp).
 // NOLINT(build/header_guard)
 
+// WideMaterialDepthTest (shade_wide.h): depth_row's depths and shade_pixels' test (TestDepth), the
+// passing pixels appended (Append) with their frame indices and indices in the span. A loop of
+// scalar compares and stores had been a fifth of stage_deferred's samples (perf, MultiUVTest).
+void MaterialDepthTest(const SetupTriangle& t, const Image& frame, int x0, int count, int y, MaterialReads& reads) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const std::size_t row = frame.index(0, y);
+  const V yv = hn::Set(d, float(y));
+  int n = reads.count;
+  for (int i = 0; i < count; i += lanes) {
+    const PixelVector px = TestDepth(t, frame, row, x0, i, count, yv);
+    const std::uint64_t bits = MaskBits(px.pass);
+    if (bits == 0) continue;
+    const auto pass = hn::RebindMask(di, px.pass);
+    Append(d, px.z, px.pass, bits, reads.depth.data() + n);
+    Append(di, hn::Add(px.lane_x, hn::Set(di, std::int32_t(row))), pass, bits, reads.pixel.data() + n);
+    Append(di, hn::Sub(px.lane_x, hn::Set(di, x0)), pass, bits, reads.in_span.data() + n);
+    n += __builtin_popcountll(bits);
+  }
+  reads.count = n;
+}
+
 // WideMaterialVaryings (shade_wide.h).
 void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads) {
   const D d;

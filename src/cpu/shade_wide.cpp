@@ -1145,6 +1145,7 @@ struct Target {
   MaterialLighting light_material;
   WideTextureReads sample_run;
   WideQuadLods quad_lods;
+  WideMaterialDepthTest material_depth_test;
   WideMaterialVaryings material_varyings;
   WideMaterialCoefficients material_coefficients;
 };
@@ -1155,12 +1156,12 @@ const std::vector<Target>& compiled_targets() {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
-       &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
+       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
-       &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
+       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
 #endif
   };
   return t;
@@ -1215,6 +1216,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.light_material = t ? t->light_material : nullptr;
   staging.sample_run = t ? t->sample_run : nullptr;
   staging.quad_lods = t ? t->quad_lods : nullptr;
+  staging.material_depth_test = t ? t->material_depth_test : nullptr;
   staging.material_varyings = t ? t->material_varyings : nullptr;
   staging.material_coefficients = t ? t->material_coefficients : nullptr;
 }

@@ -160,11 +160,18 @@ struct MaterialReads {
     bool holds(int y, int x0, int n) const { return qy == y && x0 >= qx0 && x0 + 2 * n <= qx0 + 2 * quads; }
   };
   QuadRow quad_row;
+  // Per slot, each quad's plan and the quad after the last of those alike from it on (alike_until:
+  // a span's quads are all alike when its first quad's reaches past its last), and each pixel's
+  // fraction from x = qx0 on (its quad's, copied to both its columns: a span's are then copied).
   std::vector<ReadPlan> quad_plans[kTextureSlots];
+  std::vector<std::int32_t> alike_until[kTextureSlots];
+  std::vector<float> column_fraction[kTextureSlots];
   std::vector<std::int32_t> pixel, in_span;
-  std::vector<QuadLod> lods;   // one slot's, of a quad row's quads (and their 4x2 blocks' partners)
+  std::vector<QuadLod> lods[kTextureSlots];  // each slot's, of a quad row's quads (and their 4x2 blocks' partners)
+  // The slot whose LODs, and whose plans, runs and fractions, slot k takes (itself, or an earlier
+  // slot's alike: shade_inputs_batch.cpp, find_twins), for the triangle being staged.
+  int lod_source[kTextureSlots] = {}, plan_source[kTextureSlots] = {};
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
-  std::vector<float> span_depth;  // a span's depths (depth_row)
   std::vector<float> alpha;    // their base colours' alphas
   int count = 0;
   void forget_quad_row() { quad_row.qy = -1; }
@@ -175,7 +182,7 @@ struct MaterialReads {
     for (auto& slot : texel)
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
     for (std::vector<float>& f : fraction) f.resize(n + kRoom);
-    for (std::vector<float>* v : {&depth, &span_depth, &alpha}) v->resize(n + kRoom);
+    for (std::vector<float>* v : {&depth, &alpha}) v->resize(n + kRoom);
     pixel.resize(n + kRoom);
     in_span.resize(n + kRoom);
   }
@@ -196,6 +203,9 @@ struct MaterialSpanEnds {
 // normals from their texels as phong_at, shader_normalize, normal_mapped and the facing give them,
 // into `px`.
 using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads);
+// The depth test of a textured span's pixels [x0, x0 + count) of row y (shade_pixels' test), those
+// that pass appended to `reads` with their depths, frame indices and indices in the span.
+using WideMaterialDepthTest = void (*)(const SetupTriangle& t, const Image& frame, int x0, int count, int y, MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
 
@@ -242,6 +252,7 @@ struct alignas(64) ShadeStaging {
   // the pixels waiting for them (shade_inputs.cpp).
   WideTextureReads sample_run = nullptr;
   WideQuadLods quad_lods = nullptr;
+  WideMaterialDepthTest material_depth_test = nullptr;
   WideMaterialVaryings material_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;
   MaterialReads material_reads;
