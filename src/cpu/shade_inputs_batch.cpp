@@ -22,13 +22,20 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
   // pixel read first: a batch's pixels are of one triangle, each its own).
   px.pack8 = frame.format == ColourFormat::Unorm8;
   px.blend_alpha = px.pack8 ? alpha : nullptr;
-  if (px.blend_alpha)
-    for (std::size_t j = 0; j < std::size_t(px.count); ++j)
-      if (px.pixel[j] >= 0) std::memcpy(&px.under[j], &frame.rgba8[std::size_t(px.pixel[j])], sizeof(Rgba8));
+  // Locals, as in alpha_test_and_write: the compiler would reload the members after each store.
+  const std::int32_t* pixel = px.pixel.data();
+  Rgba8* rgba8 = frame.rgba8.data();
+  const std::size_t count = std::size_t(px.count);
+  if (px.blend_alpha) {
+    std::int32_t* under = px.under.data();
+    for (std::size_t j = 0; j < count; ++j)
+      if (pixel[j] >= 0) std::memcpy(&under[j], &rgba8[std::size_t(pixel[j])], sizeof(Rgba8));
+  }
   wide.light_material(ctx, px);
   if (px.pack8) {  // PackRgba8 or BlendPackRgba8: to_rgba8 of the colour below, a NaN channel 0
-    for (std::size_t j = 0; j < std::size_t(px.count); ++j)
-      if (px.pixel[j] >= 0) std::memcpy(static_cast<void*>(&frame.rgba8[std::size_t(px.pixel[j])]), &px.packed[j], sizeof(Rgba8));
+    const std::int32_t* packed = px.packed.data();
+    for (std::size_t j = 0; j < count; ++j)
+      if (pixel[j] >= 0) std::memcpy(static_cast<void*>(&rgba8[std::size_t(pixel[j])]), &packed[j], sizeof(Rgba8));
     px.count = 0;
     return;
   }
@@ -195,15 +202,21 @@ void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool 
   const bool ids = !frame.primitive.empty();
   const float* texel_alpha = reads.texel[kBaseColour][3].data();
   const float* colour_alpha = reads.varying[MaterialReads::kInputs + kColourVarying + 3].data();
-  for (std::size_t j = 0; j < std::size_t(reads.count); ++j) {
-    const float alpha = (m.factor.a * (base_read ? texel_alpha[j] : 1.0f)) * colour_alpha[j];  // phong.frag's order
-    reads.alpha[j] = alpha;
-    if (alpha < m.alpha_cutoff) {
-      reads.pixel[j] = -1;
+  // Locals, not the members: a store to alpha[] or pixel[] could be one to a vector's pointer for
+  // all the compiler knows, which it then reloaded every pixel (a third of this loop's samples, VC).
+  const float factor = m.factor.a, cutoff = m.alpha_cutoff, *depth = reads.depth.data();
+  float *alpha_out = reads.alpha.data(), *frame_depth = frame.depth.data();
+  std::int32_t* pixel = reads.pixel.data();
+  const std::size_t count = std::size_t(reads.count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const float alpha = (factor * (base_read ? texel_alpha[j] : 1.0f)) * colour_alpha[j];  // phong.frag's order
+    alpha_out[j] = alpha;
+    if (alpha < cutoff) {
+      pixel[j] = -1;
       continue;
     }
-    const std::size_t at = std::size_t(reads.pixel[j]);
-    frame.depth[at] = reads.depth[j];
+    const std::size_t at = std::size_t(pixel[j]);
+    frame_depth[at] = depth[j];
     if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
   }
 }
