@@ -216,7 +216,7 @@ void raster_band(const RasterJob<T>& job, int band, Columns columns, int next, C
   const int y_lo = std::max(job.box.y_lo, band * kBandRows), y_hi = std::min(job.box.y_hi, (band + 1) * kBandRows);
   if (job.clear_bands) clear_band(job, frame, band, columns);
   thread_local BandScratch<T> scratch;
-  scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1);
+  scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1 + 16);  // and a vector's room (MaterialVaryings)
   const auto& triangles = job.bins.bands[std::size_t(band)];
   // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel) in its
   // columns, `step` after each triangle. Written out in this loop: in a helper function of

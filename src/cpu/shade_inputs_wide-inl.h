@@ -37,10 +37,14 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
   const DI di;
   const int lanes = int(hn::Lanes(d));
   const auto last = hn::Set(di, span_count - 1);
+  // Where every pixel between the first and the last passed the depth test, t_w is read as it
+  // lies (tw has a vector's room past span_count), else gathered.
+  const int first = reads.in_span[std::size_t(from)];
+  const bool whole = reads.in_span[std::size_t(reads.count - 1)] - first == reads.count - 1 - from;
   for (int j = from; j < reads.count; j += lanes) {
     // The tail's lanes hold earlier spans' pixels: their index is kept within this span's t_w.
-    const auto pixel = hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last);
-    const V w = hn::GatherIndex(d, tw, pixel);
+    const V w = whole ? hn::LoadU(d, tw + first + (j - from))
+                      : hn::GatherIndex(d, tw, hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last));
     for (int u = 0; u < ends.used_count; ++u) {
       const int k = ends.used[u];
       hn::StoreU(hn::Add(hn::Set(d, ends.start[k]), hn::Mul(w, hn::Set(d, ends.change[k]))), d, reads.varying[k].data() + j);
