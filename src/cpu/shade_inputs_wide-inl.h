@@ -1,11 +1,11 @@
 // A textured span's deferred pixels (shade_inputs.cpp, MaterialReads), a vector at a time: their
-// varyings from t_w, and their coefficients and unit normals from their texels, each step the
-// scalar step (a + w (b - a); phong_at's products and sums in its order; shader_normalize;
-// std::clamp with its comparisons). tests/test_wide.cpp holds them to the scalar code bit for bit.
+// depth test, their varyings from t_w, their coefficients and unit normals from their texels, and
+// their lighting (LightMaterialPixels), each step the scalar step (a + w (b - a); phong_at's
+// products and sums in its order; shader_normalize; std::clamp with its comparisons). tests/test_wide.cpp holds them to the scalar code bit for bit.
 // A textual part of shade_wide.cpp, which includes it inside its Highway target namespace once for
 // each target (foreach_target), so it has no include guard and includes nothing itself:
 // shade_wide.cpp stays the one file that includes Highway. It uses its types and helpers (D, DI,
-// V, V3, Normalize, StdClamp).
+// V, V3, Normalize, StdClamp, TestDepth, Append, Phong, LaneMaterials, PackRgba8, BlendPackRgba8).
 // NOLINT(build/header_guard)
 
 // WideMaterialDepthTest (shade_wide.h): depth_row's depths and shade_pixels' test (TestDepth), the
@@ -118,4 +118,41 @@ void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSl
     hn::StoreU(hn::LoadU(di, reads.pixel.data() + j), di, px.pixel.data() + j);
   }
   px.count = reads.count;
+}
+
+// phong_as of each of the first px.count staged textured pixels (their normals final, their
+// coefficients their own), K vectors at a time, into px.colour.
+template <bool kOrtho, int K>
+HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& px, std::size_t at) {
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  V3 n[K], p[K], c[K];
+  for (int k = 0; k < K; ++k) {
+    const std::size_t i = at + std::size_t(k) * lanes;
+    n[k] = {hn::LoadU(d, px.normal[0].data() + i), hn::LoadU(d, px.normal[1].data() + i), hn::LoadU(d, px.normal[2].data() + i)};
+    p[k] = {hn::LoadU(d, px.position[0].data() + i), hn::LoadU(d, px.position[1].data() + i),
+            hn::LoadU(d, px.position[2].data() + i)};
+  }
+  Phong<kOrtho, K>(LaneMaterials{px, at}, *ctx.lights, n, p, c);
+  for (int k = 0; k < K; ++k) {
+    const std::size_t i = at + std::size_t(k) * lanes;
+    hn::StoreU(c[k].x, d, px.colour[0].data() + i);
+    hn::StoreU(c[k].y, d, px.colour[1].data() + i);
+    hn::StoreU(c[k].z, d, px.colour[2].data() + i);
+    if (px.pack8 && px.blend_alpha) {
+      const hn::Vec<DI> under = hn::LoadU(DI(), px.under.data() + i);
+      hn::StoreU(BlendPackRgba8(c[k], under, hn::LoadU(d, px.blend_alpha + i)), DI(), px.packed.data() + i);
+    } else if (px.pack8) {
+      hn::StoreU(PackRgba8(c[k]), DI(), px.packed.data() + i);
+    }
+  }
+}
+
+void LightMaterialPixels(const ShadeContext& ctx, MaterialPixels& px) {
+  const std::size_t lanes = hn::Lanes(D()), n = std::size_t(px.count);
+  std::size_t at = 0;
+  for (; at + kLitTogether * lanes <= n; at += kLitTogether * lanes)
+    ctx.orthographic ? LightMaterialVectors<true, kLitTogether>(ctx, px, at) : LightMaterialVectors<false, kLitTogether>(ctx, px, at);
+  for (; at < n; at += lanes)  // the rest a vector at a time, its last lanes in the arrays' room past count
+    ctx.orthographic ? LightMaterialVectors<true, 1>(ctx, px, at) : LightMaterialVectors<false, 1>(ctx, px, at);
 }
