@@ -90,6 +90,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
                   0.0f, &largest, job.staging};
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
+  if constexpr (std::is_same_v<T, float>) shade_inputs_begin_triangle(ctx, in, frame);
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
     float bound = 0.0f;
@@ -109,7 +110,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     }
     shade_inputs_span(ctx, t, row.a, row.b, in, tw, row.px.x0, count, row.y, bound, frame);
   }
-  if constexpr (std::is_same_v<T, float>) shade_inputs_flush(ctx, t, in, frame);
+  if constexpr (std::is_same_v<T, float>) shade_inputs_end_triangle(ctx, t, in, frame);
 }
 
 // One triangle's rows in [y_lo, y_hi): span ends, t_w, shading.
@@ -121,6 +122,8 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const int n = row_spans(job, t, y_lo, y_hi, spans);
   if (n == 0) return;
   if (job.inputs && job.items[std::size_t(t.instance)].inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
+  if constexpr (std::is_same_v<T, float>)
+    if (job.staging) shade_inputs_flush_pending(*job.staging, frame);  // a textured draw's waiting pixels first
   const bool bounds = !frame.error_bound_lsb.empty();
   const PhongMaterial& material = job.items[std::size_t(t.instance)].material;
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
@@ -237,6 +240,8 @@ void raster_band(const RasterJob<T>& job, int band, Columns columns, int next, C
       __builtin_prefetch(frame.depth.data() + at, 1, 3);
     }
   }
+  if constexpr (std::is_same_v<T, float>)
+    if (job.staging) shade_inputs_flush_pending(*job.staging, frame);
   if (job.staging) shade_flush(*job.staging, frame);
 }
 

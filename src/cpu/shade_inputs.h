@@ -3,8 +3,8 @@
 // the triangle's planes for plane and plane-noperspective), the base colour factor * texel *
 // colour, the Phong coefficients from it (phong_at), then lit as shade.cpp lights. The texture's
 // LOD comes from the triangle's planes whatever the model (docs/textures.md). Without bounds, on a
-// wide target, a span is shaded a stage at a time with the rest of its triangle (stage_deferred,
-// shade_inputs_flush): depth test, varyings, each texture's LODs and plans, then the reads in runs
+// wide target, a span is shaded a stage at a time with the rest of its triangle, or of its draw's
+// triangles (stage_deferred, shade_inputs_end_triangle): depth test, varyings, each texture's LODs and plans, then the reads in runs
 // of alike plans, the alpha test, coefficients, lighting and writes, each stage's wide kernel
 // (texture_sample_wide-inl.h, shade_inputs_wide-inl.h, shade_wide.cpp) held to the per-pixel
 // code bit for bit. With bounds, or coarse (rate:N), unlit or gouraud pixels, the per-pixel code
@@ -47,8 +47,14 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
                        const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame);
 
 // The float renderer's textured spans without bounds wait, with the rest of their triangle's, to be
-// read and lit together (shade_inputs.cpp, stage_deferred): this shades and writes them, and must
-// follow the triangle's last span.
-void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame);
+// read and lit together (shade_inputs_batch.cpp, stage_deferred). An opaque draw's triangles of one
+// facing wait together, their depths written as they pass (nothing is discarded and each colour
+// still lands in order); others' are shaded at each triangle's end. begin_triangle precedes a
+// triangle's first span (it shades what waits, if it is of another draw or facing, or may not wait
+// with this triangle), end_triangle follows its last, and flush_pending shades what waits before a
+// triangle without material inputs is drawn and at a band's end.
+void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>& in, Image& frame);
+void shade_inputs_end_triangle(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame);
+void shade_inputs_flush_pending(ShadeStaging& staging, Image& frame);
 
 }  // namespace pcphong

@@ -197,9 +197,11 @@ void plane_varyings(const SetupTriangle& t, const InputSpan<float>& in, const in
 }
 
 // alphaMode MASK (base.a < alpha_cutoff, phong.frag's discard): a discarded pixel's index becomes -1;
-// the others' depths and ids are written, and their base alphas kept for a blend.
-void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool base_read, Image& frame, MaterialReads& reads) {
-  const bool ids = !frame.primitive.empty();
+// the others' depths (unless written as they passed: depth_at_staging) and ids (of triangle t,
+// where the frame records them: then the pixels are its) are written, and their base alphas kept
+// for a blend.
+void alpha_test_and_write(const SetupTriangle* t, const MaterialInputs& m, bool base_read, Image& frame, MaterialReads& reads) {
+  const bool ids = !frame.primitive.empty(), depths = !reads.depth_at_staging;
   const float* texel_alpha = reads.texel[kBaseColour][3].data();
   const float* colour_alpha = reads.varying[MaterialReads::kInputs + kColourVarying + 3].data();
   // Locals, not the members: a store to alpha[] or pixel[] could be one to a vector's pointer for
@@ -216,8 +218,8 @@ void alpha_test_and_write(const SetupTriangle& t, const MaterialInputs& m, bool 
       continue;
     }
     const std::size_t at = std::size_t(pixel[j]);
-    frame_depth[at] = depth[j];
-    if (ids) frame.primitive[at] = {t.primitive, std::uint32_t(t.instance)};
+    if (depths) frame_depth[at] = depth[j];
+    if (ids) frame.primitive[at] = {t->primitive, std::uint32_t(t->instance)};
   }
 }
 
@@ -226,10 +228,11 @@ void slots_read(const InputSpan<float>& in, bool (&read)[kTextureSlots]) {
   for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
 }
 
-// The triangle's deferred pixels (MaterialReads), shaded a stage at a time: each texture's reads,
-// the alpha test and the depth writes, the coefficients (MaterialCoefficients), the lighting and
-// the writes (write_staged).
-void flush_deferred(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
+// The deferred pixels (MaterialReads: a triangle's, or a draw's triangles' of one facing), shaded a
+// stage at a time: each texture's reads, the alpha test and the depth writes, the coefficients
+// (MaterialCoefficients), the lighting and the writes (write_staged). `t`: their triangle, where
+// they are one triangle's (null where they wait across triangles: no ids are recorded then).
+void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const InputSpan<float>& in, Image& frame) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
   if (reads.count == 0) return;
@@ -246,23 +249,43 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle& t, const Input
   write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr);
 }
 
+// Whether a triangle's deferred pixels (in.triangle's) may wait with its draw's next triangles (MaterialReads,
+// depth_at_staging): its depths can be written as its pixels pass, before their reads, since none
+// is discarded (not MASK: a cutoff of -1, phong.frag's; a base alpha factor * texel * colour of at
+// least about -1e-7, the vertex colours' alphas not negative, which the interpolation keeps
+// within a rounding of their range), none blends over the frame, and every pixel of the draw is
+// deferred (lit at every pixel, no bounds), so that no colour lands out of order; nor are ids
+// recorded, which are a triangle's.
+bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
+  const MaterialInputs& m = *in.inputs;
+  if (!in.wide || !in.wide->light_material || !in.wide->sample_run || !frame.error_bound_lsb.empty() ||
+      !frame.primitive.empty() || ctx.rate > 1 || m.unlit || ctx.lit_vertices || m.blend)
+    return false;
+  const TriangleInputsT<float>& v = *in.triangle;
+  constexpr int kAlpha = kColourVarying + 3;
+  return m.alpha_cutoff < -0.5f && m.factor.a >= 0.0f && v.at[0].v[kAlpha] >= 0.0f && v.at[1].v[kAlpha] >= 0.0f &&
+         v.at[2].v[kAlpha] >= 0.0f;
+}
+
 }  // namespace
 
 // A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
 // bounds, lit at every pixel, on a wide target), with the triangle's other spans: its depth test and
 // varyings (from the planes, or a span model's from t_w, a vector at a time) now, and each
-// texture's plan per pixel; the rest when the triangle ends (shade_inputs_flush) or the batch is
-// full (flush_deferred). The per-pixel code's values, each stage's wide kernel held to it bit for bit.
+// texture's plan per pixel; the rest when the triangle ends (shade_inputs_end_triangle), or where
+// its pixels wait across triangles before another draw's or facing's (shade_inputs_flush_pending),
+// or when the batch is full (flush_deferred). The per-pixel code's values, each stage's wide kernel held to it bit for bit.
 
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
                     const float* tw, int x0, int count, int y, Image& frame) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
-  if (reads.count > 0 && reads.count + count > MaterialReads::kBatch) flush_deferred(ctx, t, in, frame);
+  if (reads.count > 0 && reads.count + count > MaterialReads::kBatch) flush_deferred(ctx, &t, in, frame);
   reads.reserve(std::size_t(reads.count + count));
   const int from = reads.count;
-  wide.material_depth_test(t, frame, x0, count, y, reads);  // the passing pixels, their writes after the alpha test
+  // The passing pixels; their depths now where they wait across triangles, else after the alpha test.
+  wide.material_depth_test(t, frame, x0, count, y, reads.depth_at_staging, reads);
   if (reads.count == from) return;
   if (ctx.varyings != VaryingPlanes::None) {
     plane_varyings(t, in, used, used_count, from, x0, y, reads);
@@ -289,10 +312,26 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     if (read[slot] && reads.plan_source[slot] == slot) plan_slot_reads(slot, reads, from, x0);
 }
 
-void shade_inputs_flush(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
+void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>& in, Image& frame) {
   if (!in.wide) return;
-  if (in.wide->material_reads.count > 0) flush_deferred(ctx, t, in, frame);
-  in.wide->material_reads.forget_quad_row();  // the next triangle's quads have their own LODs
+  MaterialReads& reads = in.wide->material_reads;
+  const bool across = waits_across(ctx, in, frame);
+  if (reads.count > 0 && !(across && reads.pending_inputs == in.inputs && reads.pending_ctx.flip_normal == ctx.flip_normal))
+    shade_inputs_flush_pending(*in.wide, frame);
+  reads.depth_at_staging = across;
+  reads.pending_inputs = in.inputs, reads.pending_ctx = ctx, reads.pending_in = in;
+}
+
+void shade_inputs_end_triangle(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {
+  if (!in.wide) return;
+  MaterialReads& reads = in.wide->material_reads;
+  if (reads.count > 0 && !reads.depth_at_staging) flush_deferred(ctx, &t, in, frame);
+  reads.forget_quad_row();  // the next triangle's quads have their own LODs
+}
+
+void shade_inputs_flush_pending(ShadeStaging& staging, Image& frame) {
+  MaterialReads& reads = staging.material_reads;
+  if (reads.count > 0) flush_deferred(reads.pending_ctx, nullptr, reads.pending_in, frame);
 }
 
 }  // namespace pcphong

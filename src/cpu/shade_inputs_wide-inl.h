@@ -11,7 +11,7 @@
 // WideMaterialDepthTest (shade_wide.h): depth_row's depths and shade_pixels' test (TestDepth), the
 // passing pixels appended (Append) with their frame indices and indices in the span. A loop of
 // scalar compares and stores had been a fifth of stage_deferred's samples (perf, MultiUVTest).
-void MaterialDepthTest(const SetupTriangle& t, const Image& frame, int x0, int count, int y, MaterialReads& reads) {
+void MaterialDepthTest(const SetupTriangle& t, Image& frame, int x0, int count, int y, bool write_depth, MaterialReads& reads) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d));
@@ -22,6 +22,7 @@ void MaterialDepthTest(const SetupTriangle& t, const Image& frame, int x0, int c
     const PixelVector px = TestDepth(t, frame, row, x0, i, count, yv);
     const std::uint64_t bits = MaskBits(px.pass);
     if (bits == 0) continue;
+    if (write_depth) hn::BlendedStore(px.z, px.pass, d, &frame.depth[px.at]);
     const auto pass = hn::RebindMask(di, px.pass);
     Append(d, px.z, px.pass, bits, reads.depth.data() + n);
     Append(di, hn::Add(px.lane_x, hn::Set(di, std::int32_t(row))), pass, bits, reads.pixel.data() + n);

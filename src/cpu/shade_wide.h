@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cpu/shade.h"
+#include "cpu/shade_inputs.h"
 #include "cpu/shading_plan.h"
 #include "cpu/texture_sample.h"
 
@@ -174,6 +175,14 @@ struct MaterialReads {
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
   std::vector<float> alpha;    // their base colours' alphas
   int count = 0;
+  // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
+  // opaque, nothing discarded, lit at every pixel, no ids), their depths are written as they pass
+  // (depth_at_staging) and they wait for the draw's next triangles of the same facing: the draw's
+  // inputs and facing, and the lighting and inputs their flush takes.
+  bool depth_at_staging = false;
+  const MaterialInputs* pending_inputs = nullptr;
+  ShadeContext pending_ctx{};
+  InputSpan<float> pending_in{};
   void forget_quad_row() { quad_row.qy = -1; }
   void reserve(std::size_t n) {
     if (pixel.size() >= n + kRoom) return;
@@ -205,7 +214,9 @@ struct MaterialSpanEnds {
 using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads);
 // The depth test of a textured span's pixels [x0, x0 + count) of row y (shade_pixels' test), those
 // that pass appended to `reads` with their depths, frame indices and indices in the span.
-using WideMaterialDepthTest = void (*)(const SetupTriangle& t, const Image& frame, int x0, int count, int y, MaterialReads& reads);
+// With write_depth, the passing pixels' depths are written to the frame too.
+using WideMaterialDepthTest = void (*)(const SetupTriangle& t, Image& frame, int x0, int count, int y, bool write_depth,
+                                       MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
 
