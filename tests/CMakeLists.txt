@@ -174,9 +174,12 @@ if(EXISTS "${KHRONOS}")
         set_tests_properties(conformance.khronos.${model}.${name} PROPERTIES LABELS conformance)
       endforeach()
       add_test(NAME identical.khronos.plane.${name} COMMAND pcphong compare ${f} --model plane ${PCPHONG_IDENTICAL})
+      add_test(NAME identical.khronos.plane-1080p.${name}
+               COMMAND pcphong compare ${f} --model plane --size 1920x1080 ${PCPHONG_IDENTICAL})
       add_test(NAME identical.khronos.gouraud.${name}
                COMMAND pcphong compare ${f} --model gouraud --against gouraud --size 1920x1080 ${PCPHONG_IDENTICAL})
-      set_tests_properties(identical.khronos.plane.${name} identical.khronos.gouraud.${name} PROPERTIES LABELS conformance)
+      set_tests_properties(identical.khronos.plane.${name} identical.khronos.plane-1080p.${name} identical.khronos.gouraud.${name}
+                           PROPERTIES LABELS conformance)
     endforeach()
   endforeach()
 else()
