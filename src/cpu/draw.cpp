@@ -90,12 +90,17 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
                   0.0f, &largest, job.staging};
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
+  // The varyings its pixels read, found once for the triangle and interpolated alone to the span
+  // ends; with bounds every one (their colour term takes the change of all of them).
+  const UsedVaryings used = used_varyings(ctx, item.material_inputs, item.textures);
+  const UsedVaryings& ends = bounds ? every_varying() : used;
+  in.used = &used;
   if constexpr (std::is_same_v<T, float>) shade_inputs_begin_triangle(ctx, in, frame);
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
     float bound = 0.0f;
     if (job.varyings == VaryingPlanes::None) {
-      input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, in.a, in.b);
+      input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, ends.k, ends.count, in.a, in.b);
       if constexpr (std::is_same_v<T, float>) {
         SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
         if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, largest, job.lights, job.ortho);

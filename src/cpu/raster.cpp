@@ -1,6 +1,7 @@
 #include "cpu/raster.h"
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -110,10 +111,11 @@ static_assert(sizeof(WindowVertex) == 10 * sizeof(float) && sizeof(SpanEnd) == 1
 // on_edge's arithmetic for the material inputs: the edge point's x and its inputs.
 template <class T>
 T inputs_on_edge(const WindowVertexT<T>& p, const WindowVertexT<T>& q, const InputVaryingsT<T>& ip,
-                 const InputVaryingsT<T>& iq, T yc, EdgeMode mode, const TwModel& model, InputVaryingsT<T>& out) {
+                 const InputVaryingsT<T>& iq, T yc, EdgeMode mode, const TwModel& model, const int* used, int used_count,
+                 InputVaryingsT<T>& out) {
   const T s = (yc - p.y) / (q.y - p.y);
   const T sw = edge_tw(s, p.oow, q.oow, mode, model);
-  for (int k = 0; k < kInputVaryings; ++k) out.v[k] = ip.v[k] + sw * (iq.v[k] - ip.v[k]);
+  for (const int k : std::span(used, std::size_t(used_count))) out.v[k] = ip.v[k] + sw * (iq.v[k] - ip.v[k]);
   return p.x + s * (q.x - p.x);
 }
 
@@ -121,13 +123,14 @@ T inputs_on_edge(const WindowVertexT<T>& p, const WindowVertexT<T>& q, const Inp
 
 template <class T>
 void input_span_ends(const EdgeWalkT<T>& w, const SetupTriangleT<T>& t, const TriangleInputsT<T>& in, T yc,
-                     EdgeMode mode, const TwModel& model, InputVaryingsT<T>& a, InputVaryingsT<T>& b) {
+                     EdgeMode mode, const TwModel& model, const int* used, int used_count, InputVaryingsT<T>& a,
+                     InputVaryingsT<T>& b) {
   auto at = [&](const WindowVertexT<T>* v) -> const InputVaryingsT<T>& { return in.at[v - t.v]; };
   const WindowVertexT<T>&bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
-  const T xa = inputs_on_edge(bottom, top, at(w.bottom), at(w.top), yc, mode, model, a);
+  const T xa = inputs_on_edge(bottom, top, at(w.bottom), at(w.top), yc, mode, model, used, used_count, a);
   const bool lower = (yc < middle.y && middle.y > bottom.y) || !(top.y > middle.y);
-  const T xb = lower ? inputs_on_edge(bottom, middle, at(w.bottom), at(w.middle), yc, mode, model, b)
-                     : inputs_on_edge(middle, top, at(w.middle), at(w.top), yc, mode, model, b);
+  const T xb = lower ? inputs_on_edge(bottom, middle, at(w.bottom), at(w.middle), yc, mode, model, used, used_count, b)
+                     : inputs_on_edge(middle, top, at(w.middle), at(w.top), yc, mode, model, used, used_count, b);
   if (xb < xa) std::swap(a, b);
 }
 
@@ -153,7 +156,7 @@ void span_ends(const EdgeWalkT<T>& w, T yc, EdgeMode mode, const TwModel& model,
   template void span_ends(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&); \
   template void span_ends_scalar(const EdgeWalkT<T>&, T, EdgeMode, const TwModel&, SpanEndT<T>&, SpanEndT<T>&); \
   template void input_span_ends(const EdgeWalkT<T>&, const SetupTriangleT<T>&, const TriangleInputsT<T>&, T, EdgeMode, \
-                                const TwModel&, InputVaryingsT<T>&, InputVaryingsT<T>&);
+                                const TwModel&, const int*, int, InputVaryingsT<T>&, InputVaryingsT<T>&);
 PCPHONG_RASTER(float)
 PCPHONG_RASTER(double)
 #undef PCPHONG_RASTER

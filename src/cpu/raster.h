@@ -113,7 +113,8 @@ void span_ends_scalar(const EdgeWalkT<T>& walk, T yc, EdgeMode mode, const TwMod
 // along the same edges with the same s and s_w as its other varyings, the left end in `a`.
 template <class T>
 void input_span_ends(const EdgeWalkT<T>& walk, const SetupTriangleT<T>& t, const TriangleInputsT<T>& inputs, T yc,
-                     EdgeMode mode, const TwModel& model, InputVaryingsT<T>& a, InputVaryingsT<T>& b);
+                     EdgeMode mode, const TwModel& model, const int* used, int used_count, InputVaryingsT<T>& a,
+                     InputVaryingsT<T>& b);
 
 // The model's view of the pixels [x0, x1) of a span between a and b. Inline: returned through
 // memory from a call, its fields were read back before the division's result had been stored

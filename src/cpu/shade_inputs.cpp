@@ -323,6 +323,31 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
 
 }  // namespace
 
+UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures) {
+  bool wanted[kInputVaryings] = {};
+  for (int slot = 0; slot < kTextureSlots; ++slot)
+    if (!textures[slot].levels.empty())
+      wanted[kTexcoordVarying[m.textures[slot].texcoord]] = wanted[kTexcoordVarying[m.textures[slot].texcoord] + 1] = true;
+  for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = true;
+  if (ctx.lit_vertices)
+    for (int k = kBackDiffuseVarying; k < kBackSpecularVarying + 3; ++k) wanted[k] = true;
+  else if (!textures[kNormal].levels.empty())
+    for (int k = kTangentVarying; k < kTangentVarying + 4; ++k) wanted[k] = true;
+  UsedVaryings used;
+  for (int k = 0; k < kInputVaryings; ++k)
+    if (wanted[k]) used.k[used.count++] = k;
+  return used;
+}
+
+const UsedVaryings& every_varying() {
+  static const UsedVaryings all = [] {
+    UsedVaryings u;
+    for (int k = 0; k < kInputVaryings; ++k) u.k[u.count++] = k;
+    return u;
+  }();
+  return all;
+}
+
 template <class T>
 void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, const SpanEndT<T>& a, const SpanEndT<T>& b,
                        const InputSpan<T>& in, const T* tw, int x0, int count, int y, float bound_lsb, Image& frame) {
@@ -333,19 +358,8 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const bool bounds = !frame.error_bound_lsb.empty();
   bool read[kTextureSlots];
   for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
-  // The varyings a pixel reads, the only ones interpolated: the coordinates of the textures read,
-  // the colour, the tangent under a normal texture, gouraud's back-face sums.
-  bool wanted[kInputVaryings] = {};
-  for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot]) wanted[kTexcoordVarying[m.textures[slot].texcoord]] = wanted[kTexcoordVarying[m.textures[slot].texcoord] + 1] = true;
-  for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = true;
-  if (ctx.lit_vertices)
-    for (int k = kBackDiffuseVarying; k < kBackSpecularVarying + 3; ++k) wanted[k] = true;
-  else if (read[kNormal])
-    for (int k = kTangentVarying; k < kTangentVarying + 4; ++k) wanted[k] = true;
-  int used[kInputVaryings], used_count = 0;
-  for (int k = 0; k < kInputVaryings; ++k)
-    if (wanted[k]) used[used_count++] = k;
+  const int* used = in.used->k;  // the varyings a pixel reads, the only ones interpolated
+  const int used_count = in.used->count;
   float colour_change = 0.0f;  // the largest change of a colour channel along the span
   for (int k = kColourVarying; k < kInputVaryings && bounds; ++k)
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));

@@ -18,6 +18,17 @@ namespace pcphong {
 struct TextureView;
 struct ShadeStaging;  // shade_wide.h
 
+// The input varyings a draw's pixels read, the only ones interpolated (used_varyings): the
+// coordinates of the textures read, the colour, the tangent under a normal texture, gouraud's
+// back-face sums; in order.
+struct UsedVaryings {
+  int k[kInputVaryings];
+  int count = 0;
+};
+UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures);
+// Every input varying (a bound's colour term takes the change of all of them, shade_inputs_span).
+const UsedVaryings& every_varying();
+
 template <class T>
 struct InputSpan {
   const MaterialInputs* inputs;
@@ -30,6 +41,7 @@ struct InputSpan {
   // The drawing thread's staging, whose light_material (the chosen wide target's) lights the span's
   // pixels after their inputs are read, a vector at a time; null, or without one: phong_as per pixel.
   ShadeStaging* wide = nullptr;
+  const UsedVaryings* used = nullptr;  // what its pixels read (used_varyings)
 };
 
 // Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Under
