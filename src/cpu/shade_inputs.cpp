@@ -378,7 +378,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
   // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (in.wide && in.wide->light_material && in.wide->sample_run && !bounds && !coarse && !m.unlit && !ctx.lit_vertices)
+    if (!coarse && draws_deferred(ctx, in, frame))
       return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
   // blended (a blend reads the colour it lands on before the next pixel is lit); with the wide

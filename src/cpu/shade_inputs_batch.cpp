@@ -258,9 +258,7 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
 // recorded, which are a triangle's.
 bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
   const MaterialInputs& m = *in.inputs;
-  if (!in.wide || !in.wide->light_material || !in.wide->sample_run || !frame.error_bound_lsb.empty() ||
-      !frame.primitive.empty() || ctx.rate > 1 || m.unlit || ctx.lit_vertices || m.blend)
-    return false;
+  if (!draws_deferred(ctx, in, frame) || !frame.primitive.empty() || ctx.rate > 1 || m.blend) return false;
   const TriangleInputsT<float>& v = *in.triangle;
   constexpr int kAlpha = kColourVarying + 3;
   return m.alpha_cutoff < -0.5f && m.factor.a >= 0.0f && v.at[0].v[kAlpha] >= 0.0f && v.at[1].v[kAlpha] >= 0.0f &&
@@ -268,6 +266,11 @@ bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Ima
 }
 
 }  // namespace
+
+bool draws_deferred(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
+  return in.wide && in.wide->light_material && in.wide->sample_run && frame.error_bound_lsb.empty() && !in.inputs->unlit &&
+         !ctx.lit_vertices;
+}
 
 // A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
 // bounds, lit at every pixel, on a wide target), with the triangle's other spans: its depth test and
@@ -316,10 +319,12 @@ void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>
   if (!in.wide) return;
   MaterialReads& reads = in.wide->material_reads;
   const bool across = waits_across(ctx, in, frame);
-  if (reads.count > 0 && !(across && reads.pending_inputs == in.inputs && reads.pending_ctx.flip_normal == ctx.flip_normal))
+  if (reads.count > 0 && !(across && reads.pending_in.inputs == in.inputs && reads.pending_ctx.flip_normal == ctx.flip_normal))
     shade_inputs_flush_pending(*in.wide, frame);
   reads.depth_at_staging = across;
-  reads.pending_inputs = in.inputs, reads.pending_ctx = ctx, reads.pending_in = in;
+  // What a flush reads of them (the draw's inputs, textures and staging), not the triangle's.
+  reads.pending_ctx = ctx, reads.pending_in = in;
+  reads.pending_in.triangle = nullptr, reads.pending_in.used = nullptr;
 }
 
 void shade_inputs_end_triangle(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, Image& frame) {

@@ -1,7 +1,7 @@
 // Stage 6, shade, for a textured triangle drawn without bounds on a wide target (shade_inputs.h):
 // its spans' pixels staged as the spans come (stage_deferred: the depth test, the varyings, each
 // texture's LODs and plans), then read, alpha-tested, given their coefficients, lit and written
-// together (shade_inputs_flush, at the triangle's end or when MaterialReads is full), each stage a
+// together (shade_inputs_end_triangle or flush_pending, or when MaterialReads is full), each stage a
 // vector of pixels at a time (shade_wide.h's kernels), the per-pixel code's values bit for bit.
 // Internal to shade_inputs.cpp and shade_inputs_batch.cpp.
 #pragma once
@@ -10,6 +10,10 @@
 namespace pcphong {
 
 struct ShadeStaging;
+
+// Whether a draw's spans take this path, where they are not lit coarsely (rate:N's long spans): the
+// float renderer on a wide target, without bounds, each pixel lit (not unlit, not gouraud).
+bool draws_deferred(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame);
 
 // Planes k of `planes` (k in `used`) at pixel (x, y) into out[k]: plane * w, or the plane itself
 // without perspective (shade_inputs.cpp; built with FMA and without: PlaneT::at's std::fma is a

@@ -177,10 +177,9 @@ struct MaterialReads {
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
   // opaque, nothing discarded, lit at every pixel, no ids), their depths are written as they pass
-  // (depth_at_staging) and they wait for the draw's next triangles of the same facing: the draw's
-  // inputs and facing, and the lighting and inputs their flush takes.
+  // (depth_at_staging) and they wait for the draw's next triangles of the same facing: the lighting
+  // (with the facing) and the draw's inputs their flush takes.
   bool depth_at_staging = false;
-  const MaterialInputs* pending_inputs = nullptr;
   ShadeContext pending_ctx{};
   InputSpan<float> pending_in{};
   void forget_quad_row() { quad_row.qy = -1; }
