@@ -43,6 +43,31 @@ Mesh uv_sphere(int slices, int stacks, int material) {
   return m;
 }
 
+// The unit sphere displaced along its radius by `radius(theta, phi)` (theta from the +y pole, phi
+// around it, as uv_sphere's), normals from the surface's tangents by central differences, so that
+// they are the displaced surface's and the shading varies as on a real scanned or sculpted mesh.
+Mesh displaced_sphere(int slices, int stacks, int material, const std::function<double(double, double)>& radius) {
+  Mesh m = uv_sphere(slices, stacks, material);
+  m.name = "shell";
+  auto at = [&](double th, double ph) {
+    const glm::dvec3 n(std::sin(th) * std::cos(ph), std::cos(th), -std::sin(th) * std::sin(ph));
+    return radius(th, ph) * n;
+  };
+  const double e = 1e-5;
+  for (int j = 0; j <= stacks; ++j)
+    for (int i = 0; i <= slices; ++i) {
+      const double th = kPi * j / stacks, ph = 2.0 * kPi * i / slices;
+      const std::size_t k = std::size_t(j * (slices + 1) + i);
+      const glm::dvec3 p = at(th, ph);
+      m.positions[k] = glm::vec3(p);
+      // At the poles the tangents degenerate: the undisplaced normal there is the pole's.
+      if (j == 0 || j == stacks) continue;
+      const glm::dvec3 d_th = at(th + e, ph) - at(th - e, ph), d_ph = at(th, ph + e) - at(th, ph - e);
+      m.normals[k] = glm::vec3(glm::normalize(glm::cross(d_th, d_ph)));
+    }
+  return m;
+}
+
 Camera look_camera(glm::dvec3 eye, glm::dvec3 target, double yfov_deg, double znear, double zfar, glm::dvec3 up) {
   Camera c;
   c.name = "main";

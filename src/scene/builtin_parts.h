@@ -19,6 +19,8 @@ using NormalFn = std::function<glm::dvec3(const glm::dvec3& position)>;
 // the face normal is cross(u, v).
 void add_grid(Mesh& m, glm::dvec3 origin, glm::dvec3 u, glm::dvec3 v, int nu, int nv, const NormalFn& normal);
 Mesh uv_sphere(int slices, int stacks, int material);
+// uv_sphere with each vertex at radius(theta, phi) along its direction, normals the surface's.
+Mesh displaced_sphere(int slices, int stacks, int material, const std::function<double(double, double)>& radius);
 Camera look_camera(glm::dvec3 eye, glm::dvec3 target, double yfov_deg, double znear, double zfar,
                    glm::dvec3 up = glm::dvec3(0, 1, 0));
 Light point_light(glm::dvec3 p, glm::vec3 color, float intensity);

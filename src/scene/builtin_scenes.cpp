@@ -126,6 +126,26 @@ Scene tiny() {
   s.lights = {point_light({3, 4, 5}, {1, 1, 1}, 50.0f)};
   return s;
 }
+
+// A closed, bumpy mesh of 98,400 triangles seen close up, with two layers inside it drawn first
+// (back to front): every layer's near side passes the depth test, so a pixel is drawn 2-3 times,
+// in spans of a few pixels -- the shape of a scanned or CAD model's frame (issue 30).
+Scene shells() {
+  Scene s;
+  s.name = "shells";
+  s.materials = {material("core", {0.9f, 0.3f, 0.2f}, 0.0f, 0.5f), material("mantle", {0.3f, 0.8f, 0.4f}, 0.5f, 0.4f),
+                 material("skin", {0.75f, 0.65f, 0.55f}, 0.1f, 0.35f)};
+  for (int k = 0; k < 3; ++k) {
+    const double r = 0.7 + 0.15 * k;
+    s.meshes.push_back(displaced_sphere(400, 42, k, [r, k](double th, double ph) {
+      return r * (1.0 + 0.05 * std::sin(9.0 * th + k) * std::cos(7.0 * ph) + 0.02 * std::sin(23.0 * th + 3.0 * ph));
+    }));
+  }
+  s.instances = {{0, glm::dmat4(1.0)}, {1, glm::dmat4(1.0)}, {2, glm::dmat4(1.0)}};
+  s.cameras = {look_camera({0.35, 0.45, 2.1}, {0, 0, 0}, 50.0, 0.5, 10.0)};
+  s.lights = {point_light({2, 3, 3}, {1.0f, 0.95f, 0.9f}, 9.0f), sun({-0.5, -0.3, -1.0}, 0.35f)};
+  return s;
+}
 }  // namespace
 
 Scene sphere_of_triangles(int triangles) {
@@ -150,6 +170,8 @@ const std::vector<BuiltinScene>& builtin_scenes() {
       {"grazing", "one wall quad at a grazing angle: spans with h in the hundreds", grazing},
       {"nearplane", "smooth boxes crossing the near and side planes", nearplane},
       {"tiny", "a 102,400-triangle sphere: triangles of a pixel or less", tiny},
+      {"shells", "a bumpy 98,400-triangle mesh close up, two layers inside drawn first: overdraw 2.3x, spans of 3-4 pixels (by name, not in 'builtin')",
+       shells, false},
       {"checker", "a mip-mapped checkerboard floor to the horizon (sRGB, trilinear)", checker},
       {"vertex-colours", "two spheres coloured by their vertices (COLOR_0)", vertex_colours},
       {"textured-corridor", "a tunnel of metallic-roughness, occlusion and emissive textures (by name, not in 'builtin')",
