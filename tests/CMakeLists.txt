@@ -104,6 +104,15 @@ foreach(size 640x480 1920x1080)
       set_tests_properties(identical.textured.${scene}.gouraud.${size} PROPERTIES LABELS conformance)
     endif()
   endforeach()
+  # shells (98,400 triangles, spans of a few pixels, 2.3x overdraw), drawn by name: plane on every
+  # pixel, exact within 1 LSB. compare records triangle ids, so its frames take the row-by-row
+  # path; the rows shaded together (shade_wide_rows-inl.h: render, bench) equal it bit for bit
+  # (Wide.SmallTrianglesRowsTogetherEqualTheScalarCode).
+  add_test(NAME identical.shells.plane.${size}
+           COMMAND pcphong compare shells --model plane --size ${size} ${PCPHONG_IDENTICAL})
+  add_test(NAME conformance.shells.exact.hardfail1.${size}
+           COMMAND pcphong compare shells --model exact --size ${size} --hardfail 1)
+  set_tests_properties(identical.shells.plane.${size} conformance.shells.exact.hardfail1.${size} PROPERTIES LABELS conformance)
   # Points and lines (llvmpipe's rules, docs/points-and-lines.md), lit and unlit, clipped: every
   # pixel, both baselines.
   add_test(NAME identical.points-and-lines.plane.${size}

@@ -109,6 +109,39 @@ TEST(Raster, CoveredRangeEqualsBruteForceHalfSpaceTest) {
   }
 }
 
+// RowCoverage steps each edge's bound from row to row: the same ranges covered_range divides out,
+// from any first row, for triangles large and thin (steps of many pixels a row, edges near
+// horizontal and vertical), with vertices on pixel centres a third of the time (ties), and
+// clipped to a box of columns.
+TEST(Raster, RowCoverageStepsToCoveredRangeRowByRow) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-40.0f, 300.0f), thin(0.0f, 3.0f);
+  int rows = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    WindowVertex p = at(u(rng), u(rng)), q = at(u(rng), u(rng)), r = at(u(rng), u(rng));
+    if (trial % 4 == 1) q = at(p.x + thin(rng), q.y), r = at(p.x + thin(rng), r.y);  // tall and thin
+    if (trial % 4 == 2) q = at(q.x, p.y + thin(rng)), r = at(r.x, p.y + thin(rng));  // wide and flat
+    if (trial % 3 == 0)
+      for (WindowVertex* v : {&p, &q, &r}) v->x = std::floor(v->x) + 0.5f, v->y = std::floor(v->y) + 0.5f;
+    SetupTriangle t;
+    if (!setup_triangle(p, q, r, false, CullMode::None, t)) continue;
+    const int lo_x = trial % 5 == 0 ? 20 : -64, hi_x = trial % 5 == 0 ? 90 : 400;
+    for (const int first : {t.row0 - 2, t.row0, t.row0 + 3}) {
+      RowCoverage coverage(t, first);
+      for (int y = first; y < t.row1 + 2; ++y, ++rows) {
+        const PixelRange stepped = coverage.next(lo_x, hi_x), divided = covered_range(t, y, lo_x, hi_x);
+        const bool empty = stepped.x0 >= stepped.x1;
+        ASSERT_EQ(empty, divided.x0 >= divided.x1) << trial << " row " << y;
+        if (!empty) {
+          ASSERT_EQ(stepped.x0, divided.x0) << trial << " row " << y;
+          ASSERT_EQ(stepped.x1, divided.x1) << trial << " row " << y;
+        }
+      }
+    }
+  }
+  EXPECT_GT(rows, 100000);
+}
+
 // A thread's share of rows (cpu_renderer.cpp): a triangle is set up by every thread whose bands
 // its rows touch, and counted by exactly one of them, for any thread count.
 TEST(Setup, RowSharesTouchTheirOwnBandsAndCountEachTriangleOnce) {

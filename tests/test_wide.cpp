@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <tuple>
 #include <utility>
 
 #include "cli/renderer_registry.h"
@@ -318,6 +319,43 @@ TEST(Wide, LaterTrianglesColoursLandLastWhereTheyOverlap) {
         const std::string where = model + " " + target + " " + std::to_string(width);
         ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << where;
         ASSERT_TRUE(scalar.primitive == wide.primitive) << where;
+        for (std::size_t i = 0; i < eight.pixel_count(); ++i)
+          ASSERT_TRUE(eight.rgba8[i] == to_rgba8(scalar.rgba[i])) << where << " (8-bit colour) at pixel " << i;
+      }
+    }
+  }
+  set_simd_target("auto");
+}
+
+// A small triangle's rows are shaded together (WideRowsKernel, shade_wide_rows-inl.h) where the
+// frame records neither bounds nor ids and t_w is inline (exact, affine; rate:N and adaptive:TOL,
+// whose short spans are lit at every pixel, adaptive's queue of long spans shaded first) or the
+// varyings come from the planes (plane, plane-noperspective): the built-in scene of
+// such triangles at sizes where its spans are a few pixels (2-8), rows of one vector of lanes and
+// of two, and spheres seen through an orthographic camera, in float and 8-bit frames, equal the
+// scalar code on every target. (Mutated, the kernel fails this: its depth left unwritten, or each
+// lane's row taken from the first table alone.)
+TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
+  const std::vector<std::string> targets = available_simd_targets();
+  if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
+  Scene ortho = find_builtin_scene("spheres")->make();
+  ortho.cameras[0].projection = Camera::Projection::Orthographic;
+  ortho.cameras[0].xmag = 4.0;
+  ortho.cameras[0].ymag = 3.0;
+  ortho.cameras[0].zfar = 100.0;
+  const Scene shells = find_builtin_scene("shells")->make();
+  const std::vector<std::tuple<std::string, const Scene*, ViewportSize>> cases = {
+      {"shells", &shells, {1280, 720}}, {"shells", &shells, {1920, 1080}}, {"spheres (orthographic)", &ortho, {640, 480}}};
+  for (const auto& [name, scene, size] : cases) {
+    const View view = make_view(*scene, 0, size);
+    for (const std::string model : {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"}) {
+      const Image scalar = render(*scene, view, model, "scalar", false, false);
+      for (const std::string& target : targets) {
+        const std::string where = name + " " + model + " " + target + " " + std::to_string(size.width);
+        const Image wide = render(*scene, view, model, target, false, false), eight = render(*scene, view, model, target, true);
+        ASSERT_EQ(std::memcmp(scalar.rgba.data(), wide.rgba.data(), scalar.rgba.size() * sizeof(glm::vec4)), 0) << where;
+        ASSERT_EQ(std::memcmp(scalar.depth.data(), wide.depth.data(), scalar.depth.size() * sizeof(float)), 0) << where;
+        ASSERT_EQ(std::memcmp(scalar.depth.data(), eight.depth.data(), scalar.depth.size() * sizeof(float)), 0) << where;
         for (std::size_t i = 0; i < eight.pixel_count(); ++i)
           ASSERT_TRUE(eight.rgba8[i] == to_rgba8(scalar.rgba[i])) << where << " (8-bit colour) at pixel " << i;
       }

@@ -31,34 +31,35 @@ void record_span(SpanStats& stats, const SpanParams& span, const FillResult& use
   stats.kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
 }
 
-// A covered row of a triangle, with its span's ends.
-template <class T>
-struct RowSpan {
-  int y;
-  PixelRange px;
-  SpanEndT<T> a, b;
-};
 
-// The covered rows of t in [y_lo, y_hi) (at most kBandRows) with their span ends, into `out`;
-// returns how many. All rows' ends are found before any is shaded: the ends' divisions of
-// successive rows are independent and overlap in the processor, where interleaved with shading
-// each row's waited for the previous row's pixels (spans of a few pixels: 'spheres', Suzanne).
+// The covered rows of t in [y_lo, y_hi) (at most kBandRows) into `out`, their ends not yet found;
+// returns how many.
 template <class T>
-int row_spans(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, RowSpan<T>* out) {
+int covered_row_spans(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, RowSpan<T>* out) {
   const RowRange rows = covered_rows(t, y_lo, y_hi);
   int n = 0;
-  for (int y = rows.y0; y < rows.y1; ++y) {
-    const PixelRange px = covered_range(t, y, job.box.x_lo, job.box.x_hi);
+  auto keep = [&](int y, PixelRange px) {
     if (px.x0 < px.x1) {  // the ends are written below (not value-initialised here first)
       out[n].y = y;
       out[n++].px = px;
     }
+  };
+  if (rows.y1 - rows.y0 >= 3) {
+    RowCoverage coverage(t, rows.y0);
+    for (int y = rows.y0; y < rows.y1; ++y) keep(y, coverage.next(job.box.x_lo, job.box.x_hi));
+  } else {
+    for (int y = rows.y0; y < rows.y1; ++y) keep(y, covered_range(t, y, job.box.x_lo, job.box.x_hi));
   }
-  if (n == 0) return 0;  // many small triangles cover no pixel in this band: no edge walk for them
-  const EdgeWalkT<T> walk = make_edge_walk(t);
-  if (walk.degenerate) return 0;
-  for (int i = 0; i < n; ++i) span_ends(walk, T(out[i].y) + T(0.5), job.edges, job.model, out[i].a, out[i].b);
   return n;
+}
+
+// The span ends of the n rows covered_row_spans found. All rows' ends are found before any is
+// shaded: the ends' divisions of successive rows are independent and overlap in the processor,
+// where interleaved with shading each row's waited for the previous row's pixels (spans of a few
+// pixels: 'spheres', Suzanne).
+template <class T>
+void add_span_ends(const RasterJob<T>& job, const EdgeWalkT<T>& walk, RowSpan<T>* out, int n) {
+  for (int i = 0; i < n; ++i) span_ends(walk, T(out[i].y) + T(0.5), job.edges, job.model, out[i].a, out[i].b);
 }
 
 // Scratch of the thread drawing a band: one row's t_w, a band's rows, a span's polynomial.
@@ -118,15 +119,28 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   if constexpr (std::is_same_v<T, float>) shade_inputs_end_triangle(ctx, t, in, frame);
 }
 
-// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading.
+// One triangle's rows in [y_lo, y_hi): span ends, t_w, shading. Always inlined into its one
+// caller: once it held the rows kernel's branch GCC left it out of line, and the call per
+// triangle made MetalRoughSpheresNoTextures' frame (1 M triangles) 6 % slower.
 template <class T>
-void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, BandScratch<T>& scratch,
+[[gnu::always_inline]] inline void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_lo, int y_hi, BandScratch<T>& scratch,
                      Image& frame) {
   T* tw = scratch.tw.data();
   RowSpan<T>* spans = scratch.spans.data();
-  const int n = row_spans(job, t, y_lo, y_hi, spans);
-  if (n == 0) return;
-  if (job.inputs && job.items[std::size_t(t.instance)].inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
+  const int n = covered_row_spans(job, t, y_lo, y_hi, spans);
+  if (n == 0) return;  // many small triangles cover no pixel in this band: no edge walk for them
+  const EdgeWalkT<T> walk = make_edge_walk(t);
+  if (walk.degenerate) return;
+  const bool inputs = job.inputs && job.items[std::size_t(t.instance)].inputs;
+  // A triangle of short spans has its rows' ends found and its pixels shaded a vector at a time
+  // (WideRowsKernel); others' ends are found here, at once (after the flush below, MetalRough's
+  // frame of 1 M triangles took 6 % longer).
+  bool together = false;
+  if constexpr (std::is_same_v<T, float>)
+    together = !inputs && job.staging && job.staging->rows_kernel && job.edges != EdgeMode::Model &&
+               rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest);
+  if (!together) add_span_ends(job, walk, spans, n);
+  if (inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
   if constexpr (std::is_same_v<T, float>)
     if (job.staging) shade_inputs_flush_pending(*job.staging, frame);  // a textured draw's waiting pixels first
   const bool bounds = !frame.error_bound_lsb.empty();
@@ -134,6 +148,8 @@ void raster_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, int y_
   const ShadeContext ctx{&material, &job.lights, job.ortho, material.double_sided && !t.front_facing, job.varyings,
                          job.inline_tw, job.staging, job.lit_vertices, job.rate,
                          job.chord_tolerance};
+  if constexpr (std::is_same_v<T, float>)
+    if (together) return job.staging->rows_kernel(ctx, t, walk, job.edges, spans, n, frame);
   float triangle_sens = -1.0f;  // not yet computed
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const SpanEndT<T>& a = row.a;

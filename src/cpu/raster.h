@@ -41,6 +41,56 @@ inline PixelRange covered_range(const SetupTriangleT<T>& t, int y, int lo_x, int
   return {int(lo), int(hi + 1)};
 }
 
+// covered_range of rows y0, y0 + 1, ... in turn, without its divisions a row: each edge's bound
+// floor(k / d) (d = |a| 256, k = b Y + c) is stepped as k grows by b 256 a row, as a quotient and a
+// remainder in [0, d) (Bresenham's), so every row gets the same integers covered_range divides
+// out. Set-up takes two divisions an edge, so it pays from three rows on; tall, thin triangles,
+// the spans of a dense mesh (built-in 'shells': 14 rows a triangle), had waited on three 64-bit
+// divisions a row (perf: most of the raster loop's samples on the instructions after idiv).
+class RowCoverage {
+ public:
+  template <class T>
+  RowCoverage(const SetupTriangleT<T>& t, int y0) {
+    const std::int64_t Y = std::int64_t(y0) * 256;
+    for (int i = 0; i < 3; ++i) {
+      const CoverageEdge& e = t.e[i];
+      Bound& b = bound_[i];
+      const std::int64_t k = e.b * Y + e.c, step = e.b * 256;
+      b.side = e.a > 0 ? 1 : e.a < 0 ? -1 : 0;
+      if (b.side == 0) {  // the row's k itself, tested for k >= 0
+        b.q = k, b.dq = step, b.d = 1;
+        continue;
+      }
+      b.d = (e.a > 0 ? e.a : -e.a) * 256;
+      b.q = raster_detail::floor_div(k, b.d), b.r = k - b.q * b.d;
+      b.dq = raster_detail::floor_div(step, b.d), b.dr = step - b.dq * b.d;
+    }
+  }
+  // This row's range, limited to [lo_x, hi_x); the next call gives the next row's.
+  PixelRange next(int lo_x, int hi_x) {
+    std::int64_t lo = lo_x, hi = hi_x - 1;
+    bool outside = false;
+    for (Bound& b : bound_) {
+      if (b.side > 0) lo = std::max(lo, -b.q);  // ceil(-k / d) = -floor(k / d)
+      else if (b.side < 0) hi = std::min(hi, b.q);
+      else outside = outside || b.q < 0;
+      b.r += b.dr;
+      const bool carry = b.r >= b.d;
+      b.r -= carry ? b.d : 0;
+      b.q += b.dq + std::int64_t(carry);
+    }
+    if (outside || lo > hi) return {0, 0};
+    return {int(lo), int(hi + 1)};
+  }
+
+ private:
+  struct Bound {
+    std::int64_t q = 0, r = 0, dq = 0, dr = 0, d = 1;
+    int side = 0;  // 1: a lower bound on x (a > 0), -1: an upper one (a < 0), 0: a = 0, q is k
+  };
+  Bound bound_[3];
+};
+
 // Rows [y0, y1) the triangle's snapped bounding box touches, limited to [lo, hi).
 struct RowRange {
   int y0 = 0, y1 = 0;
@@ -64,6 +114,15 @@ struct SpanEndT {
   Vec3<T> normal{T(0)}, position{T(0)};
 };
 using SpanEnd = SpanEndT<float>;
+
+// A covered row of a triangle, with its span's ends (draw.cpp's row_spans, a triangle's rows at a
+// time).
+template <class T>
+struct RowSpan {
+  int y;
+  PixelRange px;
+  SpanEndT<T> a, b;
+};
 
 // How attribute values along an edge are found: perspective-correct by the exact formula (the
 // default), by the span model itself (--approximate-edges), or screen-linear (affine).

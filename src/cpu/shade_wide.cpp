@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <span>
 #include <cfloat>
 #include <cstdlib>
 #include <cstring>
@@ -830,6 +831,9 @@ void ShadeSpanWide(const ShadeContext& ctx, const SetupTriangle& t, const SpanEn
   ShadeVectors<kVaryings, kTw, kRecords, kOrtho>(t, a, b, span, tw, x0, y, bound_lsb, frame, st);
 }
 
+// A small triangle's rows together, a part of this file kept apart.
+#include "cpu/shade_wide_rows-inl.h"  // NOLINT(build/include)
+
 // rate:N's kernel: a span shorter than kCoarseFrom is lit at every pixel, as ShadeSpanWide lights
 // it; a longer one is shaded coarsely, after earlier triangles' staged pixels are written.
 template <InlineTw kTw, bool kRecords, bool kOrtho>
@@ -927,11 +931,14 @@ namespace {
 using FlushKernel = void (*)(ShadeStaging&, Image&);
 using MaterialLighting = void (*)(const ShadeContext&, MaterialPixels&);
 using KernelSelector = WideShadeKernel (*)(const WideDraw&);
+using RowsKernelSelector = WideRowsKernel (*)(const WideDraw&);
 
 struct Target {
   const char* name;
   std::int64_t bit;
   KernelSelector select;
+  RowsKernelSelector select_rows;
+  int lanes;  // floats a vector
   FlushKernel flush;
   WideClear clear;
   WideClear clear_stream;
@@ -947,12 +954,12 @@ struct Target {
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, 16, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
        &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, 8, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
        &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
 #endif
@@ -1003,6 +1010,9 @@ std::string simd_target() { return chosen() ? chosen()->name : "scalar"; }
 void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   const Target* t = chosen();
   staging.kernel = t ? t->select(draw) : nullptr;
+  staging.rows_kernel = t ? t->select_rows(draw) : nullptr;
+  staging.rows_lanes = t ? t->lanes : 0;
+  staging.rows_longest = draw.rate > 1 || draw.adaptive_shading ? kCoarseFrom - 1 : std::numeric_limits<int>::max();
   staging.flush = t ? t->flush : nullptr;
   staging.clear = t ? t->clear : nullptr;
   staging.clear_stream = t ? t->clear_stream : nullptr;

@@ -23,6 +23,34 @@ using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t
                                  const SpanPixels<float>& span, const float* tw, int x0, int y, float bound_lsb,
                                  Image& frame);
 
+// A triangle's covered rows in a band (n of them, their span ends not yet found), shaded as
+// span_ends and shade_span_float would shade each in turn with t_w inline (InlineTw::Exact or
+// Linear, no records, edges exact or screen-linear; rate:N's and adaptive:TOL's with exact t_w,
+// whose spans of fewer than kCoarseFrom pixels are lit at every pixel): a vector of pixels at a time across its rows,
+// each row's ends found a lane a row and looked up per pixel (shade_wide_rows-inl.h). For the
+// triangles rows_together picks.
+using WideRowsKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWalk& walk, EdgeMode edges,
+                                const RowSpan<float>* rows, int n, Image& frame);
+
+// Whether a triangle's rows are shaded together (WideRowsKernel) on a target of `lanes` floats:
+// rows of at most half a vector of pixels on average, where they hold half a vector or more.
+// Longer rows fill most of a vector by themselves, and a triangle of a few pixels (most of
+// MetalRoughSpheresNoTextures' and 'tiny''s) costs less staged pixel by pixel than looked up in
+// tables. Inline, asked before the kernel is called: a call per triangle that returned at once was
+// 8 % of those two scenes' frames (1 M and 100 k triangles).
+// rate:N and adaptive:TOL light a span of kCoarseFrom pixels or more coarsely: their triangles
+// are taken only where every row is shorter (`longest`).
+inline bool rows_together(const RowSpan<float>* rows, int n, int lanes, int longest) {
+  if (n < 2 || n > 2 * lanes) return false;
+  int pixels = 0, widest = 0;
+  for (int r = 0; r < n; ++r) {
+    const int count = rows[r].px.x1 - rows[r].px.x0;
+    pixels += count;
+    widest = std::max(widest, count);
+  }
+  return 2 * pixels >= lanes && 2 * pixels <= n * lanes && widest <= longest;
+}
+
 // Image::clear(begin, end) with the chosen target's stores (the same values).
 using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 
@@ -252,6 +280,9 @@ struct alignas(64) ShadeStaging {
   // The chosen target's kernel for the draw and its flush (set_wide_kernels, once per draw); null
   // where the scalar code runs.
   WideShadeKernel kernel = nullptr;
+  WideRowsKernel rows_kernel = nullptr;  // where the draw's kind has one (WideRowsKernel), else null
+  int rows_lanes = 0;                    // the rows kernel's target's lanes (rows_together)
+  int rows_longest = 0;                  // and the longest row it takes
   void (*flush)(ShadeStaging&, Image&) = nullptr;
   WideClear clear = nullptr;  // the bands' clear as they are drawn (raster_bands)
   WideClear clear_stream = nullptr;  // the same with non-temporal stores, for pixels nothing draws

@@ -1,0 +1,233 @@
+// A small triangle's rows shaded together (WideRowsKernel, shade_wide.h): the pixels of all its
+// covered rows in the band, one after another, a full vector at a time, where row by row a span of
+// three or four pixels filled a quarter of a vector and paid a vector's fixed costs itself. Each
+// lane looks its row's ends up in a table of the rows (a permutation, two for more rows than
+// lanes), then takes the steps ShadeVectors takes for a pixel, in its order and rounding: t_v,
+// eq. 4 or t_v itself, the lerps, the depth plane and test; the pixels that pass are staged as
+// ShadeVectors stages a vector it does not light where it stands (Append), so they are lit alike
+// and their colours land in the same order. A built-in scene of such triangles ('shells': 98,400
+// triangles, spans of 3.6 pixels) had spent a third of its frame in the per-span work.
+// A textual part of shade_wide.cpp, included inside its Highway target namespace once for each
+// target, so it has no include guard and includes nothing itself.
+// NOLINT(build/header_guard)
+
+// Each row's values for the lanes' lookups: up to two vectors of rows (RowTables::kRows).
+struct RowTables {
+  static constexpr int kRows = 2 * kMaxLanes;
+  enum Field { kOffset0, kInvLength, kOowA, kOowB, kNormal, kDn = kNormal + 3, kPosition = kDn + 3, kDp = kPosition + 3,
+               kX0 = kDp + 3, kY, kIndex, kFields };
+  HWY_ALIGN float field[kFields][kRows];
+  // Pixel j of the rows' pixels in turn: its row and its place in the row's span, then (past the
+  // last pixel, a vector's room) the last pixel again, so that a vector's lanes past the end are
+  // a pixel of its own, with the same values.
+  HWY_ALIGN std::int32_t row_of[kMaxLanes * kMaxLanes + 2 * kMaxLanes];
+  HWY_ALIGN std::int32_t in_row[kMaxLanes * kMaxLanes + 2 * kMaxLanes];
+  int pixels = 0;
+};
+
+// The ends of rows [r, r + lanes) (span_ends_wide's, raster.cpp, a lane a row: the same steps in
+// its order and rounding), and from them each row's fields, as span_params and ShadeVectors'
+// locals give them (yc = y + 0.5, row_spans'). The lanes past the last row repeat it.
+HWY_INLINE void RowEndsVector(const EdgeWalk& w, EdgeMode mode, const std::int32_t* y_of, const std::int32_t* x0_of,
+                              int r, RowTables& tab) {
+  const D d;
+  const DI di;
+  const WindowVertex &bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
+  const auto yi = hn::Load(di, y_of + r), x0 = hn::Load(di, x0_of + r);
+  const V yc = hn::Add(hn::ConvertTo(d, yi), hn::Set(d, 0.5f)), one = hn::Set(d, 1.0f);
+  // The short edge: bottom -> middle below the middle vertex, middle -> top above it.
+  M lower = hn::Lt(yc, hn::Set(d, middle.y));  // (yc < middle.y && middle.y > bottom.y) || !(top.y > middle.y)
+  if (!(middle.y > bottom.y)) lower = hn::FirstN(d, 0);
+  if (!(top.y > middle.y)) lower = hn::FirstN(d, hn::Lanes(d));
+  auto field_of = [&](const WindowVertex& v, int k) { return hn::Set(d, (&v.x)[k]); };  // WindowVertex's k-th float
+  auto short_p = [&](int k) { return hn::IfThenElse(lower, field_of(bottom, k), field_of(middle, k)); };
+  auto short_q = [&](int k) { return hn::IfThenElse(lower, field_of(middle, k), field_of(top, k)); };
+  constexpr int kX = 0, kYf = 1, kOow = 3, kN = 4, kP = 7;
+  const V s_long = hn::Div(hn::Sub(yc, field_of(bottom, kYf)), hn::Sub(field_of(top, kYf), field_of(bottom, kYf)));
+  const V s_short = hn::Div(hn::Sub(yc, short_p(kYf)), hn::Sub(short_q(kYf), short_p(kYf)));
+  V sw_long = s_long, sw_short = s_short;
+  if (mode == EdgeMode::Exact) {  // edge_tw: b / ((1 - s) oow_p + b), b = s oow_q
+    const V q_long = hn::Mul(s_long, field_of(top, kOow)), q_short = hn::Mul(s_short, short_q(kOow));
+    sw_long = hn::Div(q_long, hn::Add(hn::Mul(hn::Sub(one, s_long), field_of(bottom, kOow)), q_long));
+    sw_short = hn::Div(q_short, hn::Add(hn::Mul(hn::Sub(one, s_short), short_p(kOow)), q_short));
+  }
+  auto on_long = [&](int k, V f) { return hn::Add(field_of(bottom, k), hn::Mul(f, hn::Sub(field_of(top, k), field_of(bottom, k)))); };
+  auto on_short = [&](int k, V f) { return hn::Add(short_p(k), hn::Mul(f, hn::Sub(short_q(k), short_p(k)))); };
+  const V x_long = on_long(kX, s_long), x_short = on_short(kX, s_short);
+  const M swapped = hn::Lt(x_short, x_long);  // a, the left end, is the short edge's
+  auto a_of = [&](V on_l, V on_s) { return hn::IfThenElse(swapped, on_s, on_l); };
+  auto b_of = [&](V on_l, V on_s) { return hn::IfThenElse(swapped, on_l, on_s); };
+  auto& f = tab.field;
+  auto store = [&](int field, V v) { hn::Store(v, d, f[field] + r); };
+  const V ax = a_of(x_long, x_short), bx = b_of(x_long, x_short);
+  const V length = hn::Sub(bx, ax);
+  store(RowTables::kOffset0, hn::Sub(hn::Add(hn::ConvertTo(d, x0), hn::Set(d, 0.5f)), ax));
+  store(RowTables::kInvLength, hn::IfThenElseZero(hn::Gt(length, hn::Zero(d)), hn::Div(one, length)));
+  const V oow_l = on_long(kOow, s_long), oow_s = on_short(kOow, s_short);
+  store(RowTables::kOowA, a_of(oow_l, oow_s));
+  store(RowTables::kOowB, b_of(oow_l, oow_s));
+  for (int k = 0; k < 3; ++k) {
+    const V n_l = on_long(kN + k, sw_long), n_s = on_short(kN + k, sw_short);
+    const V p_l = on_long(kP + k, sw_long), p_s = on_short(kP + k, sw_short);
+    const V na = a_of(n_l, n_s), pa = a_of(p_l, p_s);
+    store(RowTables::kNormal + k, na);
+    store(RowTables::kDn + k, hn::Sub(b_of(n_l, n_s), na));
+    store(RowTables::kPosition + k, pa);
+    store(RowTables::kDp + k, hn::Sub(b_of(p_l, p_s), pa));
+  }
+}
+
+// Where rows [r, r + lanes) are: each one's first pixel's x and frame index, and its y.
+HWY_INLINE void RowPlaceVector(const std::int32_t* y_of, const std::int32_t* x0_of, int width, int r, RowTables& tab) {
+  const D d;
+  const DI di;
+  const auto yi = hn::Load(di, y_of + r), x0 = hn::Load(di, x0_of + r);
+  hn::Store(hn::BitCast(d, x0), d, tab.field[RowTables::kX0] + r);
+  hn::Store(hn::ConvertTo(d, yi), d, tab.field[RowTables::kY] + r);
+  hn::Store(hn::BitCast(d, hn::Add(hn::Mul(yi, hn::Set(di, width)), x0)), d, tab.field[RowTables::kIndex] + r);
+}
+
+// The tables of rows [0, n): their places, with `ends` their ends' fields (RowEndsVector), and
+// their pixels in turn.
+HWY_INLINE void FillRowTables(const EdgeWalk& w, EdgeMode mode, bool ends, const RowSpan<float>* rows, int n,
+                              const Image& frame, RowTables& tab) {
+  const DI di;
+  const int lanes = int(hn::Lanes(di));
+  HWY_ALIGN std::int32_t y_of[RowTables::kRows], x0_of[RowTables::kRows];
+  const auto iota = hn::Iota(di, 0);
+  int pixels = 0;  // a local: as tab.pixels it was read back after every store to the tables
+  for (int r = 0; r < n; ++r) {
+    const PixelRange& px = rows[r].px;
+    y_of[r] = rows[r].y, x0_of[r] = px.x0;
+    const auto row_index = hn::Set(di, r);
+    for (int i = 0; i < px.x1 - px.x0; i += lanes) {  // Iota(di, i) with i a variable: GCC built it lane by lane on the stack
+      hn::StoreU(row_index, di, tab.row_of + pixels + i);
+      hn::StoreU(hn::Add(iota, hn::Set(di, i)), di, tab.in_row + pixels + i);
+    }
+    pixels += px.x1 - px.x0;
+  }
+  for (int r = n; r % lanes != 0; ++r) y_of[r] = y_of[n - 1], x0_of[r] = x0_of[n - 1];
+  for (int r = 0; r < n; r += lanes) {
+    RowPlaceVector(y_of, x0_of, frame.width, r, tab);
+    if (ends) RowEndsVector(w, mode, y_of, x0_of, r, tab);
+  }
+  hn::StoreU(hn::Set(di, n - 1), di, tab.row_of + pixels);
+  hn::StoreU(hn::Set(di, rows[n - 1].px.x1 - rows[n - 1].px.x0 - 1), di, tab.in_row + pixels);
+  tab.pixels = pixels;
+}
+
+// Field `f` of each lane's row: one permutation of the first vector of rows, or with kTwo a
+// second of the next and a blend.
+template <bool kTwo>
+HWY_INLINE V RowField(const RowTables& tab, int f, const hn::Vec<DI>& row) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const auto index = hn::IndicesFromVec(d, hn::And(row, hn::Set(di, lanes - 1)));
+  const V first = hn::TableLookupLanes(hn::Load(d, tab.field[f]), index);
+  if constexpr (!kTwo) return first;
+  const V second = hn::TableLookupLanes(hn::Load(d, tab.field[f] + lanes), index);
+  return hn::IfThenElse(hn::RebindMask(d, hn::Lt(row, hn::Set(di, lanes))), first, second);
+}
+
+// Pixels [j, j + lanes) of the rows: the depth test, the depth written, the passing pixels staged,
+// their varyings from t_w along their rows or, as ShadeVectors' other cases, from the planes.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kOrtho, bool kTwo>
+HWY_INLINE void ShadeRowsVector(const SetupTriangle& t, const RowTables& tab, int j, Image& frame, Staging& st) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const auto row = hn::Load(di, tab.row_of + j), i = hn::Load(di, tab.in_row + j);
+  auto field = [&](int f) { return RowField<kTwo>(tab, f, row); };
+  const auto at = hn::Add(hn::BitCast(di, field(RowTables::kIndex)), i);
+  const V x = hn::ConvertTo(d, hn::Add(hn::BitCast(di, field(RowTables::kX0)), i)), y = field(RowTables::kY);
+  // TestDepth's, each lane at its own place; lanes past the last pixel repeat it, and so write its
+  // depth as it does.
+  const V z = StdClamp(PlaneAt(t.z, x, y), hn::Zero(d), hn::Set(d, 1.0f));
+  const V below = hn::GatherIndex(d, frame.depth.data(), at);
+  const M closer = hn::Lt(z, below);
+  const M pass = hn::And(hn::FirstN(d, std::size_t(std::min(lanes, tab.pixels - j))), closer);
+  hn::ScatterIndex(hn::IfThenElse(closer, z, below), d, frame.depth.data(), at);
+  if (hn::AllFalse(d, pass)) return;
+  V vary[6];
+  if constexpr (kVaryings == VaryingPlanes::None) {  // SpanTw's and ShadeVectors' lerps, each lane its row's
+    const V tv = hn::Mul(hn::Add(field(RowTables::kOffset0), hn::ConvertTo(d, i)), field(RowTables::kInvLength));
+    V w = tv;
+    if constexpr (kTw == InlineTw::Exact) {  // ExactTw
+      const V q = hn::Mul(tv, field(RowTables::kOowB));
+      w = hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), tv), field(RowTables::kOowA)), q));
+    }
+    for (int k = 0; k < 3; ++k) {
+      vary[k] = hn::Add(field(RowTables::kNormal + k), hn::Mul(w, field(RowTables::kDn + k)));
+      vary[3 + k] = hn::Add(field(RowTables::kPosition + k), hn::Mul(w, field(RowTables::kDp + k)));
+    }
+  } else if constexpr (kVaryings == VaryingPlanes::Perspective) {
+    const V w = hn::Div(hn::Set(d, 1.0f), PlaneAt(t.oow, x, y));
+    for (int k = 0; k < 6; ++k) vary[k] = hn::Mul(PlaneAt(t.varying[k], x, y), w);
+  } else {
+    for (int k = 0; k < 6; ++k) vary[k] = PlaneAt(t.varying[k], x, y);
+  }
+  const std::uint64_t pass_mask = MaskBits(pass);
+  for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
+  Append(di, at, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
+  const int added = __builtin_popcountll(pass_mask);
+  st.count += added;
+  st.from_triangle += added;
+  if (st.count >= kLitTogether * lanes) {  // as ShadeVectors: light the full vectors, keep the rest
+    LightFullStaging<kOrtho>(st, frame);
+    st.count -= kLitTogether * lanes;
+    st.from_triangle = std::min(st.from_triangle, st.count);
+    const std::size_t lit = std::size_t(kLitTogether * lanes);
+    for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lit), d, st.v[k]);
+    hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
+  }
+}
+
+// kAdaptive: adaptive:TOL's, whose queue of another triangle's long spans is shaded first, as
+// ShadeSpanAdaptive shades it before a short span.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kOrtho, bool kAdaptive>
+void ShadeRowsWide(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWalk& walk, EdgeMode mode,
+                   const RowSpan<float>* rows, int n, Image& frame) {
+  const int lanes = int(hn::Lanes(D()));
+  Staging& st = *ctx.staging;
+  if constexpr (kAdaptive)
+    if (st.adaptive.shade_queue && st.adaptive.queued_triangle != &t) st.adaptive.shade_queue(st, frame);
+  if (st.triangle != &t) {  // ShadeSpanWide's and ShadeVectors' bookkeeping, once for the triangle
+    if ((st.count > 0 || st.holding > 0) && !LitAlike(st.ctx, ctx)) ShadeFlushWide(st, frame);
+    st.ctx = ctx;
+    st.triangle = &t;
+    st.from_triangle = 0;
+  }
+  RowTables tab;  // a few KB of stack, not initialised: FillRowTables writes what is read
+  FillRowTables(walk, mode, kVaryings == VaryingPlanes::None, rows, n, frame, tab);
+  for (int j = 0; j < tab.pixels; j += lanes) {
+    if (n <= lanes) ShadeRowsVector<kVaryings, kTw, kOrtho, false>(t, tab, j, frame, st);
+    else ShadeRowsVector<kVaryings, kTw, kOrtho, true>(t, tab, j, frame, st);
+  }
+}
+
+// The rows kernel for a kind of draw (WideRowsKernel: t_w inline or the planes, nothing
+// recorded), else null.
+template <VaryingPlanes kVaryings, InlineTw kTw, bool kAdaptive>
+WideRowsKernel RowsKernelFor(const WideDraw& draw) {
+  return draw.orthographic ? &ShadeRowsWide<kVaryings, kTw, true, kAdaptive> : &ShadeRowsWide<kVaryings, kTw, false, kAdaptive>;
+}
+
+WideRowsKernel SelectRowsKernel(const WideDraw& draw) {
+  if (draw.records || draw.lit_vertices) return nullptr;
+  if (draw.adaptive_shading || draw.rate > 1) {  // their short spans: ShadeSpanWide with t_w exact inline
+    if (draw.varyings != VaryingPlanes::None || draw.inline_tw != InlineTw::Exact) return nullptr;
+    return draw.adaptive_shading ? RowsKernelFor<VaryingPlanes::None, InlineTw::Exact, true>(draw)
+                                 : RowsKernelFor<VaryingPlanes::None, InlineTw::Exact, false>(draw);
+  }
+  switch (draw.varyings) {  // plane, plane-noperspective
+    case VaryingPlanes::Perspective: return RowsKernelFor<VaryingPlanes::Perspective, InlineTw::None, false>(draw);
+    case VaryingPlanes::Linear: return RowsKernelFor<VaryingPlanes::Linear, InlineTw::None, false>(draw);
+    case VaryingPlanes::None: break;
+  }
+  switch (draw.inline_tw) {
+    case InlineTw::Exact: return RowsKernelFor<VaryingPlanes::None, InlineTw::Exact, false>(draw);
+    case InlineTw::Linear: return RowsKernelFor<VaryingPlanes::None, InlineTw::Linear, false>(draw);
+    default: return nullptr;
+  }
+}
