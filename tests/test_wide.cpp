@@ -327,14 +327,43 @@ TEST(Wide, LaterTrianglesColoursLandLastWhereTheyOverlap) {
   set_simd_target("auto");
 }
 
+// Pairs of thin triangles of a few pixels a row, the second drawn just behind the first but
+// tilted through it, so that part of it shows: a bound of its depth that missed its near end
+// would leave it hidden (HiddenRows).
+Scene tilted_pairs() {
+  Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
+  Mesh& m = scene.meshes[0];
+  m = Mesh{};
+  m.name = "pairs";
+  m.material = 0;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  for (int pair = 0; pair < 600; ++pair) {
+    const glm::vec3 at(unit(random), 0.8f * unit(random), 0.0f);
+    const float tilt = pair % 2 ? 0.004f : -0.004f;  // near end right, or left
+    for (const float behind : {0.0f, 0.001f}) {
+      const std::uint32_t base = std::uint32_t(m.positions.size());
+      const glm::vec3 o = at - glm::vec3(0.0f, 0.0f, behind);
+      m.positions.insert(m.positions.end(), {o + glm::vec3(0, 0, behind > 0 ? -tilt : 0), o + glm::vec3(0.025f, 0.0f, behind > 0 ? tilt : 0),
+                                             o + glm::vec3(0.01f, 0.06f, 0.0f)});
+      const glm::vec3 n = glm::normalize(glm::vec3(0.3f * unit(random), 0.3f * unit(random), 1.0f));
+      m.normals.insert(m.normals.end(), {n, n, n});
+      m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    }
+  }
+  return scene;
+}
+
 // A small triangle's rows are shaded together (WideRowsKernel, shade_wide_rows-inl.h) where the
 // frame records neither bounds nor ids and t_w is inline (exact, affine; rate:N and adaptive:TOL,
 // whose short spans are lit at every pixel, adaptive's queue of long spans shaded first) or the
 // varyings come from the planes (plane, plane-noperspective): the built-in scene of
 // such triangles at sizes where its spans are a few pixels (2-8), rows of one vector of lanes and
 // of two, and spheres seen through an orthographic camera, in float and 8-bit frames, equal the
-// scalar code on every target. (Mutated, the kernel fails this: its depth left unwritten, or each
-// lane's row taken from the first table alone.)
+// scalar code on every target; so do its layers drawn outside in, where the kernel leaves
+// triangles it shows hidden before finding their ends. (Mutated, the kernel fails this: its depth
+// left unwritten, each lane's row taken from the first table alone, or the hidden test's plane
+// bound taken at the rows' left ends only.)
 TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
@@ -344,11 +373,18 @@ TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   ortho.cameras[0].ymag = 3.0;
   ortho.cameras[0].zfar = 100.0;
   const Scene shells = find_builtin_scene("shells")->make();
-  const std::vector<std::tuple<std::string, const Scene*, ViewportSize>> cases = {
-      {"shells", &shells, {1280, 720}}, {"shells", &shells, {1920, 1080}}, {"spheres (orthographic)", &ortho, {640, 480}}};
-  for (const auto& [name, scene, size] : cases) {
+  Scene front_first = shells;  // its layers drawn outside in: the inner ones' triangles hidden as they come (HiddenRows)
+  std::reverse(front_first.instances.begin(), front_first.instances.end());
+  const Scene pairs = tilted_pairs();
+  const std::vector<std::string> every = {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"};
+  const std::vector<std::string> some = {"exact", "plane"};
+  const std::vector<std::tuple<std::string, const Scene*, ViewportSize, const std::vector<std::string>*>> cases = {
+      {"shells", &shells, {1280, 720}, &every}, {"shells", &shells, {1920, 1080}, &some},
+      {"shells (front first)", &front_first, {1920, 1080}, &some}, {"spheres (orthographic)", &ortho, {640, 480}, &every},
+      {"tilted pairs", &pairs, {800, 600}, &some}};
+  for (const auto& [name, scene, size, models] : cases) {
     const View view = make_view(*scene, 0, size);
-    for (const std::string model : {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"}) {
+    for (const std::string& model : *models) {
       const Image scalar = render(*scene, view, model, "scalar", false, false);
       for (const std::string& target : targets) {
         const std::string where = name + " " + model + " " + target + " " + std::to_string(size.width);

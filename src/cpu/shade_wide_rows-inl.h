@@ -183,12 +183,38 @@ HWY_INLINE void ShadeRowsVector(const SetupTriangle& t, const RowTables& tab, in
   }
 }
 
+// Whether every covered pixel of the rows fails the depth test (shade_pixels: z < depth), shown
+// without finding a pixel's depth: the largest depth the frame holds under them against a lower
+// bound of the triangle's there, the depth plane's least value at the ends of its rows (the plane
+// is linear along a row; in double, less the float evaluation's error: two fused roundings, each
+// within half an ulp of |a0| + |dadx x| + |dady y|, taken four times over), clamped as z is.
+// Such a triangle writes nothing, so it is left at once.
+HWY_INLINE bool HiddenRows(const SetupTriangle& t, const RowSpan<float>* rows, int n, const Image& frame) {
+  const D d;
+  const int lanes = int(hn::Lanes(d));
+  V deepest = hn::Zero(d);
+  const double a0 = t.z.a0, dx = t.z.dadx, dy = t.z.dady;
+  double least = std::numeric_limits<double>::infinity(), size = 0.0;
+  for (int r = 0; r < n; ++r) {
+    const PixelRange& px = rows[r].px;
+    const float* depth = frame.depth.data() + frame.index(px.x0, rows[r].y);
+    for (int i = 0; i < px.x1 - px.x0; i += lanes)
+      deepest = hn::Max(deepest, hn::MaskedLoad(hn::FirstN(d, std::size_t(px.x1 - px.x0 - i)), d, depth + i));
+    const double row = a0 + dy * rows[r].y, left = dx * px.x0, right = dx * (px.x1 - 1);
+    least = std::min(least, row + std::min(left, right));
+    size = std::max(size, std::abs(a0) + std::abs(dy * rows[r].y) + std::max(std::abs(left), std::abs(right)));
+  }
+  const double z_least = std::clamp(least - 0x1p-21 * size, 0.0, 1.0);
+  return z_least >= double(hn::GetLane(hn::MaxOfLanes(d, deepest)));  // false for a NaN
+}
+
 // kAdaptive: adaptive:TOL's, whose queue of another triangle's long spans is shaded first, as
 // ShadeSpanAdaptive shades it before a short span.
 template <VaryingPlanes kVaryings, InlineTw kTw, bool kOrtho, bool kAdaptive>
 void ShadeRowsWide(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWalk& walk, EdgeMode mode,
                    const RowSpan<float>* rows, int n, Image& frame) {
   const int lanes = int(hn::Lanes(D()));
+  if (HiddenRows(t, rows, n, frame)) return;
   Staging& st = *ctx.staging;
   if constexpr (kAdaptive)
     if (st.adaptive.shade_queue && st.adaptive.queued_triangle != &t) st.adaptive.shade_queue(st, frame);
