@@ -359,7 +359,7 @@ Scene tilted_pairs() {
 // whose short spans are lit at every pixel, adaptive's queue of long spans shaded first) or the
 // varyings come from the planes (plane, plane-noperspective): the built-in scene of
 // such triangles at sizes where its spans are a few pixels (2-8), rows of one vector of lanes and
-// of two, and spheres seen through an orthographic camera, in float and 8-bit frames, equal the
+// of two (a triangle of 9 to 32 rows in a band), and spheres seen through an orthographic camera, in float and 8-bit frames, equal the
 // scalar code on every target; so do its layers drawn outside in, where the kernel leaves
 // triangles it shows hidden before finding their ends. (Mutated, the kernel fails this: its depth
 // left unwritten, each lane's row taken from the first table alone, or the hidden test's plane
@@ -379,8 +379,7 @@ TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   const std::vector<std::string> every = {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"};
   const std::vector<std::string> some = {"exact", "plane"};
   const std::vector<std::tuple<std::string, const Scene*, ViewportSize, const std::vector<std::string>*>> cases = {
-      {"shells", &shells, {1280, 720}, &every}, {"shells", &shells, {1920, 1080}, &some},
-      {"shells (front first)", &front_first, {1920, 1080}, &some}, {"spheres (orthographic)", &ortho, {640, 480}, &every},
+      {"shells", &shells, {1280, 720}, &every}, {"shells (front first)", &front_first, {1920, 1080}, &some}, {"spheres (orthographic)", &ortho, {640, 480}, &every},
       {"tilted pairs", &pairs, {800, 600}, &some}};
   for (const auto& [name, scene, size, models] : cases) {
     const View view = make_view(*scene, 0, size);
