@@ -13,13 +13,14 @@
 #include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
+#include "test_scenes.h"
 
 namespace pcphong {
 namespace {
 
 TEST(ColourBounds, EveryModelStaysWithinItsRecordedBoundOnEveryBuiltinScene) {
   auto cpu = make_renderer("cpu");
-  for (const BuiltinScene& b : builtin_scenes()) {
+  for (const BuiltinScene& b : every_scene_test_scenes()) {
     const Scene scene = b.make();
     const View view = make_view(scene, 0, {320, 240});
     RenderOptions exact_options;

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "core/image.h"
 
@@ -27,6 +28,11 @@ TEST(FrameMemory, AFrameIsOnTheHeapUnlessAnIsolatedRendererSharesIt) {
 }
 
 TEST(FrameMemory, AFreedBlockIsGivenToTheNextSharedArray) {
+  // Earlier tests in this process leave blocks in the pool (at most 16), and any of them large
+  // enough could serve the arrays below: taken out first, so that the pool holds none that fits
+  // (the test had depended on which tests ran before it in one process).
+  std::vector<FrameArray<glm::vec4>> drained(16);
+  for (FrameArray<glm::vec4>& a : drained) share_array(a, 4096);
   std::uint64_t id = 0;
   {
     FrameArray<glm::vec4> first;
@@ -35,9 +41,8 @@ TEST(FrameMemory, AFreedBlockIsGivenToTheNextSharedArray) {
   }
   FrameArray<glm::vec4> second;
   share_array(second, 4000);
-  // A pooled block (the first's, or one of the same size that earlier arrays let go), not a fresh
-  // one, whose id would be above every earlier block's and whose pages would fault in again.
-  EXPECT_LE(shared_block_at(second.data())->id, id);
+  // The first's block again, not a fresh one, whose pages would fault in again.
+  EXPECT_EQ(shared_block_at(second.data())->id, id);
 }
 
 TEST(FrameMemory, AnAdoptedFileIsTheSameMemory) {

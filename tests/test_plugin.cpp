@@ -12,6 +12,7 @@
 #include "cpu/cpu_renderer.h"
 #include "cpu/models/tw_model.h"
 #include "scene/builtin_scenes.h"
+#include "test_scenes.h"
 
 namespace pcphong {
 namespace {
@@ -43,7 +44,7 @@ RenderOptions options(const std::string& model, bool colour8) {
 
 TEST(Plugin, TheBuiltinRendererThroughTheAbiEqualsItsCppFace) {
   const auto through_abi = make_renderer("cpu"), direct = make_cpu_renderer();
-  for (const BuiltinScene& b : builtin_scenes()) {
+  for (const BuiltinScene& b : every_scene_test_scenes()) {
     const Scene scene = b.make();
     const View view = make_view(scene, 0, {320, 240});
     // The scenes drawn by name carry what the ABI adds for them (textures, alpha cutoff) whatever
@@ -60,7 +61,7 @@ TEST(Plugin, TheBuiltinRendererThroughTheAbiEqualsItsCppFace) {
 TEST(Plugin, TheAffineExamplePluginEqualsTheBuiltinAffineBitForBit) {
   const auto plugin = make_renderer(PCPHONG_AFFINE_PLUGIN), builtin = make_renderer("cpu");
   EXPECT_EQ(plugin->name(), "affine");
-  for (const BuiltinScene& b : builtin_scenes()) {
+  for (const BuiltinScene& b : every_scene_test_scenes()) {
     const Scene scene = b.make();
     for (int camera : {kDefaultCamera, 0}) {
       const View view = make_view(scene, scene.cameras.empty() ? kDefaultCamera : camera, {320, 240});
@@ -129,7 +130,7 @@ TEST(Plugin, AFrameWithoutCoverageIsCoveredWhereItsAlphaIsAboveZero) {
 // below the cleared 1 (a fragment passes GL_LESS only below it), on every built-in scene.
 TEST(Plugin, TheBuiltinRendererIsCoveredWhereItWroteAFragment) {
   const auto cpu = make_cpu_renderer();
-  for (const BuiltinScene& b : builtin_scenes()) {
+  for (const BuiltinScene& b : every_scene_test_scenes()) {
     const Scene scene = b.make();
     for (bool colour8 : {false, true})
       for (bool records : {false, true}) {  // the fast path's kernel, and the one that records ids

@@ -13,6 +13,7 @@
 #include "cli/run_status.h"
 #include "core/scene_wire.h"
 #include "scene/builtin_scenes.h"
+#include "test_scenes.h"
 #include "scene/gltf_io.h"
 
 namespace pcphong::cli {
@@ -45,7 +46,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
 }
 
 TEST(SceneWire, EveryBuiltinSceneCrossesBitForBit) {
-  for (const BuiltinScene& s : builtin_scenes()) {
+  for (const BuiltinScene& s : every_scene_test_scenes()) {
     const Scene scene = s.make();
     const auto bytes = nlohmann::json::to_cbor(scene_to_json(scene));
     expect_same_scene(scene, scene_from_json(nlohmann::json::from_cbor(bytes)));
@@ -102,7 +103,7 @@ void expect_isolated_draws_the_same(const std::string& renderer) {
   const auto direct = make_renderer(renderer), isolated_renderer = make_isolated_renderer(renderer, isolated());
   EXPECT_EQ(isolated_renderer->name(), renderer);
   Image frame;
-  for (const BuiltinScene& s : builtin_scenes()) {
+  for (const BuiltinScene& s : every_scene_test_scenes()) {
     const Scene scene = s.make();
     for (bool colour8 : {false, true})
       for (bool extras : {true, false}) {

@@ -1,13 +1,27 @@
 // Scenes built by the tests themselves, shared by more than one test file.
 #pragma once
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/scene.h"
+#include "scene/builtin_scenes.h"
 
 namespace pcphong {
+
+// The built-in scenes the every-scene tests draw at 320x240 and smaller: all but `shells`, whose
+// 98,400 triangles are there under a pixel each, as tiny's are, and which its own tests draw at
+// the sizes where its spans are a few pixels (test_wide.cpp, CTest's shells gates). Drawn by every
+// such test under the sanitizers, it cost CI most of a minute.
+inline std::vector<std::reference_wrapper<const BuiltinScene>> every_scene_test_scenes() {
+  std::vector<std::reference_wrapper<const BuiltinScene>> out;
+  for (const BuiltinScene& b : builtin_scenes())
+    if (b.name != "shells") out.emplace_back(b);
+  return out;
+}
 
 // Thin slivers (a twentieth as wide as long), 2-6 px long, at depths 2-8, each vertex with its own random normal: many covered
 // pixel centres lie beyond their span's ends (coverage comes from the snapped vertices, the ends

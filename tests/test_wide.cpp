@@ -194,7 +194,7 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeOnEveryBuiltinSceneAndModel) {
   // A scene all of whose draws have material inputs is left out (the span kernel draws none of
   // them; their lighting's wide twin has the test above).
   std::vector<std::pair<std::string, Scene>> scenes;
-  for (const BuiltinScene& b : builtin_scenes()) {
+  for (const BuiltinScene& b : every_scene_test_scenes()) {
     Scene scene = b.make();
     bool wide = false;
     for (const Instance& i : scene.instances) wide = wide || !uses_material_inputs(scene, scene.meshes[std::size_t(i.mesh)]);
@@ -283,12 +283,19 @@ TEST(Wide, EveryTargetEqualsTheScalarCodeBeyondTheSpanEnds) {
 // span, each drawn just after and in front of the one before, shifted a little and with other
 // normals (another colour), so that what waits is overdrawn while it waits: every target equals
 // the scalar code, which writes each pixel as it is shaded.
+// A scene of one empty mesh named `name`, to be filled, with sphere_of_triangles' material, camera
+// (z = 2.6, towards -z) and light.
+Scene empty_mesh_scene(const char* name) {
+  Scene scene = sphere_of_triangles(8);
+  scene.meshes[0] = Mesh{};
+  scene.meshes[0].name = name;
+  scene.meshes[0].material = 0;
+  return scene;
+}
+
 Scene overlapping_stacks() {
-  Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
+  Scene scene = empty_mesh_scene("stacks");
   Mesh& m = scene.meshes[0];
-  m = Mesh{};
-  m.name = "stacks";
-  m.material = 0;
   std::mt19937 random(7);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), size(0.01f, 0.12f);
   for (int stack = 0; stack < 400; ++stack) {
@@ -331,11 +338,8 @@ TEST(Wide, LaterTrianglesColoursLandLastWhereTheyOverlap) {
 // tilted through it, so that part of it shows: a bound of its depth that missed its near end
 // would leave it hidden (HiddenRows).
 Scene tilted_pairs() {
-  Scene scene = sphere_of_triangles(8);  // its material, camera (z = 2.6, towards -z) and light
+  Scene scene = empty_mesh_scene("pairs");
   Mesh& m = scene.meshes[0];
-  m = Mesh{};
-  m.name = "pairs";
-  m.material = 0;
   std::mt19937 random(11);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   for (int pair = 0; pair < 600; ++pair) {

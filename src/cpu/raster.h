@@ -115,8 +115,8 @@ struct SpanEndT {
 };
 using SpanEnd = SpanEndT<float>;
 
-// A covered row of a triangle, with its span's ends (draw.cpp's row_spans, a triangle's rows at a
-// time).
+// A covered row of a triangle, with its span's ends (draw.cpp's covered_row_spans and
+// add_span_ends, a triangle's rows at a time; or the rows kernel's, shade_wide_rows-inl.h).
 template <class T>
 struct RowSpan {
   int y;

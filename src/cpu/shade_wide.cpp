@@ -697,6 +697,32 @@ HWY_INLINE void WriteColour(const V3& c, const PixelVector& p, Image& frame) {
   }
 }
 
+// Stages the lanes of a vector that `pass` selects, their varyings (normal xyz, position xyz) and
+// frame indices, after the staging's (the current triangle's, ShadeStaging); once kLitTogether
+// vectors are full they are lit and the rest (fewer than a vector) kept.
+template <bool kOrtho>
+HWY_INLINE void StagePassing(Staging& st, Image& frame, const V (&vary)[6], hn::Vec<DI> pixel, M pass) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const std::uint64_t pass_mask = MaskBits(pass);  // only the staged lanes need them as bits
+  for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
+  Append(di, pixel, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
+  const int added = __builtin_popcountll(pass_mask);
+  st.count += added;
+  st.from_triangle += added;
+  if (st.count >= kLitTogether * lanes) {  // full vectors: light them, keep the rest (fewer than a vector)
+    LightFullStaging<kOrtho>(st, frame);
+    st.count -= kLitTogether * lanes;
+    st.from_triangle = std::min(st.from_triangle, st.count);
+    // The rest moved down a whole vector at a time (lanes past count are never read): a call to
+    // memmove per array cost more than the lighting's share of the pixels (callgrind, 'spheres').
+    const std::size_t lit = std::size_t(kLitTogether * lanes);
+    for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lit), d, st.v[k]);
+    hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
+  }
+}
+
 // The span a vector of pixels at a time (ShadeSpanWide). Not inlined into it: a span of a pixel
 // or two, which does not come here, no longer pays for this loop's registers and stack on entry
 // (MetalRoughSpheresNoTextures at 1080p: 1.8 % fewer instructions a frame, 'tiny' 0.5 %; callgrind).
@@ -759,24 +785,8 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
       st.triangle = &t;
       st.from_triangle = 0;
     }
-    const std::uint64_t pass_mask = MaskBits(pass);  // only the staged lanes need them as bits
     const V vary[6] = {nrm.x, nrm.y, nrm.z, pos.x, pos.y, pos.z};
-    for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
-    const auto pixel = hn::Add(px.lane_x, hn::Set(di, std::int32_t(row)));
-    Append(di, pixel, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
-    const int added = __builtin_popcountll(pass_mask);
-    st.count += added;
-    st.from_triangle += added;
-    if (st.count >= kLitTogether * lanes) {  // full vectors: light them, keep the rest (fewer than a vector)
-      LightFullStaging<kOrtho>(st, frame);
-      st.count -= kLitTogether * lanes;
-      st.from_triangle = std::min(st.from_triangle, st.count);
-      // The rest moved down a whole vector at a time (lanes past count are never read): a call to
-      // memmove per array cost more than the lighting's share of the pixels (callgrind, 'spheres').
-      const std::size_t lit = std::size_t(kLitTogether * lanes);
-      for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lit), d, st.v[k]);
-      hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
-    }
+    StagePassing<kOrtho>(st, frame, vary, hn::Add(px.lane_x, hn::Set(di, std::int32_t(row))), pass);
   }
 }
 

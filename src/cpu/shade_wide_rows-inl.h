@@ -1,12 +1,14 @@
 // A small triangle's rows shaded together (WideRowsKernel, shade_wide.h): the pixels of all its
 // covered rows in the band, one after another, a full vector at a time, where row by row a span of
-// three or four pixels filled a quarter of a vector and paid a vector's fixed costs itself. Each
-// lane looks its row's ends up in a table of the rows (a permutation, two for more rows than
-// lanes), then takes the steps ShadeVectors takes for a pixel, in its order and rounding: t_v,
-// eq. 4 or t_v itself, the lerps, the depth plane and test; the pixels that pass are staged as
-// ShadeVectors stages a vector it does not light where it stands (Append), so they are lit alike
-// and their colours land in the same order. A built-in scene of such triangles ('shells': 98,400
-// triangles, spans of 3.6 pixels) had spent a third of its frame in the per-span work.
+// three or four pixels filled a quarter of a vector and paid a vector's fixed costs itself. The
+// rows' ends are found a lane a row; each lane looks its row's values up in a table of the rows (a
+// permutation, two for more rows than lanes), then takes the steps ShadeVectors takes for a
+// pixel, in its order and rounding: the depth plane and test, t_v, eq. 4 or t_v itself and the
+// lerps (or the planes' varyings); the pixels that pass are staged as ShadeVectors stages a vector
+// it does not light where it stands (StagePassing), so they are lit alike and their colours land
+// in the same order. A triangle shown hidden first (HiddenRows) is left at once. In a built-in
+// scene of such triangles ('shells': 98,400 triangles, spans of 3.6 pixels) the rows' work, the
+// ends and the per-span kernel entry had been 46 % of the frame (perf).
 // A textual part of shade_wide.cpp, included inside its Highway target namespace once for each
 // target, so it has no include guard and includes nothing itself.
 // NOLINT(build/header_guard)
@@ -19,7 +21,8 @@ struct RowTables {
   HWY_ALIGN float field[kFields][kRows];
   // Pixel j of the rows' pixels in turn: its row and its place in the row's span, then (past the
   // last pixel, a vector's room) the last pixel again, so that a vector's lanes past the end are
-  // a pixel of its own, with the same values.
+  // a pixel of its own, with the same values. rows_together takes at most 2 lanes rows of at most
+  // lanes / 2 pixels on average: lanes^2 pixels.
   HWY_ALIGN std::int32_t row_of[kMaxLanes * kMaxLanes + 2 * kMaxLanes];
   HWY_ALIGN std::int32_t in_row[kMaxLanes * kMaxLanes + 2 * kMaxLanes];
   int pixels = 0;
@@ -27,7 +30,7 @@ struct RowTables {
 
 // The ends of rows [r, r + lanes) (span_ends_wide's, raster.cpp, a lane a row: the same steps in
 // its order and rounding), and from them each row's fields, as span_params and ShadeVectors'
-// locals give them (yc = y + 0.5, row_spans'). The lanes past the last row repeat it.
+// locals give them (yc = y + 0.5, add_span_ends'). The lanes past the last row repeat it.
 HWY_INLINE void RowEndsVector(const EdgeWalk& w, EdgeMode mode, const std::int32_t* y_of, const std::int32_t* x0_of,
                               int r, RowTables& tab) {
   const D d;
@@ -167,20 +170,7 @@ HWY_INLINE void ShadeRowsVector(const SetupTriangle& t, const RowTables& tab, in
   } else {
     for (int k = 0; k < 6; ++k) vary[k] = PlaneAt(t.varying[k], x, y);
   }
-  const std::uint64_t pass_mask = MaskBits(pass);
-  for (int k = 0; k < 6; ++k) Append(d, vary[k], pass, pass_mask, st.v[k] + st.count);
-  Append(di, at, hn::RebindMask(di, pass), pass_mask, st.pixel + st.count);
-  const int added = __builtin_popcountll(pass_mask);
-  st.count += added;
-  st.from_triangle += added;
-  if (st.count >= kLitTogether * lanes) {  // as ShadeVectors: light the full vectors, keep the rest
-    LightFullStaging<kOrtho>(st, frame);
-    st.count -= kLitTogether * lanes;
-    st.from_triangle = std::min(st.from_triangle, st.count);
-    const std::size_t lit = std::size_t(kLitTogether * lanes);
-    for (int k = 0; k < 6; ++k) hn::Store(hn::Load(d, st.v[k] + lit), d, st.v[k]);
-    hn::Store(hn::Load(di, st.pixel + lit), di, st.pixel);
-  }
+  StagePassing<kOrtho>(st, frame, vary, at, pass);  // as ShadeVectors stages a vector it does not light where it stands
 }
 
 // Whether every covered pixel of the rows fails the depth test (shade_pixels: z < depth), shown
