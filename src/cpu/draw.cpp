@@ -31,7 +31,6 @@ void record_span(SpanStats& stats, const SpanParams& span, const FillResult& use
   stats.kernel_pixels[std::size_t(used.kernel)] += std::size_t(span.count);
 }
 
-
 // The covered rows of t in [y_lo, y_hi) (at most kBandRows) into `out`, their ends not yet found;
 // returns how many.
 template <class T>

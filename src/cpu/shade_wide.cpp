@@ -524,18 +524,21 @@ HWY_INLINE void Append(DV d, VV v, MV pass, std::uint64_t mask_bits, T* out) {
 
 // The screen parameter t_v of the lanes from pixel i (span_tv, SpanPixels::tv), and eq. 4 at it
 // (exact_tw, models/polynomial.h), each the scalar code's operations in its order.
+HWY_INLINE V LaneTv(V offset0, V inv_length, hn::Vec<DI> pixel) {  // each lane its own span's
+  return hn::Mul(hn::Add(offset0, hn::ConvertTo(D(), pixel)), inv_length);
+}
 HWY_INLINE V LaneTv(float offset0, float inv_length, hn::Vec<DI> pixel) {
-  const D d;
-  return hn::Mul(hn::Add(hn::Set(d, offset0), hn::ConvertTo(d, pixel)), hn::Set(d, inv_length));
+  return LaneTv(hn::Set(D(), offset0), hn::Set(D(), inv_length), pixel);
 }
 HWY_INLINE V LaneTv(float offset0, float inv_length, int i) {
   return LaneTv(offset0, inv_length, hn::Add(hn::Iota(DI(), 0), hn::Set(DI(), i)));
 }
-HWY_INLINE V ExactTw(V t, float oow_a, float oow_b) {
+HWY_INLINE V ExactTw(V t, V oow_a, V oow_b) {
   const D d;
-  const V q = hn::Mul(t, hn::Set(d, oow_b));
-  return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), hn::Set(d, oow_a)), q));
+  const V q = hn::Mul(t, oow_b);
+  return hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), t), oow_a), q));
 }
+HWY_INLINE V ExactTw(V t, float oow_a, float oow_b) { return ExactTw(t, hn::Set(D(), oow_a), hn::Set(D(), oow_b)); }
 
 // span_polynomial_tw (models/polynomial.h) of the lanes from pixel i: each half of the vector's
 // lanes in doubles, every step the scalar step; lanes beyond the span's ends take eq. 4, as the
@@ -948,7 +951,7 @@ struct Target {
   std::int64_t bit;
   KernelSelector select;
   RowsKernelSelector select_rows;
-  int lanes;  // floats a vector
+  int (*lanes)();  // floats a vector
   FlushKernel flush;
   WideClear clear;
   WideClear clear_stream;
@@ -964,12 +967,12 @@ struct Target {
 const std::vector<Target>& compiled_targets() {
   static const std::vector<Target> t = {
 #if HWY_TARGETS & HWY_AVX3
-      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, 16, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
+      {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, &N_AVX3::FloatLanes, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
        &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, 8, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
+      {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, &N_AVX2::FloatLanes, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
        &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
 #endif
@@ -1021,7 +1024,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   const Target* t = chosen();
   staging.kernel = t ? t->select(draw) : nullptr;
   staging.rows_kernel = t ? t->select_rows(draw) : nullptr;
-  staging.rows_lanes = t ? t->lanes : 0;
+  staging.rows_lanes = t ? t->lanes() : 0;
   staging.rows_longest = draw.rate > 1 || draw.adaptive_shading ? kCoarseFrom - 1 : std::numeric_limits<int>::max();
   staging.flush = t ? t->flush : nullptr;
   staging.clear = t ? t->clear : nullptr;

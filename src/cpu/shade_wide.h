@@ -26,9 +26,9 @@ using WideShadeKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t
 // A triangle's covered rows in a band (n of them, their span ends not yet found), shaded as
 // span_ends and shade_span_float would shade each in turn with t_w inline (InlineTw::Exact or
 // Linear, no records, edges exact or screen-linear; rate:N's and adaptive:TOL's with exact t_w,
-// whose spans of fewer than kCoarseFrom pixels are lit at every pixel): a vector of pixels at a time across its rows,
-// each row's ends found a lane a row and looked up per pixel (shade_wide_rows-inl.h). For the
-// triangles rows_together picks.
+// whose spans of fewer than kCoarseFrom pixels are lit at every pixel) or the planes' varyings: a
+// vector of pixels at a time across its rows, each row's ends found a lane a row and looked up
+// per pixel (shade_wide_rows-inl.h). For the triangles rows_together picks.
 using WideRowsKernel = void (*)(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWalk& walk, EdgeMode edges,
                                 const RowSpan<float>* rows, int n, Image& frame);
 

@@ -154,12 +154,9 @@ HWY_INLINE void ShadeRowsVector(const SetupTriangle& t, const RowTables& tab, in
   if (hn::AllFalse(d, pass)) return;
   V vary[6];
   if constexpr (kVaryings == VaryingPlanes::None) {  // SpanTw's and ShadeVectors' lerps, each lane its row's
-    const V tv = hn::Mul(hn::Add(field(RowTables::kOffset0), hn::ConvertTo(d, i)), field(RowTables::kInvLength));
+    const V tv = LaneTv(field(RowTables::kOffset0), field(RowTables::kInvLength), i);
     V w = tv;
-    if constexpr (kTw == InlineTw::Exact) {  // ExactTw
-      const V q = hn::Mul(tv, field(RowTables::kOowB));
-      w = hn::Div(q, hn::Add(hn::Mul(hn::Sub(hn::Set(d, 1.0f), tv), field(RowTables::kOowA)), q));
-    }
+    if constexpr (kTw == InlineTw::Exact) w = ExactTw(tv, field(RowTables::kOowA), field(RowTables::kOowB));
     for (int k = 0; k < 3; ++k) {
       vary[k] = hn::Add(field(RowTables::kNormal + k), hn::Mul(w, field(RowTables::kDn + k)));
       vary[3 + k] = hn::Add(field(RowTables::kPosition + k), hn::Mul(w, field(RowTables::kDp + k)));
@@ -221,6 +218,9 @@ void ShadeRowsWide(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWa
     else ShadeRowsVector<kVaryings, kTw, kOrtho, true>(t, tab, j, frame, st);
   }
 }
+
+// The target's floats a vector (rows_together's lanes).
+int FloatLanes() { return int(hn::Lanes(D())); }
 
 // The rows kernel for a kind of draw (WideRowsKernel: t_w inline or the planes, nothing
 // recorded), else null.
