@@ -104,8 +104,11 @@ HWY_INLINE V Pow(V x, V y) {
   const V clamped = hn::Max(hn::Min(e, hn::Set(d, 128.0f)), hn::Set(d, -126.99999f));
   const V floor_e = hn::Floor(clamped);
   const V fraction = hn::Sub(clamped, floor_e);
-  const auto ipart = hn::ConvertTo(di, floor_e);
-  const V scale = hn::BitCast(d, hn::ShiftLeft<23>(hn::Add(ipart, hn::Set(di, 127))));
+  // 2^floor_e from its biased exponent floor_e + 127, an integer in [0, 255]: added to 2^23 it
+  // lies in the sum's low mantissa bits, which the shift moves into the exponent's (no
+  // float-to-int conversion and its overflow fix-up; a NaN's lanes take e below).
+  const V biased = hn::Add(floor_e, hn::Set(d, 8388608.0f + 127.0f));
+  const V scale = hn::BitCast(d, hn::ShiftLeft<23>(hn::BitCast(di, biased)));
   const V exp2 = hn::IfThenElse(hn::IsNaN(e), e, hn::Mul(scale, Polynomial(fraction, kLlvmpipeExp2Poly)));
   return hn::IfThenZeroElse(hn::Lt(hn::Abs(x), hn::Set(d, FLT_MIN)), exp2);  // 0 where x == 0 (denormals too)
 }
@@ -240,11 +243,17 @@ HWY_INLINE V PlaneAt(const PlaneT<float>& pl, V x, V y) {
   return hn::MulAdd(hn::Set(d, pl.dady), y, hn::MulAdd(hn::Set(d, pl.dadx), x, hn::Set(d, pl.a0)));
 }
 
-// to_unorm8 (core/image.cpp) of each lane: 0 unless v > 0 (NaN too), then rint(min(v, 1) * 255).
+// to_unorm8 (core/image.cpp) of each lane: 0 unless v > 0 (NaN too), then rint(min(v, 1) * 255),
+// rounded as to_unorm8 rounds it: adding 2^23 to a value in [0, 255] leaves its nearest integer,
+// ties to even, in the sum's low mantissa bits. No float-to-int conversion, whose
+// overflow fix-up (Highway's ConvertTo) cost three more operations a channel (perf, rate:8 on
+// horizon: the packing was the pixel loop's hottest part).
 HWY_INLINE hn::Vec<DI> Unorm8(V v) {
   const D d;
+  const DI di;
   const V clamped = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), hn::Min(v, hn::Set(d, 1.0f)));
-  return hn::ConvertTo(DI(), hn::Round(hn::Mul(clamped, hn::Set(d, 255.0f))));
+  const V biased = hn::Add(hn::Mul(clamped, hn::Set(d, 255.0f)), hn::Set(d, 8388608.0f));  // 2^23
+  return hn::And(hn::BitCast(di, biased), hn::Set(di, 0xff));
 }
 
 // The RGBA8 pixels of colour c with alpha 1, as one little-endian 32-bit word each (Rgba8).
