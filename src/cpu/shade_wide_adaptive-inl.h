@@ -280,14 +280,18 @@ HWY_INLINE void TopRound(const ShadeContext& ctx, Staging& st, int total, const 
     const int last = q.span.count - 1, windows = coarse_points(q.span.count, kTop) - 1;
     // Every top window whole: plan_shading's plan would be the top points alone, and its bound
     // the largest of theirs.
-    q.whole = true;
-    q.whole_bound = 0.0f;
+    // Locals, not q's members: stored and reloaded each window they had been a chain through
+    // memory (perf, horizon).
+    bool whole = true;
+    float whole_bound = 0.0f;
     for (int k = 0; k < windows; ++k) {
       const WindowPlan w = QueuedPlan(ap, ap.coverage[i], q.top + k, k * kTop, std::min(k * kTop + kTop, last), kTop);
       ap.top_plans[std::size_t(q.top + k)] = w;
-      q.whole = q.whole && w.stride == kTop;
-      q.whole_bound = std::max(q.whole_bound, w.bound_lsb);
+      whole = whole && w.stride == kTop;
+      whole_bound = std::max(whole_bound, w.bound_lsb);
     }
+    q.whole = whole;
+    q.whole_bound = whole_bound;
   }
 }
 
