@@ -59,20 +59,7 @@ glm::vec4 Image::colour(std::size_t i) const {
   return glm::vec4(c.r, c.g, c.b, c.a) / 255.0f;
 }
 
-Rgba8 to_rgba8(const glm::vec4& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)}; }
-
 glm::vec4 from_rgba8(const Rgba8& c) { return glm::vec4(float(c.r), float(c.g), float(c.b), float(c.a)) / 255.0f; }
-
-std::uint8_t to_unorm8(float v) {
-  if (!(v > 0.0f)) return 0;  // also maps NaN to 0
-  if (v >= 1.0f) return 255;
-  // nearbyint(v * 255) for v * 255 in (0, 255): adding and taking away 2^23 rounds to the
-  // nearest integer, ties to even, in the default rounding mode, as nearbyint does; nearbyint itself
-  // is a libm call in the baseline build (it keeps the inexact flag), 19 % of a textured frame's
-  // shading on checker at 1080p (perf).
-  constexpr float kTwo23 = 8388608.0f;
-  return static_cast<std::uint8_t>((v * 255.0f + kTwo23) - kTwo23);
-}
 
 std::vector<std::uint8_t> to_rgba8_top_down(const Image& image) {
   std::vector<std::uint8_t> out(image.pixel_count() * 4);

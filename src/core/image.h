@@ -73,10 +73,20 @@ struct Image {
 
 // Float to UNORM8 as GL converts colour for an 8-bit target (GL 4.6 core spec. 2.3.5.2): clamp to
 // [0, 1], multiply by 255, round to nearest with ties to even (llvmpipe: rint, MESA.md).
-std::uint8_t to_unorm8(float v);
+inline std::uint8_t to_unorm8(float v) {
+  if (!(v > 0.0f)) return 0;  // also maps NaN to 0
+  if (v >= 1.0f) return 255;
+  // nearbyint(v * 255) for v * 255 in (0, 255): adding and taking away 2^23 rounds to the
+  // nearest integer, ties to even, in the default rounding mode, as nearbyint does; nearbyint itself
+  // is a libm call in the baseline build (it keeps the inexact flag), 19 % of a textured frame's
+  // shading on checker at 1080p (perf). Inline: a call a channel was a tenth of rate:N's textured
+  // frame on checker (perf).
+  constexpr float kTwo23 = 8388608.0f;
+  return static_cast<std::uint8_t>((v * 255.0f + kTwo23) - kTwo23);
+}
 
 // to_unorm8 of each channel.
-Rgba8 to_rgba8(const glm::vec4& c);
+inline Rgba8 to_rgba8(const glm::vec4& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), to_unorm8(c.a)}; }
 // An 8-bit value as GL reads it back into float: c / 255.
 glm::vec4 from_rgba8(const Rgba8& c);
 

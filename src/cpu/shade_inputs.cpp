@@ -256,16 +256,9 @@ void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<
 // points (a point takes its own).
 template <class T>
 Vec3<T> coarse_colour(const CoarseLight<T>& cl, const PhongMaterial& m, int i, int count, int rate, T tw) {
-  const std::size_t j = std::size_t(i / rate), last = cl.tw.size() - 1;
   Vec3<T> ld, ls;
-  if (i % rate == 0 || i == count - 1) {
-    const std::size_t k = i % rate == 0 ? j : last;
-    ld = cl.diffuse[k], ls = cl.specular[k];
-  } else {
-    const T along = (tw - cl.tw[j]) * cl.inv[j];
-    ld = cl.diffuse[j] + along * (cl.diffuse[j + 1] - cl.diffuse[j]);
-    ls = cl.specular[j] + along * (cl.specular[j + 1] - cl.specular[j]);
-  }
+  coarse_sums_at(cl.tw.data(), cl.inv.data(), cl.diffuse.data(), cl.specular.data(), int(cl.tw.size()), rate, i, count,
+                 tw, ld, ls);
   return Vec3<T>(m.ambient) + Vec3<T>(m.diffuse) * ld + Vec3<T>(m.specular) * ls;
 }
 
@@ -378,8 +371,12 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
   // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (!coarse && draws_deferred(ctx, in, frame))
-      return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
+    if (draws_deferred(ctx, in, frame) && !(coarse && m.blend)) {  // rate:N's too, its points' sums staged
+      if (!coarse) return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
+      const CoarseSums sums{points.tw.data(), points.inv.data(), points.diffuse.data(), points.specular.data(),
+                            int(points.tw.size()), ctx.rate};
+      return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame, &sums);
+    }
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not
   // blended (a blend reads the colour it lands on before the next pixel is lit); with the wide
   // path above, that is a span drawn with bounds.

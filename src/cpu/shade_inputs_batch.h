@@ -11,8 +11,8 @@ namespace pcphong {
 
 struct ShadeStaging;
 
-// Whether a draw's spans take this path, where they are not lit coarsely (rate:N's long spans): the
-// float renderer on a wide target, without bounds, each pixel lit (not unlit, not gouraud).
+// Whether a draw's spans take this path: the float renderer on a wide target, without bounds, not
+// unlit, not gouraud; rate:N's long spans too where they do not blend (CoarseSums).
 bool draws_deferred(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame);
 
 // Planes k of `planes` (k in `used`) at pixel (x, y) into out[k]: plane * w, or the plane itself
@@ -24,13 +24,45 @@ void float_planes_at(const PlaneT<float>* planes, const int* used, int count, in
 // Lights the staged pixels (ShadeStaging::material_pixels, their indices frame indices, -1
 // skipped) with the wide target and writes them: a NaN channel as 0, alpha 1; with `alpha`,
 // each blended over the frame by its own (alphaMode BLEND).
-void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr);
+// With `lit`, their colours are given (MaterialPixels::colour), not lit here, and none blends.
+void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr,
+                  bool lit = false);
+
+// rate:N's shading points of a long span (shade_inputs.cpp, light_points): their t_w, each
+// segment's 1 / (t_w,k1 - t_w,k0), and the light sums L_d and L_s at each. A pixel staged with
+// them takes its sums interpolated between its segment's points (coarse_colour), not a lighting.
+struct CoarseSums {
+  const float* tw = nullptr;
+  const float* inv = nullptr;
+  const glm::vec3* diffuse = nullptr;
+  const glm::vec3* specular = nullptr;
+  int points = 0, rate = 1;
+};
+
+// Pixel i's light sums (of a span of `count` pixels) from rate:N's points (CoarseSums' arrays, of
+// `points` points `rate` pixels apart and the last): a point's own, else interpolated in t_w between
+// its segment's two, as shade_coarse interpolates its colours. shade_inputs.cpp's coarse pixels and
+// stage_deferred's take them here.
+template <class T>
+void coarse_sums_at(const T* point_tw, const T* inv, const Vec3<T>* diffuse, const Vec3<T>* specular, int points,
+                    int rate, int i, int count, T tw, Vec3<T>& ld, Vec3<T>& ls) {
+  const std::size_t j = std::size_t(i / rate), last = std::size_t(points - 1);
+  if (i % rate == 0 || i == count - 1) {
+    const std::size_t k = i % rate == 0 ? j : last;
+    ld = diffuse[k], ls = specular[k];
+    return;
+  }
+  const T along = (tw - point_tw[j]) * inv[j];
+  ld = diffuse[j] + along * (diffuse[j + 1] - diffuse[j]);
+  ls = specular[j] + along * (specular[j + 1] - specular[j]);
+}
 
 // Stages span [x0, x0 + count) of row y (t_w tw, its input ends in `in`), `read` the slots read and
-// `used` the input varyings its pixels read; may shade the triangle's staged pixels first, when
-// the batch is full.
+// `used` the input varyings its pixels read; with `coarse`, rate:N's points, whose sums its pixels
+// take. May shade the triangle's staged pixels first, when the batch is full or holds pixels lit
+// the other way (a batch's pixels are all lit, or all coarse).
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
-                    const float* tw, int x0, int count, int y, Image& frame);
+                    const float* tw, int x0, int count, int y, Image& frame, const CoarseSums* coarse = nullptr);
 
 }  // namespace pcphong

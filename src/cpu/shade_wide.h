@@ -202,6 +202,9 @@ struct MaterialReads {
   int lod_source[kTextureSlots] = {}, plan_source[kTextureSlots] = {};
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
   std::vector<float> alpha;    // their base colours' alphas
+  // rate:N's long spans (coarse): each pixel's light sums L_d xyz, L_s xyz, from its span's points.
+  std::vector<float> light_sums[6];
+  bool coarse = false;
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
   // opaque, nothing discarded, lit at every pixel, no ids), their depths are written as they pass
@@ -219,6 +222,7 @@ struct MaterialReads {
       for (std::vector<float>& c : slot) c.resize(n + kRoom);
     for (std::vector<float>& f : fraction) f.resize(n + kRoom);
     for (std::vector<float>* v : {&depth, &alpha}) v->resize(n + kRoom);
+    for (std::vector<float>& k : light_sums) k.resize(n + kRoom);
     pixel.resize(n + kRoom);
     in_span.resize(n + kRoom);
   }
