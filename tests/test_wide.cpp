@@ -47,8 +47,9 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 // A textured pixel is lit by the wide target's LightMaterialPixels (shade_inputs.cpp stages it),
 // its coefficients its own: the metallic-roughness texture's exponent per pixel, occlusion and
 // emission (textured-corridor), mapped normals on double-sided tiles (normal-mapped), discards
-// (alpha-mask), blending (alpha-blend), the scalar code's colour bit for bit, in float and 8-bit frames, at every model
-// that lights each pixel (rate:N lights coarsely, with the scalar code: its own gates hold it).
+// (alpha-mask), blending (alpha-blend), the scalar code's colour bit for bit, in float and 8-bit frames, at models
+// that light each pixel and at rate:N, whose long spans' pixels take their points' light sums in
+// the same batches (CoarseSums; its blended spans are the per-pixel code's on every target).
 // Without bounds and ids its reads on llvmpipe's float path (sRGB, MIRRORED_REPEAT) are the wide
 // target's too (texture_sample_wide-inl.h), a run of pixels of one plan at a time: the checker's
 // trilinear minification and magnification, and the corridor's and the tiles' other textures.
@@ -70,7 +71,7 @@ TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
   scenes.emplace_back("textured-corridor (maps alike)", std::move(alike));
   for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {200, 150});
-    for (const char* model : {"exact", "affine", "plane", "cubic"})
+    for (const char* model : {"exact", "affine", "plane", "cubic", "rate:2", "rate:8"})
       for (const auto& [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
         const Image scalar = render(scene, view, model, "scalar", colour8, records);
         for (const std::string& target : targets) {
