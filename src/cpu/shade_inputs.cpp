@@ -231,12 +231,17 @@ struct CoarseLight {
   std::vector<Vec3<T>> diffuse, specular;  // L_d, L_s at each point
 };
 
+// On a wide target (`wide`, float), its kernel takes each step (WideCoarseLightSums).
 template <class T>
 void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, float shininess, const T* tw,
-                  int count, CoarseLight<T>& out) {
+                  int count, CoarseLight<T>& out, ShadeStaging* wide) {
   const int points = coarse_points(count, ctx.rate);
   out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
   out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
+  if constexpr (std::is_same_v<T, float>)
+    if (wide && wide->coarse_light_sums)
+      return wide->coarse_light_sums(ctx, a, b, shininess, tw, count, wide->coarse, out.tw.data(), out.inv.data(),
+                                     out.diffuse.data(), out.specular.data());
   for (std::size_t j = 0; j < std::size_t(points); ++j) {
     const T w = tw[coarse_point(int(j), count, ctx.rate)];
     out.tw[j] = w;
@@ -360,7 +365,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !read[kNormal] && !m.unlit;
   thread_local CoarseLight<T> points;
   if (coarse) {
-    light_points(ctx, a, b, m.shininess, tw, count, points);
+    light_points(ctx, a, b, m.shininess, tw, count, points, in.wide);
     if constexpr (std::is_same_v<T, float>)
       if (bounds) {
         ShadeContext widest = ctx;

@@ -16,11 +16,11 @@ namespace pcphong {
 // frame indices as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1; with `alpha` (a
 // deferred batch's base alphas, blended), blended over the frame as shade_pixels blends. A pixel of
 // index -1 (discarded) is skipped.
-void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha, bool lit) {
+void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha, const MaterialReads* coarse) {
   MaterialPixels& px = wide.material_pixels;
   // An 8-bit frame's pixels are packed by the kernel, blended there too (what is under a blended
-  // pixel read first: a batch's pixels are of one triangle, each its own); given colours are packed below.
-  px.pack8 = frame.format == ColourFormat::Unorm8 && !lit;
+  // pixel read first: a batch's pixels are of one triangle, each its own).
+  px.pack8 = frame.format == ColourFormat::Unorm8;
   px.blend_alpha = px.pack8 ? alpha : nullptr;
   // Locals, as in alpha_test_and_write: the compiler would reload the members after each store.
   const std::int32_t* pixel = px.pixel.data();
@@ -31,7 +31,8 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
     for (std::size_t j = 0; j < count; ++j)
       if (pixel[j] >= 0) std::memcpy(&under[j], &rgba8[std::size_t(pixel[j])], sizeof(Rgba8));
   }
-  if (!lit) wide.light_material(ctx, px);
+  if (coarse) wide.coarse_colours(*coarse, px);
+  else wide.light_material(ctx, px);
   if (px.pack8) {  // PackRgba8 or BlendPackRgba8: to_rgba8 of the colour below, a NaN channel 0
     const std::int32_t* packed = px.packed.data();
     for (std::size_t j = 0; j < count; ++j)
@@ -228,30 +229,6 @@ void slots_read(const InputSpan<float>& in, bool (&read)[kTextureSlots]) {
   for (int slot = 0; slot < kTextureSlots; ++slot) read[slot] = !in.textures[slot].levels.empty();
 }
 
-// rate:N's coarse pixels' colours (shade_inputs.cpp, coarse_colour): their coefficients and the
-// light sums staged with them, (k_a + k_d L_d) + k_s L_s a channel at a time.
-void coarse_colours(const MaterialReads& reads, MaterialPixels& px) {
-  for (int c = 0; c < 3; ++c) {
-    const float *ka = px.ambient[c].data(), *kd = px.diffuse[c].data(), *ks = px.specular[c].data();
-    const float *ld = reads.light_sums[c].data(), *ls = reads.light_sums[3 + c].data();
-    float* out = px.colour[c].data();
-    for (int j = 0; j < px.count; ++j) out[j] = ka[j] + kd[j] * ld[j] + ks[j] * ls[j];
-  }
-}
-
-// The light sums of a coarse span's staged pixels, from `from` on (coarse_sums_at).
-void stage_coarse_sums(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads) {
-  for (int j = from; j < reads.count; ++j) {
-    const int i = reads.in_span[std::size_t(j)];
-    Vec3<float> ld, ls;
-    coarse_sums_at(sums.tw, sums.inv, sums.diffuse, sums.specular, sums.points, sums.rate, i, count, tw[i], ld, ls);
-    for (int c = 0; c < 3; ++c) {
-      reads.light_sums[c][std::size_t(j)] = ld[c];
-      reads.light_sums[3 + c][std::size_t(j)] = ls[c];
-    }
-  }
-}
-
 // The deferred pixels (MaterialReads: a triangle's, or a draw's triangles' of one facing), shaded a
 // stage at a time: each texture's reads, the alpha test and the depth writes, the coefficients
 // (MaterialCoefficients), the lighting and the writes (write_staged). `t`: their triangle, where
@@ -269,9 +246,8 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
   alpha_test_and_write(t, m, read[kBaseColour], frame, reads);
   wide.material_pixels.reserve(std::size_t(reads.count));
   wide.material_coefficients(m, read, ctx.flip_normal, reads, wide.material_pixels);
-  if (reads.coarse) coarse_colours(reads, wide.material_pixels);
   reads.count = 0;
-  write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr, reads.coarse);
+  write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr, reads.coarse ? &reads : nullptr);
 }
 
 // Whether a triangle's deferred pixels (in.triangle's) may wait with its draw's next triangles (MaterialReads,
@@ -332,7 +308,7 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     }
     for (const int k : std::span(used, std::size_t(used_count))) end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
     wide.material_varyings(ends, tw, count, from, reads);
-    if (coarse) stage_coarse_sums(*coarse, tw, count, from, reads);
+    if (coarse) wide.coarse_span_sums(*coarse, tw, count, from, reads);
   }
   // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
   const int qx0 = (x0 + reads.in_span[from]) & ~3;

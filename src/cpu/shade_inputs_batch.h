@@ -10,6 +10,8 @@
 namespace pcphong {
 
 struct ShadeStaging;
+struct MaterialReads;
+struct CoarseSums;
 
 // Whether a draw's spans take this path: the float renderer on a wide target, without bounds, not
 // unlit, not gouraud; rate:N's long spans too where they do not blend (CoarseSums).
@@ -24,20 +26,11 @@ void float_planes_at(const PlaneT<float>* planes, const int* used, int count, in
 // Lights the staged pixels (ShadeStaging::material_pixels, their indices frame indices, -1
 // skipped) with the wide target and writes them: a NaN channel as 0, alpha 1; with `alpha`,
 // each blended over the frame by its own (alphaMode BLEND).
-// With `lit`, their colours are given (MaterialPixels::colour), not lit here, and none blends.
+// With `coarse`, rate:N's pixels, none blended: their colours from the light sums staged with them
+// (WideCoarseColours), not a lighting.
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr,
-                  bool lit = false);
+                  const MaterialReads* coarse = nullptr);
 
-// rate:N's shading points of a long span (shade_inputs.cpp, light_points): their t_w, each
-// segment's 1 / (t_w,k1 - t_w,k0), and the light sums L_d and L_s at each. A pixel staged with
-// them takes its sums interpolated between its segment's points (coarse_colour), not a lighting.
-struct CoarseSums {
-  const float* tw = nullptr;
-  const float* inv = nullptr;
-  const glm::vec3* diffuse = nullptr;
-  const glm::vec3* specular = nullptr;
-  int points = 0, rate = 1;
-};
 
 // Pixel i's light sums (of a span of `count` pixels) from rate:N's points (CoarseSums' arrays, of
 // `points` points `rate` pixels apart and the last): a point's own, else interpolated in t_w between

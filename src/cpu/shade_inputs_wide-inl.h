@@ -149,6 +149,85 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
   }
 }
 
+// WideCoarseSpanSums (shade_wide.h): coarse_sums_at of every pixel of the span, a vector at a time
+// as CoarsePixels takes its colours (each lane's segment and the next by permutations of vectors
+// loaded at the vector's first segment, the points' sums first laid out a channel an array), then
+// the staged pixels' taken: copied where all of the span's pixels passed, else gathered by their
+// index in the span.
+void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d)), rate = sums.rate, points = sums.points, last = count - 1;
+  const std::size_t room = std::size_t(points + 2 * lanes);
+  for (int q = 0; q < 6; ++q) {
+    if (reads.point_sums[q].size() < room) reads.point_sums[q].resize(2 * room);
+    if (reads.span_sums[q].size() < std::size_t(count + lanes)) reads.span_sums[q].resize(2 * std::size_t(count + lanes));
+  }
+  static thread_local std::vector<float> point_tw, inv;  // room past the points for the loads below
+  if (point_tw.size() < room) point_tw.resize(2 * room), inv.resize(2 * room);
+  for (int j = 0; j < points; ++j) {
+    point_tw[std::size_t(j)] = sums.tw[j];
+    inv[std::size_t(j)] = j + 1 < points ? sums.inv[j] : 0.0f;
+    for (int c = 0; c < 3; ++c) {
+      reads.point_sums[c][std::size_t(j)] = sums.diffuse[j][c];
+      reads.point_sums[3 + c][std::size_t(j)] = sums.specular[j][c];
+    }
+  }
+  const int shift = __builtin_ctz(unsigned(rate));  // rate:2, 4, 8
+  const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
+  const auto this_point = hn::IndicesFromVec(d, segment);
+  const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
+  const auto last_pixel = hn::Set(di, last);
+  for (int i = 0; i < count; i += lanes) {
+    const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
+    const std::size_t first = std::size_t(i / rate);
+    const M inside = hn::FirstN(d, std::size_t(std::min(lanes, count - i)));
+    const V pixel_tw = hn::MaskedLoad(inside, d, tw + i);
+    const V tw0 = hn::TableLookupLanes(hn::LoadU(d, &point_tw[first]), this_point);
+    const V along = hn::Mul(hn::Sub(pixel_tw, tw0), hn::TableLookupLanes(hn::LoadU(d, &inv[first]), this_point));
+    const M point = hn::RebindMask(d, hn::Eq(hn::And(pixel, hn::Set(di, rate - 1)), hn::Zero(di)));
+    const M final_pixel = hn::RebindMask(d, hn::Eq(pixel, last_pixel));
+    for (int q = 0; q < 6; ++q) {
+      const V here = hn::LoadU(d, &reads.point_sums[q][first]);
+      const V s0 = hn::TableLookupLanes(here, this_point), s1 = hn::TableLookupLanes(here, next_point);
+      const V between = hn::Add(s0, hn::Mul(along, hn::Sub(s1, s0)));
+      const V value = hn::IfThenElse(point, s0, hn::IfThenElse(final_pixel, hn::Set(d, reads.point_sums[q][std::size_t(points - 1)]), between));
+      hn::StoreU(value, d, &reads.span_sums[q][std::size_t(i)]);
+    }
+  }
+  const int staged = reads.count - from;
+  for (int q = 0; q < 6; ++q) {
+    float* out = reads.light_sums[q].data();
+    const float* span = reads.span_sums[q].data();
+    if (staged == count) {
+      std::copy(span, span + count, out + from);
+      continue;
+    }
+    for (int j = from; j < reads.count; j += lanes) {  // lanes past the staged pixels read pixel 0
+      const auto at = hn::IfThenElseZero(hn::FirstN(di, std::size_t(reads.count - j)), hn::LoadU(di, reads.in_span.data() + j));
+      hn::StoreU(hn::GatherIndex(d, span, at), d, out + j);
+    }
+  }
+}
+
+// WideCoarseColours (shade_wide.h): coarse_colours' (k_a + k_d L_d) + k_s L_s of each channel, and
+// with px.pack8 the 8-bit pixels (a NaN channel 0, as PackRgba8 makes it).
+void CoarseMaterialColours(const MaterialReads& reads, MaterialPixels& px) {
+  const D d;
+  const int lanes = int(hn::Lanes(d));
+  for (int j = 0; j < px.count; j += lanes) {
+    V c[3];
+    for (int k = 0; k < 3; ++k) {
+      const V ka = hn::LoadU(d, px.ambient[k].data() + j), kd = hn::LoadU(d, px.diffuse[k].data() + j);
+      const V ks = hn::LoadU(d, px.specular[k].data() + j);
+      const V ld = hn::LoadU(d, reads.light_sums[k].data() + j), ls = hn::LoadU(d, reads.light_sums[3 + k].data() + j);
+      c[k] = hn::Add(hn::Add(ka, hn::Mul(kd, ld)), hn::Mul(ks, ls));
+      hn::StoreU(c[k], d, px.colour[k].data() + j);
+    }
+    if (px.pack8) hn::StoreU(PackRgba8(V3{c[0], c[1], c[2]}), DI(), px.packed.data() + j);
+  }
+}
+
 void LightMaterialPixels(const ShadeContext& ctx, MaterialPixels& px) {
   const std::size_t lanes = hn::Lanes(D()), n = std::size_t(px.count);
   std::size_t at = 0;

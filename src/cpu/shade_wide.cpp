@@ -154,9 +154,11 @@ struct LightTerms {
   float* normal_length;    // |normal| before Normalize (Light)
   std::size_t at;
 };
-template <bool kOrtho, int K, class Material = UniformMaterial>
+// With kSums, light_sums_as instead: c the diffuse sums and *specular_sums the specular ones, each
+// light's att * colour times N.L and times the power (no material: rate:N's textured points).
+template <bool kOrtho, int K, class Material = UniformMaterial, bool kSums = false>
 HWY_INLINE void Phong(const Material& mat, const std::vector<EyeLight>& lights, const V3 (&n)[K], const V3 (&p)[K],
-                      V3 (&c)[K], const LightTerms* terms = nullptr) {
+                      V3 (&c)[K], const LightTerms* terms = nullptr, V3 (*specular_sums)[K] = nullptr) {
   const D d;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
   V3 v[K];
@@ -170,7 +172,8 @@ HWY_INLINE void Phong(const Material& mat, const std::vector<EyeLight>& lights, 
       if (terms) hn::StoreU(length, d, terms->position_length + terms->at + std::size_t(k) * lanes);
       v[k] = Scale(to_eye, hn::Div(one, length));
     }
-    c[k] = mat.ambient(k);
+    if constexpr (kSums) c[k] = (*specular_sums)[k] = V3{zero, zero, zero};
+    else c[k] = mat.ambient(k);
   }
   int index = 0;
   for (const EyeLight& light : lights) {
@@ -224,16 +227,29 @@ HWY_INLINE void Phong(const Material& mat, const std::vector<EyeLight>& lights, 
       if (terms) hn::StoreU(rdv, d, terms->rdv[li] + terms->at + std::size_t(k) * lanes);
       pw[k] = Pow(rdv, mat.shininess(k));
     }
-    for (int k = 0; k < K; ++k) {
-      auto add = [&](V& ck, float colour, V diffuse, V specular) {
-        const V term = hn::Mul(hn::Mul(att[k], hn::Set(d, colour)),
-                               hn::Add(hn::Mul(diffuse, ndl[k]), hn::Mul(specular, pw[k])));
-        ck = hn::IfThenElse(lit[k], hn::Add(ck, term), ck);
-      };
-      const V3 kd = mat.diffuse(k), ks = mat.specular(k);
-      add(c[k].x, light.color.x, kd.x, ks.x);
-      add(c[k].y, light.color.y, kd.y, ks.y);
-      add(c[k].z, light.color.z, kd.z, ks.z);
+    if constexpr (kSums) {
+      for (int k = 0; k < K; ++k) {
+        auto add = [&](V& diffuse, V& specular_sum, float colour) {
+          const V lit_colour = hn::Mul(att[k], hn::Set(d, colour));
+          diffuse = hn::IfThenElse(lit[k], hn::Add(diffuse, hn::Mul(lit_colour, ndl[k])), diffuse);
+          specular_sum = hn::IfThenElse(lit[k], hn::Add(specular_sum, hn::Mul(lit_colour, pw[k])), specular_sum);
+        };
+        add(c[k].x, (*specular_sums)[k].x, light.color.x);
+        add(c[k].y, (*specular_sums)[k].y, light.color.y);
+        add(c[k].z, (*specular_sums)[k].z, light.color.z);
+      }
+    } else {
+      for (int k = 0; k < K; ++k) {
+        auto add = [&](V& ck, float colour, V diffuse, V specular) {
+          const V term = hn::Mul(hn::Mul(att[k], hn::Set(d, colour)),
+                                 hn::Add(hn::Mul(diffuse, ndl[k]), hn::Mul(specular, pw[k])));
+          ck = hn::IfThenElse(lit[k], hn::Add(ck, term), ck);
+        };
+        const V3 kd = mat.diffuse(k), ks = mat.specular(k);
+        add(c[k].x, light.color.x, kd.x, ks.x);
+        add(c[k].y, light.color.y, kd.y, ks.y);
+        add(c[k].z, light.color.z, kd.z, ks.z);
+      }
     }
   }
 }
@@ -970,6 +986,9 @@ struct Target {
   WideMaterialDepthTest material_depth_test;
   WideMaterialVaryings material_varyings;
   WideMaterialCoefficients material_coefficients;
+  WideCoarseLightSums coarse_light_sums;
+  WideCoarseSpanSums coarse_span_sums;
+  WideCoarseColours coarse_colours;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
@@ -978,12 +997,14 @@ const std::vector<Target>& compiled_targets() {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, &N_AVX3::FloatLanes, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
-       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients},
+       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
+       &N_AVX3::CoarseSpanSums, &N_AVX3::CoarseMaterialColours},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, &N_AVX2::FloatLanes, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
-       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients},
+       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
+       &N_AVX2::CoarseSpanSums, &N_AVX2::CoarseMaterialColours},
 #endif
   };
   return t;
@@ -1044,6 +1065,9 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.material_depth_test = t ? t->material_depth_test : nullptr;
   staging.material_varyings = t ? t->material_varyings : nullptr;
   staging.material_coefficients = t ? t->material_coefficients : nullptr;
+  staging.coarse_light_sums = t ? t->coarse_light_sums : nullptr;
+  staging.coarse_span_sums = t ? t->coarse_span_sums : nullptr;
+  staging.coarse_colours = t ? t->coarse_colours : nullptr;
 }
 
 void shade_flush_wide(ShadeStaging& staging, Image& frame) {

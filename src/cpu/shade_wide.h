@@ -204,6 +204,7 @@ struct MaterialReads {
   std::vector<float> alpha;    // their base colours' alphas
   // rate:N's long spans (coarse): each pixel's light sums L_d xyz, L_s xyz, from its span's points.
   std::vector<float> light_sums[6];
+  std::vector<float> span_sums[6], point_sums[6];  // the wide kernel's: a span's pixels', its points' (WideCoarseSpanSums)
   bool coarse = false;
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
@@ -228,6 +229,17 @@ struct MaterialReads {
   }
 };
 
+// rate:N's shading points of a long span (shade_inputs.cpp, light_points): their t_w, each
+// segment's 1 / (t_w,k1 - t_w,k0), and the light sums L_d and L_s at each. A pixel staged with
+// them takes its sums interpolated between its segment's points (coarse_colour), not a lighting.
+struct CoarseSums {
+  const float* tw = nullptr;
+  const float* inv = nullptr;
+  const glm::vec3* diffuse = nullptr;
+  const glm::vec3* specular = nullptr;
+  int points = 0, rate = 1;
+};
+
 // A span's ends as the deferred reads' varyings are interpolated from them (MaterialReads' order):
 // varying k of a pixel of t_w w is start[k] + w * change[k], change[k] = its end's - its start's,
 // as shade_inputs_span interpolates it; only the `used` ones.
@@ -250,6 +262,21 @@ using WideMaterialDepthTest = void (*)(const SetupTriangle& t, Image& frame, int
                                        MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
+// The light sums of a coarse span's staged pixels, from `from` on (shade_inputs_batch.cpp,
+// stage_coarse_sums: coarse_sums_at of each), into reads.light_sums; tw the span's t_w.
+using WideCoarseSpanSums = void (*)(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads);
+// The coarse pixels' colours (shade_inputs_batch.cpp, coarse_colours) into px.colour, and with
+// px.pack8 packed as PackRgba8 packs them.
+using WideCoarseColours = void (*)(const MaterialReads& reads, MaterialPixels& px);
+
+// light_points (shade_inputs.cpp) of a textured span for rate:N, float: its shading points (every
+// ctx.rate-th pixel of the span's t_w `tw` and its last), their normals and positions from t_w,
+// and light_sums_as at each, `points` of each array: the points' t_w, each segment's
+// 1 / (t_w,k1 - t_w,k0) (0 where the two are equal), L_d and L_s. `scratch` holds the varyings.
+struct CoarsePoints;
+using WideCoarseLightSums = void (*)(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, float shininess,
+                                     const float* tw, int count, CoarsePoints& scratch, float* point_tw, float* inv,
+                                     glm::vec3* diffuse, glm::vec3* specular);
 
 // Pixels that passed the depth test, with their varyings, waiting to fill a vector: a short span
 // fills few lanes of a vector of 8 or 16, so the spans of one triangle, and of the triangles after
@@ -300,6 +327,9 @@ struct alignas(64) ShadeStaging {
   WideMaterialDepthTest material_depth_test = nullptr;
   WideMaterialVaryings material_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;
+  WideCoarseLightSums coarse_light_sums = nullptr;
+  WideCoarseSpanSums coarse_span_sums = nullptr;
+  WideCoarseColours coarse_colours = nullptr;
   MaterialReads material_reads;
   CoarsePoints coarse;  // rate:N's points for the span being shaded; adaptive:TOL's top points for its queue
   AdaptivePoints adaptive;

@@ -83,6 +83,65 @@ HWY_INLINE M PassingHere(const PixelVector& p, const std::int32_t* lit_apart, in
   return hn::AndNot(hn::RebindMask(D(), hn::Ne(hn::LoadU(di, lit_apart + i), hn::Zero(di))), p.pass);
 }
 
+// The light sums alone (Phong's kSums) take no material but the exponent.
+struct ShininessOnly {
+  float s;
+  HWY_INLINE V shininess(int) const { return hn::Set(D(), s); }
+};
+
+// WideCoarseLightSums (shade_wide.h): light_points' steps, each the scalar step: the points' t_w
+// read from the span's (coarse_point), their varyings as PointVaryings takes them, normalized
+// and faced as Light does, and light_sums_as (Phong's kSums) kLitTogether vectors at a time.
+template <bool kOrtho>
+void CoarseLightSumsAs(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, float shininess, const float* tw,
+                       int count, CoarsePoints& c, float* point_tw, float* inv, glm::vec3* diffuse, glm::vec3* specular) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d)), rate = ctx.rate, points = coarse_points(count, rate);
+  c.resize(std::size_t(points + 2 * lanes));
+  const auto last_pixel = hn::Set(di, count - 1);
+  for (int j = 0; j < points; j += lanes) {
+    const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);  // coarse_point
+    hn::StoreU(hn::GatherIndex(d, tw, pixel), d, &c.tw[std::size_t(j)]);
+  }
+  PointVaryings(a, b, c, points);
+  for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
+    ForVectors(std::min(kLitTogether, (points - j0 + lanes - 1) / lanes), [&](auto kv) {
+      constexpr int K = decltype(kv)::value;
+      V3 nrm[K], pos[K], sums_d[K], sums_s[K];
+      for (int k = 0; k < K; ++k) {
+        const std::size_t o = std::size_t(j0 + k * lanes);
+        nrm[k] = {hn::LoadU(d, &c.varying[0][o]), hn::LoadU(d, &c.varying[1][o]), hn::LoadU(d, &c.varying[2][o])};
+        pos[k] = {hn::LoadU(d, &c.varying[3][o]), hn::LoadU(d, &c.varying[4][o]), hn::LoadU(d, &c.varying[5][o])};
+        nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), hn::Sqrt(Dot(nrm[k], nrm[k]))));  // Light's Normalize
+        if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
+      }
+      Phong<kOrtho, K, ShininessOnly, true>(ShininessOnly{shininess}, *ctx.lights, nrm, pos, sums_d, nullptr, &sums_s);
+      for (int k = 0; k < K; ++k) {
+        HWY_ALIGN float v[6][kMaxLanes];
+        const V parts[6] = {sums_d[k].x, sums_d[k].y, sums_d[k].z, sums_s[k].x, sums_s[k].y, sums_s[k].z};
+        for (int q = 0; q < 6; ++q) hn::Store(parts[q], d, v[q]);
+        const int o = j0 + k * lanes;
+        for (int l = 0; l < lanes && o + l < points; ++l) {
+          diffuse[o + l] = glm::vec3(v[0][l], v[1][l], v[2][l]);
+          specular[o + l] = glm::vec3(v[3][l], v[4][l], v[5][l]);
+        }
+      }
+    });
+  }
+  for (int j = 0; j < points; ++j) point_tw[j] = c.tw[std::size_t(j)];
+  for (int j = 0; j + 1 < points; ++j) {
+    const float dtw = point_tw[j + 1] - point_tw[j];
+    inv[j] = dtw != 0.0f ? 1.0f / dtw : 0.0f;
+  }
+}
+
+void CoarseLightSums(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, float shininess, const float* tw,
+                     int count, CoarsePoints& c, float* point_tw, float* inv, glm::vec3* diffuse, glm::vec3* specular) {
+  if (ctx.orthographic) CoarseLightSumsAs<true>(ctx, a, b, shininess, tw, count, c, point_tw, inv, diffuse, specular);
+  else CoarseLightSumsAs<false>(ctx, a, b, shininess, tw, count, c, point_tw, inv, diffuse, specular);
+}
+
 // rate:N's span of at least kCoarseFrom pixels (ShadeContext::rate; shade.cpp's shade_coarse is
 // the specification): the shading points' t_w and varyings, their lighting (LightPoints), and
 // each vector of pixels' two segment colours taken by permutations of vectors loaded at its first
