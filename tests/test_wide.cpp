@@ -69,6 +69,13 @@ TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
     for (TextureRef* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.occlusion_texture, &m.emissive_texture})
       r->texcoord = 0;
   scenes.emplace_back("textured-corridor (maps alike)", std::move(alike));
+  // And the checker behind a smaller copy of itself in its own plane, drawn first, so that its long
+  // spans pass the depth test in part (rate:N's sums are then taken by index: CoarseSpanSums).
+  Scene hidden = find_builtin_scene("checker")->make();
+  Instance copy = hidden.instances.front();
+  copy.world = copy.world * glm::scale(glm::dmat4(1.0), glm::dvec3(0.6));
+  hidden.instances.insert(hidden.instances.begin(), copy);
+  scenes.emplace_back("checker (half hidden)", std::move(hidden));
   for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {200, 150});
     for (const char* model : {"exact", "affine", "plane", "cubic", "rate:2", "rate:8"})
