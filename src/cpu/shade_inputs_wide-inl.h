@@ -74,7 +74,8 @@ HWY_INLINE V3 NormalMapped(const V3& n, const MaterialReads& reads, const Texel&
 }
 
 // WideMaterialCoefficients (shade_wide.h): phong_at of base = (factor * texel) * colour, a texel
-// of a slot not read being 1 (MaterialTexels), and the interpolated normal normalized and faced.
+// of a slot not read being 1 (MaterialTexels), and the interpolated normal normalized and faced
+// (not for rate:N's coarse pixels, which are not lit one by one).
 void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip, const MaterialReads& reads,
                           MaterialPixels& px) {
   const D d;
@@ -110,13 +111,14 @@ void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSl
       hn::StoreU(varying(MaterialReads::kPosition + c, j), d, px.position[c].data() + j);
     }
     hn::StoreU(shininess, d, px.shininess.data() + j);
+    hn::StoreU(hn::LoadU(di, reads.pixel.data() + j), di, px.pixel.data() + j);
+    if (reads.coarse) continue;  // rate:N's pixels take no normal (CoarseMaterialColours)
     V3 n = Normalize({varying(MaterialReads::kNormal, j), varying(MaterialReads::kNormal + 1, j), varying(MaterialReads::kNormal + 2, j)});
     if (read[kNormal]) n = NormalMapped(n, reads, texel, m.normal_scale, j);
     if (flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
     hn::StoreU(n.x, d, px.normal[0].data() + j);
     hn::StoreU(n.y, d, px.normal[1].data() + j);
     hn::StoreU(n.z, d, px.normal[2].data() + j);
-    hn::StoreU(hn::LoadU(di, reads.pixel.data() + j), di, px.pixel.data() + j);
   }
   px.count = reads.count;
 }
@@ -151,9 +153,9 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
 
 // WideCoarseSpanSums (shade_wide.h): coarse_sums_at of every pixel of the span, a vector at a time
 // as CoarsePixels takes its colours (each lane's segment and the next by permutations of vectors
-// loaded at the vector's first segment, the points' sums first laid out a channel an array), then
-// the staged pixels' taken: copied where all of the span's pixels passed, else gathered by their
-// index in the span.
+// loaded at the vector's first segment, the points' sums first laid out a channel an array): into
+// the staged pixels' places where all of the span's pixels passed, else apart and then gathered by
+// the staged pixels' indices in the span.
 void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads) {
   const D d;
   const DI di;
@@ -178,6 +180,10 @@ void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from
   const auto this_point = hn::IndicesFromVec(d, segment);
   const auto next_point = hn::IndicesFromVec(d, hn::Add(segment, hn::Set(di, 1)));
   const auto last_pixel = hn::Set(di, last);
+  // Where all of the span's pixels passed, straight into their places (a vector's room past them).
+  const int staged = reads.count - from;
+  float* to[6];
+  for (int q = 0; q < 6; ++q) to[q] = staged == count ? reads.light_sums[q].data() + from : reads.span_sums[q].data();
   for (int i = 0; i < count; i += lanes) {
     const auto pixel = hn::Add(hn::Iota(di, 0), hn::Set(di, i));
     const std::size_t first = std::size_t(i / rate);
@@ -192,17 +198,13 @@ void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from
       const V s0 = hn::TableLookupLanes(here, this_point), s1 = hn::TableLookupLanes(here, next_point);
       const V between = hn::Add(s0, hn::Mul(along, hn::Sub(s1, s0)));
       const V value = hn::IfThenElse(point, s0, hn::IfThenElse(final_pixel, hn::Set(d, reads.point_sums[q][std::size_t(points - 1)]), between));
-      hn::StoreU(value, d, &reads.span_sums[q][std::size_t(i)]);
+      hn::StoreU(value, d, to[q] + i);
     }
   }
-  const int staged = reads.count - from;
+  if (staged == count) return;
   for (int q = 0; q < 6; ++q) {
     float* out = reads.light_sums[q].data();
     const float* span = reads.span_sums[q].data();
-    if (staged == count) {
-      std::copy(span, span + count, out + from);
-      continue;
-    }
     for (int j = from; j < reads.count; j += lanes) {  // lanes past the staged pixels read pixel 0
       const auto at = hn::IfThenElseZero(hn::FirstN(di, std::size_t(reads.count - j)), hn::LoadU(di, reads.in_span.data() + j));
       hn::StoreU(hn::GatherIndex(d, span, at), d, out + j);
