@@ -255,11 +255,11 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
 // is discarded (not MASK: a cutoff of -1, phong.frag's; a base alpha factor * texel * colour of at
 // least about -1e-7, the vertex colours' alphas not negative, which the interpolation keeps
 // within a rounding of their range), none blends over the frame, and every pixel of the draw is
-// deferred (lit at every pixel, no bounds), so that no colour lands out of order; nor are ids
-// recorded, which are a triangle's.
+// deferred (no bounds; rate:N's coarse spans too, since they do not blend), so that no colour
+// lands out of order; nor are ids recorded, which are a triangle's.
 bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
   const MaterialInputs& m = *in.inputs;
-  if (!draws_deferred(ctx, in, frame) || !frame.primitive.empty() || ctx.rate > 1 || m.blend) return false;
+  if (!draws_deferred(ctx, in, frame) || !frame.primitive.empty() || m.blend) return false;
   const TriangleInputsT<float>& v = *in.triangle;
   constexpr int kAlpha = kColourVarying + 3;
   return m.alpha_cutoff < -0.5f && m.factor.a >= 0.0f && v.at[0].v[kAlpha] >= 0.0f && v.at[1].v[kAlpha] >= 0.0f &&
