@@ -13,12 +13,20 @@ namespace texture_wide {
 
 using VI = hn::Vec<DI>;
 
-// cvttps2dq with the scalar code's rule: INT_MIN for a NaN or a value outside [-2^31, 2^31).
+// cvttps2dq with the scalar code's rule: INT_MIN for a NaN or a value outside [-2^31, 2^31). On
+// x86 that is the instruction's own result, taken as it is: Highway's ConvertTo fixes it up to
+// saturate, which the tests below then undid, eight operations for one.
 HWY_INLINE VI TruncToInt(V x) {
+#if HWY_TARGET == HWY_AVX3
+  return VI{_mm512_cvttps_epi32(x.raw)};
+#elif HWY_TARGET == HWY_AVX2
+  return VI{_mm256_cvttps_epi32(x.raw)};
+#else
   const D d;
   const M in = hn::And(hn::Ge(x, hn::Set(d, -2147483648.0f)), hn::Lt(x, hn::Set(d, 2147483648.0f)));
   return hn::IfThenElse(hn::RebindMask(DI(), in), hn::ConvertTo(DI(), hn::IfThenElseZero(in, x)),
                         hn::Set(DI(), INT32_MIN));
+#endif
 }
 HWY_INLINE VI FloorToInt(V x) { return TruncToInt(hn::Floor(x)); }
 // std::min(a, b): b < a ? b : a.
