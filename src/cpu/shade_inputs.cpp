@@ -261,9 +261,16 @@ void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<
 // points (a point takes its own).
 template <class T>
 Vec3<T> coarse_colour(const CoarseLight<T>& cl, const PhongMaterial& m, int i, int count, int rate, T tw) {
+  const std::size_t j = std::size_t(i / rate), last = cl.tw.size() - 1;
   Vec3<T> ld, ls;
-  coarse_sums_at(cl.tw.data(), cl.inv.data(), cl.diffuse.data(), cl.specular.data(), int(cl.tw.size()), rate, i, count,
-                 tw, ld, ls);
+  if (i % rate == 0 || i == count - 1) {
+    const std::size_t k = i % rate == 0 ? j : last;
+    ld = cl.diffuse[k], ls = cl.specular[k];
+  } else {
+    const T along = (tw - cl.tw[j]) * cl.inv[j];
+    ld = cl.diffuse[j] + along * (cl.diffuse[j + 1] - cl.diffuse[j]);
+    ls = cl.specular[j] + along * (cl.specular[j + 1] - cl.specular[j]);
+  }
   return Vec3<T>(m.ambient) + Vec3<T>(m.diffuse) * ld + Vec3<T>(m.specular) * ls;
 }
 

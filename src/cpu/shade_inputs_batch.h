@@ -31,25 +31,6 @@ void float_planes_at(const PlaneT<float>* planes, const int* used, int count, in
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr,
                   const MaterialReads* coarse = nullptr);
 
-
-// Pixel i's light sums (of a span of `count` pixels) from rate:N's points (CoarseSums' arrays, of
-// `points` points `rate` pixels apart and the last): a point's own, else interpolated in t_w between
-// its segment's two, as shade_coarse interpolates its colours. shade_inputs.cpp's coarse pixels and
-// stage_deferred's take them here.
-template <class T>
-void coarse_sums_at(const T* point_tw, const T* inv, const Vec3<T>* diffuse, const Vec3<T>* specular, int points,
-                    int rate, int i, int count, T tw, Vec3<T>& ld, Vec3<T>& ls) {
-  const std::size_t j = std::size_t(i / rate), last = std::size_t(points - 1);
-  if (i % rate == 0 || i == count - 1) {
-    const std::size_t k = i % rate == 0 ? j : last;
-    ld = diffuse[k], ls = specular[k];
-    return;
-  }
-  const T along = (tw - point_tw[j]) * inv[j];
-  ld = diffuse[j] + along * (diffuse[j + 1] - diffuse[j]);
-  ls = specular[j] + along * (specular[j + 1] - specular[j]);
-}
-
 // Stages span [x0, x0 + count) of row y (t_w tw, its input ends in `in`), `read` the slots read and
 // `used` the input varyings its pixels read; with `coarse`, rate:N's points, whose sums its pixels
 // take. May shade the triangle's staged pixels first, when the batch is full or holds pixels lit

@@ -151,7 +151,7 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
   }
 }
 
-// WideCoarseSpanSums (shade_wide.h): coarse_sums_at of every pixel of the span, a vector at a time
+// WideCoarseSpanSums (shade_wide.h): coarse_colour's sums of every pixel of the span, a vector at a time
 // as CoarsePixels takes its colours (each lane's segment and the next by permutations of vectors
 // loaded at the vector's first segment, the points' sums first laid out a channel an array): into
 // the staged pixels' places where all of the span's pixels passed, else apart and then gathered by
@@ -212,7 +212,7 @@ void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from
   }
 }
 
-// WideCoarseColours (shade_wide.h): coarse_colours' (k_a + k_d L_d) + k_s L_s of each channel, and
+// WideCoarseColours (shade_wide.h): coarse_colour's (k_a + k_d L_d) + k_s L_s of each channel, and
 // with px.pack8 the 8-bit pixels (a NaN channel 0, as PackRgba8 makes it).
 void CoarseMaterialColours(const MaterialReads& reads, MaterialPixels& px) {
   const D d;

@@ -331,6 +331,19 @@ static_assert(ShadeStaging::kHeldLanes >= kLitTogether * kMaxLanes && kMaxLanes 
 static_assert(alignof(ShadeStaging) >= HWY_MAX_BYTES);  // its arrays are loaded as aligned vectors
 using Staging = ShadeStaging;
 
+// Each of K vectors of normals normalized (Normalize, as shader_normalize does) and faced, each
+// vector's lengths kept at lengths + k * lanes where given (adaptive:TOL's terms).
+template <int K>
+HWY_INLINE void FacedUnitNormals(V3 (&nrm)[K], bool flip, float* lengths) {
+  const D d;
+  for (int k = 0; k < K; ++k) {
+    const V length = hn::Sqrt(Dot(nrm[k], nrm[k]));
+    if (lengths) hn::StoreU(length, d, lengths + std::size_t(k) * hn::Lanes(d));
+    nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), length));
+    if (flip) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
+  }
+}
+
 // Normalize and Phong of K vectors of pixels.
 // Compiled once for each projection and K, not inlined into each kernel that lights: the
 // lighting is most of this file's code, and inlined at every site it made the sanitizer builds of
@@ -338,13 +351,7 @@ using Staging = ShadeStaging;
 template <bool kOrtho, int K>
 HWY_NOINLINE void Light(const ShadeContext& ctx, V3 (&nrm)[K], const V3 (&pos)[K], V3 (&c)[K],
                         const LightTerms* terms = nullptr) {
-  const D d;
-  for (int k = 0; k < K; ++k) {  // Normalize, its length kept
-    const V length = hn::Sqrt(Dot(nrm[k], nrm[k]));
-    if (terms) hn::StoreU(length, d, terms->normal_length + terms->at + std::size_t(k) * hn::Lanes(d));
-    nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), length));
-    if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
-  }
+  FacedUnitNormals(nrm, ctx.flip_normal, terms ? terms->normal_length + terms->at : nullptr);
   Phong<kOrtho, K>(UniformMaterial{*ctx.material}, *ctx.lights, nrm, pos, c, terms);
 }
 

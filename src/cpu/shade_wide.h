@@ -262,10 +262,10 @@ using WideMaterialDepthTest = void (*)(const SetupTriangle& t, Image& frame, int
                                        MaterialReads& reads);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
-// The light sums of a coarse span's staged pixels, from `from` on (shade_inputs_batch.cpp,
-// stage_coarse_sums: coarse_sums_at of each), into reads.light_sums; tw the span's t_w.
+// The light sums of a coarse span's staged pixels, from `from` on, as shade_inputs.cpp's
+// coarse_colour takes each pixel's, into reads.light_sums; tw the span's t_w.
 using WideCoarseSpanSums = void (*)(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads);
-// The coarse pixels' colours (shade_inputs_batch.cpp, coarse_colours) into px.colour, and with
+// The coarse pixels' colours (shade_inputs.cpp, coarse_colour) into px.colour, and with
 // px.pack8 packed as PackRgba8 packs them.
 using WideCoarseColours = void (*)(const MaterialReads& reads, MaterialPixels& px);
 

@@ -54,6 +54,18 @@ HWY_INLINE V PixelTw(const SpanPixels<float>& span, const SpanEnd& a, const Span
   return ExactTw(LaneTv(span.offset0, span.inv_length, pixel), a.oow, b.oow);
 }
 
+// The t_w of a span's `points` shading points (coarse_point: every `rate`-th pixel and the last)
+// into c.tw, a vector at a time, tw_at(pixels) giving the t_w at each lane's pixel.
+template <class TwAt>
+HWY_INLINE void PointTws(int points, int count, int rate, CoarsePoints& c, const TwAt& tw_at) {
+  const DI di;
+  const auto last_pixel = hn::Set(di, count - 1);
+  for (int j = 0; j < points; j += int(hn::Lanes(di))) {
+    const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);
+    hn::StoreU(tw_at(pixel), D(), &c.tw[std::size_t(j)]);
+  }
+}
+
 // The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
 // takes them from t_w.
 // With `base`: points [base, base + n) (a vector's lanes past them are written too, so spans' points
@@ -99,11 +111,7 @@ void CoarseLightSumsAs(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd&
   const DI di;
   const int lanes = int(hn::Lanes(d)), rate = ctx.rate, points = coarse_points(count, rate);
   c.resize(std::size_t(points + 2 * lanes));
-  const auto last_pixel = hn::Set(di, count - 1);
-  for (int j = 0; j < points; j += lanes) {
-    const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);  // coarse_point
-    hn::StoreU(hn::GatherIndex(d, tw, pixel), d, &c.tw[std::size_t(j)]);
-  }
+  PointTws(points, count, rate, c, [&](hn::Vec<DI> pixel) { return hn::GatherIndex(d, tw, pixel); });
   PointVaryings(a, b, c, points);
   for (int j0 = 0; j0 < points; j0 += kLitTogether * lanes) {
     ForVectors(std::min(kLitTogether, (points - j0 + lanes - 1) / lanes), [&](auto kv) {
@@ -113,9 +121,8 @@ void CoarseLightSumsAs(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd&
         const std::size_t o = std::size_t(j0 + k * lanes);
         nrm[k] = {hn::LoadU(d, &c.varying[0][o]), hn::LoadU(d, &c.varying[1][o]), hn::LoadU(d, &c.varying[2][o])};
         pos[k] = {hn::LoadU(d, &c.varying[3][o]), hn::LoadU(d, &c.varying[4][o]), hn::LoadU(d, &c.varying[5][o])};
-        nrm[k] = Scale(nrm[k], hn::Div(hn::Set(d, 1.0f), hn::Sqrt(Dot(nrm[k], nrm[k]))));  // Light's Normalize
-        if (ctx.flip_normal) nrm[k] = {hn::Neg(nrm[k].x), hn::Neg(nrm[k].y), hn::Neg(nrm[k].z)};
       }
+      FacedUnitNormals(nrm, ctx.flip_normal, nullptr);  // as Light takes them
       Phong<kOrtho, K, ShininessOnly, true>(ShininessOnly{shininess}, *ctx.lights, nrm, pos, sums_d, nullptr, &sums_s);
       for (int k = 0; k < K; ++k) {
         HWY_ALIGN float v[6][kMaxLanes];
@@ -162,11 +169,7 @@ HWY_NOINLINE void ShadeCoarse(const ShadeContext& ctx, const SetupTriangle& t, c
   }
   const int points = coarse_points(span.count, rate);
   c.resize(std::size_t(points + 2 * lanes));
-  const auto last_pixel = hn::Set(di, last);
-  for (int j = 0; j < points; j += lanes) {
-    const auto pixel = hn::Min(hn::Mul(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), hn::Set(di, rate)), last_pixel);  // coarse_point
-    hn::StoreU(PixelTw<kTw>(span, a, b, tw, pixel), d, &c.tw[std::size_t(j)]);
-  }
+  PointTws(points, span.count, rate, c, [&](hn::Vec<DI> pixel) { return PixelTw<kTw>(span, a, b, tw, pixel); });
   PointVaryings(a, b, c, points);
   if (ctx.orthographic) LightPoints<true>(ctx, c, points);
   else LightPoints<false>(ctx, c, points);
