@@ -78,7 +78,7 @@ TEST(Wide, EveryTargetLightsTexturedPixelsAsTheScalarCode) {
   scenes.emplace_back("checker (half hidden)", std::move(hidden));
   for (const auto& [name, scene] : scenes) {
     const View view = make_view(scene, 0, {200, 150});
-    for (const char* model : {"exact", "affine", "plane", "cubic", "rate:2", "rate:8"})
+    for (const char* model : {"exact", "affine", "plane", "gouraud", "cubic", "rate:2", "rate:8"})
       for (const auto& [colour8, records] : {std::pair{false, true}, std::pair{false, false}, std::pair{true, false}}) {
         const Image scalar = render(scene, view, model, "scalar", colour8, records);
         for (const std::string& target : targets) {

@@ -40,6 +40,10 @@ struct InstanceVertices {
   // The varyings are the lit colours of the front and back faces, not normal and position
   // (vertex_lighting.h): set-up lights the vertices it transforms again for clipping too.
   bool lit = false;
+  // Where lit with material inputs: each vertex's back-face light sums, L_d xyz then L_s xyz
+  // (light_vertices), which its triangles' inputs take (vertex_inputs) rather than light it again
+  // for each (2 to 4 lightings a corner: a tenth of gouraud's frame on Suzanne, perf).
+  std::vector<float> back_sums;
 };
 
 // Prepares `out` for the instance (sizes, matrices); then transform_vertices fills any range of it

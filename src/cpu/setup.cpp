@@ -335,18 +335,18 @@ void setup_triangles(const DrawList& list, const InstanceVertices<T>& v, std::si
   auto triangle = [&](std::size_t tri, bool filtered) {
     const std::size_t k = tri * 3;
     const std::uint32_t i0 = mesh.indices[k], i1 = mesh.indices[k + 1], i2 = mesh.indices[k + 2];
-    if (with_inputs) {
-      const std::uint32_t at[3] = {i0, i1, i2};
-      for (int j = 0; j < 3; ++j) {
-        corner[j] = vertex_inputs(list, v, at[j]);
-        input_at[j] = &corner[j];
-      }
-    }
     if (v.inside[i0] & v.inside[i1] & v.inside[i2]) {
       if (shared && in_another_band(v.snapped[i0].y, v.snapped[i1].y, v.snapped[i2].y, share)) return;
       SnappedTriangle snapped;
-      if (snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped, filtered))
-        record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
+      if (!snapped_triangle(v.snapped[i0], v.snapped[i1], v.snapped[i2], mirrored, v.cull, share, snapped, filtered)) return;
+      if (with_inputs) {  // only for a triangle recorded, not for one culled or covering no pixel centre
+        const std::uint32_t at[3] = {i0, i1, i2};
+        for (int j = 0; j < 3; ++j) {
+          corner[j] = vertex_inputs(list, v, at[j]);
+          input_at[j] = &corner[j];
+        }
+      }
+      record(window[i0], window[i1], window[i2], snapped, std::uint32_t(tri));
       return;
     }
     auto clip = [&](std::uint32_t i) { return clip_vertex(list, v, i, with_inputs); };

@@ -45,13 +45,11 @@ template <class T>
 // texture_sample.cpp's are: PlaneT::at's std::fma in the baseline build is a libm call, which was
 // most of a planes-drawn textured pixel's own time (perf, gouraud, checker); both round once, so
 // both give the same bits.
-}  // namespace
 __attribute__((target_clones("fma", "default"))) void float_planes_at(const PlaneT<float>* planes, const int* used,
                                                                       int count, int x, int y, float w, bool perspective,
                                                                       float* out) {
   planes_at(planes, used, count, x, y, w, perspective, out);
 }
-namespace {
 __attribute__((target_clones("fma", "default"))) QuadCoords float_quad_coords(const PlaneT<float>& oow, const PlaneT<float>& s,
                                                                               const PlaneT<float>& t, int qx, int qy,
                                                                               bool perspective) {
@@ -383,7 +381,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
   // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (draws_deferred(ctx, in, frame) && !(coarse && m.blend)) {  // rate:N's too, its points' sums staged
+    if (draws_deferred(in, frame) && !(coarse && m.blend)) {  // rate:N's too, its points' sums staged
       if (!coarse) return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
       const CoarseSums sums{points.tw.data(), points.inv.data(), points.diffuse.data(), points.specular.data(),
                             int(points.tw.size()), ctx.rate};

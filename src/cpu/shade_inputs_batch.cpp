@@ -180,20 +180,32 @@ void read_slot_batch(const InputSpan<float>& in, int slot, const ShadeStaging& w
 }
 
 // The varyings of the span's pixels [from, count) of `reads`, from the triangle's planes as the
-// lambda in shade_inputs_span evaluates them (plane and plane-noperspective).
+// lambda in shade_inputs_span evaluates them (plane, plane-noperspective and gouraud), by the wide
+// kernel.
 void plane_varyings(const SetupTriangle& t, const InputSpan<float>& in, const int* used, int used_count, int from, int x0,
-                    int y, MaterialReads& reads) {
-  static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};
-  for (std::size_t j = std::size_t(from); j < std::size_t(reads.count); ++j) {
-    const int x = x0 + reads.in_span[j];
-    float oow = 1.0f;
-    if (in.perspective) float_planes_at(&t.oow, kSix, 1, x, y, 1.0f, false, &oow);
-    const float w = 1.0f / oow;  // 1 without perspective, as the lambda's
-    float np[6], v[kInputVaryings];
-    float_planes_at(t.varying, kSix, 6, x, y, w, in.perspective, np);
-    float_planes_at(in.triangle->plane, used, used_count, x, y, w, in.perspective, v);
-    for (int k = 0; k < 6; ++k) reads.varying[std::size_t(k)][j] = np[k];
-    for (const int k : std::span(used, std::size_t(used_count))) reads.varying[std::size_t(MaterialReads::kInputs + k)][j] = v[k];
+                    int y, const ShadeStaging& wide, MaterialReads& reads) {
+  MaterialPlanes planes;
+  planes.oow = t.oow, planes.perspective = in.perspective;
+  auto plane = [&](int k, const PlaneT<float>& p) {
+    planes.plane[k] = p;
+    planes.used[planes.used_count++] = k;
+  };
+  for (int k = 0; k < 6; ++k) plane(k, t.varying[k]);  // normal and position (MaterialReads::kNormal, kPosition)
+  for (const int k : std::span(used, std::size_t(used_count))) plane(MaterialReads::kInputs + k, in.triangle->plane[k]);
+  wide.material_plane_varyings(planes, x0, y, from, reads);
+}
+
+// gouraud's light sums of the pixels [from, count) of `reads` (shade_inputs.cpp, gouraud_colour):
+// the front face's in the normal and position planes' places, the back's in the inputs'
+// (vertex_lighting.h), into reads.light_sums, which CoarseMaterialColours weighs as it weighs
+// rate:N's.
+void vertex_light_sums(bool back, int from, MaterialReads& reads) {
+  constexpr int kFront[6] = {MaterialReads::kNormal, MaterialReads::kNormal + 1, MaterialReads::kNormal + 2,
+                             MaterialReads::kPosition, MaterialReads::kPosition + 1, MaterialReads::kPosition + 2};
+  for (int q = 0; q < 6; ++q) {
+    const int source = back ? MaterialReads::kInputs + (q < 3 ? kBackDiffuseVarying + q : kBackSpecularVarying + q - 3) : kFront[q];
+    const float* in = reads.varying[std::size_t(source)].data();
+    std::copy(in + from, in + reads.count, reads.light_sums[q].data() + from);
   }
 }
 
@@ -257,9 +269,9 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
 // within a rounding of their range), none blends over the frame, and every pixel of the draw is
 // deferred (no bounds; rate:N's coarse spans too, since they do not blend), so that no colour
 // lands out of order; nor are ids recorded, which are a triangle's.
-bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
+bool waits_across(const InputSpan<float>& in, const Image& frame) {
   const MaterialInputs& m = *in.inputs;
-  if (!draws_deferred(ctx, in, frame) || !frame.primitive.empty() || m.blend) return false;
+  if (!draws_deferred(in, frame) || !frame.primitive.empty() || m.blend) return false;
   const TriangleInputsT<float>& v = *in.triangle;
   constexpr int kAlpha = kColourVarying + 3;
   return m.alpha_cutoff < -0.5f && m.factor.a >= 0.0f && v.at[0].v[kAlpha] >= 0.0f && v.at[1].v[kAlpha] >= 0.0f &&
@@ -268,9 +280,8 @@ bool waits_across(const ShadeContext& ctx, const InputSpan<float>& in, const Ima
 
 }  // namespace
 
-bool draws_deferred(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame) {
-  return in.wide && in.wide->light_material && in.wide->sample_run && frame.error_bound_lsb.empty() && !in.inputs->unlit &&
-         !ctx.lit_vertices;
+bool draws_deferred(const InputSpan<float>& in, const Image& frame) {
+  return in.wide && in.wide->light_material && in.wide->sample_run && frame.error_bound_lsb.empty() && !in.inputs->unlit;
 }
 
 // A span whose pixels are shaded a stage at a time (shade_inputs_span: the float renderer without
@@ -285,16 +296,18 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
                     const float* tw, int x0, int count, int y, Image& frame, const CoarseSums* coarse) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
-  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.coarse != (coarse != nullptr)))
+  const bool sums = coarse != nullptr || ctx.lit_vertices;  // its pixels take staged light sums, not a lighting
+  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.coarse != sums))
     flush_deferred(ctx, &t, in, frame);
-  reads.coarse = coarse != nullptr;
+  reads.coarse = sums;
   reads.reserve(std::size_t(reads.count + count));
   const int from = reads.count;
   // The passing pixels; their depths now where they wait across triangles, else after the alpha test.
   wide.material_depth_test(t, frame, x0, count, y, reads.depth_at_staging, reads);
   if (reads.count == from) return;
   if (ctx.varyings != VaryingPlanes::None) {
-    plane_varyings(t, in, used, used_count, from, x0, y, reads);
+    plane_varyings(t, in, used, used_count, from, x0, y, wide, reads);
+    if (ctx.lit_vertices) vertex_light_sums(ctx.flip_normal, from, reads);
   } else {
     MaterialSpanEnds ends;
     auto end = [&](int k, float start, float change) {
@@ -322,7 +335,7 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
 void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>& in, Image& frame) {
   if (!in.wide) return;
   MaterialReads& reads = in.wide->material_reads;
-  const bool across = waits_across(ctx, in, frame);
+  const bool across = waits_across(in, frame);
   if (reads.count > 0 && !(across && reads.pending_in.inputs == in.inputs && reads.pending_ctx.flip_normal == ctx.flip_normal))
     shade_inputs_flush_pending(*in.wide, frame);
   reads.depth_at_staging = across;

@@ -14,19 +14,14 @@ struct MaterialReads;
 struct CoarseSums;
 
 // Whether a draw's spans take this path: the float renderer on a wide target, without bounds, not
-// unlit, not gouraud; rate:N's long spans too where they do not blend (CoarseSums).
-bool draws_deferred(const ShadeContext& ctx, const InputSpan<float>& in, const Image& frame);
-
-// Planes k of `planes` (k in `used`) at pixel (x, y) into out[k]: plane * w, or the plane itself
-// without perspective (shade_inputs.cpp; built with FMA and without: PlaneT::at's std::fma is a
-// libm call in the baseline build).
-void float_planes_at(const PlaneT<float>* planes, const int* used, int count, int x, int y, float w, bool perspective,
-                     float* out);
+// unlit; rate:N's long spans too where they do not blend (CoarseSums), and gouraud's, whose pixels
+// take the vertices' light sums (MaterialReads::light_sums).
+bool draws_deferred(const InputSpan<float>& in, const Image& frame);
 
 // Lights the staged pixels (ShadeStaging::material_pixels, their indices frame indices, -1
 // skipped) with the wide target and writes them: a NaN channel as 0, alpha 1; with `alpha`,
 // each blended over the frame by its own (alphaMode BLEND).
-// With `coarse`, rate:N's pixels, none blended: their colours from the light sums staged with them
+// With `coarse`, rate:N's or gouraud's pixels: their colours from the light sums staged with them
 // (WideCoarseColours), not a lighting.
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr,
                   const MaterialReads* coarse = nullptr);
@@ -34,7 +29,7 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
 // Stages span [x0, x0 + count) of row y (t_w tw, its input ends in `in`), `read` the slots read and
 // `used` the input varyings its pixels read; with `coarse`, rate:N's points, whose sums its pixels
 // take. May shade the triangle's staged pixels first, when the batch is full or holds pixels lit
-// the other way (a batch's pixels are all lit, or all coarse).
+// the other way (a batch's pixels are all lit, or all take staged sums: rate:N's or gouraud's).
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
                     const float* tw, int x0, int count, int y, Image& frame, const CoarseSums* coarse = nullptr);

@@ -53,6 +53,29 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
   }
 }
 
+// WideMaterialPlaneVaryings (shade_wide.h): plane_varyings' values a vector at a time, each plane
+// at the pixel as PlaneT::at evaluates it (fma(dady, y, fma(dadx, x, a0))), times 1 / the 1/w
+// plane's value there with perspective. The tail's lanes, past the staged pixels, are written in
+// the arrays' room.
+void MaterialPlaneVaryings(const MaterialPlanes& planes, int x0, int y, int from, MaterialReads& reads) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const V fy = hn::Set(d, float(y)), one = hn::Set(d, 1.0f);
+  for (int j = from; j < reads.count; j += lanes) {
+    const V x = hn::ConvertTo(d, hn::Add(hn::Set(di, x0), hn::LoadU(di, reads.in_span.data() + j)));
+    auto at = [&](const PlaneT<float>& p) {
+      return hn::MulAdd(hn::Set(d, p.dady), fy, hn::MulAdd(hn::Set(d, p.dadx), x, hn::Set(d, p.a0)));
+    };
+    const V w = planes.perspective ? hn::Div(one, at(planes.oow)) : one;
+    for (int u = 0; u < planes.used_count; ++u) {
+      const int k = planes.used[u];
+      const V v = at(planes.plane[k]);
+      hn::StoreU(planes.perspective ? hn::Mul(v, w) : v, d, reads.varying[k].data() + j);
+    }
+  }
+}
+
 // normal_mapped (core/lighting.cpp), phong.frag's normal texture block statement for statement:
 // the tangent normalized, the bitangent cross(n, t) * w written out, m = texel * 2 - 1 with its x
 // and y scaled, normalized, and normalize((t m.x + b m.y) + n m.z).
@@ -212,8 +235,9 @@ void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from
   }
 }
 
-// WideCoarseColours (shade_wide.h): coarse_colour's (k_a + k_d L_d) + k_s L_s of each channel, and
-// with px.pack8 the 8-bit pixels (a NaN channel 0, as PackRgba8 makes it).
+// WideCoarseColours (shade_wide.h): coarse_colour's and gouraud_colour's (k_a + k_d L_d) + k_s L_s
+// of each channel, and with px.pack8 the 8-bit pixels (a NaN channel 0, as PackRgba8 makes it),
+// blended over those under them by px.blend_alpha where it is given, as LightMaterialVectors blends.
 void CoarseMaterialColours(const MaterialReads& reads, MaterialPixels& px) {
   const D d;
   const int lanes = int(hn::Lanes(d));
@@ -226,7 +250,12 @@ void CoarseMaterialColours(const MaterialReads& reads, MaterialPixels& px) {
       c[k] = hn::Add(hn::Add(ka, hn::Mul(kd, ld)), hn::Mul(ks, ls));
       hn::StoreU(c[k], d, px.colour[k].data() + j);
     }
-    if (px.pack8) hn::StoreU(PackRgba8(V3{c[0], c[1], c[2]}), DI(), px.packed.data() + j);
+    if (px.pack8 && px.blend_alpha) {
+      const hn::Vec<DI> under = hn::LoadU(DI(), px.under.data() + j);
+      hn::StoreU(BlendPackRgba8(V3{c[0], c[1], c[2]}, under, hn::LoadU(d, px.blend_alpha + j)), DI(), px.packed.data() + j);
+    } else if (px.pack8) {
+      hn::StoreU(PackRgba8(V3{c[0], c[1], c[2]}), DI(), px.packed.data() + j);
+    }
   }
 }
 

@@ -992,6 +992,7 @@ struct Target {
   WideQuadLods quad_lods;
   WideMaterialDepthTest material_depth_test;
   WideMaterialVaryings material_varyings;
+  WideMaterialPlaneVaryings material_plane_varyings;
   WideMaterialCoefficients material_coefficients;
   WideCoarseLightSums coarse_light_sums;
   WideCoarseSpanSums coarse_span_sums;
@@ -1004,13 +1005,13 @@ const std::vector<Target>& compiled_targets() {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, &N_AVX3::FloatLanes, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
-       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
+       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialPlaneVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
        &N_AVX3::CoarseSpanSums, &N_AVX3::CoarseMaterialColours},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, &N_AVX2::FloatLanes, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
-       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
+       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialPlaneVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
        &N_AVX2::CoarseSpanSums, &N_AVX2::CoarseMaterialColours},
 #endif
   };
@@ -1071,6 +1072,7 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.quad_lods = t ? t->quad_lods : nullptr;
   staging.material_depth_test = t ? t->material_depth_test : nullptr;
   staging.material_varyings = t ? t->material_varyings : nullptr;
+  staging.material_plane_varyings = t ? t->material_plane_varyings : nullptr;
   staging.material_coefficients = t ? t->material_coefficients : nullptr;
   staging.coarse_light_sums = t ? t->coarse_light_sums : nullptr;
   staging.coarse_span_sums = t ? t->coarse_span_sums : nullptr;

@@ -202,7 +202,8 @@ struct MaterialReads {
   int lod_source[kTextureSlots] = {}, plan_source[kTextureSlots] = {};
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
   std::vector<float> alpha;    // their base colours' alphas
-  // rate:N's long spans (coarse): each pixel's light sums L_d xyz, L_s xyz, from its span's points.
+  // rate:N's long spans and gouraud's (coarse): each pixel's light sums L_d xyz, L_s xyz, from its
+  // span's points, or from the vertices' (the face's, of its varyings).
   std::vector<float> light_sums[6];
   std::vector<float> span_sums[6], point_sums[6];  // the wide kernel's: a span's pixels', its points' (WideCoarseSpanSums)
   bool coarse = false;
@@ -249,12 +250,26 @@ struct MaterialSpanEnds {
   int used_count = 0;
 };
 
+// A triangle's planes as the deferred reads' varyings are evaluated from them (MaterialReads'
+// order; plane and gouraud, VaryingPlanes): varying k of a pixel is plane[k] there, divided by
+// the 1/w plane's value there with perspective; only the `used` ones.
+struct MaterialPlanes {
+  PlaneT<float> oow;
+  PlaneT<float> plane[MaterialReads::kVaryings];
+  int used[MaterialReads::kVaryings];
+  int used_count = 0;
+  bool perspective = false;
+};
+
 // The wide kernels of a textured span's deferred pixels (the chosen target's; shade_inputs_wide-inl.h):
 // the varyings of pixels [from, count) at t_w tw[in_span] (span_count: tw's length), and all their
 // coefficients and faced unit
 // normals from their texels as phong_at, shader_normalize, normal_mapped and the facing give them,
 // into `px`.
 using WideMaterialVaryings = void (*)(const MaterialSpanEnds& ends, const float* tw, int span_count, int from, MaterialReads& reads);
+// The varyings of pixels [from, count) of row y of a span from x0 on, from the planes
+// (shade_inputs_batch.cpp, plane_varyings).
+using WideMaterialPlaneVaryings = void (*)(const MaterialPlanes& planes, int x0, int y, int from, MaterialReads& reads);
 // The depth test of a textured span's pixels [x0, x0 + count) of row y (shade_pixels' test), those
 // that pass appended to `reads` with their depths, frame indices and indices in the span.
 // With write_depth, the passing pixels' depths are written to the frame too.
@@ -265,8 +280,9 @@ using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&
 // The light sums of a coarse span's staged pixels, from `from` on, as shade_inputs.cpp's
 // coarse_colour takes each pixel's, into reads.light_sums; tw the span's t_w.
 using WideCoarseSpanSums = void (*)(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads);
-// The coarse pixels' colours (shade_inputs.cpp, coarse_colour) into px.colour, and with
-// px.pack8 packed as PackRgba8 packs them.
+// The colours of pixels that take staged light sums (shade_inputs.cpp: rate:N's coarse_colour,
+// gouraud_colour) into px.colour, and with px.pack8 packed as PackRgba8 packs them, or blended
+// as BlendPackRgba8 blends them where px.blend_alpha is given.
 using WideCoarseColours = void (*)(const MaterialReads& reads, MaterialPixels& px);
 
 // light_points (shade_inputs.cpp) of a textured span for rate:N, float: its shading points (every
@@ -326,6 +342,7 @@ struct alignas(64) ShadeStaging {
   WideQuadLods quad_lods = nullptr;
   WideMaterialDepthTest material_depth_test = nullptr;
   WideMaterialVaryings material_varyings = nullptr;
+  WideMaterialPlaneVaryings material_plane_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;
   WideCoarseLightSums coarse_light_sums = nullptr;
   WideCoarseSpanSums coarse_span_sums = nullptr;

@@ -4,6 +4,7 @@
 #include "cpu/draw.h"
 #include "cpu/draw_list.h"
 
+#include <algorithm>
 #include <type_traits>
 
 namespace pcphong {
@@ -33,9 +34,17 @@ void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight
 
 void light_vertices(const DrawList& list, InstanceVertices<float>& v) {
   const DrawItem& item = list.items[std::size_t(v.instance)];
-  for (WindowVertex& w : v.window)
-    if (item.inputs) light_vertex_sums(item.material, list.lights, list.orthographic, w.normal, w.position, nullptr);
-    else light_vertex(item.material, list.lights, list.orthographic, w.normal, w.position);
+  v.back_sums.resize(item.inputs ? 6 * v.window.size() : 0);
+  for (std::size_t i = 0; i < v.window.size(); ++i) {
+    WindowVertex& w = v.window[i];
+    if (!item.inputs) {
+      light_vertex(item.material, list.lights, list.orthographic, w.normal, w.position);
+      continue;
+    }
+    InputVaryingsT<float> back;
+    light_vertex_sums(item.material, list.lights, list.orthographic, w.normal, w.position, &back);
+    std::copy_n(&back.v[kBackDiffuseVarying], 6, &v.back_sums[6 * i]);
+  }
   v.lit = true;
 }
 
@@ -44,10 +53,7 @@ InputVaryingsT<T> vertex_inputs(const DrawList& list, const InstanceVertices<T>&
   const DrawItem& item = list.items[std::size_t(v.instance)];
   InputVaryingsT<T> in = input_varyings<T>(item.mesh, i);
   if constexpr (std::is_same_v<T, float>)
-    if (v.lit) {
-      ClipVertexT<float> c = transform_vertex(v.matrices, item.mesh.positions[i], item.mesh.normals[i]);
-      light_vertex_sums(item.material, list.lights, list.orthographic, c.normal, c.position, &in);
-    }
+    if (v.lit) std::copy_n(&v.back_sums[6 * std::size_t(i)], 6, &in.v[kBackDiffuseVarying]);
   return in;
 }
 

@@ -32,13 +32,13 @@ void light_vertex(const PhongMaterial& material, const std::vector<EyeLight>& li
 void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight>& lights, bool orthographic,
                        Vec3<float>& normal, Vec3<float>& position, InputVaryingsT<float>* back);
 
-// light_vertex (light_vertex_sums for a draw with material inputs, the front face's) on every
-// vertex of the instance (after transform_vertices), and marks it lit, so that set-up lights the
-// vertices it transforms again for clipping as well.
+// light_vertex (light_vertex_sums for a draw with material inputs: the front face's in place, the
+// back face's into v.back_sums) on every vertex of the instance (after transform_vertices), and
+// marks it lit, so that set-up lights the vertices it transforms again for clipping as well.
 void light_vertices(const DrawList& list, InstanceVertices<float>& v);
 
 // Vertex i's material-input varyings (draw_list.h, input_varyings), and where the instance is lit
-// the back face's light sums in them (light_vertex_sums), from the vertex transformed again.
+// the back face's light sums in them (light_vertices').
 template <class T>
 InputVaryingsT<T> vertex_inputs(const DrawList& list, const InstanceVertices<T>& v, std::uint32_t i);
 
