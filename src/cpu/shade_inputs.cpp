@@ -381,7 +381,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
   // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (draws_deferred(in, frame) && !(coarse && m.blend)) {  // rate:N's too, its points' sums staged
+    if (draws_deferred(in, frame)) {  // rate:N's too, its points' sums staged
       if (!coarse) return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
       const CoarseSums sums{points.tw.data(), points.inv.data(), points.diffuse.data(), points.specular.data(),
                             int(points.tw.size()), ctx.rate};
