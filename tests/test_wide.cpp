@@ -48,8 +48,8 @@ Image render(const Scene& scene, const View& view, const std::string& model, con
 // its coefficients its own: the metallic-roughness texture's exponent per pixel, occlusion and
 // emission (textured-corridor), mapped normals on double-sided tiles (normal-mapped), discards
 // (alpha-mask), blending (alpha-blend), the scalar code's colour bit for bit, in float and 8-bit frames, at models
-// that light each pixel and at rate:N, whose long spans' pixels take their points' light sums in
-// the same batches (CoarseSums; its blended spans are the per-pixel code's on every target).
+// that light each pixel, at rate:N, whose long spans' pixels take their points' light sums in
+// the same batches (CoarseSums, blended too), and at gouraud, whose pixels take the vertices'.
 // Without bounds and ids its reads on llvmpipe's float path (sRGB, MIRRORED_REPEAT) are the wide
 // target's too (texture_sample_wide-inl.h), a run of pixels of one plan at a time: the checker's
 // trilinear minification and magnification, and the corridor's and the tiles' other textures.

@@ -30,6 +30,7 @@
 #include "core/shader_math.h"
 #include "cpu/shade_wide.h"
 #include "cpu/texture_sample.h"
+#include "cpu/vertex_lighting.h"
 
 // The kernel is compiled for the targets it dispatches to (compiled_targets below) and for no
 // other: Highway also builds its static baseline target, which nothing here calls, and compiling
@@ -835,6 +836,7 @@ HWY_NOINLINE void ShadeVectors(const SetupTriangle& t, const SpanEnd& a, const S
 // pixels' varyings and coefficients, beside shade_inputs.cpp.
 #include "cpu/texture_sample_wide-inl.h"  // NOLINT(build/include)
 #include "cpu/shade_inputs_wide-inl.h"  // NOLINT(build/include)
+#include "cpu/vertex_lighting_wide-inl.h"  // NOLINT(build/include)
 
 // gouraud's span (WideDraw::lit_vertices): the colour planes evaluated as the Perspective case of
 // ShadeVectors evaluates the varyings' (the front face's colour in varyings 0-2, the back's in
@@ -997,6 +999,7 @@ struct Target {
   WideCoarseLightSums coarse_light_sums;
   WideCoarseSpanSums coarse_span_sums;
   WideCoarseColours coarse_colours;
+  WideVertexLighting vertex_lighting;
 };
 
 // Only targets with fused multiply-adds: the planes and the pow polynomials need them exact.
@@ -1006,13 +1009,13 @@ const std::vector<Target>& compiled_targets() {
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, &N_AVX3::FloatLanes, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
        &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialPlaneVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
-       &N_AVX3::CoarseSpanSums, &N_AVX3::CoarseMaterialColours},
+       &N_AVX3::CoarseSpanSums, &N_AVX3::CoarseMaterialColours, &N_AVX3::LightVertexBlock},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, &N_AVX2::FloatLanes, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
        &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialPlaneVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
-       &N_AVX2::CoarseSpanSums, &N_AVX2::CoarseMaterialColours},
+       &N_AVX2::CoarseSpanSums, &N_AVX2::CoarseMaterialColours, &N_AVX2::LightVertexBlock},
 #endif
   };
   return t;
@@ -1057,6 +1060,8 @@ void set_simd_target(const std::string& name) {
 }
 
 std::string simd_target() { return chosen() ? chosen()->name : "scalar"; }
+
+WideVertexLighting wide_vertex_lighting() { return chosen() ? chosen()->vertex_lighting : nullptr; }
 
 void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   const Target* t = chosen();

@@ -382,6 +382,14 @@ struct WideDraw {
 // up once per draw, not per span.
 void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw);
 
+// The lighting of a block of vertices (vertex_lighting.h, VertexLightBlock): each face's (the back
+// only where double_sided) for each of `materials`, light_vertex's phong of the normalized normal,
+// negated for the back face. The chosen target's, or null where the scalar code runs.
+struct VertexLightBlock;
+using WideVertexLighting = void (*)(const std::vector<EyeLight>& lights, bool orthographic, const PhongMaterial* const* materials,
+                                    int material_count, bool double_sided, VertexLightBlock& block);
+WideVertexLighting wide_vertex_lighting();
+
 // Lights and writes the pixels `staging` still holds.
 void shade_flush_wide(ShadeStaging& staging, Image& frame);
 

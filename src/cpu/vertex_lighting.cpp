@@ -3,6 +3,7 @@
 #include "core/shader_math.h"
 #include "cpu/draw.h"
 #include "cpu/draw_list.h"
+#include "cpu/shade_wide.h"
 
 #include <algorithm>
 #include <type_traits>
@@ -18,11 +19,49 @@ void light_vertex(const PhongMaterial& material, const std::vector<EyeLight>& li
   position = back;
 }
 
+namespace {
+
+// The coefficients of one light sum at the material's exponent: (0, 1, 0) for L_d, (0, 0, 1) for
+// L_s (shaders/phong.vert, diffuse_sum and specular_sum).
+PhongMaterial sum_coefficients(const PhongMaterial& material, bool specular) {
+  PhongMaterial m;
+  (specular ? m.specular : m.diffuse) = glm::vec3(1.0f);
+  m.shininess = material.shininess;
+  return m;
+}
+
+// light_vertices by the wide target (WideVertexLighting), VertexLightBlock::kVertices at a time.
+void light_vertices_wide(WideVertexLighting light, const DrawList& list, const DrawItem& item, InstanceVertices<float>& v) {
+  const bool sums = item.inputs;
+  const PhongMaterial diffuse_only = sum_coefficients(item.material, false), specular_only = sum_coefficients(item.material, true);
+  const PhongMaterial* const materials[2] = {sums ? &diffuse_only : &item.material, &specular_only};
+  const int material_count = sums ? 2 : 1, faces = item.material.double_sided ? 2 : 1;
+  thread_local VertexLightBlock block;
+  for (std::size_t begin = 0; begin < v.window.size(); begin += VertexLightBlock::kVertices) {
+    block.count = int(std::min<std::size_t>(VertexLightBlock::kVertices, v.window.size() - begin));
+    for (int j = 0; j < block.count; ++j)
+      for (int c = 0; c < 3; ++c)
+        block.normal[c][j] = v.window[begin + std::size_t(j)].normal[c], block.position[c][j] = v.window[begin + std::size_t(j)].position[c];
+    light(list.lights, list.orthographic, materials, material_count, item.material.double_sided, block);
+    // The back face's results are the front's for a single-sided material (light_vertex's).
+    const int back = faces == 2 ? material_count : 0;
+    for (int j = 0; j < block.count; ++j) {
+      WindowVertex& w = v.window[begin + std::size_t(j)];
+      float* back_sums = sums ? &v.back_sums[6 * (begin + std::size_t(j))] : nullptr;
+      for (int c = 0; c < 3; ++c) {
+        w.normal[c] = block.out[0][c][j];
+        w.position[c] = block.out[sums ? 1 : back][c][j];
+        if (sums) back_sums[c] = block.out[back][c][j], back_sums[3 + c] = block.out[back + 1][c][j];
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight>& lights, bool orthographic,
                        Vec3<float>& normal, Vec3<float>& position, InputVaryingsT<float>* back) {
-  PhongMaterial diffuse_only, specular_only;
-  diffuse_only.diffuse = glm::vec3(1.0f), specular_only.specular = glm::vec3(1.0f);
-  diffuse_only.shininess = specular_only.shininess = material.shininess;
+  const PhongMaterial diffuse_only = sum_coefficients(material, false), specular_only = sum_coefficients(material, true);
   const Vec3<float> n = shader_normalize(normal), p = position;
   normal = phong(diffuse_only, lights, n, p, orthographic);
   position = phong(specular_only, lights, n, p, orthographic);
@@ -35,6 +74,8 @@ void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight
 void light_vertices(const DrawList& list, InstanceVertices<float>& v) {
   const DrawItem& item = list.items[std::size_t(v.instance)];
   v.back_sums.resize(item.inputs ? 6 * v.window.size() : 0);
+  v.lit = true;
+  if (const WideVertexLighting wide = wide_vertex_lighting()) return light_vertices_wide(wide, list, item, v);
   for (std::size_t i = 0; i < v.window.size(); ++i) {
     WindowVertex& w = v.window[i];
     if (!item.inputs) {
@@ -45,7 +86,6 @@ void light_vertices(const DrawList& list, InstanceVertices<float>& v) {
     light_vertex_sums(item.material, list.lights, list.orthographic, w.normal, w.position, &back);
     std::copy_n(&back.v[kBackDiffuseVarying], 6, &v.back_sums[6 * i]);
   }
-  v.lit = true;
 }
 
 template <class T>

@@ -32,6 +32,18 @@ void light_vertex(const PhongMaterial& material, const std::vector<EyeLight>& li
 void light_vertex_sums(const PhongMaterial& material, const std::vector<EyeLight>& lights, bool orthographic,
                        Vec3<float>& normal, Vec3<float>& position, InputVaryingsT<float>* back);
 
+// A block of an instance's vertices lit together by the wide target (light_vertices): their eye
+// normals and positions a channel an array, and the lighting's results, out[face * materials + q]
+// for face 0 (front) and 1 (back, double-sided only) and each material q lit with (the material's
+// own, or for light sums (0, 1, 0) then (0, 0, 1) at its exponent: light_vertex_sums').
+struct VertexLightBlock {
+  static constexpr int kVertices = 256;  // a multiple of kLitTogether vectors of any target
+  alignas(64) float normal[3][kVertices];
+  alignas(64) float position[3][kVertices];
+  alignas(64) float out[4][3][kVertices];
+  int count = 0;
+};
+
 // light_vertex (light_vertex_sums for a draw with material inputs: the front face's in place, the
 // back face's into v.back_sums) on every vertex of the instance (after transform_vertices), and
 // marks it lit, so that set-up lights the vertices it transforms again for clipping as well.
