@@ -181,32 +181,26 @@ void read_slot_batch(const InputSpan<float>& in, int slot, const ShadeStaging& w
 
 // The varyings of the span's pixels [from, count) of `reads`, from the triangle's planes as the
 // lambda in shade_inputs_span evaluates them (plane, plane-noperspective and gouraud), by the wide
-// kernel.
-void plane_varyings(const SetupTriangle& t, const InputSpan<float>& in, const int* used, int used_count, int from, int x0,
-                    int y, const ShadeStaging& wide, MaterialReads& reads) {
+// kernel. gouraud's light sums are the face's (gouraud_colour): the front's in the normal and
+// position planes' places, the back's in the inputs' (vertex_lighting.h); only those are
+// evaluated, into reads.light_sums, which CoarseMaterialColours weighs as it weighs rate:N's.
+void plane_varyings(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, const int* used,
+                    int used_count, int from, int x0, int y, const ShadeStaging& wide, MaterialReads& reads) {
   MaterialPlanes planes;
   planes.oow = t.oow, planes.perspective = in.perspective;
-  auto plane = [&](int k, const PlaneT<float>& p) {
-    planes.plane[k] = p;
-    planes.used[planes.used_count++] = k;
+  auto plane = [&](std::vector<float>& out, const PlaneT<float>& p) {
+    planes.plane[planes.count] = p;
+    planes.out[planes.count++] = out.data();
   };
-  for (int k = 0; k < 6; ++k) plane(k, t.varying[k]);  // normal and position (MaterialReads::kNormal, kPosition)
-  for (const int k : std::span(used, std::size_t(used_count))) plane(MaterialReads::kInputs + k, in.triangle->plane[k]);
-  wide.material_plane_varyings(planes, x0, y, from, reads);
-}
-
-// gouraud's light sums of the pixels [from, count) of `reads` (shade_inputs.cpp, gouraud_colour):
-// the front face's in the normal and position planes' places, the back's in the inputs'
-// (vertex_lighting.h), into reads.light_sums, which CoarseMaterialColours weighs as it weighs
-// rate:N's.
-void vertex_light_sums(bool back, int from, MaterialReads& reads) {
-  constexpr int kFront[6] = {MaterialReads::kNormal, MaterialReads::kNormal + 1, MaterialReads::kNormal + 2,
-                             MaterialReads::kPosition, MaterialReads::kPosition + 1, MaterialReads::kPosition + 2};
-  for (int q = 0; q < 6; ++q) {
-    const int source = back ? MaterialReads::kInputs + (q < 3 ? kBackDiffuseVarying + q : kBackSpecularVarying + q - 3) : kFront[q];
-    const float* in = reads.varying[std::size_t(source)].data();
-    std::copy(in + from, in + reads.count, reads.light_sums[q].data() + from);
+  static_assert(kBackSpecularVarying == kBackDiffuseVarying + 3);  // L_d xyz then L_s xyz, as light_sums holds them
+  const bool sums = ctx.lit_vertices, back = sums && ctx.flip_normal;
+  for (int k = 0; k < 6 && !back; ++k) plane(sums ? reads.light_sums[k] : reads.varying[std::size_t(k)], t.varying[k]);
+  for (const int k : std::span(used, std::size_t(used_count))) {
+    const bool back_sum = sums && k >= kBackDiffuseVarying && k < kBackSpecularVarying + 3;
+    if (!back_sum) plane(reads.varying[std::size_t(MaterialReads::kInputs + k)], in.triangle->plane[k]);
+    else if (back) plane(reads.light_sums[k - kBackDiffuseVarying], in.triangle->plane[k]);
   }
+  wide.material_plane_varyings(planes, x0, y, from, reads);
 }
 
 // alphaMode MASK (base.a < alpha_cutoff, phong.frag's discard): a discarded pixel's index becomes -1;
@@ -306,8 +300,7 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   wide.material_depth_test(t, frame, x0, count, y, reads.depth_at_staging, reads);
   if (reads.count == from) return;
   if (ctx.varyings != VaryingPlanes::None) {
-    plane_varyings(t, in, used, used_count, from, x0, y, wide, reads);
-    if (ctx.lit_vertices) vertex_light_sums(ctx.flip_normal, from, reads);
+    plane_varyings(ctx, t, in, used, used_count, from, x0, y, wide, reads);
   } else {
     MaterialSpanEnds ends;
     auto end = [&](int k, float start, float change) {

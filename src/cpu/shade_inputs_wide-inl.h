@@ -68,10 +68,9 @@ void MaterialPlaneVaryings(const MaterialPlanes& planes, int x0, int y, int from
       return hn::MulAdd(hn::Set(d, p.dady), fy, hn::MulAdd(hn::Set(d, p.dadx), x, hn::Set(d, p.a0)));
     };
     const V w = planes.perspective ? hn::Div(one, at(planes.oow)) : one;
-    for (int u = 0; u < planes.used_count; ++u) {
-      const int k = planes.used[u];
+    for (int k = 0; k < planes.count; ++k) {
       const V v = at(planes.plane[k]);
-      hn::StoreU(planes.perspective ? hn::Mul(v, w) : v, d, reads.varying[k].data() + j);
+      hn::StoreU(planes.perspective ? hn::Mul(v, w) : v, d, planes.out[k] + j);
     }
   }
 }

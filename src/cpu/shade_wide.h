@@ -250,14 +250,15 @@ struct MaterialSpanEnds {
   int used_count = 0;
 };
 
-// A triangle's planes as the deferred reads' varyings are evaluated from them (MaterialReads'
-// order; plane and gouraud, VaryingPlanes): varying k of a pixel is plane[k] there, divided by
-// the 1/w plane's value there with perspective; only the `used` ones.
+// A triangle's planes as the deferred reads' varyings are evaluated from them (plane and gouraud,
+// VaryingPlanes): plane[k] at a pixel, divided by the 1/w plane's value there with perspective,
+// goes to out[k] at the pixel's index in MaterialReads (a varying's array, or for gouraud a light
+// sum's), for k < count.
 struct MaterialPlanes {
   PlaneT<float> oow;
   PlaneT<float> plane[MaterialReads::kVaryings];
-  int used[MaterialReads::kVaryings];
-  int used_count = 0;
+  float* out[MaterialReads::kVaryings];
+  int count = 0;
   bool perspective = false;
 };
 
