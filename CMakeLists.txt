@@ -83,7 +83,7 @@ set(PCPHONG_PURE_SOURCES
 )
 
 if(PCPHONG_FUZZ_ONLY)
-  # libFuzzer target for the loader and scene building (README, "Fuzzing").
+  # libFuzzer target for the loader and scene building (docs/testing.md).
   find_package(PNG REQUIRED)
   find_package(JPEG REQUIRED)
   add_executable(pcphong_fuzz_loader fuzz/fuzz_loader.cpp ${PCPHONG_PURE_SOURCES} src/io/texture_files.cpp

@@ -1,6 +1,6 @@
 // libFuzzer target: the glTF/GLB loader and scene building, its images' decoding (PNG, JPEG), then
 // a tiny CPU render of whatever loads. Any crash, sanitizer report, hang, or exception other than SceneError is a finding.
-// Build and run: README, "Fuzzing".
+// Build and run: docs/testing.md.
 #include <unistd.h>
 
 #include <cstdint>

@@ -83,7 +83,7 @@ TEST(Mesa, EveryOutputNamesTheRendererAndMesaVersion) {
 // Single-sided scenes only: with a double-sided material softpipe's gl_FrontFacing is inverted
 // relative to its own culling in these FBO renders (grazing, nearplane: 89-99 % of pixels lit
 // from the wrong side; the same scene made single-sided draws identically to llvmpipe), so
-// double-sided lighting is checked against llvmpipe alone. README, "Findings".
+// double-sided lighting is checked against llvmpipe alone. docs/findings.md.
 TEST(Mesa, SoftpipeAndLlvmpipeAgreeWithinTheirMeasuredDifference) {
   for (const char* name : {"spheres", "corridor", "horizon", "tiny"}) {
     const Scene s = find_builtin_scene(name)->make();

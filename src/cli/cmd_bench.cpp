@@ -83,7 +83,7 @@ int run_bench(const BenchArgs& a) {
         // Above one thread each model is drawn on one thread as well, in the same rounds, so that
         // the threads' speed-up is, like the ratio, the median of a frame's time over the frame
         // drawn beside it: rows timed a minute apart can meet this VM at paces a third apart
-        // (README, Findings), which a speed-up taken across rows mixed in.
+        // (docs/findings.md), which a speed-up taken across rows mixed in.
         const bool one_thread_twin = threads > 1;
         const auto cpu_one = one_thread_twin ? open_renderer(a.renderer, a.isolation, true) : nullptr;
         std::vector<TimedRenderer> timed{{mesa.get(), llvmpipe_fastest_options(), {}, {}}};

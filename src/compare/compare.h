@@ -84,7 +84,7 @@ struct DiffImages {
 };
 DiffImages diff_images(const Image& reference, const Image& candidate, const CompareResult& result);
 
-// The heat map's colour for an error of `lsb` (README, "Reading the images"). A pixel one side
+// The heat map's colour for an error of `lsb` (docs/ci.md). A pixel one side
 // only drew is magenta; a depth tie (a different triangle won) is white, whatever its error.
 void heat_color(int lsb, std::uint8_t out[3]);
 

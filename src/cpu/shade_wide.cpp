@@ -313,7 +313,7 @@ constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
 
 // Pixels are lit kLitTogether vectors at a time where as many are at hand (Phong: that many chains
 // side by side), both the vectors lit where they stand and the staged pixels. 4 against 1, 2 and 8:
-// BM_Frame, Zen 3 AVX2, 2026-12-19 (README, Decisions).
+// BM_Frame, Zen 3 AVX2, 2026-12-19 (docs/design.md).
 constexpr int kLitTogether = 4;
 
 // f(std::integral_constant<int, K>{}) for K = n (1 <= n <= kLitTogether): the instantiation for as

@@ -1,5 +1,5 @@
 // The scenes pcphong ships: generated here, so the repository holds no third-party data. Each
-// stresses perspective in its own way (README, "Built-in scenes").
+// stresses perspective in its own way (docs/usage.md, "Built-in scenes").
 #pragma once
 #include <functional>
 #include <string>
