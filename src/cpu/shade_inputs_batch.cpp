@@ -307,8 +307,10 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
       ends.start[k] = start, ends.change[k] = change;
       ends.used[ends.used_count++] = k;
     };
+    // A coarse span's pixels take their light sums from its points, not a lighting of their own:
+    // no normal or position.
     const Vec3<float> dn = b.normal - a.normal, dp = b.position - a.position;
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < 3 && !coarse; ++c) {
       end(MaterialReads::kNormal + c, a.normal[c], dn[c]);
       end(MaterialReads::kPosition + c, a.position[c], dp[c]);
     }
