@@ -229,11 +229,16 @@ struct CoarseLight {
   std::vector<Vec3<T>> diffuse, specular;  // L_d, L_s at each point
 };
 
-// On a wide target (`wide`, float), its kernel takes each step (WideCoarseLightSums).
+// On a wide target (`wide`, float), its kernel takes each step (WideCoarseLightSums); for the
+// deferred batches (`deferred`), into the kernel's scratch alone (ShadeStaging::coarse), which
+// CoarseSums reads, and `out` is left as it was.
 template <class T>
 void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, float shininess, const T* tw,
-                  int count, CoarseLight<T>& out, ShadeStaging* wide) {
+                  int count, CoarseLight<T>& out, ShadeStaging* wide, bool deferred) {
   const int points = coarse_points(count, ctx.rate);
+  if constexpr (std::is_same_v<T, float>)
+    if (wide && wide->coarse_light_sums && deferred)  // into wide->coarse alone (CoarseSums)
+      return wide->coarse_light_sums(ctx, a, b, shininess, tw, count, wide->coarse, nullptr, nullptr, nullptr, nullptr);
   out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
   out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
   if constexpr (std::is_same_v<T, float>)
@@ -370,7 +375,9 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !read[kNormal] && !m.unlit;
   thread_local CoarseLight<T> points;
   if (coarse) {
-    light_points(ctx, a, b, m.shininess, tw, count, points, in.wide);
+    bool deferred = false;  // the deferred batches take the points from the wide kernel's scratch
+    if constexpr (std::is_same_v<T, float>) deferred = draws_deferred(in, frame);
+    light_points(ctx, a, b, m.shininess, tw, count, points, in.wide, deferred);
     if constexpr (std::is_same_v<T, float>)
       if (bounds) {
         ShadeContext widest = ctx;
@@ -383,8 +390,9 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   if constexpr (std::is_same_v<T, float>)
     if (draws_deferred(in, frame)) {  // rate:N's too, its points' sums staged
       if (!coarse) return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
-      const CoarseSums sums{points.tw.data(), points.inv.data(), points.diffuse.data(), points.specular.data(),
-                            int(points.tw.size()), ctx.rate};
+      const CoarsePoints& c = in.wide->coarse;
+      const CoarseSums sums{c.tw.data(), c.inv.data(), {c.sums[0].data(), c.sums[1].data(), c.sums[2].data(),
+                            c.sums[3].data(), c.sums[4].data(), c.sums[5].data()}, coarse_points(count, ctx.rate), ctx.rate};
       return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame, &sums);
     }
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not

@@ -175,28 +175,16 @@ HWY_NOINLINE void LightMaterialVectors(const ShadeContext& ctx, MaterialPixels& 
 
 // WideCoarseSpanSums (shade_wide.h): coarse_colour's sums of every pixel of the span, a vector at a time
 // as CoarsePixels takes its colours (each lane's segment and the next by permutations of vectors
-// loaded at the vector's first segment, the points' sums first laid out a channel an array): into
+// loaded at the vector's first segment, the points' sums read where CoarseLightSums left them): into
 // the staged pixels' places where all of the span's pixels passed, else apart and then gathered by
 // the staged pixels' indices in the span.
 void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from, MaterialReads& reads) {
   const D d;
   const DI di;
   const int lanes = int(hn::Lanes(d)), rate = sums.rate, points = sums.points, last = count - 1;
-  const std::size_t room = std::size_t(points + 2 * lanes);
-  for (int q = 0; q < 6; ++q) {
-    if (reads.point_sums[q].size() < room) reads.point_sums[q].resize(2 * room);
+  for (int q = 0; q < 6; ++q)
     if (reads.span_sums[q].size() < std::size_t(count + lanes)) reads.span_sums[q].resize(2 * std::size_t(count + lanes));
-  }
-  static thread_local std::vector<float> point_tw, inv;  // room past the points for the loads below
-  if (point_tw.size() < room) point_tw.resize(2 * room), inv.resize(2 * room);
-  for (int j = 0; j < points; ++j) {
-    point_tw[std::size_t(j)] = sums.tw[j];
-    inv[std::size_t(j)] = j + 1 < points ? sums.inv[j] : 0.0f;
-    for (int c = 0; c < 3; ++c) {
-      reads.point_sums[c][std::size_t(j)] = sums.diffuse[j][c];
-      reads.point_sums[3 + c][std::size_t(j)] = sums.specular[j][c];
-    }
-  }
+  const float *point_tw = sums.tw, *inv = sums.inv;  // a vector's room past the points for the loads below
   const int shift = __builtin_ctz(unsigned(rate));  // rate:2, 4, 8
   const auto segment = hn::ShiftRightSame(hn::Iota(di, 0), shift);
   const auto this_point = hn::IndicesFromVec(d, segment);
@@ -216,10 +204,10 @@ void CoarseSpanSums(const CoarseSums& sums, const float* tw, int count, int from
     const M point = hn::RebindMask(d, hn::Eq(hn::And(pixel, hn::Set(di, rate - 1)), hn::Zero(di)));
     const M final_pixel = hn::RebindMask(d, hn::Eq(pixel, last_pixel));
     for (int q = 0; q < 6; ++q) {
-      const V here = hn::LoadU(d, &reads.point_sums[q][first]);
+      const V here = hn::LoadU(d, sums.sums[q] + first);
       const V s0 = hn::TableLookupLanes(here, this_point), s1 = hn::TableLookupLanes(here, next_point);
       const V between = hn::Add(s0, hn::Mul(along, hn::Sub(s1, s0)));
-      const V value = hn::IfThenElse(point, s0, hn::IfThenElse(final_pixel, hn::Set(d, reads.point_sums[q][std::size_t(points - 1)]), between));
+      const V value = hn::IfThenElse(point, s0, hn::IfThenElse(final_pixel, hn::Set(d, sums.sums[q][points - 1]), between));
       hn::StoreU(value, d, to[q] + i);
     }
   }

@@ -63,11 +63,13 @@ using WideClear = void (*)(Image& frame, std::size_t begin, std::size_t end);
 struct CoarsePoints {
   std::vector<float> tw, inv, varying[6], colour[3], ndl[kMaxLights], rdv[kMaxLights];
   std::vector<float> normal_length, position_length, light_distance[kMaxLights];
+  std::vector<float> sums[6];  // a textured span's points' light sums, L_d xyz then L_s xyz (CoarseLightSums)
   void resize(std::size_t n) {
     if (tw.size() >= n) return;
     for (std::vector<float>* v : {&tw, &inv, &varying[0], &varying[1], &varying[2], &varying[3], &varying[4],
                                   &varying[5], &colour[0], &colour[1], &colour[2], &normal_length, &position_length})
       v->resize(n);
+    for (std::vector<float>& v : sums) v.resize(n);
     for (int j = 0; j < kMaxLights; ++j) {
       ndl[j].resize(n);
       rdv[j].resize(n);
@@ -205,7 +207,7 @@ struct MaterialReads {
   // rate:N's long spans and gouraud's (coarse): each pixel's light sums L_d xyz, L_s xyz, from its
   // span's points, or from the vertices' (the face's, of its varyings).
   std::vector<float> light_sums[6];
-  std::vector<float> span_sums[6], point_sums[6];  // the wide kernel's: a span's pixels', its points' (WideCoarseSpanSums)
+  std::vector<float> span_sums[6];  // the wide kernel's: a span's pixels' (WideCoarseSpanSums)
   bool coarse = false;
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
@@ -230,14 +232,15 @@ struct MaterialReads {
   }
 };
 
-// rate:N's shading points of a long span (shade_inputs.cpp, light_points): their t_w, each
-// segment's 1 / (t_w,k1 - t_w,k0), and the light sums L_d and L_s at each. A pixel staged with
-// them takes its sums interpolated between its segment's points (coarse_colour), not a lighting.
+// rate:N's shading points of a long span (shade_inputs.cpp, light_points), as the wide kernel
+// leaves them (CoarsePoints, a vector's room past them): their t_w, each segment's
+// 1 / (t_w,k1 - t_w,k0) (0 where the two are equal, and at the last point), and the light sums
+// L_d xyz, L_s xyz at each, a channel an array. A pixel staged with them takes its sums
+// interpolated between its segment's points (coarse_colour), not a lighting.
 struct CoarseSums {
   const float* tw = nullptr;
   const float* inv = nullptr;
-  const glm::vec3* diffuse = nullptr;
-  const glm::vec3* specular = nullptr;
+  const float* sums[6] = {};
   int points = 0, rate = 1;
 };
 
@@ -288,8 +291,9 @@ using WideCoarseColours = void (*)(const MaterialReads& reads, MaterialPixels& p
 
 // light_points (shade_inputs.cpp) of a textured span for rate:N, float: its shading points (every
 // ctx.rate-th pixel of the span's t_w `tw` and its last), their normals and positions from t_w,
-// and light_sums_as at each, `points` of each array: the points' t_w, each segment's
-// 1 / (t_w,k1 - t_w,k0) (0 where the two are equal), L_d and L_s. `scratch` holds the varyings.
+// and light_sums_as at each, into `scratch` a channel an array (CoarseSums' layout: tw, inv, sums);
+// where point_tw is given, also `points` of each array for the scalar code: the points' t_w, each
+// segment's 1 / (t_w,k1 - t_w,k0) (0 where the two are equal), L_d and L_s.
 struct CoarsePoints;
 using WideCoarseLightSums = void (*)(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd& b, float shininess,
                                      const float* tw, int count, CoarsePoints& scratch, float* point_tw, float* inv,

@@ -125,21 +125,23 @@ void CoarseLightSumsAs(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd&
       FacedUnitNormals(nrm, ctx.flip_normal, nullptr);  // as Light takes them
       Phong<kOrtho, K, ShininessOnly, true>(ShininessOnly{shininess}, *ctx.lights, nrm, pos, sums_d, nullptr, &sums_s);
       for (int k = 0; k < K; ++k) {
-        HWY_ALIGN float v[6][kMaxLanes];
+        const std::size_t o = std::size_t(j0 + k * lanes);
         const V parts[6] = {sums_d[k].x, sums_d[k].y, sums_d[k].z, sums_s[k].x, sums_s[k].y, sums_s[k].z};
-        for (int q = 0; q < 6; ++q) hn::Store(parts[q], d, v[q]);
-        const int o = j0 + k * lanes;
-        for (int l = 0; l < lanes && o + l < points; ++l) {
-          diffuse[o + l] = glm::vec3(v[0][l], v[1][l], v[2][l]);
-          specular[o + l] = glm::vec3(v[3][l], v[4][l], v[5][l]);
-        }
+        for (int q = 0; q < 6; ++q) hn::StoreU(parts[q], d, &c.sums[q][o]);
       }
     });
   }
-  for (int j = 0; j < points; ++j) point_tw[j] = c.tw[std::size_t(j)];
-  for (int j = 0; j + 1 < points; ++j) {
-    const float dtw = point_tw[j + 1] - point_tw[j];
-    inv[j] = dtw != 0.0f ? 1.0f / dtw : 0.0f;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (int j = 0; j + 1 < points; j += lanes) {  // light_points: dtw != 0 ? 1 / dtw : 0
+    const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
+  }
+  c.inv[std::size_t(points - 1)] = 0.0f;
+  if (!point_tw) return;  // the deferred batches read the points where they lie (CoarseSums)
+  for (int j = 0; j < points; ++j) {
+    point_tw[j] = c.tw[std::size_t(j)], inv[j] = c.inv[std::size_t(j)];
+    diffuse[j] = glm::vec3(c.sums[0][std::size_t(j)], c.sums[1][std::size_t(j)], c.sums[2][std::size_t(j)]);
+    specular[j] = glm::vec3(c.sums[3][std::size_t(j)], c.sums[4][std::size_t(j)], c.sums[5][std::size_t(j)]);
   }
 }
 
