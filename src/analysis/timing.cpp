@@ -31,8 +31,15 @@ void time_interleaved(std::vector<TimedRenderer>& renderers, const Scene& scene,
     r.renderer->render_into(scene, view, r.options, r.last);  // warm-up
     r.ms.clear();
   }
+  // Each timed frame comes right after an untimed one of its own row, so that every row is timed
+  // as a renderer drawing frame after frame is, its own data in the caches. Timed right after
+  // another row's frame, the first CPU row after llvmpipe's took 4-10 % longer than the same row
+  // drawn again (`bench --models exact,exact,exact` at 1080p, one thread, Zen 5, 2026-12-25: Duck
+  // 4.57 against 4.18 ms, Suzanne 9.96 against 9.16, corridor 8.59 against 8.21), which made
+  // whichever model came first look slower than the rest.
   for (int i = 0; i < repeat; ++i)
     for (TimedRenderer& r : renderers) {
+      r.renderer->render_into(scene, view, r.options, r.last);
       r.renderer->render_into(scene, view, r.options, r.last);
       r.ms.push_back(std::stod(r.last.metadata.at("frame_ms")));
     }
