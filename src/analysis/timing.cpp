@@ -27,11 +27,9 @@ FrameTimes summarize(std::vector<double> ms) {
 }
 
 void time_interleaved(std::vector<TimedRenderer>& renderers, const Scene& scene, const View& view, int repeat) {
-  for (TimedRenderer& r : renderers) {
-    r.renderer->render_into(scene, view, r.options, r.last);  // warm-up
-    r.ms.clear();
-  }
-  // Each timed frame comes right after an untimed one of its own row, so that every row is timed
+  for (TimedRenderer& r : renderers) r.ms.clear();
+  // Each timed frame comes right after an untimed one of its own row (the first round's a warm-up
+  // too: LLVM compilation, caches, buffers, the model's tables), so that every row is timed
   // as a renderer drawing frame after frame is, its own data in the caches. Timed right after
   // another row's frame, the first CPU row after llvmpipe's took 4-10 % longer than the same row
   // drawn again (`bench --models exact,exact,exact` at 1080p, one thread, Zen 5, 2026-12-25: Duck

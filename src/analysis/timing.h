@@ -18,9 +18,9 @@ FrameTimes time_frames(Renderer& r, const Scene& scene, const View& view, const 
 // The median, min and max of frame times.
 FrameTimes summarize(std::vector<double> ms);
 
-// Renderers timed side by side, for a ratio that a change of the machine's pace cannot bend: after
-// a warm-up frame each, `repeat` rounds in which each renderer in turn draws two frames, the
-// second timed (its own data in the caches, not the last renderer's: timing.cpp). This VM's
+// Renderers timed side by side, for a ratio that a change of the machine's pace cannot bend:
+// `repeat` rounds in which each renderer in turn draws two frames, the second timed (the first
+// the warm-up, and its own data in the caches rather than the last renderer's: timing.cpp). This VM's
 // pace moves by up to 1.5x over tens of seconds (the same binary, minutes apart: 'spheres' 11.9 ms
 // and 16.5 ms), so renderers timed one after the other could be compared across a change of pace.
 struct TimedRenderer {

@@ -236,15 +236,17 @@ template <class T>
 void light_points(const ShadeContext& ctx, const SpanEndT<T>& a, const SpanEndT<T>& b, float shininess, const T* tw,
                   int count, CoarseLight<T>& out, ShadeStaging* wide, bool deferred) {
   const int points = coarse_points(count, ctx.rate);
+  const bool kernel = std::is_same_v<T, float> && wide && wide->coarse_light_sums;
+  if (!(kernel && deferred)) {
+    out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
+    out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
+  }
   if constexpr (std::is_same_v<T, float>)
-    if (wide && wide->coarse_light_sums && deferred)  // into wide->coarse alone (CoarseSums)
-      return wide->coarse_light_sums(ctx, a, b, shininess, tw, count, wide->coarse, nullptr, nullptr, nullptr, nullptr);
-  out.tw.resize(std::size_t(points)), out.inv.resize(std::size_t(points));
-  out.diffuse.resize(std::size_t(points)), out.specular.resize(std::size_t(points));
-  if constexpr (std::is_same_v<T, float>)
-    if (wide && wide->coarse_light_sums)
+    if (kernel) {
+      if (deferred) return wide->coarse_light_sums(ctx, a, b, shininess, tw, count, wide->coarse, nullptr, nullptr, nullptr, nullptr);
       return wide->coarse_light_sums(ctx, a, b, shininess, tw, count, wide->coarse, out.tw.data(), out.inv.data(),
                                      out.diffuse.data(), out.specular.data());
+    }
   for (std::size_t j = 0; j < std::size_t(points); ++j) {
     const T w = tw[coarse_point(int(j), count, ctx.rate)];
     out.tw[j] = w;
@@ -373,10 +375,12 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
     colour_change = std::max(colour_change, float(std::abs(in.b.v[k] - in.a.v[k])));
   // Coarse lighting needs one normal along the segment: a normal texture turns it per pixel.
   const bool coarse = !planes && ctx.rate > 1 && count >= kCoarseFrom && !read[kMetallicRoughness] && !read[kNormal] && !m.unlit;
+  // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
+  // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
+  bool deferred = false;
+  if constexpr (std::is_same_v<T, float>) deferred = draws_deferred(in, frame);
   thread_local CoarseLight<T> points;
-  if (coarse) {
-    bool deferred = false;  // the deferred batches take the points from the wide kernel's scratch
-    if constexpr (std::is_same_v<T, float>) deferred = draws_deferred(in, frame);
+  if (coarse) {  // the deferred batches take the points from the wide kernel's scratch
     light_points(ctx, a, b, m.shininess, tw, count, points, in.wide, deferred);
     if constexpr (std::is_same_v<T, float>)
       if (bounds) {
@@ -385,14 +389,10 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
         bound_lsb = std::min(255.0f, bound_lsb + coarse_shading_bound(widest, a, b, points.tw.data(), int(points.tw.size()), true));
       }
   }
-  // Without bounds, where every pixel is lit by itself, the span is shaded a stage at a time, its
-  // reads and lighting a vector of pixels at a time, with the triangle's other spans (stage_deferred).
   if constexpr (std::is_same_v<T, float>)
-    if (draws_deferred(in, frame)) {  // rate:N's too, its points' sums staged
+    if (deferred) {  // rate:N's too, its points' sums staged
       if (!coarse) return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame);
-      const CoarsePoints& c = in.wide->coarse;
-      const CoarseSums sums{c.tw.data(), c.inv.data(), {c.sums[0].data(), c.sums[1].data(), c.sums[2].data(),
-                            c.sums[3].data(), c.sums[4].data(), c.sums[5].data()}, coarse_points(count, ctx.rate), ctx.rate};
+      const CoarseSums sums = coarse_sums(in.wide->coarse, coarse_points(count, ctx.rate), ctx.rate);
       return stage_deferred(ctx, t, a, b, in, read, used, used_count, tw, x0, count, y, frame, &sums);
     }
   // Lit pixels staged for the wide lighting (MaterialPixels): float, lit at every pixel, not

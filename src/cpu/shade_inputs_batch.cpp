@@ -16,7 +16,7 @@ namespace pcphong {
 // frame indices as shade_inputs_span writes a lit pixel's: a NaN as 0, alpha 1; with `alpha` (a
 // deferred batch's base alphas, blended), blended over the frame as shade_pixels blends. A pixel of
 // index -1 (discarded) is skipped.
-void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha, const MaterialReads* coarse) {
+void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha, const MaterialReads* sums) {
   MaterialPixels& px = wide.material_pixels;
   // An 8-bit frame's pixels are packed by the kernel, blended there too (what is under a blended
   // pixel read first: a batch's pixels are of one triangle, each its own).
@@ -31,7 +31,7 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
     for (std::size_t j = 0; j < count; ++j)
       if (pixel[j] >= 0) std::memcpy(&under[j], &rgba8[std::size_t(pixel[j])], sizeof(Rgba8));
   }
-  if (coarse) wide.coarse_colours(*coarse, px);
+  if (sums) wide.coarse_colours(*sums, px);
   else wide.light_material(ctx, px);
   if (px.pack8) {  // PackRgba8 or BlendPackRgba8: to_rgba8 of the colour below, a NaN channel 0
     const std::int32_t* packed = px.packed.data();
@@ -253,7 +253,7 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
   wide.material_pixels.reserve(std::size_t(reads.count));
   wide.material_coefficients(m, read, ctx.flip_normal, reads, wide.material_pixels);
   reads.count = 0;
-  write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr, reads.coarse ? &reads : nullptr);
+  write_staged(ctx, wide, frame, m.blend ? reads.alpha.data() : nullptr, reads.staged_sums ? &reads : nullptr);
 }
 
 // Whether a triangle's deferred pixels (in.triangle's) may wait with its draw's next triangles (MaterialReads,
@@ -261,8 +261,8 @@ void flush_deferred(const ShadeContext& ctx, const SetupTriangle* t, const Input
 // is discarded (not MASK: a cutoff of -1, phong.frag's; a base alpha factor * texel * colour of at
 // least about -1e-7, the vertex colours' alphas not negative, which the interpolation keeps
 // within a rounding of their range), none blends over the frame, and every pixel of the draw is
-// deferred (no bounds; rate:N's coarse spans too, since they do not blend), so that no colour
-// lands out of order; nor are ids recorded, which are a triangle's.
+// deferred (no bounds; rate:N's coarse spans and gouraud's too), so that no colour lands out of
+// order; nor are ids recorded, which are a triangle's.
 bool waits_across(const InputSpan<float>& in, const Image& frame) {
   const MaterialInputs& m = *in.inputs;
   if (!draws_deferred(in, frame) || !frame.primitive.empty() || m.blend) return false;
@@ -291,9 +291,9 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
   const bool sums = coarse != nullptr || ctx.lit_vertices;  // its pixels take staged light sums, not a lighting
-  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.coarse != sums))
+  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.staged_sums != sums))
     flush_deferred(ctx, &t, in, frame);
-  reads.coarse = sums;
+  reads.staged_sums = sums;
   reads.reserve(std::size_t(reads.count + count));
   const int from = reads.count;
   // The passing pixels; their depths now where they wait across triangles, else after the alpha test.

@@ -14,17 +14,17 @@ struct MaterialReads;
 struct CoarseSums;
 
 // Whether a draw's spans take this path: the float renderer on a wide target, without bounds, not
-// unlit; rate:N's long spans too where they do not blend (CoarseSums), and gouraud's, whose pixels
-// take the vertices' light sums (MaterialReads::light_sums).
+// unlit; rate:N's long spans too, whose pixels take their points' light sums (CoarseSums), and
+// gouraud's, which take the vertices' (MaterialReads::light_sums).
 bool draws_deferred(const InputSpan<float>& in, const Image& frame);
 
 // Lights the staged pixels (ShadeStaging::material_pixels, their indices frame indices, -1
 // skipped) with the wide target and writes them: a NaN channel as 0, alpha 1; with `alpha`,
 // each blended over the frame by its own (alphaMode BLEND).
-// With `coarse`, rate:N's or gouraud's pixels: their colours from the light sums staged with them
+// With `sums`, rate:N's or gouraud's pixels: their colours from the light sums staged with them
 // (WideCoarseColours), not a lighting.
 void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, const float* alpha = nullptr,
-                  const MaterialReads* coarse = nullptr);
+                  const MaterialReads* sums = nullptr);
 
 // Stages span [x0, x0 + count) of row y (t_w tw, its input ends in `in`), `read` the slots read and
 // `used` the input varyings its pixels read; with `coarse`, rate:N's points, whose sums its pixels

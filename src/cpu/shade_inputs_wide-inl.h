@@ -54,7 +54,7 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
 }
 
 // WideMaterialPlaneVaryings (shade_wide.h): plane_varyings' values a vector at a time, each plane
-// at the pixel as PlaneT::at evaluates it (fma(dady, y, fma(dadx, x, a0))), times 1 / the 1/w
+// at the pixel as PlaneT::at evaluates it (PlaneAt), times 1 / the 1/w
 // plane's value there with perspective. The tail's lanes, past the staged pixels, are written in
 // the arrays' room.
 void MaterialPlaneVaryings(const MaterialPlanes& planes, int x0, int y, int from, MaterialReads& reads) {
@@ -64,12 +64,9 @@ void MaterialPlaneVaryings(const MaterialPlanes& planes, int x0, int y, int from
   const V fy = hn::Set(d, float(y)), one = hn::Set(d, 1.0f);
   for (int j = from; j < reads.count; j += lanes) {
     const V x = hn::ConvertTo(d, hn::Add(hn::Set(di, x0), hn::LoadU(di, reads.in_span.data() + j)));
-    auto at = [&](const PlaneT<float>& p) {
-      return hn::MulAdd(hn::Set(d, p.dady), fy, hn::MulAdd(hn::Set(d, p.dadx), x, hn::Set(d, p.a0)));
-    };
-    const V w = planes.perspective ? hn::Div(one, at(planes.oow)) : one;
+    const V w = planes.perspective ? hn::Div(one, PlaneAt(planes.oow, x, fy)) : one;
     for (int k = 0; k < planes.count; ++k) {
-      const V v = at(planes.plane[k]);
+      const V v = PlaneAt(planes.plane[k], x, fy);
       hn::StoreU(planes.perspective ? hn::Mul(v, w) : v, d, planes.out[k] + j);
     }
   }
@@ -130,11 +127,13 @@ void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSl
       hn::StoreU(ambient, d, px.ambient[c].data() + j);
       hn::StoreU(hn::Mul(base, one_minus_metallic), d, px.diffuse[c].data() + j);
       hn::StoreU(hn::Add(dielectric[c], hn::Mul(base, metallic)), d, px.specular[c].data() + j);
-      hn::StoreU(varying(MaterialReads::kPosition + c, j), d, px.position[c].data() + j);
     }
     hn::StoreU(shininess, d, px.shininess.data() + j);
     hn::StoreU(hn::LoadU(di, reads.pixel.data() + j), di, px.pixel.data() + j);
-    if (reads.coarse) continue;  // rate:N's pixels take no normal (CoarseMaterialColours)
+    // Pixels that take staged sums (rate:N's, gouraud's: CoarseMaterialColours) are not lit: they
+    // were given no normal or position.
+    if (reads.staged_sums) continue;
+    for (int c = 0; c < 3; ++c) hn::StoreU(varying(MaterialReads::kPosition + c, j), d, px.position[c].data() + j);
     V3 n = Normalize({varying(MaterialReads::kNormal, j), varying(MaterialReads::kNormal + 1, j), varying(MaterialReads::kNormal + 2, j)});
     if (read[kNormal]) n = NormalMapped(n, reads, texel, m.normal_scale, j);
     if (flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};

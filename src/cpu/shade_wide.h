@@ -204,11 +204,12 @@ struct MaterialReads {
   int lod_source[kTextureSlots] = {}, plan_source[kTextureSlots] = {};
   std::vector<float> depth;    // the depths of the pixels that pass the depth test
   std::vector<float> alpha;    // their base colours' alphas
-  // rate:N's long spans and gouraud's (coarse): each pixel's light sums L_d xyz, L_s xyz, from its
-  // span's points, or from the vertices' (the face's, of its varyings).
+  // Where the batch's pixels take staged light sums, not a lighting (staged_sums: rate:N's long
+  // spans, gouraud's): each pixel's L_d xyz, L_s xyz, from its span's points or from the vertices'
+  // (the face's, of its varyings).
   std::vector<float> light_sums[6];
   std::vector<float> span_sums[6];  // the wide kernel's: a span's pixels' (WideCoarseSpanSums)
-  bool coarse = false;
+  bool staged_sums = false;
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
   // opaque, nothing discarded, lit at every pixel, no ids), their depths are written as they pass
@@ -243,6 +244,10 @@ struct CoarseSums {
   const float* sums[6] = {};
   int points = 0, rate = 1;
 };
+inline CoarseSums coarse_sums(const CoarsePoints& c, int points, int rate) {
+  return {c.tw.data(), c.inv.data(), {c.sums[0].data(), c.sums[1].data(), c.sums[2].data(), c.sums[3].data(),
+                                      c.sums[4].data(), c.sums[5].data()}, points, rate};
+}
 
 // A span's ends as the deferred reads' varyings are interpolated from them (MaterialReads' order):
 // varying k of a pixel of t_w w is start[k] + w * change[k], change[k] = its end's - its start's,

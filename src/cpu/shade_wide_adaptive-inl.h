@@ -461,11 +461,7 @@ void ShadeAdaptive(const SetupTriangle& t, std::size_t i, Staging& st, Image& fr
   }
   for (int j = 0; j + 1 < n; ++j)
     std::fill(ap.segment.begin() + plan.pixel[std::size_t(j)], ap.segment.begin() + plan.pixel[std::size_t(j) + 1], j);
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int j = 0; j + 1 < n; j += lanes) {  // shade_adaptive: dtw != 0 ? 1 / dtw : 0
-    const V dtw = hn::Sub(hn::LoadU(d, &all.tw[std::size_t(j) + 1]), hn::LoadU(d, &all.tw[std::size_t(j)]));
-    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &all.inv[std::size_t(j)]);
-  }
+  SegmentInverses(all, 0, n);
   std::fill(ap.segment.begin() + last, ap.segment.begin() + count + lanes, n - 1);
   const std::size_t row = frame.index(0, y);
   const V yv = hn::Set(d, float(y));

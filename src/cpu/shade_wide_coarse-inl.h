@@ -66,6 +66,18 @@ HWY_INLINE void PointTws(int points, int count, int rate, CoarsePoints& c, const
   }
 }
 
+// Each segment's 1 / (t_w,k+1 - t_w,k), 0 where the two are equal (shade.cpp's shade_coarse and
+// shade_adaptive, light_points), for the points k in [from, to - 1) of `c`, a vector at a time:
+// the lanes from the last point on are written too, from whatever the arrays' room holds.
+HWY_INLINE void SegmentInverses(CoarsePoints& c, int from, int to) {
+  const D d;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  for (int j = from; j + 1 < to; j += int(hn::Lanes(d))) {
+    const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
+    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
+  }
+}
+
 // The varyings of points [0, n) of `c` at their t_w (c.tw), a vector at a time, as ShadeVectors
 // takes them from t_w.
 // With `base`: points [base, base + n) (a vector's lanes past them are written too, so spans' points
@@ -131,11 +143,7 @@ void CoarseLightSumsAs(const ShadeContext& ctx, const SpanEnd& a, const SpanEnd&
       }
     });
   }
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int j = 0; j + 1 < points; j += lanes) {  // light_points: dtw != 0 ? 1 / dtw : 0
-    const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
-    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
-  }
+  SegmentInverses(c, 0, points);
   c.inv[std::size_t(points - 1)] = 0.0f;
   if (!point_tw) return;  // the deferred batches read the points where they lie (CoarseSums)
   for (int j = 0; j < points; ++j) {
@@ -193,11 +201,7 @@ HWY_INLINE void CoarsePixels(const SetupTriangle& t, const SpanEnd& a, const Spa
   const int lanes = int(hn::Lanes(d)), last = span.count - 1;
   const int points = coarse_points(span.count, rate);
   const auto last_pixel = hn::Set(di, last);
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  for (int j = base; j + 1 < base + points; j += lanes) {  // shade_coarse: dtw != 0 ? 1 / dtw : 0
-    const V dtw = hn::Sub(hn::LoadU(d, &c.tw[std::size_t(j) + 1]), hn::LoadU(d, &c.tw[std::size_t(j)]));
-    hn::StoreU(hn::IfThenElseZero(hn::Ne(dtw, zero), hn::Div(one, dtw)), d, &c.inv[std::size_t(j)]);
-  }
+  SegmentInverses(c, base, base + points);
   // A vector of pixels from i (a multiple of the lanes, and so of N) spans the segments from i / N:
   // lane l's are segment i / N + l / N and the next (gathers instead cost 1.8x exact's frame on
   // 'spheres', AVX-512, this Zen 5).
