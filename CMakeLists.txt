@@ -237,6 +237,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.git/logs/HEAD)  # a commit or checkout re
 endif()
 target_compile_definitions(pcphong PRIVATE PCPHONG_GIT_REVISION="${PCPHONG_GIT_REVISION}")
 
+# Unity builds, six sources a unit, for the harness, the CLI and the tests: most of their compile
+# time is instantiating the same CLI11, nlohmann/json and gtest templates once per source. The
+# renderer's own library is built a source a unit (its code generation is what the speed numbers
+# measure) except under the sanitizers, where every target is a unity build. Measured on the 2-core
+# VM, 2026-12-25: the sanitizer build's compiling 467 -> 272 s of CPU (2 min 25 s on two cores).
+set(PCPHONG_UNITY_TARGETS pcphong pcphong_core)
+if(PCPHONG_SANITIZE)
+  list(APPEND PCPHONG_UNITY_TARGETS pcphong_cpu)
+endif()
+set_target_properties(${PCPHONG_UNITY_TARGETS} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+
 # man pcphong: generated from the CLI's own help (cmake/manpage.sh), installed with the package.
 if(PCPHONG_MANPAGE)
   find_program(HELP2MAN help2man REQUIRED)  # scripts/bootstrap.sh installs it; -DPCPHONG_MANPAGE=OFF to go without

@@ -25,6 +25,7 @@ add_executable(pcphong_tests
   test_frame_memory.cpp
 )
 target_link_libraries(pcphong_tests PRIVATE pcphong_core GTest::gtest_main)
+set_target_properties(pcphong_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)  # as the CLI's (CMakeLists.txt)
 
 # Plug-ins that each break one rule of the ABI (plugins/bad_plugin.c), and one that breaks none.
 set(PCPHONG_BAD_PLUGINS good version1 alpha_coverage abi no_entry create render size nan depth coverage name)

@@ -1,7 +1,6 @@
 // glTF loading: every Khronos scene, the hard cases checked against values worked out by hand
 // or read from the file, and malformed files that must give one-line errors.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -13,6 +12,7 @@
 
 #include "core/view.h"
 #include "scene/gltf_io.h"
+#include "temp_dir.h"
 
 namespace pcphong {
 namespace {
@@ -129,16 +129,6 @@ TEST(Gltf, CameraAspectRatioStretchesOnlyWhenAskedTo) {
 }
 
 // ---- Synthetic files written by the tests.
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("pcphong_gltf_" + std::to_string(getpid()) +
-                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 struct Doc {
   json j;

@@ -2,7 +2,6 @@
 // coordinates and colours, with the one-line errors of bad images and samplers. (That both
 // renderers sample alike is the identity gates' part: identical.textured.*, identical.khronos.*.)
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <bit>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "io/texture_files.h"
 #include "scene/gltf_io.h"
 #include "scene/mipmap.h"
+#include "temp_dir.h"
 
 namespace pcphong {
 namespace {
@@ -89,16 +89,6 @@ TEST(Textures, NanCoordinatesReadInsideTheTexture) {
 }
 
 // ---- The loader.
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("pcphong_textures_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // A quad with TEXCOORD_0 as normalized bytes, COLOR_0 as normalized shorts (VEC3), a material
 // reading image.png through a sampler and a texture transform.

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "analysis/timing.h"
+#include "core/format_number.h"
 #include "core/renderer.h"
 #include "scene/builtin_scenes.h"
 
@@ -40,49 +41,43 @@ ScalingRow measure(const std::string& sweep, const Scene& scene, ViewportSize si
   return r;
 }
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 // A log-log panel: data range rounded out to decades, placed at (ox, oy) with size (w, h).
 struct LogPanel {
   double ox, oy, w, h, x0, x1, y0, y1;  // x0..x1, y0..y1: log10 of the data range
   double X(double v) const { return ox + (std::log10(v) - x0) / (x1 - x0) * w; }
   double Y(double v) const { return oy + h - (std::log10(v) - y0) / (y1 - y0) * h; }
   std::string axes(const std::string& title, const std::string& xlabel) const {
-    std::string s = "<text x=\"" + fmt("%.0f", ox) + "\" y=\"" + fmt("%.0f", oy - 10) + "\" font-weight=\"bold\">" + title + "</text>\n";
-    s += "<rect x=\"" + fmt("%.0f", ox) + "\" y=\"" + fmt("%.0f", oy) + "\" width=\"" + fmt("%.0f", w) + "\" height=\"" +
-         fmt("%.0f", h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+    std::string s = "<text x=\"" + format_number("%.0f", ox) + "\" y=\"" + format_number("%.0f", oy - 10) + "\" font-weight=\"bold\">" + title + "</text>\n";
+    s += "<rect x=\"" + format_number("%.0f", ox) + "\" y=\"" + format_number("%.0f", oy) + "\" width=\"" + format_number("%.0f", w) + "\" height=\"" +
+         format_number("%.0f", h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
     for (int e = int(x0); e <= int(x1); ++e)
-      s += "<text x=\"" + fmt("%.1f", X(std::pow(10.0, e))) + "\" y=\"" + fmt("%.0f", oy + h + 14) +
+      s += "<text x=\"" + format_number("%.1f", X(std::pow(10.0, e))) + "\" y=\"" + format_number("%.0f", oy + h + 14) +
            "\" text-anchor=\"middle\">1e" + std::to_string(e) + "</text>\n";
     for (int e = int(y0); e <= int(y1); ++e)
-      s += "<text x=\"" + fmt("%.0f", ox - 5) + "\" y=\"" + fmt("%.1f", Y(std::pow(10.0, e)) + 4) + "\" text-anchor=\"end\">" +
-           fmt("%g", std::pow(10.0, e)) + "</text>\n";
-    s += "<text x=\"" + fmt("%.0f", ox + w / 2) + "\" y=\"" + fmt("%.0f", oy + h + 30) + "\" text-anchor=\"middle\">" + xlabel + "</text>\n";
-    s += "<text x=\"" + fmt("%.0f", ox - 40) + "\" y=\"" + fmt("%.0f", oy + h / 2) + "\" transform=\"rotate(-90 " +
-         fmt("%.0f", ox - 40) + " " + fmt("%.0f", oy + h / 2) + ")\" text-anchor=\"middle\">ms per frame</text>\n";
+      s += "<text x=\"" + format_number("%.0f", ox - 5) + "\" y=\"" + format_number("%.1f", Y(std::pow(10.0, e)) + 4) + "\" text-anchor=\"end\">" +
+           format_number("%g", std::pow(10.0, e)) + "</text>\n";
+    s += "<text x=\"" + format_number("%.0f", ox + w / 2) + "\" y=\"" + format_number("%.0f", oy + h + 30) + "\" text-anchor=\"middle\">" + xlabel + "</text>\n";
+    s += "<text x=\"" + format_number("%.0f", ox - 40) + "\" y=\"" + format_number("%.0f", oy + h / 2) + "\" transform=\"rotate(-90 " +
+         format_number("%.0f", ox - 40) + " " + format_number("%.0f", oy + h / 2) + ")\" text-anchor=\"middle\">ms per frame</text>\n";
     return s;
   }
   std::string line(const std::vector<std::pair<double, double>>& pts, const std::string& colour, const std::string& dash,
                    const std::string& title) const {
     std::string s = "<polyline fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
                     (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + " points=\"";
-    for (const auto& [x, y] : pts) s += fmt("%.1f", X(x)) + "," + fmt("%.1f", Y(y)) + " ";
+    for (const auto& [x, y] : pts) s += format_number("%.1f", X(x)) + "," + format_number("%.1f", Y(y)) + " ";
     s += "\"><title>" + title + "</title></polyline>\n";
     for (const auto& [x, y] : pts)
-      s += "<circle cx=\"" + fmt("%.1f", X(x)) + "\" cy=\"" + fmt("%.1f", Y(y)) + "\" r=\"3\" fill=\"" + colour + "\"><title>" +
-           title + ": " + fmt("%.3g", y) + " ms at " + fmt("%.3g", x) + "</title></circle>\n";
+      s += "<circle cx=\"" + format_number("%.1f", X(x)) + "\" cy=\"" + format_number("%.1f", Y(y)) + "\" r=\"3\" fill=\"" + colour + "\"><title>" +
+           title + ": " + format_number("%.3g", y) + " ms at " + format_number("%.3g", x) + "</title></circle>\n";
     return s;
   }
   // Slope 1 through the last point, across the panel.
   std::string linear_through(std::pair<double, double> p) const {
     const double a = std::pow(10.0, x0), b = std::pow(10.0, x1);
     const double ya = p.second * a / p.first, yb = p.second * b / p.first;
-    return "<line x1=\"" + fmt("%.1f", X(a)) + "\" y1=\"" + fmt("%.1f", Y(ya)) + "\" x2=\"" + fmt("%.1f", X(b)) + "\" y2=\"" +
-           fmt("%.1f", Y(yb)) + "\" stroke=\"#bbb\" stroke-width=\"1\"><title>linear (slope 1)</title></line>\n";
+    return "<line x1=\"" + format_number("%.1f", X(a)) + "\" y1=\"" + format_number("%.1f", Y(ya)) + "\" x2=\"" + format_number("%.1f", X(b)) + "\" y2=\"" +
+           format_number("%.1f", Y(yb)) + "\" stroke=\"#bbb\" stroke-width=\"1\"><title>linear (slope 1)</title></line>\n";
   }
 };
 
@@ -152,8 +147,8 @@ std::string scaling_svg(const std::vector<ScalingRow>& rows) {
     svg += panel.axes(p.title, p.xlabel);
     int k = 0, legend = 0;
     const std::string clip = std::string("clip-") + p.sweep;
-    svg += "<clipPath id=\"" + clip + "\"><rect x=\"" + fmt("%.0f", panel.ox) + "\" y=\"" + fmt("%.0f", panel.oy) +
-           "\" width=\"" + fmt("%.0f", panel.w) + "\" height=\"" + fmt("%.0f", panel.h) + "\"/></clipPath>\n";
+    svg += "<clipPath id=\"" + clip + "\"><rect x=\"" + format_number("%.0f", panel.ox) + "\" y=\"" + format_number("%.0f", panel.oy) +
+           "\" width=\"" + format_number("%.0f", panel.w) + "\" height=\"" + format_number("%.0f", panel.h) + "\"/></clipPath>\n";
     for (const auto& [name, pts] : cpu) {
       const std::string colour = colours[k++ % 5];
       svg += "<g clip-path=\"url(#" + clip + ")\">" + panel.linear_through(pts.back()) + "</g>\n";
@@ -161,10 +156,10 @@ std::string scaling_svg(const std::vector<ScalingRow>& rows) {
       svg += panel.line(lp[name], colour, "6 4", name + ", llvmpipe");
       for (const char* what : {"CPU", "llvmpipe"}) {
         const double ly = 56 + 14 * legend++;
-        svg += "<line x1=\"" + fmt("%.0f", p.ox + 10) + "\" y1=\"" + fmt("%.0f", ly - 4) + "\" x2=\"" + fmt("%.0f", p.ox + 34) +
-               "\" y2=\"" + fmt("%.0f", ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
-               (what[0] == 'l' ? " stroke-dasharray=\"6 4\"" : "") + "/>\n<text x=\"" + fmt("%.0f", p.ox + 40) + "\" y=\"" +
-               fmt("%.0f", ly) + "\">" + name + ", " + what + "</text>\n";
+        svg += "<line x1=\"" + format_number("%.0f", p.ox + 10) + "\" y1=\"" + format_number("%.0f", ly - 4) + "\" x2=\"" + format_number("%.0f", p.ox + 34) +
+               "\" y2=\"" + format_number("%.0f", ly - 4) + "\" stroke=\"" + colour + "\" stroke-width=\"2\"" +
+               (what[0] == 'l' ? " stroke-dasharray=\"6 4\"" : "") + "/>\n<text x=\"" + format_number("%.0f", p.ox + 40) + "\" y=\"" +
+               format_number("%.0f", ly) + "\">" + name + ", " + what + "</text>\n";
       }
     }
   }

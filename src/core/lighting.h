@@ -1,6 +1,7 @@
 // The lighting formula of pcphong, once in C++. Its twin in GLSL is shaders/phong.frag; the two
 // are kept equal operation by operation, and tests/test_lighting.cpp pins them together.
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -27,6 +28,10 @@ struct PhongMaterial {
 };
 
 PhongMaterial phong_material(const Material& m);
+
+// The largest of a colour's three channels: what the bounds take of a coefficient (an LSB is a
+// channel's).
+inline float max_channel(const glm::vec3& v) { return std::max({v.r, v.g, v.b}); }
 PhongMaterial phong_material(const Scene& scene, int material_index);
 
 // The textures a material reads, each sampled per pixel (glTF 2.0 spec. 3.9): base colour and

@@ -9,8 +9,6 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-float max_channel(const glm::vec3& v) { return std::max({v.r, v.g, v.b}); }
-
 }  // namespace
 
 ChordSpan chord_span(const SpanEnd& a, const SpanEnd& b, const PhongMaterial& m, const std::vector<EyeLight>& lights,

@@ -14,10 +14,6 @@ float distance_to_segment(const glm::vec3& q, const glm::vec3& a, const glm::vec
 }
 
 namespace {
-float max_channel(const glm::vec3& v) { return std::max({v.r, v.g, v.b}); }
-}  // namespace
-
-namespace {
 
 // The span's or triangle's extent: lower bounds of |N|, |P| and each light's distance over it,
 // and upper bounds of |N_b - N_a| and |P_b - P_a| between any two of its points.

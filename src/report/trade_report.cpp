@@ -7,20 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/format_number.h"
+
 namespace pcphong {
 namespace {
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 std::string kernels(const TradeRow& r) {
   std::string s;
   for (int k = 0; k < kKernelCount; ++k)
     if (r.kernel_share[std::size_t(k)] > 0.0005)
-      s.append(s.empty() ? "" : " ").append(kernel_name(Kernel(k))).append(" ").append(fmt("%.1f%%", 100 * r.kernel_share[std::size_t(k)]));
+      s.append(s.empty() ? "" : " ").append(kernel_name(Kernel(k))).append(" ").append(format_number("%.1f%%", 100 * r.kernel_share[std::size_t(k)]));
   return s.empty() ? "-" : s;
 }
 
@@ -28,13 +24,13 @@ std::string label(const TradeRow& r) { return r.model + (r.edges == "model" ? " 
 
 // The scene's requirement (scene_requirements): the cheapest model for each tolerance.
 std::string requirement_table(const std::vector<TradeRow>& rows, const std::string& scene) {
-  std::string md = "\nWhat " + scene + " requires: the fastest model with " + fmt("%.1f", kRequiredPercent) +
+  std::string md = "\nWhat " + scene + " requires: the fastest model with " + format_number("%.1f", kRequiredPercent) +
                    " % of its pixels within the tolerance of Mesa smooth, and none beyond its own bound (where its bound "
                    "covers its shading; else the measured error alone).\n\n| tolerance | model | vs exact | % within | judged by |\n|---|---|---|---|---|\n";
   for (const SceneRequirement& q : scene_requirements(rows)) {
     if (q.scene != scene) continue;
-    md += "| " + fmt("%.1f", q.lsb) + " LSB | " + (q.model.empty() ? "none" : q.model) + " | " +
-          (q.model.empty() ? "-" : fmt("%.2fx", q.speed_vs_exact)) + " | " + (q.model.empty() ? "-" : fmt("%.3f", q.percent_within)) +
+    md += "| " + format_number("%.1f", q.lsb) + " LSB | " + (q.model.empty() ? "none" : q.model) + " | " +
+          (q.model.empty() ? "-" : format_number("%.2fx", q.speed_vs_exact)) + " | " + (q.model.empty() ? "-" : format_number("%.3f", q.percent_within)) +
           " | " + (q.model.empty() ? "-" : q.bound_checked ? "measured and bound" : "measured") + " |\n";
   }
   return md + "\n";
@@ -67,18 +63,18 @@ std::string trade_markdown(const std::vector<TradeRow>& rows, const std::string&
     if (r.scene != scene) {
       if (!scene.empty()) md += requirement_table(rows, scene);  // the previous scene's, under its own table
       scene = r.scene;
-      md += "\n### " + scene + "\n\nSpan ratio h: median " + fmt("%.3g", r.h.median) + ", p90 " + fmt("%.3g", r.h.p90) +
-            ", p99 " + fmt("%.3g", r.h.p99) + ", max " + fmt("%.3g", r.h.max) + "; h > 3 on " +
-            fmt("%.2f", 100 * r.h.spans_over_3) + " % of spans, " + fmt("%.2f", 100 * r.h.pixels_over_3) + " % of their pixels.\n\n";
+      md += "\n### " + scene + "\n\nSpan ratio h: median " + format_number("%.3g", r.h.median) + ", p90 " + format_number("%.3g", r.h.p90) +
+            ", p99 " + format_number("%.3g", r.h.p99) + ", max " + format_number("%.3g", r.h.max) + "; h > 3 on " +
+            format_number("%.2f", 100 * r.h.spans_over_3) + " % of spans, " + format_number("%.2f", 100 * r.h.pixels_over_3) + " % of their pixels.\n\n";
       md += "| model | ms (median) | min-max | Mpx/s | ns/px | vs exact | max LSB | % > 1 LSB | PSNR dB | bound median / max LSB | spans by computation | Pareto |\n";
       md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
-    md += "| " + label(r) + " | " + fmt("%.2f", r.median_ms) + " | " + fmt("%.2f", r.min_ms) + "-" + fmt("%.2f", r.max_ms) +
-          " | " + fmt("%.1f", r.mpixels_per_s) + " | " + fmt("%.1f", r.ns_per_pixel) + " | " +
-          (r.model == "mesa" ? fmt("%.2fx", r.speed_vs_exact) : fmt("%.2fx", r.speed_vs_exact)) + " | " +
-          (r.model == "mesa" ? "-" : fmt("%.0f", r.max_lsb)) + " | " + (r.model == "mesa" ? "-" : fmt("%.3f", r.percent_over_1)) +
-          " | " + (r.model == "mesa" ? "-" : std::isfinite(r.psnr) ? fmt("%.1f", r.psnr) : "inf") + " | " +
-          (r.model == "mesa" ? "-" : fmt("%.3g", r.median_bound_lsb) + " / " + fmt("%.3g", r.max_bound_lsb)) + " | " + kernels(r) + " | " + (front[i] ? "yes" : "") + " |\n";
+    md += "| " + label(r) + " | " + format_number("%.2f", r.median_ms) + " | " + format_number("%.2f", r.min_ms) + "-" + format_number("%.2f", r.max_ms) +
+          " | " + format_number("%.1f", r.mpixels_per_s) + " | " + format_number("%.1f", r.ns_per_pixel) + " | " +
+          (r.model == "mesa" ? format_number("%.2fx", r.speed_vs_exact) : format_number("%.2fx", r.speed_vs_exact)) + " | " +
+          (r.model == "mesa" ? "-" : format_number("%.0f", r.max_lsb)) + " | " + (r.model == "mesa" ? "-" : format_number("%.3f", r.percent_over_1)) +
+          " | " + (r.model == "mesa" ? "-" : std::isfinite(r.psnr) ? format_number("%.1f", r.psnr) : "inf") + " | " +
+          (r.model == "mesa" ? "-" : format_number("%.3g", r.median_bound_lsb) + " / " + format_number("%.3g", r.max_bound_lsb)) + " | " + kernels(r) + " | " + (front[i] ? "yes" : "") + " |\n";
   }
   if (!rows.empty()) md += requirement_table(rows, rows.back().scene);
   return md;
@@ -94,8 +90,8 @@ std::string trade_csv(const std::vector<TradeRow>& rows) {
     for (double v : {r.median_ms, r.min_ms, r.max_ms, double(r.shaded_pixels), r.mpixels_per_s, r.ns_per_pixel, r.speed_vs_exact,
                      r.max_lsb, r.percent_over_1, std::isfinite(r.psnr) ? r.psnr : 999.0, r.median_bound_lsb, r.max_bound_lsb, r.h.median, r.h.p90,
                      r.h.p99, r.h.spans_over_3})
-      csv.append(",").append(fmt("%.6g", v));
-    for (double s : r.kernel_share) csv.append(",").append(fmt("%.6g", s));
+      csv.append(",").append(format_number("%.6g", v));
+    for (double s : r.kernel_share) csv.append(",").append(format_number("%.6g", s));
     csv += "\n";
   }
   return csv;
@@ -153,35 +149,35 @@ std::string trade_svg(const std::vector<TradeRow>& rows) {
     svg += "<rect x=\"" + std::to_string(l) + "\" y=\"" + std::to_string(t) + "\" width=\"" + std::to_string(r - l) + "\" height=\"" +
            std::to_string(b - t) + "\" fill=\"none\" stroke=\"#888\"/>\n";
     for (double pct : {0.001, 0.01, 0.1, 1.0, 10.0, 100.0})
-      svg += "<text x=\"" + std::to_string(l - 5) + "\" y=\"" + fmt("%.1f", Y(pct) + 3) + "\" text-anchor=\"end\">" +
-             (pct < 0.01 ? std::string("0-0.001") : fmt(pct < 1 ? "%.2g" : "%.0f", pct)) + "%</text>\n";
+      svg += "<text x=\"" + std::to_string(l - 5) + "\" y=\"" + format_number("%.1f", Y(pct) + 3) + "\" text-anchor=\"end\">" +
+             (pct < 0.01 ? std::string("0-0.001") : format_number(pct < 1 ? "%.2g" : "%.0f", pct)) + "%</text>\n";
     svg += "<text x=\"" + std::to_string((l + r) / 2) + "\" y=\"" + std::to_string(b + 28) +
            "\" text-anchor=\"middle\">median ms per frame (log); y: pixels more than 1 LSB from Mesa smooth</text>\n";
-    svg += "<text x=\"" + std::to_string(l) + "\" y=\"" + std::to_string(b + 14) + "\">" + fmt("%.3g", tmin) + "</text>\n";
-    svg += "<text x=\"" + std::to_string(r) + "\" y=\"" + std::to_string(b + 14) + "\" text-anchor=\"end\">" + fmt("%.3g", tmax) + "</text>\n";
+    svg += "<text x=\"" + std::to_string(l) + "\" y=\"" + std::to_string(b + 14) + "\">" + format_number("%.3g", tmin) + "</text>\n";
+    svg += "<text x=\"" + std::to_string(r) + "\" y=\"" + std::to_string(b + 14) + "\" text-anchor=\"end\">" + format_number("%.3g", tmax) + "</text>\n";
     std::vector<std::pair<double, double>> pareto;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const TradeRow& row = rows[i];
       if (row.scene != scenes[s]) continue;
       const double x = X(row.median_ms);
       if (row.model == "mesa") {
-        svg += "<line x1=\"" + fmt("%.1f", x) + "\" y1=\"" + std::to_string(t) + "\" x2=\"" + fmt("%.1f", x) + "\" y2=\"" +
-               std::to_string(b) + "\" stroke=\"#4a4\" stroke-dasharray=\"4 3\"/>\n<text x=\"" + fmt("%.1f", x + 3) + "\" y=\"" +
+        svg += "<line x1=\"" + format_number("%.1f", x) + "\" y1=\"" + std::to_string(t) + "\" x2=\"" + format_number("%.1f", x) + "\" y2=\"" +
+               std::to_string(b) + "\" stroke=\"#4a4\" stroke-dasharray=\"4 3\"/>\n<text x=\"" + format_number("%.1f", x + 3) + "\" y=\"" +
                std::to_string(t + 10) + "\" fill=\"#4a4\">Mesa llvmpipe</text>\n";
         continue;
       }
       const double y = Y(row.percent_over_1);
       if (front[i]) pareto.push_back({x, y});
-      svg += "<circle cx=\"" + fmt("%.1f", x) + "\" cy=\"" + fmt("%.1f", y) + "\" r=\"3.5\" fill=\"" +
+      svg += "<circle cx=\"" + format_number("%.1f", x) + "\" cy=\"" + format_number("%.1f", y) + "\" r=\"3.5\" fill=\"" +
              std::string(front[i] ? "#c22" : "#68a") + "\"><title>" + label(row) + "</title></circle>\n";
       // Labels only where they can be read: the front, and points above the floor of the scale.
       if (front[i] || row.percent_over_1 > 0.001)
-        svg += "<text x=\"" + fmt("%.1f", x + 5) + "\" y=\"" + fmt("%.1f", y - 4) + "\" font-size=\"8\">" + label(row) + "</text>\n";
+        svg += "<text x=\"" + format_number("%.1f", x + 5) + "\" y=\"" + format_number("%.1f", y - 4) + "\" font-size=\"8\">" + label(row) + "</text>\n";
     }
     std::sort(pareto.begin(), pareto.end());
     if (pareto.size() > 1) {
       svg += "<polyline fill=\"none\" stroke=\"#c22\" stroke-width=\"1\" points=\"";
-      for (const auto& [x, y] : pareto) svg += fmt("%.1f", x) + "," + fmt("%.1f", y) + " ";
+      for (const auto& [x, y] : pareto) svg += format_number("%.1f", x) + "," + format_number("%.1f", y) + " ";
       svg += "\"/>\n";
     }
   }
