@@ -8,6 +8,7 @@
 #include "cpu/sensitivity.h"
 #include "cpu/shade.h"
 #include "cpu/shade_inputs.h"
+#include "cpu/shade_inputs_batch.h"
 #include "cpu/shade_wide.h"
 
 namespace pcphong {
@@ -95,7 +96,13 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   const UsedVaryings used = used_varyings(ctx, item.material_inputs, item.textures);
   const UsedVaryings& ends = bounds ? every_varying() : used;
   in.used = &used;
-  if constexpr (std::is_same_v<T, float>) shade_inputs_begin_triangle(ctx, in, frame);
+  if constexpr (std::is_same_v<T, float>) {
+    shade_inputs_begin_triangle(ctx, in, frame);
+    // The deferred reads compute an exact or linear t_w themselves, a vector at a time: no fill().
+    // Not under rate:N, whose coarse spans light their points from tw.
+    const bool inline_tw = job.inline_tw == InlineTw::Exact || job.inline_tw == InlineTw::Linear;
+    if (inline_tw && job.rate <= 1 && draws_deferred(in, frame)) in.inline_tw = job.inline_tw;
+  }
   for (const RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
     float bound = 0.0f;
@@ -103,6 +110,11 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
       input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, ends.k, ends.count, in.a, in.b);
       if constexpr (std::is_same_v<T, float>) {
         SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
+        if (in.inline_tw != InlineTw::None) {
+          in.offset0 = span.offset0, in.inv_length = span.inv_length;
+          shade_inputs_span(ctx, t, row.a, row.b, in, tw, row.px.x0, count, row.y, 0.0f, frame);
+          continue;
+        }
         if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, largest, job.lights, job.ortho);
         const FillResult used = job.model.fill(span, tw);
         in.tw_error = float(used.tw_error_bound);

@@ -42,6 +42,11 @@ struct InputSpan {
   // pixels after their inputs are read, a vector at a time; null, or without one: phong_as per pixel.
   ShadeStaging* wide = nullptr;
   const UsedVaryings* used = nullptr;  // what its pixels read (used_varyings)
+  // The model's t_w computed by the deferred reads per pixel, from the span's t_v (offset0 and
+  // inv_length, span_params'), not read from tw (TwModel::inline_tw: Exact or Linear), where every
+  // span of the triangle is deferred and none is coarse (raster_inputs_triangle).
+  InlineTw inline_tw = InlineTw::None;
+  float offset0 = 0, inv_length = 0;
 };
 
 // Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Under

@@ -315,6 +315,10 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
       end(MaterialReads::kPosition + c, a.position[c], dp[c]);
     }
     for (const int k : std::span(used, std::size_t(used_count))) end(MaterialReads::kInputs + k, in.a.v[k], in.b.v[k] - in.a.v[k]);
+    if (!coarse && in.inline_tw != InlineTw::None) {
+      ends.tw_inline = in.inline_tw;
+      ends.offset0 = in.offset0, ends.inv_length = in.inv_length, ends.oow_a = a.oow, ends.oow_b = b.oow;
+    }
     wide.material_varyings(ends, tw, count, from, reads);
     if (coarse) wide.coarse_span_sums(*coarse, tw, count, from, reads);
   }

@@ -44,8 +44,16 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
   const bool whole = reads.in_span[std::size_t(reads.count - 1)] - first == reads.count - 1 - from;
   for (int j = from; j < reads.count; j += lanes) {
     // The tail's lanes hold earlier spans' pixels: their index is kept within this span's t_w.
-    const V w = whole ? hn::LoadU(d, tw + first + (j - from))
-                      : hn::GatherIndex(d, tw, hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last));
+    V w;
+    if (ends.tw_inline != InlineTw::None) {  // the pixel's t_v, from its index in the span
+      const auto pixel = whole ? hn::Add(hn::Iota(di, 0), hn::Set(di, first + (j - from)))
+                               : hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last);
+      const V tv = LaneTv(ends.offset0, ends.inv_length, pixel);
+      w = ends.tw_inline == InlineTw::Exact ? ExactTw(tv, ends.oow_a, ends.oow_b) : tv;
+    } else {
+      w = whole ? hn::LoadU(d, tw + first + (j - from))
+                : hn::GatherIndex(d, tw, hn::Min(hn::Max(hn::LoadU(di, reads.in_span.data() + j), hn::Zero(di)), last));
+    }
     for (int u = 0; u < ends.used_count; ++u) {
       const int k = ends.used[u];
       hn::StoreU(hn::Add(hn::Set(d, ends.start[k]), hn::Mul(w, hn::Set(d, ends.change[k]))), d, reads.varying[k].data() + j);

@@ -252,10 +252,15 @@ inline CoarseSums coarse_sums(const CoarsePoints& c, int points, int rate) {
 // A span's ends as the deferred reads' varyings are interpolated from them (MaterialReads' order):
 // varying k of a pixel of t_w w is start[k] + w * change[k], change[k] = its end's - its start's,
 // as shade_inputs_span interpolates it; only the `used` ones.
+// With tw_inline (Exact or Linear) the pixels' t_w are not read from an array but computed from the
+// span's t_v, (offset0 + i) * inv_length, as the untextured kernel computes them: eq. 4 from oow_a
+// and oow_b (exact_tw), or t_v itself.
 struct MaterialSpanEnds {
   float start[MaterialReads::kVaryings], change[MaterialReads::kVaryings];
   int used[MaterialReads::kVaryings];
   int used_count = 0;
+  InlineTw tw_inline = InlineTw::None;
+  float offset0 = 0, inv_length = 0, oow_a = 0, oow_b = 0;
 };
 
 // A triangle's planes as the deferred reads' varyings are evaluated from them (plane and gouraud,
