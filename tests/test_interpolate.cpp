@@ -97,7 +97,8 @@ TEST(SpanEnds, EdgeValuesArePerspectiveCorrect) {
 // span_ends for float runs vector code (raster.cpp): it must equal the scalar specification bit
 // for bit, every field of both ends, on every row of random triangles (rows beyond the triangle
 // included, which extrapolate along the edges and may swap the ends), for exact and screen-linear
-// edges. Compared as bytes: -0.0 against 0.0 or a NaN would show.
+// edges. Compared as bytes: -0.0 against 0.0 or a NaN would show. So must span_ends_with_inputs,
+// the ends and the material inputs' ends at once (the used inputs only: the others are not written).
 TEST(SpanEnds, VectorCodeEqualsTheScalarCode) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> pos(-20.0f, 220.0f), w(0.05f, 50.0f), attr(-3.0f, 3.0f);
@@ -113,15 +114,28 @@ TEST(SpanEnds, VectorCodeEqualsTheScalarCode) {
       v.normal = glm::vec3(attr(rng), attr(rng), attr(rng));
       v.position = glm::vec3(attr(rng), attr(rng), attr(rng)) * 100.0f;
     }
+    TriangleInputsT<float> inputs;
+    for (InputVaryingsT<float>& at : inputs.at)
+      for (float& v : at.v) v = attr(rng);
+    const int used[3] = {0, kInputVaryings / 2, kInputVaryings - 1};
     const EdgeWalkT<float> walk = make_edge_walk(t);
     if (walk.degenerate) continue;
     for (EdgeMode mode : {EdgeMode::Exact, EdgeMode::ScreenLinear})
       for (float yc = std::floor(walk.bottom->y) - 1.5f; yc < walk.top->y + 2.0f; yc += 1.0f) {
-        SpanEnd a, b, sa, sb;
+        SpanEnd a, b, sa, sb, wa, wb;
         span_ends(walk, yc, mode, *model, a, b);
         span_ends_scalar(walk, yc, mode, *model, sa, sb);
         ASSERT_EQ(std::memcmp(&a, &sa, sizeof a), 0) << trial << " " << yc;
         ASSERT_EQ(std::memcmp(&b, &sb, sizeof b), 0) << trial << " " << yc;
+        InputVaryingsT<float> ia, ib, wia, wib;
+        input_span_ends(walk, t, inputs, yc, mode, *model, used, 3, ia, ib);
+        span_ends_with_inputs(walk, t, inputs, yc, mode, used, 3, wa, wb, wia, wib);
+        ASSERT_EQ(std::memcmp(&wa, &sa, sizeof a), 0) << trial << " " << yc;
+        ASSERT_EQ(std::memcmp(&wb, &sb, sizeof b), 0) << trial << " " << yc;
+        for (const int k : used) {
+          ASSERT_EQ(std::memcmp(&wia.v[k], &ia.v[k], sizeof(float)), 0) << trial << " " << yc << " " << k;
+          ASSERT_EQ(std::memcmp(&wib.v[k], &ib.v[k], sizeof(float)), 0) << trial << " " << yc << " " << k;
+        }
         ++rows;
       }
   }

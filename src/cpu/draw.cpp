@@ -70,6 +70,13 @@ struct BandScratch {
   SpanPolynomial poly;  // the span's, when the shade stage evaluates the model's polynomial
 };
 
+// Whether a triangle with material inputs has its rows' span ends found with their inputs', row by
+// row (span_ends_with_inputs), instead of all rows' first (add_span_ends).
+template <class T>
+bool ends_with_inputs(const RasterJob<T>& job) {
+  return std::is_same_v<T, float> && job.varyings == VaryingPlanes::None && job.edges != EdgeMode::Model;
+}
+
 // A triangle of a draw with material inputs (shade_inputs.h): its rows' input span ends, the
 // model's t_w from fill() (or none, from planes), each pixel shaded by the scalar code. Pixels of
 // earlier triangles that the wide kernel holds back are written first, so that colours still land
@@ -77,7 +84,7 @@ struct BandScratch {
 // the largest coefficients the inputs can give (largest_coefficients), plus the inputs' terms
 // (shade_inputs.h).
 template <class T>
-void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, const RowSpan<T>* spans, int n,
+void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t, RowSpan<T>* spans, int n,
                             BandScratch<T>& scratch, Image& frame) {
   if (job.staging) shade_flush(*job.staging, frame);
   const DrawItem& item = job.items[std::size_t(t.instance)];
@@ -104,7 +111,7 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     if (inline_tw && job.rate <= 1 && draws_deferred(in, frame)) in.inline_tw = job.inline_tw;
   }
   for (int i = 0; i < n; ++i) {
-    const RowSpan<T>& row = spans[i];
+    RowSpan<T>& row = spans[i];
     const int count = row.px.x1 - row.px.x0;
     float bound = 0.0f;
     const int partner = row.y & 1 ? i - 1 : i + 1;  // the quad row's other row, when it is covered
@@ -112,7 +119,12 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     in.quad_x0 = paired ? std::min(row.px.x0, spans[partner].px.x0) : row.px.x0;
     in.quad_x1 = paired ? std::max(row.px.x1, spans[partner].px.x1) : row.px.x1;
     if (job.varyings == VaryingPlanes::None) {
-      input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, ends.k, ends.count, in.a, in.b);
+      if (ends_with_inputs(job)) {
+        if constexpr (std::is_same_v<T, float>)
+          span_ends_with_inputs(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, ends.k, ends.count, row.a, row.b, in.a, in.b);
+      } else {
+        input_span_ends(walk, t, *in.triangle, T(row.y) + T(0.5), job.edges, job.model, ends.k, ends.count, in.a, in.b);
+      }
       if constexpr (std::is_same_v<T, float>) {
         SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
         if (in.inline_tw != InlineTw::None) {
@@ -155,8 +167,11 @@ template <class T>
   if constexpr (std::is_same_v<T, float>)
     together = !inputs && job.staging && job.staging->rows_kernel && job.edges != EdgeMode::Model &&
                rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest);
+  if (inputs) {
+    if (!ends_with_inputs(job)) add_span_ends(job, walk, spans, n);
+    return raster_inputs_triangle(job, t, spans, n, scratch, frame);
+  }
   if (!together) add_span_ends(job, walk, spans, n);
-  if (inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
   if constexpr (std::is_same_v<T, float>)
     if (job.staging) shade_inputs_flush_pending(*job.staging, frame);  // a textured draw's waiting pixels first
   const bool bounds = !frame.error_bound_lsb.empty();

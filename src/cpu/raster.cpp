@@ -80,12 +80,20 @@ inline void store_lanes(float* p, Lanes4 v, int n) { std::memcpy(p, &v, sizeof(f
   store_lanes(o + 8, p2 + f1 * (q2 - p2), 2);
 }
 
-void span_ends_wide(const EdgeWalk& w, float yc, EdgeMode mode, SpanEnd& a, SpanEnd& b) {
+// The two edges row yc crosses (the long one, bottom -> top, in lane 0; the short one in lane 1),
+// their s and s_w, and whether the short one's end is the left one (`swapped`).
+struct EdgeCrossing {
+  const WindowVertex *p_long, *q_long, *p_short, *q_short;
+  Lanes4 s, sw;
+  bool swapped;
+};
+
+[[gnu::always_inline]] inline EdgeCrossing cross_edges(const EdgeWalk& w, float yc, EdgeMode mode) {
   const WindowVertex &bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
   const bool lower = (yc < middle.y && middle.y > bottom.y) || !(top.y > middle.y);
   const WindowVertex& p_short = lower ? bottom : middle;
   const WindowVertex& q_short = lower ? middle : top;
-  // Lanes 0 and 1: the long edge (bottom -> top) and the short one; 2 and 3 idle.
+  // Lanes 2 and 3 idle.
   const Lanes4 py = {bottom.y, p_short.y, 0.0f, 0.0f}, qy = {top.y, q_short.y, 1.0f, 1.0f};
   const Lanes4 s = (Lanes4{yc, yc, 0.0f, 0.0f} - py) / (qy - py);
   Lanes4 sw = s;
@@ -95,12 +103,16 @@ void span_ends_wide(const EdgeWalk& w, float yc, EdgeMode mode, SpanEnd& a, Span
     const Lanes4 q = s * oow_q;
     sw = q / ((one - s) * oow_p + q);
   }
-  // a is the left end: the two x are found first (lane 0's arithmetic), and each end is written
-  // where it belongs, not copied there.
+  // a is the left end: the two x are found first (lane 0's arithmetic), so that each end is
+  // written where it belongs, not copied there.
   const float x_long = bottom.x + s[0] * (top.x - bottom.x), x_short = p_short.x + s[1] * (q_short.x - p_short.x);
-  const bool swapped = x_short < x_long;
-  lerp_end(bottom, top, s[0], sw[0], swapped ? b : a);
-  lerp_end(p_short, q_short, s[1], sw[1], swapped ? a : b);
+  return {&bottom, &top, &p_short, &q_short, s, sw, x_short < x_long};
+}
+
+void span_ends_wide(const EdgeWalk& w, float yc, EdgeMode mode, SpanEnd& a, SpanEnd& b) {
+  const EdgeCrossing c = cross_edges(w, yc, mode);
+  lerp_end(*c.p_long, *c.q_long, c.s[0], c.sw[0], c.swapped ? b : a);
+  lerp_end(*c.p_short, *c.q_short, c.s[1], c.sw[1], c.swapped ? a : b);
 }
 
 static_assert(sizeof(WindowVertex) == 10 * sizeof(float) && sizeof(SpanEnd) == 10 * sizeof(float) &&
@@ -132,6 +144,20 @@ void input_span_ends(const EdgeWalkT<T>& w, const SetupTriangleT<T>& t, const Tr
   const T xb = lower ? inputs_on_edge(bottom, middle, at(w.bottom), at(w.middle), yc, mode, model, used, used_count, b)
                      : inputs_on_edge(middle, top, at(w.middle), at(w.top), yc, mode, model, used, used_count, b);
   if (xb < xa) std::swap(a, b);
+}
+
+void span_ends_with_inputs(const EdgeWalk& w, const SetupTriangle& t, const TriangleInputsT<float>& in, float yc,
+                           EdgeMode mode, const int* used, int used_count, SpanEnd& a, SpanEnd& b, InputVaryingsT<float>& ia,
+                           InputVaryingsT<float>& ib) {
+  const EdgeCrossing c = cross_edges(w, yc, mode);
+  lerp_end(*c.p_long, *c.q_long, c.s[0], c.sw[0], c.swapped ? b : a);
+  lerp_end(*c.p_short, *c.q_short, c.s[1], c.sw[1], c.swapped ? a : b);
+  auto lerp_inputs = [&](const WindowVertex* p, const WindowVertex* q, float sw, InputVaryingsT<float>& out) {
+    const InputVaryingsT<float> &ip = in.at[p - t.v], &iq = in.at[q - t.v];
+    for (const int k : std::span(used, std::size_t(used_count))) out.v[k] = ip.v[k] + sw * (iq.v[k] - ip.v[k]);
+  };
+  lerp_inputs(c.p_long, c.q_long, c.sw[0], c.swapped ? ib : ia);
+  lerp_inputs(c.p_short, c.q_short, c.sw[1], c.swapped ? ia : ib);
 }
 
 template <class T>

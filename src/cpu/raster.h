@@ -175,6 +175,13 @@ void input_span_ends(const EdgeWalkT<T>& walk, const SetupTriangleT<T>& t, const
                      EdgeMode mode, const TwModel& model, const int* used, int used_count, InputVaryingsT<T>& a,
                      InputVaryingsT<T>& b);
 
+// span_ends and input_span_ends at once, for float with exact or screen-linear edges: each edge's s
+// and s_w found once for both, the same values (tests/test_interpolate.cpp), and each end written
+// where it belongs.
+void span_ends_with_inputs(const EdgeWalk& walk, const SetupTriangle& t, const TriangleInputsT<float>& inputs, float yc,
+                           EdgeMode mode, const int* used, int used_count, SpanEnd& a, SpanEnd& b, InputVaryingsT<float>& ia,
+                           InputVaryingsT<float>& ib);
+
 // The model's view of the pixels [x0, x1) of a span between a and b. Inline: returned through
 // memory from a call, its fields were read back before the division's result had been stored
 // (half of raster_band's own time on Duck, perf).
