@@ -167,11 +167,8 @@ template <class T>
   if constexpr (std::is_same_v<T, float>)
     together = !inputs && job.staging && job.staging->rows_kernel && job.edges != EdgeMode::Model &&
                rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest);
-  if (inputs) {
-    if (!ends_with_inputs(job)) add_span_ends(job, walk, spans, n);
-    return raster_inputs_triangle(job, t, spans, n, scratch, frame);
-  }
-  if (!together) add_span_ends(job, walk, spans, n);
+  if (!together && !(inputs && ends_with_inputs(job))) add_span_ends(job, walk, spans, n);
+  if (inputs) return raster_inputs_triangle(job, t, spans, n, scratch, frame);
   if constexpr (std::is_same_v<T, float>)
     if (job.staging) shade_inputs_flush_pending(*job.staging, frame);  // a textured draw's waiting pixels first
   const bool bounds = !frame.error_bound_lsb.empty();
