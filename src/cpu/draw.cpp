@@ -68,6 +68,12 @@ struct BandScratch {
   std::vector<T> tw;
   std::vector<RowSpan<T>> spans = std::vector<RowSpan<T>>(kBandRows);
   SpanPolynomial poly;  // the span's, when the shade stage evaluates the model's polynomial
+  // What a draw with material inputs reads and its largest coefficients, found at its first
+  // triangle and kept for the next ones of the same draw (raster_inputs_triangle): found for
+  // every triangle, they were 1.5 % of a Duck frame (perf). Forgotten at each band's start.
+  const DrawItem* inputs_item = nullptr;
+  UsedVaryings used;
+  PhongMaterial largest;
 };
 
 // Whether a triangle with material inputs has its rows' span ends found with their inputs', row by
@@ -92,15 +98,20 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   ctx.rate = job.rate;
   ctx.lit_vertices = job.lit_vertices;
   const EdgeWalkT<T> walk = make_edge_walk(t);
-  // The lighting's bound holds for every coefficient the pixels can take.
-  const PhongMaterial largest = largest_coefficients(item.material_inputs, item.material);
+  // The lighting's bound holds for every coefficient the pixels can take. The varyings its pixels
+  // read (of the draw's inputs and of job.lit_vertices alone) are interpolated alone to the span
+  // ends; with bounds every one (their colour term takes the change of all of them).
+  if (scratch.inputs_item != &item) {
+    scratch.inputs_item = &item;
+    scratch.largest = largest_coefficients(item.material_inputs, item.material);
+    scratch.used = used_varyings(ctx, item.material_inputs, item.textures);
+  }
+  const PhongMaterial& largest = scratch.largest;
+  const UsedVaryings& used = scratch.used;
   InputSpan<T> in{&item.material_inputs, item.textures, &job.inputs[t.inputs], {}, {}, job.edges != EdgeMode::ScreenLinear,
                   0.0f, &largest, job.staging};
   const bool bounds = !frame.error_bound_lsb.empty();
   T* tw = scratch.tw.data();
-  // The varyings its pixels read, found once for the triangle and interpolated alone to the span
-  // ends; with bounds every one (their colour term takes the change of all of them).
-  const UsedVaryings used = used_varyings(ctx, item.material_inputs, item.textures);
   const UsedVaryings& ends = bounds ? every_varying() : used;
   in.used = &used;
   if constexpr (std::is_same_v<T, float>) {
@@ -269,6 +280,7 @@ void raster_band(const RasterJob<T>& job, int band, Columns columns, int next, C
   if (job.clear_bands) clear_band(job, frame, band, columns);
   thread_local BandScratch<T> scratch;
   scratch.tw.resize(static_cast<std::size_t>(frame.width) + 1 + 16);  // and a vector's room (MaterialVaryings)
+  scratch.inputs_item = nullptr;  // a draw's reads are found again for each band (another frame's draw may sit at the same address)
   const auto& triangles = job.bins.bands[std::size_t(band)];
   // The next band's lines of 8-bit colour and of depth (as many of each: 4 bytes a pixel) in its
   // columns, `step` after each triangle. Written out in this loop: in a helper function of
