@@ -121,14 +121,9 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     const bool inline_tw = job.inline_tw == InlineTw::Exact || job.inline_tw == InlineTw::Linear;
     if (inline_tw && job.rate <= 1 && draws_deferred(in, frame)) in.inline_tw = job.inline_tw;
   }
-  for (int i = 0; i < n; ++i) {
-    RowSpan<T>& row = spans[i];
+  for (RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
     float bound = 0.0f;
-    const int partner = row.y & 1 ? i - 1 : i + 1;  // the quad row's other row, when it is covered
-    const bool paired = partner >= 0 && partner < n && (spans[partner].y ^ 1) == row.y;
-    in.quad_x0 = paired ? std::min(row.px.x0, spans[partner].px.x0) : row.px.x0;
-    in.quad_x1 = paired ? std::max(row.px.x1, spans[partner].px.x1) : row.px.x1;
     if (job.varyings == VaryingPlanes::None) {
       if (ends_with_inputs(job)) {
         if constexpr (std::is_same_v<T, float>)

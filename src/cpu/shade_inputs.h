@@ -47,9 +47,6 @@ struct InputSpan {
   // span of the triangle is deferred and none is coarse (raster_inputs_triangle).
   InlineTw inline_tw = InlineTw::None;
   float offset0 = 0, inv_length = 0;
-  // The pixels [quad_x0, quad_x1) the triangle covers in both rows of the span's quad row (rows
-  // y & ~1 and its next), so that the deferred reads find its quads' LODs once for both spans.
-  int quad_x0 = 0, quad_x1 = 0;
 };
 
 // Shades pixels [x0, x0 + count) of row y, pixel i's t_w tw[i] (unread with planes). Under

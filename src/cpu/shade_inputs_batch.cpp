@@ -322,18 +322,11 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     wide.material_varyings(ends, tw, count, from, reads);
     if (coarse) wide.coarse_span_sums(*coarse, tw, count, from, reads);
   }
-  // The quads from the first pixel's 4x2 block to the last pixel's, an even number; where they are
-  // not yet planned, those of both rows' spans (InputSpan::quad_x0), which the passing pixels lie in.
-  auto first_quad = [](int x) { return x & ~3; };
-  auto quads_to = [](int qx0, int last_x) { return (((last_x & ~1) - qx0) / 2 + 2) & ~1; };
-  const int qx0 = first_quad(x0 + reads.in_span[from]);
-  const int quads = quads_to(qx0, x0 + reads.in_span[reads.count - 1]);
+  // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
+  const int qx0 = (x0 + reads.in_span[from]) & ~3;
+  const int quads = ((((x0 + reads.in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
   if (reads.quad_row.qy < 0) find_twins(in, read, reads);  // the triangle's first quad row
-  if (!reads.quad_row.holds(y & ~1, qx0, quads)) {
-    const int row_qx0 = std::min(qx0, first_quad(in.quad_x0));
-    const int row_quads = quads_to(row_qx0, std::max(x0 + reads.in_span[reads.count - 1], in.quad_x1 - 1));
-    plan_quad_row(t, in, read, wide, reads, y & ~1, row_qx0, row_quads);
-  }
+  if (!reads.quad_row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, read, wide, reads, y & ~1, qx0, quads);
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (read[slot] && reads.plan_source[slot] == slot) plan_slot_reads(slot, reads, from, x0);
 }
