@@ -356,6 +356,89 @@ void write_failures_csv(const fs::path& out, json cases) {
   write_text_file((out / "failures.csv").string(), failures_csv(outcomes));
 }
 
+// The full, deterministic case list, of which this shard takes every N-th case (Shard::owns), and
+// the scenes they draw; a scene that cannot be read is one error case.
+struct CasePlan {
+  std::vector<std::optional<Scene>> scenes;  // one a source; empty where it could not be read
+  std::vector<CaseReport> unreadable;
+  std::vector<PlannedCase> cases;
+};
+
+CasePlan plan_cases(const ConformArgs& a, const std::vector<SceneSource>& sources, const std::vector<std::string>& models,
+                    const Shard& shard) {
+  CasePlan out;
+  int index = 0;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    try {
+      out.scenes.emplace_back(load_scene(sources[i]));
+    } catch (const std::exception& e) {
+      out.scenes.emplace_back();
+      std::cerr << "pcphong: " << e.what() << "\n";
+      if (shard.owns(index)) out.unreadable.push_back(error_case(sources[i].name, "-", e.what(), index));
+      ++index;
+      continue;
+    }
+    print_warnings(*out.scenes.back());
+    const std::vector<int> cams = resolve_cameras(a.camera, *out.scenes.back(), sources[i].name);
+    if (skipped(a, "conformance")) continue;
+    for (const std::string& m : models)
+      for (int cam : cams) out.cases.push_back({index++, i, cam, cams.size() > 1, m});
+  }
+  std::erase_if(out.cases, [&](const PlannedCase& p) { return !shard.owns(p.index); });
+  return out;
+}
+
+// What a run has recorded: its finished cases and jobs, its provenance and its journal.
+struct RunRecord {
+  std::map<int, json> done;
+  json jobs = json::object(), provenance;
+  Journal journal;
+};
+
+// A new run's record (an empty report folder and a new journal), or a resumed one's: the journal's
+// finished cases, their images and its provenance, where its plan is still this one.
+RunRecord open_run(const ConformArgs& a, const json* resumed_header, const std::vector<PlannedCase>& plan,
+                   const std::vector<SceneSource>& sources, std::size_t jobs_here) {
+  const fs::path out = a.out, partial = out / "report.partial", journal_path = out / "journal.jsonl";
+  RunRecord r;
+  if (!resumed_header) {
+    fs::remove_all(partial);
+    fs::create_directories(partial / "cases");
+    r.provenance = provenance();
+    r.journal = Journal::begin(journal_path, {{"conform_journal", 1}, {"args", args_json(a)},
+                                              {"cwd", fs::current_path().string()}, {"plan", plan_json(plan, sources)},
+                                              {"provenance", r.provenance}});
+    return r;
+  }
+  if ((*resumed_header)["plan"] != plan_json(plan, sources))
+    throw UsageError(journal_path.string() + ": the scenes or models no longer give the cases this run planned");
+  std::vector<json> entries;
+  json header;
+  r.journal = Journal::resume(journal_path, header, entries);
+  for (const json& e : entries) {
+    if (e.contains("case")) r.done[e["case"]["index"].get<int>()] = e["case"];
+    if (e.contains("job")) r.jobs[e["job"].get<std::string>()] = e["result"];
+  }
+  r.provenance = header["provenance"];
+  if (!fs::exists(partial) && fs::exists(out / "report")) fs::rename(out / "report", partial);
+  fs::create_directories(partial / "cases");
+  std::printf("conform: resuming %s: %zu of %zu cases and %zu of %zu jobs done\n", out.string().c_str(), r.done.size(),
+              plan.size(), r.jobs.size(), jobs_here);
+  return r;
+}
+
+// The report's cases: the unreadable scenes' error cases, then the run's, in plan order.
+json case_list_of(const std::vector<CaseReport>& unreadable, const std::map<int, json>& done) {
+  json list = json::array();
+  for (const CaseReport& c : unreadable) {
+    json j = report_case(c);
+    j["status"] = "error";
+    list.push_back(j);
+  }
+  for (const auto& [i, j] : done) list.push_back(j);
+  return list;
+}
+
 int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
   const Shard shard = parse_shard(a.shard);
   // One llvmpipe thread throughout: the trade needs it (same thread count as the CPU renderer),
@@ -375,35 +458,16 @@ int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
     if (s != "conformance" && std::find(kJobs.begin(), kJobs.end(), s) == kJobs.end())
       throw UsageError("--skip: unknown part '" + s + "' (conformance, error-table, stability, trade)");
   const std::vector<SceneSource> sources = resolve_scenes(a.scenes.empty() ? std::vector<std::string>{"builtin"} : a.scenes);
-  const fs::path out = a.out, partial = out / "report.partial", journal_path = out / "journal.jsonl";
+  const fs::path out = a.out, partial = out / "report.partial";
 
   Baseline baseline;
   if (!a.expectations.empty()) baseline.read_expectations(a.expectations);
   if (!a.flakes.empty()) baseline.read_flakes(a.flakes);
   if (!a.skips.empty()) baseline.read_skips(a.skips);
 
-  // The full, deterministic case list; this shard takes every N-th case.
-  std::vector<std::optional<Scene>> scenes;
-  std::vector<CaseReport> unreadable;
-  std::vector<PlannedCase> plan;
-  int index = 0;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    try {
-      scenes.emplace_back(load_scene(sources[i]));
-    } catch (const std::exception& e) {
-      scenes.emplace_back();
-      std::cerr << "pcphong: " << e.what() << "\n";
-      if (shard.owns(index)) unreadable.push_back(error_case(sources[i].name, "-", e.what(), index));
-      ++index;
-      continue;
-    }
-    print_warnings(*scenes.back());
-    const std::vector<int> cams = resolve_cameras(a.camera, *scenes.back(), sources[i].name);
-    if (skipped(a, "conformance")) continue;
-    for (const std::string& m : models)
-      for (int cam : cams) plan.push_back({index++, i, cam, cams.size() > 1, m});
-  }
-  std::erase_if(plan, [&](const PlannedCase& p) { return !shard.owns(p.index); });
+  const CasePlan planned = plan_cases(a, sources, models, shard);
+  const std::vector<std::optional<Scene>>& scenes = planned.scenes;
+  const std::vector<PlannedCase>& plan = planned.cases;
   std::vector<std::string> jobs_here;
   // The error table and the stability sweep are of pcphong's own models: a plug-in gets the trade.
   if (shard.k == 1)
@@ -411,33 +475,10 @@ int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
       if (!skipped(a, j) && (builtin || j == "trade")) jobs_here.push_back(j);
 
   // Nothing is written before the command line has been checked against every scene (--camera).
-  // A resumed run keeps the journal's finished cases, their images and its provenance.
-  std::map<int, json> done;
-  json jobs = json::object(), prov;
-  Journal journal;
-  if (resumed_header) {
-    if ((*resumed_header)["plan"] != plan_json(plan, sources))
-      throw UsageError(journal_path.string() + ": the scenes or models no longer give the cases this run planned");
-    std::vector<json> entries;
-    json header;
-    journal = Journal::resume(journal_path, header, entries);
-    for (const json& e : entries) {
-      if (e.contains("case")) done[e["case"]["index"].get<int>()] = e["case"];
-      if (e.contains("job")) jobs[e["job"].get<std::string>()] = e["result"];
-    }
-    prov = header["provenance"];
-    if (!fs::exists(partial) && fs::exists(out / "report")) fs::rename(out / "report", partial);
-    fs::create_directories(partial / "cases");
-    std::printf("conform: resuming %s: %zu of %zu cases and %zu of %zu jobs done\n", out.string().c_str(), done.size(),
-                plan.size(), jobs.size(), jobs_here.size());
-  } else {
-    fs::remove_all(partial);
-    fs::create_directories(partial / "cases");
-    prov = provenance();
-    journal = Journal::begin(journal_path, {{"conform_journal", 1}, {"args", args_json(a)},
-                                            {"cwd", fs::current_path().string()}, {"plan", plan_json(plan, sources)},
-                                            {"provenance", prov}});
-  }
+  RunRecord record = open_run(a, resumed_header, plan, sources, jobs_here.size());
+  std::map<int, json>& done = record.done;
+  json &jobs = record.jobs, &prov = record.provenance;
+  Journal& journal = record.journal;
 
   struct sigaction action {}, previous {};
   action.sa_handler = on_interrupt;
@@ -470,13 +511,7 @@ int run_conform(const ConformArgs& a, const json* resumed_header = nullptr) {
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);
 
-  json case_list = json::array();
-  for (const CaseReport& c : unreadable) {
-    json j = report_case(c);
-    j["status"] = "error";
-    case_list.push_back(j);
-  }
-  for (const auto& [i, j] : done) case_list.push_back(j);
+  json case_list = case_list_of(planned.unreadable, done);
   add_gl_provenance(prov, case_list);
   write_failures_csv(out, case_list);
   const int code = finish(out, partial, case_list, jobs, prov, shard, {g_interrupted != 0, ran, plan.size()});
