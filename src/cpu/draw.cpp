@@ -133,16 +133,14 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
       }
       if constexpr (std::is_same_v<T, float>) {
         SpanParams span = span_params(row.a, row.b, row.px.x0, row.px.x1);
-        if (in.inline_tw != InlineTw::None) {
-          in.offset0 = span.offset0, in.inv_length = span.inv_length;
-          shade_inputs_span(ctx, t, row.a, row.b, in, tw, row.px.x0, count, row.y, 0.0f, frame);
-          continue;
+        in.offset0 = span.offset0, in.inv_length = span.inv_length;  // read where t_w is inline
+        if (in.inline_tw == InlineTw::None) {
+          if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, largest, job.lights, job.ortho);
+          const FillResult used = job.model.fill(span, tw);
+          in.tw_error = float(used.tw_error_bound);
+          if (bounds) bound = float(std::min(255.0, used.tw_error_bound * span.sensitivity));
+          if (job.stats) record_span(*job.stats, span, used);
         }
-        if (bounds) span.sensitivity = colour_sensitivity(row.a, row.b, largest, job.lights, job.ortho);
-        const FillResult used = job.model.fill(span, tw);
-        in.tw_error = float(used.tw_error_bound);
-        if (bounds) bound = float(std::min(255.0, used.tw_error_bound * span.sensitivity));
-        if (job.stats) record_span(*job.stats, span, used);
       } else {
         const double length = row.b.x - row.a.x;
         exact_tw_double(row.a, row.b, SpanPixels<double>{(row.px.x0 + 0.5) - row.a.x, length > 0 ? 1.0 / length : 0.0, count}, tw);
