@@ -13,10 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/lighting.h"
+#include "cpu/cpu_renderer.h"
 #include "cpu/texture_sample.h"
 #include "io/image_io.h"
 #include "io/texture_files.h"
 #include "scene/gltf_io.h"
+#include "scene/builtin_scenes.h"
 #include "scene/mipmap.h"
 #include "temp_dir.h"
 
@@ -312,6 +314,40 @@ TEST(Textures, BadImagesAndSamplersAreOneLineNamingTheFileAndTheCause) {
   expect_bad([](json& j, const fs::path&) {
     j["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = "bright";
   }, "emissiveStrength is not a number");
+}
+
+// ---- The draw.
+
+// A span model leaves the colour of a draw whose vertex colours are all white uninterpolated
+// (UsedVaryings::colour: it is 1 at every pixel); its pixels are those of the same draw whose
+// colour is interpolated, here because one vertex that no triangle draws is not white.
+TEST(Textures, AllWhiteVertexColoursDrawAsTheirInterpolatedValues) {
+  const auto cpu = make_cpu_renderer();
+  for (const char* name : {"checker", "normal-mapped", "alpha-mask", "alpha-blend"}) {
+    const Scene plain = find_builtin_scene(name)->make();
+    Scene coloured = plain;
+    int changed = 0;
+    for (Mesh& m : coloured.meshes) {
+      if (!uses_material_inputs(coloured, m) || !m.colors.empty() || m.positions.empty()) continue;
+      m.colors.assign(m.positions.size(), glm::vec4(1.0f));
+      m.positions.push_back(m.positions[0]), m.normals.push_back(m.normals[0]), m.colors.push_back(glm::vec4(0.5f));
+      for (std::vector<glm::vec2>& uv : m.texcoords)
+        if (!uv.empty()) uv.push_back(uv[0]);
+      if (!m.tangents.empty()) m.tangents.push_back(m.tangents[0]);
+      ++changed;
+    }
+    ASSERT_GT(changed, 0) << name;
+    for (const char* model : {"exact", "cubic", "rate:4", "plane"}) {
+      RenderOptions o;
+      o.model = model, o.colour8 = true, o.threads = 1;
+      const View view = make_view(plain, 0, {320, 240});
+      const Image a = cpu->render(plain, view, o), b = cpu->render(coloured, view, o);
+      ASSERT_EQ(a.rgba8.size(), b.rgba8.size());
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < a.pixel_count(); ++i) differ += !(a.rgba8[i] == b.rgba8[i]) || a.depth[i] != b.depth[i];
+      EXPECT_EQ(differ, 0u) << name << " " << model;
+    }
+  }
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ void add_inputs(const pcphong_scene& s, const pcphong_instance& inst, DrawItem& 
   for (int set = 0; set < 2; ++set)
     if (const float* uv = mesh.texcoords[set]) item.mesh.texcoords[set] = {reinterpret_cast<const glm::vec2*>(uv), n};
   if (mesh.colors) item.mesh.colors = {reinterpret_cast<const glm::vec4*>(mesh.colors), n};
+  item.white_vertices = all_white(item.mesh.colors);
 }
 
 // The C scene as the pipeline's DrawList: mesh arrays are lent on, not copied.

@@ -104,7 +104,10 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   if (scratch.inputs_item != &item) {
     scratch.inputs_item = &item;
     scratch.largest = largest_coefficients(item.material_inputs, item.material);
-    scratch.used = used_varyings(ctx, item.material_inputs, item.textures);
+    // Not for a screen-linear model: its clipper gives NaN inputs to some vertices it makes, as
+    // llvmpipe's noperspective clipping does (clip.cpp), and their colour must stay NaN.
+    scratch.used = used_varyings(ctx, item.material_inputs, item.textures,
+                                 item.white_vertices && job.edges != EdgeMode::ScreenLinear);
   }
   const PhongMaterial& largest = scratch.largest;
   const UsedVaryings& used = scratch.used;

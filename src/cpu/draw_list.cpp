@@ -1,8 +1,14 @@
 #include "cpu/draw_list.h"
 
+#include <algorithm>
+
 #include "cpu/transform.h"
 
 namespace pcphong {
+
+bool all_white(std::span<const glm::vec4> colors) {
+  return std::all_of(colors.begin(), colors.end(), [](const glm::vec4& c) { return c == glm::vec4(1.0f); });
+}
 
 std::vector<glm::vec4> eye_tangents(const glm::mat4& model_view, std::span<const glm::vec4> tangents) {
   const glm::mat3 m(model_view);
@@ -35,6 +41,7 @@ DrawList draw_list(const Scene& scene, const View& view) {
       for (int set = 0; set < 2; ++set)
         if (mesh.texcoords[set].size() == mesh.positions.size()) item.mesh.texcoords[set] = mesh.texcoords[set];
       if (mesh.colors.size() == mesh.positions.size()) item.mesh.colors = mesh.colors;
+      item.white_vertices = all_white(item.mesh.colors);
       if (item.material_inputs.textures[kNormal].image) {
         item.eye_tangents = eye_tangents(draw_matrices(view, inst).model_view, mesh.tangents);
         item.mesh.tangents = item.eye_tangents;

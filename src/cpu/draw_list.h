@@ -39,7 +39,11 @@ struct DrawItem {
   MaterialInputs material_inputs;
   TextureView textures[kTextureSlots];  // each slot's levels (MaterialInputs::textures); none: not read
   std::vector<glm::vec4> eye_tangents;  // what mesh.tangents shows, where the draw reads a normal texture
+  bool white_vertices = true;  // every vertex colour (1, 1, 1, 1), as without COLOR_0 (UsedVaryings::colour)
 };
+
+// Whether every colour is (1, 1, 1, 1) (DrawItem::white_vertices; none: true).
+bool all_white(std::span<const glm::vec4> colors);
 
 // vec4(mat3(model_view) * t.xyz, t.w) for each tangent, in float as phong.vert computes it: the
 // tangent a normal texture reads turns with the surface, by the model-view matrix.

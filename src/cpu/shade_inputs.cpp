@@ -333,12 +333,14 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
 
 }  // namespace
 
-UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures) {
+UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures,
+                           bool white_vertices) {
   bool wanted[kInputVaryings] = {};
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (!textures[slot].levels.empty())
       wanted[kTexcoordVarying[m.textures[slot].texcoord]] = wanted[kTexcoordVarying[m.textures[slot].texcoord] + 1] = true;
-  for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = true;
+  const bool colour = !white_vertices || ctx.varyings != VaryingPlanes::None;
+  for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = colour;
   if (ctx.lit_vertices)
     for (int k = kBackDiffuseVarying; k < kBackSpecularVarying + 3; ++k) wanted[k] = true;
   else if (!textures[kNormal].levels.empty())
@@ -346,6 +348,7 @@ UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, con
   UsedVaryings used;
   for (int k = 0; k < kInputVaryings; ++k)
     if (wanted[k]) used.k[used.count++] = k;
+  used.colour = colour;
   return used;
 }
 
@@ -415,6 +418,7 @@ void shade_inputs_span(const ShadeContext& ctx, const SetupTriangleT<T>& t, cons
   shade_pixels(t, x0, count, y, bound_at, frame, [&](int i, int x) -> std::optional<Vec4<T>> {
     Vec3<T> n, p;
     T v[kInputVaryings] = {};
+    if (!in.used->colour) v[kColourVarying] = v[kColourVarying + 1] = v[kColourVarying + 2] = v[kColourVarying + 3] = T(1);
     if (planes) {
       const T w = perspective ? T(1) / t.oow.at(x, y) : T(1);
       static constexpr int kSix[6] = {0, 1, 2, 3, 4, 5};

@@ -214,11 +214,13 @@ void alpha_test_and_write(const SetupTriangle* t, const MaterialInputs& m, bool 
   // Locals, not the members: a store to alpha[] or pixel[] could be one to a vector's pointer for
   // all the compiler knows, which it then reloaded every pixel (a third of this loop's samples, VC).
   const float factor = m.factor.a, cutoff = m.alpha_cutoff, *depth = reads.depth.data();
+  const bool colour = reads.colour;
   float *alpha_out = reads.alpha.data(), *frame_depth = frame.depth.data();
   std::int32_t* pixel = reads.pixel.data();
   const std::size_t count = std::size_t(reads.count);
   for (std::size_t j = 0; j < count; ++j) {
-    const float alpha = (factor * (base_read ? texel_alpha[j] : 1.0f)) * colour_alpha[j];  // phong.frag's order
+    const float base_alpha = factor * (base_read ? texel_alpha[j] : 1.0f);
+    const float alpha = colour ? base_alpha * colour_alpha[j] : base_alpha;  // phong.frag's order
     alpha_out[j] = alpha;
     if (alpha < cutoff) {
       pixel[j] = -1;
@@ -294,6 +296,7 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
   if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.staged_sums != sums))
     flush_deferred(ctx, &t, in, frame);
   reads.staged_sums = sums;
+  reads.colour = in.used->colour;
   reads.reserve(std::size_t(reads.count + count));
   const int from = reads.count;
   // The passing pixels; their depths now where they wait across triangles, else after the alpha test.

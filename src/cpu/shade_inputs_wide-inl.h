@@ -128,7 +128,8 @@ void MaterialCoefficients(const MaterialInputs& m, const bool (&read)[kTextureSl
     }
     const V occlusion = has_occlusion ? hn::Add(occlusion_keep, hn::Mul(texel(kOcclusion, 0, j), occlusion_strength)) : one;
     for (int c = 0; c < 3; ++c) {
-      const V base = hn::Mul(hn::Mul(hn::Set(d, m.factor[c]), texel(kBaseColour, c, j)), varying(MaterialReads::kInputs + kColourVarying + c, j));
+      V base = hn::Mul(hn::Set(d, m.factor[c]), texel(kBaseColour, c, j));
+      if (reads.colour) base = hn::Mul(base, varying(MaterialReads::kInputs + kColourVarying + c, j));
       V ambient = hn::Mul(hn::Set(d, 0.05f), base);
       if (has_occlusion) ambient = hn::Mul(ambient, occlusion);
       ambient = hn::Add(ambient, hn::Mul(hn::Set(d, m.emissive[c]), texel(kEmissive, c, j)));

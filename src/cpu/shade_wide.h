@@ -210,6 +210,7 @@ struct MaterialReads {
   std::vector<float> light_sums[6];
   std::vector<float> span_sums[6];  // the wide kernel's: a span's pixels' (WideCoarseSpanSums)
   bool staged_sums = false;
+  bool colour = true;  // the pixels' colour varyings are staged (UsedVaryings::colour), else 1
   int count = 0;
   // Where a draw lets its triangles' pixels wait together (shade_inputs_batch.cpp, waits_across:
   // opaque, nothing discarded, lit at every pixel, no ids), their depths are written as they pass
