@@ -376,6 +376,24 @@ Scene tilted_pairs() {
 // triangles it shows hidden before finding their ends. (Mutated, the kernel fails this: its depth
 // left unwritten, each lane's row taken from the first table alone, or the hidden test's plane
 // bound taken at the rows' left ends only.)
+// `shells` with the checker's texture on every layer, read through coordinates from its positions,
+// and with `colours` a vertex colour of its own at each vertex: small textured triangles, whose
+// rows are staged together (stage_deferred_rows).
+Scene textured_shells(bool colours) {
+  Scene s = find_builtin_scene("shells")->make();
+  const Scene checker = find_builtin_scene("checker")->make();
+  s.images = checker.images;
+  s.textures = checker.textures;
+  for (Material& m : s.materials) m.base_color_texture = {0, 0};
+  for (Mesh& m : s.meshes) {
+    for (const glm::vec3& p : m.positions) {
+      m.texcoords[0].push_back({3.0f * p.x + p.z, 3.0f * p.y - p.z});
+      if (colours) m.colors.push_back({0.5f + 0.5f * std::sin(7.0f * p.x), 0.75f, 0.5f + 0.5f * std::cos(5.0f * p.y), 1.0f});
+    }
+  }
+  return s;
+}
+
 TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   const std::vector<std::string> targets = available_simd_targets();
   if (targets.empty()) GTEST_SKIP() << "SKIPPED: this CPU runs no wide target (AVX2 or AVX-512), only the scalar code";
@@ -388,11 +406,14 @@ TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   Scene front_first = shells;  // its layers drawn outside in: the inner ones' triangles hidden as they come (HiddenRows)
   std::reverse(front_first.instances.begin(), front_first.instances.end());
   const Scene pairs = tilted_pairs();
+  const Scene textured = textured_shells(false), coloured = textured_shells(true);
   const std::vector<std::string> every = {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"};
   const std::vector<std::string> some = {"exact", "plane"};
+  const std::vector<std::string> textured_models = {"exact", "affine", "plane"};
   const std::vector<std::tuple<std::string, const Scene*, ViewportSize, const std::vector<std::string>*>> cases = {
       {"shells", &shells, {1280, 720}, &every}, {"shells (front first)", &front_first, {1920, 1080}, &some}, {"spheres (orthographic)", &ortho, {640, 480}, &every},
-      {"tilted pairs", &pairs, {800, 600}, &some}};
+      {"tilted pairs", &pairs, {800, 600}, &some}, {"shells (textured)", &textured, {1280, 720}, &textured_models},
+      {"shells (textured, vertex colours)", &coloured, {1280, 720}, &textured_models}};
   for (const auto& [name, scene, size, models] : cases) {
     const View view = make_view(*scene, 0, size);
     for (const std::string& model : *models) {

@@ -83,6 +83,18 @@ bool ends_with_inputs(const RasterJob<T>& job) {
   return std::is_same_v<T, float> && job.varyings == VaryingPlanes::None && job.edges != EdgeMode::Model;
 }
 
+// A small triangle of a draw with material inputs whose t_w is inline (stage_deferred_rows): its
+// rows' ends and t_w's parameters, as raster_inputs_triangle finds them, then its pixels staged
+// together.
+inline void raster_inputs_rows(const RasterJob<float>& job, const SetupTriangle& t, const EdgeWalk& walk,
+                               const ShadeContext& ctx, InputSpan<float>& in, RowSpan<float>* spans, int n, Image& frame) {
+  const UsedVaryings& used = *in.used;
+  job.staging->material_row_ends(walk, job.edges, t, *in.triangle, used.k, used.count, spans, n, frame,
+                                 job.staging->material_row_table);
+  stage_deferred_rows(ctx, t, in, spans, frame);
+  shade_inputs_end_triangle(ctx, t, in, frame);
+}
+
 // A triangle of a draw with material inputs (shade_inputs.h): its rows' input span ends, the
 // model's t_w from fill() (or none, from planes), each pixel shaded by the scalar code. Pixels of
 // earlier triangles that the wide kernel holds back are written first, so that colours still land
@@ -123,6 +135,9 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     // Not under rate:N, whose coarse spans light their points from tw.
     const bool inline_tw = job.inline_tw == InlineTw::Exact || job.inline_tw == InlineTw::Linear;
     if (inline_tw && job.rate <= 1 && draws_deferred(in, frame)) in.inline_tw = job.inline_tw;
+    if (in.inline_tw != InlineTw::None && job.staging->material_rows && ends_with_inputs(job) && !ctx.lit_vertices &&
+        rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest))
+      return raster_inputs_rows(job, t, walk, ctx, in, spans, n, frame);
   }
   for (RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;

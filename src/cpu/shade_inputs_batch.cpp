@@ -127,30 +127,30 @@ void plan_quad_row(const SetupTriangle& t, const InputSpan<float>& in, const boo
   }
 }
 
-// Slot `slot`'s plan for each of the span's pixels [from, count) of `reads`, from its quad row's
+// Slot `slot`'s plan for each of the span's pixels [from, to) of `reads`, from its quad row's
 // plans (plan_quad_row), kept as runs of alike plans.
-void plan_slot_reads(int slot, MaterialReads& reads, int from, int x0) {
+void plan_slot_reads(int slot, MaterialReads& reads, int from, int to, int x0) {
   const std::int32_t* in_span = reads.in_span.data();
   std::vector<MaterialReads::Run>& runs = reads.runs[slot];
   float* fraction = reads.fraction[slot].data();
   const int qx0 = reads.quad_row.qx0;
   auto quad_of = [&](int j) { return (((x0 + in_span[j]) & ~1) - qx0) >> 1; };
   const ReadPlan* plans = reads.quad_plans[slot].data();
-  const int first = quad_of(from), last = quad_of(reads.count - 1);
+  const int first = quad_of(from), last = quad_of(to - 1);
   if (reads.alike_until[slot][std::size_t(first)] > last) {
     // The span's quads alike, as a triangle's are but where its LOD crosses a level: one run, and
     // the fractions only where they are read (SampleRun: with mip_lerp).
     if (runs.empty() || !plans[first].alike(runs.back().plan)) runs.push_back({from, plans[first]});
     if (!plans[first].mip_lerp) return;
     const float* column = reads.column_fraction[slot].data() + (x0 - qx0);
-    if (in_span[reads.count - 1] - in_span[from] == reads.count - 1 - from)  // every pixel between passed
-      std::memcpy(fraction + from, column + in_span[from], sizeof(float) * std::size_t(reads.count - from));
+    if (in_span[to - 1] - in_span[from] == to - 1 - from)  // every pixel between passed
+      std::memcpy(fraction + from, column + in_span[from], sizeof(float) * std::size_t(to - from));
     else
-      for (int j = from; j < reads.count; ++j) fraction[j] = column[in_span[j]];
+      for (int j = from; j < to; ++j) fraction[j] = column[in_span[j]];
     return;
   }
   const ReadPlan* plan = nullptr;
-  for (int j = from, planned = -1; j < reads.count; ++j) {
+  for (int j = from, planned = -1; j < to; ++j) {
     const int q = quad_of(j);
     if (q != planned) {
       plan = &plans[q], planned = q;
@@ -158,6 +158,19 @@ void plan_slot_reads(int slot, MaterialReads& reads, int from, int x0) {
     }
     fraction[j] = plan->fraction;
   }
+}
+
+// The plans of a span's staged pixels [from, to) (row y from x0 on): its quad row's, and each
+// slot's per pixel.
+void plan_span_reads(const SetupTriangle& t, const InputSpan<float>& in, const bool (&read)[kTextureSlots],
+                     const ShadeStaging& wide, MaterialReads& reads, int x0, int y, int from, int to) {
+  // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
+  const int qx0 = (x0 + reads.in_span[from]) & ~3;
+  const int quads = ((((x0 + reads.in_span[to - 1]) & ~1) - qx0) / 2 + 2) & ~1;
+  if (reads.quad_row.qy < 0) find_twins(in, read, reads);  // the triangle's first quad row
+  if (!reads.quad_row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, read, wide, reads, y & ~1, qx0, quads);
+  for (int slot = 0; slot < kTextureSlots; ++slot)
+    if (read[slot] && reads.plan_source[slot] == slot) plan_slot_reads(slot, reads, from, to, x0);
 }
 
 // Slot `slot`'s reads of the pixels `reads` holds, a run of pixels of alike plans at a time (across
@@ -325,13 +338,36 @@ void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanE
     wide.material_varyings(ends, tw, count, from, reads);
     if (coarse) wide.coarse_span_sums(*coarse, tw, count, from, reads);
   }
-  // The quads from the first pixel's 4x2 block to the last pixel's, an even number.
-  const int qx0 = (x0 + reads.in_span[from]) & ~3;
-  const int quads = ((((x0 + reads.in_span[reads.count - 1]) & ~1) - qx0) / 2 + 2) & ~1;
-  if (reads.quad_row.qy < 0) find_twins(in, read, reads);  // the triangle's first quad row
-  if (!reads.quad_row.holds(y & ~1, qx0, quads)) plan_quad_row(t, in, read, wide, reads, y & ~1, qx0, quads);
-  for (int slot = 0; slot < kTextureSlots; ++slot)
-    if (read[slot] && reads.plan_source[slot] == slot) plan_slot_reads(slot, reads, from, x0);
+  plan_span_reads(t, in, read, wide, reads, x0, y, from, reads.count);
+}
+
+void stage_deferred_rows(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in,
+                         const RowSpan<float>* spans, Image& frame) {
+  ShadeStaging& wide = *in.wide;
+  MaterialReads& reads = wide.material_reads;
+  MaterialRows& rows = wide.material_row_table;
+  rows.used_count = 0;
+  for (int c = 0; c < 6; ++c) rows.used[rows.used_count++] = c;  // normal xyz, position xyz
+  for (const int k : std::span(in.used->k, std::size_t(in.used->count))) rows.used[rows.used_count++] = MaterialReads::kInputs + k;
+  rows.tw = in.inline_tw;
+  if (reads.count > 0 && (reads.count + rows.pixels > MaterialReads::kBatch || reads.staged_sums))
+    flush_deferred(ctx, &t, in, frame);
+  reads.staged_sums = false;
+  reads.colour = in.used->colour;
+  reads.reserve(std::size_t(reads.count + rows.pixels));
+  const int from = reads.count;
+  wide.material_rows(t, rows, frame, reads.depth_at_staging, reads);
+  bool read[kTextureSlots];
+  slots_read(in, read);
+  const std::int32_t* row = reads.row.data();
+  for (int j = from; j < reads.count;) {  // each row's pixels that passed, and their plans
+    int to = j + 1;
+    while (to < reads.count && row[to] == row[j]) ++to;
+    const RowSpan<float>& span = spans[row[j]];
+    plan_span_reads(t, in, read, wide, reads, span.px.x0, span.y, j, to);
+    j = to;
+  }
+  rows.rows = rows.pixels = 0;
 }
 
 void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>& in, Image& frame) {

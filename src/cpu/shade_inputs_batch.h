@@ -12,6 +12,7 @@ namespace pcphong {
 struct ShadeStaging;
 struct MaterialReads;
 struct CoarseSums;
+struct MaterialRows;
 
 // Whether a draw's spans take this path: the float renderer on a wide target, without bounds, not
 // unlit; rate:N's long spans too, whose pixels take their points' light sums (CoarseSums), and
@@ -33,5 +34,14 @@ void write_staged(const ShadeContext& ctx, ShadeStaging& wide, Image& frame, con
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
                     const float* tw, int x0, int count, int y, Image& frame, const CoarseSums* coarse = nullptr);
+
+// A small triangle's spans staged together, where rows_together takes its rows and t_w is inline
+// (in.inline_tw), pixels lit one by one: its rows' ends in the staging's MaterialRows
+// (WideMaterialRowEnds, a lane a row), then all its pixels staged at once (the depth test and the
+// varyings by WideMaterialRows, a full vector of the rows' pixels at a time, then each row's
+// plans). The same pixels and values as stage_deferred row by row, where a span of three or four
+// pixels filled a quarter of a vector and each of its steps paid a vector's fixed costs itself.
+void stage_deferred_rows(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in,
+                         const RowSpan<float>* spans, Image& frame);
 
 }  // namespace pcphong

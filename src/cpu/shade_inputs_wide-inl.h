@@ -61,6 +61,67 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
   }
 }
 
+// Each lane's row's value in `table`: a permutation of its first vector of rows, or with kTwo a
+// second of the next and a blend (RowField's, shade_wide_rows-inl.h).
+template <bool kTwo, class T>
+HWY_INLINE hn::Vec<hn::Rebind<T, D>> RowValue(const T* table, hn::Vec<DI> row) {
+  const hn::Rebind<T, D> d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const auto index = hn::IndicesFromVec(d, hn::And(row, hn::Set(di, lanes - 1)));
+  const auto first = hn::TableLookupLanes(hn::Load(d, table), index);
+  if constexpr (!kTwo) return first;
+  const auto second = hn::TableLookupLanes(hn::Load(d, table + lanes), index);
+  return hn::IfThenElse(hn::RebindMask(d, hn::Lt(row, hn::Set(di, lanes))), first, second);
+}
+
+template <bool kTwo>
+void MaterialRowsStageOf(const SetupTriangle& t, const MaterialRows& rows, Image& frame, bool write_depth, MaterialReads& reads) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  const int from = reads.count;
+  int n = from;
+  for (int j = 0; j < rows.pixels; j += lanes) {  // MaterialDepthTest's steps, each lane at its row
+    const auto row = hn::Load(di, rows.row_of + j), i = hn::Load(di, rows.in_row + j);
+    const auto at = hn::Add(RowValue<kTwo>(rows.index, row), i);
+    const V x = hn::ConvertTo(d, hn::Add(RowValue<kTwo>(rows.x0, row), i)), y = RowValue<kTwo>(rows.y, row);
+    const V z = StdClamp(PlaneAt(t.z, x, y), hn::Zero(d), hn::Set(d, 1.0f));
+    const V below = hn::GatherIndex(d, frame.depth.data(), at);
+    const M closer = hn::Lt(z, below);
+    const M pass = hn::And(hn::FirstN(d, std::size_t(std::min(lanes, rows.pixels - j))), closer);
+    const std::uint64_t bits = MaskBits(pass);
+    if (bits == 0) continue;
+    // Lanes past the last pixel repeat it, and so write its depth as it does.
+    if (write_depth) hn::ScatterIndex(hn::IfThenElse(closer, z, below), d, frame.depth.data(), at);
+    const auto pass_i = hn::RebindMask(di, pass);
+    Append(d, z, pass, bits, reads.depth.data() + n);
+    Append(di, at, pass_i, bits, reads.pixel.data() + n);
+    Append(di, i, pass_i, bits, reads.in_span.data() + n);
+    Append(di, row, pass_i, bits, reads.row.data() + n);
+    n += __builtin_popcountll(bits);
+  }
+  reads.count = n;
+  // MaterialVaryings' t_w and lerps, each lane its row's. The tail's lanes hold earlier pixels'
+  // rows and indices, or none: they write the arrays' room only.
+  for (int j = from; j < n; j += lanes) {
+    const auto row = hn::LoadU(di, reads.row.data() + j), i = hn::LoadU(di, reads.in_span.data() + j);
+    const V tv = LaneTv(RowValue<kTwo>(rows.offset0, row), RowValue<kTwo>(rows.inv_length, row), i);
+    const V w = rows.tw == InlineTw::Exact ? ExactTw(tv, RowValue<kTwo>(rows.oow_a, row), RowValue<kTwo>(rows.oow_b, row)) : tv;
+    for (int u = 0; u < rows.used_count; ++u) {
+      const int k = rows.used[u];
+      hn::StoreU(hn::Add(RowValue<kTwo>(rows.start[k], row), hn::Mul(w, RowValue<kTwo>(rows.change[k], row))), d,
+                 reads.varying[k].data() + j);
+    }
+  }
+}
+
+// WideMaterialRows (shade_wide.h).
+void MaterialRowsStage(const SetupTriangle& t, const MaterialRows& rows, Image& frame, bool write_depth, MaterialReads& reads) {
+  if (rows.rows <= int(hn::Lanes(D()))) return MaterialRowsStageOf<false>(t, rows, frame, write_depth, reads);
+  MaterialRowsStageOf<true>(t, rows, frame, write_depth, reads);
+}
+
 // WideMaterialPlaneVaryings (shade_wide.h): plane_varyings' values a vector at a time, each plane
 // at the pixel as PlaneT::at evaluates it (PlaneAt), times 1 / the 1/w
 // plane's value there with perspective. The tail's lanes, past the staged pixels, are written in

@@ -116,6 +116,7 @@ HWY_INLINE hn::Vec<DI> BlendPackRgba8(const V3& c, hn::Vec<DI> under, V alpha) {
 }
 
 constexpr int kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+static_assert(kMaxLanes <= MaterialRows::kLanes);
 
 // Pixels are lit kLitTogether vectors at a time where as many are at hand (Phong: that many chains
 // side by side), both the vectors lit where they stand and the staged pixels. 4 against 1, 2 and 8:
@@ -799,6 +800,8 @@ struct Target {
   WideTextureReads sample_run;
   WideQuadLods quad_lods;
   WideMaterialDepthTest material_depth_test;
+  WideMaterialRows material_rows;
+  WideMaterialRowEnds material_row_ends;
   WideMaterialVaryings material_varyings;
   WideMaterialPlaneVaryings material_plane_varyings;
   WideMaterialCoefficients material_coefficients;
@@ -814,13 +817,13 @@ const std::vector<Target>& compiled_targets() {
 #if HWY_TARGETS & HWY_AVX3
       {"avx3", HWY_AVX3, &N_AVX3::SelectKernel, &N_AVX3::SelectRowsKernel, &N_AVX3::FloatLanes, &N_AVX3::FlushBandWide, &N_AVX3::ClearWide, &N_AVX3::ClearStreamWide,
        &N_AVX3::LightMaterialPixels, &N_AVX3::SampleRun, &N_AVX3::QuadLodsRow,
-       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialPlaneVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
+       &N_AVX3::MaterialDepthTest, &N_AVX3::MaterialRowsStage, &N_AVX3::MaterialRowEnds, &N_AVX3::MaterialVaryings, &N_AVX3::MaterialPlaneVaryings, &N_AVX3::MaterialCoefficients, &N_AVX3::CoarseLightSums,
        &N_AVX3::CoarseSpanSums, &N_AVX3::CoarseMaterialColours, &N_AVX3::LightVertexBlock},
 #endif
 #if HWY_TARGETS & HWY_AVX2
       {"avx2", HWY_AVX2, &N_AVX2::SelectKernel, &N_AVX2::SelectRowsKernel, &N_AVX2::FloatLanes, &N_AVX2::FlushBandWide, &N_AVX2::ClearWide, &N_AVX2::ClearStreamWide,
        &N_AVX2::LightMaterialPixels, &N_AVX2::SampleRun, &N_AVX2::QuadLodsRow,
-       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialPlaneVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
+       &N_AVX2::MaterialDepthTest, &N_AVX2::MaterialRowsStage, &N_AVX2::MaterialRowEnds, &N_AVX2::MaterialVaryings, &N_AVX2::MaterialPlaneVaryings, &N_AVX2::MaterialCoefficients, &N_AVX2::CoarseLightSums,
        &N_AVX2::CoarseSpanSums, &N_AVX2::CoarseMaterialColours, &N_AVX2::LightVertexBlock},
 #endif
   };
@@ -882,6 +885,8 @@ void set_wide_kernels(ShadeStaging& staging, const WideDraw& draw) {
   staging.sample_run = t ? t->sample_run : nullptr;
   staging.quad_lods = t ? t->quad_lods : nullptr;
   staging.material_depth_test = t ? t->material_depth_test : nullptr;
+  staging.material_rows = t ? t->material_rows : nullptr;
+  staging.material_row_ends = t ? t->material_row_ends : nullptr;
   staging.material_varyings = t ? t->material_varyings : nullptr;
   staging.material_plane_varyings = t ? t->material_plane_varyings : nullptr;
   staging.material_coefficients = t ? t->material_coefficients : nullptr;

@@ -198,6 +198,7 @@ struct MaterialReads {
   std::vector<std::int32_t> alike_until[kTextureSlots];
   std::vector<float> column_fraction[kTextureSlots];
   std::vector<std::int32_t> pixel, in_span;
+  std::vector<std::int32_t> row;  // a small triangle's pixel's row (MaterialRows), staged together
   std::vector<QuadLod> lods[kTextureSlots];  // each slot's, of a quad row's quads (and their 4x2 blocks' partners)
   // The slot whose LODs, and whose plans, runs and fractions, slot k takes (itself, or an earlier
   // slot's alike: shade_inputs_batch.cpp, find_twins), for the triangle being staged.
@@ -231,6 +232,7 @@ struct MaterialReads {
     for (std::vector<float>& k : light_sums) k.resize(n + kRoom);
     pixel.resize(n + kRoom);
     in_span.resize(n + kRoom);
+    row.resize(n + kRoom);
   }
 };
 
@@ -264,6 +266,25 @@ struct MaterialSpanEnds {
   float offset0 = 0, inv_length = 0, oow_a = 0, oow_b = 0;
 };
 
+// A small textured triangle's rows, staged together where rows_together takes them and t_w is
+// inline (WideMaterialRows): each row's place, its t_w's parameters (SpanParams' offset0 and
+// inv_length, its ends' 1/w) and its varyings' ends (MaterialSpanEnds' start and change, a row
+// each), and the rows' pixels in turn (row_of, in_row: each one's row and its index in the row's
+// span; past the last, a vector's room of the last one again). Filled by WideMaterialRowEnds.
+struct MaterialRows {
+  static constexpr int kLanes = 16;         // the widest target's floats a vector
+  static constexpr int kRows = 2 * kLanes;  // rows_together's most
+  static constexpr int kPixels = kLanes * kLanes + 2 * kLanes;  // its most (kRows rows of kLanes / 2 on average), and room
+  alignas(64) float offset0[kRows], inv_length[kRows], oow_a[kRows], oow_b[kRows], y[kRows];
+  alignas(64) std::int32_t x0[kRows], index[kRows];
+  alignas(64) float start[MaterialReads::kVaryings][kRows], change[MaterialReads::kVaryings][kRows];
+  alignas(64) std::int32_t row_of[kPixels], in_row[kPixels];
+  int used[MaterialReads::kVaryings];
+  int used_count = 0;
+  InlineTw tw = InlineTw::Exact;
+  int rows = 0, pixels = 0;
+};
+
 // A triangle's planes as the deferred reads' varyings are evaluated from them (plane and gouraud,
 // VaryingPlanes): plane[k] at a pixel, divided by the 1/w plane's value there with perspective,
 // goes to out[k] at the pixel's index in MaterialReads (a varying's array, or for gouraud a light
@@ -290,6 +311,17 @@ using WideMaterialPlaneVaryings = void (*)(const MaterialPlanes& planes, int x0,
 // With write_depth, the passing pixels' depths are written to the frame too.
 using WideMaterialDepthTest = void (*)(const SetupTriangle& t, Image& frame, int x0, int count, int y, bool write_depth,
                                        MaterialReads& reads);
+// The depth test of a small triangle's rows' pixels (TestDepth's, each lane at its own row), those
+// that pass appended to `reads` with their depths, frame indices, indices in their spans and rows
+// (with write_depth their depths written to the frame too), then their varyings from t_w along
+// their rows (MaterialVaryings' with t_w inline, each lane its row's values).
+using WideMaterialRows = void (*)(const SetupTriangle& t, const MaterialRows& rows, Image& frame, bool write_depth,
+                                  MaterialReads& reads);
+// The rows' ends (span_ends_with_inputs' of rows [0, n), with the inputs `used`), places, t_w's
+// parameters and pixels into `rows`, a lane a row (shade_wide_rows-inl.h).
+using WideMaterialRowEnds = void (*)(const EdgeWalk& w, EdgeMode mode, const SetupTriangle& t,
+                                     const TriangleInputsT<float>& in, const int* used, int used_count,
+                                     const RowSpan<float>* spans, int n, const Image& frame, MaterialRows& rows);
 using WideMaterialCoefficients = void (*)(const MaterialInputs& m, const bool (&read)[kTextureSlots], bool flip,
                                           const MaterialReads& reads, MaterialPixels& px);
 // The light sums of a coarse span's staged pixels, from `from` on, as shade_inputs.cpp's
@@ -357,6 +389,9 @@ struct alignas(64) ShadeStaging {
   WideTextureReads sample_run = nullptr;
   WideQuadLods quad_lods = nullptr;
   WideMaterialDepthTest material_depth_test = nullptr;
+  WideMaterialRows material_rows = nullptr;
+  WideMaterialRowEnds material_row_ends = nullptr;
+  MaterialRows material_row_table;  // its rows, filled by the triangle being staged
   WideMaterialVaryings material_varyings = nullptr;
   WideMaterialPlaneVaryings material_plane_varyings = nullptr;
   WideMaterialCoefficients material_coefficients = nullptr;

@@ -30,9 +30,12 @@ struct RowTables {
 
 // The ends of rows [r, r + lanes) (span_ends_wide's, raster.cpp, a lane a row: the same steps in
 // its order and rounding), and from them each row's fields, as span_params and ShadeVectors'
-// locals give them (yc = y + 0.5, add_span_ends'). The lanes past the last row repeat it.
+// locals give them (yc = y + 0.5, add_span_ends'), each given to store(field, value) (RowTables'
+// fields). The lanes past the last row repeat it. With them, crossed(lower, swapped, sw_long,
+// sw_short) is told where each lane's row crosses the edges (a material draw's inputs' ends).
+template <class Store, class Crossed>
 HWY_INLINE void RowEndsVector(const EdgeWalk& w, EdgeMode mode, const std::int32_t* y_of, const std::int32_t* x0_of,
-                              int r, RowTables& tab) {
+                              int r, const Store& store, const Crossed& crossed) {
   const D d;
   const DI di;
   const WindowVertex &bottom = *w.bottom, &middle = *w.middle, &top = *w.top;
@@ -60,8 +63,6 @@ HWY_INLINE void RowEndsVector(const EdgeWalk& w, EdgeMode mode, const std::int32
   const M swapped = hn::Lt(x_short, x_long);  // a, the left end, is the short edge's
   auto a_of = [&](V on_l, V on_s) { return hn::IfThenElse(swapped, on_s, on_l); };
   auto b_of = [&](V on_l, V on_s) { return hn::IfThenElse(swapped, on_l, on_s); };
-  auto& f = tab.field;
-  auto store = [&](int field, V v) { hn::Store(v, d, f[field] + r); };
   const V ax = a_of(x_long, x_short), bx = b_of(x_long, x_short);
   const V length = hn::Sub(bx, ax);
   store(RowTables::kOffset0, hn::Sub(hn::Add(hn::ConvertTo(d, x0), hn::Set(d, 0.5f)), ax));
@@ -78,6 +79,7 @@ HWY_INLINE void RowEndsVector(const EdgeWalk& w, EdgeMode mode, const std::int32
     store(RowTables::kPosition + k, pa);
     store(RowTables::kDp + k, hn::Sub(b_of(p_l, p_s), pa));
   }
+  crossed(lower, swapped, sw_long, sw_short);
 }
 
 // Where rows [r, r + lanes) are: each one's first pixel's x and frame index, and its y.
@@ -112,7 +114,9 @@ HWY_INLINE void FillRowTables(const EdgeWalk& w, EdgeMode mode, bool ends, const
   for (int r = n; r % lanes != 0; ++r) y_of[r] = y_of[n - 1], x0_of[r] = x0_of[n - 1];
   for (int r = 0; r < n; r += lanes) {
     RowPlaceVector(y_of, x0_of, frame.width, r, tab);
-    if (ends) RowEndsVector(w, mode, y_of, x0_of, r, tab);
+    if (ends)
+      RowEndsVector(w, mode, y_of, x0_of, r, [&](int field, V v) { hn::Store(v, D(), tab.field[field] + r); },
+                    [](M, M, V, V) {});
   }
   hn::StoreU(hn::Set(di, n - 1), di, tab.row_of + pixels);
   hn::StoreU(hn::Set(di, rows[n - 1].px.x1 - rows[n - 1].px.x0 - 1), di, tab.in_row + pixels);
@@ -217,6 +221,63 @@ void ShadeRowsWide(const ShadeContext& ctx, const SetupTriangle& t, const EdgeWa
     if (n <= lanes) ShadeRowsVector<kVaryings, kTw, kOrtho, false>(t, tab, j, frame, st);
     else ShadeRowsVector<kVaryings, kTw, kOrtho, true>(t, tab, j, frame, st);
   }
+}
+
+// WideMaterialRowEnds (shade_wide.h): RowEndsVector's ends and span_ends_with_inputs' inputs
+// (ip + sw (iq - ip) on each edge, in.at's values of its vertices), a lane a row, into `rows`:
+// the values stage_deferred takes for each of these rows (span_params', MaterialSpanEnds'), with
+// the rows' places and pixels. tests/test_wide.cpp holds the pixels to the scalar code's.
+void MaterialRowEnds(const EdgeWalk& w, EdgeMode mode, const SetupTriangle& t, const TriangleInputsT<float>& in,
+                     const int* used, int used_count, const RowSpan<float>* spans, int n, const Image& frame,
+                     MaterialRows& rows) {
+  const D d;
+  const DI di;
+  const int lanes = int(hn::Lanes(d));
+  HWY_ALIGN std::int32_t y_of[MaterialRows::kRows], x0_of[MaterialRows::kRows];
+  int pixels = 0;
+  for (int r = 0; r < n; ++r) {
+    const PixelRange& px = spans[r].px;
+    y_of[r] = spans[r].y, x0_of[r] = px.x0;
+    for (int i = 0; i < px.x1 - px.x0; ++i) rows.row_of[pixels + i] = r, rows.in_row[pixels + i] = i;
+    pixels += px.x1 - px.x0;
+  }
+  for (int i = 0; i < lanes; ++i) rows.row_of[pixels + i] = n - 1, rows.in_row[pixels + i] = rows.in_row[pixels - 1];
+  for (int r = n; r % lanes != 0; ++r) y_of[r] = y_of[n - 1], x0_of[r] = x0_of[n - 1];
+  const InputVaryingsT<float> &bottom = in.at[w.bottom - t.v], &middle = in.at[w.middle - t.v], &top = in.at[w.top - t.v];
+  for (int r = 0; r < n; r += lanes) {
+    const auto yi = hn::Load(di, y_of + r), x0 = hn::Load(di, x0_of + r);
+    hn::Store(hn::ConvertTo(d, yi), d, rows.y + r);
+    hn::Store(x0, di, rows.x0 + r);
+    hn::Store(hn::Add(hn::Mul(yi, hn::Set(di, frame.width)), x0), di, rows.index + r);
+    auto store = [&](int field, V v) {
+      float* to = nullptr;
+      switch (field) {
+        case RowTables::kOffset0: to = rows.offset0; break;
+        case RowTables::kInvLength: to = rows.inv_length; break;
+        case RowTables::kOowA: to = rows.oow_a; break;
+        case RowTables::kOowB: to = rows.oow_b; break;
+        default:
+          if (field < RowTables::kDn) to = rows.start[MaterialReads::kNormal + field - RowTables::kNormal];
+          else if (field < RowTables::kPosition) to = rows.change[MaterialReads::kNormal + field - RowTables::kDn];
+          else if (field < RowTables::kDp) to = rows.start[MaterialReads::kPosition + field - RowTables::kPosition];
+          else to = rows.change[MaterialReads::kPosition + field - RowTables::kDp];
+      }
+      hn::Store(v, d, to + r);
+    };
+    auto crossed = [&](M lower, M swapped, V sw_long, V sw_short) {
+      for (const int k : std::span(used, std::size_t(used_count))) {
+        const V b = hn::Set(d, bottom.v[k]), m = hn::Set(d, middle.v[k]), tp = hn::Set(d, top.v[k]);
+        const V on_long = hn::Add(b, hn::Mul(sw_long, hn::Sub(tp, b)));
+        const V p = hn::IfThenElse(lower, b, m), q = hn::IfThenElse(lower, m, tp);
+        const V on_short = hn::Add(p, hn::Mul(sw_short, hn::Sub(q, p)));
+        const V a_end = hn::IfThenElse(swapped, on_short, on_long), b_end = hn::IfThenElse(swapped, on_long, on_short);
+        hn::Store(a_end, d, rows.start[MaterialReads::kInputs + k] + r);
+        hn::Store(hn::Sub(b_end, a_end), d, rows.change[MaterialReads::kInputs + k] + r);
+      }
+    };
+    RowEndsVector(w, mode, y_of, x0_of, r, store, crossed);
+  }
+  rows.rows = n, rows.pixels = pixels;
 }
 
 // The target's floats a vector (rows_together's lanes).

@@ -62,10 +62,15 @@ bool reads_float_path(const Sampler& sampler, bool srgb);
 // its level with the mag filter, no mip filter) it is trunc(fraction * 256). sample_texture
 // follows it; the wide reads (texture_sample_wide-inl.h) take a run of pixels of alike plans, their
 // fractions their own.
+// The two flags lie apart: side by side, GCC compared them (alike) as one 16-bit word, loaded just
+// after read_plans stored them as two bytes, and waited for the stores to retire (a tenth of the
+// planning's samples, perf, Duck and Suzanne).
 struct ReadPlan {
   Filter filter = Filter::Nearest;
-  bool emulate_nearest = false, mip_lerp = false;
-  int level0 = 0, level1 = 0;
+  bool emulate_nearest = false;
+  int level0 = 0;
+  bool mip_lerp = false;
+  int level1 = 0;
   float fraction = 0.0f;
   // Pixels of plans alike share a run (their fractions may differ).
   bool alike(const ReadPlan& o) const {
