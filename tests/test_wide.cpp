@@ -409,7 +409,7 @@ TEST(Wide, SmallTrianglesRowsTogetherEqualTheScalarCode) {
   const Scene textured = textured_shells(false), coloured = textured_shells(true);
   const std::vector<std::string> every = {"exact", "affine", "rate:4", "adaptive:1", "plane", "plane-noperspective"};
   const std::vector<std::string> some = {"exact", "plane"};
-  const std::vector<std::string> textured_models = {"exact", "affine", "plane"};
+  const std::vector<std::string> textured_models = {"exact", "affine", "rate:4", "plane"};
   const std::vector<std::tuple<std::string, const Scene*, ViewportSize, const std::vector<std::string>*>> cases = {
       {"shells", &shells, {1280, 720}, &every}, {"shells (front first)", &front_first, {1920, 1080}, &some}, {"spheres (orthographic)", &ortho, {640, 480}, &every},
       {"tilted pairs", &pairs, {800, 600}, &some}, {"shells (textured)", &textured, {1280, 720}, &textured_models},

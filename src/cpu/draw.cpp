@@ -134,10 +134,15 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
     // The deferred reads compute an exact or linear t_w themselves, a vector at a time: no fill().
     // Not under rate:N, whose coarse spans light their points from tw.
     const bool inline_tw = job.inline_tw == InlineTw::Exact || job.inline_tw == InlineTw::Linear;
-    if (inline_tw && job.rate <= 1 && draws_deferred(in, frame)) in.inline_tw = job.inline_tw;
-    if (in.inline_tw != InlineTw::None && job.staging->material_rows && ends_with_inputs(job) && !ctx.lit_vertices &&
-        rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest))
+    const bool deferred = inline_tw && draws_deferred(in, frame);
+    if (deferred && job.rate <= 1) in.inline_tw = job.inline_tw;
+    // A small triangle is staged whole; under rate:N too, whose rows are then all shorter than its
+    // coarse spans (rows_longest): each pixel lit by itself, at exact's t_w, computed inline.
+    if (deferred && job.staging->material_rows && ends_with_inputs(job) && !ctx.lit_vertices &&
+        rows_together(spans, n, job.staging->rows_lanes, job.staging->rows_longest)) {
+      in.inline_tw = job.inline_tw;
       return raster_inputs_rows(job, t, walk, ctx, in, spans, n, frame);
+    }
   }
   for (RowSpan<T>& row : std::span(spans, std::size_t(n))) {
     const int count = row.px.x1 - row.px.x0;
