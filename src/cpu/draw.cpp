@@ -84,8 +84,8 @@ bool ends_with_inputs(const RasterJob<T>& job) {
 }
 
 // A small triangle of a draw with material inputs whose t_w is inline (stage_deferred_rows): its
-// rows' ends and t_w's parameters, as raster_inputs_triangle finds them, then its pixels staged
-// together.
+// rows' ends, their inputs' and t_w's parameters a lane a row (WideMaterialRowEnds: the values
+// raster_inputs_triangle finds row by row), then its pixels staged together.
 inline void raster_inputs_rows(const RasterJob<float>& job, const SetupTriangle& t, const EdgeWalk& walk,
                                const ShadeContext& ctx, InputSpan<float>& in, RowSpan<float>* spans, int n, Image& frame) {
   const UsedVaryings& used = *in.used;
