@@ -116,10 +116,13 @@ void raster_inputs_triangle(const RasterJob<T>& job, const SetupTriangleT<T>& t,
   if (scratch.inputs_item != &item) {
     scratch.inputs_item = &item;
     scratch.largest = largest_coefficients(item.material_inputs, item.material);
-    // Not for a screen-linear model: its clipper gives NaN inputs to some vertices it makes, as
-    // llvmpipe's noperspective clipping does (clip.cpp), and their colour must stay NaN.
-    scratch.used = used_varyings(ctx, item.material_inputs, item.textures,
-                                 item.white_vertices && job.edges != EdgeMode::ScreenLinear);
+    // A colour of all-white vertices is 1 at every pixel of a span model (UsedVaryings::colour),
+    // but for a screen-linear one, whose clipper gives NaN inputs to some vertices it makes, as
+    // llvmpipe's noperspective clipping does (clip.cpp), and the planes' models (llvmpipe's plane
+    // of a constant need not give 1 exactly).
+    const bool colour_is_one =
+        item.white_vertices && job.edges != EdgeMode::ScreenLinear && job.varyings == VaryingPlanes::None;
+    scratch.used = used_varyings(ctx, item.material_inputs, item.textures, colour_is_one);
   }
   const PhongMaterial& largest = scratch.largest;
   const UsedVaryings& used = scratch.used;

@@ -334,12 +334,12 @@ Vec4<T> gouraud_colour(const ShadeContext& ctx, const PhongMaterial& material, c
 }  // namespace
 
 UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures,
-                           bool white_vertices) {
+                           bool colour_is_one) {
   bool wanted[kInputVaryings] = {};
   for (int slot = 0; slot < kTextureSlots; ++slot)
     if (!textures[slot].levels.empty())
       wanted[kTexcoordVarying[m.textures[slot].texcoord]] = wanted[kTexcoordVarying[m.textures[slot].texcoord] + 1] = true;
-  const bool colour = !white_vertices || ctx.varyings != VaryingPlanes::None;
+  const bool colour = !colour_is_one;
   for (int k = kColourVarying; k < kColourVarying + 4; ++k) wanted[k] = colour;
   if (ctx.lit_vertices)
     for (int k = kBackDiffuseVarying; k < kBackSpecularVarying + 3; ++k) wanted[k] = true;

@@ -24,15 +24,14 @@ struct ShadeStaging;  // shade_wide.h
 struct UsedVaryings {
   int k[kInputVaryings];
   int count = 0;
-  // Whether the colour is among them. A span model's colour is not interpolated where every vertex's
-  // is (1, 1, 1, 1), as without COLOR_0, the clipper's too (white_vertices): a + t_w (b - a) is
-  // then 1 exactly (t_w finite: eq. 4 of positive 1/w), and (factor * texel) * 1 is factor *
-  // texel, so the pixels keep their bits. The planes' models interpolate it (llvmpipe's plane of a
-  // constant need not give 1 exactly).
+  // Whether the colour is among them: not where it is 1 at every pixel (colour_is_one,
+  // raster_inputs_triangle: a span model's, every vertex's colour (1, 1, 1, 1), as without
+  // COLOR_0, the clipper's too). a + t_w (b - a) is then 1 exactly (t_w finite: eq. 4 of positive
+  // 1/w), and (factor * texel) * 1 is factor * texel, so the pixels keep their bits.
   bool colour = true;
 };
 UsedVaryings used_varyings(const ShadeContext& ctx, const MaterialInputs& m, const TextureView* textures,
-                           bool white_vertices);
+                           bool colour_is_one);
 // Every input varying (a bound's colour term takes the change of all of them, shade_inputs_span).
 const UsedVaryings& every_varying();
 

@@ -300,18 +300,31 @@ bool draws_deferred(const InputSpan<float>& in, const Image& frame) {
 // its pixels wait across triangles before another draw's or facing's (shade_inputs_flush_pending),
 // or when the batch is full (flush_deferred). The per-pixel code's values, each stage's wide kernel held to it bit for bit.
 
+namespace {
+
+// Room in the batch for `count` more pixels of triangle t (its staged pixels shaded first where
+// they would not fit, or where they are lit the other way: `sums`, MaterialReads::staged_sums):
+// where the new pixels begin.
+int open_batch(const ShadeContext& ctx, const SetupTriangle& t, const InputSpan<float>& in, int count, bool sums,
+               Image& frame) {
+  MaterialReads& reads = in.wide->material_reads;
+  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.staged_sums != sums))
+    flush_deferred(ctx, &t, in, frame);
+  reads.staged_sums = sums;
+  reads.colour = in.used->colour;
+  reads.reserve(std::size_t(reads.count + count));
+  return reads.count;
+}
+
+}  // namespace
+
 void stage_deferred(const ShadeContext& ctx, const SetupTriangle& t, const SpanEnd& a, const SpanEnd& b,
                     const InputSpan<float>& in, const bool (&read)[kTextureSlots], const int* used, int used_count,
                     const float* tw, int x0, int count, int y, Image& frame, const CoarseSums* coarse) {
   ShadeStaging& wide = *in.wide;
   MaterialReads& reads = wide.material_reads;
   const bool sums = coarse != nullptr || ctx.lit_vertices;  // its pixels take staged light sums, not a lighting
-  if (reads.count > 0 && (reads.count + count > MaterialReads::kBatch || reads.staged_sums != sums))
-    flush_deferred(ctx, &t, in, frame);
-  reads.staged_sums = sums;
-  reads.colour = in.used->colour;
-  reads.reserve(std::size_t(reads.count + count));
-  const int from = reads.count;
+  const int from = open_batch(ctx, t, in, count, sums, frame);
   // The passing pixels; their depths now where they wait across triangles, else after the alpha test.
   wide.material_depth_test(t, frame, x0, count, y, reads.depth_at_staging, reads);
   if (reads.count == from) return;
@@ -350,12 +363,7 @@ void stage_deferred_rows(const ShadeContext& ctx, const SetupTriangle& t, const 
   for (int c = 0; c < 6; ++c) rows.used[rows.used_count++] = c;  // normal xyz, position xyz
   for (const int k : std::span(in.used->k, std::size_t(in.used->count))) rows.used[rows.used_count++] = MaterialReads::kInputs + k;
   rows.tw = in.inline_tw;
-  if (reads.count > 0 && (reads.count + rows.pixels > MaterialReads::kBatch || reads.staged_sums))
-    flush_deferred(ctx, &t, in, frame);
-  reads.staged_sums = false;
-  reads.colour = in.used->colour;
-  reads.reserve(std::size_t(reads.count + rows.pixels));
-  const int from = reads.count;
+  const int from = open_batch(ctx, t, in, rows.pixels, false, frame);
   wide.material_rows(t, rows, frame, reads.depth_at_staging, reads);
   bool read[kTextureSlots];
   slots_read(in, read);
@@ -367,7 +375,6 @@ void stage_deferred_rows(const ShadeContext& ctx, const SetupTriangle& t, const 
     plan_span_reads(t, in, read, wide, reads, span.px.x0, span.y, j, to);
     j = to;
   }
-  rows.rows = rows.pixels = 0;
 }
 
 void shade_inputs_begin_triangle(const ShadeContext& ctx, const InputSpan<float>& in, Image& frame) {

@@ -62,7 +62,7 @@ void MaterialVaryings(const MaterialSpanEnds& ends, const float* tw, int span_co
 }
 
 // Each lane's row's value in `table`: a permutation of its first vector of rows, or with kTwo a
-// second of the next and a blend (RowField's, shade_wide_rows-inl.h).
+// second of the next and a blend (the rows kernels' lookup: this one's and shade_wide_rows-inl.h's).
 template <bool kTwo, class T>
 HWY_INLINE hn::Vec<hn::Rebind<T, D>> RowValue(const T* table, hn::Vec<DI> row) {
   const hn::Rebind<T, D> d;

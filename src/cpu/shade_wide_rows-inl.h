@@ -94,11 +94,13 @@ HWY_INLINE void RowPlaceVector(const std::int32_t* y_of, const std::int32_t* x0_
 
 // The tables of rows [0, n): their places, with `ends` their ends' fields (RowEndsVector), and
 // their pixels in turn.
-HWY_INLINE void FillRowTables(const EdgeWalk& w, EdgeMode mode, bool ends, const RowSpan<float>* rows, int n,
-                              const Image& frame, RowTables& tab) {
+// Rows [0, n): each one's y and first x (y_of, x0_of; up to a whole vector of rows, the last
+// repeated), and their pixels in turn (row_of, in_row: each one's row and its index in the row's
+// span; past the last, a vector's room of the last one again). Returns the pixels' count.
+HWY_INLINE int ListRowPixels(const RowSpan<float>* rows, int n, std::int32_t* y_of, std::int32_t* x0_of,
+                             std::int32_t* row_of, std::int32_t* in_row) {
   const DI di;
   const int lanes = int(hn::Lanes(di));
-  HWY_ALIGN std::int32_t y_of[RowTables::kRows], x0_of[RowTables::kRows];
   const auto iota = hn::Iota(di, 0);
   int pixels = 0;  // a local: as tab.pixels it was read back after every store to the tables
   for (int r = 0; r < n; ++r) {
@@ -106,35 +108,35 @@ HWY_INLINE void FillRowTables(const EdgeWalk& w, EdgeMode mode, bool ends, const
     y_of[r] = rows[r].y, x0_of[r] = px.x0;
     const auto row_index = hn::Set(di, r);
     for (int i = 0; i < px.x1 - px.x0; i += lanes) {  // Iota(di, i) with i a variable: GCC built it lane by lane on the stack
-      hn::StoreU(row_index, di, tab.row_of + pixels + i);
-      hn::StoreU(hn::Add(iota, hn::Set(di, i)), di, tab.in_row + pixels + i);
+      hn::StoreU(row_index, di, row_of + pixels + i);
+      hn::StoreU(hn::Add(iota, hn::Set(di, i)), di, in_row + pixels + i);
     }
     pixels += px.x1 - px.x0;
   }
   for (int r = n; r % lanes != 0; ++r) y_of[r] = y_of[n - 1], x0_of[r] = x0_of[n - 1];
+  hn::StoreU(hn::Set(di, n - 1), di, row_of + pixels);
+  hn::StoreU(hn::Set(di, rows[n - 1].px.x1 - rows[n - 1].px.x0 - 1), di, in_row + pixels);
+  return pixels;
+}
+
+HWY_INLINE void FillRowTables(const EdgeWalk& w, EdgeMode mode, bool ends, const RowSpan<float>* rows, int n,
+                              const Image& frame, RowTables& tab) {
+  const int lanes = int(hn::Lanes(DI()));
+  HWY_ALIGN std::int32_t y_of[RowTables::kRows], x0_of[RowTables::kRows];
+  tab.pixels = ListRowPixels(rows, n, y_of, x0_of, tab.row_of, tab.in_row);
   for (int r = 0; r < n; r += lanes) {
     RowPlaceVector(y_of, x0_of, frame.width, r, tab);
     if (ends)
       RowEndsVector(w, mode, y_of, x0_of, r, [&](int field, V v) { hn::Store(v, D(), tab.field[field] + r); },
                     [](M, M, V, V) {});
   }
-  hn::StoreU(hn::Set(di, n - 1), di, tab.row_of + pixels);
-  hn::StoreU(hn::Set(di, rows[n - 1].px.x1 - rows[n - 1].px.x0 - 1), di, tab.in_row + pixels);
-  tab.pixels = pixels;
 }
 
 // Field `f` of each lane's row: one permutation of the first vector of rows, or with kTwo a
 // second of the next and a blend.
 template <bool kTwo>
 HWY_INLINE V RowField(const RowTables& tab, int f, const hn::Vec<DI>& row) {
-  const D d;
-  const DI di;
-  const int lanes = int(hn::Lanes(d));
-  const auto index = hn::IndicesFromVec(d, hn::And(row, hn::Set(di, lanes - 1)));
-  const V first = hn::TableLookupLanes(hn::Load(d, tab.field[f]), index);
-  if constexpr (!kTwo) return first;
-  const V second = hn::TableLookupLanes(hn::Load(d, tab.field[f] + lanes), index);
-  return hn::IfThenElse(hn::RebindMask(d, hn::Lt(row, hn::Set(di, lanes))), first, second);
+  return RowValue<kTwo>(tab.field[f], row);  // shade_inputs_wide-inl.h
 }
 
 // Pixels [j, j + lanes) of the rows: the depth test, the depth written, the passing pixels staged,
@@ -234,15 +236,7 @@ void MaterialRowEnds(const EdgeWalk& w, EdgeMode mode, const SetupTriangle& t, c
   const DI di;
   const int lanes = int(hn::Lanes(d));
   HWY_ALIGN std::int32_t y_of[MaterialRows::kRows], x0_of[MaterialRows::kRows];
-  int pixels = 0;
-  for (int r = 0; r < n; ++r) {
-    const PixelRange& px = spans[r].px;
-    y_of[r] = spans[r].y, x0_of[r] = px.x0;
-    for (int i = 0; i < px.x1 - px.x0; ++i) rows.row_of[pixels + i] = r, rows.in_row[pixels + i] = i;
-    pixels += px.x1 - px.x0;
-  }
-  for (int i = 0; i < lanes; ++i) rows.row_of[pixels + i] = n - 1, rows.in_row[pixels + i] = rows.in_row[pixels - 1];
-  for (int r = n; r % lanes != 0; ++r) y_of[r] = y_of[n - 1], x0_of[r] = x0_of[n - 1];
+  const int pixels = ListRowPixels(spans, n, y_of, x0_of, rows.row_of, rows.in_row);
   const InputVaryingsT<float> &bottom = in.at[w.bottom - t.v], &middle = in.at[w.middle - t.v], &top = in.at[w.top - t.v];
   for (int r = 0; r < n; r += lanes) {
     const auto yi = hn::Load(di, y_of + r), x0 = hn::Load(di, x0_of + r);
